@@ -1,0 +1,42 @@
+cmake_minimum_required(VERSION 3.25)
+project(SwayLab VERSION 0.1.0 DESCRIPTION "Open-source posturography workstation" LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(SWAYLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SWAYLAB_BUILD_TESTS "Build the Qt Test suite" ON)
+option(SWAYLAB_BUILD_BENCH "Build the Google Benchmark executables in tests/bench" ON)
+option(SWAYLAB_BUILD_GUI "Build the Qt Widgets workstation" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(SWAYLAB_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Qt6 REQUIRED COMPONENTS Core Widgets PrintSupport Sql Test SerialPort Concurrent Svg)
+find_package(QCustomPlotQt6 REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C CXX)
+qt_standard_project_setup()
+
+# The software version recorded in every result and trial file.
+set(SWAYLAB_VERSION_STRING "${PROJECT_VERSION}")
+configure_file(core/version.h.in ${CMAKE_BINARY_DIR}/generated/swaylab/core/version.h @ONLY)
+
+add_subdirectory(core)
+add_subdirectory(devices)
+add_subdirectory(storage)
+add_subdirectory(ui)
+add_subdirectory(app)
+
+if(SWAYLAB_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

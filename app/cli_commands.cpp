@@ -1,0 +1,502 @@
+#include "cli_commands.h"
+
+#include <QDir>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "cli_args.h"
+#include "swaylab/core/analysis.h"
+#include "swaylab/core/errors.h"
+#include "swaylab/core/simulation.h"
+#include "swaylab/core/version.h"
+#include "swaylab/devices/reader.h"
+#include "swaylab/storage/results_json.h"
+#include "swaylab/storage/study.h"
+#include "swaylab/storage/trial_file.h"
+
+namespace swaylab::cli {
+namespace {
+
+bool wantsHelp(const std::vector<std::string>& a) {
+    for (const auto& s : a)
+        if (s == "--help" || s == "-h") return true;
+    return false;
+}
+
+std::vector<OptionSpec> readerOptions() {
+    return {{"format", true}, {"column", true, true}, {"unit", true, true}, {"rate", true}};
+}
+std::vector<OptionSpec> subjectOptions() { return {{"height-cm", true}, {"mass-kg", true}, {"imu-height-cm", true}}; }
+std::vector<OptionSpec> conventionOptions() {
+    std::vector<OptionSpec> v;
+    for (const auto& n : Conventions::optionNames()) v.push_back({n, true});
+    return v;
+}
+template <class... V>
+std::vector<OptionSpec> join(V... vs) {
+    std::vector<OptionSpec> out;
+    (out.insert(out.end(), vs.begin(), vs.end()), ...);
+    return out;
+}
+
+const char* kConventionHelp =
+    "Conventions (recorded with every result):\n"
+    "  --preset bds|prieto1996            default bds (the conventions of the BDS/PDS norms)\n"
+    "  --ellipse prediction|confidence|chi2\n"
+    "  --velocity-divisor n|n-1          --moments-ddof 0|1\n"
+    "  --welch-segment S|half            --welch-overlap F   --welch-nfft N|segment|signal\n"
+    "  --detrend none|constant|linear    --band FMIN:FMAX    --spectral-integration sum|trapezoid\n"
+    "  --lowpass HZ   --resample HZ   --trim S   --fz-threshold N\n"
+    "  --com-method ip_filter|zero_point|instantaneous|lowpass|imu   --anthropometry breniere|winter\n";
+
+const char* kReaderHelp =
+    "Input options:\n"
+    "  --format auto|text|h5             default auto-detected\n"
+    "  --column ROLE=HEADER              map a column to a role (time, fx..mz, cop_ap, cop_ml, acc_*, gyro_*)\n"
+    "  --unit ROLE=UNIT                  unit of a role's column when the header has none\n"
+    "  --rate HZ                         sample rate when the file has no time column\n";
+
+ReadOptions readOptionsFrom(const Parsed& p) {
+    ReadOptions o;
+    if (auto f = p.get("format")) o.format = *f;
+    for (const auto& kv : p.all("column")) {
+        auto eq = kv.find('=');
+        if (eq == std::string::npos) throw UsageError("--column: expected ROLE=HEADER, got '" + kv + "'");
+        o.columns[kv.substr(0, eq)] = kv.substr(eq + 1);
+    }
+    for (const auto& kv : p.all("unit")) {
+        auto eq = kv.find('=');
+        if (eq == std::string::npos) throw UsageError("--unit: expected ROLE=UNIT, got '" + kv + "'");
+        o.units[kv.substr(0, eq)] = kv.substr(eq + 1);
+    }
+    o.rate_hz = p.number("rate");
+    return o;
+}
+
+AnalysisOptions analysisOptionsFrom(const Parsed& p) {
+    AnalysisOptions o;
+    try {
+        // The preset first, so that individual options refine it.
+        if (auto pr = p.get("preset")) o.conventions.set("preset", *pr);
+        for (const auto& n : Conventions::optionNames())
+            if (n != "preset")
+                if (auto v = p.get(n)) o.conventions.set(n, *v);
+    } catch (const AnalysisError& e) {
+        throw UsageError(e.what());
+    }
+    if (auto h = p.number("height-cm")) {
+        if (!(*h >= 50 && *h <= 250)) throw UsageError("--height-cm: expected 50–250 cm");
+        o.height_m = *h / 100.0;
+    }
+    if (auto m = p.number("mass-kg")) {
+        if (!(*m >= 10 && *m <= 300)) throw UsageError("--mass-kg: expected 10–300 kg");
+        o.mass_kg = *m;
+    }
+    if (auto h = p.number("imu-height-cm")) o.imu_height_m = *h / 100.0;
+    return o;
+}
+
+std::string fmtValue(const Measure& m) {
+    if (!m.value) return "null (" + m.reason + ")";
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.6g %s", *m.value, m.unit.c_str());
+    return buf;
+}
+
+void printTable(const std::string& input, const TrialResult& r) {
+    std::printf("%s\n", input.c_str());
+    for (const auto& f : r.quality.flags) std::printf("  [%s] %s: %s\n", toString(f.severity), f.id.c_str(), f.message.c_str());
+    for (const auto& [id, m] : r.measures.items()) {
+        if (id.rfind("com_", 0) == 0) continue;  // the other COM methods: see --json
+        std::printf("  %-40s %s\n", id.c_str(), fmtValue(m).c_str());
+    }
+}
+
+SimulationParams simulationFrom(const Parsed& p) {
+    SimulationParams s;
+    if (auto v = p.number("duration")) s.duration_s = *v;
+    if (auto v = p.number("fp-rate")) s.fp_rate_hz = *v;
+    if (auto v = p.number("imu-rate")) s.imu_rate_hz = *v;
+    if (auto v = p.number("height-cm")) s.height_m = *v / 100.0;
+    if (auto v = p.number("mass-kg")) s.mass_kg = *v;
+    if (auto v = p.number("seed")) {
+        if (*v < 0 || *v != std::floor(*v)) throw UsageError("--seed: expected a non-negative integer");
+        s.seed = static_cast<std::uint64_t>(*v);
+    }
+    if (auto v = p.get("condition")) s.condition = *v;
+    if (p.has("no-imu")) s.imu = false;
+    if (p.has("load-cells")) s.load_cells = true;
+    try {
+        s.validate();
+    } catch (const AnalysisError& e) {
+        throw UsageError(e.what());
+    }
+    return s;
+}
+
+std::string csvNumber(double v) {
+    if (!std::isfinite(v)) return "";
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.9g", v);
+    return buf;
+}
+
+std::string toCsv(const Recording& rec, const TrialResult& r) {
+    std::vector<std::pair<std::string, const Series*>> cols;
+    std::vector<Series> owned;
+    owned.reserve(64);
+    const std::size_t n = rec.samples();
+    Series time = rec.time;
+    if (time.size() != n) {
+        time.resize(n);
+        for (std::size_t i = 0; i < n; ++i) time[i] = static_cast<double>(i) / rec.fs;
+    }
+    cols.push_back({"time[s]", &time});
+    for (std::size_t p = 0; p < rec.plates.size(); ++p) {
+        const std::string pre = rec.plates.size() > 1 ? "fp" + std::to_string(p + 1) + "_" : "";
+        const auto& s = rec.plates[p];
+        cols.push_back({pre + "fx[N]", &s.fx});
+        cols.push_back({pre + "fy[N]", &s.fy});
+        cols.push_back({pre + "fz[N]", &s.fz});
+        cols.push_back({pre + "mx[N.m]", &s.mx});
+        cols.push_back({pre + "my[N.m]", &s.my});
+        cols.push_back({pre + "mz[N.m]", &s.mz});
+    }
+    for (const auto& e : rec.extra)
+        if (e.values.size() == n) cols.push_back({e.name + (e.unit.empty() ? "" : "[" + e.unit + "]"), &e.values});
+    // Derived series on the raw time base (empty cells outside the analysed stretch).
+    const auto offset = static_cast<std::size_t>(std::llround(r.start_time * rec.fs));
+    auto place = [&](const Series& s) -> const Series* {
+        Series full(n, std::nan(""));
+        if (std::abs(r.fs - rec.fs) < 1e-9)
+            for (std::size_t i = 0; i < s.size() && offset + i < n; ++i) full[offset + i] = s[i];
+        owned.push_back(std::move(full));
+        return &owned.back();
+    };
+    if (!r.cop.ap.empty()) {
+        // COP cells are empty where the load was too low.
+        Series ap = r.cop.ap, ml = r.cop.ml;
+        for (std::size_t i = 0; i < ap.size() && i < r.cop.valid.size(); ++i)
+            if (!r.cop.valid[i]) ap[i] = ml[i] = std::nan("");
+        cols.push_back({"cop_ap[m]", place(ap)});
+        cols.push_back({"cop_ml[m]", place(ml)});
+    }
+    for (const auto& c : r.com) {
+        cols.push_back({"com_ap_" + c.method + "[m]", place(c.ap)});
+        cols.push_back({"com_ml_" + c.method + "[m]", place(c.ml)});
+    }
+    if (r.imu && !r.cop.ap.empty()) {
+        cols.push_back({"imu_angle_ap[rad]", place(dsp::resample(r.imu->theta_ap, r.imu->fs, r.fs))});
+        cols.push_back({"imu_angle_ml[rad]", place(dsp::resample(r.imu->theta_ml, r.imu->fs, r.fs))});
+        if (const ComEstimate* ic = r.comMethod("imu")) {
+            cols.push_back({"imu_com_ap[m]", place(ic->ap)});
+            cols.push_back({"imu_com_ml[m]", place(ic->ml)});
+        }
+    }
+    std::string out;
+    out.reserve(n * cols.size() * 12 + 256);
+    for (std::size_t c = 0; c < cols.size(); ++c) out += (c ? "," : "") + cols[c].first;
+    out += "\n";
+    for (std::size_t i = 0; i < n; ++i) {
+        for (std::size_t c = 0; c < cols.size(); ++c) {
+            if (c) out += ',';
+            const Series& s = *cols[c].second;
+            if (i < s.size()) out += csvNumber(s[i]);
+        }
+        out += '\n';
+    }
+    return out;
+}
+
+}  // namespace
+
+int cmdSimulate(const std::vector<std::string>& args) {
+    if (wantsHelp(args)) {
+        std::puts("Usage: swaylab-cli simulate --out T.h5 [--duration S] [--fp-rate HZ] [--imu-rate HZ]\n"
+                  "                            [--height-cm H] [--mass-kg M] [--seed N]\n"
+                  "                            [--condition eo-firm|ec-firm|eo-foam|ec-foam] [--no-imu] [--load-cells]\n"
+                  "Writes a simulated quiet-stance trial (plate, optional board and trunk IMU, ground truth).\n"
+                  "Defaults: 60 s, plate 100 Hz, IMU 100 Hz, 170 cm, 70 kg, seed 1, eo-firm.");
+        return 0;
+    }
+    const auto p = parse("simulate", args,
+                         {{"out", true}, {"duration", true}, {"fp-rate", true}, {"imu-rate", true}, {"height-cm", true},
+                          {"mass-kg", true}, {"seed", true}, {"condition", true}, {"no-imu", false}, {"load-cells", false}});
+    if (!p.positional.empty()) throw UsageError("simulate: unexpected argument '" + p.positional.front() + "'");
+    const auto out = p.get("out");
+    if (!out) throw UsageError("simulate: --out T.h5 is required");
+    const SimulationParams s = simulationFrom(p);
+    const Recording rec = simulate(s);
+    TrialInfo info;
+    info.uuid = newUuid().toStdString();
+    info.protocol = "quiet-stance";
+    info.condition = s.condition;
+    info.device = "sim";
+    writeTrialFile(*out, rec, info, nullptr);
+    std::printf("%s\n", out->c_str());
+    return 0;
+}
+
+int cmdAnalyze(const std::vector<std::string>& args) {
+    if (wantsHelp(args)) {
+        std::printf("Usage: swaylab-cli analyze IN... [--height-cm H] [--mass-kg M] [--imu-height-cm H] [--json]\n"
+                    "                           [input options] [conventions]\n"
+                    "Prints the measures of each recording (--json: the documented JSON document).\n\n%s\n%s",
+                    kReaderHelp, kConventionHelp);
+        return 0;
+    }
+    const auto p = parse("analyze", args, join(readerOptions(), subjectOptions(), conventionOptions(),
+                                               std::vector<OptionSpec>{{"json", false}}));
+    if (p.positional.empty()) throw UsageError("analyze: give at least one input file");
+    const ReadOptions ro = readOptionsFrom(p);
+    const AnalysisOptions ao = analysisOptionsFrom(p);
+    QJsonArray trials;
+    std::vector<std::pair<std::string, TrialResult>> results;
+    for (const auto& in : p.positional) {
+        const Recording rec = readRecording(in, ro);
+        TrialResult r = analyze(rec, ao);
+        if (p.has("json"))
+            trials.append(trialResultJson(QString::fromStdString(in), fileSha256(QString::fromStdString(in)), r));
+        else
+            results.emplace_back(in, std::move(r));
+    }
+    if (p.has("json")) {
+        QJsonObject doc;
+        doc["trials"] = trials;
+        const QByteArray bytes = QJsonDocument(doc).toJson(QJsonDocument::Indented);
+        std::fwrite(bytes.constData(), 1, static_cast<std::size_t>(bytes.size()), stdout);
+    } else {
+        for (const auto& [in, r] : results) printTable(in, r);
+    }
+    return 0;
+}
+
+int cmdConvert(const std::vector<std::string>& args) {
+    if (wantsHelp(args)) {
+        std::printf("Usage: swaylab-cli convert IN OUT [--imu IMU_IN] [--height-cm H] [--mass-kg M] [--imu-height-cm H]\n"
+                    "                           [input options] [conventions]\n"
+                    "OUT ending in .h5: a trial file with results; .csv: raw channels, COP, each COM estimate and the\n"
+                    "IMU angle and COM, one header row of name[unit] in SI. Written atomically.\n\n%s\n%s",
+                    kReaderHelp, kConventionHelp);
+        return 0;
+    }
+    const auto p = parse("convert", args, join(readerOptions(), subjectOptions(), conventionOptions(),
+                                               std::vector<OptionSpec>{{"imu", true}}));
+    if (p.positional.size() != 2) throw UsageError("convert: expected IN OUT");
+    const std::string in = p.positional[0], out = p.positional[1];
+    const ReadOptions ro = readOptionsFrom(p);
+    Recording rec = readRecording(in, ro);
+    if (auto imuPath = p.get("imu")) {
+        Recording imu = readRecording(*imuPath, ReadOptions{});
+        if (!imu.imu) throw std::runtime_error(*imuPath + ": no IMU channels (expected acc_ap, acc_ml, acc_v)");
+        rec.imu = imu.imu;
+    }
+    const TrialResult r = analyze(rec, analysisOptionsFrom(p));
+    const QString suffix = QFileInfo(QString::fromStdString(out)).suffix().toLower();
+    if (suffix == "h5" || suffix == "hdf5") {
+        TrialInfo info;
+        info.uuid = newUuid().toStdString();
+        info.condition = rec.condition;
+        info.device = "import:" + QFileInfo(QString::fromStdString(in)).fileName().toStdString();
+        writeTrialFile(out, rec, info, &r);
+    } else if (suffix == "csv") {
+        writeFileAtomically(out, toCsv(rec, r));
+    } else {
+        throw UsageError("convert: OUT must end in .h5 or .csv");
+    }
+    std::printf("%s\n", out.c_str());
+    return 0;
+}
+
+int cmdPatients(const std::vector<std::string>& args) {
+    if (wantsHelp(args)) {
+        std::puts("Usage: swaylab-cli patients --study DIR add --name NAME --height-cm H --mass-kg M\n"
+                  "                            [--birth-date YYYY-MM-DD] [--sex F|M|X] [--mrn ID]\n"
+                  "       swaylab-cli patients --study DIR list [--json]");
+        return 0;
+    }
+    const auto p = parse("patients", args,
+                         {{"study", true}, {"name", true}, {"height-cm", true}, {"mass-kg", true}, {"birth-date", true},
+                          {"sex", true}, {"mrn", true}, {"json", false}});
+    const auto dir = p.get("study");
+    if (!dir) throw UsageError("patients: --study DIR is required");
+    if (p.positional.empty()) throw UsageError("patients: expected add or list");
+    Study study(QString::fromStdString(*dir));
+    const std::string verb = p.positional[0];
+    if (verb == "add") {
+        Patient pt;
+        pt.name = QString::fromStdString(p.get("name").value_or(""));
+        if (pt.name.isEmpty()) throw UsageError("patients add: --name is required");
+        const auto h = p.number("height-cm"), m = p.number("mass-kg");
+        if (!h || !m) throw UsageError("patients add: --height-cm and --mass-kg are required");
+        pt.height_cm = *h;
+        pt.mass_kg = *m;
+        pt.birth_date = QString::fromStdString(p.get("birth-date").value_or(""));
+        pt.sex = QString::fromStdString(p.get("sex").value_or(""));
+        pt.mrn = QString::fromStdString(p.get("mrn").value_or(""));
+        if (!pt.sex.isEmpty() && pt.sex != "F" && pt.sex != "M" && pt.sex != "X")
+            throw UsageError("patients add: --sex expects F, M or X");
+        std::printf("%lld\n", static_cast<long long>(study.addPatient(pt)));
+        return 0;
+    }
+    if (verb == "list") {
+        const auto list = study.listPatients();
+        if (p.has("json")) {
+            QJsonArray a;
+            for (const auto& pt : list) {
+                QJsonObject o;
+                o["id"] = pt.id;
+                o["mrn"] = pt.mrn;
+                o["name"] = pt.name;
+                o["birth_date"] = pt.birth_date;
+                o["sex"] = pt.sex;
+                o["height_cm"] = pt.height_cm;
+                o["mass_kg"] = pt.mass_kg;
+                o["last_visit"] = pt.last_visit;
+                a.append(o);
+            }
+            std::fputs(QJsonDocument(a).toJson().constData(), stdout);
+        } else {
+            for (const auto& pt : list)
+                std::printf("%lld\t%s\t%s\t%.1f cm\t%.1f kg\n", static_cast<long long>(pt.id), pt.mrn.toUtf8().constData(),
+                            pt.name.toUtf8().constData(), pt.height_cm, pt.mass_kg);
+        }
+        return 0;
+    }
+    throw UsageError("patients: unknown action '" + verb + "' (expected add or list)");
+}
+
+int cmdImport(const std::vector<std::string>& args) {
+    if (wantsHelp(args)) {
+        std::printf("Usage: swaylab-cli import --study DIR --patient ID [--condition C] FILE... [input options]\n"
+                    "Each file becomes an analysed trial of the patient (height and mass from the registry).\n\n%s",
+                    kReaderHelp);
+        return 0;
+    }
+    const auto p = parse("import", args,
+                         join(readerOptions(), std::vector<OptionSpec>{{"study", true}, {"patient", true}, {"condition", true}}));
+    const auto dir = p.get("study");
+    const auto pid = p.number("patient");
+    if (!dir || !pid) throw UsageError("import: --study DIR and --patient ID are required");
+    if (p.positional.empty()) throw UsageError("import: give at least one file");
+    Study study(QString::fromStdString(*dir));
+    const auto pt = study.patient(static_cast<qint64>(*pid));
+    if (!pt) throw std::runtime_error("import: no patient with id " + std::to_string(static_cast<long long>(*pid)));
+    const ReadOptions ro = readOptionsFrom(p);
+    // Read and analyse everything first: a bad file stops the import before anything is stored.
+    std::vector<std::pair<Recording, TrialResult>> done;
+    for (const auto& f : p.positional) {
+        Recording rec = readRecording(f, ro);
+        rec.subject.height_m = pt->height_cm / 100.0;
+        rec.subject.mass_kg = pt->mass_kg;
+        if (auto c = p.get("condition")) rec.condition = *c;
+        TrialResult r = analyze(rec, AnalysisOptions{});
+        done.emplace_back(std::move(rec), std::move(r));
+    }
+    for (std::size_t i = 0; i < done.size(); ++i) {
+        TrialInfo info;
+        info.patient_id = std::to_string(pt->id);
+        info.protocol = "import";
+        info.condition = done[i].first.condition;
+        info.device = "import:" + QFileInfo(QString::fromStdString(p.positional[i])).fileName().toStdString();
+        const QString uuid = study.storeTrial(done[i].first, info, &done[i].second);
+        std::printf("%s\n", uuid.toUtf8().constData());
+    }
+    return 0;
+}
+
+int cmdTrials(const std::vector<std::string>& args) {
+    if (wantsHelp(args)) {
+        std::puts("Usage: swaylab-cli trials --study DIR [--patient ID] [--json]");
+        return 0;
+    }
+    const auto p = parse("trials", args, {{"study", true}, {"patient", true}, {"json", false}});
+    const auto dir = p.get("study");
+    if (!dir) throw UsageError("trials: --study DIR is required");
+    Study study(QString::fromStdString(*dir));
+    std::optional<qint64> pid;
+    if (auto v = p.number("patient")) pid = static_cast<qint64>(*v);
+    const auto rows = study.listTrials(pid);
+    if (p.has("json")) {
+        QJsonArray a;
+        for (const auto& t : rows) {
+            QJsonObject o;
+            o["uuid"] = t.uuid;
+            o["patient"] = t.patient_id;
+            o["protocol"] = t.protocol;
+            o["condition"] = t.condition;
+            o["status"] = t.status;
+            o["duration"] = t.duration_s;
+            o["samples"] = t.samples;
+            o["recorded_utc"] = t.recorded_utc;
+            a.append(o);
+        }
+        std::fputs(QJsonDocument(a).toJson().constData(), stdout);
+    } else {
+        for (const auto& t : rows)
+            std::printf("%s\t%lld\t%s\t%s\t%s\t%.1f s\t%lld\n", t.uuid.toUtf8().constData(),
+                        static_cast<long long>(t.patient_id), t.protocol.toUtf8().constData(),
+                        t.condition.toUtf8().constData(), t.status.toUtf8().constData(), t.duration_s,
+                        static_cast<long long>(t.samples));
+    }
+    return 0;
+}
+
+int cmdDemo(const std::vector<std::string>& args) {
+    if (wantsHelp(args)) {
+        std::puts("Usage: swaylab-cli demo [--out DIR] [--seed N]\n"
+                  "Headless end to end: a simulated subject (170 cm, 70 kg) stands 30 s eyes open and 30 s eyes\n"
+                  "closed on a simulated plate with a trunk IMU; both trials are analysed and stored in the study\n"
+                  "DIR (default ./demo-study); the results also go to DIR/exports/demo-results.json.");
+        return 0;
+    }
+    const auto p = parse("demo", args, {{"out", true}, {"seed", true}});
+    const QString dir = QString::fromStdString(p.get("out").value_or("demo-study"));
+    Study study(dir);
+    Patient pt;
+    pt.name = "Demo Subject";
+    pt.mrn = "DEMO-001";
+    pt.height_cm = 170;
+    pt.mass_kg = 70;
+    pt.sex = "X";
+    const qint64 pid = study.addPatient(pt);
+    QJsonArray trials;
+    MeasureSet eo, ec;
+    for (const char* cond : {"eo-firm", "ec-firm"}) {
+        SimulationParams s;
+        s.duration_s = 30;
+        s.condition = cond;
+        s.seed = static_cast<std::uint64_t>(p.number("seed").value_or(1)) + (cond[1] == 'c' ? 1 : 0);
+        const Recording rec = simulate(s);
+        const TrialResult r = analyze(rec, AnalysisOptions{});
+        TrialInfo info;
+        info.patient_id = std::to_string(pid);
+        info.protocol = "romberg";
+        info.condition = cond;
+        info.device = "sim";
+        const QString uuid = study.storeTrial(rec, info, &r);
+        trials.append(trialResultJson(study.trialPath(uuid), fileSha256(study.trialPath(uuid)), r));
+        (cond[1] == 'o' ? eo : ec) = r.measures;
+        std::printf("%s: area %.2f cm², velocity %.2f cm/s, mean power frequency %.3f Hz -> %s\n", cond,
+                    r.measures.value("cop.ellipse_area_95").value_or(NAN) * 1e4,
+                    r.measures.value("cop.mean_velocity").value_or(NAN) * 100,
+                    r.measures.value("cop.mean_power_frequency").value_or(NAN), study.trialPath(uuid).toUtf8().constData());
+    }
+    const auto rq = rombergQuotient(eo, ec, "cop.ellipse_area_95");
+    std::printf("Romberg quotient (ellipse area, EC/EO): %.2f\n", rq.value_or(NAN));
+    QDir().mkpath(dir + "/exports");
+    QJsonObject doc;
+    doc["trials"] = trials;
+    const QString json = dir + "/exports/demo-results.json";
+    writeFileAtomically(json.toStdString(), QJsonDocument(doc).toJson().toStdString());
+    std::printf("Study: %s\nResults: %s\n", QDir(dir).absolutePath().toUtf8().constData(),
+                QFileInfo(json).absoluteFilePath().toUtf8().constData());
+    return 0;
+}
+
+}  // namespace swaylab::cli

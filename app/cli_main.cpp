@@ -1,0 +1,74 @@
+// swaylab-cli: the headless interface (contract: shared architecture.md). Exit 0 on success, 2 on bad
+// usage, 1 on a failure explained in one line on stderr.
+#include <QCoreApplication>
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+
+#include "cli_args.h"
+#include "cli_commands.h"
+#include "swaylab/core/version.h"
+#include "swaylab/storage/trial_file.h"
+
+namespace {
+const char* kHelp = R"(swaylab-cli — SwayLab posturography, headless
+
+Usage: swaylab-cli COMMAND [OPTIONS]   (swaylab-cli COMMAND --help for details)
+
+Commands:
+  simulate   simulate a quiet-stance trial and write a trial file (.h5)
+  analyze    compute COP, COM and IMU sway measures of one or more recordings
+  convert    convert a recording to a trial file (.h5) or CSV with derived series
+  import     add recordings to a study as trials of a patient
+  patients   add and list patients of a study
+  trials     list the trials of a study
+  demo       headless end-to-end demo: simulated subject, recorded trial, analysis, stored result
+
+Planned (not in this version): record, report, batch.
+
+Options:
+  --help       this text
+  --version    the software version
+)";
+}  // namespace
+
+int main(int argc, char** argv) {
+    QCoreApplication app(argc, argv);
+    swaylab::registerStorageReaders();
+    std::vector<std::string> args(argv + 1, argv + argc);
+    if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+        std::fputs(kHelp, stdout);
+        return args.empty() ? 2 : 0;
+    }
+    if (args[0] == "--version") {
+        std::printf("swaylab-cli %s\n", swaylab::kVersion);
+        return 0;
+    }
+    const std::string cmd = args[0];
+    const std::vector<std::string> rest(args.begin() + 1, args.end());
+    try {
+        if (cmd == "simulate") return swaylab::cli::cmdSimulate(rest);
+        if (cmd == "analyze") return swaylab::cli::cmdAnalyze(rest);
+        if (cmd == "convert") return swaylab::cli::cmdConvert(rest);
+        if (cmd == "demo") return swaylab::cli::cmdDemo(rest);
+        if (cmd == "patients") return swaylab::cli::cmdPatients(rest);
+        if (cmd == "import") return swaylab::cli::cmdImport(rest);
+        if (cmd == "trials") return swaylab::cli::cmdTrials(rest);
+        if (cmd == "record" || cmd == "report" || cmd == "batch") {
+            std::fprintf(stderr, "swaylab-cli: '%s' is not available in this version yet\n", cmd.c_str());
+            return 1;
+        }
+        if (cmd.rfind("--", 0) == 0) {
+            std::fprintf(stderr, "swaylab-cli: unknown option %s (see swaylab-cli --help)\n", cmd.c_str());
+            return 2;
+        }
+        std::fprintf(stderr, "swaylab-cli: unknown command '%s' (see swaylab-cli --help)\n", cmd.c_str());
+        return 2;
+    } catch (const swaylab::cli::UsageError& e) {
+        std::fprintf(stderr, "swaylab-cli: %s\n", e.what());
+        return 2;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "swaylab-cli: %s\n", e.what());
+        return 1;
+    }
+}

@@ -1,0 +1,19 @@
+# swaylab_core: pure C++20 + Eigen analysis. No Qt, no I/O, no threads.
+add_library(swaylab_core STATIC
+  src/conventions.cpp
+  src/dsp.cpp
+  src/geometry.cpp
+  src/cop.cpp
+  src/anthropometry.cpp
+  src/com.cpp
+  src/imu.cpp
+  src/measures.cpp
+  src/diffusion.cpp
+  src/quality.cpp
+  src/analysis.cpp
+  src/simulation.cpp
+)
+target_include_directories(swaylab_core PUBLIC
+  ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(swaylab_core PUBLIC Eigen3::Eigen)
+target_compile_features(swaylab_core PUBLIC cxx_std_20)

@@ -1,0 +1,48 @@
+#pragma once
+// The analysis pipeline: Recording → COP → COM (every method available) → measures, IMU → sway.
+#include <optional>
+
+#include "swaylab/core/anthropometry.h"
+#include "swaylab/core/com.h"
+#include "swaylab/core/conventions.h"
+#include "swaylab/core/cop.h"
+#include "swaylab/core/diffusion.h"
+#include "swaylab/core/imu.h"
+#include "swaylab/core/measures.h"
+#include "swaylab/core/quality.h"
+
+namespace swaylab {
+
+struct AnalysisOptions {
+    Conventions conventions;
+    std::optional<double> height_m;      // overrides the recording's subject [m]
+    std::optional<double> mass_kg;       // [kg]
+    std::optional<double> imu_height_m;  // sensor height above the ankle; default 0.53·H [m]
+    DiffusionOptions diffusion;
+    double max_interpolated_gap_s = 0.1;  // gaps of invalid samples up to this are interpolated
+    bool all_com_methods = true;          // measures for every available COM method, not only the default
+};
+
+struct TrialResult {
+    Conventions conventions;
+    std::optional<PendulumParams> pendulum;
+    double fs = 0;                  // analysis rate [Hz]
+    double start_time = 0;          // [s] of the first analysed sample in the recording
+    CopSeries cop;                  // analysed COP (after gap handling, trim, resample, low-pass)
+    std::vector<ComEstimate> com;   // every available estimator; com.front() is the default method
+    std::optional<ImuSway> imu;
+    MeasureSet measures;
+    QualityReport quality;
+    std::vector<std::pair<std::string, std::string>> subject;  // what the analysis used, for the record
+    const ComEstimate* comMethod(const std::string& id) const;
+};
+
+/// Never throws for bad data: every measure that cannot be computed is null with its reason, and
+/// the problem is in `quality`. Throws AnalysisError only for invalid options.
+TrialResult analyze(const Recording& rec, const AnalysisOptions& opt);
+
+/// The ISway measures (Mancini et al. 2012, J NeuroEng Rehabil 9:59) from tilt-corrected trunk
+/// acceleration low-passed at opt.isway_lowpass_hz, and the sway-angle measures.
+void imuMeasures(const ImuSway& s, const ImuSwayOptions& opt, const Conventions& c, MeasureSet& out);
+
+}  // namespace swaylab

@@ -1,0 +1,63 @@
+#pragma once
+// Signal processing primitives. Pure functions, SI units, uniform sampling at fs [Hz].
+#include <cstddef>
+
+#include "swaylab/core/conventions.h"
+#include "swaylab/core/types.h"
+
+namespace swaylab::dsp {
+
+double mean(const Series& x);
+Series demeaned(const Series& x);
+/// Removes a least-squares line (Detrend::Linear), the mean (Constant), or nothing.
+void detrendInPlace(Series& x, Detrend how);
+/// Cumulative trapezoidal integral, starting at 0 [unit·s].
+Series cumulativeTrapezoid(const Series& x, double fs);
+/// Central-difference derivative (one-sided at the ends) [unit/s].
+Series derivative(const Series& x, double fs);
+
+/// A cascade of second-order sections (direct form II transposed), normalised so a0 = 1.
+struct Biquad {
+    double b0, b1, b2, a1, a2;
+};
+struct SosFilter {
+    std::vector<Biquad> sections;
+    double dcGain() const;
+};
+/// Butterworth low-pass of even `order` at cut-off fc [Hz] (bilinear transform, pre-warped).
+SosFilter butterworthLowpass(int order, double fc, double fs);
+/// Butterworth high-pass of even `order` at fc [Hz].
+SosFilter butterworthHighpass(int order, double fc, double fs);
+/// Zero-phase forward–backward filtering with odd-reflection padding and steady-state initial
+/// conditions. The magnitude response is squared.
+Series filtfilt(const SosFilter& f, const Series& x, double fs, double fc);
+/// Zero-phase Butterworth low-pass whose *effective* −3 dB point is fc after the forward–backward
+/// pass: the design cut-off is corrected by C = (√2 − 1)^(1/(2·order)) (Winter 2009, §3.4.4.3).
+Series zeroPhaseLowpass(const Series& x, double fs, double fc, int orderPerPass = 2);
+/// The design cut-off used by zeroPhaseLowpass for an effective cut-off fc [Hz].
+double correctedCutoff(double fc, double fs, int orderPerPass);
+
+/// The zero-phase filter a²/(a² + ω²) (a [rad/s]): unity DC gain, impulse response (a/2)·e^(−a|t|).
+/// Exact O(N) form: one causal and one anti-causal first-order recursion of the sampled two-sided
+/// exponential, normalised to unity DC gain; the signal is taken as constant outside its ends.
+Series twoSidedExponential(const Series& x, double fs, double a);
+/// The same filter applied in the frequency domain: mean removal, odd (reflective) padding of
+/// `padSeconds` at each end, FFT, multiplication by a²/(a²+ω²), inverse FFT.
+Series twoSidedExponentialFft(const Series& x, double fs, double a, double padSeconds);
+
+/// One-sided power spectral density [unit²/Hz] (Welch 1967) with a periodic Hann window,
+/// density scaling and per-segment detrending; semantics of scipy.signal.welch.
+struct Spectrum {
+    Series f;  // [Hz]
+    Series p;  // [unit²/Hz]
+};
+Spectrum welch(const Series& x, double fs, std::size_t nperseg, std::size_t noverlap, std::size_t nfft,
+               Detrend detrend);
+
+/// Linear resampling after an anti-alias zero-phase low-pass at 0.45·min(fs, fsOut) when down-sampling.
+Series resample(const Series& x, double fs, double fsOut);
+
+/// Linear interpolation of y(t) (t ascending) at ti.
+double interpolate(const Series& t, const Series& y, double ti);
+
+}  // namespace swaylab::dsp

@@ -1,0 +1,68 @@
+#pragma once
+// Sway measures (science.md §6) with the ids of the swaylab-cli contract:
+// <signal>.<measure>[.<axis>], axis ap or ml, none = resultant / two-dimensional.
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "swaylab/core/conventions.h"
+#include "swaylab/core/dsp.h"
+#include "swaylab/core/types.h"
+
+namespace swaylab {
+
+struct Measure {
+    std::optional<double> value;  // SI
+    std::string unit;             // SI unit text, e.g. "m", "m^2", "m/s", "Hz", "1"
+    std::string reason;           // why value is empty
+};
+
+/// Ordered map of measure id → Measure (insertion order is the display order).
+class MeasureSet {
+public:
+    void set(const std::string& id, double value, const std::string& unit);
+    void null(const std::string& id, const std::string& unit, const std::string& reason);
+    const Measure* find(const std::string& id) const;
+    std::optional<double> value(const std::string& id) const;
+    const std::vector<std::pair<std::string, Measure>>& items() const { return items_; }
+    std::size_t size() const { return items_.size(); }
+
+private:
+    std::vector<std::pair<std::string, Measure>> items_;
+};
+
+/// Minimum durations below which a family of measures is null with reason "trial too short".
+inline constexpr double kMinTimeDomainSeconds = 2.0;
+inline constexpr double kMinSpectralSeconds = 10.0;
+inline constexpr double kMinDiffusionSeconds = 20.0;
+
+/// Prieto et al. (1996) time-domain measures of a planar sway path ap/ml [m] sampled at fs.
+/// The mean is removed first. Adds `<signal>.mean_distance[.ap|.ml]`, rms, range, path_length,
+/// mean_velocity, mean_frequency, and the 2-D ellipse_area_95, circle_area_95, sway_area_rate,
+/// fractal_dimension.
+void timeDomainMeasures(const Series& ap, const Series& ml, double fs, const Conventions& c,
+                        const std::string& signal, MeasureSet& out);
+
+/// The Welch spectrum of one axis under the conventions.
+dsp::Spectrum swaySpectrum(const Series& x, double fs, const Conventions& c);
+
+/// Spectral measures per axis: total_power, f50, f95, centroid_frequency, frequency_dispersion,
+/// mean_power_frequency; and the resultant mean_power_frequency (axes weighted by each axis's
+/// plain sum of PSD bins in the band, as in the BDS code).
+void spectralMeasures(const Series& ap, const Series& ml, double fs, const Conventions& c,
+                      const std::string& signal, MeasureSet& out);
+
+/// NeuroCom-style equilibrium score ES = 100·(12.5° − (θmax − θmin))/12.5°, with θ = atan(COM_ap/h),
+/// h = 0.5527·H (Nashner; NeuroCom SOT manual). comAp [m] is demeaned first.
+void equilibriumScore(const Series& comAp, double height_m, const std::string& signal, MeasureSet& out);
+
+/// Romberg quotient (eyes closed / eyes open) of one measure between two trials; nullopt when either
+/// is missing or the eyes-open value is zero.
+std::optional<double> rombergQuotient(const MeasureSet& eyesOpen, const MeasureSet& eyesClosed,
+                                      const std::string& id);
+
+/// F-distribution quantile for (2, m) degrees of freedom: x_p = (m/2)·((1−p)^(−2/m) − 1).
+double fQuantile2(double p, double m);
+
+}  // namespace swaylab

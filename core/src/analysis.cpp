@@ -1,0 +1,407 @@
+#include "swaylab/core/analysis.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "swaylab/core/dsp.h"
+#include "swaylab/core/errors.h"
+
+namespace swaylab {
+
+std::size_t Recording::samples() const {
+    if (!plates.empty()) return plates.front().size();
+    if (load_cells) return load_cells->size();
+    return cop_ap.size();
+}
+
+const ComEstimate* TrialResult::comMethod(const std::string& id) const {
+    for (const auto& c : com)
+        if (c.method == id) return &c;
+    return nullptr;
+}
+
+namespace {
+
+std::string fmt(double v, int prec = 4) {
+    std::ostringstream os;
+    os.precision(prec);
+    os << v;
+    return os.str();
+}
+
+// Indices [begin, end) of the longest run of valid samples.
+std::pair<std::size_t, std::size_t> longestValidRun(const std::vector<std::uint8_t>& valid) {
+    std::size_t best = 0, bestBegin = 0, begin = 0;
+    for (std::size_t i = 0; i <= valid.size(); ++i) {
+        if (i == valid.size() || !valid[i]) {
+            if (i - begin > best) {
+                best = i - begin;
+                bestBegin = begin;
+            }
+            begin = i + 1;
+        }
+    }
+    return {bestBegin, bestBegin + best};
+}
+
+// Interpolates runs of invalid samples no longer than maxGap inside valid data; returns how many.
+std::size_t interpolateGaps(std::vector<Series*> ch, std::vector<std::uint8_t>& valid, std::size_t maxGap) {
+    const std::size_t n = valid.size();
+    std::size_t filled = 0;
+    std::size_t i = 0;
+    while (i < n) {
+        if (valid[i]) {
+            ++i;
+            continue;
+        }
+        std::size_t j = i;
+        while (j < n && !valid[j]) ++j;
+        if (i > 0 && j < n && j - i <= maxGap) {
+            for (Series* s : ch) {
+                const double a = (*s)[i - 1], b = (*s)[j];
+                for (std::size_t k = i; k < j; ++k)
+                    (*s)[k] = a + (b - a) * static_cast<double>(k - i + 1) / static_cast<double>(j - i + 1);
+            }
+            for (std::size_t k = i; k < j; ++k) valid[k] = 1;
+            filled += j - i;
+        }
+        i = j;
+    }
+    return filled;
+}
+
+Series slice(const Series& s, std::size_t b, std::size_t e) {
+    if (s.empty()) return {};
+    return Series(s.begin() + static_cast<std::ptrdiff_t>(b), s.begin() + static_cast<std::ptrdiff_t>(e));
+}
+
+template <class V>
+V sliceV(const V& s, std::size_t b, std::size_t e) {
+    if (s.empty()) return {};
+    return V(s.begin() + static_cast<std::ptrdiff_t>(b), s.begin() + static_cast<std::ptrdiff_t>(e));
+}
+
+void allMeasures(const Series& ap, const Series& ml, double fs, const AnalysisOptions& opt, const std::string& signal,
+                 MeasureSet& out) {
+    timeDomainMeasures(ap, ml, fs, opt.conventions, signal, out);
+    spectralMeasures(ap, ml, fs, opt.conventions, signal, out);
+    diffusionMeasures(ap, ml, fs, opt.diffusion, signal, out);
+}
+
+void nullSignal(const std::string& signal, double fs, const AnalysisOptions& opt, MeasureSet& out,
+                const std::string& reason) {
+    // Compute on an empty series to get the full list of ids, then replace the reasons.
+    MeasureSet tmp;
+    allMeasures({}, {}, fs > 0 ? fs : 100.0, opt, signal, tmp);
+    for (const auto& [k, m] : tmp.items()) out.null(k, m.unit, reason);
+}
+
+}  // namespace
+
+void imuMeasures(const ImuSway& s, const ImuSwayOptions& opt, const Conventions& c, MeasureSet& out) {
+    const double fs = s.fs;
+    const std::size_t n = s.acc_ap.size();
+    const double T = static_cast<double>(n) / fs;
+    const char* axes[] = {"ap", "ml"};
+    if (T < kMinSpectralSeconds) {
+        const std::string why = "IMU trial too short: " + fmt(T) + " s";
+        for (const char* ax : axes)
+            for (const char* m : {"acc_rms", "jerk", "path_length", "mean_velocity", "centroid_frequency", "f95",
+                                  "sway_angle_rms", "sway_angle_range"})
+                out.null(std::string("imu.") + m + "." + ax, "", why);
+        out.null("imu.ellipse_area_95", "m^2/s^4", why);
+        return;
+    }
+    const double fc = std::min(opt.isway_lowpass_hz, 0.4 * fs);
+    const Series accs[] = {dsp::demeaned(dsp::zeroPhaseLowpass(s.acc_ap, fs, fc)),
+                           dsp::demeaned(dsp::zeroPhaseLowpass(s.acc_ml, fs, fc))};
+    const Series* thetas[] = {&s.theta_ap, &s.theta_ml};
+    const double denom = static_cast<double>(n) - c.moments_ddof;
+    for (int a = 0; a < 2; ++a) {
+        const Series& x = accs[a];
+        const std::string ax = axes[a];
+        double ss = 0, path = 0, jerk = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            ss += x[i] * x[i];
+            if (i + 1 < n) {
+                path += std::abs(x[i + 1] - x[i]);
+                const double j = (x[i + 1] - x[i]) * fs;
+                jerk += j * j / fs;
+            }
+        }
+        out.set("imu.acc_rms." + ax, std::sqrt(ss / denom), "m/s^2");
+        out.set("imu.jerk." + ax, 0.5 * jerk / T, "m^2/s^6");
+        out.set("imu.path_length." + ax, path, "m/s^2");
+        out.set("imu.mean_velocity." + ax, path / T, "m/s^3");
+        MeasureSet spec;
+        spectralMeasures(accs[0], accs[1], fs, c, "acc", spec);
+        for (const char* m : {"centroid_frequency", "f95"}) {
+            const Measure* mm = spec.find(std::string("acc.") + m + "." + ax);
+            if (mm && mm->value) out.set(std::string("imu.") + m + "." + ax, *mm->value, "Hz");
+            else out.null(std::string("imu.") + m + "." + ax, "Hz", mm ? mm->reason : "no spectrum");
+        }
+        const Series& th = *thetas[a];
+        double tss = 0;
+        for (double v : th) tss += v * v;
+        out.set("imu.sway_angle_rms." + ax, std::sqrt(tss / denom), "rad");
+        out.set("imu.sway_angle_range." + ax,
+                *std::max_element(th.begin(), th.end()) - *std::min_element(th.begin(), th.end()), "rad");
+    }
+    MeasureSet td;
+    timeDomainMeasures(accs[0], accs[1], fs, c, "acc", td);
+    const Measure* e = td.find("acc.ellipse_area_95");
+    if (e && e->value) out.set("imu.ellipse_area_95", *e->value, "m^2/s^4");
+    else out.null("imu.ellipse_area_95", "m^2/s^4", e ? e->reason : "not computed");
+}
+
+TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
+    TrialResult r;
+    r.conventions = opt.conventions;
+    const Conventions& conv = opt.conventions;
+    const auto height = opt.height_m ? opt.height_m : rec.subject.height_m;
+    const auto mass = opt.mass_kg ? opt.mass_kg : rec.subject.mass_kg;
+    if (height) r.subject.emplace_back("height_m", fmt(*height, 6));
+    if (mass) r.subject.emplace_back("mass_kg", fmt(*mass, 6));
+    if (rec.subject.age_years) r.subject.emplace_back("age_years", fmt(*rec.subject.age_years, 4));
+    if (!rec.subject.sex.empty()) r.subject.emplace_back("sex", rec.subject.sex);
+
+    double fs = rec.fs;
+    const std::size_t n = rec.samples();
+    r.fs = fs;
+    if ((!(fs > 0) || n == 0) && rec.imu && rec.imu->size() > 0) {
+        // IMU-only recording: trunk sway without a plate.
+        const std::string why = "no force-plate or COP data in this recording";
+        nullSignal("cop", 100.0, opt, r.measures, why);
+        ImuSwayOptions io;
+        io.sensor_height_m = opt.imu_height_m.value_or(height ? 0.53 * *height : 0.9);
+        try {
+            r.imu = computeImuSway(*rec.imu, io);
+            r.fs = rec.imu->fs;
+            imuMeasures(*r.imu, io, conv, r.measures);
+        } catch (const AnalysisError& ex) {
+            r.quality.add({"imu_invalid", Severity::Error, 0, 0, std::string("IMU not analysed: ") + ex.what()});
+        }
+        return r;
+    }
+    if (!(fs > 0) || n == 0) {
+        r.quality.add({"too_short", Severity::Error, n, 0, n == 0 ? "no samples" : "no sample rate"});
+        nullSignal("cop", fs, opt, r.measures, n == 0 ? "no samples" : "no sample rate");
+        return r;
+    }
+
+    // ---- raw checks
+    checkTimestamps(rec.time, fs, r.quality);
+    std::vector<const Series*> raw;
+    for (const auto& p : rec.plates)
+        for (const Series* s : {&p.fx, &p.fy, &p.fz, &p.mx, &p.my, &p.mz}) raw.push_back(s);
+    if (rec.load_cells)
+        for (const Series* s : {&rec.load_cells->tl, &rec.load_cells->tr, &rec.load_cells->bl, &rec.load_cells->br})
+            raw.push_back(s);
+    if (raw.empty()) {
+        raw.push_back(&rec.cop_ap);
+        raw.push_back(&rec.cop_ml);
+    }
+    for (const Series* s : raw)
+        if (s->size() != n) {
+            r.quality.add({"inconsistent_channels", Severity::Error, n, 0, "channels differ in length"});
+            nullSignal("cop", fs, opt, r.measures, "channels differ in length");
+            return r;
+        }
+    const auto nonFinite = findNonFinite(raw);
+    const auto dropouts = findDropouts(raw);
+    auto countOf = [](const std::vector<std::uint8_t>& m) {
+        return static_cast<std::size_t>(std::count(m.begin(), m.end(), std::uint8_t{1}));
+    };
+    auto firstTime = [&](const std::vector<std::uint8_t>& m) {
+        for (std::size_t i = 0; i < m.size(); ++i)
+            if (m[i]) return static_cast<double>(i) / fs;
+        return 0.0;
+    };
+    if (auto c = countOf(nonFinite))
+        r.quality.add({"non_finite", Severity::Warning, c, firstTime(nonFinite),
+                       std::to_string(c) + " sample(s) with NaN or infinite values (masked)"});
+    if (auto c = countOf(dropouts))
+        r.quality.add({"dropout", Severity::Warning, c, firstTime(dropouts),
+                       std::to_string(c) + " row(s) where every channel is exactly zero (dropped packets, masked)"});
+    std::size_t sat = 0;
+    for (const Series* s : raw) sat += countSaturated(*s);
+    if (sat)
+        r.quality.add({"saturation", Severity::Warning, sat, 0,
+                       std::to_string(sat) + " sample(s) pinned at a channel's extreme value (amplifier saturation?)"});
+
+    // ---- COP
+    const double fzThreshold = mass ? conv.fz_threshold_fraction * *mass * kGravity : conv.fz_threshold_n;
+    CopSeries cop;
+    Series grfAp, grfMl;  // horizontal ground reaction on the body [N]
+    if (!rec.plates.empty()) {
+        std::vector<CopSeries> per;
+        grfAp.assign(n, 0.0);
+        grfMl.assign(n, 0.0);
+        for (std::size_t p = 0; p < rec.plates.size(); ++p) {
+            const PlateGeometry g = p < rec.geometry.size() ? rec.geometry[p] : PlateGeometry{};
+            const double thr = rec.plates.size() > 1 ? std::min(fzThreshold, conv.fz_threshold_n) : fzThreshold;
+            per.push_back(copFromSixAxis(rec.plates[p], g, thr));
+            for (std::size_t i = 0; i < n; ++i) {
+                grfAp[i] -= rec.plates[p].fx[i];
+                grfMl[i] -= rec.plates[p].fy[i];
+            }
+        }
+        cop = per.size() == 1 ? per.front() : netCop(per, fzThreshold);
+        if (rec.cop_ap.size() == n && rec.cop_ml.size() == n) {
+            // The file's own COP is authoritative (as its authors computed their results from it);
+            // the forces still give the load mask and the horizontal forces for the COM.
+            for (std::size_t i = 0; i < n; ++i) {
+                cop.ap[i] = rec.cop_ap[i];
+                cop.ml[i] = rec.cop_ml[i];
+            }
+        }
+    } else if (rec.load_cells) {
+        cop = copFromLoadCells(*rec.load_cells, fzThreshold);
+    } else {
+        cop.ap = rec.cop_ap;
+        cop.ml = rec.cop_ml;
+        cop.valid.assign(n, 1);
+    }
+    for (std::size_t i = 0; i < n; ++i)
+        if (nonFinite[i] || dropouts[i] || !std::isfinite(cop.ap[i]) || !std::isfinite(cop.ml[i])) cop.valid[i] = 0;
+    const std::size_t lowFz = cop.fz.empty() ? 0 : [&] {
+        std::size_t c = 0;
+        for (std::size_t i = 0; i < n; ++i)
+            if (!nonFinite[i] && !dropouts[i] && std::abs(cop.fz[i]) < fzThreshold) ++c;
+        return c;
+    }();
+    if (lowFz)
+        r.quality.add({"low_fz", Severity::Warning, lowFz, 0,
+                       std::to_string(lowFz) + " sample(s) with vertical force below " + fmt(fzThreshold) +
+                           " N (off the plate or stepping; COP masked)"});
+
+    // ---- gaps: interpolate short ones, otherwise keep the longest valid stretch
+    std::vector<Series*> chans = {&cop.ap, &cop.ml};
+    if (!cop.tz.empty()) chans.push_back(&cop.tz);
+    if (!grfAp.empty()) {
+        chans.push_back(&grfAp);
+        chans.push_back(&grfMl);
+    }
+    const auto maxGap = static_cast<std::size_t>(std::floor(opt.max_interpolated_gap_s * fs));
+    if (auto filled = interpolateGaps(chans, cop.valid, maxGap))
+        r.quality.add({"gap_interpolated", Severity::Info, filled, 0,
+                       std::to_string(filled) + " masked sample(s) in gaps <= " + fmt(opt.max_interpolated_gap_s) +
+                           " s linearly interpolated"});
+    auto [b, e] = longestValidRun(cop.valid);
+    if (e - b < n) {
+        if (e == b) {
+            r.quality.add({"too_short", Severity::Error, n, 0, "no valid sample"});
+            nullSignal("cop", fs, opt, r.measures, "no valid sample (no load on the plate, or all values invalid)");
+            return r;
+        }
+        r.quality.add({"segment_analysed", Severity::Warning, n - (e - b), static_cast<double>(b) / fs,
+                       "analysis restricted to the longest valid stretch " + fmt(static_cast<double>(b) / fs) + "–" +
+                           fmt(static_cast<double>(e) / fs) + " s"});
+    }
+    // ---- trim
+    const auto trim = static_cast<std::size_t>(std::llround(conv.trim_s * fs));
+    if (trim > 0) {
+        if (e - b <= 2 * trim + 2) {
+            r.quality.add({"too_short", Severity::Error, n, 0, "nothing left after trimming"});
+            nullSignal("cop", fs, opt, r.measures, "trial too short for --trim " + fmt(conv.trim_s) + " s");
+            return r;
+        }
+        b += trim;
+        e -= trim;
+    }
+    r.start_time = static_cast<double>(b) / fs;
+    for (Series* s : chans) *s = slice(*s, b, e);
+    cop.fz = slice(cop.fz, b, e);
+    cop.valid = sliceV(cop.valid, b, e);
+    // ---- resample and pre-filter
+    if (conv.resample_hz > 0 && conv.resample_hz != fs) {
+        for (Series* s : chans) *s = dsp::resample(*s, fs, conv.resample_hz);
+        if (!cop.fz.empty()) cop.fz = dsp::resample(cop.fz, fs, conv.resample_hz);
+        cop.valid.assign(cop.ap.size(), 1);
+        fs = conv.resample_hz;
+    }
+    if (conv.lowpass_hz > 0) {
+        if (conv.lowpass_hz >= 0.45 * fs)
+            throw AnalysisError("--lowpass " + fmt(conv.lowpass_hz) + " Hz must be below 0.45·fs = " + fmt(0.45 * fs) + " Hz");
+        for (Series* s : chans) *s = dsp::zeroPhaseLowpass(*s, fs, conv.lowpass_hz);
+    }
+    r.fs = fs;
+    const std::size_t m = cop.ap.size();
+    if (static_cast<double>(m) / fs < kMinTimeDomainSeconds)
+        r.quality.add({"too_short", Severity::Warning, m, 0,
+                       "analysed part lasts " + fmt(static_cast<double>(m) / fs) + " s: some measures are null"});
+
+    // ---- COP measures
+    allMeasures(cop.ap, cop.ml, fs, opt, "cop", r.measures);
+
+    // ---- COM
+    std::string noCom;
+    if (!height) noCom = "body height unknown: give --height-cm";
+    else {
+        try {
+            r.pendulum = pendulumParams(conv.anthropometry, *height, mass.value_or(70.0));
+        } catch (const AnalysisError& ex) {
+            noCom = ex.what();
+        }
+    }
+    // IMU sway
+    ImuSwayOptions imuOpt;
+    if (rec.imu && rec.imu->size() > 0) {
+        imuOpt.sensor_height_m = opt.imu_height_m.value_or(height ? 0.53 * *height : 0.9);
+        try {
+            r.imu = computeImuSway(*rec.imu, imuOpt);
+            r.quality.add({"imu_tilt", Severity::Info, 0, 0,
+                           "IMU mounting tilt corrected: " + fmt(r.imu->tilt_ap * 180 / std::numbers::pi, 3) +
+                               "° forward, " + fmt(r.imu->tilt_ml * 180 / std::numbers::pi, 3) + "° right"});
+        } catch (const AnalysisError& ex) {
+            r.quality.add({"imu_invalid", Severity::Warning, 0, 0, std::string("IMU not analysed: ") + ex.what()});
+        }
+    }
+    if (r.pendulum && m >= 3) {
+        const auto& pp = *r.pendulum;
+        std::vector<ComEstimate> all;
+        all.push_back(comIpFilter(cop.ap, cop.ml, fs, pp.k_ap(), pp.k_ml()));
+        if (!grfAp.empty() && mass) {
+            all.push_back(comZeroPoint(cop.ap, cop.ml, grfAp, grfMl, *mass, fs));
+            all.push_back(comInstantaneous(cop.ap, cop.ml, grfAp, grfMl, *mass, pp.k_ap(), pp.k_ml(), fs,
+                                           std::min(1.0, 0.4 * fs)));
+        }
+        const double corner = std::sqrt(pp.k_ap()) / (2.0 * std::numbers::pi);
+        all.push_back(comLowpass(cop.ap, cop.ml, fs, std::min(corner, 0.4 * fs)));
+        if (r.imu)
+            all.push_back(comFromImu(r.imu->theta_ap, r.imu->theta_ml, r.imu->fs, pp.d_m, fs, m, dsp::mean(cop.ap),
+                                     dsp::mean(cop.ml)));
+        // Default method first.
+        const std::string want = toString(conv.com_method);
+        auto it = std::find_if(all.begin(), all.end(), [&](const ComEstimate& c) { return c.method == want; });
+        if (it == all.end()) {
+            noCom = "COM method " + want + " needs " +
+                    (want == "imu" ? std::string("an IMU") : std::string("horizontal forces and body mass"));
+        } else {
+            std::rotate(all.begin(), it, it + 1);
+            r.com = std::move(all);
+        }
+    } else if (noCom.empty()) {
+        noCom = "trial too short";
+    }
+    if (!r.com.empty()) {
+        const auto& def = r.com.front();
+        r.quality.add({"com_edges", Severity::Info, def.edgeCount(), 0,
+                       std::to_string(def.edgeCount()) + " COM sample(s) at the edges are less reliable (" +
+                           def.method + ")"});
+        allMeasures(def.ap, def.ml, fs, opt, "com", r.measures);
+        equilibriumScore(def.ap, *height, "com", r.measures);
+        if (opt.all_com_methods)
+            for (std::size_t i = 1; i < r.com.size(); ++i)
+                allMeasures(r.com[i].ap, r.com[i].ml, fs, opt, "com_" + r.com[i].method, r.measures);
+    } else {
+        nullSignal("com", fs, opt, r.measures, noCom);
+        r.measures.null("com.equilibrium_score", "1", noCom);
+    }
+    if (r.imu) imuMeasures(*r.imu, imuOpt, conv, r.measures);
+    return r;
+}
+
+}  // namespace swaylab

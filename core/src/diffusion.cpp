@@ -1,0 +1,127 @@
+#include "swaylab/core/diffusion.h"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <unsupported/Eigen/FFT>
+
+namespace swaylab {
+
+Series meanSquareDisplacement(const Series& xIn, std::size_t maxLag) {
+    const std::size_t n = xIn.size();
+    maxLag = std::min(maxLag, n ? n - 1 : 0);
+    Series msd(maxLag + 1, 0.0);
+    if (n < 2) return msd;
+    const Series x = dsp::demeaned(xIn);
+    // Σ_{i<n−τ} (x[i+τ] − x[i])² = S2(τ..n) + S2(0..n−τ) − 2·R(τ), R by FFT autocorrelation.
+    std::size_t len = 1;
+    while (len < 2 * n) len <<= 1;
+    std::vector<double> buf(len, 0.0);
+    std::copy(x.begin(), x.end(), buf.begin());
+    Eigen::FFT<double> fft;
+    std::vector<std::complex<double>> spec;
+    fft.fwd(spec, buf);
+    for (auto& v : spec) v = std::norm(v);
+    std::vector<double> r;
+    fft.inv(r, spec);
+    Series prefix(n + 1, 0.0);
+    for (std::size_t i = 0; i < n; ++i) prefix[i + 1] = prefix[i] + x[i] * x[i];
+    for (std::size_t tau = 1; tau <= maxLag; ++tau) {
+        const double head = prefix[n - tau];             // Σ_{i<n−τ} x[i]²
+        const double tail = prefix[n] - prefix[tau];     // Σ_{i≥τ} x[i]²
+        msd[tau] = std::max(0.0, (head + tail - 2.0 * r[tau]) / static_cast<double>(n - tau));
+    }
+    return msd;
+}
+
+namespace {
+struct Line {
+    double slope = 0, intercept = 0;
+    bool ok = false;
+};
+Line fit(const Series& x, const Series& y) {
+    const std::size_t n = x.size();
+    Line l;
+    if (n < 2) return l;
+    double mx = 0, my = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        mx += x[i];
+        my += y[i];
+    }
+    mx /= static_cast<double>(n);
+    my /= static_cast<double>(n);
+    double sxx = 0, sxy = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        sxx += (x[i] - mx) * (x[i] - mx);
+        sxy += (x[i] - mx) * (y[i] - my);
+    }
+    if (sxx <= 0) return l;
+    l.slope = sxy / sxx;
+    l.intercept = my - l.slope * mx;
+    l.ok = true;
+    return l;
+}
+}  // namespace
+
+void diffusionMeasures(const Series& ap, const Series& ml, double fs, const DiffusionOptions& opt,
+                       const std::string& signal, MeasureSet& out) {
+    const char* names[][2] = {{"sda_short_diffusion", "m^2/s"}, {"sda_long_diffusion", "m^2/s"},
+                              {"sda_critical_time", "s"},       {"sda_critical_msd", "m^2"},
+                              {"sda_short_scaling", "1"},       {"sda_long_scaling", "1"}};
+    const char* axes[] = {"ap", "ml"};
+    const double dur = static_cast<double>(ap.size()) / fs;
+    const Series* xs[] = {&ap, &ml};
+    for (int a = 0; a < 2; ++a) {
+        auto put = [&](int k, double v) { out.set(signal + "." + names[k][0] + "." + axes[a], v, names[k][1]); };
+        auto nul = [&](const std::string& why) {
+            for (auto& nm : names) out.null(signal + "." + nm[0] + "." + axes[a], nm[1], why);
+        };
+        if (dur < std::max(kMinDiffusionSeconds, 2.0 * opt.long_max_s)) {
+            nul("trial too short for diffusion analysis: " + std::to_string(dur) + " s < " +
+                std::to_string(std::max(kMinDiffusionSeconds, 2.0 * opt.long_max_s)) + " s");
+            continue;
+        }
+        const auto maxLag = static_cast<std::size_t>(std::llround(opt.long_max_s * fs));
+        const Series msd = meanSquareDisplacement(*xs[a], maxLag);
+        Series ts, ys, lts, lys, tl, yl, ltl, lyl;
+        for (std::size_t tau = 1; tau <= maxLag; ++tau) {
+            const double t = static_cast<double>(tau) / fs;
+            if (t <= opt.short_max_s + 1e-12) {
+                ts.push_back(t);
+                ys.push_back(msd[tau]);
+                if (msd[tau] > 0) {
+                    lts.push_back(std::log(t));
+                    lys.push_back(std::log(msd[tau]));
+                }
+            } else if (t >= opt.long_min_s - 1e-12) {
+                tl.push_back(t);
+                yl.push_back(msd[tau]);
+                if (msd[tau] > 0) {
+                    ltl.push_back(std::log(t));
+                    lyl.push_back(std::log(msd[tau]));
+                }
+            }
+        }
+        const Line s = fit(ts, ys), l = fit(tl, yl), ls = fit(lts, lys), ll = fit(ltl, lyl);
+        if (!s.ok || !l.ok || !ls.ok || !ll.ok) {
+            nul("degenerate diffusion plot (constant signal or too few lags)");
+            continue;
+        }
+        put(0, s.slope / 2.0);
+        put(1, l.slope / 2.0);
+        const double tc = s.slope != l.slope ? (l.intercept - s.intercept) / (s.slope - l.slope) : -1.0;
+        {
+            if (tc > 0 && tc < opt.long_max_s) {
+                put(2, tc);
+                put(3, s.intercept + s.slope * tc);
+            } else {
+                out.null(signal + "." + names[2][0] + "." + axes[a], names[2][1], "fits do not intersect within the lag range");
+                out.null(signal + "." + names[3][0] + "." + axes[a], names[3][1], "fits do not intersect within the lag range");
+            }
+        }
+        put(4, ls.slope / 2.0);
+        put(5, ll.slope / 2.0);
+    }
+}
+
+}  // namespace swaylab

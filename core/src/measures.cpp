@@ -1,0 +1,268 @@
+#include "swaylab/core/measures.h"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "swaylab/core/geometry.h"
+
+namespace swaylab {
+
+using std::numbers::pi;
+
+void MeasureSet::set(const std::string& id, double value, const std::string& unit) {
+    if (!std::isfinite(value)) {
+        null(id, unit, "not finite");
+        return;
+    }
+    items_.emplace_back(id, Measure{value, unit, {}});
+}
+void MeasureSet::null(const std::string& id, const std::string& unit, const std::string& reason) {
+    items_.emplace_back(id, Measure{std::nullopt, unit, reason});
+}
+const Measure* MeasureSet::find(const std::string& id) const {
+    for (const auto& [k, m] : items_)
+        if (k == id) return &m;
+    return nullptr;
+}
+std::optional<double> MeasureSet::value(const std::string& id) const {
+    const Measure* m = find(id);
+    return m ? m->value : std::nullopt;
+}
+
+double fQuantile2(double p, double m) { return 0.5 * m * (std::pow(1.0 - p, -2.0 / m) - 1.0); }
+
+namespace {
+
+const char* kAxes[] = {"ap", "ml"};
+
+std::string id(const std::string& signal, const char* measure, const char* axis = nullptr) {
+    std::string s = signal + "." + measure;
+    if (axis) s += std::string(".") + axis;
+    return s;
+}
+
+void nullAll(MeasureSet& out, const std::string& signal, const std::vector<std::pair<const char*, const char*>>& per,
+             const std::vector<std::pair<const char*, const char*>>& twoD, bool resultantToo,
+             const std::string& reason) {
+    for (const auto& [m, unit] : per) {
+        for (const char* ax : kAxes) out.null(id(signal, m, ax), unit, reason);
+        if (resultantToo) out.null(id(signal, m), unit, reason);
+    }
+    for (const auto& [m, unit] : twoD) out.null(id(signal, m), unit, reason);
+}
+
+}  // namespace
+
+void timeDomainMeasures(const Series& apIn, const Series& mlIn, double fs, const Conventions& c,
+                        const std::string& signal, MeasureSet& out) {
+    const std::vector<std::pair<const char*, const char*>> per = {
+        {"mean_distance", "m"}, {"rms", "m"},           {"range", "m"},
+        {"path_length", "m"},   {"mean_velocity", "m/s"}, {"mean_frequency", "Hz"}};
+    const std::vector<std::pair<const char*, const char*>> twoD = {
+        {"ellipse_area_95", "m^2"}, {"circle_area_95", "m^2"}, {"sway_area_rate", "m^2/s"},
+        {"fractal_dimension", "1"}};
+    const std::size_t n = apIn.size();
+    if (n < 3 || static_cast<double>(n) / fs < kMinTimeDomainSeconds) {
+        nullAll(out, signal, per, twoD, true,
+                "trial too short: " + std::to_string(static_cast<double>(n) / fs) + " s < " +
+                    std::to_string(kMinTimeDomainSeconds) + " s");
+        return;
+    }
+    const Series ap = dsp::demeaned(apIn), ml = dsp::demeaned(mlIn);
+    const double N = static_cast<double>(n);
+    const double denom = N - c.moments_ddof;
+    const double T = (N - c.velocity_divisor_ddof) / fs;  // duration for velocities [s]
+    const double Tarea = N / fs;
+
+    double md[3] = {0, 0, 0}, ss[3] = {0, 0, 0}, path[3] = {0, 0, 0}, sapml = 0.0, swayArea = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const double rd = std::hypot(ap[i], ml[i]);
+        md[0] += std::abs(ap[i]);
+        md[1] += std::abs(ml[i]);
+        md[2] += rd;
+        ss[0] += ap[i] * ap[i];
+        ss[1] += ml[i] * ml[i];
+        ss[2] += rd * rd;
+        sapml += ap[i] * ml[i];
+        if (i + 1 < n) {
+            const double da = ap[i + 1] - ap[i], dm = ml[i + 1] - ml[i];
+            path[0] += std::abs(da);
+            path[1] += std::abs(dm);
+            path[2] += std::hypot(da, dm);
+            swayArea += std::abs(ap[i + 1] * ml[i] - ap[i] * ml[i + 1]);
+        }
+    }
+    for (double& v : md) v /= N;
+    const double rangeAp = *std::max_element(ap.begin(), ap.end()) - *std::min_element(ap.begin(), ap.end());
+    const double rangeMl = *std::max_element(ml.begin(), ml.end()) - *std::min_element(ml.begin(), ml.end());
+    const double diam = geometry::diameter(ap, ml);
+    const double ranges[3] = {rangeAp, rangeMl, diam};
+    const char* axes3[] = {"ap", "ml", nullptr};
+    for (int k = 0; k < 3; ++k) {
+        const double rms = std::sqrt(ss[k] / denom);
+        const double vel = path[k] / T;
+        out.set(id(signal, "mean_distance", axes3[k]), md[k], "m");
+        out.set(id(signal, "rms", axes3[k]), rms, "m");
+        out.set(id(signal, "range", axes3[k]), ranges[k], "m");
+        out.set(id(signal, "path_length", axes3[k]), path[k], "m");
+        out.set(id(signal, "mean_velocity", axes3[k]), vel, "m/s");
+        // Prieto 1996: MFREQ = MVELO/(2π·MDIST) resultant, MVELO/(4√2·MDIST) per axis.
+        const double f = k == 2 ? vel / (2.0 * pi * md[k]) : vel / (4.0 * std::sqrt(2.0) * md[k]);
+        if (md[k] > 0) out.set(id(signal, "mean_frequency", axes3[k]), f, "Hz");
+        else out.null(id(signal, "mean_frequency", axes3[k]), "Hz", "zero mean distance (constant signal)");
+    }
+    // 95 % ellipse.
+    const double vap = ss[0] / denom, vml = ss[1] / denom, cov = sapml / denom;
+    const double det = std::max(0.0, vap * vml - cov * cov);
+    double area = 0.0;
+    switch (c.ellipse) {
+        case EllipseKind::Prediction: {
+            const double k = fQuantile2(0.95, N - 2.0) * 2.0 * (N - 1.0) * (N + 1.0) / (N * (N - 2.0));
+            area = pi * k * std::sqrt(det);
+            break;
+        }
+        case EllipseKind::Confidence: area = 2.0 * pi * fQuantile2(0.95, N - 2.0) * std::sqrt(det); break;
+        case EllipseKind::Chi2: area = pi * 5.991464547107979 * std::sqrt(det); break;
+    }
+    out.set(id(signal, "ellipse_area_95"), area, "m^2");
+    // 95 % confidence circle (Prieto 1996): π·(MDIST + z.05·sRD)², sRD = √(RDIST² − MDIST²).
+    const double rdist2 = ss[2] / denom;
+    const double srd = std::sqrt(std::max(0.0, rdist2 - md[2] * md[2]));
+    out.set(id(signal, "circle_area_95"), pi * std::pow(md[2] + 1.6448536269514722 * srd, 2), "m^2");
+    // Sway area per second (Hufschmidt et al. 1980): Σ|ap(i+1)·ml(i) − ap(i)·ml(i+1)| / (2T).
+    out.set(id(signal, "sway_area_rate"), swayArea / (2.0 * Tarea), "m^2/s");
+    // Fractal dimension, curve length method (Prieto 1996): log N / log(N·d/path), N = steps.
+    const double steps = N - 1.0;
+    if (diam > 0 && path[2] > diam)
+        out.set(id(signal, "fractal_dimension"), std::log(steps) / std::log(steps * diam / path[2]), "1");
+    else
+        out.null(id(signal, "fractal_dimension"), "1", "degenerate path (constant signal)");
+}
+
+dsp::Spectrum swaySpectrum(const Series& x, double fs, const Conventions& c) {
+    const std::size_t n = x.size();
+    std::size_t seg = c.welch_segment_s > 0 ? static_cast<std::size_t>(std::llround(c.welch_segment_s * fs)) : n / 2;
+    seg = std::clamp<std::size_t>(seg, 2, n);
+    const std::size_t overlap = static_cast<std::size_t>(std::floor(c.welch_overlap * static_cast<double>(seg)));
+    std::size_t nfft = c.welch_nfft == 0 ? seg : c.welch_nfft < 0 ? n : static_cast<std::size_t>(c.welch_nfft);
+    nfft = std::max(nfft, seg);
+    return dsp::welch(x, fs, seg, overlap, nfft, c.detrend);
+}
+
+namespace {
+struct SpectralSummary {
+    double mu0, mu1, mu2, f50, f95, plainSum;
+};
+
+SpectralSummary summarise(const dsp::Spectrum& s, double lo, double hi, SpectralIntegration rule) {
+    std::vector<std::size_t> idx;
+    for (std::size_t k = 0; k < s.f.size(); ++k)
+        if (s.f[k] >= lo - 1e-12 && s.f[k] <= hi + 1e-12) idx.push_back(k);
+    SpectralSummary r{0, 0, 0, std::nan(""), std::nan(""), 0};
+    if (idx.size() < 2) return r;
+    const double df = s.f[1] - s.f[0];
+    Series cum(idx.size(), 0.0);
+    for (std::size_t j = 0; j < idx.size(); ++j) {
+        const double f = s.f[idx[j]], p = s.p[idx[j]];
+        r.plainSum += p;
+        if (rule == SpectralIntegration::Sum) {
+            r.mu0 += p * df;
+            r.mu1 += f * p * df;
+            r.mu2 += f * f * p * df;
+            cum[j] = r.mu0;
+        } else if (j > 0) {
+            const double f0 = s.f[idx[j - 1]], p0 = s.p[idx[j - 1]];
+            const double h = f - f0;
+            r.mu0 += 0.5 * h * (p + p0);
+            r.mu1 += 0.5 * h * (f * p + f0 * p0);
+            r.mu2 += 0.5 * h * (f * f * p + f0 * f0 * p0);
+            cum[j] = r.mu0;
+        }
+    }
+    auto quantile = [&](double q) {
+        const double target = q * r.mu0;
+        for (std::size_t j = 0; j < idx.size(); ++j) {
+            if (cum[j] >= target) {
+                if (j == 0) return s.f[idx[0]];
+                const double u = (target - cum[j - 1]) / (cum[j] - cum[j - 1]);
+                return s.f[idx[j - 1]] + u * (s.f[idx[j]] - s.f[idx[j - 1]]);
+            }
+        }
+        return s.f[idx.back()];
+    };
+    if (r.mu0 > 0) {
+        r.f50 = quantile(0.5);
+        r.f95 = quantile(0.95);
+    }
+    return r;
+}
+}  // namespace
+
+void spectralMeasures(const Series& ap, const Series& ml, double fs, const Conventions& c,
+                      const std::string& signal, MeasureSet& out) {
+    const std::vector<std::pair<const char*, const char*>> per = {
+        {"total_power", "m^2"}, {"f50", "Hz"}, {"f95", "Hz"}, {"centroid_frequency", "Hz"},
+        {"frequency_dispersion", "1"}, {"mean_power_frequency", "Hz"}};
+    const double dur = static_cast<double>(ap.size()) / fs;
+    if (dur < kMinSpectralSeconds) {
+        const std::string why = "trial too short for a spectrum: " + std::to_string(dur) + " s < " +
+                                std::to_string(kMinSpectralSeconds) + " s";
+        for (const auto& [m, u] : per)
+            for (const char* ax : kAxes) out.null(id(signal, m, ax), u, why);
+        out.null(id(signal, "mean_power_frequency"), "Hz", why);
+        return;
+    }
+    const double hi = c.band_max_hz > 0 ? std::min(c.band_max_hz, 0.5 * fs) : 0.5 * fs;
+    SpectralSummary sum[2];
+    const Series* xs[2] = {&ap, &ml};
+    for (int a = 0; a < 2; ++a) {
+        const auto spec = swaySpectrum(*xs[a], fs, c);
+        sum[a] = summarise(spec, c.band_min_hz, hi, c.integration);
+        const auto& s = sum[a];
+        const std::string ax = kAxes[a];
+        if (!(s.mu0 > 0)) {
+            for (const auto& [m, u] : per) out.null(id(signal, m, kAxes[a]), u, "no power in the band (constant signal)");
+            continue;
+        }
+        out.set(id(signal, "total_power", kAxes[a]), s.mu0, "m^2");
+        out.set(id(signal, "f50", kAxes[a]), s.f50, "Hz");
+        out.set(id(signal, "f95", kAxes[a]), s.f95, "Hz");
+        out.set(id(signal, "centroid_frequency", kAxes[a]), std::sqrt(s.mu2 / s.mu0), "Hz");
+        out.set(id(signal, "frequency_dispersion", kAxes[a]),
+                std::sqrt(std::max(0.0, 1.0 - s.mu1 * s.mu1 / (s.mu0 * s.mu2))), "1");
+        out.set(id(signal, "mean_power_frequency", kAxes[a]), s.mu1 / s.mu0, "Hz");
+    }
+    const double w = sum[0].plainSum + sum[1].plainSum;
+    if (sum[0].mu0 > 0 && sum[1].mu0 > 0 && w > 0)
+        out.set(id(signal, "mean_power_frequency"),
+                (sum[0].mu1 / sum[0].mu0 * sum[0].plainSum + sum[1].mu1 / sum[1].mu0 * sum[1].plainSum) / w, "Hz");
+    else
+        out.null(id(signal, "mean_power_frequency"), "Hz", "no power in the band (constant signal)");
+}
+
+void equilibriumScore(const Series& comAp, double height_m, const std::string& signal, MeasureSet& out) {
+    const std::string mid = signal + ".equilibrium_score";
+    if (comAp.size() < 3) {
+        out.null(mid, "1", "trial too short");
+        return;
+    }
+    const double h = 0.5527 * height_m;
+    const Series x = dsp::demeaned(comAp);
+    double lo = 1e300, hi = -1e300;
+    for (double v : x) {
+        const double th = std::atan2(v, h) * 180.0 / pi;
+        lo = std::min(lo, th);
+        hi = std::max(hi, th);
+    }
+    out.set(mid, 100.0 * (12.5 - (hi - lo)) / 12.5, "1");
+}
+
+std::optional<double> rombergQuotient(const MeasureSet& eo, const MeasureSet& ec, const std::string& mid) {
+    const auto a = eo.value(mid), b = ec.value(mid);
+    if (!a || !b || *a == 0.0) return std::nullopt;
+    return *b / *a;
+}
+
+}  // namespace swaylab

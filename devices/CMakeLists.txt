@@ -1,0 +1,13 @@
+# swaylab_devices: acquisition and import. Depends on core types, Qt Core and SerialPort; no widgets.
+add_library(swaylab_devices STATIC
+  src/ring_buffer.cpp
+  src/device.cpp
+  src/simulator_device.cpp
+  src/text_reader.cpp
+  src/reader.cpp
+  include/swaylab/devices/device.h
+  include/swaylab/devices/simulator_device.h
+)
+target_include_directories(swaylab_devices PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(swaylab_devices PUBLIC swaylab_core Qt6::Core Qt6::SerialPort)
+set_target_properties(swaylab_devices PROPERTIES AUTOMOC ON)

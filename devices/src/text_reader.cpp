@@ -1,0 +1,358 @@
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "swaylab/devices/reader.h"
+
+namespace swaylab {
+namespace {
+
+std::string lower(std::string s) {
+    std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return s;
+}
+std::string trim(const std::string& s) {
+    const auto b = s.find_first_not_of(" \t\r\"'");
+    if (b == std::string::npos) return {};
+    const auto e = s.find_last_not_of(" \t\r\"'");
+    return s.substr(b, e - b + 1);
+}
+
+struct Header {
+    std::string raw;   // as written
+    std::string name;  // without unit, lower case
+    std::string unit;  // as written inside [] or (), may be empty
+};
+
+Header parseHeader(const std::string& cell) {
+    Header h;
+    h.raw = trim(cell);
+    std::string s = h.raw;
+    for (auto [open, close] : {std::pair{'[', ']'}, std::pair{'(', ')'}}) {
+        const auto a = s.rfind(open);
+        const auto b = s.rfind(close);
+        if (a != std::string::npos && b != std::string::npos && b > a) {
+            h.unit = trim(s.substr(a + 1, b - a - 1));
+            s = trim(s.substr(0, a));
+            break;
+        }
+    }
+    h.name = lower(s);
+    return h;
+}
+
+// Known roles and the header names that mean them.
+const std::vector<std::pair<std::string, std::vector<std::string>>>& roleAliases() {
+    static const std::vector<std::pair<std::string, std::vector<std::string>>> a = {
+        {"time", {"time", "t", "time_s", "seconds"}},
+        {"fx", {"fx"}}, {"fy", {"fy"}}, {"fz", {"fz"}},
+        {"mx", {"mx"}}, {"my", {"my"}}, {"mz", {"mz"}},
+        // BDS/AMTI: COPx is ap, COPy is ml.
+        {"cop_ap", {"cop_ap", "copap", "copx", "cop_x"}},
+        {"cop_ml", {"cop_ml", "copml", "copy", "cop_y"}},
+        {"acc_ap", {"acc_ap", "accap"}}, {"acc_ml", {"acc_ml", "accml"}}, {"acc_v", {"acc_v", "accv"}},
+        {"gyro_ap", {"gyro_ap", "gyroap"}}, {"gyro_ml", {"gyro_ml", "gyroml"}}, {"gyro_v", {"gyro_v", "gyrov"}},
+    };
+    return a;
+}
+
+char roleKind(const std::string& role) {
+    if (role == "time") return 't';
+    if (role[0] == 'f') return 'F';
+    if (role[0] == 'm') return 'M';
+    if (role.rfind("cop", 0) == 0) return 'L';
+    if (role.rfind("acc", 0) == 0) return 'A';
+    return 'G';
+}
+
+// Factor to SI for a unit of a role kind; nullopt when the unit does not fit the quantity.
+std::optional<double> unitFactor(char kind, std::string u) {
+    u = lower(trim(u));
+    u.erase(std::remove(u.begin(), u.end(), ' '), u.end());
+    for (const char* sep : {"·", "*", "."}) {
+        for (auto p = u.find(sep); p != std::string::npos; p = u.find(sep)) u.erase(p, std::string(sep).size());
+    }
+    switch (kind) {
+        case 't':
+            if (u.empty() || u == "s" || u == "sec") return 1.0;
+            if (u == "ms") return 1e-3;
+            return std::nullopt;
+        case 'F':
+            if (u.empty() || u == "n") return 1.0;
+            if (u == "kn") return 1e3;
+            if (u == "lbf") return 4.4482216152605;
+            return std::nullopt;
+        case 'M':
+            if (u.empty() || u == "nm") return 1.0;
+            if (u == "nmm") return 1e-3;
+            if (u == "ncm") return 1e-2;
+            if (u == "knm") return 1e3;
+            return std::nullopt;
+        case 'L':
+            if (u.empty() || u == "m") return 1.0;
+            if (u == "cm") return 1e-2;
+            if (u == "mm") return 1e-3;
+            return std::nullopt;
+        case 'A':
+            if (u.empty() || u == "m/s^2" || u == "m/s2" || u == "m/s²" || u == "ms-2") return 1.0;
+            if (u == "g") return 9.80665;
+            if (u == "mg") return 9.80665e-3;
+            return std::nullopt;
+        case 'G':
+            if (u.empty() || u == "rad/s") return 1.0;
+            if (u == "deg/s" || u == "°/s" || u == "dps") return M_PI / 180.0;
+            return std::nullopt;
+    }
+    return std::nullopt;
+}
+
+const char* expectedUnits(char kind) {
+    switch (kind) {
+        case 't': return "s|ms";
+        case 'F': return "N|kN|lbf";
+        case 'M': return "N.m|N.mm|N.cm|kN.m";
+        case 'L': return "m|cm|mm";
+        case 'A': return "m/s^2|g|mg";
+        default: return "rad/s|deg/s";
+    }
+}
+
+std::vector<std::string> split(const std::string& line, char delim, bool whitespace) {
+    std::vector<std::string> out;
+    if (whitespace) {
+        std::istringstream ss(line);
+        std::string f;
+        while (ss >> f) out.push_back(f);
+        return out;
+    }
+    std::string cur;
+    for (char c : line) {
+        if (c == delim) {
+            out.push_back(cur);
+            cur.clear();
+        } else {
+            cur.push_back(c);
+        }
+    }
+    out.push_back(cur);
+    return out;
+}
+
+}  // namespace
+
+Recording parseDelimitedText(const std::string& text, const std::string& name, const ReadOptions& opt) {
+    std::size_t pos = 0, lineNo = 0;
+    auto nextLine = [&](std::string& line) {
+        if (pos >= text.size()) return false;
+        auto nl = text.find('\n', pos);
+        if (nl == std::string::npos) nl = text.size();
+        line.assign(text, pos, nl - pos);
+        if (!line.empty() && line.back() == '\r') line.pop_back();
+        pos = nl + 1;
+        ++lineNo;
+        return true;
+    };
+    std::string line;
+    // Header: the first non-empty line that is not a comment.
+    bool haveHeader = false;
+    while (nextLine(line)) {
+        const std::string t = trim(line);
+        if (t.empty() || t[0] == '#') continue;
+        haveHeader = true;
+        break;
+    }
+    if (!haveHeader) throw ReadError(name, "line 1", "no header row: expected column names such as Time[s] Fx[N] ...");
+    const std::size_t headerLine = lineNo;
+    // Delimiter: tab, semicolon, comma, else runs of spaces.
+    char delim = ' ';
+    bool ws = false;
+    if (line.find('\t') != std::string::npos) delim = '\t';
+    else if (line.find(';') != std::string::npos) delim = ';';
+    else if (line.find(',') != std::string::npos) delim = ',';
+    else ws = true;
+    std::vector<Header> headers;
+    for (const auto& c : split(line, delim, ws)) headers.push_back(parseHeader(c));
+    const std::size_t ncol = headers.size();
+    if (ncol < 2) throw ReadError(name, "line " + std::to_string(headerLine), "expected at least two columns in the header");
+
+    // Roles: --column overrides, then aliases.
+    std::vector<std::string> roleOf(ncol);
+    for (const auto& [role, header] : opt.columns) {
+        bool known = false;
+        for (const auto& [r, _] : roleAliases()) known |= r == role;
+        if (!known) throw ReadError(name, "", "--column " + role + "=...: unknown role '" + role +
+                                                  "' (expected time, fx..mz, cop_ap, cop_ml, acc_*, gyro_*)");
+        bool found = false;
+        for (std::size_t c = 0; c < ncol; ++c)
+            if (lower(headers[c].raw) == lower(header) || headers[c].name == lower(header)) {
+                roleOf[c] = role;
+                found = true;
+            }
+        if (!found) throw ReadError(name, "line " + std::to_string(headerLine), "--column " + role + "=" + header + ": no such column");
+    }
+    for (std::size_t c = 0; c < ncol; ++c) {
+        if (!roleOf[c].empty()) continue;
+        for (const auto& [role, names] : roleAliases()) {
+            if (std::find(names.begin(), names.end(), headers[c].name) == names.end()) continue;
+            if (std::find(roleOf.begin(), roleOf.end(), role) != roleOf.end()) continue;  // first wins
+            bool overridden = opt.columns.count(role) > 0;
+            if (!overridden) roleOf[c] = role;
+        }
+    }
+    // Unit factors.
+    std::vector<double> factor(ncol, 1.0);
+    for (std::size_t c = 0; c < ncol; ++c) {
+        if (roleOf[c].empty()) continue;
+        const char kind = roleKind(roleOf[c]);
+        std::string u = headers[c].unit;
+        if (auto it = opt.units.find(roleOf[c]); it != opt.units.end()) u = it->second;
+        const auto f = unitFactor(kind, u);
+        if (!f)
+            throw ReadError(name, "line " + std::to_string(headerLine) + ", column '" + headers[c].raw + "'",
+                            "unit '" + u + "' does not fit " + roleOf[c] + ": expected " + expectedUnits(kind));
+        factor[c] = *f;
+    }
+    // Data rows.
+    std::vector<Series> cols(ncol);
+    const std::size_t estimate = std::min<std::size_t>(text.size() / (2 * ncol + 1) + 1, std::size_t{1} << 26);
+    for (auto& c : cols) c.reserve(estimate);
+    bool decimalComma = false;
+    bool decided = false;
+    std::string cell;
+    while (nextLine(line)) {
+        const std::string t = trim(line);
+        if (t.empty() || t[0] == '#') continue;
+        auto fields = split(line, delim, ws);
+        if (!ws && fields.size() == ncol + 1 && trim(fields.back()).empty()) fields.pop_back();  // trailing delimiter
+        if (fields.size() != ncol)
+            throw ReadError(name, "line " + std::to_string(lineNo),
+                            "expected " + std::to_string(ncol) + " fields as in the header, found " + std::to_string(fields.size()));
+        if (!decided) {
+            // A decimal comma is possible only when the delimiter is not a comma.
+            decimalComma = delim != ',' && std::any_of(fields.begin(), fields.end(), [](const std::string& f) {
+                return f.find(',') != std::string::npos && f.find('.') == std::string::npos;
+            });
+            decided = true;
+        }
+        for (std::size_t c = 0; c < ncol; ++c) {
+            cell = trim(fields[c]);
+            if (decimalComma) std::replace(cell.begin(), cell.end(), ',', '.');
+            double v = std::nan("");
+            if (!cell.empty() && lower(cell) != "nan" && lower(cell) != "na") {
+                const char* b = cell.data();
+                const char* e = b + cell.size();
+                if (*b == '+') ++b;
+                auto [p, ec] = std::from_chars(b, e, v);
+                if (ec == std::errc::result_out_of_range) v = std::nan("");
+                else if (ec != std::errc() || p != e) {
+                    const std::string l = lower(cell);
+                    if (l == "inf" || l == "-inf" || l == "infinity") v = l[0] == '-' ? -INFINITY : INFINITY;
+                    else
+                        throw ReadError(name, "line " + std::to_string(lineNo) + ", column '" + headers[c].raw + "'",
+                                        "expected a number, found '" + cell.substr(0, 40) + "'");
+                }
+            }
+            cols[c].push_back(v * factor[c]);
+        }
+    }
+    const std::size_t n = cols.empty() ? 0 : cols.front().size();
+    if (n == 0) throw ReadError(name, "line " + std::to_string(headerLine + 1), "no data rows after the header");
+
+    auto col = [&](const std::string& role) -> Series* {
+        for (std::size_t c = 0; c < ncol; ++c)
+            if (roleOf[c] == role) return &cols[c];
+        return nullptr;
+    };
+    Recording r;
+    r.metadata["source.format"] = "text";
+    r.metadata["source.file"] = name;
+    double fs = opt.rate_hz.value_or(0.0);
+    if (Series* t = col("time")) {
+        r.time = *t;
+        if (fs <= 0 && n >= 2) {
+            Series d;
+            d.reserve(n - 1);
+            for (std::size_t i = 1; i < n; ++i)
+                if (std::isfinite(r.time[i] - r.time[i - 1])) d.push_back(r.time[i] - r.time[i - 1]);
+            if (!d.empty()) {
+                std::nth_element(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(d.size() / 2), d.end());
+                const double med = d[d.size() / 2];
+                if (med > 0) fs = 1.0 / med;
+            }
+        }
+    }
+    if (!(fs > 0))
+        throw ReadError(name, "line " + std::to_string(headerLine),
+                        "cannot tell the sample rate: no usable time column; give --rate HZ");
+    // Round rates that are within 0.01 % of an integer (time columns printed with few decimals).
+    if (std::abs(fs - std::round(fs)) < 1e-4 * fs) fs = std::round(fs);
+
+    const bool hasForces = col("fz") != nullptr;
+    if (hasForces) {
+        SixAxis s;
+        Series zero(n, 0.0);
+        s.fx = col("fx") ? *col("fx") : zero;
+        s.fy = col("fy") ? *col("fy") : zero;
+        s.fz = *col("fz");
+        s.mx = col("mx") ? *col("mx") : zero;
+        s.my = col("my") ? *col("my") : zero;
+        s.mz = col("mz") ? *col("mz") : zero;
+        if (!col("mx") || !col("my")) {
+            if (!col("cop_ap") || !col("cop_ml"))
+                throw ReadError(name, "line " + std::to_string(headerLine),
+                                "forces without Mx and My and without COP columns: the COP cannot be computed");
+        }
+        r.plates.push_back(std::move(s));
+        r.geometry.push_back(PlateGeometry{});
+        r.metadata["plate.convention"] =
+            "as read: x = ap, y = ml (right), z = down, force applied by the subject (BDS/AMTI layout)";
+    }
+    if (col("cop_ap") && col("cop_ml")) {
+        r.cop_ap = *col("cop_ap");
+        r.cop_ml = *col("cop_ml");
+    } else if (!hasForces && (col("cop_ap") || col("cop_ml"))) {
+        throw ReadError(name, "line " + std::to_string(headerLine), "only one COP axis: expected both cop_ap and cop_ml");
+    }
+    if (hasForces || !r.cop_ap.empty()) r.fs = fs;
+    if (col("acc_ap") && col("acc_ml") && col("acc_v")) {
+        ImuData imu;
+        imu.fs = fs;
+        imu.time = r.time;
+        imu.acc_ap = *col("acc_ap");
+        imu.acc_ml = *col("acc_ml");
+        imu.acc_v = *col("acc_v");
+        if (col("gyro_ap") && col("gyro_ml")) {
+            imu.gyro_ap = *col("gyro_ap");
+            imu.gyro_ml = *col("gyro_ml");
+            imu.gyro_v = col("gyro_v") ? *col("gyro_v") : Series(n, 0.0);
+        }
+        r.imu = std::move(imu);
+    }
+    if (!hasForces && r.cop_ap.empty() && !r.imu)
+        throw ReadError(name, "line " + std::to_string(headerLine),
+                        "no force-plate, COP or IMU columns recognised: expected Fx..Mz, COP_ap/COP_ml or acc_ap/acc_ml/acc_v "
+                        "(or map them with --column ROLE=HEADER)");
+    for (std::size_t c = 0; c < ncol; ++c)
+        if (roleOf[c].empty()) r.extra.push_back({headers[c].raw, headers[c].unit, std::move(cols[c])});
+    // Layout name for the record.
+    std::string hdr;
+    for (const auto& h : headers) hdr += h.raw + " ";
+    if (hdr == "Time[s] Fx[N] Fy[N] Fz[N] Mx[Nm] My[Nm] Mz[Nm] COPx[cm] COPy[cm] ") r.metadata["source.layout"] = "bds";
+    return r;
+}
+
+Recording readDelimitedText(const std::string& path, const ReadOptions& opt) {
+    std::ifstream in(path, std::ios::binary | std::ios::ate);
+    if (!in) throw ReadError(path, "", "cannot open the file (missing or not readable)");
+    const auto size = static_cast<std::size_t>(in.tellg());
+    if (size > opt.max_bytes) throw ReadError(path, "", "file too large (" + std::to_string(size) + " bytes)");
+    in.seekg(0);
+    std::string text(size, '\0');
+    in.read(text.data(), static_cast<std::streamsize>(size));
+    if (static_cast<std::size_t>(in.gcount()) != size) throw ReadError(path, "", "could not read the whole file");
+    return parseDelimitedText(text, path, opt);
+}
+
+}  // namespace swaylab

@@ -1,0 +1,11 @@
+# swaylab_storage: the study (SQLite registry through Qt Sql) and one HDF5 file per trial.
+add_library(swaylab_storage STATIC
+  src/trial_file.cpp
+  src/atomic_file.cpp
+  src/study.cpp
+  src/results_json.cpp
+)
+target_include_directories(swaylab_storage PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(swaylab_storage PRIVATE ${HDF5_INCLUDE_DIRS})
+target_compile_definitions(swaylab_storage PRIVATE ${HDF5_DEFINITIONS})
+target_link_libraries(swaylab_storage PUBLIC swaylab_core swaylab_devices Qt6::Core Qt6::Sql PRIVATE ${HDF5_C_LIBRARIES})

@@ -1,0 +1,60 @@
+#pragma once
+// A study folder: <study>/study.sqlite (registry) + trials/<uuid>.h5 + journal/.
+// Registry access goes through Qt Sql with the SQLite driver: WAL mode, foreign keys, a busy
+// timeout for concurrent GUI and CLI processes, bound parameters only, transactions for changes.
+#include <QString>
+#include <optional>
+#include <vector>
+
+#include "swaylab/storage/trial_file.h"
+
+namespace swaylab {
+
+inline constexpr int kRegistrySchemaVersion = 1;
+
+struct Patient {
+    qint64 id = 0;
+    QString mrn, name, birth_date /* YYYY-MM-DD */, sex /* F|M|X */, notes, dominant_side;
+    double height_cm = 0, mass_kg = 0;
+    QString last_visit;  // filled by listPatients
+};
+
+struct TrialRow {
+    QString uuid;
+    qint64 patient_id = 0;
+    QString protocol, condition, status, device, recorded_utc;
+    int repetition = 1;
+    double duration_s = 0;
+    qint64 samples = 0;
+    QString summary_json;  // key measures for lists and trends
+};
+
+class Study {
+public:
+    /// Opens or creates the study at `dir`; throws StorageError naming the path and the cause.
+    explicit Study(const QString& dir, const QString& user = {});
+    ~Study();
+    Study(const Study&) = delete;
+    Study& operator=(const Study&) = delete;
+
+    QString dir() const { return dir_; }
+    QString trialPath(const QString& uuid) const;
+    int schemaVersion() const;
+
+    qint64 addPatient(const Patient& p);
+    std::vector<Patient> listPatients(const QString& search = {}) const;
+    std::optional<Patient> patient(qint64 id) const;
+
+    /// Writes the trial file atomically, then its registry row in one transaction.
+    QString storeTrial(const Recording& rec, TrialInfo info, const TrialResult* result);
+    std::vector<TrialRow> listTrials(std::optional<qint64> patientId = std::nullopt) const;
+
+private:
+    void migrate();
+    void audit(const QString& action, const QString& table, const QString& key, const QString& detail);
+    QString dir_, connection_, user_;
+};
+
+QString newUuid();
+
+}  // namespace swaylab

@@ -1,0 +1,55 @@
+#pragma once
+// One HDF5 file per trial (schema: docs/trial-file.md). Self-describing and complete: raw channels,
+// geometry and sign conventions, rates and units, subject snapshot, protocol, results and the
+// conventions they were computed with, software version and time stamps.
+#include <map>
+#include <optional>
+#include <string>
+
+#include "swaylab/core/analysis.h"
+#include "swaylab/storage/atomic_file.h"
+
+namespace swaylab {
+
+inline constexpr int kTrialSchemaVersion = 1;
+
+struct TrialInfo {
+    std::string uuid;
+    std::string patient_id;
+    std::string protocol;   // e.g. quiet-stance, romberg
+    std::string condition;  // eo-firm, ...
+    int repetition = 1;
+    std::string status = "complete";  // complete | aborted | recovered
+    std::string device;               // device id
+    std::string recorded_utc;         // ISO 8601
+    std::string examiner;
+    std::string notes;
+};
+
+/// Writes atomically (temporary file, fsync, rename). Raw channels are float64, chunked, shuffled
+/// and deflate-compressed. Throws StorageError with the path and the cause.
+void writeTrialFile(const std::string& path, const Recording& rec, const TrialInfo& info,
+                    const TrialResult* result = nullptr);
+
+struct StoredMeasure {
+    std::string id, unit, reason;
+    std::optional<double> value;
+};
+
+struct TrialFileContents {
+    Recording recording;
+    TrialInfo info;
+    int schema_version = 0;
+    std::string software_version;
+    std::vector<std::pair<std::string, std::string>> conventions;  // as recorded with the results
+    std::vector<StoredMeasure> measures;
+    std::vector<std::string> quality;  // "id|severity|count|message"
+};
+
+/// Reads a trial file; throws ReadError (file and HDF5 object path) for missing or malformed parts.
+TrialFileContents readTrialFile(const std::string& path);
+
+/// Registers the "h5" reader with the device layer's reader registry.
+void registerStorageReaders();
+
+}  // namespace swaylab

@@ -1,0 +1,235 @@
+#include "swaylab/storage/study.h"
+
+#include <sys/stat.h>
+
+#include <QDateTime>
+#include <QDir>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QSqlDatabase>
+#include <QSqlError>
+#include <QSqlQuery>
+#include <QUuid>
+#include <QVariant>
+#include <atomic>
+
+namespace swaylab {
+namespace {
+
+std::atomic<int> connectionCounter{0};
+
+QSqlQuery exec(const QString& conn, const QString& sql, const QVariantList& args = {}) {
+    QSqlQuery q(QSqlDatabase::database(conn));
+    if (!q.prepare(sql)) throw StorageError(("registry: " + sql + ": " + q.lastError().text()).toStdString());
+    for (const auto& a : args) q.addBindValue(a);
+    if (!q.exec()) throw StorageError(("registry: " + q.lastError().text()).toStdString());
+    return q;
+}
+
+QString osUser() {
+    const QByteArray u = qgetenv("USER");
+    return u.isEmpty() ? QStringLiteral("unknown") : QString::fromLocal8Bit(u);
+}
+
+}  // namespace
+
+QString newUuid() { return QUuid::createUuid().toString(QUuid::WithoutBraces); }
+
+Study::Study(const QString& dir, const QString& user) : dir_(QDir(dir).absolutePath()), user_(user.isEmpty() ? osUser() : user) {
+    QDir d;
+    for (const QString& sub : {QString(), QStringLiteral("trials"), QStringLiteral("journal")}) {
+        const QString p = sub.isEmpty() ? dir_ : dir_ + "/" + sub;
+        if (!d.exists(p)) {
+            if (!d.mkpath(p)) throw StorageError((p + ": cannot create the folder (read-only or no permission?)").toStdString());
+            ::chmod(p.toLocal8Bit().constData(), 0700);
+        }
+    }
+    connection_ = QStringLiteral("swaylab-study-%1").arg(connectionCounter.fetch_add(1));
+    const QString dbPath = dir_ + "/study.sqlite";
+    const bool fresh = !QFile::exists(dbPath);
+    {
+        QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), connection_);
+        if (!db.isValid()) throw StorageError("the Qt SQLite driver (QSQLITE) is not available");
+        db.setDatabaseName(dbPath);
+        db.setConnectOptions(QStringLiteral("QSQLITE_BUSY_TIMEOUT=10000"));
+        if (!db.open()) throw StorageError((dbPath + ": cannot open: " + db.lastError().text()).toStdString());
+    }
+    if (fresh) ::chmod(dbPath.toLocal8Bit().constData(), 0600);
+    exec(connection_, QStringLiteral("PRAGMA foreign_keys = ON"));
+    exec(connection_, QStringLiteral("PRAGMA journal_mode = WAL"));
+    migrate();
+}
+
+Study::~Study() {
+    {
+        QSqlDatabase db = QSqlDatabase::database(connection_, false);
+        if (db.isValid()) db.close();
+    }
+    QSqlDatabase::removeDatabase(connection_);
+}
+
+int Study::schemaVersion() const {
+    auto q = exec(connection_, QStringLiteral("PRAGMA user_version"));
+    return q.next() ? q.value(0).toInt() : 0;
+}
+
+void Study::migrate() {
+    const int v = schemaVersion();
+    if (v > kRegistrySchemaVersion)
+        throw StorageError((dir_ + "/study.sqlite: schema version " + QString::number(v) +
+                            " is newer than this software supports (" + QString::number(kRegistrySchemaVersion) + ")")
+                               .toStdString());
+    if (v >= 1) return;
+    QSqlDatabase db = QSqlDatabase::database(connection_);
+    db.transaction();
+    try {
+        exec(connection_, QStringLiteral(
+            "CREATE TABLE patients (id INTEGER PRIMARY KEY AUTOINCREMENT, mrn TEXT, name TEXT NOT NULL,"
+            " birth_date TEXT, sex TEXT, height_cm REAL NOT NULL, mass_kg REAL NOT NULL, notes TEXT,"
+            " dominant_side TEXT, deleted INTEGER NOT NULL DEFAULT 0, created_utc TEXT NOT NULL)"));
+        exec(connection_, QStringLiteral("CREATE INDEX patients_name ON patients(name COLLATE NOCASE)"));
+        exec(connection_, QStringLiteral("CREATE INDEX patients_mrn ON patients(mrn)"));
+        exec(connection_, QStringLiteral(
+            "CREATE TABLE sessions (id INTEGER PRIMARY KEY AUTOINCREMENT, patient_id INTEGER NOT NULL"
+            " REFERENCES patients(id), started_utc TEXT NOT NULL, examiner TEXT, notes TEXT,"
+            " deleted INTEGER NOT NULL DEFAULT 0)"));
+        exec(connection_, QStringLiteral(
+            "CREATE TABLE trials (uuid TEXT PRIMARY KEY, patient_id INTEGER NOT NULL REFERENCES patients(id),"
+            " session_id INTEGER REFERENCES sessions(id), protocol TEXT, condition TEXT, repetition INTEGER,"
+            " status TEXT NOT NULL, device TEXT, recorded_utc TEXT, duration_s REAL, samples INTEGER,"
+            " summary_json TEXT, deleted INTEGER NOT NULL DEFAULT 0)"));
+        exec(connection_, QStringLiteral("CREATE INDEX trials_patient ON trials(patient_id)"));
+        exec(connection_, QStringLiteral(
+            "CREATE TABLE audit_log (id INTEGER PRIMARY KEY AUTOINCREMENT, at_utc TEXT NOT NULL, who TEXT NOT NULL,"
+            " action TEXT NOT NULL, tbl TEXT NOT NULL, row_key TEXT, detail TEXT)"));
+        exec(connection_, QStringLiteral("PRAGMA user_version = 1"));
+        db.commit();
+    } catch (...) {
+        db.rollback();
+        throw;
+    }
+}
+
+void Study::audit(const QString& action, const QString& table, const QString& key, const QString& detail) {
+    exec(connection_,
+         QStringLiteral("INSERT INTO audit_log (at_utc, who, action, tbl, row_key, detail) VALUES (?, ?, ?, ?, ?, ?)"),
+         {QDateTime::currentDateTimeUtc().toString(Qt::ISODate), user_, action, table, key, detail});
+}
+
+QString Study::trialPath(const QString& uuid) const { return dir_ + "/trials/" + uuid + ".h5"; }
+
+qint64 Study::addPatient(const Patient& p) {
+    if (p.name.trimmed().isEmpty()) throw StorageError("patient: a name is required");
+    if (!(p.height_cm >= 50 && p.height_cm <= 250)) throw StorageError("patient: height must be 50–250 cm");
+    if (!(p.mass_kg >= 10 && p.mass_kg <= 300)) throw StorageError("patient: mass must be 10–300 kg");
+    QSqlDatabase db = QSqlDatabase::database(connection_);
+    db.transaction();
+    try {
+        auto q = exec(connection_,
+                      QStringLiteral("INSERT INTO patients (mrn, name, birth_date, sex, height_cm, mass_kg, notes,"
+                                     " dominant_side, created_utc) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)"),
+                      {p.mrn, p.name.trimmed(), p.birth_date, p.sex, p.height_cm, p.mass_kg, p.notes, p.dominant_side,
+                       QDateTime::currentDateTimeUtc().toString(Qt::ISODate)});
+        const qint64 id = q.lastInsertId().toLongLong();
+        audit(QStringLiteral("create"), QStringLiteral("patients"), QString::number(id),
+              QStringLiteral("height_cm=%1 mass_kg=%2").arg(p.height_cm).arg(p.mass_kg));
+        db.commit();
+        return id;
+    } catch (...) {
+        db.rollback();
+        throw;
+    }
+}
+
+std::vector<Patient> Study::listPatients(const QString& search) const {
+    const QString like = search.trimmed() + "%";
+    auto q = exec(connection_,
+                  QStringLiteral("SELECT p.id, p.mrn, p.name, p.birth_date, p.sex, p.height_cm, p.mass_kg, p.notes,"
+                                 " p.dominant_side, (SELECT MAX(recorded_utc) FROM trials t WHERE t.patient_id = p.id"
+                                 " AND t.deleted = 0) FROM patients p WHERE p.deleted = 0 AND (p.name LIKE ? OR"
+                                 " p.mrn LIKE ?) ORDER BY p.name COLLATE NOCASE"),
+                  {like, like});
+    std::vector<Patient> out;
+    while (q.next()) {
+        Patient p;
+        p.id = q.value(0).toLongLong();
+        p.mrn = q.value(1).toString();
+        p.name = q.value(2).toString();
+        p.birth_date = q.value(3).toString();
+        p.sex = q.value(4).toString();
+        p.height_cm = q.value(5).toDouble();
+        p.mass_kg = q.value(6).toDouble();
+        p.notes = q.value(7).toString();
+        p.dominant_side = q.value(8).toString();
+        p.last_visit = q.value(9).toString();
+        out.push_back(p);
+    }
+    return out;
+}
+
+std::optional<Patient> Study::patient(qint64 id) const {
+    for (const auto& p : listPatients())
+        if (p.id == id) return p;
+    return std::nullopt;
+}
+
+QString Study::storeTrial(const Recording& rec, TrialInfo info, const TrialResult* result) {
+    if (info.uuid.empty()) info.uuid = newUuid().toStdString();
+    if (info.recorded_utc.empty())
+        info.recorded_utc = QDateTime::currentDateTimeUtc().toString(Qt::ISODate).toStdString();
+    const QString uuid = QString::fromStdString(info.uuid);
+    writeTrialFile(trialPath(uuid).toStdString(), rec, info, result);
+    QJsonObject summary;
+    if (result)
+        for (const char* id : {"cop.ellipse_area_95", "cop.mean_velocity", "cop.mean_power_frequency", "cop.path_length",
+                               "com.equilibrium_score"})
+            if (auto v = result->measures.value(id)) summary[id] = *v;
+    QSqlDatabase db = QSqlDatabase::database(connection_);
+    db.transaction();
+    try {
+        exec(connection_,
+             QStringLiteral("INSERT INTO trials (uuid, patient_id, protocol, condition, repetition, status, device,"
+                            " recorded_utc, duration_s, samples, summary_json) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"),
+             {uuid, QString::fromStdString(info.patient_id).toLongLong(), QString::fromStdString(info.protocol),
+              QString::fromStdString(info.condition), info.repetition, QString::fromStdString(info.status),
+              QString::fromStdString(info.device), QString::fromStdString(info.recorded_utc), rec.duration(),
+              static_cast<qint64>(rec.samples()), QString::fromUtf8(QJsonDocument(summary).toJson(QJsonDocument::Compact))});
+        audit(QStringLiteral("create"), QStringLiteral("trials"), uuid, QString::fromStdString(info.condition));
+        db.commit();
+    } catch (...) {
+        db.rollback();
+        throw;
+    }
+    return uuid;
+}
+
+std::vector<TrialRow> Study::listTrials(std::optional<qint64> patientId) const {
+    QString sql = QStringLiteral("SELECT uuid, patient_id, protocol, condition, status, device, recorded_utc, repetition,"
+                                 " duration_s, samples, summary_json FROM trials WHERE deleted = 0");
+    QVariantList args;
+    if (patientId) {
+        sql += QStringLiteral(" AND patient_id = ?");
+        args << *patientId;
+    }
+    sql += QStringLiteral(" ORDER BY recorded_utc");
+    auto q = exec(connection_, sql, args);
+    std::vector<TrialRow> out;
+    while (q.next()) {
+        TrialRow t;
+        t.uuid = q.value(0).toString();
+        t.patient_id = q.value(1).toLongLong();
+        t.protocol = q.value(2).toString();
+        t.condition = q.value(3).toString();
+        t.status = q.value(4).toString();
+        t.device = q.value(5).toString();
+        t.recorded_utc = q.value(6).toString();
+        t.repetition = q.value(7).toInt();
+        t.duration_s = q.value(8).toDouble();
+        t.samples = q.value(9).toLongLong();
+        t.summary_json = q.value(10).toString();
+        out.push_back(t);
+    }
+    return out;
+}
+
+}  // namespace swaylab

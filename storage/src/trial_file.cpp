@@ -1,0 +1,484 @@
+#include "swaylab/storage/trial_file.h"
+
+#include <hdf5.h>
+
+#include <cmath>
+#include <cstring>
+#include <ctime>
+#include <fstream>
+#include <mutex>
+
+#include "swaylab/core/version.h"
+#include "swaylab/devices/reader.h"
+
+namespace swaylab {
+namespace {
+
+// HDF5 error printing is turned off once; errors are reported through exceptions with context.
+void quietHdf5() {
+    static std::once_flag once;
+    std::call_once(once, [] { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); });
+}
+
+struct Handle {
+    hid_t id = -1;
+    herr_t (*close)(hid_t) = nullptr;
+    Handle(hid_t i, herr_t (*c)(hid_t)) : id(i), close(c) {}
+    Handle(const Handle&) = delete;
+    Handle& operator=(const Handle&) = delete;
+    ~Handle() {
+        if (id >= 0 && close) close(id);
+    }
+    operator hid_t() const { return id; }
+};
+
+class Writer {
+public:
+    explicit Writer(const std::string& path) : path_(path) {
+        file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+        if (file_ < 0) throw StorageError(path + ": cannot create the HDF5 file");
+    }
+    ~Writer() {
+        if (file_ >= 0) H5Fclose(file_);
+    }
+    void close() {
+        if (H5Fclose(file_) < 0) {
+            file_ = -1;
+            throw StorageError(path_ + ": closing the HDF5 file failed (disk full?)");
+        }
+        file_ = -1;
+    }
+    hid_t root() const { return file_; }
+    hid_t group(const std::string& name) {
+        hid_t g = H5Gcreate2(file_, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+        if (g < 0) throw StorageError(path_ + ": cannot create group " + name);
+        H5Gclose(g);
+        return 0;
+    }
+    void series(const std::string& name, const Series& v, const std::string& unit) {
+        const hsize_t n = v.size();
+        Handle space(H5Screate_simple(1, &n, nullptr), H5Sclose);
+        Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+        if (n > 0) {
+            const hsize_t chunk = std::min<hsize_t>(n, 16384);
+            H5Pset_chunk(dcpl, 1, &chunk);
+            H5Pset_shuffle(dcpl);
+            H5Pset_deflate(dcpl, 4);
+        }
+        Handle ds(H5Dcreate2(file_, name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, dcpl, H5P_DEFAULT), H5Dclose);
+        if (ds < 0) throw StorageError(path_ + ": cannot create dataset " + name);
+        if (n > 0 && H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
+            throw StorageError(path_ + ": writing " + name + " failed (disk full?)");
+        if (!unit.empty()) attr(name, "unit", unit);
+    }
+    void strings(const std::string& name, const std::vector<std::string>& v) {
+        const hsize_t n = v.size();
+        Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
+        H5Tset_size(type, H5T_VARIABLE);
+        H5Tset_cset(type, H5T_CSET_UTF8);
+        Handle space(H5Screate_simple(1, &n, nullptr), H5Sclose);
+        Handle ds(H5Dcreate2(file_, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
+        if (ds < 0) throw StorageError(path_ + ": cannot create dataset " + name);
+        std::vector<const char*> ptrs;
+        for (const auto& s : v) ptrs.push_back(s.c_str());
+        if (n > 0 && H5Dwrite(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, ptrs.data()) < 0)
+            throw StorageError(path_ + ": writing " + name + " failed");
+    }
+    void attr(const std::string& obj, const std::string& key, const std::string& value) {
+        Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
+        H5Tset_size(type, H5T_VARIABLE);
+        H5Tset_cset(type, H5T_CSET_UTF8);
+        Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+        Handle a(H5Acreate_by_name(file_, obj.c_str(), key.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                 H5Aclose);
+        if (a < 0) throw StorageError(path_ + ": cannot write attribute " + obj + "@" + key);
+        const char* p = value.c_str();
+        H5Awrite(a, type, &p);
+    }
+    void attr(const std::string& obj, const std::string& key, double value) {
+        Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+        Handle a(H5Acreate_by_name(file_, obj.c_str(), key.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT,
+                                   H5P_DEFAULT),
+                 H5Aclose);
+        if (a < 0) throw StorageError(path_ + ": cannot write attribute " + obj + "@" + key);
+        H5Awrite(a, H5T_NATIVE_DOUBLE, &value);
+    }
+
+private:
+    std::string path_;
+    hid_t file_ = -1;
+};
+
+std::string nowUtc() {
+    std::time_t t = std::time(nullptr);
+    std::tm tm{};
+    gmtime_r(&t, &tm);
+    char buf[32];
+    std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+    return buf;
+}
+
+std::string num(double v) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    return buf;
+}
+
+}  // namespace
+
+void writeTrialFile(const std::string& path, const Recording& rec, const TrialInfo& info, const TrialResult* result) {
+    quietHdf5();
+    writeAtomically(path, [&](const std::string& tmp) {
+        Writer w(tmp);
+        const std::string r = "/";
+        w.attr(r, "schema", "swaylab-trial");
+        w.attr(r, "schema_version", static_cast<double>(kTrialSchemaVersion));
+        w.attr(r, "software_version", kVersion);
+        w.attr(r, "written_utc", nowUtc());
+        w.attr(r, "uuid", info.uuid);
+        w.attr(r, "patient_id", info.patient_id);
+        w.attr(r, "protocol", info.protocol);
+        w.attr(r, "condition", info.condition.empty() ? rec.condition : info.condition);
+        w.attr(r, "repetition", static_cast<double>(info.repetition));
+        w.attr(r, "status", info.status);
+        w.attr(r, "device", info.device);
+        w.attr(r, "recorded_utc", info.recorded_utc.empty() ? nowUtc() : info.recorded_utc);
+        w.attr(r, "examiner", info.examiner);
+        w.attr(r, "notes", info.notes);
+        w.attr(r, "axes", "ap = antero-posterior (anterior +), ml = medio-lateral (right +), v = vertical (up +); SI units");
+        // Subject snapshot at the time of the trial.
+        w.group("/subject");
+        if (rec.subject.height_m) w.attr("/subject", "height_m", *rec.subject.height_m);
+        if (rec.subject.mass_kg) w.attr("/subject", "mass_kg", *rec.subject.mass_kg);
+        if (rec.subject.age_years) w.attr("/subject", "age_years", *rec.subject.age_years);
+        w.attr("/subject", "sex", rec.subject.sex);
+        w.group("/metadata");
+        for (const auto& [k, v] : rec.metadata) w.attr("/metadata", k, v);
+        w.group("/raw");
+        w.attr("/raw", "plate_rate_hz", rec.fs);
+        if (!rec.time.empty()) w.series("/raw/time", rec.time, "s");
+        for (std::size_t p = 0; p < rec.plates.size(); ++p) {
+            const std::string g = "/raw/plate" + std::to_string(p);
+            w.group(g);
+            w.attr(g, "frame", "x = ap, y = ml (right), z = down; force applied by the subject; moments about the transducer origin");
+            const PlateGeometry geo = p < rec.geometry.size() ? rec.geometry[p] : PlateGeometry{};
+            w.attr(g, "surface_from_origin_ap_m", geo.surface_from_origin_ap);
+            w.attr(g, "surface_from_origin_ml_m", geo.surface_from_origin_ml);
+            w.attr(g, "surface_from_origin_down_m", geo.surface_from_origin_down);
+            w.attr(g, "length_ap_m", geo.length_ap);
+            w.attr(g, "width_ml_m", geo.width_ml);
+            w.attr(g, "centre_ap_m", geo.centre_ap);
+            w.attr(g, "centre_ml_m", geo.centre_ml);
+            const auto& s = rec.plates[p];
+            w.series(g + "/fx", s.fx, "N");
+            w.series(g + "/fy", s.fy, "N");
+            w.series(g + "/fz", s.fz, "N");
+            w.series(g + "/mx", s.mx, "N.m");
+            w.series(g + "/my", s.my, "N.m");
+            w.series(g + "/mz", s.mz, "N.m");
+        }
+        if (!rec.cop_ap.empty()) {
+            w.series("/raw/cop_ap", rec.cop_ap, "m");
+            w.series("/raw/cop_ml", rec.cop_ml, "m");
+        }
+        if (rec.load_cells) {
+            const auto& lc = *rec.load_cells;
+            w.group("/raw/load_cells");
+            w.attr("/raw/load_cells", "width_ml_m", lc.width_ml);
+            w.attr("/raw/load_cells", "length_ap_m", lc.length_ap);
+            w.series("/raw/load_cells/tl", lc.tl, "N");
+            w.series("/raw/load_cells/tr", lc.tr, "N");
+            w.series("/raw/load_cells/bl", lc.bl, "N");
+            w.series("/raw/load_cells/br", lc.br, "N");
+        }
+        if (rec.imu) {
+            const auto& m = *rec.imu;
+            w.group("/raw/imu");
+            w.attr("/raw/imu", "rate_hz", m.fs);
+            w.attr("/raw/imu", "frame", "sensor axes as mounted; acc = specific force; gyro_ap/ml = rates of the ap/ml sway angles");
+            if (!m.time.empty()) w.series("/raw/imu/time", m.time, "s");
+            w.series("/raw/imu/acc_ap", m.acc_ap, "m/s^2");
+            w.series("/raw/imu/acc_ml", m.acc_ml, "m/s^2");
+            w.series("/raw/imu/acc_v", m.acc_v, "m/s^2");
+            if (m.hasGyro()) {
+                w.series("/raw/imu/gyro_ap", m.gyro_ap, "rad/s");
+                w.series("/raw/imu/gyro_ml", m.gyro_ml, "rad/s");
+                w.series("/raw/imu/gyro_v", m.gyro_v, "rad/s");
+            }
+        }
+        if (!rec.extra.empty()) {
+            w.group("/raw/extra");
+            for (std::size_t i = 0; i < rec.extra.size(); ++i) {
+                const std::string d = "/raw/extra/" + std::to_string(i);
+                w.series(d, rec.extra[i].values, rec.extra[i].unit);
+                w.attr(d, "name", rec.extra[i].name);
+            }
+        }
+        if (!rec.truth_com_ap.empty()) {
+            w.group("/truth");
+            w.series("/truth/com_ap", rec.truth_com_ap, "m");
+            w.series("/truth/com_ml", rec.truth_com_ml, "m");
+            w.series("/truth/cop_ap", rec.truth_cop_ap, "m");
+            w.series("/truth/cop_ml", rec.truth_cop_ml, "m");
+            if (!rec.truth_theta_ap.empty()) {
+                w.series("/truth/theta_ap", rec.truth_theta_ap, "rad");
+                w.series("/truth/theta_ml", rec.truth_theta_ml, "rad");
+            }
+        }
+        if (result) {
+            w.group("/results");
+            w.attr("/results", "software_version", kVersion);
+            w.attr("/results", "analysis_rate_hz", result->fs);
+            w.group("/results/conventions");
+            for (const auto& [k, v] : result->conventions.describe()) w.attr("/results/conventions", k, v);
+            std::vector<std::string> ids, units, reasons;
+            Series values;
+            for (const auto& [id, m] : result->measures.items()) {
+                ids.push_back(id);
+                units.push_back(m.unit);
+                reasons.push_back(m.reason);
+                values.push_back(m.value.value_or(std::nan("")));
+            }
+            w.strings("/results/measure_id", ids);
+            w.strings("/results/measure_unit", units);
+            w.strings("/results/measure_reason", reasons);
+            w.series("/results/measure_value", values, "");
+            std::vector<std::string> q;
+            for (const auto& f : result->quality.flags)
+                q.push_back(f.id + "|" + toString(f.severity) + "|" + std::to_string(f.count) + "|" + num(f.first_time) +
+                            "|" + f.message);
+            w.strings("/results/quality", q);
+            w.group("/derived");
+            w.series("/derived/cop_ap", result->cop.ap, "m");
+            w.series("/derived/cop_ml", result->cop.ml, "m");
+            for (const auto& c : result->com) {
+                w.series("/derived/com_" + c.method + "_ap", c.ap, "m");
+                w.series("/derived/com_" + c.method + "_ml", c.ml, "m");
+            }
+            if (result->imu) {
+                w.series("/derived/imu_angle_ap", result->imu->theta_ap, "rad");
+                w.series("/derived/imu_angle_ml", result->imu->theta_ml, "rad");
+            }
+        }
+        w.close();
+    });
+}
+
+namespace {
+
+class Reader {
+public:
+    explicit Reader(const std::string& path) : path_(path) {
+        file_ = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+        if (file_ < 0) throw ReadError(path, "offset 0", "not a readable HDF5 file");
+    }
+    ~Reader() {
+        if (file_ >= 0) H5Fclose(file_);
+    }
+    bool exists(const std::string& obj) const {
+        // Check each path component so that a missing parent is not an error.
+        std::size_t pos = 1;
+        while (true) {
+            pos = obj.find('/', pos);
+            const std::string part = obj.substr(0, pos);
+            if (H5Lexists(file_, part.c_str(), H5P_DEFAULT) <= 0) return false;
+            if (pos == std::string::npos) return true;
+            ++pos;
+        }
+    }
+    Series series(const std::string& name, bool required = true) const {
+        if (!exists(name)) {
+            if (required) throw ReadError(path_, name, "missing dataset: expected a 1-D float64 series");
+            return {};
+        }
+        Handle ds(H5Dopen2(file_, name.c_str(), H5P_DEFAULT), H5Dclose);
+        if (ds < 0) throw ReadError(path_, name, "not a dataset");
+        Handle space(H5Dget_space(ds), H5Sclose);
+        if (H5Sget_simple_extent_ndims(space) != 1) throw ReadError(path_, name, "expected a 1-D dataset");
+        hsize_t n = 0;
+        H5Sget_simple_extent_dims(space, &n, nullptr);
+        if (n > (hsize_t{1} << 32)) throw ReadError(path_, name, "absurd length " + std::to_string(n));
+        Series v(n);
+        if (n > 0 && H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
+            throw ReadError(path_, name, "cannot read the data (corrupt or not numeric)");
+        return v;
+    }
+    std::vector<std::string> strings(const std::string& name) const {
+        if (!exists(name)) return {};
+        Handle ds(H5Dopen2(file_, name.c_str(), H5P_DEFAULT), H5Dclose);
+        Handle space(H5Dget_space(ds), H5Sclose);
+        hsize_t n = 0;
+        H5Sget_simple_extent_dims(space, &n, nullptr);
+        Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
+        H5Tset_size(type, H5T_VARIABLE);
+        H5Tset_cset(type, H5T_CSET_UTF8);
+        std::vector<char*> ptrs(n, nullptr);
+        if (n > 0 && H5Dread(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, ptrs.data()) < 0)
+            throw ReadError(path_, name, "cannot read strings");
+        std::vector<std::string> out;
+        for (char* p : ptrs) out.emplace_back(p ? p : "");
+        if (n > 0) H5Dvlen_reclaim(type, space, H5P_DEFAULT, ptrs.data());
+        return out;
+    }
+    std::optional<std::string> attrString(const std::string& obj, const std::string& key) const {
+        if (!exists(obj == "/" ? "" : obj) && obj != "/") return std::nullopt;
+        if (H5Aexists_by_name(file_, obj.c_str(), key.c_str(), H5P_DEFAULT) <= 0) return std::nullopt;
+        Handle a(H5Aopen_by_name(file_, obj.c_str(), key.c_str(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+        Handle ftype(H5Aget_type(a), H5Tclose);
+        if (H5Tget_class(ftype) != H5T_STRING) return std::nullopt;
+        Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
+        H5Tset_size(type, H5T_VARIABLE);
+        H5Tset_cset(type, H5T_CSET_UTF8);
+        char* p = nullptr;
+        if (H5Aread(a, type, &p) < 0) return std::nullopt;
+        std::string s = p ? p : "";
+        H5free_memory(p);
+        return s;
+    }
+    std::optional<double> attrNumber(const std::string& obj, const std::string& key) const {
+        if (obj != "/" && !exists(obj)) return std::nullopt;
+        if (H5Aexists_by_name(file_, obj.c_str(), key.c_str(), H5P_DEFAULT) <= 0) return std::nullopt;
+        Handle a(H5Aopen_by_name(file_, obj.c_str(), key.c_str(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+        double v = 0;
+        if (H5Aread(a, H5T_NATIVE_DOUBLE, &v) < 0) return std::nullopt;
+        return v;
+    }
+    std::vector<std::pair<std::string, std::string>> stringAttrs(const std::string& obj) const {
+        std::vector<std::pair<std::string, std::string>> out;
+        if (!exists(obj)) return out;
+        Handle o(H5Oopen(file_, obj.c_str(), H5P_DEFAULT), H5Oclose);
+        H5O_info_t info;
+        H5Oget_info2(o, &info, H5O_INFO_NUM_ATTRS);
+        for (hsize_t i = 0; i < info.num_attrs; ++i) {
+            char name[512];
+            if (H5Aget_name_by_idx(o, ".", H5_INDEX_CRT_ORDER, H5_ITER_INC, i, name, sizeof name, H5P_DEFAULT) < 0 &&
+                H5Aget_name_by_idx(o, ".", H5_INDEX_NAME, H5_ITER_INC, i, name, sizeof name, H5P_DEFAULT) < 0)
+                continue;
+            if (auto v = attrString(obj, name)) out.emplace_back(name, *v);
+        }
+        return out;
+    }
+
+private:
+    std::string path_;
+    hid_t file_ = -1;
+};
+
+}  // namespace
+
+TrialFileContents readTrialFile(const std::string& path) {
+    quietHdf5();
+    Reader r(path);
+    TrialFileContents c;
+    const auto schema = r.attrString("/", "schema");
+    if (!schema || *schema != "swaylab-trial")
+        throw ReadError(path, "/@schema", "not a SwayLab trial file (expected schema 'swaylab-trial')");
+    c.schema_version = static_cast<int>(r.attrNumber("/", "schema_version").value_or(0));
+    if (c.schema_version < 1 || c.schema_version > kTrialSchemaVersion)
+        throw ReadError(path, "/@schema_version",
+                        "unsupported schema version " + std::to_string(c.schema_version) + " (this build reads 1.." +
+                            std::to_string(kTrialSchemaVersion) + ")");
+    c.software_version = r.attrString("/", "software_version").value_or("");
+    auto& info = c.info;
+    info.uuid = r.attrString("/", "uuid").value_or("");
+    info.patient_id = r.attrString("/", "patient_id").value_or("");
+    info.protocol = r.attrString("/", "protocol").value_or("");
+    info.condition = r.attrString("/", "condition").value_or("");
+    info.repetition = static_cast<int>(r.attrNumber("/", "repetition").value_or(1));
+    info.status = r.attrString("/", "status").value_or("complete");
+    info.device = r.attrString("/", "device").value_or("");
+    info.recorded_utc = r.attrString("/", "recorded_utc").value_or("");
+    info.examiner = r.attrString("/", "examiner").value_or("");
+    info.notes = r.attrString("/", "notes").value_or("");
+    Recording& rec = c.recording;
+    rec.condition = info.condition;
+    rec.subject.height_m = r.attrNumber("/subject", "height_m");
+    rec.subject.mass_kg = r.attrNumber("/subject", "mass_kg");
+    rec.subject.age_years = r.attrNumber("/subject", "age_years");
+    rec.subject.sex = r.attrString("/subject", "sex").value_or("");
+    for (auto& [k, v] : r.stringAttrs("/metadata")) rec.metadata[k] = v;
+    if (!r.exists("/raw")) throw ReadError(path, "/raw", "missing group: expected the raw channels");
+    rec.fs = r.attrNumber("/raw", "plate_rate_hz").value_or(0.0);
+    rec.time = r.series("/raw/time", false);
+    for (int p = 0; r.exists("/raw/plate" + std::to_string(p)); ++p) {
+        const std::string g = "/raw/plate" + std::to_string(p);
+        SixAxis s;
+        s.fx = r.series(g + "/fx");
+        s.fy = r.series(g + "/fy");
+        s.fz = r.series(g + "/fz");
+        s.mx = r.series(g + "/mx");
+        s.my = r.series(g + "/my");
+        s.mz = r.series(g + "/mz");
+        const std::size_t n = s.fz.size();
+        for (const Series* x : {&s.fx, &s.fy, &s.mx, &s.my, &s.mz})
+            if (x->size() != n) throw ReadError(path, g, "plate channels differ in length");
+        PlateGeometry geo;
+        geo.surface_from_origin_ap = r.attrNumber(g, "surface_from_origin_ap_m").value_or(0);
+        geo.surface_from_origin_ml = r.attrNumber(g, "surface_from_origin_ml_m").value_or(0);
+        geo.surface_from_origin_down = r.attrNumber(g, "surface_from_origin_down_m").value_or(0);
+        geo.length_ap = r.attrNumber(g, "length_ap_m").value_or(0.5);
+        geo.width_ml = r.attrNumber(g, "width_ml_m").value_or(0.5);
+        geo.centre_ap = r.attrNumber(g, "centre_ap_m").value_or(0);
+        geo.centre_ml = r.attrNumber(g, "centre_ml_m").value_or(0);
+        rec.plates.push_back(std::move(s));
+        rec.geometry.push_back(geo);
+    }
+    rec.cop_ap = r.series("/raw/cop_ap", false);
+    rec.cop_ml = r.series("/raw/cop_ml", false);
+    if (r.exists("/raw/load_cells")) {
+        LoadCells lc;
+        lc.tl = r.series("/raw/load_cells/tl");
+        lc.tr = r.series("/raw/load_cells/tr");
+        lc.bl = r.series("/raw/load_cells/bl");
+        lc.br = r.series("/raw/load_cells/br");
+        lc.width_ml = r.attrNumber("/raw/load_cells", "width_ml_m").value_or(lc.width_ml);
+        lc.length_ap = r.attrNumber("/raw/load_cells", "length_ap_m").value_or(lc.length_ap);
+        rec.load_cells = std::move(lc);
+    }
+    if (r.exists("/raw/imu")) {
+        ImuData m;
+        m.fs = r.attrNumber("/raw/imu", "rate_hz").value_or(0);
+        m.time = r.series("/raw/imu/time", false);
+        m.acc_ap = r.series("/raw/imu/acc_ap");
+        m.acc_ml = r.series("/raw/imu/acc_ml");
+        m.acc_v = r.series("/raw/imu/acc_v");
+        m.gyro_ap = r.series("/raw/imu/gyro_ap", false);
+        m.gyro_ml = r.series("/raw/imu/gyro_ml", false);
+        m.gyro_v = r.series("/raw/imu/gyro_v", false);
+        rec.imu = std::move(m);
+    }
+    for (int i = 0; r.exists("/raw/extra/" + std::to_string(i)); ++i) {
+        const std::string d = "/raw/extra/" + std::to_string(i);
+        rec.extra.push_back({r.attrString(d, "name").value_or(""), r.attrString(d, "unit").value_or(""), r.series(d)});
+    }
+    rec.truth_com_ap = r.series("/truth/com_ap", false);
+    rec.truth_com_ml = r.series("/truth/com_ml", false);
+    rec.truth_cop_ap = r.series("/truth/cop_ap", false);
+    rec.truth_cop_ml = r.series("/truth/cop_ml", false);
+    rec.truth_theta_ap = r.series("/truth/theta_ap", false);
+    rec.truth_theta_ml = r.series("/truth/theta_ml", false);
+    if (r.exists("/results")) {
+        c.conventions = r.stringAttrs("/results/conventions");
+        const auto ids = r.strings("/results/measure_id");
+        const auto units = r.strings("/results/measure_unit");
+        const auto reasons = r.strings("/results/measure_reason");
+        const auto values = r.series("/results/measure_value");
+        if (units.size() != ids.size() || reasons.size() != ids.size() || values.size() != ids.size())
+            throw ReadError(path, "/results", "measure tables differ in length");
+        for (std::size_t i = 0; i < ids.size(); ++i)
+            c.measures.push_back({ids[i], units[i], reasons[i],
+                                  std::isnan(values[i]) ? std::nullopt : std::optional<double>(values[i])});
+        c.quality = r.strings("/results/quality");
+    }
+    return c;
+}
+
+void registerStorageReaders() {
+    registerReader({"h5", "SwayLab HDF5 trial file",
+                    [](const std::string&, const std::string& head) {
+                        return head.size() >= 8 && std::memcmp(head.data(), "\x89HDF\r\n\x1a\n", 8) == 0;
+                    },
+                    [](const std::string& path, const ReadOptions&) { return readTrialFile(path).recording; }});
+}
+
+}  // namespace swaylab

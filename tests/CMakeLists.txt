@@ -1,0 +1,23 @@
+# Qt Test executables, one per unit under test, mirroring the modules. CTest sets the offscreen
+# platform on every test so that nothing depends on the developer's display.
+set(SWAYLAB_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Reference data (tests QSKIP when absent)")
+
+function(swaylab_test name source)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE ${ARGN} Qt6::Test)
+  target_compile_definitions(${name} PRIVATE
+    SWAYLAB_SHARED_DATA="${SWAYLAB_SHARED_DATA}"
+    SWAYLAB_CLI="$<TARGET_FILE:swaylab-cli>")
+  set_target_properties(${name} PROPERTIES AUTOMOC ON)
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 600)
+endfunction()
+
+add_subdirectory(core)
+add_subdirectory(devices)
+add_subdirectory(storage)
+add_subdirectory(ui)
+add_subdirectory(app)
+if(SWAYLAB_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
