@@ -96,6 +96,10 @@ void nullSignal(const std::string& signal, double fs, const AnalysisOptions& opt
     MeasureSet tmp;
     allMeasures({}, {}, fs > 0 ? fs : 100.0, opt, signal, tmp);
     for (const auto& [k, m] : tmp.items()) out.null(k, m.unit, reason);
+    if (signal == "cop") {  // no COP means no COM either
+        nullSignal("com", fs, opt, out, reason);
+        out.null("com.equilibrium_score", "1", reason);
+    }
 }
 
 }  // namespace
@@ -199,7 +203,8 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
     if (rec.load_cells)
         for (const Series* s : {&rec.load_cells->tl, &rec.load_cells->tr, &rec.load_cells->bl, &rec.load_cells->br})
             raw.push_back(s);
-    if (raw.empty()) {
+    const bool copOnly = raw.empty();  // zero is a legitimate COP value: no dropout check then
+    if (copOnly) {
         raw.push_back(&rec.cop_ap);
         raw.push_back(&rec.cop_ml);
     }
@@ -210,7 +215,7 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
             return r;
         }
     const auto nonFinite = findNonFinite(raw);
-    const auto dropouts = findDropouts(raw);
+    const auto dropouts = copOnly ? std::vector<std::uint8_t>(n, 0) : findDropouts(raw);
     auto countOf = [](const std::vector<std::uint8_t>& m) {
         return static_cast<std::size_t>(std::count(m.begin(), m.end(), std::uint8_t{1}));
     };
@@ -328,6 +333,7 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
         for (Series* s : chans) *s = dsp::zeroPhaseLowpass(*s, fs, conv.lowpass_hz);
     }
     r.fs = fs;
+    r.cop = cop;
     const std::size_t m = cop.ap.size();
     if (static_cast<double>(m) / fs < kMinTimeDomainSeconds)
         r.quality.add({"too_short", Severity::Warning, m, 0,

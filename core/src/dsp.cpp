@@ -159,28 +159,36 @@ Series zeroPhaseLowpass(const Series& x, double fs, double fc, int orderPerPass)
     return filtfilt(butterworthLowpass(orderPerPass, design, fs), x, fs, fc);
 }
 
-Series twoSidedExponential(const Series& x, double fs, double a) {
+Series twoSidedExponential(const Series& xIn, double fs, double a) {
+    const std::size_t n0 = xIn.size();
+    if (n0 == 0) return {};
+    // a²/(a² − s²) = (a/2)·(1/(a + s) + 1/(a − s)): a causal and an anti-causal first-order part,
+    // each discretised with the bilinear transform (exact DC gain, zero phase overall, error
+    // O((ωT)²) at frequency ω). The ends are extended by odd reflection over 6 time constants,
+    // as for the FFT form, so that both treat the edges alike.
+    const std::size_t pad = std::min(n0 - 1, static_cast<std::size_t>(std::ceil(6.0 / a * fs)));
+    Series x;
+    x.reserve(n0 + 2 * pad);
+    for (std::size_t i = pad; i >= 1; --i) x.push_back(2.0 * xIn[0] - xIn[i]);
+    x.insert(x.end(), xIn.begin(), xIn.end());
+    for (std::size_t i = 1; i <= pad; ++i) x.push_back(2.0 * xIn[n0 - 1] - xIn[n0 - 1 - i]);
     const std::size_t n = x.size();
-    if (n == 0) return {};
-    const double alpha = std::exp(-a / fs);
-    const double c = (1.0 - alpha) / (1.0 + alpha);  // unity DC gain of the sampled kernel
-    // y[n] = c·(Σ_{m≥0} α^m x[n−m] + Σ_{m≥1} α^m x[n+m]); constant extension beyond the ends.
-    Series fwd(n), bwd(n);
-    double s = x[0] / (1.0 - alpha);  // Σ_{m≥0} α^m x[0] for a constant past
-    fwd[0] = s;
+    const double T = 1.0 / fs;
+    const double beta = T / (a * T + 2.0), gamma = (2.0 - a * T) / (2.0 + a * T);
+    Series fwd(n);
+    double y = x[0] / a;  // steady state for a constant past
+    fwd[0] = y;
     for (std::size_t i = 1; i < n; ++i) {
-        s = x[i] + alpha * s;
-        fwd[i] = s;
+        y = beta * (x[i] + x[i - 1]) + gamma * y;
+        fwd[i] = y;
     }
-    double t = alpha * x[n - 1] / (1.0 - alpha);  // Σ_{m≥1} α^m x[n−1]
-    bwd[n - 1] = t;
-    for (std::size_t i = n - 1; i-- > 0;) {
-        t = alpha * (x[i + 1] + t);
-        bwd[i] = t;
+    Series out(n0);
+    y = x[n - 1] / a;
+    for (std::size_t i = n; i-- > 0;) {
+        if (i + 1 < n) y = beta * (x[i] + x[i + 1]) + gamma * y;
+        if (i >= pad && i < pad + n0) out[i - pad] = 0.5 * a * (fwd[i] + y);
     }
-    Series y(n);
-    for (std::size_t i = 0; i < n; ++i) y[i] = c * (fwd[i] + bwd[i]);
-    return y;
+    return out;
 }
 
 Series twoSidedExponentialFft(const Series& x, double fs, double a, double padSeconds) {

@@ -36,6 +36,8 @@ double fQuantile2(double p, double m) { return 0.5 * m * (std::pow(1.0 - p, -2.0
 namespace {
 
 const char* kAxes[] = {"ap", "ml"};
+// Below 1 nm of excursion a signal is taken as constant (frequencies and shapes are undefined).
+constexpr double kConstantLimit = 1e-9;
 
 std::string id(const std::string& signal, const char* measure, const char* axis = nullptr) {
     std::string s = signal + "." + measure;
@@ -110,7 +112,7 @@ void timeDomainMeasures(const Series& apIn, const Series& mlIn, double fs, const
         out.set(id(signal, "mean_velocity", axes3[k]), vel, "m/s");
         // Prieto 1996: MFREQ = MVELO/(2π·MDIST) resultant, MVELO/(4√2·MDIST) per axis.
         const double f = k == 2 ? vel / (2.0 * pi * md[k]) : vel / (4.0 * std::sqrt(2.0) * md[k]);
-        if (md[k] > 0) out.set(id(signal, "mean_frequency", axes3[k]), f, "Hz");
+        if (ranges[k] > kConstantLimit) out.set(id(signal, "mean_frequency", axes3[k]), f, "Hz");
         else out.null(id(signal, "mean_frequency", axes3[k]), "Hz", "zero mean distance (constant signal)");
     }
     // 95 % ellipse.
@@ -135,7 +137,7 @@ void timeDomainMeasures(const Series& apIn, const Series& mlIn, double fs, const
     out.set(id(signal, "sway_area_rate"), swayArea / (2.0 * Tarea), "m^2/s");
     // Fractal dimension, curve length method (Prieto 1996): log N / log(N·d/path), N = steps.
     const double steps = N - 1.0;
-    if (diam > 0 && path[2] > diam)
+    if (diam > kConstantLimit && path[2] > diam)
         out.set(id(signal, "fractal_dimension"), std::log(steps) / std::log(steps * diam / path[2]), "1");
     else
         out.null(id(signal, "fractal_dimension"), "1", "degenerate path (constant signal)");
@@ -218,6 +220,12 @@ void spectralMeasures(const Series& ap, const Series& ml, double fs, const Conve
     SpectralSummary sum[2];
     const Series* xs[2] = {&ap, &ml};
     for (int a = 0; a < 2; ++a) {
+        const auto [lo, up] = std::minmax_element(xs[a]->begin(), xs[a]->end());
+        if (!(*up - *lo > kConstantLimit)) {
+            for (const auto& [m, u] : per) out.null(id(signal, m, kAxes[a]), u, "constant signal: no spectrum");
+            sum[a] = {0, 0, 0, 0, 0, 0};
+            continue;
+        }
         const auto spec = swaySpectrum(*xs[a], fs, c);
         sum[a] = summarise(spec, c.band_min_hz, hi, c.integration);
         const auto& s = sum[a];

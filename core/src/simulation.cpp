@@ -11,13 +11,20 @@ namespace swaylab {
 using std::numbers::pi;
 
 ConditionModel conditionModel(const std::string& c) {
-    // Relative gains (Peterka 2002: Kp ≈ 1.2–1.6·mgd, Kd ≈ 0.3·mgd s, τ ≈ 0.15–0.2 s). Eyes closed:
-    // larger noise and stiffer feedback; foam: less passive stiffness, longer delay, more noise.
-    // Noise levels are tuned against the BDS normative tables (tests/core/tst_simulation).
-    if (c == "eo-firm") return {{1.30, 0.30, 0.15, 0.02, 0.150, 0.0034, 0.30}, {1.60, 0.30, 0.30, 0.02, 0.150, 0.0020, 0.30}};
-    if (c == "ec-firm") return {{1.40, 0.30, 0.15, 0.02, 0.160, 0.0036, 0.35}, {1.70, 0.30, 0.30, 0.02, 0.160, 0.0021, 0.35}};
-    if (c == "eo-foam") return {{1.25, 0.32, 0.05, 0.02, 0.170, 0.0080, 0.40}, {1.45, 0.32, 0.10, 0.02, 0.170, 0.0060, 0.40}};
-    if (c == "ec-foam") return {{1.35, 0.32, 0.05, 0.02, 0.180, 0.0085, 0.55}, {1.50, 0.32, 0.10, 0.02, 0.180, 0.0065, 0.55}};
+    // Relative gains (Peterka 2002: Kp ≈ 1.2–1.6·mgd, Kd ≈ 0.3·mgd·s, τ ≈ 0.15–0.2 s). Eyes closed:
+    // more and faster noise; foam: less passive stiffness, longer delay, much more noise.
+    // Tuned with 6 seeds × 60 s at 100 Hz against the BDS young-adult means (Santos & Duarte 2016):
+    //   eo-firm area 2.23 cm², velocity 0.97 cm/s, MPF 0.233 Hz   (norm 2.49 / 0.87 / 0.234)
+    //   ec-firm          2.64               1.05            0.242  (norm 2.86 / 0.96 / 0.246)
+    //   eo-foam         14.98               2.22            0.269  (norm 12.9 / 2.38 / 0.270)
+    //   ec-foam         17.67               2.96            0.359  (norm 14.9 / 3.14 / 0.346)
+    auto plane = [](double kp, double pas, double delay, double noise, double hz) {
+        return PlaneControl{kp, 0.30, pas, 0.02, delay, noise, hz};
+    };
+    if (c == "eo-firm") return {plane(1.30, 0.15, 0.15, 0.0018, 0.18), plane(1.60, 0.15, 0.15, 0.00144, 0.18)};
+    if (c == "ec-firm") return {plane(1.30, 0.15, 0.15, 0.0019, 0.19), plane(1.60, 0.15, 0.15, 0.00152, 0.19)};
+    if (c == "eo-foam") return {plane(1.25, 0.05, 0.17, 0.0025, 0.30), plane(1.45, 0.05, 0.17, 0.002125, 0.30)};
+    if (c == "ec-foam") return {plane(1.35, 0.05, 0.18, 0.0022, 0.42), plane(1.50, 0.05, 0.18, 0.00176, 0.42)};
     throw AnalysisError("unknown condition '" + c + "': expected eo-firm|ec-firm|eo-foam|ec-foam");
 }
 
@@ -45,9 +52,10 @@ std::uint64_t splitmix(std::uint64_t& x) {
 std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
 }  // namespace
 
-double BodySimulator::uniform() {
-    // xoshiro256** — portable and deterministic across standard libraries.
-    std::uint64_t* s = rngState_;
+double BodySimulator::uniform(int stream) {
+    // xoshiro256** — portable and deterministic across standard libraries; one stream each for the
+    // body, the plate and the IMU, so that the block size never changes the samples.
+    std::uint64_t* s = rngState_[stream];
     const std::uint64_t result = rotl(s[1] * 5, 7) * 9;
     const std::uint64_t t = s[1] << 17;
     s[2] ^= s[0];
@@ -59,9 +67,9 @@ double BodySimulator::uniform() {
     return (static_cast<double>(result >> 11) + 0.5) * 0x1.0p-53;
 }
 
-double BodySimulator::normal() {
+double BodySimulator::normal(int stream) {
     // Box–Muller (one value per call; simple and deterministic).
-    const double u1 = uniform(), u2 = uniform();
+    const double u1 = uniform(stream), u2 = uniform(stream);
     return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * pi * u2);
 }
 
@@ -69,20 +77,20 @@ BodySimulator::BodySimulator(const SimulationParams& p) : p_(p) {
     p_.validate();
     if (p_.imu_height_m <= 0) p_.imu_height_m = 0.53 * p_.height_m;
     pend_ = pendulumParams(p_.anthropometry, p_.height_m, p_.mass_kg);
-    const auto model = conditionModel(p_.condition);
+    const auto model = p_.model ? *p_.model : conditionModel(p_.condition);
     ap_.c = model.ap;
     ml_.c = model.ml;
     substeps_ = static_cast<std::size_t>(std::ceil(1000.0 / p_.fp_rate_hz));
     dtInt_ = 1.0 / (p_.fp_rate_hz * static_cast<double>(substeps_));
     total_ = static_cast<std::size_t>(std::llround(p_.duration_s * p_.fp_rate_hz));
     std::uint64_t seed = p_.seed;
-    for (auto& s : rngState_) s = splitmix(seed);
+    for (auto& st : rngState_)
+        for (auto& s : st) s = splitmix(seed);
     const double maxDelay = std::max(ap_.c.delay_s, ml_.c.delay_s);
     delaySteps_ = static_cast<std::size_t>(std::llround(maxDelay / dtInt_)) + 2;
     for (Plane* pl : {&ap_, &ml_}) {
         pl->histTheta.assign(delaySteps_, 0.0);
         pl->histOmega.assign(delaySteps_, 0.0);
-        pl->noise = pl->c.noise_rel * normal();  // start in the stationary noise distribution
     }
 }
 
@@ -115,9 +123,13 @@ double BodySimulator::step(Plane& pl, double j0) {
     const std::size_t lag = static_cast<std::size_t>(std::llround(c.delay_s / dtInt_));
     const std::size_t idx = (internal_ + delaySteps_ - (lag % delaySteps_)) % delaySteps_;
     const double thD = pl.histTheta[idx], omD = pl.histOmega[idx];
-    // Coloured torque noise: an Ornstein–Uhlenbeck process with stationary σ = noise_rel·mgd.
-    const double decay = std::exp(-2.0 * pi * c.noise_hz * dtInt_);
-    pl.noise = pl.noise * decay + c.noise_rel * std::sqrt(1.0 - decay * decay) * normal();
+    // Coloured torque noise: white noise through two first-order low-pass stages at noise_hz
+    // (a second-order roll-off), scaled to a stationary σ = noise_rel·mgd:
+    // var = σin²·(1 + a²)/(1 − a²)³ for two cascaded AR(1) stages with coefficient a.
+    const double a = std::exp(-2.0 * pi * c.noise_hz * dtInt_);
+    const double sigmaIn = c.noise_rel * std::sqrt(std::pow(1.0 - a * a, 3) / (1.0 + a * a));
+    pl.noise1 = pl.noise1 * a + sigmaIn * normal(0);
+    pl.noise = pl.noise * a + pl.noise1;
     const double torque = mgd * (c.kp_rel * thD + c.kd_rel * omD + c.passive_rel * pl.theta + c.bpas_rel * pl.omega +
                                  pl.noise);
     pl.acc = (mgd * pl.theta - torque) / j0;
@@ -185,9 +197,9 @@ std::size_t BodySimulator::generate(std::size_t count, Recording& out) {
                 }
                 const double tz = 0.0;
                 const double drift = p_.fz_drift_n * t / p_.duration_s;
-                const double fzm = fz + drift + p_.fz_noise_n * normal();
-                const double fxm = fx + p_.force_noise_n * normal();
-                const double fym = fy + p_.force_noise_n * normal();
+                const double fzm = fz + drift + p_.fz_noise_n * normal(1);
+                const double fxm = fx + p_.force_noise_n * normal(1);
+                const double fym = fy + p_.force_noise_n * normal(1);
                 // Moments about the transducer origin of the force applied at the COP on the surface:
                 // M_S = p × F + T_z·ẑ, M_O = M_S − F × r.
                 const double msx = copMl * fz, msy = -copAp * fz, msz = copAp * fy - copMl * fx + tz;
@@ -196,9 +208,9 @@ std::size_t BodySimulator::generate(std::size_t count, Recording& out) {
                 pl.fx.push_back(fxm);
                 pl.fy.push_back(fym);
                 pl.fz.push_back(fzm);
-                pl.mx.push_back(mox + p_.moment_noise_nm * normal());
-                pl.my.push_back(moy + p_.moment_noise_nm * normal());
-                pl.mz.push_back(moz + p_.moment_noise_nm * normal());
+                pl.mx.push_back(mox + p_.moment_noise_nm * normal(1));
+                pl.my.push_back(moy + p_.moment_noise_nm * normal(1));
+                pl.mz.push_back(moz + p_.moment_noise_nm * normal(1));
                 out.time.push_back(t);
                 out.truth_com_ap.push_back(comAp);
                 out.truth_com_ml.push_back(comMl);
@@ -207,10 +219,10 @@ std::size_t BodySimulator::generate(std::size_t count, Recording& out) {
                 if (out.load_cells) {
                     auto& lc = *out.load_cells;
                     const double W = fzm, A = 2.0 * copAp / lc.length_ap * W, M = 2.0 * copMl / lc.width_ml * W;
-                    lc.tl.push_back((W - M + A) / 4 + 0.2 * normal());
-                    lc.tr.push_back((W + M + A) / 4 + 0.2 * normal());
-                    lc.bl.push_back((W - M - A) / 4 + 0.2 * normal());
-                    lc.br.push_back((W + M - A) / 4 + 0.2 * normal());
+                    lc.tl.push_back((W - M + A) / 4 + 0.2 * normal(1));
+                    lc.tr.push_back((W + M + A) / 4 + 0.2 * normal(1));
+                    lc.bl.push_back((W - M - A) / 4 + 0.2 * normal(1));
+                    lc.br.push_back((W + M - A) / 4 + 0.2 * normal(1));
                 }
                 ++produced_;
                 ++made;
@@ -234,12 +246,12 @@ std::size_t BodySimulator::generate(std::size_t count, Recording& out) {
         auto& o = *out.imu;
         for (std::size_t i = 0; i < imuBlock.size(); ++i) {
             o.time.push_back(imuBlock.time[i]);
-            o.acc_ap.push_back(imuBlock.acc_ap[i] + p_.acc_bias + p_.acc_noise * normal());
-            o.acc_ml.push_back(imuBlock.acc_ml[i] - p_.acc_bias + p_.acc_noise * normal());
-            o.acc_v.push_back(imuBlock.acc_v[i] + p_.acc_bias + p_.acc_noise * normal());
-            o.gyro_ap.push_back(imuBlock.gyro_ap[i] + p_.gyro_bias + p_.gyro_noise * normal());
-            o.gyro_ml.push_back(imuBlock.gyro_ml[i] - p_.gyro_bias + p_.gyro_noise * normal());
-            o.gyro_v.push_back(imuBlock.gyro_v[i] + p_.gyro_noise * normal());
+            o.acc_ap.push_back(imuBlock.acc_ap[i] + p_.acc_bias + p_.acc_noise * normal(2));
+            o.acc_ml.push_back(imuBlock.acc_ml[i] - p_.acc_bias + p_.acc_noise * normal(2));
+            o.acc_v.push_back(imuBlock.acc_v[i] + p_.acc_bias + p_.acc_noise * normal(2));
+            o.gyro_ap.push_back(imuBlock.gyro_ap[i] + p_.gyro_bias + p_.gyro_noise * normal(2));
+            o.gyro_ml.push_back(imuBlock.gyro_ml[i] - p_.gyro_bias + p_.gyro_noise * normal(2));
+            o.gyro_v.push_back(imuBlock.gyro_v[i] + p_.gyro_noise * normal(2));
         }
     }
     return made;

@@ -7,6 +7,7 @@
 #include "swaylab/core/conventions.h"
 #include "swaylab/core/cop.h"
 #include "swaylab/core/diffusion.h"
+#include "swaylab/core/errors.h"
 #include "swaylab/core/imu.h"
 #include "swaylab/core/measures.h"
 #include "swaylab/core/quality.h"

@@ -38,8 +38,8 @@ Series zeroPhaseLowpass(const Series& x, double fs, double fc, int orderPerPass 
 double correctedCutoff(double fc, double fs, int orderPerPass);
 
 /// The zero-phase filter a²/(a² + ω²) (a [rad/s]): unity DC gain, impulse response (a/2)·e^(−a|t|).
-/// Exact O(N) form: one causal and one anti-causal first-order recursion of the sampled two-sided
-/// exponential, normalised to unity DC gain; the signal is taken as constant outside its ends.
+/// O(N) form: a causal and an anti-causal first-order recursion (the two halves of the partial
+/// fractions, bilinear transform); the signal is taken as constant outside its ends.
 Series twoSidedExponential(const Series& x, double fs, double a);
 /// The same filter applied in the frequency domain: mean removal, odd (reflective) padding of
 /// `padSeconds` at each end, FFT, multiplication by a²/(a²+ω²), inverse FFT.

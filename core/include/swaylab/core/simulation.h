@@ -3,15 +3,17 @@
 //
 // The body is two independent linear inverted pendulums (ap and ml) about the ankle,
 //   J·θ̈ = m·g·d·θ − T,   T = Kp·θ(t−τ) + Kd·θ̇(t−τ) + Kpas·θ + Bpas·θ̇ + Tn,
-// under delayed PD ankle control with passive stiffness and coloured (first-order low-pass)
+// under delayed PD ankle control with passive stiffness and coloured (second-order low-pass)
 // torque noise Tn (Peterka 2002, J Neurophysiol 88:1097; Maurer & Peterka 2005, J Neurophysiol
 // 93:189). From the one motion it derives, consistently: COM = d·θ, COP = COM − ẍ_COM/k,
 // horizontal ground reaction m·ẍ_COM, a six-axis plate (with origin offset, noise and offset drift),
 // a four-load-cell board, and a lower-trunk IMU per lecture §2 (bias, noise, mounting tilt).
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "swaylab/core/anthropometry.h"
+#include "swaylab/core/errors.h"
 #include "swaylab/core/types.h"
 
 namespace swaylab {
@@ -60,6 +62,7 @@ struct SimulationParams {
     double acc_bias = 0.02;       // [m/s²] on each axis
     double gyro_noise = 0.0015;   // σ [rad/s]
     double gyro_bias = 0.005;     // [rad/s]
+    std::optional<ConditionModel> model;  // overrides the condition's parameters when set
     double step_off_at_s = -1.0;  // ≥ 0: the subject steps off the plate at this time (fz → 0)
 
     /// Throws AnalysisError naming the parameter when out of range.
@@ -87,7 +90,7 @@ public:
 private:
     struct Plane {
         PlaneControl c;
-        double theta = 0, omega = 0, acc = 0, noise = 0;
+        double theta = 0, omega = 0, acc = 0, noise = 0, noise1 = 0;
         std::vector<double> histTheta, histOmega;  // ring for the feedback delay
     };
     double step(Plane& pl, double j0);
@@ -97,9 +100,9 @@ private:
     std::size_t substeps_ = 1, total_ = 0, produced_ = 0, internal_ = 0, imuProduced_ = 0, delaySteps_ = 1;
     double dtInt_ = 0;
     double prevT_ = 0, prevThAp_ = 0, prevThMl_ = 0, prevOmAp_ = 0, prevOmMl_ = 0, prevAcAp_ = 0, prevAcMl_ = 0;
-    std::uint64_t rngState_[4];
-    double normal();
-    double uniform();
+    std::uint64_t rngState_[3][4];
+    double normal(int stream);
+    double uniform(int stream);
 };
 
 }  // namespace swaylab

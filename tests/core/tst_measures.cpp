@@ -1,0 +1,143 @@
+#include <QtTest>
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "swaylab/core/diffusion.h"
+#include "swaylab/core/geometry.h"
+#include "swaylab/core/measures.h"
+
+using namespace swaylab;
+using std::numbers::pi;
+
+namespace {
+double val(const MeasureSet& m, const char* id) {
+    const Measure* x = m.find(id);
+    if (!x || !x->value) qFatal("measure %s missing or null", id);
+    return *x->value;
+}
+}  // namespace
+
+class TestMeasures : public QObject {
+    Q_OBJECT
+private slots:
+    void circleOfKnownRadiusAndFrequency() {
+        // COP on a circle of radius R at f0: resultant distance R, velocity 2πR·f0, range 2R,
+        // mean frequency MVELO/(2π·MDIST) = f0.
+        const double fs = 100, R = 0.01, f0 = 0.5;
+        const std::size_t n = 6000;  // 60 s = 30 whole turns
+        Series ap(n), ml(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            const double t = static_cast<double>(i) / fs;
+            ap[i] = R * std::cos(2 * pi * f0 * t);
+            ml[i] = R * std::sin(2 * pi * f0 * t);
+        }
+        MeasureSet m;
+        Conventions c;
+        timeDomainMeasures(ap, ml, fs, c, "cop", m);
+        QVERIFY(std::abs(val(m, "cop.mean_distance") - R) < 1e-6 * R);
+        const double chord = 2 * R * std::sin(pi * f0 / fs);  // exact polygon path per step
+        QVERIFY(std::abs(val(m, "cop.path_length") - chord * (n - 1)) < 1e-9);
+        QVERIFY(std::abs(val(m, "cop.mean_velocity") - chord * (n - 1) / (n / fs)) < 1e-9);
+        QVERIFY(std::abs(val(m, "cop.range") - 2 * R) < 1e-6);
+        QVERIFY(std::abs(val(m, "cop.mean_frequency") - f0) < 1e-3);
+        // RMS per axis: R/√2 (ddof 1 changes it by a factor √(n/(n−1))).
+        QVERIFY(std::abs(val(m, "cop.rms.ap") - R / std::sqrt(2.0) * std::sqrt(n / (n - 1.0))) < 1e-8);
+        // Sway area per second: the circle's area swept f0 times per second.
+        QVERIFY(std::abs(val(m, "cop.sway_area_rate") - pi * R * R * f0) / (pi * R * R * f0) < 1e-3);
+    }
+    void spectralMeasuresOfAPureSine() {
+        const double fs = 100, f0 = 1.0;
+        Series ap(6000), ml(6000);
+        for (std::size_t i = 0; i < ap.size(); ++i) {
+            const double t = static_cast<double>(i) / fs;
+            ap[i] = 0.005 * std::sin(2 * pi * f0 * t);
+            ml[i] = 0.002 * std::sin(2 * pi * 2 * f0 * t);
+        }
+        MeasureSet m;
+        spectralMeasures(ap, ml, fs, Conventions{}, "cop", m);
+        QVERIFY(std::abs(val(m, "cop.mean_power_frequency.ap") - f0) < 0.01);
+        QVERIFY(std::abs(val(m, "cop.mean_power_frequency.ml") - 2 * f0) < 0.02);
+        QVERIFY(std::abs(val(m, "cop.centroid_frequency.ap") - f0) < 0.01);
+        QVERIFY(std::abs(val(m, "cop.f50.ap") - f0) < 0.05);
+        QVERIFY(val(m, "cop.frequency_dispersion.ap") < 0.1);
+        QVERIFY(std::abs(val(m, "cop.total_power.ap") - 0.005 * 0.005 / 2) / (0.005 * 0.005 / 2) < 0.01);
+    }
+    void convexHullDiameterMatchesBruteForce() {
+        std::mt19937 g(7);
+        std::normal_distribution<double> d(0, 0.01);
+        Series ap(700), ml(700);
+        for (std::size_t i = 0; i < ap.size(); ++i) {
+            ap[i] = d(g);
+            ml[i] = 0.5 * d(g);
+        }
+        double brute = 0;
+        for (std::size_t i = 0; i < ap.size(); ++i)
+            for (std::size_t j = i + 1; j < ap.size(); ++j) brute = std::max(brute, std::hypot(ap[i] - ap[j], ml[i] - ml[j]));
+        QVERIFY(std::abs(geometry::diameter(ap, ml) - brute) < 1e-15);
+    }
+    void ellipseConventionsDifferAsPublished() {
+        std::mt19937 g(3);
+        std::normal_distribution<double> d(0, 0.004);
+        Series ap(3000), ml(3000);
+        for (std::size_t i = 0; i < ap.size(); ++i) {
+            ap[i] = d(g);
+            ml[i] = 0.6 * d(g);
+        }
+        Conventions c;
+        MeasureSet pred, chi, conf;
+        timeDomainMeasures(ap, ml, 100, c, "cop", pred);
+        c.ellipse = EllipseKind::Chi2;
+        timeDomainMeasures(ap, ml, 100, c, "cop", chi);
+        c.ellipse = EllipseKind::Confidence;
+        timeDomainMeasures(ap, ml, 100, c, "cop", conf);
+        // Large n: the prediction factor 2·F(2,n−2)·(n²−1)/(n(n−2)) tends to χ²(2) = 5.991.
+        const double r = val(pred, "cop.ellipse_area_95") / val(chi, "cop.ellipse_area_95");
+        QVERIFY(std::abs(r - 1.0) < 0.003);
+        // Prieto's confidence ellipse 2π·F·√det equals the χ² form up to F(2,n−2)·2/5.991.
+        const double rc = val(conf, "cop.ellipse_area_95") / val(chi, "cop.ellipse_area_95");
+        QVERIFY(std::abs(rc - 2.0 * fQuantile2(0.95, 2998) / 5.991464547107979) < 1e-9);
+        // And the analytic area for the generating covariance: π·5.991·σ_ap·σ_ml.
+        QVERIFY(std::abs(val(chi, "cop.ellipse_area_95") / (pi * 5.991464547107979 * 0.004 * 0.0024) - 1) < 0.08);
+    }
+    void fQuantileMatchesTables() {
+        // F(0.95; 2, 10) = 4.1028, F(0.95; 2, 30) = 3.3158 (standard tables).
+        QVERIFY(std::abs(fQuantile2(0.95, 10) - 4.1028) < 1e-4);
+        QVERIFY(std::abs(fQuantile2(0.95, 30) - 3.3158) < 1e-4);
+    }
+    void diffusionOfBrownianMotion() {
+        // 1-D random walk with step variance s² per sample: MSD = s²·fs·Δt → D = s²·fs/2.
+        std::mt19937 g(11);
+        std::normal_distribution<double> d(0, 1e-4);
+        const double fs = 100;
+        Series x(60000), y(60000);
+        for (std::size_t i = 1; i < x.size(); ++i) {
+            x[i] = x[i - 1] + d(g);
+            y[i] = y[i - 1] + d(g);
+        }
+        const Series msd = meanSquareDisplacement(x, 50);
+        // Direct O(N·L) check of the FFT method at a few lags.
+        for (std::size_t tau : {1u, 7u, 50u}) {
+            const Series xm = dsp::demeaned(x);
+            double s = 0;
+            for (std::size_t i = 0; i + tau < x.size(); ++i) s += (xm[i + tau] - xm[i]) * (xm[i + tau] - xm[i]);
+            QVERIFY(std::abs(msd[tau] - s / static_cast<double>(x.size() - tau)) < 1e-12 * (1 + s));
+        }
+        MeasureSet m;
+        DiffusionOptions o;
+        diffusionMeasures(x, y, fs, o, "cop", m);
+        const double D = 1e-8 * fs / 2;
+        QVERIFY(std::abs(val(m, "cop.sda_short_diffusion.ap") / D - 1) < 0.1);
+        QVERIFY(std::abs(val(m, "cop.sda_short_scaling.ap") - 0.5) < 0.05);
+    }
+    void rombergQuotient() {
+        MeasureSet eo, ec;
+        eo.set("cop.ellipse_area_95", 2.0e-4, "m^2");
+        ec.set("cop.ellipse_area_95", 3.0e-4, "m^2");
+        QCOMPARE(*swaylab::rombergQuotient(eo, ec, "cop.ellipse_area_95"), 1.5);
+        QVERIFY(!swaylab::rombergQuotient(eo, ec, "cop.mean_velocity"));
+    }
+};
+
+QTEST_APPLESS_MAIN(TestMeasures)
+#include "tst_measures.moc"

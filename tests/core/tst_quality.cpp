@@ -1,0 +1,116 @@
+// Bad input never crashes or hangs; it gives a clear null with a reason and a quality flag.
+#include <QtTest>
+#include <cmath>
+
+#include "swaylab/core/analysis.h"
+#include "swaylab/core/simulation.h"
+
+using namespace swaylab;
+
+namespace {
+Recording copOnly(std::size_t n, double fs, double value) {
+    Recording r;
+    r.fs = fs;
+    r.cop_ap.assign(n, value);
+    r.cop_ml.assign(n, value);
+    return r;
+}
+std::size_t nulls(const TrialResult& r) {
+    std::size_t k = 0;
+    for (const auto& [id, m] : r.measures.items())
+        if (!m.value) {
+            if (m.reason.empty()) qFatal("null without a reason: %s", id.c_str());
+            ++k;
+        }
+    return k;
+}
+}  // namespace
+
+class TestQuality : public QObject {
+    Q_OBJECT
+private slots:
+    void emptyRecording() {
+        const TrialResult r = analyze(Recording{}, AnalysisOptions{});
+        QVERIFY(r.quality.has("too_short"));
+        QVERIFY(nulls(r) > 90);
+        QVERIFY(!r.measures.value("cop.mean_velocity"));
+    }
+    void constantSignal() {
+        const TrialResult r = analyze(copOnly(3000, 100, 0.01), AnalysisOptions{});
+        QCOMPARE(*r.measures.value("cop.path_length"), 0.0);
+        const Measure* mf = r.measures.find("cop.mean_frequency");
+        QVERIFY(mf && !mf->value && !mf->reason.empty());
+        QVERIFY(!r.measures.value("cop.mean_power_frequency.ap"));
+    }
+    void veryShort() {
+        const TrialResult r = analyze(copOnly(50, 100, 0.003), AnalysisOptions{});
+        const Measure* m = r.measures.find("cop.ellipse_area_95");
+        QVERIFY(m && !m->value);
+        QVERIFY(QString::fromStdString(m->reason).contains("too short"));
+    }
+    void nanLadenAndDropouts() {
+        SimulationParams p;
+        p.duration_s = 30;
+        p.imu = false;
+        Recording rec = simulate(p);
+        for (std::size_t i = 1000; i < 1003; ++i) rec.plates[0].fz[i] = std::nan("");
+        for (auto* s : {&rec.plates[0].fx, &rec.plates[0].fy, &rec.plates[0].fz, &rec.plates[0].mx, &rec.plates[0].my,
+                        &rec.plates[0].mz})
+            (*s)[2000] = 0.0;
+        const TrialResult r = analyze(rec, AnalysisOptions{});
+        QVERIFY(r.quality.has("non_finite"));
+        QVERIFY(r.quality.has("dropout"));
+        QVERIFY(r.quality.has("gap_interpolated"));
+        QVERIFY(r.measures.value("cop.ellipse_area_95"));  // short gaps are bridged, the trial is usable
+        QVERIFY(std::isfinite(*r.measures.value("cop.mean_velocity")));
+    }
+    void allNan() {
+        Recording r = copOnly(1000, 100, std::nan(""));
+        const TrialResult res = analyze(r, AnalysisOptions{});
+        QVERIFY(res.quality.has("too_short"));
+        QVERIFY(!res.measures.value("cop.rms"));
+    }
+    void stepOffIsFlaggedAndExcluded() {
+        SimulationParams p;
+        p.duration_s = 40;
+        p.step_off_at_s = 30;
+        p.imu = false;
+        const TrialResult r = analyze(simulate(p), AnalysisOptions{});
+        QVERIFY(r.quality.has("low_fz"));
+        QVERIFY(r.quality.has("segment_analysed"));
+        QVERIFY(r.cop.ap.size() <= 3000);
+        QVERIFY(r.measures.value("cop.ellipse_area_95"));
+    }
+    void duplicateTimestampsAndSaturation() {
+        Recording r = copOnly(3000, 100, 0.0);
+        r.time.resize(3000);
+        for (std::size_t i = 0; i < r.time.size(); ++i) {
+            r.time[i] = static_cast<double>(i) / 100;
+            r.cop_ap[i] = 0.001 * std::sin(static_cast<double>(i) * 0.01);
+        }
+        r.time[500] = r.time[499];
+        for (std::size_t i = 1000; i < 1020; ++i) r.cop_ap[i] = 0.002;  // pinned at the maximum
+        const TrialResult res = analyze(r, AnalysisOptions{});
+        QVERIFY(res.quality.has("time_duplicate"));
+        QVERIFY(res.quality.has("saturation"));
+    }
+    void hugeInputIsHandled() {
+        // 2 hours at 100 Hz: analysed without trouble (no O(n²) step).
+        const std::size_t n = 720000;
+        Recording r;
+        r.fs = 100;
+        r.cop_ap.resize(n);
+        r.cop_ml.resize(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            r.cop_ap[i] = 0.003 * std::sin(i * 0.013) + 0.001 * std::sin(i * 0.21);
+            r.cop_ml[i] = 0.002 * std::cos(i * 0.017);
+        }
+        AnalysisOptions o;
+        o.all_com_methods = false;
+        const TrialResult res = analyze(r, o);
+        QVERIFY(res.measures.value("cop.range"));
+    }
+};
+
+QTEST_APPLESS_MAIN(TestQuality)
+#include "tst_quality.moc"
