@@ -1,0 +1,3 @@
+swaylab_test(tst_devices_ring_buffer tst_ring_buffer.cpp swaylab_devices)
+swaylab_test(tst_devices_text_reader tst_text_reader.cpp swaylab_devices)
+swaylab_test(tst_devices_simulator_device tst_simulator_device.cpp swaylab_devices)

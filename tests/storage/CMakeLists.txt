@@ -1,0 +1,2 @@
+swaylab_test(tst_storage_trial_file tst_trial_file.cpp swaylab_storage)
+swaylab_test(tst_storage_study tst_study.cpp swaylab_storage)

@@ -1,0 +1,1 @@
+swaylab_test(tst_ui_main_window tst_main_window.cpp swaylab_ui)

@@ -1,0 +1,131 @@
+// swaylab-cli as a whole process: exit codes, messages, the JSON contract, atomic outputs.
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest>
+
+namespace {
+struct Run {
+    int code;
+    QByteArray out, err;
+};
+Run cli(const QStringList& args) {
+    QProcess p;
+    p.start(SWAYLAB_CLI, args);
+    p.waitForFinished(120000);
+    return {p.exitCode(), p.readAllStandardOutput(), p.readAllStandardError()};
+}
+}  // namespace
+
+class TestCli : public QObject {
+    Q_OBJECT
+private slots:
+    void versionHelpAndUsageErrors() {
+        auto r = cli({"--version"});
+        QCOMPARE(r.code, 0);
+        QVERIFY(r.out.startsWith("swaylab-cli 0."));
+        r = cli({"--help"});
+        QCOMPARE(r.code, 0);
+        QVERIFY(r.out.contains("analyze"));
+        r = cli({"frobnicate"});
+        QCOMPARE(r.code, 2);
+        QCOMPARE(r.err.count('\n'), 1);
+        r = cli({"analyze", "--ellipse", "oval", "x.txt"});
+        QCOMPARE(r.code, 2);
+        QVERIFY(r.err.contains("prediction|confidence|chi2"));
+        r = cli({"simulate", "--bogus"});
+        QCOMPARE(r.code, 2);
+        for (const char* c : {"simulate", "analyze", "convert", "import", "patients", "trials", "demo"})
+            QCOMPARE(cli({c, "--help"}).code, 0);
+    }
+    void simulateAnalyzeJsonContract() {
+        QTemporaryDir dir;
+        const QString t = dir.filePath("t.h5");
+        auto r = cli({"simulate", "--out", t, "--duration", "30", "--seed", "3", "--condition", "ec-firm"});
+        QCOMPARE(r.code, 0);
+        r = cli({"analyze", t, "--json"});
+        QCOMPARE(r.code, 0);
+        const QJsonObject doc = QJsonDocument::fromJson(r.out).object();
+        const QJsonObject trial = doc["trials"].toArray().at(0).toObject();
+        for (const char* k : {"input", "sha256", "software_version", "conventions", "subject", "quality", "measures"})
+            QVERIFY2(trial.contains(k), k);
+        QCOMPARE(trial["sha256"].toString().size(), 64);
+        QCOMPARE(trial["conventions"].toObject()["ellipse"].toString(), QString("prediction"));
+        const QJsonObject m = trial["measures"].toObject();
+        for (const char* id : {"cop.mean_distance.ap", "cop.rms", "cop.range", "cop.path_length.ml", "cop.mean_velocity",
+                               "cop.mean_frequency.ml", "cop.ellipse_area_95", "cop.circle_area_95", "cop.sway_area_rate",
+                               "cop.fractal_dimension", "cop.total_power.ap", "cop.f50.ml", "cop.f95.ap",
+                               "cop.centroid_frequency.ml", "cop.frequency_dispersion.ap", "cop.mean_power_frequency",
+                               "cop.sda_short_diffusion.ap", "cop.sda_long_scaling.ml", "cop.sda_critical_time.ap",
+                               "com.equilibrium_score", "com.rms.ap", "com_zero_point.rms.ap", "imu.acc_rms.ap",
+                               "imu.sway_angle_rms.ml"}) {
+            QVERIFY2(m.contains(id), id);
+            QVERIFY2(m[id].toObject()["value"].isDouble(), id);
+            QVERIFY(!m[id].toObject()["unit"].toString().isEmpty());
+        }
+        QCOMPARE(m["cop.ellipse_area_95"].toObject()["unit"].toString(), QString("m^2"));
+        // --preset changes the recorded conventions.
+        r = cli({"analyze", t, "--json", "--preset", "prieto1996"});
+        const QJsonObject t2 = QJsonDocument::fromJson(r.out).object()["trials"].toArray().at(0).toObject();
+        QCOMPARE(t2["conventions"].toObject()["ellipse"].toString(), QString("confidence"));
+    }
+    void convertCsvHasTheContractColumns() {
+        QTemporaryDir dir;
+        const QString t = dir.filePath("t.h5"), csv = dir.filePath("t.csv");
+        QCOMPARE(cli({"simulate", "--out", t, "--duration", "12"}).code, 0);
+        const auto r = cli({"convert", t, csv});
+        QCOMPARE(r.code, 0);
+        QFile f(csv);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QByteArray header = f.readLine();
+        for (const char* c : {"time[s]", "fx[N]", "mz[N.m]", "cop_ap[m]", "cop_ml[m]", "com_ap_ip_filter[m]",
+                              "com_ml_zero_point[m]", "imu_angle_ap[rad]", "imu_com_ml[m]"})
+            QVERIFY2(header.contains(c), c);
+        int rows = 0;
+        while (!f.atEnd()) {
+            f.readLine();
+            ++rows;
+        }
+        QCOMPARE(rows, 1200);
+    }
+    void badInputNamesTheFileAndLine() {
+        QTemporaryDir dir;
+        const QString bad = dir.filePath("bad.csv");
+        QFile f(bad);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("time,cop_ap,cop_ml\n0,0.001,0.002\n0.01,abc,0.002\n");
+        f.close();
+        const auto r = cli({"analyze", bad});
+        QCOMPARE(r.code, 1);
+        QVERIFY2(r.err.contains("bad.csv:line 3, column 'cop_ap'"), r.err.constData());
+        QVERIFY(r.err.contains("expected a number"));
+        // convert to a file: nothing written on failure.
+        QCOMPARE(cli({"convert", bad, dir.filePath("out.csv")}).code, 1);
+        QVERIFY(!QFile::exists(dir.filePath("out.csv")));
+    }
+    void demoStoresAnAnalysedStudy() {
+        QTemporaryDir dir;
+        const QString s = dir.filePath("study");
+        const auto r = cli({"demo", "--out", s});
+        QCOMPARE(r.code, 0);
+        QVERIFY(r.out.contains("Romberg quotient"));
+        QVERIFY(QFile::exists(s + "/study.sqlite"));
+        QVERIFY(QFile::exists(s + "/exports/demo-results.json"));
+        const auto t = cli({"trials", "--study", s, "--json"});
+        QCOMPARE(t.code, 0);
+        QCOMPARE(QJsonDocument::fromJson(t.out).array().size(), 2);
+    }
+    void bdsImportAndAnalyze() {
+        const QString f = QString(SWAYLAB_SHARED_DATA) + "/bds/BDS00001.txt";
+        if (!QFile::exists(f)) QSKIP("../shared/data/bds is absent");
+        const auto r = cli({"analyze", f, "--json", "--height-cm", "157.5", "--mass-kg", "54.2"});
+        QCOMPARE(r.code, 0);
+        const auto m = QJsonDocument::fromJson(r.out).object()["trials"].toArray().at(0).toObject()["measures"].toObject();
+        QVERIFY(std::abs(m["cop.ellipse_area_95"].toObject()["value"].toDouble() * 1e4 - 0.9446915167229832) < 1e-9);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestCli)
+#include "tst_cli.moc"
