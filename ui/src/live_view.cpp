@@ -93,6 +93,8 @@ void LiveView::refresh() {
     const double half = std::max({20.0, rx.size() * 0.6, ry.size() * 0.6});
     stabilogram_->xAxis->setRange(rx.center() - half, rx.center() + half);
     stabilogram_->yAxis->setRange(ry.center() - half, ry.center() + half);
+    // 1 mm is the same length on both axes, so the sway's shape is not distorted.
+    stabilogram_->yAxis->setScaleRatio(stabilogram_->xAxis, 1.0);
     status_->setText(tr("t = %1 s   load %2 N   dropped %3 samples")
                          .arg(tEnd, 0, 'f', 1)
                          .arg(session_->lastLoadN(), 0, 'f', 0)
