@@ -28,7 +28,8 @@ std::optional<double> Parsed::number(const std::string& n) const {
     return d;
 }
 
-Parsed parse(const std::string& command, const std::vector<std::string>& args, const std::vector<OptionSpec>& spec) {
+Parsed parse(const std::string& command, const std::vector<std::string>& args,
+             const std::vector<OptionSpec>& spec) {
     Parsed p;
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string& a = args[i];
@@ -43,7 +44,9 @@ Parsed parse(const std::string& command, const std::vector<std::string>& args, c
             const OptionSpec* s = nullptr;
             for (const auto& o : spec)
                 if (o.name == name) s = &o;
-            if (!s) throw UsageError(command + ": unknown option --" + name + " (see swaylab-cli " + command + " --help)");
+            if (!s)
+                throw UsageError(command + ": unknown option --" + name + " (see swaylab-cli " + command +
+                                 " --help)");
             if (s->takesValue && !inlineValue) {
                 if (i + 1 >= args.size()) throw UsageError(command + ": --" + name + " needs a value");
                 value = args[++i];

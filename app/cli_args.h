@@ -27,6 +27,7 @@ struct Parsed {
     std::optional<double> number(const std::string& n) const;  // throws UsageError when not a number
 };
 
-Parsed parse(const std::string& command, const std::vector<std::string>& args, const std::vector<OptionSpec>& spec);
+Parsed parse(const std::string& command, const std::vector<std::string>& args,
+             const std::vector<OptionSpec>& spec);
 
 }  // namespace swaylab::cli

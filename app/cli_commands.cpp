@@ -31,7 +31,9 @@ bool wantsHelp(const std::vector<std::string>& a) {
 std::vector<OptionSpec> readerOptions() {
     return {{"format", true}, {"column", true, true}, {"unit", true, true}, {"rate", true}};
 }
-std::vector<OptionSpec> subjectOptions() { return {{"height-cm", true}, {"mass-kg", true}, {"imu-height-cm", true}}; }
+std::vector<OptionSpec> subjectOptions() {
+    return {{"height-cm", true}, {"mass-kg", true}, {"imu-height-cm", true}};
+}
 std::vector<OptionSpec> conventionOptions() {
     std::vector<OptionSpec> v;
     for (const auto& n : Conventions::optionNames()) v.push_back({n, true});
@@ -57,7 +59,8 @@ const char* kConventionHelp =
 const char* kReaderHelp =
     "Input options:\n"
     "  --format auto|text|h5             default auto-detected\n"
-    "  --column ROLE=HEADER              map a column to a role (time, fx..mz, cop_ap, cop_ml, acc_*, gyro_*)\n"
+    "  --column ROLE=HEADER              map a column to a role (time, fx..mz, cop_ap, cop_ml, acc_*, "
+    "gyro_*)\n"
     "  --unit ROLE=UNIT                  unit of a role's column when the header has none\n"
     "  --rate HZ                         sample rate when the file has no time column\n";
 
@@ -110,7 +113,8 @@ std::string fmtValue(const Measure& m) {
 
 void printTable(const std::string& input, const TrialResult& r) {
     std::printf("%s\n", input.c_str());
-    for (const auto& f : r.quality.flags) std::printf("  [%s] %s: %s\n", toString(f.severity), f.id.c_str(), f.message.c_str());
+    for (const auto& f : r.quality.flags)
+        std::printf("  [%s] %s: %s\n", toString(f.severity), f.id.c_str(), f.message.c_str());
     for (const auto& [id, m] : r.measures.items()) {
         if (id.rfind("com_", 0) == 0) continue;  // the other COM methods: see --json
         std::printf("  %-40s %s\n", id.c_str(), fmtValue(m).c_str());
@@ -168,7 +172,8 @@ std::string toCsv(const Recording& rec, const TrialResult& r) {
         cols.push_back({pre + "mz[N.m]", &s.mz});
     }
     for (const auto& e : rec.extra)
-        if (e.values.size() == n) cols.push_back({e.name + (e.unit.empty() ? "" : "[" + e.unit + "]"), &e.values});
+        if (e.values.size() == n)
+            cols.push_back({e.name + (e.unit.empty() ? "" : "[" + e.unit + "]"), &e.values});
     // Derived series on the raw time base (empty cells outside the analysed stretch).
     const auto offset = static_cast<std::size_t>(std::llround(r.start_time * rec.fs));
     auto place = [&](const Series& s) -> const Series* {
@@ -217,17 +222,28 @@ std::string toCsv(const Recording& rec, const TrialResult& r) {
 
 int cmdSimulate(const std::vector<std::string>& args) {
     if (wantsHelp(args)) {
-        std::puts("Usage: swaylab-cli simulate --out T.h5 [--duration S] [--fp-rate HZ] [--imu-rate HZ]\n"
-                  "                            [--height-cm H] [--mass-kg M] [--seed N]\n"
-                  "                            [--condition eo-firm|ec-firm|eo-foam|ec-foam] [--no-imu] [--load-cells]\n"
-                  "Writes a simulated quiet-stance trial (plate, optional board and trunk IMU, ground truth).\n"
-                  "Defaults: 60 s, plate 100 Hz, IMU 100 Hz, 170 cm, 70 kg, seed 1, eo-firm.");
+        std::puts(
+            "Usage: swaylab-cli simulate --out T.h5 [--duration S] [--fp-rate HZ] [--imu-rate HZ]\n"
+            "                            [--height-cm H] [--mass-kg M] [--seed N]\n"
+            "                            [--condition eo-firm|ec-firm|eo-foam|ec-foam] [--no-imu] "
+            "[--load-cells]\n"
+            "Writes a simulated quiet-stance trial (plate, optional board and trunk IMU, ground truth).\n"
+            "Defaults: 60 s, plate 100 Hz, IMU 100 Hz, 170 cm, 70 kg, seed 1, eo-firm.");
         return 0;
     }
     const auto p = parse("simulate", args,
-                         {{"out", true}, {"duration", true}, {"fp-rate", true}, {"imu-rate", true}, {"height-cm", true},
-                          {"mass-kg", true}, {"seed", true}, {"condition", true}, {"no-imu", false}, {"load-cells", false}});
-    if (!p.positional.empty()) throw UsageError("simulate: unexpected argument '" + p.positional.front() + "'");
+                         {{"out", true},
+                          {"duration", true},
+                          {"fp-rate", true},
+                          {"imu-rate", true},
+                          {"height-cm", true},
+                          {"mass-kg", true},
+                          {"seed", true},
+                          {"condition", true},
+                          {"no-imu", false},
+                          {"load-cells", false}});
+    if (!p.positional.empty())
+        throw UsageError("simulate: unexpected argument '" + p.positional.front() + "'");
     const auto out = p.get("out");
     if (!out) throw UsageError("simulate: --out T.h5 is required");
     const SimulationParams s = simulationFrom(p);
@@ -244,14 +260,16 @@ int cmdSimulate(const std::vector<std::string>& args) {
 
 int cmdAnalyze(const std::vector<std::string>& args) {
     if (wantsHelp(args)) {
-        std::printf("Usage: swaylab-cli analyze IN... [--height-cm H] [--mass-kg M] [--imu-height-cm H] [--json]\n"
-                    "                           [input options] [conventions]\n"
-                    "Prints the measures of each recording (--json: the documented JSON document).\n\n%s\n%s",
-                    kReaderHelp, kConventionHelp);
+        std::printf(
+            "Usage: swaylab-cli analyze IN... [--height-cm H] [--mass-kg M] [--imu-height-cm H] [--json]\n"
+            "                           [input options] [conventions]\n"
+            "Prints the measures of each recording (--json: the documented JSON document).\n\n%s\n%s",
+            kReaderHelp, kConventionHelp);
         return 0;
     }
-    const auto p = parse("analyze", args, join(readerOptions(), subjectOptions(), conventionOptions(),
-                                               std::vector<OptionSpec>{{"json", false}}));
+    const auto p = parse("analyze", args,
+                         join(readerOptions(), subjectOptions(), conventionOptions(),
+                              std::vector<OptionSpec>{{"json", false}}));
     if (p.positional.empty()) throw UsageError("analyze: give at least one input file");
     const ReadOptions ro = readOptionsFrom(p);
     const AnalysisOptions ao = analysisOptionsFrom(p);
@@ -261,7 +279,8 @@ int cmdAnalyze(const std::vector<std::string>& args) {
         const Recording rec = readRecording(in, ro);
         TrialResult r = analyze(rec, ao);
         if (p.has("json"))
-            trials.append(trialResultJson(QString::fromStdString(in), fileSha256(QString::fromStdString(in)), r));
+            trials.append(
+                trialResultJson(QString::fromStdString(in), fileSha256(QString::fromStdString(in)), r));
         else
             results.emplace_back(in, std::move(r));
     }
@@ -278,22 +297,27 @@ int cmdAnalyze(const std::vector<std::string>& args) {
 
 int cmdConvert(const std::vector<std::string>& args) {
     if (wantsHelp(args)) {
-        std::printf("Usage: swaylab-cli convert IN OUT [--imu IMU_IN] [--height-cm H] [--mass-kg M] [--imu-height-cm H]\n"
-                    "                           [input options] [conventions]\n"
-                    "OUT ending in .h5: a trial file with results; .csv: raw channels, COP, each COM estimate and the\n"
-                    "IMU angle and COM, one header row of name[unit] in SI. Written atomically.\n\n%s\n%s",
-                    kReaderHelp, kConventionHelp);
+        std::printf(
+            "Usage: swaylab-cli convert IN OUT [--imu IMU_IN] [--height-cm H] [--mass-kg M] [--imu-height-cm "
+            "H]\n"
+            "                           [input options] [conventions]\n"
+            "OUT ending in .h5: a trial file with results; .csv: raw channels, COP, each COM estimate and "
+            "the\n"
+            "IMU angle and COM, one header row of name[unit] in SI. Written atomically.\n\n%s\n%s",
+            kReaderHelp, kConventionHelp);
         return 0;
     }
-    const auto p = parse("convert", args, join(readerOptions(), subjectOptions(), conventionOptions(),
-                                               std::vector<OptionSpec>{{"imu", true}}));
+    const auto p = parse(
+        "convert", args,
+        join(readerOptions(), subjectOptions(), conventionOptions(), std::vector<OptionSpec>{{"imu", true}}));
     if (p.positional.size() != 2) throw UsageError("convert: expected IN OUT");
     const std::string in = p.positional[0], out = p.positional[1];
     const ReadOptions ro = readOptionsFrom(p);
     Recording rec = readRecording(in, ro);
     if (auto imuPath = p.get("imu")) {
         Recording imu = readRecording(*imuPath, ReadOptions{});
-        if (!imu.imu) throw std::runtime_error(*imuPath + ": no IMU channels (expected acc_ap, acc_ml, acc_v)");
+        if (!imu.imu)
+            throw std::runtime_error(*imuPath + ": no IMU channels (expected acc_ap, acc_ml, acc_v)");
         rec.imu = imu.imu;
     }
     const TrialResult r = analyze(rec, analysisOptionsFrom(p));
@@ -315,14 +339,21 @@ int cmdConvert(const std::vector<std::string>& args) {
 
 int cmdPatients(const std::vector<std::string>& args) {
     if (wantsHelp(args)) {
-        std::puts("Usage: swaylab-cli patients --study DIR add --name NAME --height-cm H --mass-kg M\n"
-                  "                            [--birth-date YYYY-MM-DD] [--sex F|M|X] [--mrn ID]\n"
-                  "       swaylab-cli patients --study DIR list [--json]");
+        std::puts(
+            "Usage: swaylab-cli patients --study DIR add --name NAME --height-cm H --mass-kg M\n"
+            "                            [--birth-date YYYY-MM-DD] [--sex F|M|X] [--mrn ID]\n"
+            "       swaylab-cli patients --study DIR list [--json]");
         return 0;
     }
     const auto p = parse("patients", args,
-                         {{"study", true}, {"name", true}, {"height-cm", true}, {"mass-kg", true}, {"birth-date", true},
-                          {"sex", true}, {"mrn", true}, {"json", false}});
+                         {{"study", true},
+                          {"name", true},
+                          {"height-cm", true},
+                          {"mass-kg", true},
+                          {"birth-date", true},
+                          {"sex", true},
+                          {"mrn", true},
+                          {"json", false}});
     const auto dir = p.get("study");
     if (!dir) throw UsageError("patients: --study DIR is required");
     if (p.positional.empty()) throw UsageError("patients: expected add or list");
@@ -363,8 +394,9 @@ int cmdPatients(const std::vector<std::string>& args) {
             std::fputs(QJsonDocument(a).toJson().constData(), stdout);
         } else {
             for (const auto& pt : list)
-                std::printf("%lld\t%s\t%s\t%.1f cm\t%.1f kg\n", static_cast<long long>(pt.id), pt.mrn.toUtf8().constData(),
-                            pt.name.toUtf8().constData(), pt.height_cm, pt.mass_kg);
+                std::printf("%lld\t%s\t%s\t%.1f cm\t%.1f kg\n", static_cast<long long>(pt.id),
+                            pt.mrn.toUtf8().constData(), pt.name.toUtf8().constData(), pt.height_cm,
+                            pt.mass_kg);
         }
         return 0;
     }
@@ -373,20 +405,24 @@ int cmdPatients(const std::vector<std::string>& args) {
 
 int cmdImport(const std::vector<std::string>& args) {
     if (wantsHelp(args)) {
-        std::printf("Usage: swaylab-cli import --study DIR --patient ID [--condition C] FILE... [input options]\n"
-                    "Each file becomes an analysed trial of the patient (height and mass from the registry).\n\n%s",
-                    kReaderHelp);
+        std::printf(
+            "Usage: swaylab-cli import --study DIR --patient ID [--condition C] FILE... [input options]\n"
+            "Each file becomes an analysed trial of the patient (height and mass from the registry).\n\n%s",
+            kReaderHelp);
         return 0;
     }
     const auto p = parse("import", args,
-                         join(readerOptions(), std::vector<OptionSpec>{{"study", true}, {"patient", true}, {"condition", true}}));
+                         join(readerOptions(), std::vector<OptionSpec>{
+                                                   {"study", true}, {"patient", true}, {"condition", true}}));
     const auto dir = p.get("study");
     const auto pid = p.number("patient");
     if (!dir || !pid) throw UsageError("import: --study DIR and --patient ID are required");
     if (p.positional.empty()) throw UsageError("import: give at least one file");
     Study study(QString::fromStdString(*dir));
     const auto pt = study.patient(static_cast<qint64>(*pid));
-    if (!pt) throw std::runtime_error("import: no patient with id " + std::to_string(static_cast<long long>(*pid)));
+    if (!pt)
+        throw std::runtime_error("import: no patient with id " +
+                                 std::to_string(static_cast<long long>(*pid)));
     const ReadOptions ro = readOptionsFrom(p);
     // Read and analyse everything first: a bad file stops the import before anything is stored.
     std::vector<std::pair<Recording, TrialResult>> done;
@@ -449,10 +485,11 @@ int cmdTrials(const std::vector<std::string>& args) {
 
 int cmdDemo(const std::vector<std::string>& args) {
     if (wantsHelp(args)) {
-        std::puts("Usage: swaylab-cli demo [--out DIR] [--seed N]\n"
-                  "Headless end to end: a simulated subject (170 cm, 70 kg) stands 30 s eyes open and 30 s eyes\n"
-                  "closed on a simulated plate with a trunk IMU; both trials are analysed and stored in the study\n"
-                  "DIR (default ./demo-study); the results also go to DIR/exports/demo-results.json.");
+        std::puts(
+            "Usage: swaylab-cli demo [--out DIR] [--seed N]\n"
+            "Headless end to end: a simulated subject (170 cm, 70 kg) stands 30 s eyes open and 30 s eyes\n"
+            "closed on a simulated plate with a trunk IMU; both trials are analysed and stored in the study\n"
+            "DIR (default ./demo-study); the results also go to DIR/exports/demo-results.json.");
         return 0;
     }
     const auto p = parse("demo", args, {{"out", true}, {"seed", true}});
@@ -485,7 +522,8 @@ int cmdDemo(const std::vector<std::string>& args) {
         std::printf("%s: area %.2f cm², velocity %.2f cm/s, mean power frequency %.3f Hz -> %s\n", cond,
                     r.measures.value("cop.ellipse_area_95").value_or(NAN) * 1e4,
                     r.measures.value("cop.mean_velocity").value_or(NAN) * 100,
-                    r.measures.value("cop.mean_power_frequency").value_or(NAN), study.trialPath(uuid).toUtf8().constData());
+                    r.measures.value("cop.mean_power_frequency").value_or(NAN),
+                    study.trialPath(uuid).toUtf8().constData());
     }
     const auto rq = rombergQuotient(eo, ec, "cop.ellipse_area_95");
     std::printf("Romberg quotient (ellipse area, EC/EO): %.2f\n", rq.value_or(NAN));

@@ -7,6 +7,7 @@
 
 #include "cli_args.h"
 #include "cli_commands.h"
+#include "swaylab/core/process_tuning.h"
 #include "swaylab/core/version.h"
 #include "swaylab/storage/trial_file.h"
 
@@ -33,6 +34,7 @@ Options:
 }  // namespace
 
 int main(int argc, char** argv) {
+    swaylab::tuneAllocatorForAnalysis();
     QCoreApplication app(argc, argv);
     swaylab::registerStorageReaders();
     std::vector<std::string> args(argv + 1, argv + argc);

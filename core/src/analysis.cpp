@@ -83,8 +83,8 @@ V sliceV(const V& s, std::size_t b, std::size_t e) {
     return V(s.begin() + static_cast<std::ptrdiff_t>(b), s.begin() + static_cast<std::ptrdiff_t>(e));
 }
 
-void allMeasures(const Series& ap, const Series& ml, double fs, const AnalysisOptions& opt, const std::string& signal,
-                 MeasureSet& out) {
+void allMeasures(const Series& ap, const Series& ml, double fs, const AnalysisOptions& opt,
+                 const std::string& signal, MeasureSet& out) {
     timeDomainMeasures(ap, ml, fs, opt.conventions, signal, out);
     spectralMeasures(ap, ml, fs, opt.conventions, signal, out);
     diffusionMeasures(ap, ml, fs, opt.diffusion, signal, out);
@@ -112,8 +112,8 @@ void imuMeasures(const ImuSway& s, const ImuSwayOptions& opt, const Conventions&
     if (T < kMinSpectralSeconds) {
         const std::string why = "IMU trial too short: " + fmt(T) + " s";
         for (const char* ax : axes)
-            for (const char* m : {"acc_rms", "jerk", "path_length", "mean_velocity", "centroid_frequency", "f95",
-                                  "sway_angle_rms", "sway_angle_range"})
+            for (const char* m : {"acc_rms", "jerk", "path_length", "mean_velocity", "centroid_frequency",
+                                  "f95", "sway_angle_rms", "sway_angle_range"})
                 out.null(std::string("imu.") + m + "." + ax, "", why);
         out.null("imu.ellipse_area_95", "m^2/s^4", why);
         return;
@@ -143,8 +143,10 @@ void imuMeasures(const ImuSway& s, const ImuSwayOptions& opt, const Conventions&
         spectralMeasures(accs[0], accs[1], fs, c, "acc", spec);
         for (const char* m : {"centroid_frequency", "f95"}) {
             const Measure* mm = spec.find(std::string("acc.") + m + "." + ax);
-            if (mm && mm->value) out.set(std::string("imu.") + m + "." + ax, *mm->value, "Hz");
-            else out.null(std::string("imu.") + m + "." + ax, "Hz", mm ? mm->reason : "no spectrum");
+            if (mm && mm->value)
+                out.set(std::string("imu.") + m + "." + ax, *mm->value, "Hz");
+            else
+                out.null(std::string("imu.") + m + "." + ax, "Hz", mm ? mm->reason : "no spectrum");
         }
         const Series& th = *thetas[a];
         double tss = 0;
@@ -156,8 +158,10 @@ void imuMeasures(const ImuSway& s, const ImuSwayOptions& opt, const Conventions&
     MeasureSet td;
     timeDomainMeasures(accs[0], accs[1], fs, c, "acc", td);
     const Measure* e = td.find("acc.ellipse_area_95");
-    if (e && e->value) out.set("imu.ellipse_area_95", *e->value, "m^2/s^4");
-    else out.null("imu.ellipse_area_95", "m^2/s^4", e ? e->reason : "not computed");
+    if (e && e->value)
+        out.set("imu.ellipse_area_95", *e->value, "m^2/s^4");
+    else
+        out.null("imu.ellipse_area_95", "m^2/s^4", e ? e->reason : "not computed");
 }
 
 TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
@@ -185,7 +189,8 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
             r.fs = rec.imu->fs;
             imuMeasures(*r.imu, io, conv, r.measures);
         } catch (const AnalysisError& ex) {
-            r.quality.add({"imu_invalid", Severity::Error, 0, 0, std::string("IMU not analysed: ") + ex.what()});
+            r.quality.add(
+                {"imu_invalid", Severity::Error, 0, 0, std::string("IMU not analysed: ") + ex.what()});
         }
         return r;
     }
@@ -201,7 +206,8 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
     for (const auto& p : rec.plates)
         for (const Series* s : {&p.fx, &p.fy, &p.fz, &p.mx, &p.my, &p.mz}) raw.push_back(s);
     if (rec.load_cells)
-        for (const Series* s : {&rec.load_cells->tl, &rec.load_cells->tr, &rec.load_cells->bl, &rec.load_cells->br})
+        for (const Series* s :
+             {&rec.load_cells->tl, &rec.load_cells->tr, &rec.load_cells->bl, &rec.load_cells->br})
             raw.push_back(s);
     const bool copOnly = raw.empty();  // zero is a legitimate COP value: no dropout check then
     if (copOnly) {
@@ -228,13 +234,15 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
         r.quality.add({"non_finite", Severity::Warning, c, firstTime(nonFinite),
                        std::to_string(c) + " sample(s) with NaN or infinite values (masked)"});
     if (auto c = countOf(dropouts))
-        r.quality.add({"dropout", Severity::Warning, c, firstTime(dropouts),
-                       std::to_string(c) + " row(s) where every channel is exactly zero (dropped packets, masked)"});
+        r.quality.add(
+            {"dropout", Severity::Warning, c, firstTime(dropouts),
+             std::to_string(c) + " row(s) where every channel is exactly zero (dropped packets, masked)"});
     std::size_t sat = 0;
     for (const Series* s : raw) sat += countSaturated(*s);
     if (sat)
-        r.quality.add({"saturation", Severity::Warning, sat, 0,
-                       std::to_string(sat) + " sample(s) pinned at a channel's extreme value (amplifier saturation?)"});
+        r.quality.add(
+            {"saturation", Severity::Warning, sat, 0,
+             std::to_string(sat) + " sample(s) pinned at a channel's extreme value (amplifier saturation?)"});
 
     // ---- COP
     const double fzThreshold = mass ? conv.fz_threshold_fraction * *mass * kGravity : conv.fz_threshold_n;
@@ -246,7 +254,8 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
         grfMl.assign(n, 0.0);
         for (std::size_t p = 0; p < rec.plates.size(); ++p) {
             const PlateGeometry g = p < rec.geometry.size() ? rec.geometry[p] : PlateGeometry{};
-            const double thr = rec.plates.size() > 1 ? std::min(fzThreshold, conv.fz_threshold_n) : fzThreshold;
+            const double thr =
+                rec.plates.size() > 1 ? std::min(fzThreshold, conv.fz_threshold_n) : fzThreshold;
             per.push_back(copFromSixAxis(rec.plates[p], g, thr));
             for (std::size_t i = 0; i < n; ++i) {
                 grfAp[i] -= rec.plates[p].fx[i];
@@ -270,7 +279,8 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
         cop.valid.assign(n, 1);
     }
     for (std::size_t i = 0; i < n; ++i)
-        if (nonFinite[i] || dropouts[i] || !std::isfinite(cop.ap[i]) || !std::isfinite(cop.ml[i])) cop.valid[i] = 0;
+        if (nonFinite[i] || dropouts[i] || !std::isfinite(cop.ap[i]) || !std::isfinite(cop.ml[i]))
+            cop.valid[i] = 0;
     const std::size_t lowFz = cop.fz.empty() ? 0 : [&] {
         std::size_t c = 0;
         for (std::size_t i = 0; i < n; ++i)
@@ -292,18 +302,19 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
     const auto maxGap = static_cast<std::size_t>(std::floor(opt.max_interpolated_gap_s * fs));
     if (auto filled = interpolateGaps(chans, cop.valid, maxGap))
         r.quality.add({"gap_interpolated", Severity::Info, filled, 0,
-                       std::to_string(filled) + " masked sample(s) in gaps <= " + fmt(opt.max_interpolated_gap_s) +
-                           " s linearly interpolated"});
+                       std::to_string(filled) + " masked sample(s) in gaps <= " +
+                           fmt(opt.max_interpolated_gap_s) + " s linearly interpolated"});
     auto [b, e] = longestValidRun(cop.valid);
     if (e - b < n) {
         if (e == b) {
             r.quality.add({"too_short", Severity::Error, n, 0, "no valid sample"});
-            nullSignal("cop", fs, opt, r.measures, "no valid sample (no load on the plate, or all values invalid)");
+            nullSignal("cop", fs, opt, r.measures,
+                       "no valid sample (no load on the plate, or all values invalid)");
             return r;
         }
         r.quality.add({"segment_analysed", Severity::Warning, n - (e - b), static_cast<double>(b) / fs,
-                       "analysis restricted to the longest valid stretch " + fmt(static_cast<double>(b) / fs) + "–" +
-                           fmt(static_cast<double>(e) / fs) + " s"});
+                       "analysis restricted to the longest valid stretch " +
+                           fmt(static_cast<double>(b) / fs) + "–" + fmt(static_cast<double>(e) / fs) + " s"});
     }
     // ---- trim
     const auto trim = static_cast<std::size_t>(std::llround(conv.trim_s * fs));
@@ -329,22 +340,25 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
     }
     if (conv.lowpass_hz > 0) {
         if (conv.lowpass_hz >= 0.45 * fs)
-            throw AnalysisError("--lowpass " + fmt(conv.lowpass_hz) + " Hz must be below 0.45·fs = " + fmt(0.45 * fs) + " Hz");
+            throw AnalysisError("--lowpass " + fmt(conv.lowpass_hz) +
+                                " Hz must be below 0.45·fs = " + fmt(0.45 * fs) + " Hz");
         for (Series* s : chans) *s = dsp::zeroPhaseLowpass(*s, fs, conv.lowpass_hz);
     }
     r.fs = fs;
     r.cop = cop;
     const std::size_t m = cop.ap.size();
     if (static_cast<double>(m) / fs < kMinTimeDomainSeconds)
-        r.quality.add({"too_short", Severity::Warning, m, 0,
-                       "analysed part lasts " + fmt(static_cast<double>(m) / fs) + " s: some measures are null"});
+        r.quality.add(
+            {"too_short", Severity::Warning, m, 0,
+             "analysed part lasts " + fmt(static_cast<double>(m) / fs) + " s: some measures are null"});
 
     // ---- COP measures
     allMeasures(cop.ap, cop.ml, fs, opt, "cop", r.measures);
 
     // ---- COM
     std::string noCom;
-    if (!height) noCom = "body height unknown: give --height-cm";
+    if (!height)
+        noCom = "body height unknown: give --height-cm";
     else {
         try {
             r.pendulum = pendulumParams(conv.anthropometry, *height, mass.value_or(70.0));
@@ -362,26 +376,30 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
                            "IMU mounting tilt corrected: " + fmt(r.imu->tilt_ap * 180 / std::numbers::pi, 3) +
                                "° forward, " + fmt(r.imu->tilt_ml * 180 / std::numbers::pi, 3) + "° right"});
         } catch (const AnalysisError& ex) {
-            r.quality.add({"imu_invalid", Severity::Warning, 0, 0, std::string("IMU not analysed: ") + ex.what()});
+            r.quality.add(
+                {"imu_invalid", Severity::Warning, 0, 0, std::string("IMU not analysed: ") + ex.what()});
         }
     }
     if (r.pendulum && m >= 3) {
         const auto& pp = *r.pendulum;
         std::vector<ComEstimate> all;
-        all.push_back(comIpFilter(cop.ap, cop.ml, fs, pp.k_ap(), pp.k_ml()));
-        if (!grfAp.empty() && mass) {
+        const std::string want = toString(conv.com_method);
+        // Every estimator when asked for (the default), else only the chosen one.
+        auto needed = [&](const char* id) { return opt.all_com_methods || want == id; };
+        if (needed("ip_filter")) all.push_back(comIpFilter(cop.ap, cop.ml, fs, pp.k_ap(), pp.k_ml()));
+        if (!grfAp.empty() && mass && needed("zero_point"))
             all.push_back(comZeroPoint(cop.ap, cop.ml, grfAp, grfMl, *mass, fs));
+        if (!grfAp.empty() && mass && needed("instantaneous"))
             all.push_back(comInstantaneous(cop.ap, cop.ml, grfAp, grfMl, *mass, pp.k_ap(), pp.k_ml(), fs,
                                            std::min(1.0, 0.4 * fs)));
-        }
         const double corner = std::sqrt(pp.k_ap()) / (2.0 * std::numbers::pi);
-        all.push_back(comLowpass(cop.ap, cop.ml, fs, std::min(corner, 0.4 * fs)));
-        if (r.imu)
-            all.push_back(comFromImu(r.imu->theta_ap, r.imu->theta_ml, r.imu->fs, pp.d_m, fs, m, dsp::mean(cop.ap),
-                                     dsp::mean(cop.ml)));
+        if (needed("lowpass")) all.push_back(comLowpass(cop.ap, cop.ml, fs, std::min(corner, 0.4 * fs)));
+        if (r.imu && needed("imu"))
+            all.push_back(comFromImu(r.imu->theta_ap, r.imu->theta_ml, r.imu->fs, pp.d_m, fs, m,
+                                     dsp::mean(cop.ap), dsp::mean(cop.ml)));
         // Default method first.
-        const std::string want = toString(conv.com_method);
-        auto it = std::find_if(all.begin(), all.end(), [&](const ComEstimate& c) { return c.method == want; });
+        auto it =
+            std::find_if(all.begin(), all.end(), [&](const ComEstimate& c) { return c.method == want; });
         if (it == all.end()) {
             noCom = "COM method " + want + " needs " +
                     (want == "imu" ? std::string("an IMU") : std::string("horizontal forces and body mass"));

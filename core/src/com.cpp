@@ -47,7 +47,8 @@ ComEstimate comIpFilter(const Series& ap, const Series& ml, double fs, double kA
 
 namespace {
 // One axis of the zero-point method. Returns the flags of extrapolated samples through `edge`.
-Series zeroPointAxis(const Series& cop, const Series& grf, double mass, double fs, std::vector<std::uint8_t>& edge) {
+Series zeroPointAxis(const Series& cop, const Series& grf, double mass, double fs,
+                     std::vector<std::uint8_t>& edge) {
     const std::size_t n = cop.size();
     Series acc(n);
     for (std::size_t i = 0; i < n; ++i) acc[i] = grf[i] / mass;

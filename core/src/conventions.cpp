@@ -30,17 +30,23 @@ std::string fmt(double v) {
 
 const char* toString(EllipseKind k) {
     switch (k) {
-        case EllipseKind::Prediction: return "prediction";
-        case EllipseKind::Confidence: return "confidence";
-        case EllipseKind::Chi2: return "chi2";
+        case EllipseKind::Prediction:
+            return "prediction";
+        case EllipseKind::Confidence:
+            return "confidence";
+        case EllipseKind::Chi2:
+            return "chi2";
     }
     return "?";
 }
 const char* toString(Detrend d) {
     switch (d) {
-        case Detrend::None: return "none";
-        case Detrend::Constant: return "constant";
-        case Detrend::Linear: return "linear";
+        case Detrend::None:
+            return "none";
+        case Detrend::Constant:
+            return "constant";
+        case Detrend::Linear:
+            return "linear";
     }
     return "?";
 }
@@ -49,15 +55,22 @@ const char* toString(SpectralIntegration s) {
 }
 const char* toString(ComMethod m) {
     switch (m) {
-        case ComMethod::IpFilter: return "ip_filter";
-        case ComMethod::ZeroPoint: return "zero_point";
-        case ComMethod::Instantaneous: return "instantaneous";
-        case ComMethod::Lowpass: return "lowpass";
-        case ComMethod::Imu: return "imu";
+        case ComMethod::IpFilter:
+            return "ip_filter";
+        case ComMethod::ZeroPoint:
+            return "zero_point";
+        case ComMethod::Instantaneous:
+            return "instantaneous";
+        case ComMethod::Lowpass:
+            return "lowpass";
+        case ComMethod::Imu:
+            return "imu";
     }
     return "?";
 }
-const char* toString(Anthropometry a) { return a == Anthropometry::Breniere ? "breniere" : "winter"; }
+const char* toString(Anthropometry a) {
+    return a == Anthropometry::Breniere ? "breniere" : "winter";
+}
 
 ComMethod comMethodFromString(const std::string& s) {
     for (auto m : {ComMethod::IpFilter, ComMethod::ZeroPoint, ComMethod::Instantaneous, ComMethod::Lowpass,
@@ -67,7 +80,9 @@ ComMethod comMethodFromString(const std::string& s) {
                         "'");
 }
 
-Conventions Conventions::preset_bds() { return Conventions{}; }
+Conventions Conventions::preset_bds() {
+    return Conventions{};
+}
 
 Conventions Conventions::preset_prieto1996() {
     // Prieto TE, Myklebust JB, Hoffmann RG, Lovett EG, Myklebust BM (1996) Measures of postural
@@ -88,7 +103,9 @@ Conventions Conventions::preset_prieto1996() {
     return c;
 }
 
-std::vector<std::string> Conventions::presetNames() { return {"bds", "prieto1996"}; }
+std::vector<std::string> Conventions::presetNames() {
+    return {"bds", "prieto1996"};
+}
 
 Conventions Conventions::fromPreset(const std::string& name) {
     if (name == "bds") return preset_bds();
@@ -97,9 +114,21 @@ Conventions Conventions::fromPreset(const std::string& name) {
 }
 
 std::vector<std::string> Conventions::optionNames() {
-    return {"preset",        "ellipse",       "velocity-divisor", "moments-ddof", "welch-segment",
-            "welch-overlap", "welch-nfft",    "detrend",          "band",         "spectral-integration",
-            "lowpass",       "resample",      "trim",             "com-method",   "anthropometry",
+    return {"preset",
+            "ellipse",
+            "velocity-divisor",
+            "moments-ddof",
+            "welch-segment",
+            "welch-overlap",
+            "welch-nfft",
+            "detrend",
+            "band",
+            "spectral-integration",
+            "lowpass",
+            "resample",
+            "trim",
+            "com-method",
+            "anthropometry",
             "fz-threshold"};
 }
 
@@ -110,20 +139,31 @@ void Conventions::set(const std::string& option, const std::string& value) {
     if (option == "preset") {
         *this = fromPreset(value);
     } else if (option == "ellipse") {
-        if (value == "prediction") ellipse = EllipseKind::Prediction;
-        else if (value == "confidence") ellipse = EllipseKind::Confidence;
-        else if (value == "chi2") ellipse = EllipseKind::Chi2;
-        else throw bad("prediction|confidence|chi2");
+        if (value == "prediction")
+            ellipse = EllipseKind::Prediction;
+        else if (value == "confidence")
+            ellipse = EllipseKind::Confidence;
+        else if (value == "chi2")
+            ellipse = EllipseKind::Chi2;
+        else
+            throw bad("prediction|confidence|chi2");
     } else if (option == "velocity-divisor") {
-        if (value == "n") velocity_divisor_ddof = 0;
-        else if (value == "n-1") velocity_divisor_ddof = 1;
-        else throw bad("n|n-1");
+        if (value == "n")
+            velocity_divisor_ddof = 0;
+        else if (value == "n-1")
+            velocity_divisor_ddof = 1;
+        else
+            throw bad("n|n-1");
     } else if (option == "moments-ddof") {
-        if (value == "0") moments_ddof = 0;
-        else if (value == "1") moments_ddof = 1;
-        else throw bad("0|1");
+        if (value == "0")
+            moments_ddof = 0;
+        else if (value == "1")
+            moments_ddof = 1;
+        else
+            throw bad("0|1");
     } else if (option == "welch-segment") {
-        if (value == "half") welch_segment_s = 0.0;
+        if (value == "half")
+            welch_segment_s = 0.0;
         else {
             double s = parseNumber(option, value);
             if (s <= 0) throw bad("a positive number of seconds or 'half'");
@@ -134,18 +174,25 @@ void Conventions::set(const std::string& option, const std::string& value) {
         if (f < 0 || f >= 1) throw bad("a fraction in [0, 1)");
         welch_overlap = f;
     } else if (option == "welch-nfft") {
-        if (value == "segment") welch_nfft = 0;
-        else if (value == "signal") welch_nfft = -1;
+        if (value == "segment")
+            welch_nfft = 0;
+        else if (value == "signal")
+            welch_nfft = -1;
         else {
             double n = parseNumber(option, value);
-            if (n < 8 || n != std::floor(n) || n > 1 << 26) throw bad("an integer >= 8, 'segment' or 'signal'");
+            if (n < 8 || n != std::floor(n) || n > 1 << 26)
+                throw bad("an integer >= 8, 'segment' or 'signal'");
             welch_nfft = static_cast<int>(n);
         }
     } else if (option == "detrend") {
-        if (value == "none") detrend = Detrend::None;
-        else if (value == "constant") detrend = Detrend::Constant;
-        else if (value == "linear") detrend = Detrend::Linear;
-        else throw bad("none|constant|linear");
+        if (value == "none")
+            detrend = Detrend::None;
+        else if (value == "constant")
+            detrend = Detrend::Constant;
+        else if (value == "linear")
+            detrend = Detrend::Linear;
+        else
+            throw bad("none|constant|linear");
     } else if (option == "band") {
         auto colon = value.find(':');
         if (colon == std::string::npos) throw bad("FMIN:FMAX in Hz");
@@ -155,9 +202,12 @@ void Conventions::set(const std::string& option, const std::string& value) {
         band_min_hz = lo;
         band_max_hz = hi;
     } else if (option == "spectral-integration") {
-        if (value == "sum") integration = SpectralIntegration::Sum;
-        else if (value == "trapezoid") integration = SpectralIntegration::Trapezoid;
-        else throw bad("sum|trapezoid");
+        if (value == "sum")
+            integration = SpectralIntegration::Sum;
+        else if (value == "trapezoid")
+            integration = SpectralIntegration::Trapezoid;
+        else
+            throw bad("sum|trapezoid");
     } else if (option == "lowpass") {
         double f = parseNumber(option, value);
         if (f < 0) throw bad("a cut-off in Hz (0 = none)");
@@ -173,9 +223,12 @@ void Conventions::set(const std::string& option, const std::string& value) {
     } else if (option == "com-method") {
         com_method = comMethodFromString(value);
     } else if (option == "anthropometry") {
-        if (value == "breniere") anthropometry = Anthropometry::Breniere;
-        else if (value == "winter") anthropometry = Anthropometry::Winter;
-        else throw bad("breniere|winter");
+        if (value == "breniere")
+            anthropometry = Anthropometry::Breniere;
+        else if (value == "winter")
+            anthropometry = Anthropometry::Winter;
+        else
+            throw bad("breniere|winter");
     } else if (option == "fz-threshold") {
         double n = parseNumber(option, value);
         if (n < 0) throw bad("newtons >= 0");
@@ -205,7 +258,8 @@ std::vector<std::pair<std::string, std::string>> Conventions::describe() const {
         {"trim", fmt(trim_s) + " s"},
         {"com_method", toString(com_method)},
         {"anthropometry", toString(anthropometry)},
-        {"fz_threshold", fmt(fz_threshold_fraction * 100) + " % body weight, else " + fmt(fz_threshold_n) + " N"},
+        {"fz_threshold",
+         fmt(fz_threshold_fraction * 100) + " % body weight, else " + fmt(fz_threshold_n) + " N"},
     };
 }
 

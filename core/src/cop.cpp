@@ -45,15 +45,16 @@ CopSeries copFromSixAxis(const SixAxis& s, const PlateGeometry& g, double fzThre
     c.tz.assign(n, 0.0);
     c.fz = s.fz;
     c.valid.assign(n, 0);
-    const double rx = g.surface_from_origin_ap, ry = g.surface_from_origin_ml, rz = g.surface_from_origin_down;
+    const double rx = g.surface_from_origin_ap, ry = g.surface_from_origin_ml,
+                 rz = g.surface_from_origin_down;
     for (std::size_t i = 0; i < n; ++i) {
         const double fx = s.fx[i], fy = s.fy[i], fz = s.fz[i];
         // M' = M + F × r  (moment about the surface centre)
         const double mx = s.mx[i] + (fy * rz - fz * ry);
         const double my = s.my[i] + (fz * rx - fx * rz);
         const double mz = s.mz[i] + (fx * ry - fy * rx);
-        const bool finite = std::isfinite(fx) && std::isfinite(fy) && std::isfinite(fz) && std::isfinite(mx) &&
-                            std::isfinite(my) && std::isfinite(mz);
+        const bool finite = std::isfinite(fx) && std::isfinite(fy) && std::isfinite(fz) &&
+                            std::isfinite(mx) && std::isfinite(my) && std::isfinite(mz);
         if (!finite || std::abs(fz) < fzThreshold || fz == 0.0) continue;
         const double ap = -my / fz;
         const double ml = mx / fz;

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
-#include <unsupported/Eigen/FFT>
 
 namespace swaylab {
 
@@ -14,21 +13,20 @@ Series meanSquareDisplacement(const Series& xIn, std::size_t maxLag) {
     if (n < 2) return msd;
     const Series x = dsp::demeaned(xIn);
     // Σ_{i<n−τ} (x[i+τ] − x[i])² = S2(τ..n) + S2(0..n−τ) − 2·R(τ), R by FFT autocorrelation.
-    std::size_t len = 1;
-    while (len < 2 * n) len <<= 1;
+    // Linear (not circular) correlation up to maxLag needs n + maxLag points of zero padding.
+    const std::size_t len = dsp::fastFftSize(n + maxLag + 1);
     std::vector<double> buf(len, 0.0);
     std::copy(x.begin(), x.end(), buf.begin());
-    Eigen::FFT<double> fft;
     std::vector<std::complex<double>> spec;
-    fft.fwd(spec, buf);
+    dsp::realFft(buf, spec);
     for (auto& v : spec) v = std::norm(v);
     std::vector<double> r;
-    fft.inv(r, spec);
+    dsp::inverseRealFft(spec, len, r);
     Series prefix(n + 1, 0.0);
     for (std::size_t i = 0; i < n; ++i) prefix[i + 1] = prefix[i] + x[i] * x[i];
     for (std::size_t tau = 1; tau <= maxLag; ++tau) {
-        const double head = prefix[n - tau];             // Σ_{i<n−τ} x[i]²
-        const double tail = prefix[n] - prefix[tau];     // Σ_{i≥τ} x[i]²
+        const double head = prefix[n - tau];          // Σ_{i<n−τ} x[i]²
+        const double tail = prefix[n] - prefix[tau];  // Σ_{i≥τ} x[i]²
         msd[tau] = std::max(0.0, (head + tail - 2.0 * r[tau]) / static_cast<double>(n - tau));
     }
     return msd;
@@ -72,7 +70,9 @@ void diffusionMeasures(const Series& ap, const Series& ml, double fs, const Diff
     const double dur = static_cast<double>(ap.size()) / fs;
     const Series* xs[] = {&ap, &ml};
     for (int a = 0; a < 2; ++a) {
-        auto put = [&](int k, double v) { out.set(signal + "." + names[k][0] + "." + axes[a], v, names[k][1]); };
+        auto put = [&](int k, double v) {
+            out.set(signal + "." + names[k][0] + "." + axes[a], v, names[k][1]);
+        };
         auto nul = [&](const std::string& why) {
             for (auto& nm : names) out.null(signal + "." + nm[0] + "." + axes[a], nm[1], why);
         };
@@ -115,8 +115,10 @@ void diffusionMeasures(const Series& ap, const Series& ml, double fs, const Diff
                 put(2, tc);
                 put(3, s.intercept + s.slope * tc);
             } else {
-                out.null(signal + "." + names[2][0] + "." + axes[a], names[2][1], "fits do not intersect within the lag range");
-                out.null(signal + "." + names[3][0] + "." + axes[a], names[3][1], "fits do not intersect within the lag range");
+                out.null(signal + "." + names[2][0] + "." + axes[a], names[2][1],
+                         "fits do not intersect within the lag range");
+                out.null(signal + "." + names[3][0] + "." + axes[a], names[3][1],
+                         "fits do not intersect within the lag range");
             }
         }
         put(4, ls.slope / 2.0);

@@ -76,8 +76,8 @@ namespace {
 SosFilter butterworth(int order, double fc, double fs, bool highpass) {
     if (order < 2 || order % 2 != 0) throw AnalysisError("Butterworth order must be even and >= 2");
     if (!(fc > 0) || !(fc < 0.5 * fs))
-        throw AnalysisError("Butterworth cut-off must lie in (0, fs/2); got " + std::to_string(fc) + " Hz at " +
-                            std::to_string(fs) + " Hz");
+        throw AnalysisError("Butterworth cut-off must lie in (0, fs/2); got " + std::to_string(fc) +
+                            " Hz at " + std::to_string(fs) + " Hz");
     const double k = std::tan(pi * fc / fs);  // pre-warped analogue cut-off (normalised)
     SosFilter f;
     for (int i = 0; i < order / 2; ++i) {
@@ -122,8 +122,12 @@ void runSos(const SosFilter& f, Series& x) {
 
 }  // namespace
 
-SosFilter butterworthLowpass(int order, double fc, double fs) { return butterworth(order, fc, fs, false); }
-SosFilter butterworthHighpass(int order, double fc, double fs) { return butterworth(order, fc, fs, true); }
+SosFilter butterworthLowpass(int order, double fc, double fs) {
+    return butterworth(order, fc, fs, false);
+}
+SosFilter butterworthHighpass(int order, double fc, double fs) {
+    return butterworth(order, fc, fs, true);
+}
 
 Series filtfilt(const SosFilter& f, const Series& x, double fs, double fc) {
     const std::size_t n = x.size();
@@ -140,7 +144,8 @@ Series filtfilt(const SosFilter& f, const Series& x, double fs, double fc) {
     std::reverse(y.begin(), y.end());
     runSos(f, y);
     std::reverse(y.begin(), y.end());
-    return Series(y.begin() + static_cast<std::ptrdiff_t>(pad), y.begin() + static_cast<std::ptrdiff_t>(pad + n));
+    return Series(y.begin() + static_cast<std::ptrdiff_t>(pad),
+                  y.begin() + static_cast<std::ptrdiff_t>(pad + n));
 }
 
 double correctedCutoff(double fc, double fs, int orderPerPass) {
@@ -201,18 +206,17 @@ Series twoSidedExponentialFft(const Series& x, double fs, double a, double padSe
     for (std::size_t i = pad; i >= 1; --i) y.push_back(2.0 * x[0] - x[i] - m);
     for (double v : x) y.push_back(v - m);
     for (std::size_t i = 1; i <= pad; ++i) y.push_back(2.0 * x[n - 1] - x[n - 1 - i] - m);
-    const std::size_t len = y.size();
-    Eigen::FFT<double> fft;
+    const std::size_t len = y.size() + (y.size() % 2);  // even length for the half-spectrum transform
+    y.resize(len, y.back());
     std::vector<std::complex<double>> spec;
-    fft.fwd(spec, y);
+    realFft(y, spec);
     const double a2 = a * a;
     for (std::size_t k = 0; k < spec.size(); ++k) {
-        const double kk = static_cast<double>(k <= len / 2 ? k : len - k);
-        const double w = 2.0 * pi * kk * fs / static_cast<double>(len);
+        const double w = 2.0 * pi * static_cast<double>(k) * fs / static_cast<double>(len);
         spec[k] *= a2 / (a2 + w * w);
     }
     std::vector<double> back;
-    fft.inv(back, spec);
+    inverseRealFft(spec, len, back);
     Series out(n);
     for (std::size_t i = 0; i < n; ++i) out[i] = back[i + pad] + m;
     return out;
@@ -229,18 +233,22 @@ Spectrum welch(const Series& x, double fs, std::size_t nperseg, std::size_t nove
     nfft = std::max(nfft, nperseg);
     const std::size_t step = nperseg - noverlap;
     const std::size_t segments = (n - noverlap) / step;
-    Series w(nperseg);
-    double wss = 0.0;
-    for (std::size_t i = 0; i < nperseg; ++i) {
-        w[i] = 0.5 - 0.5 * std::cos(2.0 * pi * static_cast<double>(i) / static_cast<double>(nperseg));
-        wss += w[i] * w[i];
+    // Periodic Hann window, cached per thread for the last length used.
+    thread_local Series w;
+    thread_local double wss = 0.0;
+    if (w.size() != nperseg) {
+        w.resize(nperseg);
+        wss = 0.0;
+        for (std::size_t i = 0; i < nperseg; ++i) {
+            w[i] = 0.5 - 0.5 * std::cos(2.0 * pi * static_cast<double>(i) / static_cast<double>(nperseg));
+            wss += w[i] * w[i];
+        }
     }
     const double scale = 1.0 / (fs * wss);
     const std::size_t bins = nfft / 2 + 1;
     out.f.resize(bins);
     out.p.assign(bins, 0.0);
     for (std::size_t k = 0; k < bins; ++k) out.f[k] = static_cast<double>(k) * fs / static_cast<double>(nfft);
-    Eigen::FFT<double> fft;
     std::vector<double> seg(nfft, 0.0);
     std::vector<std::complex<double>> spec;
     Series buf(nperseg);
@@ -249,7 +257,12 @@ Spectrum welch(const Series& x, double fs, std::size_t nperseg, std::size_t nove
         detrendInPlace(buf, detrend);
         std::fill(seg.begin(), seg.end(), 0.0);
         for (std::size_t i = 0; i < nperseg; ++i) seg[i] = buf[i] * w[i];
-        fft.fwd(spec, seg);
+        if (nfft % 2 == 0) {
+            realFft(seg, spec);
+        } else {
+            Eigen::FFT<double> odd;  // odd lengths: the full complex transform
+            odd.fwd(spec, seg);
+        }
         for (std::size_t k = 0; k < bins; ++k) out.p[k] += std::norm(spec[k]);
     }
     for (std::size_t k = 0; k < bins; ++k) {
@@ -259,6 +272,33 @@ Spectrum welch(const Series& x, double fs, std::size_t nperseg, std::size_t nove
         out.p[k] = v;
     }
     return out;
+}
+
+namespace {
+Eigen::FFT<double>& threadFft() {
+    thread_local Eigen::FFT<double> fft(Eigen::FFT<double>::impl_type(), Eigen::FFT<double>::HalfSpectrum);
+    return fft;
+}
+}  // namespace
+
+void realFft(const std::vector<double>& in, std::vector<std::complex<double>>& out) {
+    out.resize(in.size() / 2 + 1);
+    threadFft().fwd(out.data(), in.data(), static_cast<Eigen::Index>(in.size()));
+}
+
+void inverseRealFft(const std::vector<std::complex<double>>& half, std::size_t n, std::vector<double>& out) {
+    out.resize(n);
+    threadFft().inv(out.data(), half.data(), static_cast<Eigen::Index>(n));
+}
+
+std::size_t fastFftSize(std::size_t n) {
+    if (n <= 8) return 8;
+    std::size_t best = std::size_t{1} << 62;
+    for (std::size_t p2 = 1; p2 < 2 * n; p2 *= 2)
+        for (std::size_t p3 = p2; p3 < 2 * n; p3 *= 3)
+            for (std::size_t p5 = p3; p5 < 2 * n; p5 *= 5)
+                if (p5 >= n && p5 < best && p5 % 2 == 0) best = p5;
+    return best;
 }
 
 double interpolate(const Series& t, const Series& y, double ti) {

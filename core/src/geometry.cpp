@@ -15,9 +15,8 @@ double dist2(const Point& a, const Point& b) {
 }  // namespace
 
 std::vector<Point> convexHull(std::vector<Point> p) {
-    std::sort(p.begin(), p.end(), [](const Point& a, const Point& b) {
-        return a.ap < b.ap || (a.ap == b.ap && a.ml < b.ml);
-    });
+    std::sort(p.begin(), p.end(),
+              [](const Point& a, const Point& b) { return a.ap < b.ap || (a.ap == b.ap && a.ml < b.ml); });
     p.erase(std::unique(p.begin(), p.end(),
                         [](const Point& a, const Point& b) { return a.ap == b.ap && a.ml == b.ml; }),
             p.end());
@@ -37,8 +36,42 @@ std::vector<Point> convexHull(std::vector<Point> p) {
 }
 
 double diameter(const Series& ap, const Series& ml) {
-    std::vector<Point> pts(ap.size());
-    for (std::size_t i = 0; i < ap.size(); ++i) pts[i] = {ap[i], ml[i]};
+    const std::size_t n = ap.size();
+    if (n == 0) return 0.0;
+    // Akl–Toussaint: points strictly inside the octagon of the extreme points (min/max of ap, ml,
+    // ap+ml, ap−ml) cannot be on the hull; dropping them first leaves few points to sort.
+    std::size_t ext[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+    double top[8];
+    auto keys = [&](std::size_t i, double* k) {
+        const double x = ap[i], y = ml[i];
+        k[0] = x, k[1] = x + y, k[2] = y, k[3] = y - x, k[4] = -x, k[5] = -x - y, k[6] = -y, k[7] = x - y;
+    };
+    keys(0, top);
+    for (std::size_t i = 1; i < n; ++i) {
+        double k[8];
+        keys(i, k);
+        for (int j = 0; j < 8; ++j)
+            if (k[j] > top[j]) {
+                top[j] = k[j];
+                ext[j] = i;
+            }
+    }
+    std::vector<Point> poly;  // counter-clockwise by construction (directions turn CCW)
+    for (int k = 0; k < 8; ++k) {
+        const Point q{ap[ext[k]], ml[ext[k]]};
+        if (poly.empty() || poly.back().ap != q.ap || poly.back().ml != q.ml) poly.push_back(q);
+    }
+    while (poly.size() > 1 && poly.front().ap == poly.back().ap && poly.front().ml == poly.back().ml)
+        poly.pop_back();
+    std::vector<Point> pts;
+    pts.reserve(n / 8 + 16);
+    for (std::size_t i = 0; i < n; ++i) {
+        const Point q{ap[i], ml[i]};
+        bool inside = poly.size() >= 3;
+        for (std::size_t e = 0; inside && e < poly.size(); ++e)
+            if (cross(poly[e], poly[(e + 1) % poly.size()], q) <= 0) inside = false;
+        if (!inside) pts.push_back(q);
+    }
     const auto h = convexHull(std::move(pts));
     const std::size_t m = h.size();
     if (m == 0) return 0.0;

@@ -13,8 +13,12 @@ namespace {
 // Vectors are handled in the right-handed order (ap, v, ml) = ISB (X, Y, Z).
 // A forward lean is a negative rotation about ml (Z); a lean to the right a positive rotation about ap (X).
 // The gyroscope's named rates map to the angular-velocity vector as ω = (θ̇_ml, ω_yaw, −θ̇_ap).
-Eigen::Vector3d accVec(const ImuData& d, std::size_t i) { return {d.acc_ap[i], d.acc_v[i], d.acc_ml[i]}; }
-Eigen::Vector3d gyroVec(const ImuData& d, std::size_t i) { return {d.gyro_ml[i], d.gyro_v[i], -d.gyro_ap[i]}; }
+Eigen::Vector3d accVec(const ImuData& d, std::size_t i) {
+    return {d.acc_ap[i], d.acc_v[i], d.acc_ml[i]};
+}
+Eigen::Vector3d gyroVec(const ImuData& d, std::size_t i) {
+    return {d.gyro_ml[i], d.gyro_v[i], -d.gyro_ap[i]};
+}
 
 void rotateAll(ImuData& d, const Eigen::Matrix3d& r) {
     for (std::size_t i = 0; i < d.size(); ++i) {
@@ -34,7 +38,8 @@ void rotateAll(ImuData& d, const Eigen::Matrix3d& r) {
 // Orientation of a sensor leaning forward by tilt_ap and right by tilt_ml, as a rotation matrix whose
 // columns are the sensor axes in the body frame.
 Eigen::Matrix3d tiltRotation(double tiltAp, double tiltMl) {
-    return (Eigen::AngleAxisd(tiltMl, Eigen::Vector3d::UnitX()) * Eigen::AngleAxisd(-tiltAp, Eigen::Vector3d::UnitZ()))
+    return (Eigen::AngleAxisd(tiltMl, Eigen::Vector3d::UnitX()) *
+            Eigen::AngleAxisd(-tiltAp, Eigen::Vector3d::UnitZ()))
         .toRotationMatrix();
 }
 
@@ -66,7 +71,8 @@ ImuSway computeImuSway(const ImuData& in, const ImuSwayOptions& opt) {
     if (g.norm() < 0.5 * kGravity)
         throw AnalysisError("IMU: mean acceleration " + std::to_string(g.norm()) +
                             " m/s² is far from gravity (sensor not static, or not in m/s²)");
-    const Eigen::Matrix3d r = Eigen::Quaterniond::FromTwoVectors(g, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    const Eigen::Matrix3d r =
+        Eigen::Quaterniond::FromTwoVectors(g, Eigen::Vector3d::UnitY()).toRotationMatrix();
     ImuSway s;
     s.fs = d.fs;
     const Eigen::Vector3d gu = g.normalized();

@@ -31,7 +31,9 @@ std::optional<double> MeasureSet::value(const std::string& id) const {
     return m ? m->value : std::nullopt;
 }
 
-double fQuantile2(double p, double m) { return 0.5 * m * (std::pow(1.0 - p, -2.0 / m) - 1.0); }
+double fQuantile2(double p, double m) {
+    return 0.5 * m * (std::pow(1.0 - p, -2.0 / m) - 1.0);
+}
 
 namespace {
 
@@ -45,7 +47,8 @@ std::string id(const std::string& signal, const char* measure, const char* axis 
     return s;
 }
 
-void nullAll(MeasureSet& out, const std::string& signal, const std::vector<std::pair<const char*, const char*>>& per,
+void nullAll(MeasureSet& out, const std::string& signal,
+             const std::vector<std::pair<const char*, const char*>>& per,
              const std::vector<std::pair<const char*, const char*>>& twoD, bool resultantToo,
              const std::string& reason) {
     for (const auto& [m, unit] : per) {
@@ -60,11 +63,12 @@ void nullAll(MeasureSet& out, const std::string& signal, const std::vector<std::
 void timeDomainMeasures(const Series& apIn, const Series& mlIn, double fs, const Conventions& c,
                         const std::string& signal, MeasureSet& out) {
     const std::vector<std::pair<const char*, const char*>> per = {
-        {"mean_distance", "m"}, {"rms", "m"},           {"range", "m"},
-        {"path_length", "m"},   {"mean_velocity", "m/s"}, {"mean_frequency", "Hz"}};
-    const std::vector<std::pair<const char*, const char*>> twoD = {
-        {"ellipse_area_95", "m^2"}, {"circle_area_95", "m^2"}, {"sway_area_rate", "m^2/s"},
-        {"fractal_dimension", "1"}};
+        {"mean_distance", "m"},  {"rms", "m"}, {"range", "m"}, {"path_length", "m"}, {"mean_velocity", "m/s"},
+        {"mean_frequency", "Hz"}};
+    const std::vector<std::pair<const char*, const char*>> twoD = {{"ellipse_area_95", "m^2"},
+                                                                   {"circle_area_95", "m^2"},
+                                                                   {"sway_area_rate", "m^2/s"},
+                                                                   {"fractal_dimension", "1"}};
     const std::size_t n = apIn.size();
     if (n < 3 || static_cast<double>(n) / fs < kMinTimeDomainSeconds) {
         nullAll(out, signal, per, twoD, true,
@@ -80,7 +84,7 @@ void timeDomainMeasures(const Series& apIn, const Series& mlIn, double fs, const
 
     double md[3] = {0, 0, 0}, ss[3] = {0, 0, 0}, path[3] = {0, 0, 0}, sapml = 0.0, swayArea = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
-        const double rd = std::hypot(ap[i], ml[i]);
+        const double rd = std::sqrt(ap[i] * ap[i] + ml[i] * ml[i]);
         md[0] += std::abs(ap[i]);
         md[1] += std::abs(ml[i]);
         md[2] += rd;
@@ -92,7 +96,7 @@ void timeDomainMeasures(const Series& apIn, const Series& mlIn, double fs, const
             const double da = ap[i + 1] - ap[i], dm = ml[i + 1] - ml[i];
             path[0] += std::abs(da);
             path[1] += std::abs(dm);
-            path[2] += std::hypot(da, dm);
+            path[2] += std::sqrt(da * da + dm * dm);
             swayArea += std::abs(ap[i + 1] * ml[i] - ap[i] * ml[i + 1]);
         }
     }
@@ -112,8 +116,10 @@ void timeDomainMeasures(const Series& apIn, const Series& mlIn, double fs, const
         out.set(id(signal, "mean_velocity", axes3[k]), vel, "m/s");
         // Prieto 1996: MFREQ = MVELO/(2π·MDIST) resultant, MVELO/(4√2·MDIST) per axis.
         const double f = k == 2 ? vel / (2.0 * pi * md[k]) : vel / (4.0 * std::sqrt(2.0) * md[k]);
-        if (ranges[k] > kConstantLimit) out.set(id(signal, "mean_frequency", axes3[k]), f, "Hz");
-        else out.null(id(signal, "mean_frequency", axes3[k]), "Hz", "zero mean distance (constant signal)");
+        if (ranges[k] > kConstantLimit)
+            out.set(id(signal, "mean_frequency", axes3[k]), f, "Hz");
+        else
+            out.null(id(signal, "mean_frequency", axes3[k]), "Hz", "zero mean distance (constant signal)");
     }
     // 95 % ellipse.
     const double vap = ss[0] / denom, vml = ss[1] / denom, cov = sapml / denom;
@@ -125,8 +131,12 @@ void timeDomainMeasures(const Series& apIn, const Series& mlIn, double fs, const
             area = pi * k * std::sqrt(det);
             break;
         }
-        case EllipseKind::Confidence: area = 2.0 * pi * fQuantile2(0.95, N - 2.0) * std::sqrt(det); break;
-        case EllipseKind::Chi2: area = pi * 5.991464547107979 * std::sqrt(det); break;
+        case EllipseKind::Confidence:
+            area = 2.0 * pi * fQuantile2(0.95, N - 2.0) * std::sqrt(det);
+            break;
+        case EllipseKind::Chi2:
+            area = pi * 5.991464547107979 * std::sqrt(det);
+            break;
     }
     out.set(id(signal, "ellipse_area_95"), area, "m^2");
     // 95 % confidence circle (Prieto 1996): π·(MDIST + z.05·sRD)², sRD = √(RDIST² − MDIST²).
@@ -145,10 +155,14 @@ void timeDomainMeasures(const Series& apIn, const Series& mlIn, double fs, const
 
 dsp::Spectrum swaySpectrum(const Series& x, double fs, const Conventions& c) {
     const std::size_t n = x.size();
-    std::size_t seg = c.welch_segment_s > 0 ? static_cast<std::size_t>(std::llround(c.welch_segment_s * fs)) : n / 2;
+    std::size_t seg =
+        c.welch_segment_s > 0 ? static_cast<std::size_t>(std::llround(c.welch_segment_s * fs)) : n / 2;
     seg = std::clamp<std::size_t>(seg, 2, n);
-    const std::size_t overlap = static_cast<std::size_t>(std::floor(c.welch_overlap * static_cast<double>(seg)));
-    std::size_t nfft = c.welch_nfft == 0 ? seg : c.welch_nfft < 0 ? n : static_cast<std::size_t>(c.welch_nfft);
+    const std::size_t overlap =
+        static_cast<std::size_t>(std::floor(c.welch_overlap * static_cast<double>(seg)));
+    std::size_t nfft = c.welch_nfft == 0  ? seg
+                       : c.welch_nfft < 0 ? n
+                                          : static_cast<std::size_t>(c.welch_nfft);
     nfft = std::max(nfft, seg);
     return dsp::welch(x, fs, seg, overlap, nfft, c.detrend);
 }
@@ -204,9 +218,12 @@ SpectralSummary summarise(const dsp::Spectrum& s, double lo, double hi, Spectral
 
 void spectralMeasures(const Series& ap, const Series& ml, double fs, const Conventions& c,
                       const std::string& signal, MeasureSet& out) {
-    const std::vector<std::pair<const char*, const char*>> per = {
-        {"total_power", "m^2"}, {"f50", "Hz"}, {"f95", "Hz"}, {"centroid_frequency", "Hz"},
-        {"frequency_dispersion", "1"}, {"mean_power_frequency", "Hz"}};
+    const std::vector<std::pair<const char*, const char*>> per = {{"total_power", "m^2"},
+                                                                  {"f50", "Hz"},
+                                                                  {"f95", "Hz"},
+                                                                  {"centroid_frequency", "Hz"},
+                                                                  {"frequency_dispersion", "1"},
+                                                                  {"mean_power_frequency", "Hz"}};
     const double dur = static_cast<double>(ap.size()) / fs;
     if (dur < kMinSpectralSeconds) {
         const std::string why = "trial too short for a spectrum: " + std::to_string(dur) + " s < " +
@@ -222,7 +239,8 @@ void spectralMeasures(const Series& ap, const Series& ml, double fs, const Conve
     for (int a = 0; a < 2; ++a) {
         const auto [lo, up] = std::minmax_element(xs[a]->begin(), xs[a]->end());
         if (!(*up - *lo > kConstantLimit)) {
-            for (const auto& [m, u] : per) out.null(id(signal, m, kAxes[a]), u, "constant signal: no spectrum");
+            for (const auto& [m, u] : per)
+                out.null(id(signal, m, kAxes[a]), u, "constant signal: no spectrum");
             sum[a] = {0, 0, 0, 0, 0, 0};
             continue;
         }
@@ -231,7 +249,8 @@ void spectralMeasures(const Series& ap, const Series& ml, double fs, const Conve
         const auto& s = sum[a];
         const std::string ax = kAxes[a];
         if (!(s.mu0 > 0)) {
-            for (const auto& [m, u] : per) out.null(id(signal, m, kAxes[a]), u, "no power in the band (constant signal)");
+            for (const auto& [m, u] : per)
+                out.null(id(signal, m, kAxes[a]), u, "no power in the band (constant signal)");
             continue;
         }
         out.set(id(signal, "total_power", kAxes[a]), s.mu0, "m^2");
@@ -245,7 +264,8 @@ void spectralMeasures(const Series& ap, const Series& ml, double fs, const Conve
     const double w = sum[0].plainSum + sum[1].plainSum;
     if (sum[0].mu0 > 0 && sum[1].mu0 > 0 && w > 0)
         out.set(id(signal, "mean_power_frequency"),
-                (sum[0].mu1 / sum[0].mu0 * sum[0].plainSum + sum[1].mu1 / sum[1].mu0 * sum[1].plainSum) / w, "Hz");
+                (sum[0].mu1 / sum[0].mu0 * sum[0].plainSum + sum[1].mu1 / sum[1].mu0 * sum[1].plainSum) / w,
+                "Hz");
     else
         out.null(id(signal, "mean_power_frequency"), "Hz", "no power in the band (constant signal)");
 }

@@ -7,9 +7,12 @@ namespace swaylab {
 
 const char* toString(Severity s) {
     switch (s) {
-        case Severity::Info: return "info";
-        case Severity::Warning: return "warning";
-        case Severity::Error: return "error";
+        case Severity::Info:
+            return "info";
+        case Severity::Warning:
+            return "warning";
+        case Severity::Error:
+            return "error";
     }
     return "?";
 }
@@ -35,7 +38,8 @@ void checkTimestamps(const Series& t, double fs, QualityReport& q) {
     }
     if (dup)
         q.add({"time_duplicate", Severity::Warning, dup, firstDup,
-               std::to_string(dup) + " duplicate or backward time stamp(s); samples taken as uniform at the nominal rate"});
+               std::to_string(dup) +
+                   " duplicate or backward time stamp(s); samples taken as uniform at the nominal rate"});
     if (bad)
         q.add({"time_nonuniform", Severity::Warning, bad, firstBad,
                std::to_string(bad) + " sampling interval(s) off the nominal 1/fs by more than 10 %"});

@@ -21,18 +21,22 @@ ConditionModel conditionModel(const std::string& c) {
     auto plane = [](double kp, double pas, double delay, double noise, double hz) {
         return PlaneControl{kp, 0.30, pas, 0.02, delay, noise, hz};
     };
-    if (c == "eo-firm") return {plane(1.30, 0.15, 0.15, 0.0018, 0.18), plane(1.60, 0.15, 0.15, 0.00144, 0.18)};
-    if (c == "ec-firm") return {plane(1.30, 0.15, 0.15, 0.0019, 0.19), plane(1.60, 0.15, 0.15, 0.00152, 0.19)};
-    if (c == "eo-foam") return {plane(1.25, 0.05, 0.17, 0.0025, 0.30), plane(1.45, 0.05, 0.17, 0.002125, 0.30)};
-    if (c == "ec-foam") return {plane(1.35, 0.05, 0.18, 0.0022, 0.42), plane(1.50, 0.05, 0.18, 0.00176, 0.42)};
+    if (c == "eo-firm")
+        return {plane(1.30, 0.15, 0.15, 0.0018, 0.18), plane(1.60, 0.15, 0.15, 0.00144, 0.18)};
+    if (c == "ec-firm")
+        return {plane(1.30, 0.15, 0.15, 0.0019, 0.19), plane(1.60, 0.15, 0.15, 0.00152, 0.19)};
+    if (c == "eo-foam")
+        return {plane(1.25, 0.05, 0.17, 0.0025, 0.30), plane(1.45, 0.05, 0.17, 0.002125, 0.30)};
+    if (c == "ec-foam")
+        return {plane(1.35, 0.05, 0.18, 0.0022, 0.42), plane(1.50, 0.05, 0.18, 0.00176, 0.42)};
     throw AnalysisError("unknown condition '" + c + "': expected eo-firm|ec-firm|eo-foam|ec-foam");
 }
 
 void SimulationParams::validate() const {
     auto range = [](const char* name, double v, double lo, double hi) {
         if (!(v >= lo && v <= hi))
-            throw AnalysisError(std::string(name) + " " + std::to_string(v) + " is outside " + std::to_string(lo) +
-                                "–" + std::to_string(hi));
+            throw AnalysisError(std::string(name) + " " + std::to_string(v) + " is outside " +
+                                std::to_string(lo) + "–" + std::to_string(hi));
     };
     range("duration [s]", duration_s, 0.1, 7200);
     range("plate rate [Hz]", fp_rate_hz, 50, 2000);
@@ -49,7 +53,9 @@ std::uint64_t splitmix(std::uint64_t& x) {
     z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
     return z ^ (z >> 31);
 }
-std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
+std::uint64_t rotl(std::uint64_t x, int k) {
+    return (x << k) | (x >> (64 - k));
+}
 }  // namespace
 
 double BodySimulator::uniform(int stream) {
@@ -113,7 +119,8 @@ Recording BodySimulator::emptyRecording() const {
     r.metadata["simulator.imu_height_m"] = std::to_string(p_.imu_height_m);
     r.metadata["simulator.imu_tilt_ap_deg"] = std::to_string(p_.imu_tilt_ap_deg);
     r.metadata["simulator.imu_tilt_ml_deg"] = std::to_string(p_.imu_tilt_ml_deg);
-    r.metadata["plate.convention"] = "x=ap y=ml z=down, force applied by the subject, moments about the transducer origin";
+    r.metadata["plate.convention"] =
+        "x=ap y=ml z=down, force applied by the subject, moments about the transducer origin";
     return r;
 }
 
@@ -130,8 +137,8 @@ double BodySimulator::step(Plane& pl, double j0) {
     const double sigmaIn = c.noise_rel * std::sqrt(std::pow(1.0 - a * a, 3) / (1.0 + a * a));
     pl.noise1 = pl.noise1 * a + sigmaIn * normal(0);
     pl.noise = pl.noise * a + pl.noise1;
-    const double torque = mgd * (c.kp_rel * thD + c.kd_rel * omD + c.passive_rel * pl.theta + c.bpas_rel * pl.omega +
-                                 pl.noise);
+    const double torque =
+        mgd * (c.kp_rel * thD + c.kd_rel * omD + c.passive_rel * pl.theta + c.bpas_rel * pl.omega + pl.noise);
     pl.acc = (mgd * pl.theta - torque) / j0;
     // Symplectic Euler: θ_{i+1} − 2θ_i + θ_{i−1} = dt²·θ̈_i exactly, so the plate's COP and force
     // (from θ̈_i) and the COM (from θ_i) obey the discrete pendulum relation.
@@ -218,7 +225,8 @@ std::size_t BodySimulator::generate(std::size_t count, Recording& out) {
                 out.truth_cop_ml.push_back(off ? 0.0 : copMl);
                 if (out.load_cells) {
                     auto& lc = *out.load_cells;
-                    const double W = fzm, A = 2.0 * copAp / lc.length_ap * W, M = 2.0 * copMl / lc.width_ml * W;
+                    const double W = fzm, A = 2.0 * copAp / lc.length_ap * W,
+                                 M = 2.0 * copMl / lc.width_ml * W;
                     lc.tl.push_back((W - M + A) / 4 + 0.2 * normal(1));
                     lc.tr.push_back((W + M + A) / 4 + 0.2 * normal(1));
                     lc.bl.push_back((W - M - A) / 4 + 0.2 * normal(1));

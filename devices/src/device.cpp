@@ -7,13 +7,20 @@ namespace swaylab {
 
 const char* toString(DeviceState s) {
     switch (s) {
-        case DeviceState::Idle: return "idle";
-        case DeviceState::Prepared: return "prepared";
-        case DeviceState::Running: return "running";
-        case DeviceState::Stopped: return "stopped";
-        case DeviceState::Finished: return "finished";
-        case DeviceState::Error: return "error";
-        case DeviceState::Released: return "released";
+        case DeviceState::Idle:
+            return "idle";
+        case DeviceState::Prepared:
+            return "prepared";
+        case DeviceState::Running:
+            return "running";
+        case DeviceState::Stopped:
+            return "stopped";
+        case DeviceState::Finished:
+            return "finished";
+        case DeviceState::Error:
+            return "error";
+        case DeviceState::Released:
+            return "released";
     }
     return "?";
 }
@@ -39,12 +46,22 @@ DeviceRunner::DeviceRunner(std::unique_ptr<Device> device, std::size_t bufferBlo
     thread_.start();
 }
 
-DeviceRunner::~DeviceRunner() { shutdown(); }
+DeviceRunner::~DeviceRunner() {
+    shutdown();
+}
 
-void DeviceRunner::prepare() { QMetaObject::invokeMethod(device_, &Device::prepare, Qt::QueuedConnection); }
-void DeviceRunner::start() { QMetaObject::invokeMethod(device_, &Device::start, Qt::QueuedConnection); }
-void DeviceRunner::stop() { QMetaObject::invokeMethod(device_, &Device::stop, Qt::QueuedConnection); }
-void DeviceRunner::tare() { QMetaObject::invokeMethod(device_, &Device::tare, Qt::QueuedConnection); }
+void DeviceRunner::prepare() {
+    QMetaObject::invokeMethod(device_, &Device::prepare, Qt::QueuedConnection);
+}
+void DeviceRunner::start() {
+    QMetaObject::invokeMethod(device_, &Device::start, Qt::QueuedConnection);
+}
+void DeviceRunner::stop() {
+    QMetaObject::invokeMethod(device_, &Device::stop, Qt::QueuedConnection);
+}
+void DeviceRunner::tare() {
+    QMetaObject::invokeMethod(device_, &Device::tare, Qt::QueuedConnection);
+}
 
 void DeviceRunner::shutdown() {
     if (!thread_.isRunning()) return;

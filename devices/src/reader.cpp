@@ -35,8 +35,10 @@ void registerReader(ReaderEntry e) {
     std::lock_guard lock(registryMutex());
     auto& r = registry();
     auto it = std::find_if(r.begin(), r.end(), [&](const ReaderEntry& x) { return x.name == e.name; });
-    if (it != r.end()) *it = std::move(e);
-    else r.insert(r.begin(), std::move(e));  // specific (binary) formats are sniffed before text
+    if (it != r.end())
+        *it = std::move(e);
+    else
+        r.insert(r.begin(), std::move(e));  // specific (binary) formats are sniffed before text
 }
 
 std::vector<std::string> readerNames() {
@@ -67,7 +69,8 @@ Recording readRecording(const std::string& path, const ReadOptions& opt) {
     if (head.empty()) throw ReadError(path, "offset 0", "the file is empty");
     for (const auto& e : entries)
         if (e.sniff(path, head)) return e.read(path, opt);
-    throw ReadError(path, "offset 0", "unrecognised format: expected one of the supported inputs (see --help)");
+    throw ReadError(path, "offset 0",
+                    "unrecognised format: expected one of the supported inputs (see --help)");
 }
 
 }  // namespace swaylab

@@ -2,7 +2,8 @@
 
 namespace swaylab {
 
-BlockRingBuffer::BlockRingBuffer(std::size_t capacityBlocks) : capacity_(capacityBlocks ? capacityBlocks : 1) {}
+BlockRingBuffer::BlockRingBuffer(std::size_t capacityBlocks)
+    : capacity_(capacityBlocks ? capacityBlocks : 1) {}
 
 void BlockRingBuffer::push(SampleBlock&& b) {
     SampleBlock dropped;  // destroyed outside the lock

@@ -22,7 +22,8 @@ DeviceDescriptor SimulatorDevice::descriptor() const {
         d.channels.push_back({m, "N.m", m[1] == 'x' ? "ap" : m[1] == 'y' ? "ml" : "v", "plate"});
     if (params_.imu) {
         for (const char* a : {"acc_ap", "acc_ml", "acc_v"}) d.channels.push_back({a, "m/s^2", a + 4, "imu"});
-        for (const char* g : {"gyro_ap", "gyro_ml", "gyro_v"}) d.channels.push_back({g, "rad/s", g + 5, "imu"});
+        for (const char* g : {"gyro_ap", "gyro_ml", "gyro_v"})
+            d.channels.push_back({g, "rad/s", g + 5, "imu"});
     }
     return d;
 }
@@ -46,7 +47,8 @@ void SimulatorDevice::start() {
     if (!sim_) prepare();
     if (state() == DeviceState::Error) return;
     clock_.start();
-    timer_->start(pacing_ == Pacing::Fast ? 0 : std::max(1, static_cast<int>(std::lround(blockSeconds_ * 1000))));
+    timer_->start(pacing_ == Pacing::Fast ? 0
+                                          : std::max(1, static_cast<int>(std::lround(blockSeconds_ * 1000))));
     setState(DeviceState::Running);
 }
 

@@ -10,7 +10,8 @@ namespace swaylab {
 namespace {
 
 std::string lower(std::string s) {
-    std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    std::transform(s.begin(), s.end(), s.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     return s;
 }
 std::string trim(const std::string& s) {
@@ -47,13 +48,21 @@ Header parseHeader(const std::string& cell) {
 const std::vector<std::pair<std::string, std::vector<std::string>>>& roleAliases() {
     static const std::vector<std::pair<std::string, std::vector<std::string>>> a = {
         {"time", {"time", "t", "time_s", "seconds"}},
-        {"fx", {"fx"}}, {"fy", {"fy"}}, {"fz", {"fz"}},
-        {"mx", {"mx"}}, {"my", {"my"}}, {"mz", {"mz"}},
+        {"fx", {"fx"}},
+        {"fy", {"fy"}},
+        {"fz", {"fz"}},
+        {"mx", {"mx"}},
+        {"my", {"my"}},
+        {"mz", {"mz"}},
         // BDS/AMTI: COPx is ap, COPy is ml.
         {"cop_ap", {"cop_ap", "copap", "copx", "cop_x"}},
         {"cop_ml", {"cop_ml", "copml", "copy", "cop_y"}},
-        {"acc_ap", {"acc_ap", "accap"}}, {"acc_ml", {"acc_ml", "accml"}}, {"acc_v", {"acc_v", "accv"}},
-        {"gyro_ap", {"gyro_ap", "gyroap"}}, {"gyro_ml", {"gyro_ml", "gyroml"}}, {"gyro_v", {"gyro_v", "gyrov"}},
+        {"acc_ap", {"acc_ap", "accap"}},
+        {"acc_ml", {"acc_ml", "accml"}},
+        {"acc_v", {"acc_v", "accv"}},
+        {"gyro_ap", {"gyro_ap", "gyroap"}},
+        {"gyro_ml", {"gyro_ml", "gyroml"}},
+        {"gyro_v", {"gyro_v", "gyrov"}},
     };
     return a;
 }
@@ -72,7 +81,8 @@ std::optional<double> unitFactor(char kind, std::string u) {
     u = lower(trim(u));
     u.erase(std::remove(u.begin(), u.end(), ' '), u.end());
     for (const char* sep : {"·", "*", "."}) {
-        for (auto p = u.find(sep); p != std::string::npos; p = u.find(sep)) u.erase(p, std::string(sep).size());
+        for (auto p = u.find(sep); p != std::string::npos; p = u.find(sep))
+            u.erase(p, std::string(sep).size());
     }
     switch (kind) {
         case 't':
@@ -110,12 +120,18 @@ std::optional<double> unitFactor(char kind, std::string u) {
 
 const char* expectedUnits(char kind) {
     switch (kind) {
-        case 't': return "s|ms";
-        case 'F': return "N|kN|lbf";
-        case 'M': return "N.m|N.mm|N.cm|kN.m";
-        case 'L': return "m|cm|mm";
-        case 'A': return "m/s^2|g|mg";
-        default: return "rad/s|deg/s";
+        case 't':
+            return "s|ms";
+        case 'F':
+            return "N|kN|lbf";
+        case 'M':
+            return "N.m|N.mm|N.cm|kN.m";
+        case 'L':
+            return "m|cm|mm";
+        case 'A':
+            return "m/s^2|g|mg";
+        default:
+            return "rad/s|deg/s";
     }
 }
 
@@ -163,34 +179,45 @@ Recording parseDelimitedText(const std::string& text, const std::string& name, c
         haveHeader = true;
         break;
     }
-    if (!haveHeader) throw ReadError(name, "line 1", "no header row: expected column names such as Time[s] Fx[N] ...");
+    if (!haveHeader)
+        throw ReadError(name, "line 1", "no header row: expected column names such as Time[s] Fx[N] ...");
     const std::size_t headerLine = lineNo;
     // Delimiter: tab, semicolon, comma, else runs of spaces.
     char delim = ' ';
     bool ws = false;
-    if (line.find('\t') != std::string::npos) delim = '\t';
-    else if (line.find(';') != std::string::npos) delim = ';';
-    else if (line.find(',') != std::string::npos) delim = ',';
-    else ws = true;
+    if (line.find('\t') != std::string::npos)
+        delim = '\t';
+    else if (line.find(';') != std::string::npos)
+        delim = ';';
+    else if (line.find(',') != std::string::npos)
+        delim = ',';
+    else
+        ws = true;
     std::vector<Header> headers;
     for (const auto& c : split(line, delim, ws)) headers.push_back(parseHeader(c));
     const std::size_t ncol = headers.size();
-    if (ncol < 2) throw ReadError(name, "line " + std::to_string(headerLine), "expected at least two columns in the header");
+    if (ncol < 2)
+        throw ReadError(name, "line " + std::to_string(headerLine),
+                        "expected at least two columns in the header");
 
     // Roles: --column overrides, then aliases.
     std::vector<std::string> roleOf(ncol);
     for (const auto& [role, header] : opt.columns) {
         bool known = false;
         for (const auto& [r, _] : roleAliases()) known |= r == role;
-        if (!known) throw ReadError(name, "", "--column " + role + "=...: unknown role '" + role +
-                                                  "' (expected time, fx..mz, cop_ap, cop_ml, acc_*, gyro_*)");
+        if (!known)
+            throw ReadError(name, "",
+                            "--column " + role + "=...: unknown role '" + role +
+                                "' (expected time, fx..mz, cop_ap, cop_ml, acc_*, gyro_*)");
         bool found = false;
         for (std::size_t c = 0; c < ncol; ++c)
             if (lower(headers[c].raw) == lower(header) || headers[c].name == lower(header)) {
                 roleOf[c] = role;
                 found = true;
             }
-        if (!found) throw ReadError(name, "line " + std::to_string(headerLine), "--column " + role + "=" + header + ": no such column");
+        if (!found)
+            throw ReadError(name, "line " + std::to_string(headerLine),
+                            "--column " + role + "=" + header + ": no such column");
     }
     for (std::size_t c = 0; c < ncol; ++c) {
         if (!roleOf[c].empty()) continue;
@@ -210,13 +237,15 @@ Recording parseDelimitedText(const std::string& text, const std::string& name, c
         if (auto it = opt.units.find(roleOf[c]); it != opt.units.end()) u = it->second;
         const auto f = unitFactor(kind, u);
         if (!f)
-            throw ReadError(name, "line " + std::to_string(headerLine) + ", column '" + headers[c].raw + "'",
-                            "unit '" + u + "' does not fit " + roleOf[c] + ": expected " + expectedUnits(kind));
+            throw ReadError(
+                name, "line " + std::to_string(headerLine) + ", column '" + headers[c].raw + "'",
+                "unit '" + u + "' does not fit " + roleOf[c] + ": expected " + expectedUnits(kind));
         factor[c] = *f;
     }
     // Data rows.
     std::vector<Series> cols(ncol);
-    const std::size_t estimate = std::min<std::size_t>(text.size() / (2 * ncol + 1) + 1, std::size_t{1} << 26);
+    const std::size_t estimate =
+        std::min<std::size_t>(text.size() / (2 * ncol + 1) + 1, std::size_t{1} << 26);
     for (auto& c : cols) c.reserve(estimate);
     bool decimalComma = false;
     bool decided = false;
@@ -225,15 +254,18 @@ Recording parseDelimitedText(const std::string& text, const std::string& name, c
         const std::string t = trim(line);
         if (t.empty() || t[0] == '#') continue;
         auto fields = split(line, delim, ws);
-        if (!ws && fields.size() == ncol + 1 && trim(fields.back()).empty()) fields.pop_back();  // trailing delimiter
+        if (!ws && fields.size() == ncol + 1 && trim(fields.back()).empty())
+            fields.pop_back();  // trailing delimiter
         if (fields.size() != ncol)
             throw ReadError(name, "line " + std::to_string(lineNo),
-                            "expected " + std::to_string(ncol) + " fields as in the header, found " + std::to_string(fields.size()));
+                            "expected " + std::to_string(ncol) + " fields as in the header, found " +
+                                std::to_string(fields.size()));
         if (!decided) {
             // A decimal comma is possible only when the delimiter is not a comma.
-            decimalComma = delim != ',' && std::any_of(fields.begin(), fields.end(), [](const std::string& f) {
-                return f.find(',') != std::string::npos && f.find('.') == std::string::npos;
-            });
+            decimalComma =
+                delim != ',' && std::any_of(fields.begin(), fields.end(), [](const std::string& f) {
+                    return f.find(',') != std::string::npos && f.find('.') == std::string::npos;
+                });
             decided = true;
         }
         for (std::size_t c = 0; c < ncol; ++c) {
@@ -245,20 +277,24 @@ Recording parseDelimitedText(const std::string& text, const std::string& name, c
                 const char* e = b + cell.size();
                 if (*b == '+') ++b;
                 auto [p, ec] = std::from_chars(b, e, v);
-                if (ec == std::errc::result_out_of_range) v = std::nan("");
+                if (ec == std::errc::result_out_of_range)
+                    v = std::nan("");
                 else if (ec != std::errc() || p != e) {
                     const std::string l = lower(cell);
-                    if (l == "inf" || l == "-inf" || l == "infinity") v = l[0] == '-' ? -INFINITY : INFINITY;
+                    if (l == "inf" || l == "-inf" || l == "infinity")
+                        v = l[0] == '-' ? -INFINITY : INFINITY;
                     else
-                        throw ReadError(name, "line " + std::to_string(lineNo) + ", column '" + headers[c].raw + "'",
-                                        "expected a number, found '" + cell.substr(0, 40) + "'");
+                        throw ReadError(
+                            name, "line " + std::to_string(lineNo) + ", column '" + headers[c].raw + "'",
+                            "expected a number, found '" + cell.substr(0, 40) + "'");
                 }
             }
             cols[c].push_back(v * factor[c]);
         }
     }
     const std::size_t n = cols.empty() ? 0 : cols.front().size();
-    if (n == 0) throw ReadError(name, "line " + std::to_string(headerLine + 1), "no data rows after the header");
+    if (n == 0)
+        throw ReadError(name, "line " + std::to_string(headerLine + 1), "no data rows after the header");
 
     auto col = [&](const std::string& role) -> Series* {
         for (std::size_t c = 0; c < ncol; ++c)
@@ -301,8 +337,9 @@ Recording parseDelimitedText(const std::string& text, const std::string& name, c
         s.mz = col("mz") ? *col("mz") : zero;
         if (!col("mx") || !col("my")) {
             if (!col("cop_ap") || !col("cop_ml"))
-                throw ReadError(name, "line " + std::to_string(headerLine),
-                                "forces without Mx and My and without COP columns: the COP cannot be computed");
+                throw ReadError(
+                    name, "line " + std::to_string(headerLine),
+                    "forces without Mx and My and without COP columns: the COP cannot be computed");
         }
         r.plates.push_back(std::move(s));
         r.geometry.push_back(PlateGeometry{});
@@ -313,7 +350,8 @@ Recording parseDelimitedText(const std::string& text, const std::string& name, c
         r.cop_ap = *col("cop_ap");
         r.cop_ml = *col("cop_ml");
     } else if (!hasForces && (col("cop_ap") || col("cop_ml"))) {
-        throw ReadError(name, "line " + std::to_string(headerLine), "only one COP axis: expected both cop_ap and cop_ml");
+        throw ReadError(name, "line " + std::to_string(headerLine),
+                        "only one COP axis: expected both cop_ap and cop_ml");
     }
     if (hasForces || !r.cop_ap.empty()) r.fs = fs;
     if (col("acc_ap") && col("acc_ml") && col("acc_v")) {
@@ -332,14 +370,16 @@ Recording parseDelimitedText(const std::string& text, const std::string& name, c
     }
     if (!hasForces && r.cop_ap.empty() && !r.imu)
         throw ReadError(name, "line " + std::to_string(headerLine),
-                        "no force-plate, COP or IMU columns recognised: expected Fx..Mz, COP_ap/COP_ml or acc_ap/acc_ml/acc_v "
+                        "no force-plate, COP or IMU columns recognised: expected Fx..Mz, COP_ap/COP_ml or "
+                        "acc_ap/acc_ml/acc_v "
                         "(or map them with --column ROLE=HEADER)");
     for (std::size_t c = 0; c < ncol; ++c)
         if (roleOf[c].empty()) r.extra.push_back({headers[c].raw, headers[c].unit, std::move(cols[c])});
     // Layout name for the record.
     std::string hdr;
     for (const auto& h : headers) hdr += h.raw + " ";
-    if (hdr == "Time[s] Fx[N] Fy[N] Fz[N] Mx[Nm] My[Nm] Mz[Nm] COPx[cm] COPy[cm] ") r.metadata["source.layout"] = "bds";
+    if (hdr == "Time[s] Fx[N] Fy[N] Fz[N] Mx[Nm] My[Nm] Mz[Nm] COPx[cm] COPy[cm] ")
+        r.metadata["source.layout"] = "bds";
     return r;
 }
 
@@ -347,11 +387,13 @@ Recording readDelimitedText(const std::string& path, const ReadOptions& opt) {
     std::ifstream in(path, std::ios::binary | std::ios::ate);
     if (!in) throw ReadError(path, "", "cannot open the file (missing or not readable)");
     const auto size = static_cast<std::size_t>(in.tellg());
-    if (size > opt.max_bytes) throw ReadError(path, "", "file too large (" + std::to_string(size) + " bytes)");
+    if (size > opt.max_bytes)
+        throw ReadError(path, "", "file too large (" + std::to_string(size) + " bytes)");
     in.seekg(0);
     std::string text(size, '\0');
     in.read(text.data(), static_cast<std::streamsize>(size));
-    if (static_cast<std::size_t>(in.gcount()) != size) throw ReadError(path, "", "could not read the whole file");
+    if (static_cast<std::size_t>(in.gcount()) != size)
+        throw ReadError(path, "", "could not read the whole file");
     return parseDelimitedText(text, path, opt);
 }
 

@@ -24,13 +24,16 @@ void writeAtomically(const std::string& path, const std::function<void(const std
     namespace fs = std::filesystem;
     const fs::path target(path);
     const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-    const std::string tmp = (dir / ("." + target.filename().string() + ".tmp-" + std::to_string(::getpid()))).string();
+    const std::string tmp =
+        (dir / ("." + target.filename().string() + ".tmp-" + std::to_string(::getpid()))).string();
     try {
         write(tmp);
-        if (::chmod(tmp.c_str(), 0600) != 0) throw StorageError(tmp + ": chmod failed: " + std::strerror(errno));
+        if (::chmod(tmp.c_str(), 0600) != 0)
+            throw StorageError(tmp + ": chmod failed: " + std::strerror(errno));
         syncPath(tmp);
         if (std::rename(tmp.c_str(), path.c_str()) != 0)
-            throw StorageError(path + ": cannot rename the temporary file into place: " + std::strerror(errno));
+            throw StorageError(path +
+                               ": cannot rename the temporary file into place: " + std::strerror(errno));
         syncPath(dir.string());
     } catch (const StorageError&) {
         std::remove(tmp.c_str());

@@ -10,7 +10,8 @@ namespace swaylab {
 
 QJsonObject trialResultJson(const QString& input, const QString& sha256, const TrialResult& r) {
     QJsonObject conv;
-    for (const auto& [k, v] : r.conventions.describe()) conv[QString::fromStdString(k)] = QString::fromStdString(v);
+    for (const auto& [k, v] : r.conventions.describe())
+        conv[QString::fromStdString(k)] = QString::fromStdString(v);
     QJsonObject subject;
     for (const auto& [k, v] : r.subject) {
         bool ok = false;

@@ -33,14 +33,19 @@ QString osUser() {
 
 }  // namespace
 
-QString newUuid() { return QUuid::createUuid().toString(QUuid::WithoutBraces); }
+QString newUuid() {
+    return QUuid::createUuid().toString(QUuid::WithoutBraces);
+}
 
-Study::Study(const QString& dir, const QString& user) : dir_(QDir(dir).absolutePath()), user_(user.isEmpty() ? osUser() : user) {
+Study::Study(const QString& dir, const QString& user)
+    : dir_(QDir(dir).absolutePath()), user_(user.isEmpty() ? osUser() : user) {
     QDir d;
     for (const QString& sub : {QString(), QStringLiteral("trials"), QStringLiteral("journal")}) {
         const QString p = sub.isEmpty() ? dir_ : dir_ + "/" + sub;
         if (!d.exists(p)) {
-            if (!d.mkpath(p)) throw StorageError((p + ": cannot create the folder (read-only or no permission?)").toStdString());
+            if (!d.mkpath(p))
+                throw StorageError(
+                    (p + ": cannot create the folder (read-only or no permission?)").toStdString());
             ::chmod(p.toLocal8Bit().constData(), 0700);
         }
     }
@@ -52,7 +57,8 @@ Study::Study(const QString& dir, const QString& user) : dir_(QDir(dir).absoluteP
         if (!db.isValid()) throw StorageError("the Qt SQLite driver (QSQLITE) is not available");
         db.setDatabaseName(dbPath);
         db.setConnectOptions(QStringLiteral("QSQLITE_BUSY_TIMEOUT=10000"));
-        if (!db.open()) throw StorageError((dbPath + ": cannot open: " + db.lastError().text()).toStdString());
+        if (!db.open())
+            throw StorageError((dbPath + ": cannot open: " + db.lastError().text()).toStdString());
     }
     if (fresh) ::chmod(dbPath.toLocal8Bit().constData(), 0600);
     exec(connection_, QStringLiteral("PRAGMA foreign_keys = ON"));
@@ -77,31 +83,38 @@ void Study::migrate() {
     const int v = schemaVersion();
     if (v > kRegistrySchemaVersion)
         throw StorageError((dir_ + "/study.sqlite: schema version " + QString::number(v) +
-                            " is newer than this software supports (" + QString::number(kRegistrySchemaVersion) + ")")
+                            " is newer than this software supports (" +
+                            QString::number(kRegistrySchemaVersion) + ")")
                                .toStdString());
     if (v >= 1) return;
     QSqlDatabase db = QSqlDatabase::database(connection_);
     db.transaction();
     try {
-        exec(connection_, QStringLiteral(
-            "CREATE TABLE patients (id INTEGER PRIMARY KEY AUTOINCREMENT, mrn TEXT, name TEXT NOT NULL,"
-            " birth_date TEXT, sex TEXT, height_cm REAL NOT NULL, mass_kg REAL NOT NULL, notes TEXT,"
-            " dominant_side TEXT, deleted INTEGER NOT NULL DEFAULT 0, created_utc TEXT NOT NULL)"));
+        exec(connection_,
+             QStringLiteral(
+                 "CREATE TABLE patients (id INTEGER PRIMARY KEY AUTOINCREMENT, mrn TEXT, name TEXT NOT NULL,"
+                 " birth_date TEXT, sex TEXT, height_cm REAL NOT NULL, mass_kg REAL NOT NULL, notes TEXT,"
+                 " dominant_side TEXT, deleted INTEGER NOT NULL DEFAULT 0, created_utc TEXT NOT NULL)"));
         exec(connection_, QStringLiteral("CREATE INDEX patients_name ON patients(name COLLATE NOCASE)"));
         exec(connection_, QStringLiteral("CREATE INDEX patients_mrn ON patients(mrn)"));
-        exec(connection_, QStringLiteral(
-            "CREATE TABLE sessions (id INTEGER PRIMARY KEY AUTOINCREMENT, patient_id INTEGER NOT NULL"
-            " REFERENCES patients(id), started_utc TEXT NOT NULL, examiner TEXT, notes TEXT,"
-            " deleted INTEGER NOT NULL DEFAULT 0)"));
-        exec(connection_, QStringLiteral(
-            "CREATE TABLE trials (uuid TEXT PRIMARY KEY, patient_id INTEGER NOT NULL REFERENCES patients(id),"
-            " session_id INTEGER REFERENCES sessions(id), protocol TEXT, condition TEXT, repetition INTEGER,"
-            " status TEXT NOT NULL, device TEXT, recorded_utc TEXT, duration_s REAL, samples INTEGER,"
-            " summary_json TEXT, deleted INTEGER NOT NULL DEFAULT 0)"));
+        exec(connection_,
+             QStringLiteral(
+                 "CREATE TABLE sessions (id INTEGER PRIMARY KEY AUTOINCREMENT, patient_id INTEGER NOT NULL"
+                 " REFERENCES patients(id), started_utc TEXT NOT NULL, examiner TEXT, notes TEXT,"
+                 " deleted INTEGER NOT NULL DEFAULT 0)"));
+        exec(connection_,
+             QStringLiteral(
+                 "CREATE TABLE trials (uuid TEXT PRIMARY KEY, patient_id INTEGER NOT NULL REFERENCES "
+                 "patients(id),"
+                 " session_id INTEGER REFERENCES sessions(id), protocol TEXT, condition TEXT, repetition "
+                 "INTEGER,"
+                 " status TEXT NOT NULL, device TEXT, recorded_utc TEXT, duration_s REAL, samples INTEGER,"
+                 " summary_json TEXT, deleted INTEGER NOT NULL DEFAULT 0)"));
         exec(connection_, QStringLiteral("CREATE INDEX trials_patient ON trials(patient_id)"));
-        exec(connection_, QStringLiteral(
-            "CREATE TABLE audit_log (id INTEGER PRIMARY KEY AUTOINCREMENT, at_utc TEXT NOT NULL, who TEXT NOT NULL,"
-            " action TEXT NOT NULL, tbl TEXT NOT NULL, row_key TEXT, detail TEXT)"));
+        exec(connection_,
+             QStringLiteral("CREATE TABLE audit_log (id INTEGER PRIMARY KEY AUTOINCREMENT, at_utc TEXT NOT "
+                            "NULL, who TEXT NOT NULL,"
+                            " action TEXT NOT NULL, tbl TEXT NOT NULL, row_key TEXT, detail TEXT)"));
         exec(connection_, QStringLiteral("PRAGMA user_version = 1"));
         db.commit();
     } catch (...) {
@@ -112,11 +125,14 @@ void Study::migrate() {
 
 void Study::audit(const QString& action, const QString& table, const QString& key, const QString& detail) {
     exec(connection_,
-         QStringLiteral("INSERT INTO audit_log (at_utc, who, action, tbl, row_key, detail) VALUES (?, ?, ?, ?, ?, ?)"),
+         QStringLiteral(
+             "INSERT INTO audit_log (at_utc, who, action, tbl, row_key, detail) VALUES (?, ?, ?, ?, ?, ?)"),
          {QDateTime::currentDateTimeUtc().toString(Qt::ISODate), user_, action, table, key, detail});
 }
 
-QString Study::trialPath(const QString& uuid) const { return dir_ + "/trials/" + uuid + ".h5"; }
+QString Study::trialPath(const QString& uuid) const {
+    return dir_ + "/trials/" + uuid + ".h5";
+}
 
 qint64 Study::addPatient(const Patient& p) {
     if (p.name.trimmed().isEmpty()) throw StorageError("patient: a name is required");
@@ -125,11 +141,12 @@ qint64 Study::addPatient(const Patient& p) {
     QSqlDatabase db = QSqlDatabase::database(connection_);
     db.transaction();
     try {
-        auto q = exec(connection_,
-                      QStringLiteral("INSERT INTO patients (mrn, name, birth_date, sex, height_cm, mass_kg, notes,"
-                                     " dominant_side, created_utc) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)"),
-                      {p.mrn, p.name.trimmed(), p.birth_date, p.sex, p.height_cm, p.mass_kg, p.notes, p.dominant_side,
-                       QDateTime::currentDateTimeUtc().toString(Qt::ISODate)});
+        auto q =
+            exec(connection_,
+                 QStringLiteral("INSERT INTO patients (mrn, name, birth_date, sex, height_cm, mass_kg, notes,"
+                                " dominant_side, created_utc) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)"),
+                 {p.mrn, p.name.trimmed(), p.birth_date, p.sex, p.height_cm, p.mass_kg, p.notes,
+                  p.dominant_side, QDateTime::currentDateTimeUtc().toString(Qt::ISODate)});
         const qint64 id = q.lastInsertId().toLongLong();
         audit(QStringLiteral("create"), QStringLiteral("patients"), QString::number(id),
               QStringLiteral("height_cm=%1 mass_kg=%2").arg(p.height_cm).arg(p.mass_kg));
@@ -143,12 +160,13 @@ qint64 Study::addPatient(const Patient& p) {
 
 std::vector<Patient> Study::listPatients(const QString& search) const {
     const QString like = search.trimmed() + "%";
-    auto q = exec(connection_,
-                  QStringLiteral("SELECT p.id, p.mrn, p.name, p.birth_date, p.sex, p.height_cm, p.mass_kg, p.notes,"
-                                 " p.dominant_side, (SELECT MAX(recorded_utc) FROM trials t WHERE t.patient_id = p.id"
-                                 " AND t.deleted = 0) FROM patients p WHERE p.deleted = 0 AND (p.name LIKE ? OR"
-                                 " p.mrn LIKE ?) ORDER BY p.name COLLATE NOCASE"),
-                  {like, like});
+    auto q = exec(
+        connection_,
+        QStringLiteral("SELECT p.id, p.mrn, p.name, p.birth_date, p.sex, p.height_cm, p.mass_kg, p.notes,"
+                       " p.dominant_side, (SELECT MAX(recorded_utc) FROM trials t WHERE t.patient_id = p.id"
+                       " AND t.deleted = 0) FROM patients p WHERE p.deleted = 0 AND (p.name LIKE ? OR"
+                       " p.mrn LIKE ?) ORDER BY p.name COLLATE NOCASE"),
+        {like, like});
     std::vector<Patient> out;
     while (q.next()) {
         Patient p;
@@ -181,20 +199,24 @@ QString Study::storeTrial(const Recording& rec, TrialInfo info, const TrialResul
     writeTrialFile(trialPath(uuid).toStdString(), rec, info, result);
     QJsonObject summary;
     if (result)
-        for (const char* id : {"cop.ellipse_area_95", "cop.mean_velocity", "cop.mean_power_frequency", "cop.path_length",
-                               "com.equilibrium_score"})
+        for (const char* id : {"cop.ellipse_area_95", "cop.mean_velocity", "cop.mean_power_frequency",
+                               "cop.path_length", "com.equilibrium_score"})
             if (auto v = result->measures.value(id)) summary[id] = *v;
     QSqlDatabase db = QSqlDatabase::database(connection_);
     db.transaction();
     try {
-        exec(connection_,
-             QStringLiteral("INSERT INTO trials (uuid, patient_id, protocol, condition, repetition, status, device,"
-                            " recorded_utc, duration_s, samples, summary_json) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"),
-             {uuid, QString::fromStdString(info.patient_id).toLongLong(), QString::fromStdString(info.protocol),
-              QString::fromStdString(info.condition), info.repetition, QString::fromStdString(info.status),
-              QString::fromStdString(info.device), QString::fromStdString(info.recorded_utc), rec.duration(),
-              static_cast<qint64>(rec.samples()), QString::fromUtf8(QJsonDocument(summary).toJson(QJsonDocument::Compact))});
-        audit(QStringLiteral("create"), QStringLiteral("trials"), uuid, QString::fromStdString(info.condition));
+        exec(
+            connection_,
+            QStringLiteral(
+                "INSERT INTO trials (uuid, patient_id, protocol, condition, repetition, status, device,"
+                " recorded_utc, duration_s, samples, summary_json) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"),
+            {uuid, QString::fromStdString(info.patient_id).toLongLong(),
+             QString::fromStdString(info.protocol), QString::fromStdString(info.condition), info.repetition,
+             QString::fromStdString(info.status), QString::fromStdString(info.device),
+             QString::fromStdString(info.recorded_utc), rec.duration(), static_cast<qint64>(rec.samples()),
+             QString::fromUtf8(QJsonDocument(summary).toJson(QJsonDocument::Compact))});
+        audit(QStringLiteral("create"), QStringLiteral("trials"), uuid,
+              QString::fromStdString(info.condition));
         db.commit();
     } catch (...) {
         db.rollback();
@@ -204,8 +226,9 @@ QString Study::storeTrial(const Recording& rec, TrialInfo info, const TrialResul
 }
 
 std::vector<TrialRow> Study::listTrials(std::optional<qint64> patientId) const {
-    QString sql = QStringLiteral("SELECT uuid, patient_id, protocol, condition, status, device, recorded_utc, repetition,"
-                                 " duration_s, samples, summary_json FROM trials WHERE deleted = 0");
+    QString sql = QStringLiteral(
+        "SELECT uuid, patient_id, protocol, condition, status, device, recorded_utc, repetition,"
+        " duration_s, samples, summary_json FROM trials WHERE deleted = 0");
     QVariantList args;
     if (patientId) {
         sql += QStringLiteral(" AND patient_id = ?");

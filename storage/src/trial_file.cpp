@@ -33,7 +33,7 @@ struct Handle {
 };
 
 class Writer {
-public:
+  public:
     explicit Writer(const std::string& path) : path_(path) {
         file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
         if (file_ < 0) throw StorageError(path + ": cannot create the HDF5 file");
@@ -65,7 +65,8 @@ public:
             H5Pset_shuffle(dcpl);
             H5Pset_deflate(dcpl, 4);
         }
-        Handle ds(H5Dcreate2(file_, name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, dcpl, H5P_DEFAULT), H5Dclose);
+        Handle ds(H5Dcreate2(file_, name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, dcpl, H5P_DEFAULT),
+                  H5Dclose);
         if (ds < 0) throw StorageError(path_ + ": cannot create dataset " + name);
         if (n > 0 && H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
             throw StorageError(path_ + ": writing " + name + " failed (disk full?)");
@@ -77,7 +78,8 @@ public:
         H5Tset_size(type, H5T_VARIABLE);
         H5Tset_cset(type, H5T_CSET_UTF8);
         Handle space(H5Screate_simple(1, &n, nullptr), H5Sclose);
-        Handle ds(H5Dcreate2(file_, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
+        Handle ds(H5Dcreate2(file_, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                  H5Dclose);
         if (ds < 0) throw StorageError(path_ + ": cannot create dataset " + name);
         std::vector<const char*> ptrs;
         for (const auto& s : v) ptrs.push_back(s.c_str());
@@ -89,7 +91,8 @@ public:
         H5Tset_size(type, H5T_VARIABLE);
         H5Tset_cset(type, H5T_CSET_UTF8);
         Handle space(H5Screate(H5S_SCALAR), H5Sclose);
-        Handle a(H5Acreate_by_name(file_, obj.c_str(), key.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+        Handle a(H5Acreate_by_name(file_, obj.c_str(), key.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT,
+                                   H5P_DEFAULT),
                  H5Aclose);
         if (a < 0) throw StorageError(path_ + ": cannot write attribute " + obj + "@" + key);
         const char* p = value.c_str();
@@ -97,14 +100,14 @@ public:
     }
     void attr(const std::string& obj, const std::string& key, double value) {
         Handle space(H5Screate(H5S_SCALAR), H5Sclose);
-        Handle a(H5Acreate_by_name(file_, obj.c_str(), key.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT,
-                                   H5P_DEFAULT),
+        Handle a(H5Acreate_by_name(file_, obj.c_str(), key.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT,
+                                   H5P_DEFAULT, H5P_DEFAULT),
                  H5Aclose);
         if (a < 0) throw StorageError(path_ + ": cannot write attribute " + obj + "@" + key);
         H5Awrite(a, H5T_NATIVE_DOUBLE, &value);
     }
 
-private:
+  private:
     std::string path_;
     hid_t file_ = -1;
 };
@@ -126,7 +129,8 @@ std::string num(double v) {
 
 }  // namespace
 
-void writeTrialFile(const std::string& path, const Recording& rec, const TrialInfo& info, const TrialResult* result) {
+void writeTrialFile(const std::string& path, const Recording& rec, const TrialInfo& info,
+                    const TrialResult* result) {
     quietHdf5();
     writeAtomically(path, [&](const std::string& tmp) {
         Writer w(tmp);
@@ -145,7 +149,9 @@ void writeTrialFile(const std::string& path, const Recording& rec, const TrialIn
         w.attr(r, "recorded_utc", info.recorded_utc.empty() ? nowUtc() : info.recorded_utc);
         w.attr(r, "examiner", info.examiner);
         w.attr(r, "notes", info.notes);
-        w.attr(r, "axes", "ap = antero-posterior (anterior +), ml = medio-lateral (right +), v = vertical (up +); SI units");
+        w.attr(r, "axes",
+               "ap = antero-posterior (anterior +), ml = medio-lateral (right +), v = vertical (up +); SI "
+               "units");
         // Subject snapshot at the time of the trial.
         w.group("/subject");
         if (rec.subject.height_m) w.attr("/subject", "height_m", *rec.subject.height_m);
@@ -160,7 +166,9 @@ void writeTrialFile(const std::string& path, const Recording& rec, const TrialIn
         for (std::size_t p = 0; p < rec.plates.size(); ++p) {
             const std::string g = "/raw/plate" + std::to_string(p);
             w.group(g);
-            w.attr(g, "frame", "x = ap, y = ml (right), z = down; force applied by the subject; moments about the transducer origin");
+            w.attr(g, "frame",
+                   "x = ap, y = ml (right), z = down; force applied by the subject; moments about the "
+                   "transducer origin");
             const PlateGeometry geo = p < rec.geometry.size() ? rec.geometry[p] : PlateGeometry{};
             w.attr(g, "surface_from_origin_ap_m", geo.surface_from_origin_ap);
             w.attr(g, "surface_from_origin_ml_m", geo.surface_from_origin_ml);
@@ -195,7 +203,9 @@ void writeTrialFile(const std::string& path, const Recording& rec, const TrialIn
             const auto& m = *rec.imu;
             w.group("/raw/imu");
             w.attr("/raw/imu", "rate_hz", m.fs);
-            w.attr("/raw/imu", "frame", "sensor axes as mounted; acc = specific force; gyro_ap/ml = rates of the ap/ml sway angles");
+            w.attr(
+                "/raw/imu", "frame",
+                "sensor axes as mounted; acc = specific force; gyro_ap/ml = rates of the ap/ml sway angles");
             if (!m.time.empty()) w.series("/raw/imu/time", m.time, "s");
             w.series("/raw/imu/acc_ap", m.acc_ap, "m/s^2");
             w.series("/raw/imu/acc_ml", m.acc_ml, "m/s^2");
@@ -245,8 +255,8 @@ void writeTrialFile(const std::string& path, const Recording& rec, const TrialIn
             w.series("/results/measure_value", values, "");
             std::vector<std::string> q;
             for (const auto& f : result->quality.flags)
-                q.push_back(f.id + "|" + toString(f.severity) + "|" + std::to_string(f.count) + "|" + num(f.first_time) +
-                            "|" + f.message);
+                q.push_back(f.id + "|" + toString(f.severity) + "|" + std::to_string(f.count) + "|" +
+                            num(f.first_time) + "|" + f.message);
             w.strings("/results/quality", q);
             w.group("/derived");
             w.series("/derived/cop_ap", result->cop.ap, "m");
@@ -267,7 +277,7 @@ void writeTrialFile(const std::string& path, const Recording& rec, const TrialIn
 namespace {
 
 class Reader {
-public:
+  public:
     explicit Reader(const std::string& path) : path_(path) {
         file_ = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
         if (file_ < 0) throw ReadError(path, "offset 0", "not a readable HDF5 file");
@@ -351,7 +361,8 @@ public:
         H5Oget_info2(o, &info, H5O_INFO_NUM_ATTRS);
         for (hsize_t i = 0; i < info.num_attrs; ++i) {
             char name[512];
-            if (H5Aget_name_by_idx(o, ".", H5_INDEX_CRT_ORDER, H5_ITER_INC, i, name, sizeof name, H5P_DEFAULT) < 0 &&
+            if (H5Aget_name_by_idx(o, ".", H5_INDEX_CRT_ORDER, H5_ITER_INC, i, name, sizeof name,
+                                   H5P_DEFAULT) < 0 &&
                 H5Aget_name_by_idx(o, ".", H5_INDEX_NAME, H5_ITER_INC, i, name, sizeof name, H5P_DEFAULT) < 0)
                 continue;
             if (auto v = attrString(obj, name)) out.emplace_back(name, *v);
@@ -359,7 +370,7 @@ public:
         return out;
     }
 
-private:
+  private:
     std::string path_;
     hid_t file_ = -1;
 };
@@ -376,8 +387,8 @@ TrialFileContents readTrialFile(const std::string& path) {
     c.schema_version = static_cast<int>(r.attrNumber("/", "schema_version").value_or(0));
     if (c.schema_version < 1 || c.schema_version > kTrialSchemaVersion)
         throw ReadError(path, "/@schema_version",
-                        "unsupported schema version " + std::to_string(c.schema_version) + " (this build reads 1.." +
-                            std::to_string(kTrialSchemaVersion) + ")");
+                        "unsupported schema version " + std::to_string(c.schema_version) +
+                            " (this build reads 1.." + std::to_string(kTrialSchemaVersion) + ")");
     c.software_version = r.attrString("/", "software_version").value_or("");
     auto& info = c.info;
     info.uuid = r.attrString("/", "uuid").value_or("");
@@ -449,7 +460,8 @@ TrialFileContents readTrialFile(const std::string& path) {
     }
     for (int i = 0; r.exists("/raw/extra/" + std::to_string(i)); ++i) {
         const std::string d = "/raw/extra/" + std::to_string(i);
-        rec.extra.push_back({r.attrString(d, "name").value_or(""), r.attrString(d, "unit").value_or(""), r.series(d)});
+        rec.extra.push_back(
+            {r.attrString(d, "name").value_or(""), r.attrString(d, "unit").value_or(""), r.series(d)});
     }
     rec.truth_com_ap = r.series("/truth/com_ap", false);
     rec.truth_com_ml = r.series("/truth/com_ml", false);
@@ -474,11 +486,12 @@ TrialFileContents readTrialFile(const std::string& path) {
 }
 
 void registerStorageReaders() {
-    registerReader({"h5", "SwayLab HDF5 trial file",
-                    [](const std::string&, const std::string& head) {
-                        return head.size() >= 8 && std::memcmp(head.data(), "\x89HDF\r\n\x1a\n", 8) == 0;
-                    },
-                    [](const std::string& path, const ReadOptions&) { return readTrialFile(path).recording; }});
+    registerReader(
+        {"h5", "SwayLab HDF5 trial file",
+         [](const std::string&, const std::string& head) {
+             return head.size() >= 8 && std::memcmp(head.data(), "\x89HDF\r\n\x1a\n", 8) == 0;
+         },
+         [](const std::string& path, const ReadOptions&) { return readTrialFile(path).recording; }});
 }
 
 }  // namespace swaylab

@@ -21,7 +21,7 @@ Run cli(const QStringList& args) {
 
 class TestCli : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void versionHelpAndUsageErrors() {
         auto r = cli({"--version"});
         QCOMPARE(r.code, 0);
@@ -49,17 +49,35 @@ private slots:
         QCOMPARE(r.code, 0);
         const QJsonObject doc = QJsonDocument::fromJson(r.out).object();
         const QJsonObject trial = doc["trials"].toArray().at(0).toObject();
-        for (const char* k : {"input", "sha256", "software_version", "conventions", "subject", "quality", "measures"})
+        for (const char* k :
+             {"input", "sha256", "software_version", "conventions", "subject", "quality", "measures"})
             QVERIFY2(trial.contains(k), k);
         QCOMPARE(trial["sha256"].toString().size(), 64);
         QCOMPARE(trial["conventions"].toObject()["ellipse"].toString(), QString("prediction"));
         const QJsonObject m = trial["measures"].toObject();
-        for (const char* id : {"cop.mean_distance.ap", "cop.rms", "cop.range", "cop.path_length.ml", "cop.mean_velocity",
-                               "cop.mean_frequency.ml", "cop.ellipse_area_95", "cop.circle_area_95", "cop.sway_area_rate",
-                               "cop.fractal_dimension", "cop.total_power.ap", "cop.f50.ml", "cop.f95.ap",
-                               "cop.centroid_frequency.ml", "cop.frequency_dispersion.ap", "cop.mean_power_frequency",
-                               "cop.sda_short_diffusion.ap", "cop.sda_long_scaling.ml", "cop.sda_critical_time.ap",
-                               "com.equilibrium_score", "com.rms.ap", "com_zero_point.rms.ap", "imu.acc_rms.ap",
+        for (const char* id : {"cop.mean_distance.ap",
+                               "cop.rms",
+                               "cop.range",
+                               "cop.path_length.ml",
+                               "cop.mean_velocity",
+                               "cop.mean_frequency.ml",
+                               "cop.ellipse_area_95",
+                               "cop.circle_area_95",
+                               "cop.sway_area_rate",
+                               "cop.fractal_dimension",
+                               "cop.total_power.ap",
+                               "cop.f50.ml",
+                               "cop.f95.ap",
+                               "cop.centroid_frequency.ml",
+                               "cop.frequency_dispersion.ap",
+                               "cop.mean_power_frequency",
+                               "cop.sda_short_diffusion.ap",
+                               "cop.sda_long_scaling.ml",
+                               "cop.sda_critical_time.ap",
+                               "com.equilibrium_score",
+                               "com.rms.ap",
+                               "com_zero_point.rms.ap",
+                               "imu.acc_rms.ap",
                                "imu.sway_angle_rms.ml"}) {
             QVERIFY2(m.contains(id), id);
             QVERIFY2(m[id].toObject()["value"].isDouble(), id);
@@ -122,8 +140,14 @@ private slots:
         if (!QFile::exists(f)) QSKIP("../shared/data/bds is absent");
         const auto r = cli({"analyze", f, "--json", "--height-cm", "157.5", "--mass-kg", "54.2"});
         QCOMPARE(r.code, 0);
-        const auto m = QJsonDocument::fromJson(r.out).object()["trials"].toArray().at(0).toObject()["measures"].toObject();
-        QVERIFY(std::abs(m["cop.ellipse_area_95"].toObject()["value"].toDouble() * 1e4 - 0.9446915167229832) < 1e-9);
+        const auto m = QJsonDocument::fromJson(r.out)
+                           .object()["trials"]
+                           .toArray()
+                           .at(0)
+                           .toObject()["measures"]
+                           .toObject();
+        QVERIFY(std::abs(m["cop.ellipse_area_95"].toObject()["value"].toDouble() * 1e4 - 0.9446915167229832) <
+                1e-9);
     }
 };
 

@@ -3,6 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include "swaylab/core/analysis.h"
+#include "swaylab/core/process_tuning.h"
 #include "swaylab/core/simulation.h"
 
 using namespace swaylab;
@@ -23,10 +24,20 @@ static void BM_FullMeasureSet(benchmark::State& st) {
     st.counters["samples"] = static_cast<double>(rec.samples());
 }
 // duration [s], plate rate [Hz], IMU, every COM method
-BENCHMARK(BM_FullMeasureSet)->Args({60, 100, 0, 0})->Args({60, 1000, 0, 0})->Args({60, 100, 1, 1})
-    ->Args({60, 1000, 1, 1})->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_FullMeasureSet)->Args({30, 100, 0, 0})->Args({300, 100, 0, 0})->Args({600, 100, 0, 0})
-    ->Args({30, 1000, 0, 0})->Args({300, 1000, 0, 0})->Args({600, 1000, 0, 0})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FullMeasureSet)
+    ->Args({60, 100, 0, 0})
+    ->Args({60, 1000, 0, 0})
+    ->Args({60, 100, 1, 1})
+    ->Args({60, 1000, 1, 1})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FullMeasureSet)
+    ->Args({30, 100, 0, 0})
+    ->Args({300, 100, 0, 0})
+    ->Args({600, 100, 0, 0})
+    ->Args({30, 1000, 0, 0})
+    ->Args({300, 1000, 0, 0})
+    ->Args({600, 1000, 0, 0})
+    ->Unit(benchmark::kMillisecond);
 
 static void BM_Simulate(benchmark::State& st) {
     SimulationParams p;
@@ -37,4 +48,11 @@ static void BM_Simulate(benchmark::State& st) {
 }
 BENCHMARK(BM_Simulate)->Unit(benchmark::kMillisecond);
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+    swaylab::tuneAllocatorForAnalysis();  // as in swaylab and swaylab-cli
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}

@@ -10,7 +10,7 @@ using namespace swaylab;
 
 class TestBds : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void reproducesPublishedValues() {
         const std::string dir = std::string(SWAYLAB_SHARED_DATA) + "/bds";
         std::ifstream ref(dir + "/reference_values.csv");
@@ -39,8 +39,11 @@ private slots:
                 const double rel = std::abs(got[k] - exp[k]) / std::abs(exp[k]);
                 worst = std::max(worst, rel);
                 QVERIFY2(rel < 1e-9, qPrintable(QString("%1 measure %2: %3 vs %4 (rel %5)")
-                                                    .arg(QString::fromStdString(f[0])).arg(k)
-                                                    .arg(got[k], 0, 'g', 17).arg(exp[k], 0, 'g', 17).arg(rel)));
+                                                    .arg(QString::fromStdString(f[0]))
+                                                    .arg(k)
+                                                    .arg(got[k], 0, 'g', 17)
+                                                    .arg(exp[k], 0, 'g', 17)
+                                                    .arg(rel)));
             }
             ++trials;
         }

@@ -23,7 +23,7 @@ double rmsDiff(const Series& a, const Series& b, const std::vector<std::uint8_t>
 
 class TestCom : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void closedFormCom() {
         // x_COM = A·sin(ωt) ⇒ x_COP = x − ẍ/k = A(1 + ω²/k)·sin(ωt); the pendulum filter k/(k+ω²)
         // must return x exactly (both implementations), away from the flagged edges.
@@ -57,8 +57,8 @@ private slots:
         const double eIp = rmsDiff(ip->ap, rec.truth_com_ap, &ip->edge);
         const double eZp = rmsDiff(zp->ap, rec.truth_com_ap, &zp->edge);
         const double eIpMl = rmsDiff(ip->ml, rec.truth_com_ml, &ip->edge);
-        qInfo("COM RMS error vs truth: ip_filter ap %.4f mm, ml %.4f mm; zero_point ap %.4f mm", eIp * 1e3, eIpMl * 1e3,
-              eZp * 1e3);
+        qInfo("COM RMS error vs truth: ip_filter ap %.4f mm, ml %.4f mm; zero_point ap %.4f mm", eIp * 1e3,
+              eIpMl * 1e3, eZp * 1e3);
         QVERIFY(eIp < 0.1e-3);
         QVERIFY(eIpMl < 0.1e-3);
         QVERIFY(eZp < 0.5e-3);

@@ -7,7 +7,7 @@ using namespace swaylab;
 
 class TestConventions : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void everyOptionParsesAndIsRecorded() {
         Conventions c;
         c.set("ellipse", "confidence");

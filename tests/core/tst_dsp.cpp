@@ -9,7 +9,7 @@ using std::numbers::pi;
 
 class TestDsp : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void butterworthHalfPowerAtCorrectedCutoff() {
         // After forward–backward filtering the gain at the requested cut-off must be 1/√2.
         const double fs = 100, fc = 5;
@@ -27,7 +27,8 @@ private slots:
     void filtfiltHasZeroPhaseAndUnityDc() {
         const double fs = 200;
         Series x(4000);
-        for (std::size_t i = 0; i < x.size(); ++i) x[i] = 3.0 + std::sin(2 * pi * 0.5 * static_cast<double>(i) / fs);
+        for (std::size_t i = 0; i < x.size(); ++i)
+            x[i] = 3.0 + std::sin(2 * pi * 0.5 * static_cast<double>(i) / fs);
         const Series y = dsp::zeroPhaseLowpass(x, fs, 10);
         // 0.5 Hz is far below 10 Hz: the output equals the input (no lag) within 1e-4.
         for (std::size_t i = 400; i < x.size() - 400; ++i) QVERIFY(std::abs(y[i] - x[i]) < 1e-4);
@@ -35,7 +36,8 @@ private slots:
     void welchFindsSinusoidPowerAndFrequency() {
         const double fs = 100, f0 = 2.0, amp = 0.01;
         Series x(6000);
-        for (std::size_t i = 0; i < x.size(); ++i) x[i] = amp * std::sin(2 * pi * f0 * static_cast<double>(i) / fs);
+        for (std::size_t i = 0; i < x.size(); ++i)
+            x[i] = amp * std::sin(2 * pi * f0 * static_cast<double>(i) / fs);
         const auto s = dsp::welch(x, fs, 3000, 1500, 3000, Detrend::Constant);
         std::size_t peak = 0;
         double total = 0;

@@ -10,7 +10,7 @@ using std::numbers::pi;
 
 class TestImu : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void angleMatchesTruthWithBiasNoiseAndTilt() {
         SimulationParams p;
         p.duration_s = 60;

@@ -20,7 +20,7 @@ double val(const MeasureSet& m, const char* id) {
 
 class TestMeasures : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void circleOfKnownRadiusAndFrequency() {
         // COP on a circle of radius R at f0: resultant distance R, velocity 2πR·f0, range 2R,
         // mean frequency MVELO/(2π·MDIST) = f0.
@@ -73,7 +73,8 @@ private slots:
         }
         double brute = 0;
         for (std::size_t i = 0; i < ap.size(); ++i)
-            for (std::size_t j = i + 1; j < ap.size(); ++j) brute = std::max(brute, std::hypot(ap[i] - ap[j], ml[i] - ml[j]));
+            for (std::size_t j = i + 1; j < ap.size(); ++j)
+                brute = std::max(brute, std::hypot(ap[i] - ap[j], ml[i] - ml[j]));
         QVERIFY(std::abs(geometry::diameter(ap, ml) - brute) < 1e-15);
     }
     void ellipseConventionsDifferAsPublished() {
@@ -98,7 +99,8 @@ private slots:
         const double rc = val(conf, "cop.ellipse_area_95") / val(chi, "cop.ellipse_area_95");
         QVERIFY(std::abs(rc - 2.0 * fQuantile2(0.95, 2998) / 5.991464547107979) < 1e-9);
         // And the analytic area for the generating covariance: π·5.991·σ_ap·σ_ml.
-        QVERIFY(std::abs(val(chi, "cop.ellipse_area_95") / (pi * 5.991464547107979 * 0.004 * 0.0024) - 1) < 0.08);
+        QVERIFY(std::abs(val(chi, "cop.ellipse_area_95") / (pi * 5.991464547107979 * 0.004 * 0.0024) - 1) <
+                0.08);
     }
     void fQuantileMatchesTables() {
         // F(0.95; 2, 10) = 4.1028, F(0.95; 2, 30) = 3.3158 (standard tables).
@@ -120,7 +122,8 @@ private slots:
         for (std::size_t tau : {1u, 7u, 50u}) {
             const Series xm = dsp::demeaned(x);
             double s = 0;
-            for (std::size_t i = 0; i + tau < x.size(); ++i) s += (xm[i + tau] - xm[i]) * (xm[i + tau] - xm[i]);
+            for (std::size_t i = 0; i + tau < x.size(); ++i)
+                s += (xm[i + tau] - xm[i]) * (xm[i + tau] - xm[i]);
             QVERIFY(std::abs(msd[tau] - s / static_cast<double>(x.size() - tau)) < 1e-12 * (1 + s));
         }
         MeasureSet m;

@@ -28,7 +28,7 @@ std::size_t nulls(const TrialResult& r) {
 
 class TestQuality : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void emptyRecording() {
         const TrialResult r = analyze(Recording{}, AnalysisOptions{});
         QVERIFY(r.quality.has("too_short"));
@@ -54,8 +54,8 @@ private slots:
         p.imu = false;
         Recording rec = simulate(p);
         for (std::size_t i = 1000; i < 1003; ++i) rec.plates[0].fz[i] = std::nan("");
-        for (auto* s : {&rec.plates[0].fx, &rec.plates[0].fy, &rec.plates[0].fz, &rec.plates[0].mx, &rec.plates[0].my,
-                        &rec.plates[0].mz})
+        for (auto* s : {&rec.plates[0].fx, &rec.plates[0].fy, &rec.plates[0].fz, &rec.plates[0].mx,
+                        &rec.plates[0].my, &rec.plates[0].mz})
             (*s)[2000] = 0.0;
         const TrialResult r = analyze(rec, AnalysisOptions{});
         QVERIFY(r.quality.has("non_finite"));

@@ -8,7 +8,7 @@ using namespace swaylab;
 
 class TestSimulation : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void deterministicForASeed() {
         SimulationParams p;
         p.duration_s = 5;
@@ -38,7 +38,8 @@ private slots:
         const double dt = 1.0 / p.fp_rate_hz;
         double worst = 0, worstF = 0;
         for (std::size_t i = 1; i + 1 < r.samples(); ++i) {
-            const double acc = (r.truth_com_ap[i + 1] - 2 * r.truth_com_ap[i] + r.truth_com_ap[i - 1]) / (dt * dt);
+            const double acc =
+                (r.truth_com_ap[i + 1] - 2 * r.truth_com_ap[i] + r.truth_com_ap[i - 1]) / (dt * dt);
             // ẍ = k·(x_COM − x_COP) and F_ground = m·ẍ (the plate reads −F_ground).
             worst = std::max(worst, std::abs(acc - pp.k_ap() * (r.truth_com_ap[i] - r.truth_cop_ap[i])));
             worstF = std::max(worstF, std::abs(-r.plates[0].fx[i] - p.mass_kg * acc));
@@ -49,7 +50,8 @@ private slots:
         const TrialResult res = analyze(r, AnalysisOptions{});
         QCOMPARE(res.cop.ap.size(), r.samples());
         double e = 0;
-        for (std::size_t i = 0; i < r.samples(); ++i) e = std::max(e, std::abs(res.cop.ap[i] - r.truth_cop_ap[i]));
+        for (std::size_t i = 0; i < r.samples(); ++i)
+            e = std::max(e, std::abs(res.cop.ap[i] - r.truth_cop_ap[i]));
         QVERIFY2(e < 1e-9, qPrintable(QString::number(e)));
     }
     void conditionsFallInsideTheNorms_data() {
@@ -68,9 +70,12 @@ private slots:
     }
     void conditionsFallInsideTheNorms() {
         QFETCH(QString, condition);
-        QFETCH(double, area); QFETCH(double, areaSd);
-        QFETCH(double, velo); QFETCH(double, veloSd);
-        QFETCH(double, mpf); QFETCH(double, mpfSd);
+        QFETCH(double, area);
+        QFETCH(double, areaSd);
+        QFETCH(double, velo);
+        QFETCH(double, veloSd);
+        QFETCH(double, mpf);
+        QFETCH(double, mpfSd);
         // Median of three 60-s trials, as the norms use it.
         std::vector<double> a, v, f;
         for (std::uint64_t seed : {101u, 202u, 303u}) {
@@ -85,8 +90,12 @@ private slots:
             v.push_back(*r.measures.value("cop.mean_velocity") * 100);
             f.push_back(*r.measures.value("cop.mean_power_frequency"));
         }
-        auto median = [](std::vector<double> x) { std::sort(x.begin(), x.end()); return x[1]; };
-        qInfo("%s: area %.2f cm², velocity %.2f cm/s, MPF %.3f Hz", qPrintable(condition), median(a), median(v), median(f));
+        auto median = [](std::vector<double> x) {
+            std::sort(x.begin(), x.end());
+            return x[1];
+        };
+        qInfo("%s: area %.2f cm², velocity %.2f cm/s, MPF %.3f Hz", qPrintable(condition), median(a),
+              median(v), median(f));
         QVERIFY(std::abs(median(a) - area) <= 2 * areaSd);
         QVERIFY(std::abs(median(v) - velo) <= 2 * veloSd);
         QVERIFY(std::abs(median(f) - mpf) <= 2 * mpfSd);

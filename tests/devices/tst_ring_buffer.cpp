@@ -18,7 +18,7 @@ SampleBlock block(std::uint64_t seq, std::size_t samples) {
 
 class TestRingBuffer : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void dropsOldestAndCounts() {
         BlockRingBuffer rb(3);
         for (std::uint64_t i = 0; i < 5; ++i) rb.push(block(i, 10));

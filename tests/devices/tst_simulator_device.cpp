@@ -6,7 +6,7 @@ using namespace swaylab;
 
 class TestSimulatorDevice : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void fastPacingDeliversTheWholeTrialInOrder() {
         SimulationParams p;
         p.duration_s = 5;
@@ -47,7 +47,8 @@ private slots:
         std::size_t samples = 0;
         for (auto& b : runner.buffer()->pullAll()) samples += b.plateSamples();
         const double expected = static_cast<double>(t.elapsed()) / 1000.0 * 100;
-        QVERIFY2(samples > 40 && samples <= expected + 5, qPrintable(QString("%1 of ~%2").arg(samples).arg(expected)));
+        QVERIFY2(samples > 40 && samples <= expected + 5,
+                 qPrintable(QString("%1 of ~%2").arg(samples).arg(expected)));
     }
     void badParametersReportAnErrorState() {
         SimulationParams p;

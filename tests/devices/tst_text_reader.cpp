@@ -6,7 +6,7 @@ using namespace swaylab;
 
 class TestTextReader : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void bdsLayoutWithUnits() {
         const std::string text =
             "Time[s]\tFx[N]\tFy[N]\tFz[N]\tMx[Nm]\tMy[Nm]\tMz[Nm]\tCOPx[cm]\tCOPy[cm]\n"
@@ -47,7 +47,8 @@ private slots:
             parseDelimitedText("time,cop_ap,cop_ml\n0,1,2\n0.01,1\n", "r.csv", {});
             QFAIL("no error");
         } catch (const ReadError& e) {
-            QVERIFY2(QString(e.what()).contains("line 3") && QString(e.what()).contains("expected 3 fields"), e.what());
+            QVERIFY2(QString(e.what()).contains("line 3") && QString(e.what()).contains("expected 3 fields"),
+                     e.what());
         }
         try {
             parseDelimitedText("time,cop_ap[furlong],cop_ml\n0,1,2\n", "u.csv", {});

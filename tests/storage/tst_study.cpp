@@ -1,8 +1,8 @@
+#include <sys/stat.h>
 #include <QSqlDatabase>
 #include <QSqlQuery>
 #include <QTemporaryDir>
 #include <QtTest>
-#include <sys/stat.h>
 
 #include "swaylab/core/simulation.h"
 #include "swaylab/storage/study.h"
@@ -11,7 +11,7 @@ using namespace swaylab;
 
 class TestStudy : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void patientsTrialsAndAudit() {
         QTemporaryDir dir;
         const QString path = dir.filePath("s");

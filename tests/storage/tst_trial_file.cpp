@@ -1,7 +1,7 @@
+#include <sys/stat.h>
 #include <QTemporaryDir>
 #include <QtTest>
 #include <fstream>
-#include <sys/stat.h>
 
 #include "swaylab/core/simulation.h"
 #include "swaylab/devices/reader.h"
@@ -11,7 +11,7 @@ using namespace swaylab;
 
 class TestTrialFile : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void roundTripIsBitExactAndSelfDescribing() {
         QTemporaryDir dir;
         SimulationParams p;
@@ -84,11 +84,14 @@ private slots:
         std::ifstream before(path, std::ios::binary);
         const std::string bytes((std::istreambuf_iterator<char>(before)), {});
         // A write into a folder that does not exist fails cleanly and touches nothing.
-        QVERIFY_THROWS_EXCEPTION(StorageError, writeTrialFile(dir.filePath("no/such/x.h5").toStdString(), simulate(p), TrialInfo{}, nullptr));
-        QVERIFY_THROWS_EXCEPTION(StorageError, writeAtomically(path, [](const std::string&) { throw StorageError("disk full"); }));
+        QVERIFY_THROWS_EXCEPTION(StorageError, writeTrialFile(dir.filePath("no/such/x.h5").toStdString(),
+                                                              simulate(p), TrialInfo{}, nullptr));
+        QVERIFY_THROWS_EXCEPTION(
+            StorageError, writeAtomically(path, [](const std::string&) { throw StorageError("disk full"); }));
         std::ifstream after(path, std::ios::binary);
         QCOMPARE(std::string((std::istreambuf_iterator<char>(after)), {}), bytes);
-        QCOMPARE(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden).size(), 1);  // no temporary left behind
+        QCOMPARE(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden).size(),
+                 1);  // no temporary left behind
     }
 };
 

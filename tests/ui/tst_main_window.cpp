@@ -12,7 +12,7 @@ using namespace swaylab;
 
 class TestMainWindow : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void initTestCase() {
         QCoreApplication::setOrganizationName("SwayLabTest");
         QCoreApplication::setApplicationName("tst_ui_main_window");

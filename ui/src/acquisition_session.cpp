@@ -19,7 +19,9 @@ AcquisitionSession::AcquisitionSession(QObject* parent) : QObject(parent) {
     connect(&timer_, &QTimer::timeout, this, &AcquisitionSession::drain);
 }
 
-AcquisitionSession::~AcquisitionSession() { stop(); }
+AcquisitionSession::~AcquisitionSession() {
+    stop();
+}
 
 void AcquisitionSession::start(std::unique_ptr<Device> device, double windowSeconds, double drainHz) {
     stop();
@@ -78,15 +80,22 @@ void AcquisitionSession::drain() {
                 rec_.imu = ImuData{};
                 rec_.imu->fs = fs;
             }
-            rec_.truth_com_ap.clear(); rec_.truth_com_ml.clear(); rec_.truth_cop_ap.clear();
-            rec_.truth_cop_ml.clear(); rec_.truth_theta_ap.clear(); rec_.truth_theta_ml.clear();
+            rec_.truth_com_ap.clear();
+            rec_.truth_com_ml.clear();
+            rec_.truth_cop_ap.clear();
+            rec_.truth_cop_ml.clear();
+            rec_.truth_theta_ap.clear();
+            rec_.truth_theta_ml.clear();
             haveLayout_ = true;
             displayRate_ = std::min(100.0, d.fs);
         }
         // Live COP of the block (threshold 20 N: the display shows whatever is on the plate).
         CopSeries c;
-        if (!d.plates.empty()) c = copFromSixAxis(d.plates.front(), d.geometry.empty() ? PlateGeometry{} : d.geometry.front(), 20.0);
-        else if (d.load_cells) c = copFromLoadCells(*d.load_cells, 20.0);
+        if (!d.plates.empty())
+            c = copFromSixAxis(d.plates.front(), d.geometry.empty() ? PlateGeometry{} : d.geometry.front(),
+                               20.0);
+        else if (d.load_cells)
+            c = copFromLoadCells(*d.load_cells, 20.0);
         for (std::size_t i = 0; i < c.ap.size(); ++i) {
             const double t = i < d.time.size() ? d.time[i] : b.device_time + static_cast<double>(i) / d.fs;
             if (t - lastDisplayT_ >= 1.0 / displayRate_ - 1e-9) {
@@ -99,23 +108,35 @@ void AcquisitionSession::drain() {
         auto app = [](Series& to, const Series& from) { to.insert(to.end(), from.begin(), from.end()); };
         app(rec_.time, d.time);
         for (std::size_t p = 0; p < d.plates.size() && p < rec_.plates.size(); ++p) {
-            app(rec_.plates[p].fx, d.plates[p].fx); app(rec_.plates[p].fy, d.plates[p].fy);
-            app(rec_.plates[p].fz, d.plates[p].fz); app(rec_.plates[p].mx, d.plates[p].mx);
-            app(rec_.plates[p].my, d.plates[p].my); app(rec_.plates[p].mz, d.plates[p].mz);
+            app(rec_.plates[p].fx, d.plates[p].fx);
+            app(rec_.plates[p].fy, d.plates[p].fy);
+            app(rec_.plates[p].fz, d.plates[p].fz);
+            app(rec_.plates[p].mx, d.plates[p].mx);
+            app(rec_.plates[p].my, d.plates[p].my);
+            app(rec_.plates[p].mz, d.plates[p].mz);
         }
         if (d.load_cells && rec_.load_cells) {
-            app(rec_.load_cells->tl, d.load_cells->tl); app(rec_.load_cells->tr, d.load_cells->tr);
-            app(rec_.load_cells->bl, d.load_cells->bl); app(rec_.load_cells->br, d.load_cells->br);
+            app(rec_.load_cells->tl, d.load_cells->tl);
+            app(rec_.load_cells->tr, d.load_cells->tr);
+            app(rec_.load_cells->bl, d.load_cells->bl);
+            app(rec_.load_cells->br, d.load_cells->br);
         }
         if (d.imu && rec_.imu) {
             auto& o = *rec_.imu;
-            app(o.time, d.imu->time); app(o.acc_ap, d.imu->acc_ap); app(o.acc_ml, d.imu->acc_ml);
-            app(o.acc_v, d.imu->acc_v); app(o.gyro_ap, d.imu->gyro_ap); app(o.gyro_ml, d.imu->gyro_ml);
+            app(o.time, d.imu->time);
+            app(o.acc_ap, d.imu->acc_ap);
+            app(o.acc_ml, d.imu->acc_ml);
+            app(o.acc_v, d.imu->acc_v);
+            app(o.gyro_ap, d.imu->gyro_ap);
+            app(o.gyro_ml, d.imu->gyro_ml);
             app(o.gyro_v, d.imu->gyro_v);
         }
-        app(rec_.truth_com_ap, d.truth_com_ap); app(rec_.truth_com_ml, d.truth_com_ml);
-        app(rec_.truth_cop_ap, d.truth_cop_ap); app(rec_.truth_cop_ml, d.truth_cop_ml);
-        app(rec_.truth_theta_ap, d.truth_theta_ap); app(rec_.truth_theta_ml, d.truth_theta_ml);
+        app(rec_.truth_com_ap, d.truth_com_ap);
+        app(rec_.truth_com_ml, d.truth_com_ml);
+        app(rec_.truth_cop_ap, d.truth_cop_ap);
+        app(rec_.truth_cop_ml, d.truth_cop_ml);
+        app(rec_.truth_theta_ap, d.truth_theta_ap);
+        app(rec_.truth_theta_ml, d.truth_theta_ml);
     }
     emit updated();
 }

@@ -51,7 +51,9 @@ void LiveView::attach(AcquisitionSession* s) {
     connect(s, &AcquisitionSession::updated, this, &LiveView::refresh);
 }
 
-int LiveView::trailPoints() const { return trail_->data()->size(); }
+int LiveView::trailPoints() const {
+    return trail_->data()->size();
+}
 
 void LiveView::refresh() {
     if (!session_) return;

@@ -37,8 +37,10 @@ MainWindow::MainWindow(const QString& studyDir, QWidget* parent) : QMainWindow(p
     startAction_->setShortcut(Qt::Key_Space);
     startAction_->setToolTip(tr("Start or stop recording (Space)"));
     connect(startAction_, &QAction::triggered, this, [this] {
-        if (session_->running()) stopAcquisition();
-        else startSimulator();
+        if (session_->running())
+            stopAcquisition();
+        else
+            startSimulator();
     });
     connect(session_, &AcquisitionSession::deviceState, this, [this](DeviceState s, const QString& msg) {
         statusBar()->showMessage(tr("Device: %1 %2").arg(QString::fromLatin1(toString(s)), msg));
@@ -49,7 +51,9 @@ MainWindow::MainWindow(const QString& studyDir, QWidget* parent) : QMainWindow(p
         try {
             study_ = std::make_unique<Study>(studyDir);
         } catch (const std::exception& e) {
-            QMessageBox::warning(this, tr("Study"), tr("Cannot open the study %1: %2").arg(studyDir, QString::fromStdString(e.what())));
+            QMessageBox::warning(
+                this, tr("Study"),
+                tr("Cannot open the study %1: %2").arg(studyDir, QString::fromStdString(e.what())));
         }
     }
     reloadPatients();
@@ -59,7 +63,9 @@ MainWindow::MainWindow(const QString& studyDir, QWidget* parent) : QMainWindow(p
     if (geometry().width() < 900) resize(1200, 720);
 }
 
-MainWindow::~MainWindow() { session_->stop(); }
+MainWindow::~MainWindow() {
+    session_->stop();
+}
 
 void MainWindow::reloadPatients() {
     patients_->clear();

@@ -21,16 +21,17 @@ struct AnalysisOptions {
     std::optional<double> imu_height_m;  // sensor height above the ankle; default 0.53·H [m]
     DiffusionOptions diffusion;
     double max_interpolated_gap_s = 0.1;  // gaps of invalid samples up to this are interpolated
-    bool all_com_methods = true;          // measures for every available COM method, not only the default
+    bool all_com_methods = true;          // every available COM estimator and its measures (com_<method>.*),
+                                          // not only the default method
 };
 
 struct TrialResult {
     Conventions conventions;
     std::optional<PendulumParams> pendulum;
-    double fs = 0;                  // analysis rate [Hz]
-    double start_time = 0;          // [s] of the first analysed sample in the recording
-    CopSeries cop;                  // analysed COP (after gap handling, trim, resample, low-pass)
-    std::vector<ComEstimate> com;   // every available estimator; com.front() is the default method
+    double fs = 0;                 // analysis rate [Hz]
+    double start_time = 0;         // [s] of the first analysed sample in the recording
+    CopSeries cop;                 // analysed COP (after gap handling, trim, resample, low-pass)
+    std::vector<ComEstimate> com;  // every available estimator; com.front() is the default method
     std::optional<ImuSway> imu;
     MeasureSet measures;
     QualityReport quality;

@@ -8,11 +8,11 @@ inline constexpr double kGravity = 9.80665;  // standard gravity [m/s²]
 
 struct PendulumParams {
     Anthropometry model;
-    double height_m;   // H [m]
-    double mass_kg;    // m [kg]
-    double d_m;        // COM height above the ankle [m]
-    double j0_ap;      // moment of inertia about the ankle, sagittal [kg·m²]
-    double j0_ml;      // frontal [kg·m²]
+    double height_m;  // H [m]
+    double mass_kg;   // m [kg]
+    double d_m;       // COM height above the ankle [m]
+    double j0_ap;     // moment of inertia about the ankle, sagittal [kg·m²]
+    double j0_ml;     // frontal [kg·m²]
     double k_ap() const { return mass_kg * kGravity * d_m / j0_ap; }  // [s⁻²]
     double k_ml() const { return mass_kg * kGravity * d_m / j0_ml; }  // [s⁻²]
 };
@@ -26,6 +26,8 @@ struct PendulumParams {
 PendulumParams pendulumParams(Anthropometry model, double height_m, double mass_kg);
 
 /// Height of the whole-body COM used by the NeuroCom-style equilibrium score: 0.5527·H.
-inline double equilibriumComHeight(double height_m) { return 0.5527 * height_m; }
+inline double equilibriumComHeight(double height_m) {
+    return 0.5527 * height_m;
+}
 
 }  // namespace swaylab

@@ -9,8 +9,8 @@
 namespace swaylab {
 
 struct ComEstimate {
-    std::string method;  // the --com-method id
-    Series ap, ml;       // [m]
+    std::string method;              // the --com-method id
+    Series ap, ml;                   // [m]
     std::vector<std::uint8_t> edge;  // 1 = unreliable (edge transient, extrapolated)
     std::size_t edgeCount() const;
 };

@@ -28,13 +28,13 @@ struct Conventions {
     double welch_overlap = 0.5;     // overlap as a fraction of the segment (BDS: N/4 of N/2 = 0.5)
     int welch_nfft = 0;             // FFT length [samples]: 0 → segment, −1 → signal length
     Detrend detrend = Detrend::Constant;  // per Welch segment
-    double band_min_hz = 0.0;       // spectral measures integrate over [band_min, band_max]
-    double band_max_hz = 0.0;       // 0 → Nyquist
+    double band_min_hz = 0.0;             // spectral measures integrate over [band_min, band_max]
+    double band_max_hz = 0.0;             // 0 → Nyquist
     SpectralIntegration integration = SpectralIntegration::Trapezoid;
-    double lowpass_hz = 0.0;        // 0 → no pre-filter; else zero-phase Butterworth (cut-off
-                                    // corrected for the forward–backward pass)
-    double resample_hz = 0.0;       // 0 → keep the recorded rate
-    double trim_s = 0.0;            // seconds removed at both the start and the end
+    double lowpass_hz = 0.0;   // 0 → no pre-filter; else zero-phase Butterworth (cut-off
+                               // corrected for the forward–backward pass)
+    double resample_hz = 0.0;  // 0 → keep the recorded rate
+    double trim_s = 0.0;       // seconds removed at both the start and the end
     ComMethod com_method = ComMethod::IpFilter;
     Anthropometry anthropometry = Anthropometry::Breniere;
     double fz_threshold_fraction = 0.05;  // mask COP where Fz < fraction · body weight

@@ -8,9 +8,9 @@ namespace swaylab {
 
 /// COP in the plate's (or the common) frame [m], the free moment [N·m] and a validity mask.
 struct CopSeries {
-    Series ap, ml;    // [m]
-    Series tz;        // [N·m] free moment about the vertical through the COP (empty for load cells)
-    Series fz;        // [N] vertical load used (sum for two plates / four cells)
+    Series ap, ml;  // [m]
+    Series tz;      // [N·m] free moment about the vertical through the COP (empty for load cells)
+    Series fz;      // [N] vertical load used (sum for two plates / four cells)
     std::vector<std::uint8_t> valid;  // 1 where |Fz| >= threshold and all inputs finite
     std::size_t invalidCount() const;
 };
@@ -28,7 +28,7 @@ CopSeries copFromLoadCells(const LoadCells& c, double fzThreshold);
 
 /// Left and right load of four cells [N] (left/right weight distribution).
 struct LoadDistribution {
-    Series left, right;    // [N]
+    Series left, right;         // [N]
     double mean_left_fraction;  // mean of left/(left+right) over valid samples
 };
 LoadDistribution loadDistribution(const LoadCells& c);

@@ -1,5 +1,6 @@
 #pragma once
 // Signal processing primitives. Pure functions, SI units, uniform sampling at fs [Hz].
+#include <complex>
 #include <cstddef>
 
 #include "swaylab/core/conventions.h"
@@ -56,6 +57,14 @@ Spectrum welch(const Series& x, double fs, std::size_t nperseg, std::size_t nove
 
 /// Linear resampling after an anti-alias zero-phase low-pass at 0.45·min(fs, fsOut) when down-sampling.
 Series resample(const Series& x, double fs, double fsOut);
+
+/// Real FFT helpers over one per-thread Eigen::FFT instance (plans are cached per size, so repeated
+/// transforms of the same length cost no twiddle computation). Half spectrum: n/2 + 1 bins.
+void realFft(const std::vector<double>& in, std::vector<std::complex<double>>& halfSpectrum);
+void inverseRealFft(const std::vector<std::complex<double>>& halfSpectrum, std::size_t n,
+                    std::vector<double>& out);
+/// The smallest n' >= n whose only prime factors are 2, 3 and 5 (fast FFT sizes).
+std::size_t fastFftSize(std::size_t n);
 
 /// Linear interpolation of y(t) (t ascending) at ti.
 double interpolate(const Series& t, const Series& y, double ti);

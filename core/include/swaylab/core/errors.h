@@ -7,7 +7,7 @@ namespace swaylab {
 /// Raised inside core for invalid arguments (bad option value, inconsistent lengths).
 /// Modules turn it into a one-line message at their boundary; it never crosses a thread.
 class AnalysisError : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 

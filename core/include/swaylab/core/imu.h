@@ -5,19 +5,19 @@
 namespace swaylab {
 
 struct ImuSwayOptions {
-    double sensor_height_m = 1.0;  // h: sensor height above the ankle [m]
+    double sensor_height_m = 1.0;      // h: sensor height above the ankle [m]
     double fusion_crossover_hz = 0.5;  // complementary crossover: accelerometer below, gyroscope above
     double isway_lowpass_hz = 3.5;     // acceleration low-pass before the ISway measures (Mancini 2012)
 };
 
 struct ImuSway {
-    double fs = 0.0;             // [Hz]
-    double tilt_ap = 0.0;        // estimated mounting tilt, forward + [rad]
-    double tilt_ml = 0.0;        // estimated mounting tilt, right + [rad]
-    Series acc_ap, acc_ml, acc_v;  // tilt-corrected specific force [m/s²]
+    double fs = 0.0;                      // [Hz]
+    double tilt_ap = 0.0;                 // estimated mounting tilt, forward + [rad]
+    double tilt_ml = 0.0;                 // estimated mounting tilt, right + [rad]
+    Series acc_ap, acc_ml, acc_v;         // tilt-corrected specific force [m/s²]
     Series theta_acc_ap, theta_acc_ml;    // angle from the accelerometer model [rad]
     Series theta_gyro_ap, theta_gyro_ml;  // angle from the integrated gyroscope [rad] (empty without gyro)
-    Series theta_ap, theta_ml;  // fused sway angle about the mean posture [rad]
+    Series theta_ap, theta_ml;            // fused sway angle about the mean posture [rad]
 };
 
 /// 1. Mounting tilt from the static gravity vector (Moe-Nilssen 1998, J Biomech 31:1007): the rotation

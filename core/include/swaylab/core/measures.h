@@ -20,7 +20,7 @@ struct Measure {
 
 /// Ordered map of measure id → Measure (insertion order is the display order).
 class MeasureSet {
-public:
+  public:
     void set(const std::string& id, double value, const std::string& unit);
     void null(const std::string& id, const std::string& unit, const std::string& reason);
     const Measure* find(const std::string& id) const;
@@ -28,7 +28,7 @@ public:
     const std::vector<std::pair<std::string, Measure>>& items() const { return items_; }
     std::size_t size() const { return items_.size(); }
 
-private:
+  private:
     std::vector<std::pair<std::string, Measure>> items_;
 };
 

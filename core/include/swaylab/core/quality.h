@@ -13,8 +13,8 @@ enum class Severity { Info, Warning, Error };
 const char* toString(Severity);
 
 struct QualityFlag {
-    std::string id;       // low_fz, dropout, non_finite, time_nonuniform, time_duplicate, saturation,
-                          // too_short, gap_interpolated, segment_analysed, com_edges, imu_tilt, ...
+    std::string id;  // low_fz, dropout, non_finite, time_nonuniform, time_duplicate, saturation,
+                     // too_short, gap_interpolated, segment_analysed, com_edges, imu_tilt, ...
     Severity severity = Severity::Warning;
     std::size_t count = 0;  // samples concerned
     double first_time = 0;  // [s] where it first occurs

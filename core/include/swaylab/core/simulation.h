@@ -58,12 +58,12 @@ struct SimulationParams {
     double imu_height_m = 0.0;  // 0 → 0.53·H above the ankle
     double imu_tilt_ap_deg = 4.0;
     double imu_tilt_ml_deg = 1.5;
-    double acc_noise = 0.01;      // σ [m/s²]
-    double acc_bias = 0.02;       // [m/s²] on each axis
-    double gyro_noise = 0.0015;   // σ [rad/s]
-    double gyro_bias = 0.005;     // [rad/s]
+    double acc_noise = 0.01;              // σ [m/s²]
+    double acc_bias = 0.02;               // [m/s²] on each axis
+    double gyro_noise = 0.0015;           // σ [rad/s]
+    double gyro_bias = 0.005;             // [rad/s]
     std::optional<ConditionModel> model;  // overrides the condition's parameters when set
-    double step_off_at_s = -1.0;  // ≥ 0: the subject steps off the plate at this time (fz → 0)
+    double step_off_at_s = -1.0;          // ≥ 0: the subject steps off the plate at this time (fz → 0)
 
     /// Throws AnalysisError naming the parameter when out of range.
     void validate() const;
@@ -74,7 +74,7 @@ Recording simulate(const SimulationParams& p);
 
 /// Incremental generator for live devices and for simulate(): the same samples, in blocks.
 class BodySimulator {
-public:
+  public:
     explicit BodySimulator(const SimulationParams& p);
     const SimulationParams& params() const { return p_; }
     const PendulumParams& pendulum() const { return pend_; }
@@ -87,7 +87,7 @@ public:
     std::size_t producedPlateSamples() const { return produced_; }
     bool finished() const { return produced_ >= total_; }
 
-private:
+  private:
     struct Plane {
         PlaneControl c;
         double theta = 0, omega = 0, acc = 0, noise = 0, noise1 = 0;
@@ -99,7 +99,8 @@ private:
     Plane ap_, ml_;
     std::size_t substeps_ = 1, total_ = 0, produced_ = 0, internal_ = 0, imuProduced_ = 0, delaySteps_ = 1;
     double dtInt_ = 0;
-    double prevT_ = 0, prevThAp_ = 0, prevThMl_ = 0, prevOmAp_ = 0, prevOmMl_ = 0, prevAcAp_ = 0, prevAcMl_ = 0;
+    double prevT_ = 0, prevThAp_ = 0, prevThMl_ = 0, prevOmAp_ = 0, prevOmMl_ = 0, prevAcAp_ = 0,
+           prevAcMl_ = 0;
     std::uint64_t rngState_[3][4];
     double normal(int stream);
     double uniform(int stream);

@@ -66,7 +66,7 @@ struct Subject {
     std::optional<double> height_m;  // [m]
     std::optional<double> mass_kg;   // [kg]
     std::optional<double> age_years;
-    std::string sex;                 // F, M, X or empty
+    std::string sex;  // F, M, X or empty
 };
 
 /// One trial as acquired or imported. Force-plate quantities share `fs` and `time`.

@@ -16,15 +16,15 @@
 namespace swaylab {
 
 struct ChannelInfo {
-    std::string name;  // e.g. fx, cop_ap, acc_ap
-    std::string unit;  // SI unit
-    std::string axis;  // ap, ml, v or empty
-    std::string group; // plate, load_cells, imu
+    std::string name;   // e.g. fx, cop_ap, acc_ap
+    std::string unit;   // SI unit
+    std::string axis;   // ap, ml, v or empty
+    std::string group;  // plate, load_cells, imu
 };
 
 struct DeviceDescriptor {
-    std::string id;        // sim, serial:/dev/ttyUSB0, wbb:/dev/input/event5, replay:file
-    std::string vendor;    // human-readable identity
+    std::string id;      // sim, serial:/dev/ttyUSB0, wbb:/dev/input/event5, replay:file
+    std::string vendor;  // human-readable identity
     std::string model;
     double plate_rate_hz = 0;  // 0 if no plate
     double imu_rate_hz = 0;    // 0 if no IMU
@@ -36,7 +36,7 @@ const char* toString(DeviceState);
 
 class Device : public QObject {
     Q_OBJECT
-public:
+  public:
     explicit Device(QObject* parent = nullptr) : QObject(parent) {}
     ~Device() override = default;
     virtual DeviceDescriptor descriptor() const = 0;
@@ -44,7 +44,7 @@ public:
     /// Where blocks go. Set before start(); shared with the consumer.
     void setBuffer(std::shared_ptr<BlockRingBuffer> b) { buffer_ = std::move(b); }
 
-public slots:
+  public slots:
     /// Each slot runs in the device's thread (invoke them queued, or through DeviceRunner).
     virtual void prepare() = 0;
     virtual void start() = 0;
@@ -53,25 +53,25 @@ public slots:
     /// Zero the load channels with the plate empty (averages the next samples).
     virtual void tare() = 0;
 
-signals:
+  signals:
     void stateChanged(swaylab::DeviceState state, QString message);
     /// A problem the user must know about (checksum errors, sequence gap, disconnect).
     void problem(QString message);
 
-protected:
+  protected:
     void setState(DeviceState s, const QString& msg = {});
     void deliver(SampleBlock&& b);
     std::shared_ptr<BlockRingBuffer> buffer_;
     std::uint64_t sequence_ = 0;
 
-private:
+  private:
     std::atomic<DeviceState> state_{DeviceState::Idle};
 };
 
 /// Owns a device and its worker thread; all calls are non-blocking and safe from the GUI thread.
 class DeviceRunner : public QObject {
     Q_OBJECT
-public:
+  public:
     DeviceRunner(std::unique_ptr<Device> device, std::size_t bufferBlocks, QObject* parent = nullptr);
     ~DeviceRunner() override;  // stops, releases and joins the thread
     Device* device() const { return device_; }
@@ -83,7 +83,7 @@ public:
     /// Stops the device and ends the thread (waits for it; called from the destructor).
     void shutdown();
 
-private:
+  private:
     QThread thread_;
     Device* device_ = nullptr;  // owned: deleted in its thread at shutdown
     std::shared_ptr<BlockRingBuffer> buffer_;

@@ -14,21 +14,23 @@
 namespace swaylab {
 
 class ReadError : public std::runtime_error {
-public:
+  public:
     ReadError(const std::string& file, const std::string& where, const std::string& what)
-        : std::runtime_error(file + (where.empty() ? "" : ":" + where) + ": " + what), file_(file), where_(where) {}
+        : std::runtime_error(file + (where.empty() ? "" : ":" + where) + ": " + what),
+          file_(file),
+          where_(where) {}
     const std::string& file() const { return file_; }
     const std::string& where() const { return where_; }
 
-private:
+  private:
     std::string file_, where_;
 };
 
 struct ReadOptions {
-    std::string format = "auto";                // auto, text, or a registered name
-    std::map<std::string, std::string> columns;  // role → header (--column ROLE=HEADER)
-    std::map<std::string, std::string> units;    // role → unit (--unit ROLE=UNIT)
-    std::optional<double> rate_hz;               // when the file has no time column
+    std::string format = "auto";                   // auto, text, or a registered name
+    std::map<std::string, std::string> columns;    // role → header (--column ROLE=HEADER)
+    std::map<std::string, std::string> units;      // role → unit (--unit ROLE=UNIT)
+    std::optional<double> rate_hz;                 // when the file has no time column
     std::size_t max_bytes = std::size_t{4} << 30;  // refuse larger files
 };
 

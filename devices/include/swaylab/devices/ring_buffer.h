@@ -12,7 +12,7 @@
 namespace swaylab {
 
 class BlockRingBuffer {
-public:
+  public:
     explicit BlockRingBuffer(std::size_t capacityBlocks);
     /// Producer side. Never blocks for longer than a move; drops the oldest block when full.
     void push(SampleBlock&& b);
@@ -25,7 +25,7 @@ public:
     std::uint64_t droppedSamples() const { return droppedSamples_.load(std::memory_order_relaxed); }
     std::uint64_t pushedBlocks() const { return pushed_.load(std::memory_order_relaxed); }
 
-private:
+  private:
     const std::size_t capacity_;
     mutable std::mutex mutex_;
     std::deque<SampleBlock> blocks_;

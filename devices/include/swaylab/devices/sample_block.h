@@ -7,9 +7,9 @@
 namespace swaylab {
 
 struct SampleBlock {
-    std::uint64_t sequence = 0;   // per-device block counter from 0; a gap means blocks were lost
-    double device_time = 0.0;     // [s] device clock at the first plate sample of the block
-    double host_time = 0.0;       // [s] host steady clock when the block was handed over
+    std::uint64_t sequence = 0;  // per-device block counter from 0; a gap means blocks were lost
+    double device_time = 0.0;    // [s] device clock at the first plate sample of the block
+    double host_time = 0.0;      // [s] host steady clock when the block was handed over
     /// The samples: plates / load cells / IMU as in a Recording (same units and frames).
     Recording data;
     std::size_t plateSamples() const { return data.samples(); }

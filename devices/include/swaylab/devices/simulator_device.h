@@ -12,19 +12,19 @@ namespace swaylab {
 
 class SimulatorDevice : public Device {
     Q_OBJECT
-public:
+  public:
     enum class Pacing { RealTime, Fast };
     SimulatorDevice(const SimulationParams& p, Pacing pacing, double blockSeconds = 0.02);
     DeviceDescriptor descriptor() const override;
 
-public slots:
+  public slots:
     void prepare() override;
     void start() override;
     void stop() override;
     void release() override;
     void tare() override;
 
-private:
+  private:
     void tick();
     SimulationParams params_;
     Pacing pacing_;

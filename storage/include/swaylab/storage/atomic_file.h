@@ -8,7 +8,7 @@
 namespace swaylab {
 
 class StorageError : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 

@@ -30,7 +30,7 @@ struct TrialRow {
 };
 
 class Study {
-public:
+  public:
     /// Opens or creates the study at `dir`; throws StorageError naming the path and the cause.
     explicit Study(const QString& dir, const QString& user = {});
     ~Study();
@@ -49,7 +49,7 @@ public:
     QString storeTrial(const Recording& rec, TrialInfo info, const TrialResult* result);
     std::vector<TrialRow> listTrials(std::optional<qint64> patientId = std::nullopt) const;
 
-private:
+  private:
     void migrate();
     void audit(const QString& action, const QString& table, const QString& key, const QString& detail);
     QString dir_, connection_, user_;

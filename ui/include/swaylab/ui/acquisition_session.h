@@ -19,7 +19,7 @@ struct LiveSeries {
 
 class AcquisitionSession : public QObject {
     Q_OBJECT
-public:
+  public:
     explicit AcquisitionSession(QObject* parent = nullptr);
     ~AcquisitionSession() override;
     /// Takes ownership of the device; starts it in its worker thread.
@@ -35,13 +35,13 @@ public:
     /// Drains once now (also called by the timer); public for tests and benchmarks.
     void drain();
 
-signals:
+  signals:
     /// Once per drain that brought data.
     void updated();
     void deviceState(swaylab::DeviceState state, QString message);
     void finished();
 
-private:
+  private:
     std::unique_ptr<DeviceRunner> runner_;
     QTimer timer_;
     LiveSeries cop_;

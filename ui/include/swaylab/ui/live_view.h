@@ -13,7 +13,7 @@ class AcquisitionSession;
 
 class LiveView : public QWidget {
     Q_OBJECT
-public:
+  public:
     explicit LiveView(QWidget* parent = nullptr);
     void attach(AcquisitionSession* s);
     QCustomPlot* stabilogram() const { return stabilogram_; }
@@ -22,10 +22,10 @@ public:
     int trailPoints() const;
     std::uint64_t replots() const { return replots_; }
 
-public slots:
+  public slots:
     void refresh();
 
-private:
+  private:
     AcquisitionSession* session_ = nullptr;
     QCustomPlot* stabilogram_;
     QCustomPlot* series_;

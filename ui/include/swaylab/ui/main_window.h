@@ -14,7 +14,7 @@ class Study;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
-public:
+  public:
     /// `studyDir` may be empty (no study open yet).
     explicit MainWindow(const QString& studyDir = {}, QWidget* parent = nullptr);
     ~MainWindow() override;
@@ -25,10 +25,10 @@ public:
     void startSimulator(const SimulationParams& p = {});
     void stopAcquisition();
 
-protected:
+  protected:
     void closeEvent(QCloseEvent* e) override;
 
-private:
+  private:
     void reloadPatients();
     AcquisitionSession* session_;
     LiveView* live_;
