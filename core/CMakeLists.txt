@@ -15,5 +15,10 @@ add_library(swaylab_core STATIC
 )
 target_include_directories(swaylab_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(swaylab_core PUBLIC Eigen3::Eigen)
+# FFTW (Debian libfftw3-dev) as the backend of Eigen's FFT module: 3–5× faster than the built-in kissfft
+# for the long Welch segments and diffusion correlations of 1000 Hz trials.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
+target_compile_definitions(swaylab_core PRIVATE EIGEN_FFTW_DEFAULT)
+target_link_libraries(swaylab_core PUBLIC Eigen3::Eigen PRIVATE PkgConfig::FFTW3)
 target_compile_features(swaylab_core PUBLIC cxx_std_20)

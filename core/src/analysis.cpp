@@ -123,6 +123,8 @@ void imuMeasures(const ImuSway& s, const ImuSwayOptions& opt, const Conventions&
                            dsp::demeaned(dsp::zeroPhaseLowpass(s.acc_ml, fs, fc))};
     const Series* thetas[] = {&s.theta_ap, &s.theta_ml};
     const double denom = static_cast<double>(n) - c.moments_ddof;
+    MeasureSet spec;  // both axes at once
+    spectralMeasures(accs[0], accs[1], fs, c, "acc", spec);
     for (int a = 0; a < 2; ++a) {
         const Series& x = accs[a];
         const std::string ax = axes[a];
@@ -139,8 +141,6 @@ void imuMeasures(const ImuSway& s, const ImuSwayOptions& opt, const Conventions&
         out.set("imu.jerk." + ax, 0.5 * jerk / T, "m^2/s^6");
         out.set("imu.path_length." + ax, path, "m/s^2");
         out.set("imu.mean_velocity." + ax, path / T, "m/s^3");
-        MeasureSet spec;
-        spectralMeasures(accs[0], accs[1], fs, c, "acc", spec);
         for (const char* m : {"centroid_frequency", "f95"}) {
             const Measure* mm = spec.find(std::string("acc.") + m + "." + ax);
             if (mm && mm->value)
@@ -155,13 +155,7 @@ void imuMeasures(const ImuSway& s, const ImuSwayOptions& opt, const Conventions&
         out.set("imu.sway_angle_range." + ax,
                 *std::max_element(th.begin(), th.end()) - *std::min_element(th.begin(), th.end()), "rad");
     }
-    MeasureSet td;
-    timeDomainMeasures(accs[0], accs[1], fs, c, "acc", td);
-    const Measure* e = td.find("acc.ellipse_area_95");
-    if (e && e->value)
-        out.set("imu.ellipse_area_95", *e->value, "m^2/s^4");
-    else
-        out.null("imu.ellipse_area_95", "m^2/s^4", e ? e->reason : "not computed");
+    out.set("imu.ellipse_area_95", ellipseArea95(accs[0], accs[1], c), "m^2/s^4");
 }
 
 TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {

@@ -4,12 +4,26 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <mutex>
 #include <numbers>
 #include <unsupported/Eigen/FFT>
 
 #include "swaylab/core/errors.h"
 
 namespace swaylab::dsp {
+
+namespace {
+// FFTW's planner is not thread-safe and Eigen plans lazily inside fwd()/inv(): every transform
+// holds this lock (executing plans is cheap next to the analysis around it).
+std::mutex& fftMutex() {
+    static std::mutex m;
+    return m;
+}
+Eigen::FFT<double>& threadFft() {
+    thread_local Eigen::FFT<double> fft(Eigen::FFT<double>::impl_type(), Eigen::FFT<double>::HalfSpectrum);
+    return fft;
+}
+}  // namespace
 
 using std::numbers::pi;
 
@@ -233,17 +247,23 @@ Spectrum welch(const Series& x, double fs, std::size_t nperseg, std::size_t nove
     nfft = std::max(nfft, nperseg);
     const std::size_t step = nperseg - noverlap;
     const std::size_t segments = (n - noverlap) / step;
-    // Periodic Hann window, cached per thread for the last length used.
-    thread_local Series w;
-    thread_local double wss = 0.0;
-    if (w.size() != nperseg) {
-        w.resize(nperseg);
-        wss = 0.0;
+    // Periodic Hann windows, cached per thread by length (a trial uses two or three lengths).
+    thread_local std::vector<std::pair<Series, double>> cache;
+    auto it =
+        std::find_if(cache.begin(), cache.end(), [&](const auto& e) { return e.first.size() == nperseg; });
+    if (it == cache.end()) {
+        Series win(nperseg);
+        double sum = 0.0;
         for (std::size_t i = 0; i < nperseg; ++i) {
-            w[i] = 0.5 - 0.5 * std::cos(2.0 * pi * static_cast<double>(i) / static_cast<double>(nperseg));
-            wss += w[i] * w[i];
+            win[i] = 0.5 - 0.5 * std::cos(2.0 * pi * static_cast<double>(i) / static_cast<double>(nperseg));
+            sum += win[i] * win[i];
         }
+        if (cache.size() >= 8) cache.erase(cache.begin());
+        cache.emplace_back(std::move(win), sum);
+        it = cache.end() - 1;
     }
+    const Series& w = it->first;
+    const double wss = it->second;
     const double scale = 1.0 / (fs * wss);
     const std::size_t bins = nfft / 2 + 1;
     out.f.resize(bins);
@@ -260,6 +280,7 @@ Spectrum welch(const Series& x, double fs, std::size_t nperseg, std::size_t nove
         if (nfft % 2 == 0) {
             realFft(seg, spec);
         } else {
+            std::lock_guard lock(fftMutex());
             Eigen::FFT<double> odd;  // odd lengths: the full complex transform
             odd.fwd(spec, seg);
         }
@@ -274,20 +295,15 @@ Spectrum welch(const Series& x, double fs, std::size_t nperseg, std::size_t nove
     return out;
 }
 
-namespace {
-Eigen::FFT<double>& threadFft() {
-    thread_local Eigen::FFT<double> fft(Eigen::FFT<double>::impl_type(), Eigen::FFT<double>::HalfSpectrum);
-    return fft;
-}
-}  // namespace
-
 void realFft(const std::vector<double>& in, std::vector<std::complex<double>>& out) {
     out.resize(in.size() / 2 + 1);
+    std::lock_guard lock(fftMutex());
     threadFft().fwd(out.data(), in.data(), static_cast<Eigen::Index>(in.size()));
 }
 
 void inverseRealFft(const std::vector<std::complex<double>>& half, std::size_t n, std::vector<double>& out) {
     out.resize(n);
+    std::lock_guard lock(fftMutex());
     threadFft().inv(out.data(), half.data(), static_cast<Eigen::Index>(n));
 }
 

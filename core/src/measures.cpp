@@ -60,6 +60,37 @@ void nullAll(MeasureSet& out, const std::string& signal,
 
 }  // namespace
 
+double ellipseAreaFromMoments(double sxx, double syy, double sxy, double N, const Conventions& c) {
+    const double denom = N - c.moments_ddof;
+    const double vap = sxx / denom, vml = syy / denom, cov = sxy / denom;
+    const double det = std::max(0.0, vap * vml - cov * cov);  // λ1·λ2
+    switch (c.ellipse) {
+        case EllipseKind::Prediction: {
+            const double k = fQuantile2(0.95, N - 2.0) * 2.0 * (N - 1.0) * (N + 1.0) / (N * (N - 2.0));
+            return pi * k * std::sqrt(det);
+        }
+        case EllipseKind::Confidence:
+            return 2.0 * pi * fQuantile2(0.95, N - 2.0) * std::sqrt(det);
+        case EllipseKind::Chi2:
+            return pi * 5.991464547107979 * std::sqrt(det);
+    }
+    return std::nan("");
+}
+
+double ellipseArea95(const Series& ap, const Series& ml, const Conventions& c) {
+    const std::size_t n = ap.size();
+    if (n < 3 || ml.size() != n) return std::nan("");
+    const double ma = dsp::mean(ap), mm = dsp::mean(ml);
+    double sxx = 0, syy = 0, sxy = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const double a = ap[i] - ma, m = ml[i] - mm;
+        sxx += a * a;
+        syy += m * m;
+        sxy += a * m;
+    }
+    return ellipseAreaFromMoments(sxx, syy, sxy, static_cast<double>(n), c);
+}
+
 void timeDomainMeasures(const Series& apIn, const Series& mlIn, double fs, const Conventions& c,
                         const std::string& signal, MeasureSet& out) {
     const std::vector<std::pair<const char*, const char*>> per = {
@@ -121,24 +152,7 @@ void timeDomainMeasures(const Series& apIn, const Series& mlIn, double fs, const
         else
             out.null(id(signal, "mean_frequency", axes3[k]), "Hz", "zero mean distance (constant signal)");
     }
-    // 95 % ellipse.
-    const double vap = ss[0] / denom, vml = ss[1] / denom, cov = sapml / denom;
-    const double det = std::max(0.0, vap * vml - cov * cov);
-    double area = 0.0;
-    switch (c.ellipse) {
-        case EllipseKind::Prediction: {
-            const double k = fQuantile2(0.95, N - 2.0) * 2.0 * (N - 1.0) * (N + 1.0) / (N * (N - 2.0));
-            area = pi * k * std::sqrt(det);
-            break;
-        }
-        case EllipseKind::Confidence:
-            area = 2.0 * pi * fQuantile2(0.95, N - 2.0) * std::sqrt(det);
-            break;
-        case EllipseKind::Chi2:
-            area = pi * 5.991464547107979 * std::sqrt(det);
-            break;
-    }
-    out.set(id(signal, "ellipse_area_95"), area, "m^2");
+    out.set(id(signal, "ellipse_area_95"), ellipseAreaFromMoments(ss[0], ss[1], sapml, N, c), "m^2");
     // 95 % confidence circle (Prieto 1996): π·(MDIST + z.05·sRD)², sRD = √(RDIST² − MDIST²).
     const double rdist2 = ss[2] / denom;
     const double srd = std::sqrt(std::max(0.0, rdist2 - md[2] * md[2]));

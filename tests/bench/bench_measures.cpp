@@ -27,6 +27,8 @@ static void BM_FullMeasureSet(benchmark::State& st) {
 BENCHMARK(BM_FullMeasureSet)
     ->Args({60, 100, 0, 0})
     ->Args({60, 1000, 0, 0})
+    ->Args({60, 100, 1, 0})
+    ->Args({60, 1000, 1, 0})
     ->Args({60, 100, 1, 1})
     ->Args({60, 1000, 1, 1})
     ->Unit(benchmark::kMillisecond);

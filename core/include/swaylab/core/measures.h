@@ -44,6 +44,13 @@ inline constexpr double kMinDiffusionSeconds = 20.0;
 void timeDomainMeasures(const Series& ap, const Series& ml, double fs, const Conventions& c,
                         const std::string& signal, MeasureSet& out);
 
+/// 95 % ellipse area of a planar path (mean removed) under the convention's ellipse kind [unit²]:
+/// prediction π·k·√(λ1λ2) with k = F.95(2,n−2)·2(n−1)(n+1)/(n(n−2)) (Schubert & Kirchner 2014),
+/// confidence 2π·F.95[2,n−2]·√det (Prieto 1996), or χ² π·5.991·√det; NaN for n < 3.
+double ellipseArea95(const Series& ap, const Series& ml, const Conventions& c);
+/// The same from the sums of squares and cross-products about the mean, and the sample count.
+double ellipseAreaFromMoments(double sxx, double syy, double sxy, double n, const Conventions& c);
+
 /// The Welch spectrum of one axis under the conventions.
 dsp::Spectrum swaySpectrum(const Series& x, double fs, const Conventions& c);
 
