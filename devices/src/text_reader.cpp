@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <string_view>
 
 #include "swaylab/devices/reader.h"
 
@@ -250,11 +251,41 @@ Recording parseDelimitedText(const std::string& text, const std::string& name, c
     bool decimalComma = false;
     bool decided = false;
     std::string cell;
+    std::vector<std::string_view> fields;
+    fields.reserve(ncol + 1);
+    auto isBlank = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '"' || c == '\''; };
     while (nextLine(line)) {
-        const std::string t = trim(line);
-        if (t.empty() || t[0] == '#') continue;
-        auto fields = split(line, delim, ws);
-        if (!ws && fields.size() == ncol + 1 && trim(fields.back()).empty())
+        // Fields as views into the line: no allocation per cell on the common path.
+        std::string_view lv(line);
+        std::size_t b0 = 0;
+        while (b0 < lv.size() && isBlank(lv[b0])) ++b0;
+        if (b0 == lv.size() || lv[b0] == '#') continue;
+        fields.clear();
+        if (ws) {
+            std::size_t i = 0;
+            while (i < lv.size()) {
+                while (i < lv.size() && (lv[i] == ' ' || lv[i] == '\t')) ++i;
+                if (i == lv.size()) break;
+                std::size_t j = i;
+                while (j < lv.size() && lv[j] != ' ' && lv[j] != '\t') ++j;
+                fields.push_back(lv.substr(i, j - i));
+                i = j;
+            }
+        } else {
+            std::size_t i = 0;
+            while (true) {
+                const std::size_t j = lv.find(delim, i);
+                fields.push_back(lv.substr(i, j == std::string_view::npos ? std::string_view::npos : j - i));
+                if (j == std::string_view::npos) break;
+                i = j + 1;
+            }
+        }
+        auto trimView = [&](std::string_view f) {
+            while (!f.empty() && isBlank(f.front())) f.remove_prefix(1);
+            while (!f.empty() && isBlank(f.back())) f.remove_suffix(1);
+            return f;
+        };
+        if (!ws && fields.size() == ncol + 1 && trimView(fields.back()).empty())
             fields.pop_back();  // trailing delimiter
         if (fields.size() != ncol)
             throw ReadError(name, "line " + std::to_string(lineNo),
@@ -263,30 +294,36 @@ Recording parseDelimitedText(const std::string& text, const std::string& name, c
         if (!decided) {
             // A decimal comma is possible only when the delimiter is not a comma.
             decimalComma =
-                delim != ',' && std::any_of(fields.begin(), fields.end(), [](const std::string& f) {
-                    return f.find(',') != std::string::npos && f.find('.') == std::string::npos;
+                delim != ',' && std::any_of(fields.begin(), fields.end(), [](std::string_view f) {
+                    return f.find(',') != std::string_view::npos && f.find('.') == std::string_view::npos;
                 });
             decided = true;
         }
         for (std::size_t c = 0; c < ncol; ++c) {
-            cell = trim(fields[c]);
-            if (decimalComma) std::replace(cell.begin(), cell.end(), ',', '.');
+            std::string_view f = trimView(fields[c]);
+            if (decimalComma) {
+                cell.assign(f);
+                std::replace(cell.begin(), cell.end(), ',', '.');
+                f = cell;
+            }
             double v = std::nan("");
-            if (!cell.empty() && lower(cell) != "nan" && lower(cell) != "na") {
-                const char* b = cell.data();
-                const char* e = b + cell.size();
+            if (!f.empty()) {
+                const char* b = f.data();
+                const char* e = b + f.size();
                 if (*b == '+') ++b;
                 auto [p, ec] = std::from_chars(b, e, v);
-                if (ec == std::errc::result_out_of_range)
+                if (ec == std::errc::result_out_of_range) {
                     v = std::nan("");
-                else if (ec != std::errc() || p != e) {
-                    const std::string l = lower(cell);
-                    if (l == "inf" || l == "-inf" || l == "infinity")
+                } else if (ec != std::errc() || p != e) {
+                    const std::string l = lower(std::string(f));
+                    if (l == "nan" || l == "na")
+                        v = std::nan("");
+                    else if (l == "inf" || l == "-inf" || l == "infinity" || l == "-infinity")
                         v = l[0] == '-' ? -INFINITY : INFINITY;
                     else
                         throw ReadError(
                             name, "line " + std::to_string(lineNo) + ", column '" + headers[c].raw + "'",
-                            "expected a number, found '" + cell.substr(0, 40) + "'");
+                            "expected a number, found '" + std::string(f.substr(0, 40)) + "'");
                 }
             }
             cols[c].push_back(v * factor[c]);

@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# Whole-process comparison: swaylab-cli analyze vs a typical Python/NumPy/SciPy implementation
+# (tests/bench/python/sway_measures.py) on six real 60-s BDS trials. Needs ../shared/data/bds and a
+# built tree (build/). Uses hyperfine (Debian package) for repeated timing.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+data="$root/../shared/data/bds"
+[ -d "$data" ] || { echo "compare_python: $data is absent"; exit 0; }
+files=$(for i in 01 02 03 04 05 06; do printf '%s ' "$data/BDS000$i.txt"; done)
+cli="$root/build/app/swaylab-cli analyze $files --json --height-cm 157.5 --mass-kg 54.2"
+py="/usr/bin/python3 $root/tests/bench/python/sway_measures.py $files"
+hyperfine --warmup 2 --runs 10 --export-markdown /dev/stdout "$cli" "$py"
