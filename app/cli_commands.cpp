@@ -161,7 +161,10 @@ std::string toCsv(const Recording& rec, const TrialResult& r) {
         for (std::size_t i = 0; i < n; ++i) time[i] = static_cast<double>(i) / rec.fs;
     }
     cols.push_back({"time[s]", &time});
-    for (std::size_t p = 0; p < rec.plates.size(); ++p) {
+    // C3D plates are written in the file's lab frame from the extra channels (fp<i>_*).
+    const bool labFramePlates =
+        rec.metadata.count("source.format") && rec.metadata.at("source.format") == "c3d";
+    for (std::size_t p = 0; p < rec.plates.size() && !labFramePlates; ++p) {
         const std::string pre = rec.plates.size() > 1 ? "fp" + std::to_string(p + 1) + "_" : "";
         const auto& s = rec.plates[p];
         cols.push_back({pre + "fx[N]", &s.fx});

@@ -5,6 +5,7 @@ add_library(swaylab_devices STATIC
   src/simulator_device.cpp
   src/text_reader.cpp
   src/reader.cpp
+  src/c3d_reader.cpp
   include/swaylab/devices/device.h
   include/swaylab/devices/simulator_device.h
 )

@@ -1,5 +1,7 @@
 #include "swaylab/devices/reader.h"
 
+#include "swaylab/devices/c3d_reader.h"
+
 #include <algorithm>
 #include <fstream>
 #include <mutex>
@@ -25,6 +27,19 @@ std::vector<ReaderEntry>& registry() {
                          });
                      },
                      readDelimitedText});
+        v.insert(v.begin(),
+                 ReaderEntry{"c3d", "C3D (c3d.org) with force platforms of types 1–4",
+                             [](const std::string& path, const std::string& head) {
+                                 const bool ext =
+                                     path.size() > 4 && (path.substr(path.size() - 4) == ".c3d" ||
+                                                         path.substr(path.size() - 4) == ".C3D");
+                                 // Byte 0: parameter-block pointer (a small number, never
+                                 // printable text); byte 1: the C3D key 0x50.
+                                 const auto b0 = static_cast<unsigned char>(head.size() ? head[0] : 0);
+                                 return head.size() >= 2 && static_cast<unsigned char>(head[1]) == 0x50 &&
+                                        b0 >= 2 && b0 < 0x20 && (ext || head.size() >= 512);
+                             },
+                             readC3d});
         return v;
     }();
     return r;

@@ -1,3 +1,4 @@
 swaylab_test(tst_devices_ring_buffer tst_ring_buffer.cpp swaylab_devices)
 swaylab_test(tst_devices_text_reader tst_text_reader.cpp swaylab_devices)
 swaylab_test(tst_devices_simulator_device tst_simulator_device.cpp swaylab_devices)
+swaylab_test(tst_devices_c3d_reader tst_c3d_reader.cpp swaylab_devices)

@@ -1,0 +1,143 @@
+#include <QtTest>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "swaylab/devices/c3d_reader.h"
+
+using namespace swaylab;
+
+namespace {
+const std::string kDir = std::string(SWAYLAB_SHARED_DATA) + "/c3d";
+std::string slurp(const std::string& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+bool haveData() {
+    return std::ifstream(kDir + "/oracle_first_sample_ezc3d.csv").good();
+}
+}  // namespace
+
+class TestC3dReader : public QObject {
+    Q_OBJECT
+  private slots:
+    void firstSampleMatchesTheEzc3dOracle() {
+        if (!haveData())
+            QSKIP("../shared/data/c3d is absent: the C3D oracle check needs the public test files");
+        std::ifstream in(kDir + "/oracle_first_sample_ezc3d.csv");
+        std::string line;
+        std::getline(in, line);
+        int rows = 0;
+        while (std::getline(in, line)) {
+            std::vector<std::string> c;
+            std::stringstream ss(line);
+            for (std::string x; std::getline(ss, x, ',');) c.push_back(x);
+            QCOMPARE(c.size(), std::size_t{18});
+            const std::string file = kDir + "/ezc3d/" + c[0].substr(c[0].find('/') + 1);
+            const C3dFile f = parseC3d(slurp(file), file, 0.0);  // no COP mask for the comparison
+            const std::size_t plate = std::stoul(c[1]);
+            QVERIFY(plate < f.plates.size());
+            const C3dPlate& p = f.plates[plate];
+            QCOMPARE(p.type, std::stoi(c[2]));
+            // The oracle is in the file's units: N, N·m or N·mm, m or mm.
+            const double mf = c[4] == "Nmm" ? 1e3 : 1.0, pf = c[5] == "mm" ? 1e3 : 1.0;
+            const double got[15] = {p.fx[0],        p.fy[0],       p.fz[0],        p.mx[0] * mf,
+                                    p.my[0] * mf,   p.mz[0] * mf,  p.copx[0] * pf, p.copy[0] * pf,
+                                    p.copz[0] * pf, p.tzx[0] * mf, p.tzy[0] * mf,  p.tzz[0] * mf};
+            const char* names[] = {"Fx",   "Fy",   "Fz",   "Mx",   "My",   "Mz",
+                                   "CoPx", "CoPy", "CoPz", "Tz_x", "Tz_y", "Tz_z"};
+            for (int k = 0; k < 12; ++k) {
+                const double want = std::stod(c[6 + static_cast<std::size_t>(k)]);
+                QVERIFY2(std::abs(got[k] - want) <= 1e-6 * std::max(1.0, std::abs(want)),
+                         qPrintable(QString("%1 %2: %3 vs %4")
+                                        .arg(QString::fromStdString(c[0]))
+                                        .arg(names[k])
+                                        .arg(got[k], 0, 'g', 15)
+                                        .arg(want, 0, 'g', 15)));
+            }
+            ++rows;
+        }
+        QCOMPARE(rows, 2);
+    }
+    void type2AndType4DescribeTheSameForces() {
+        if (!haveData()) QSKIP("../shared/data/c3d is absent");
+        const C3dFile t2 = parseC3d(slurp(kDir + "/c3d.org/TYPE-2.C3D"), "TYPE-2.C3D");
+        const C3dFile t4 = parseC3d(slurp(kDir + "/c3d.org/TYPE-4.C3D"), "TYPE-4.C3D");
+        QCOMPARE(t2.processor, std::string("dec"));
+        QCOMPARE(t2.plates[0].fz.size(), t4.plates[0].fz.size());
+        // Type 2 uses only the diagonal sensitivities, type 4 the full 6×6 matrix: the vertical force
+        // agrees within 2 % RMS, the shear forces (most affected by cross-talk) within 10 %.
+        const Series* a[] = {&t2.plates[0].fx, &t2.plates[0].fy, &t2.plates[0].fz};
+        const Series* b[] = {&t4.plates[0].fx, &t4.plates[0].fy, &t4.plates[0].fz};
+        const double tol[] = {0.10, 0.12, 0.02};
+        for (int k = 0; k < 3; ++k) {
+            double d = 0, m = 0;
+            for (std::size_t i = 0; i < a[k]->size(); ++i) {
+                d += std::pow((*a[k])[i] - (*b[k])[i], 2);
+                m += std::pow((*a[k])[i], 2);
+            }
+            qInfo("TYPE-2 vs TYPE-4 axis %d: relative RMS difference %.4f", k, std::sqrt(d / m));
+            QVERIFY(std::sqrt(d / m) < tol[k]);
+        }
+    }
+    void everySampleFileReads() {
+        if (!haveData()) QSKIP("../shared/data/c3d is absent");
+        for (const char* f :
+             {"ezc3d/FP_Type1.c3d", "ezc3d/FP_Type3.c3d", "ezc3d/Kistler.c3d", "c3d.org/TYPE-2.C3D",
+              "c3d.org/TYPE-4.C3D", "c3d.org/Eb015pi.c3d", "c3d.org/standing.C3D"}) {
+            const Recording r = readRecording(kDir + "/" + f);
+            QVERIFY2(r.fs > 0 && r.samples() > 0 && !r.plates.empty(), f);
+            QCOMPARE(r.metadata.at("source.format"), std::string("c3d"));
+        }
+        // Eb015pi: Intel integer data with GEN_SCALE 0.5 and 'ntmm' moment units.
+        const C3dFile eb = parseC3d(slurp(kDir + "/c3d.org/Eb015pi.c3d"), "Eb015pi.c3d");
+        QCOMPARE(eb.processor, std::string("intel"));
+        QVERIFY(!eb.floatData);
+        QCOMPARE(eb.plates.size(), std::size_t{2});
+        // standing.C3D is 2 s of quiet standing: body weight on the plates.
+        const Recording st = readRecording(kDir + "/c3d.org/standing.C3D");
+        double fz = 0;
+        for (const auto& p : st.plates) fz += p.fz[0];
+        QVERIFY2(fz > 300 && fz < 1500, qPrintable(QString::number(fz)));
+    }
+    void corruptFilesGiveClearErrors() {
+        // Hand-made headers: no external data needed.
+        std::string h(1024, '\0');
+        h[0] = 2;
+        h[1] = 0x50;
+        h[512 + 3] = 99;  // unknown processor
+        try {
+            parseC3d(h, "x.c3d");
+            QFAIL("no error");
+        } catch (const ReadError& e) {
+            QVERIFY2(
+                QString(e.what()).contains("x.c3d:offset 515") && QString(e.what()).contains("processor"),
+                e.what());
+        }
+        std::string bad = h;
+        bad[0] = 100;  // parameter pointer beyond the end
+        QVERIFY_THROWS_EXCEPTION(ReadError, parseC3d(bad, "p.c3d"));
+        QVERIFY_THROWS_EXCEPTION(ReadError, parseC3d(std::string(100, 'x'), "short.c3d"));
+        if (!haveData()) return;
+        const std::string good = slurp(kDir + "/c3d.org/Eb015pi.c3d");
+        // Truncated in the parameter section, and in the data section: errors or a shorter read, never a
+        // crash.
+        for (std::size_t cut : {std::size_t{600}, std::size_t{2000}, good.size() / 2, good.size() - 7}) {
+            try {
+                const C3dFile f = parseC3d(good.substr(0, cut), "cut.c3d");
+                QVERIFY(f.frames < 450 || cut == good.size() - 7);
+            } catch (const ReadError& e) {
+                QVERIFY2(QString(e.what()).contains("cut.c3d"), e.what());
+            }
+        }
+        // Absurd frame count: no allocation beyond what the file holds.
+        std::string huge = good;
+        huge[8] = static_cast<char>(0xff);
+        huge[9] = static_cast<char>(0xff);
+        const C3dFile f = parseC3d(huge, "huge.c3d");
+        QVERIFY(f.frames < 460);  // capped at what the data section can hold (450 frames + block padding)
+    }
+};
+
+QTEST_APPLESS_MAIN(TestC3dReader)
+#include "tst_c3d_reader.moc"
