@@ -6,6 +6,8 @@ add_library(swaylab_devices STATIC
   src/text_reader.cpp
   src/reader.cpp
   src/c3d_reader.cpp
+  src/serial_device.cpp
+  include/swaylab/devices/serial_device.h
   include/swaylab/devices/device.h
   include/swaylab/devices/simulator_device.h
 )
