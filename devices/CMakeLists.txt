@@ -7,6 +7,8 @@ add_library(swaylab_devices STATIC
   src/reader.cpp
   src/c3d_reader.cpp
   src/serial_device.cpp
+  src/wbb_device.cpp
+  include/swaylab/devices/wbb_device.h
   include/swaylab/devices/serial_device.h
   include/swaylab/devices/device.h
   include/swaylab/devices/simulator_device.h
