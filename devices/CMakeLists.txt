@@ -8,6 +8,8 @@ add_library(swaylab_devices STATIC
   src/c3d_reader.cpp
   src/serial_device.cpp
   src/wbb_device.cpp
+  src/replay_device.cpp
+  include/swaylab/devices/replay_device.h
   include/swaylab/devices/wbb_device.h
   include/swaylab/devices/serial_device.h
   include/swaylab/devices/device.h

@@ -4,3 +4,4 @@ swaylab_test(tst_devices_simulator_device tst_simulator_device.cpp swaylab_devic
 swaylab_test(tst_devices_c3d_reader tst_c3d_reader.cpp swaylab_devices)
 swaylab_test(tst_devices_serial tst_serial_device.cpp swaylab_devices util)
 swaylab_test(tst_devices_wbb tst_wbb_device.cpp swaylab_devices)
+swaylab_test(tst_devices_replay tst_replay_device.cpp swaylab_devices)

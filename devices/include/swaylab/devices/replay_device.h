@@ -1,0 +1,41 @@
+#pragma once
+// Plays a recording (any file the readers support) through the device interface, at real time
+// (absolute deadlines) or as fast as possible, so that imported data follows the live path.
+#include <QElapsedTimer>
+#include <QTimer>
+
+#include "swaylab/devices/device.h"
+
+namespace swaylab {
+
+class ReplayDevice : public Device {
+    Q_OBJECT
+  public:
+    enum class Pacing { RealTime, Fast };
+    /// `rec` is the whole recording to play; `speed` multiplies real time (RealTime pacing only).
+    ReplayDevice(Recording rec, Pacing pacing, double speed = 1.0, std::string id = "replay");
+    DeviceDescriptor descriptor() const override;
+
+  public slots:
+    void prepare() override;
+    void start() override;
+    void stop() override;
+    void release() override;
+    void tare() override;
+
+  private:
+    void tick();
+    Recording rec_;
+    Pacing pacing_;
+    double speed_;
+    std::string id_;
+    std::size_t next_ = 0, imuNext_ = 0;
+    QTimer* timer_ = nullptr;
+    QElapsedTimer clock_;
+    double startOffset_ = 0;
+};
+
+/// One slice [b, e) of a recording's plate samples, with the IMU samples of the same time span.
+Recording sliceRecording(const Recording& r, std::size_t b, std::size_t e, std::size_t& imuFrom);
+
+}  // namespace swaylab
