@@ -29,7 +29,8 @@ bool wantsHelp(const std::vector<std::string>& a) {
 }
 
 std::vector<OptionSpec> readerOptions() {
-    return {{"format", true}, {"column", true, true}, {"unit", true, true}, {"rate", true}};
+    return {{"format", true}, {"column", true, true}, {"unit", true, true},
+            {"rate", true},   {"imu-axes", true},     {"imu-sensor", true}};
 }
 std::vector<OptionSpec> subjectOptions() {
     return {{"height-cm", true}, {"mass-kg", true}, {"imu-height-cm", true}};
@@ -62,7 +63,10 @@ const char* kReaderHelp =
     "  --column ROLE=HEADER              map a column to a role (time, fx..mz, cop_ap, cop_ml, acc_*, "
     "gyro_*)\n"
     "  --unit ROLE=UNIT                  unit of a role's column when the header has none\n"
-    "  --rate HZ                         sample rate when the file has no time column\n";
+    "  --rate HZ                         sample rate when the file has no time column\n"
+    "  --imu-axes AP,ML,V                IMU HDF5 (APDM layout): sensor axes as ap, ml, v (default "
+    "+x,+y,-z)\n"
+    "  --imu-sensor ID                   IMU HDF5: which sensor under /Sensors (default the first)\n";
 
 ReadOptions readOptionsFrom(const Parsed& p) {
     ReadOptions o;
@@ -78,6 +82,8 @@ ReadOptions readOptionsFrom(const Parsed& p) {
         o.units[kv.substr(0, eq)] = kv.substr(eq + 1);
     }
     o.rate_hz = p.number("rate");
+    if (auto a = p.get("imu-axes")) o.imu_axes = *a;
+    if (auto s = p.get("imu-sensor")) o.imu_sensor = *s;
     return o;
 }
 

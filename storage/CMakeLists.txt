@@ -8,4 +8,4 @@ add_library(swaylab_storage STATIC
 target_include_directories(swaylab_storage PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(swaylab_storage PRIVATE ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(swaylab_storage PRIVATE ${HDF5_DEFINITIONS})
-target_link_libraries(swaylab_storage PUBLIC swaylab_core swaylab_devices Qt6::Core Qt6::Sql PRIVATE ${HDF5_C_LIBRARIES})
+target_link_libraries(swaylab_storage PUBLIC swaylab_core swaylab_devices Qt6::Core Qt6::Sql PRIVATE ${HDF5_C_LIBRARIES} Eigen3::Eigen)

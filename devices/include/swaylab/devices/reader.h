@@ -32,6 +32,10 @@ struct ReadOptions {
     std::map<std::string, std::string> units;      // role → unit (--unit ROLE=UNIT)
     std::optional<double> rate_hz;                 // when the file has no time column
     std::size_t max_bytes = std::size_t{4} << 30;  // refuse larger files
+    /// IMU HDF5 (APDM layout): which sensor axis is ap, ml and v (a right-handed mapping), e.g.
+    /// "+x,+y,-z" (default: x forward, y right, z down) or "-z,+y,-x" for x down and z backwards.
+    std::string imu_axes = "+x,+y,-z";
+    std::string imu_sensor;  // sensor id under /Sensors; empty: the first one
 };
 
 struct ReaderEntry {

@@ -49,6 +49,12 @@ struct TrialFileContents {
 /// Reads a trial file; throws ReadError (file and HDF5 object path) for missing or malformed parts.
 TrialFileContents readTrialFile(const std::string& path);
 
+/// Reads an IMU recording in the APDM-style layout /Sensors/<id>/{Accelerometer, Gyroscope, Time}
+/// (N×3 float64 in m/s² and rad/s, Time in µs). Axes mapped with ReadOptions::imu_axes; the gyroscope
+/// axis about ml gives the ap sway rate (right-hand rule in (ap, v, ml)). Throws ReadError.
+Recording readImuHdf5(const std::string& path, const std::string& axes = "+x,+y,-z",
+                      const std::string& sensor = {});
+
 /// Registers the "h5" reader with the device layer's reader registry.
 void registerStorageReaders();
 
