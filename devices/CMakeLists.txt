@@ -6,6 +6,7 @@ add_library(swaylab_devices STATIC
   src/text_reader.cpp
   src/reader.cpp
   src/c3d_reader.cpp
+  src/c3d_writer.cpp
   src/serial_device.cpp
   src/wbb_device.cpp
   src/replay_device.cpp

@@ -3,7 +3,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "swaylab/core/simulation.h"
 #include "swaylab/devices/c3d_reader.h"
+#include "swaylab/devices/c3d_writer.h"
 
 using namespace swaylab;
 
@@ -99,6 +101,42 @@ class TestC3dReader : public QObject {
         double fz = 0;
         for (const auto& p : st.plates) fz += p.fz[0];
         QVERIFY2(fz > 300 && fz < 1500, qPrintable(QString::number(fz)));
+    }
+    void ownWriterRoundTripsASimulatedTrial() {
+        // A simulated plate written as a type-2 C3D (lab frame = plate frame turned so that z is up)
+        // and read back: the COP the analysis sees equals the simulator's.
+        SimulationParams p;
+        p.duration_s = 10;
+        p.fp_rate_hz = 1000;
+        p.force_noise_n = p.fz_noise_n = p.moment_noise_nm = p.fz_drift_n = 0;
+        p.plate.surface_from_origin_down = 0;  // C3D ORIGIN zero: moments about the surface centre
+        const Recording sim = simulate(p);
+        C3dWriteSpec w;
+        w.point_rate_hz = 100;
+        w.analog_per_frame = 10;
+        w.labels = {"FX1", "FY1", "FZ1", "MX1", "MY1", "MZ1"};
+        w.units = {"N", "N", "N", "Nmm", "Nmm", "Nmm"};
+        const auto& s = sim.plates[0];
+        // Plate axes x = ap, y = ml, z = down; lab X = ap, Y = −ml (left), Z = up; the force stored is the
+        // action (on the plate), in plate axes, moments in N·mm.
+        w.analog = {s.fx, s.fy, s.fz, s.mx, s.my, s.mz};
+        for (int k = 3; k < 6; ++k)
+            for (double& v : w.analog[static_cast<std::size_t>(k)]) v *= 1000.0;
+        C3dWriteSpec::Plate pl{
+            {1, 2, 3, 4, 5, 6}, {{250, -250, 0}, {-250, -250, 0}, {-250, 250, 0}, {250, 250, 0}}, {0, 0, 0}};
+        w.plates = {pl};
+        const std::string bytes = writeC3d(w);
+        const C3dFile f = parseC3d(bytes, "own.c3d", 20.0);
+        QCOMPARE(f.processor, std::string("intel"));
+        QVERIFY(f.floatData);
+        QCOMPARE(f.analogRate, 1000.0);
+        QCOMPARE(f.plates.size(), std::size_t{1});
+        QCOMPARE(f.plates[0].fz.size(), sim.samples());
+        // Corners c0−c1 = +X → plate x = lab X; c0−c3 = −Y → plate y = lab −Y; z = x × y = lab −Z.
+        for (std::size_t i = 0; i < sim.samples(); i += 111) {
+            QVERIFY(std::abs(f.plates[0].copx[i] - sim.truth_cop_ap[i]) < 1e-6);
+            QVERIFY(std::abs(-f.plates[0].copy[i] - sim.truth_cop_ml[i]) < 1e-6);
+        }
     }
     void corruptFilesGiveClearErrors() {
         // Hand-made headers: no external data needed.
