@@ -13,6 +13,7 @@ option(SWAYLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(SWAYLAB_BUILD_TESTS "Build the Qt Test suite" ON)
 option(SWAYLAB_BUILD_BENCH "Build the Google Benchmark executables in tests/bench" ON)
 option(SWAYLAB_BUILD_GUI "Build the Qt Widgets workstation" ON)
+option(SWAYLAB_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(SWAYLAB_SANITIZE)
@@ -33,8 +34,13 @@ configure_file(core/version.h.in ${CMAKE_BINARY_DIR}/generated/swaylab/core/vers
 add_subdirectory(core)
 add_subdirectory(devices)
 add_subdirectory(storage)
-add_subdirectory(ui)
+if(SWAYLAB_BUILD_GUI)
+  add_subdirectory(ui)
+endif()
 add_subdirectory(app)
+if(SWAYLAB_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 if(SWAYLAB_BUILD_TESTS)
   enable_testing()

@@ -2,8 +2,12 @@
 #include <benchmark/benchmark.h>
 
 #include <atomic>
+#include <cmath>
+#include <cstdio>
 #include <thread>
 
+#include "swaylab/devices/c3d_reader.h"
+#include "swaylab/devices/c3d_writer.h"
 #include "swaylab/devices/ring_buffer.h"
 
 using namespace swaylab;
@@ -35,5 +39,52 @@ static void BM_RingBufferThroughput(benchmark::State& st) {
         benchmark::Counter(static_cast<double>(blocks * samplesPerBlock), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_RingBufferThroughput)->Arg(20)->Arg(200)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Import of a 10 MB C3D file (6 float channels at 1000 Hz, 437 s, one type-2 plate) written by the
+// project's own writer: parsing from memory, and the whole read from disk into a Recording.
+static const std::string& tenMegabyteC3d() {
+    static const std::string bytes = [] {
+        C3dWriteSpec w;
+        w.point_rate_hz = 100;
+        w.analog_per_frame = 10;
+        w.labels = {"FX1", "FY1", "FZ1", "MX1", "MY1", "MZ1"};
+        w.units = {"N", "N", "N", "Nmm", "Nmm", "Nmm"};
+        const std::size_t n = 437000;
+        w.analog.assign(6, Series(n));
+        for (std::size_t i = 0; i < n; ++i) {
+            const double t = static_cast<double>(i) / 1000.0;
+            w.analog[0][i] = std::sin(t);
+            w.analog[1][i] = std::cos(t);
+            w.analog[2][i] = 700.0 + std::sin(3 * t);
+            w.analog[3][i] = 5000.0 * std::sin(0.5 * t);
+            w.analog[4][i] = 7000.0 * std::cos(0.4 * t);
+            w.analog[5][i] = 10.0;
+        }
+        w.plates = {{{1, 2, 3, 4, 5, 6}, {{250, -250, 0}, {-250, -250, 0}, {-250, 250, 0}, {250, 250, 0}}, {0, 0, -40}}};
+        return writeC3d(w);
+    }();
+    return bytes;
+}
+
+static void BM_C3dParse10MB(benchmark::State& st) {
+    const std::string& b = tenMegabyteC3d();
+    for (auto _ : st) benchmark::DoNotOptimize(parseC3d(b, "bench.c3d").plates.size());
+    st.SetBytesProcessed(static_cast<std::int64_t>(st.iterations()) * static_cast<std::int64_t>(b.size()));
+    st.counters["MB"] = static_cast<double>(b.size()) / 1e6;
+}
+BENCHMARK(BM_C3dParse10MB)->Unit(benchmark::kMillisecond);
+
+static void BM_C3dReadFile10MB(benchmark::State& st) {
+    const std::string path = "/tmp/swaylab-bench-10mb.c3d";
+    {
+        std::FILE* f = std::fopen(path.c_str(), "wb");
+        std::fwrite(tenMegabyteC3d().data(), 1, tenMegabyteC3d().size(), f);
+        std::fclose(f);
+    }
+    for (auto _ : st) benchmark::DoNotOptimize(readC3d(path, ReadOptions{}).samples());
+    st.SetBytesProcessed(static_cast<std::int64_t>(st.iterations()) * static_cast<std::int64_t>(tenMegabyteC3d().size()));
+    std::remove(path.c_str());
+}
+BENCHMARK(BM_C3dReadFile10MB)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Builds the fuzz targets with clang (-DSWAYLAB_FUZZ=ON, ASan + UBSan) and runs each for SECONDS
+# (default 300), two at a time, with seed corpora made by the project's own writers and simulator.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+secs="${1:-300}"
+build="$root/build-fuzz"
+CC=clang CXX=clang++ cmake -S "$root" -B "$build" -G Ninja -DSWAYLAB_FUZZ=ON -DSWAYLAB_SANITIZE=ON \
+  -DSWAYLAB_BUILD_GUI=OFF -DSWAYLAB_BUILD_BENCH=OFF -DSWAYLAB_BUILD_TESTS=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+cmake --build "$build" -j2 --target fuzz_text fuzz_c3d fuzz_serial_line fuzz_trial_h5
+corpus="$build/corpus"
+mkdir -p "$corpus"/{text,c3d,serial_line,trial_h5}
+# Seeds: a simulated trial as CSV and HDF5, a C3D from the project's writer, protocol lines.
+cli="$root/build/app/swaylab-cli"
+if [ -x "$cli" ]; then
+  "$cli" simulate --out "$corpus/trial_h5/sim.h5" --duration 1 >/dev/null
+  "$cli" convert "$corpus/trial_h5/sim.h5" "$corpus/text/sim.csv" >/dev/null
+  head -c 4000 "$corpus/text/sim.csv" > "$corpus/text/short.csv"; rm "$corpus/text/sim.csv"
+fi
+printf '#SWAYLAB,1,RATE=80,CHANNELS=tl[N];tr[N];bl[N];br[N]\n' > "$corpus/serial_line/h"
+printf '0,171.2,168.9,175.0,169.3*5A\n' > "$corpus/serial_line/d"
+# C3D seeds: the public sample files when ../shared/data is there (copied into the build folder only).
+for f in "$root"/../shared/data/c3d/*/*.c3d "$root"/../shared/data/c3d/*/*.C3D; do
+  [ -f "$f" ] && [ "$(stat -c %s "$f")" -lt 400000 ] && cp "$f" "$corpus/c3d/" || true
+done
+export ASAN_OPTIONS="detect_leaks=0:allocator_may_return_null=1"
+run() { "$build/tests/fuzz/fuzz_$1" -max_total_time="$secs" -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 "$corpus/$1" 2>&1 | tail -12 > "$build/fuzz_$1.log"; }
+run text & run c3d & wait
+run serial_line & run trial_h5 & wait
+for t in text c3d serial_line trial_h5; do
+  echo "== fuzz_$t"; grep -E 'stat::number_of_executed_units|stat::peak_rss_mb|ERROR|crash' "$build/fuzz_$t.log" || true
+done
