@@ -15,9 +15,19 @@
 #include "swaylab/core/simulation.h"
 #include "swaylab/core/version.h"
 #include "swaylab/devices/reader.h"
+#include "swaylab/devices/serial_device.h"
+#include "swaylab/devices/simulator_device.h"
+#include "swaylab/devices/wbb_device.h"
+#include "swaylab/storage/journal.h"
 #include "swaylab/storage/results_json.h"
 #include "swaylab/storage/study.h"
 #include "swaylab/storage/trial_file.h"
+
+#include <QCoreApplication>
+#include <QDateTime>
+#include <QEventLoop>
+#include <QTimer>
+#include <csignal>
 
 namespace swaylab::cli {
 namespace {
@@ -490,6 +500,142 @@ int cmdTrials(const std::vector<std::string>& args) {
                         static_cast<long long>(t.samples));
     }
     return 0;
+}
+
+namespace {
+volatile std::sig_atomic_t gStopRequested = 0;
+extern "C" void onStopSignal(int) {
+    gStopRequested = 1;
+}
+}  // namespace
+
+int cmdRecord(const std::vector<std::string>& args) {
+    if (wantsHelp(args)) {
+        std::puts(
+            "Usage: swaylab-cli record --study DIR --patient ID --protocol NAME [--condition C]\n"
+            "                          [--device sim|serial:PATH|wbb:PATH] [--duration S] [--seed N]\n"
+            "Records one trial headless. Samples go to an append-only journal (flushed 4× per second) and,\n"
+            "when the trial ends, into an analysed trial file. SIGINT/SIGTERM stop early and store the\n"
+            "trial as 'aborted'; after a crash the next command on the study recovers the journal.\n"
+            "Prints 'recording UUID' when acquisition starts and the trial's UUID when it is stored.");
+        return 0;
+    }
+    const auto p = parse("record", args,
+                         {{"study", true},
+                          {"patient", true},
+                          {"protocol", true},
+                          {"condition", true},
+                          {"device", true},
+                          {"duration", true},
+                          {"seed", true}});
+    const auto dir = p.get("study");
+    const auto pid = p.number("patient");
+    const auto protocol = p.get("protocol");
+    if (!dir || !pid || !protocol)
+        throw UsageError("record: --study DIR, --patient ID and --protocol NAME are required");
+    const double duration = p.number("duration").value_or(30.0);
+    if (!(duration > 0 && duration <= 3600)) throw UsageError("record: --duration must be in (0, 3600] s");
+    Study study(QString::fromStdString(*dir));
+    const auto pt = study.patient(static_cast<qint64>(*pid));
+    if (!pt)
+        throw std::runtime_error("record: no patient with id " +
+                                 std::to_string(static_cast<long long>(*pid)));
+    const std::string dev = p.get("device").value_or("sim");
+    const std::string condition = p.get("condition").value_or("eo-firm");
+    std::unique_ptr<Device> device;
+    if (dev == "sim") {
+        SimulationParams sp;
+        sp.duration_s = duration;
+        sp.height_m = pt->height_cm / 100.0;
+        sp.mass_kg = pt->mass_kg;
+        if (condition == "eo-firm" || condition == "ec-firm" || condition == "eo-foam" ||
+            condition == "ec-foam")
+            sp.condition = condition;
+        sp.seed = static_cast<std::uint64_t>(p.number("seed").value_or(1));
+        device = std::make_unique<SimulatorDevice>(sp, SimulatorDevice::Pacing::RealTime);
+    } else if (dev.rfind("serial:", 0) == 0) {
+        device = std::make_unique<SerialDevice>(QString::fromStdString(dev.substr(7)));
+    } else if (dev.rfind("wbb:", 0) == 0) {
+        device = std::make_unique<WbbDevice>(QString::fromStdString(dev.substr(4)));
+    } else {
+        throw UsageError("record: --device expects sim, serial:PATH or wbb:PATH");
+    }
+    TrialInfo info;
+    info.uuid = newUuid().toStdString();
+    info.patient_id = std::to_string(pt->id);
+    info.protocol = *protocol;
+    info.condition = condition;
+    info.device = dev;
+    info.recorded_utc = QDateTime::currentDateTimeUtc().toString(Qt::ISODate).toStdString();
+    const QString uuid = QString::fromStdString(info.uuid);
+    DeviceRunner runner(std::move(device), 4096);
+    std::unique_ptr<JournalWriter> journal;
+    Recording rec;
+    QString failure;
+    bool finished = false;
+    QEventLoop loop;
+    QObject context;
+    QObject::connect(runner.device(), &Device::stateChanged, &context, [&](DeviceState s, const QString& m) {
+        if (s == DeviceState::Error) failure = m;
+        if (s == DeviceState::Finished || s == DeviceState::Error) finished = true;
+    });
+    QObject::connect(runner.device(), &Device::problem, &context, [](const QString& m) {
+        std::fprintf(stderr, "swaylab-cli: %s\n", m.toUtf8().constData());
+    });
+    std::signal(SIGINT, onStopSignal);
+    std::signal(SIGTERM, onStopSignal);
+    QElapsedTimer clock;
+    QTimer drain;
+    drain.setInterval(50);
+    QObject::connect(&drain, &QTimer::timeout, &context, [&] {
+        for (auto& b : runner.buffer()->pullAll()) {
+            if (!journal) {
+                Recording layout = b.data;
+                layout.subject.height_m = pt->height_cm / 100.0;
+                layout.subject.mass_kg = pt->mass_kg;
+                journal =
+                    std::make_unique<JournalWriter>(study.journalPath(uuid).toStdString(), layout, info);
+                std::printf("recording %s\n", info.uuid.c_str());
+                std::fflush(stdout);
+                clock.start();
+            }
+            journal->append(b);
+            appendBlock(rec, b.data);
+        }
+        const bool timeUp = clock.isValid() && clock.elapsed() > static_cast<qint64>(duration * 1000) + 2000;
+        if (finished || gStopRequested || timeUp) loop.quit();
+    });
+    runner.prepare();
+    runner.start();
+    drain.start();
+    loop.exec();
+    runner.stop();
+    runner.shutdown();
+    for (auto& b : runner.buffer()->pullAll()) {
+        if (journal) journal->append(b);
+        appendBlock(rec, b.data);
+    }
+    if (journal) journal->flush();
+    if (rec.samples() == 0) {
+        if (journal) std::remove(journal->path().c_str());
+        throw std::runtime_error("record: no samples received" +
+                                 (failure.isEmpty() ? std::string() : ": " + failure.toStdString()));
+    }
+    rec.subject.height_m = pt->height_cm / 100.0;
+    rec.subject.mass_kg = pt->mass_kg;
+    rec.condition = condition;
+    info.status = gStopRequested ? "aborted" : failure.isEmpty() ? "complete" : "aborted";
+    if (!failure.isEmpty()) info.notes = "stopped early: " + failure.toStdString();
+    const TrialResult r = analyze(rec, AnalysisOptions{});
+    study.storeTrial(rec, info, &r);
+    const std::string jp = journal ? journal->path() : std::string();
+    journal.reset();
+    if (!jp.empty()) std::remove(jp.c_str());  // stored: the journal has done its job
+    std::printf("%s\n", info.uuid.c_str());
+    if (!failure.isEmpty())
+        std::fprintf(stderr, "swaylab-cli: %s (the samples before it were stored)\n",
+                     failure.toUtf8().constData());
+    return failure.isEmpty() ? 0 : 1;
 }
 
 int cmdDemo(const std::vector<std::string>& args) {

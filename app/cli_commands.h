@@ -10,4 +10,5 @@ int cmdDemo(const std::vector<std::string>& args);
 int cmdPatients(const std::vector<std::string>& args);
 int cmdImport(const std::vector<std::string>& args);
 int cmdTrials(const std::vector<std::string>& args);
+int cmdRecord(const std::vector<std::string>& args);
 }  // namespace swaylab::cli

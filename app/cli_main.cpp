@@ -23,9 +23,10 @@ Commands:
   import     add recordings to a study as trials of a patient
   patients   add and list patients of a study
   trials     list the trials of a study
+  record     record one trial headless (simulator, serial device or Wii Balance Board)
   demo       headless end-to-end demo: simulated subject, recorded trial, analysis, stored result
 
-Planned (not in this version): record, report, batch.
+Planned (not in this version): report, batch.
 
 Options:
   --help       this text
@@ -56,7 +57,8 @@ int main(int argc, char** argv) {
         if (cmd == "patients") return swaylab::cli::cmdPatients(rest);
         if (cmd == "import") return swaylab::cli::cmdImport(rest);
         if (cmd == "trials") return swaylab::cli::cmdTrials(rest);
-        if (cmd == "record" || cmd == "report" || cmd == "batch") {
+        if (cmd == "record") return swaylab::cli::cmdRecord(rest);
+        if (cmd == "report" || cmd == "batch") {
             std::fprintf(stderr, "swaylab-cli: '%s' is not available in this version yet\n", cmd.c_str());
             return 1;
         }

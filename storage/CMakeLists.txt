@@ -4,6 +4,7 @@ add_library(swaylab_storage STATIC
   src/atomic_file.cpp
   src/study.cpp
   src/results_json.cpp
+  src/journal.cpp
 )
 target_include_directories(swaylab_storage PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(swaylab_storage PRIVATE ${HDF5_INCLUDE_DIRS})

@@ -38,4 +38,46 @@ std::size_t BlockRingBuffer::size() const {
     return blocks_.size();
 }
 
+void appendBlock(Recording& to, const Recording& d) {
+    auto app = [](Series& a, const Series& b) { a.insert(a.end(), b.begin(), b.end()); };
+    if (to.fs == 0 && to.samples() == 0 && !(to.imu && to.imu->size() > 0)) {
+        to.fs = d.fs;
+        to.geometry = d.geometry;
+        to.subject = d.subject;
+        to.condition = d.condition;
+        to.metadata = d.metadata;
+        to.plates.assign(d.plates.size(), SixAxis{});
+        if (d.load_cells) {
+            to.load_cells = LoadCells{};
+            to.load_cells->width_ml = d.load_cells->width_ml;
+            to.load_cells->length_ap = d.load_cells->length_ap;
+        }
+        if (d.imu) {
+            to.imu = ImuData{};
+            to.imu->fs = d.imu->fs;
+        }
+    }
+    app(to.time, d.time);
+    for (std::size_t p = 0; p < d.plates.size() && p < to.plates.size(); ++p) {
+        app(to.plates[p].fx, d.plates[p].fx), app(to.plates[p].fy, d.plates[p].fy),
+            app(to.plates[p].fz, d.plates[p].fz);
+        app(to.plates[p].mx, d.plates[p].mx), app(to.plates[p].my, d.plates[p].my),
+            app(to.plates[p].mz, d.plates[p].mz);
+    }
+    if (d.load_cells && to.load_cells) {
+        app(to.load_cells->tl, d.load_cells->tl), app(to.load_cells->tr, d.load_cells->tr);
+        app(to.load_cells->bl, d.load_cells->bl), app(to.load_cells->br, d.load_cells->br);
+    }
+    if (d.imu && to.imu) {
+        auto& o = *to.imu;
+        app(o.time, d.imu->time), app(o.acc_ap, d.imu->acc_ap), app(o.acc_ml, d.imu->acc_ml),
+            app(o.acc_v, d.imu->acc_v);
+        app(o.gyro_ap, d.imu->gyro_ap), app(o.gyro_ml, d.imu->gyro_ml), app(o.gyro_v, d.imu->gyro_v);
+    }
+    app(to.cop_ap, d.cop_ap), app(to.cop_ml, d.cop_ml);
+    app(to.truth_com_ap, d.truth_com_ap), app(to.truth_com_ml, d.truth_com_ml);
+    app(to.truth_cop_ap, d.truth_cop_ap), app(to.truth_cop_ml, d.truth_cop_ml);
+    app(to.truth_theta_ap, d.truth_theta_ap), app(to.truth_theta_ml, d.truth_theta_ml);
+}
+
 }  // namespace swaylab

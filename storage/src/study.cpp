@@ -1,5 +1,7 @@
 #include "swaylab/storage/study.h"
 
+#include "swaylab/storage/journal.h"
+
 #include <sys/stat.h>
 
 #include <QDateTime>
@@ -64,6 +66,48 @@ Study::Study(const QString& dir, const QString& user)
     exec(connection_, QStringLiteral("PRAGMA foreign_keys = ON"));
     exec(connection_, QStringLiteral("PRAGMA journal_mode = WAL"));
     migrate();
+    recoverJournals();
+}
+
+QString Study::journalPath(const QString& uuid) const {
+    return dir_ + "/journal/" + uuid + ".part";
+}
+
+QString Study::integrityCheck() const {
+    auto q = exec(connection_, QStringLiteral("PRAGMA integrity_check"));
+    return q.next() ? q.value(0).toString() : QStringLiteral("no answer");
+}
+
+void Study::recoverJournals() {
+    QDir jd(dir_ + "/journal");
+    for (const QString& f : jd.entryList({QStringLiteral("*.part")}, QDir::Files)) {
+        const QString path = jd.filePath(f);
+        try {
+            RecoveredJournal j = readJournal(path.toStdString());
+            if (j.recording.samples() == 0) {
+                QFile::remove(path);  // nothing was recorded before the stop
+                continue;
+            }
+            // Already stored (the process died between storing and removing the journal)?
+            const QString uuid = QString::fromStdString(j.info.uuid);
+            if (!uuid.isEmpty() && QFile::exists(trialPath(uuid))) {
+                QFile::remove(path);
+                continue;
+            }
+            const TrialResult r = analyze(j.recording, AnalysisOptions{});
+            j.info.notes = "recovered from the acquisition journal: " + std::to_string(j.blocks) +
+                           " block(s), " + std::to_string(j.recording.samples()) + " samples" +
+                           (j.truncated ? ", last block incomplete" : "");
+            storeTrial(j.recording, j.info, &r);
+            QFile::remove(path);
+            recovered_.push_back(uuid);
+        } catch (const std::exception& e) {
+            // Keep the bytes for a later attempt or by hand; the study still opens.
+            QFile::rename(path, path + ".unreadable");
+            audit(QStringLiteral("recover-failed"), QStringLiteral("trials"), f,
+                  QString::fromStdString(e.what()));
+        }
+    }
 }
 
 Study::~Study() {

@@ -60,7 +60,9 @@ static const std::string& tenMegabyteC3d() {
             w.analog[4][i] = 7000.0 * std::cos(0.4 * t);
             w.analog[5][i] = 10.0;
         }
-        w.plates = {{{1, 2, 3, 4, 5, 6}, {{250, -250, 0}, {-250, -250, 0}, {-250, 250, 0}, {250, 250, 0}}, {0, 0, -40}}};
+        w.plates = {{{1, 2, 3, 4, 5, 6},
+                     {{250, -250, 0}, {-250, -250, 0}, {-250, 250, 0}, {250, 250, 0}},
+                     {0, 0, -40}}};
         return writeC3d(w);
     }();
     return bytes;
@@ -82,7 +84,8 @@ static void BM_C3dReadFile10MB(benchmark::State& st) {
         std::fclose(f);
     }
     for (auto _ : st) benchmark::DoNotOptimize(readC3d(path, ReadOptions{}).samples());
-    st.SetBytesProcessed(static_cast<std::int64_t>(st.iterations()) * static_cast<std::int64_t>(tenMegabyteC3d().size()));
+    st.SetBytesProcessed(static_cast<std::int64_t>(st.iterations()) *
+                         static_cast<std::int64_t>(tenMegabyteC3d().size()));
     std::remove(path.c_str());
 }
 BENCHMARK(BM_C3dReadFile10MB)->Unit(benchmark::kMillisecond);

@@ -45,8 +45,10 @@ int main(int argc, char** argv) {
         std::printf("live %.0f s: plate %.0f Hz, IMU %.0f Hz\n", seconds, p.fp_rate_hz, p.imu_rate_hz);
         std::printf("  plate samples %zu (expected ~%.0f), IMU samples %zu, dropped %llu\n", samples,
                     seconds * p.fp_rate_hz, imu, static_cast<unsigned long long>(session.droppedSamples()));
-        std::printf("  replots %llu = %.1f per second; drains %llu\n", static_cast<unsigned long long>(view.replots()),
-                    static_cast<double>(view.replots()) / seconds, static_cast<unsigned long long>(session.drains()));
+        std::printf("  replots %llu = %.1f per second; drains %llu\n",
+                    static_cast<unsigned long long>(view.replots()),
+                    static_cast<double>(view.replots()) / seconds,
+                    static_cast<unsigned long long>(session.drains()));
         std::printf("  GUI thread CPU %.2f s = %.1f %% of one core\n", cpu, 100.0 * cpu / seconds);
         session.stop();
         app.quit();

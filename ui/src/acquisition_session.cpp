@@ -71,21 +71,6 @@ void AcquisitionSession::drain() {
         expectedSeq_ = b.sequence + 1;
         Recording& d = b.data;
         if (!haveLayout_) {
-            rec_ = d;  // takes rates, geometry, subject and metadata from the first block
-            rec_.time.clear();
-            for (auto& p : rec_.plates) p = SixAxis{};
-            if (rec_.load_cells) rec_.load_cells = LoadCells{};
-            if (rec_.imu) {
-                const double fs = rec_.imu->fs;
-                rec_.imu = ImuData{};
-                rec_.imu->fs = fs;
-            }
-            rec_.truth_com_ap.clear();
-            rec_.truth_com_ml.clear();
-            rec_.truth_cop_ap.clear();
-            rec_.truth_cop_ml.clear();
-            rec_.truth_theta_ap.clear();
-            rec_.truth_theta_ml.clear();
             haveLayout_ = true;
             displayRate_ = std::min(100.0, d.fs);
         }
@@ -104,39 +89,7 @@ void AcquisitionSession::drain() {
             }
         }
         if (!c.fz.empty()) lastLoad_ = c.fz.back();
-        // Accumulate everything for the trial.
-        auto app = [](Series& to, const Series& from) { to.insert(to.end(), from.begin(), from.end()); };
-        app(rec_.time, d.time);
-        for (std::size_t p = 0; p < d.plates.size() && p < rec_.plates.size(); ++p) {
-            app(rec_.plates[p].fx, d.plates[p].fx);
-            app(rec_.plates[p].fy, d.plates[p].fy);
-            app(rec_.plates[p].fz, d.plates[p].fz);
-            app(rec_.plates[p].mx, d.plates[p].mx);
-            app(rec_.plates[p].my, d.plates[p].my);
-            app(rec_.plates[p].mz, d.plates[p].mz);
-        }
-        if (d.load_cells && rec_.load_cells) {
-            app(rec_.load_cells->tl, d.load_cells->tl);
-            app(rec_.load_cells->tr, d.load_cells->tr);
-            app(rec_.load_cells->bl, d.load_cells->bl);
-            app(rec_.load_cells->br, d.load_cells->br);
-        }
-        if (d.imu && rec_.imu) {
-            auto& o = *rec_.imu;
-            app(o.time, d.imu->time);
-            app(o.acc_ap, d.imu->acc_ap);
-            app(o.acc_ml, d.imu->acc_ml);
-            app(o.acc_v, d.imu->acc_v);
-            app(o.gyro_ap, d.imu->gyro_ap);
-            app(o.gyro_ml, d.imu->gyro_ml);
-            app(o.gyro_v, d.imu->gyro_v);
-        }
-        app(rec_.truth_com_ap, d.truth_com_ap);
-        app(rec_.truth_com_ml, d.truth_com_ml);
-        app(rec_.truth_cop_ap, d.truth_cop_ap);
-        app(rec_.truth_cop_ml, d.truth_cop_ml);
-        app(rec_.truth_theta_ap, d.truth_theta_ap);
-        app(rec_.truth_theta_ml, d.truth_theta_ml);
+        appendBlock(rec_, d);  // everything, at full rate, for the trial
     }
     emit updated();
 }

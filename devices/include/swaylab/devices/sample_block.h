@@ -15,4 +15,8 @@ struct SampleBlock {
     std::size_t plateSamples() const { return data.samples(); }
 };
 
+/// Appends a block's samples to a recording being accumulated; the first block also gives the
+/// recording its rates, geometry, subject and metadata.
+void appendBlock(Recording& into, const Recording& block);
+
 }  // namespace swaylab

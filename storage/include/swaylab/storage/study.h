@@ -39,6 +39,11 @@ class Study {
 
     QString dir() const { return dir_; }
     QString trialPath(const QString& uuid) const;
+    QString journalPath(const QString& uuid) const;
+    /// Journals found unfinished when the study was opened and turned into `recovered` trials.
+    const std::vector<QString>& recovered() const { return recovered_; }
+    /// SQLite's integrity check ("ok" when the registry is sound).
+    QString integrityCheck() const;
     int schemaVersion() const;
 
     qint64 addPatient(const Patient& p);
@@ -51,6 +56,8 @@ class Study {
 
   private:
     void migrate();
+    void recoverJournals();
+    std::vector<QString> recovered_;
     void audit(const QString& action, const QString& table, const QString& key, const QString& detail);
     QString dir_, connection_, user_;
 };

@@ -1,0 +1,54 @@
+#pragma once
+// Acquisition journal: <study>/journal/<uuid>.part, append-only while recording.
+//
+// Layout: "SWJOURN1" (8 bytes), u32 header length, header JSON (trial info, rates, geometry,
+// subject), then blocks: u32 magic "BLK1", u32 payload length, u32 CRC-32 of the payload, payload.
+// Payload: u64 sequence, then groups {u8 id, u32 count, count × channels × f64}: 1 = plate 0
+// (fx fy fz mx my mz), 2 = load cells (tl tr bl br), 3 = IMU (acc ap ml v, gyro ap ml v).
+// Recovery reads blocks until the first incomplete or corrupt one: a kill loses only the block being
+// written (the writer flushes and fdatasyncs at least every `flushSeconds`).
+#include <cstdint>
+#include <string>
+
+#include "swaylab/devices/sample_block.h"
+#include "swaylab/storage/trial_file.h"
+
+namespace swaylab {
+
+class JournalWriter {
+  public:
+    /// Creates the journal (mode 0600); throws StorageError.
+    JournalWriter(const std::string& path, const Recording& layout, const TrialInfo& info,
+                  double flushSeconds = 0.25);
+    ~JournalWriter();
+    JournalWriter(const JournalWriter&) = delete;
+    JournalWriter& operator=(const JournalWriter&) = delete;
+    /// Appends one block; flushes to disk when the flush interval has passed. Throws StorageError
+    /// (disk full, I/O error) naming the file.
+    void append(const SampleBlock& b);
+    void flush();
+    const std::string& path() const { return path_; }
+    std::uint64_t bytes() const { return bytes_; }
+
+  private:
+    std::string path_;
+    int fd_ = -1;
+    double flushSeconds_;
+    double lastFlush_ = 0;
+    std::uint64_t bytes_ = 0;
+    std::string buffer_;
+};
+
+struct RecoveredJournal {
+    Recording recording;
+    TrialInfo info;
+    std::size_t blocks = 0;
+    bool truncated = false;  // ended in an incomplete or corrupt block
+};
+
+/// Reads a journal; throws ReadError when even the header is unreadable.
+RecoveredJournal readJournal(const std::string& path);
+
+std::uint32_t crc32(const void* data, std::size_t n);
+
+}  // namespace swaylab
