@@ -56,6 +56,27 @@ class Bytes {
         return proc == Proc::Dec ? v / 4.0f : v;
     }
     std::size_t size() const { return b_.size(); }
+    // Unchecked forms for the data section, after one need() for all of it.
+    std::uint16_t u16Unchecked(std::size_t off) const {
+        const auto a = static_cast<std::uint8_t>(b_[off]), c = static_cast<std::uint8_t>(b_[off + 1]);
+        return proc == Proc::Sgi ? static_cast<std::uint16_t>(a << 8 | c)
+                                 : static_cast<std::uint16_t>(c << 8 | a);
+    }
+    float f32Unchecked(std::size_t off) const {
+        unsigned char c[4], le[4];
+        std::memcpy(c, b_.data() + off, 4);
+        float v;
+        if (proc == Proc::Intel) {
+            std::memcpy(&v, c, 4);
+            return v;
+        }
+        if (proc == Proc::Sgi)
+            le[0] = c[3], le[1] = c[2], le[2] = c[1], le[3] = c[0];
+        else
+            le[0] = c[2], le[1] = c[3], le[2] = c[0], le[3] = c[1];
+        std::memcpy(&v, le, 4);
+        return proc == Proc::Dec ? v / 4.0f : v;
+    }
     const std::string& name() const { return name_; }
     Proc proc = Proc::Intel;
 
@@ -247,18 +268,22 @@ C3dFile parseC3d(const std::string& bytes, const std::string& name, double fzThr
     if (const auto* p = f.param("ANALOG:LABELS")) f.analogLabels = p->strings;
     f.analogLabels.resize(nc);
     f.analog.assign(nc, Series(f.frames * f.analogPerFrame));
+    // The data section was checked to hold every frame: read without per-value bounds checks.
+    B.need(dataStart, f.frames * perFrame, "the data section");
+    const std::size_t nAnalog = f.analogPerFrame * nc;
+    std::vector<double> factor(nc);
+    for (std::size_t c = 0; c < nc; ++c) factor[c] = sc[c] * gen;
     for (std::size_t fr = 0; fr < f.frames; ++fr) {
         const std::size_t base = dataStart + fr * perFrame + f.points * 4 * word;
-        for (std::size_t s = 0; s < f.analogPerFrame; ++s)
-            for (std::size_t c = 0; c < nc; ++c) {
-                const std::size_t o = base + (s * nc + c) * word;
-                double raw;
-                if (f.floatData)
-                    raw = B.f32(o);
-                else
-                    raw = unsignedData ? static_cast<double>(B.u16(o)) : static_cast<double>(B.i16(o));
-                f.analog[c][fr * f.analogPerFrame + s] = (raw - off[c]) * sc[c] * gen;
-            }
+        for (std::size_t k = 0; k < nAnalog; ++k) {
+            const std::size_t c = k % nc, sIdx = k / nc;
+            const std::size_t o = base + k * word;
+            const double raw = f.floatData ? static_cast<double>(B.f32Unchecked(o))
+                               : unsignedData
+                                   ? static_cast<double>(B.u16Unchecked(o))
+                                   : static_cast<double>(static_cast<std::int16_t>(B.u16Unchecked(o)));
+            f.analog[c][fr * f.analogPerFrame + sIdx] = (raw - off[c]) * factor[c];
+        }
     }
     // Units.
     double posFactor = 1e-3;  // POINT:UNITS default mm
