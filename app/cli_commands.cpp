@@ -624,6 +624,8 @@ int cmdRecord(const std::vector<std::string>& args) {
     rec.subject.height_m = pt->height_cm / 100.0;
     rec.subject.mass_kg = pt->mass_kg;
     rec.condition = condition;
+    rec.metadata["acquisition.dropped_samples"] = std::to_string(runner.buffer()->droppedSamples());
+    rec.metadata["acquisition.dropped_blocks"] = std::to_string(runner.buffer()->droppedBlocks());
     info.status = gStopRequested ? "aborted" : failure.isEmpty() ? "complete" : "aborted";
     if (!failure.isEmpty()) info.notes = "stopped early: " + failure.toStdString();
     const TrialResult r = analyze(rec, AnalysisOptions{});

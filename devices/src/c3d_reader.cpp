@@ -374,6 +374,8 @@ C3dFile parseC3d(const std::string& bytes, const std::string& name, double fzThr
                     calM(i, j) = cal->numbers[skip * p + static_cast<std::size_t>(j) * 6 +
                                               static_cast<std::size_t>(i)];
         }
+        for (int i = 0; i < 6; ++i)
+            for (int j = 0; j < 6; ++j) pl.cal[i][j] = calM(i, j);
         std::vector<double> cp(12, 0.0);
         if (pl.type == 3 && poly && poly->numbers.size() >= 12 * (p + 1))
             std::copy_n(poly->numbers.begin() + static_cast<std::ptrdiff_t>(12 * p), 12, cp.begin());

@@ -1,5 +1,7 @@
 #include <QtTest>
+#include <array>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -81,6 +83,68 @@ class TestC3dReader : public QObject {
             qInfo("TYPE-2 vs TYPE-4 axis %d: relative RMS difference %.4f", k, std::sqrt(d / m));
             QVERIFY(std::sqrt(d / m) < tol[k]);
         }
+    }
+    void type4ReproducesTheC3dOrgSpreadsheet() {
+        if (!haveData()) QSKIP("../shared/data/c3d is absent");
+        // TYPE-4_xls_reference.csv: 22 raw ADC vectors (offset 2047) with the type-4 outputs of the
+        // c3d.org spreadsheet. The volts-per-count of each channel is the spreadsheet's own; we take it
+        // from the six rows where one channel alone moves, then predict all 22 rows with the
+        // CAL_MATRIX as this reader parsed it from TYPE-4.C3D (DEC floats, column-major).
+        const C3dFile f = parseC3d(slurp(kDir + "/c3d.org/TYPE-4.C3D"), "TYPE-4.C3D");
+        QCOMPARE(f.plates.front().type, 4);
+        double cal[6][6];
+        std::memcpy(cal, f.plates.front().cal, sizeof cal);
+        // data/README.md: one element is +4.609 in the file but −4.609498 in the spreadsheet. In the
+        // orientation used here (row = output, column = channel) it couples the Fz channel into the Mz
+        // output (the spreadsheet row moving only Fz has Mz = +536.5). The reader keeps the file's
+        // value; the comparison uses the spreadsheet's.
+        QVERIFY(std::abs(cal[5][2] - 4.609) < 1e-3);
+        cal[5][2] = -4.609498;
+        std::ifstream in(kDir + "/c3d.org/TYPE-4_xls_reference.csv");
+        std::string line;
+        std::getline(in, line);
+        std::vector<std::array<double, 18>> rows;
+        while (std::getline(in, line)) {
+            std::array<double, 18> r{};
+            std::stringstream ss(line);
+            std::string x;
+            std::getline(ss, x, ',');  // frame
+            for (auto& v : r) {
+                std::getline(ss, x, ',');
+                v = std::stod(x);
+            }
+            rows.push_back(r);
+        }
+        QCOMPARE(rows.size(), std::size_t{22});
+        double perCount[6] = {0, 0, 0, 0, 0, 0};
+        for (const auto& r : rows) {
+            int moved = -1, n = 0;
+            for (int k = 0; k < 6; ++k)
+                if (r[static_cast<std::size_t>(k)] != 2047.0) moved = k, ++n;
+            if (n == 1)
+                perCount[moved] = r[6 + static_cast<std::size_t>(moved)] / cal[moved][moved] /
+                                  (r[static_cast<std::size_t>(moved)] - 2047.0);
+        }
+        for (double c : perCount) QVERIFY(c != 0.0);
+        double worst = 0;
+        for (const auto& r : rows) {
+            double v[6];
+            for (int k = 0; k < 6; ++k) v[k] = (r[static_cast<std::size_t>(k)] - 2047.0) * perCount[k];
+            double scale = 1.0;
+            for (int i = 0; i < 6; ++i) scale = std::max(scale, std::abs(r[6 + static_cast<std::size_t>(i)]));
+            for (int i = 0; i < 6; ++i) {
+                double pred = 0;
+                for (int k = 0; k < 6; ++k) pred += cal[i][k] * v[k];
+                const double err = std::abs(pred - r[6 + static_cast<std::size_t>(i)]) / scale;
+                worst = std::max(worst, err);
+                // The file's matrix has 4 significant digits: agreement to 5e-4 of the row's largest output.
+                QVERIFY2(err < 5e-4, qPrintable(QString("output %1: %2 vs %3")
+                                                    .arg(i)
+                                                    .arg(pred)
+                                                    .arg(r[6 + static_cast<std::size_t>(i)])));
+            }
+        }
+        qInfo("type-4 spreadsheet: 22 rows × 6 outputs, worst error %.2e of the row's largest output", worst);
     }
     void everySampleFileReads() {
         if (!haveData()) QSKIP("../shared/data/c3d is absent");

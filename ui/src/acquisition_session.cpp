@@ -91,6 +91,9 @@ void AcquisitionSession::drain() {
         if (!c.fz.empty()) lastLoad_ = c.fz.back();
         appendBlock(rec_, d);  // everything, at full rate, for the trial
     }
+    // What the ring buffer had to drop goes with the trial, not only on screen.
+    rec_.metadata["acquisition.dropped_samples"] = std::to_string(runner_->buffer()->droppedSamples());
+    rec_.metadata["acquisition.sequence_gaps"] = std::to_string(seqGaps_);
     emit updated();
 }
 
