@@ -45,6 +45,9 @@ class TestMainWindow : public QObject {
         MainWindow w;
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
+        // Every device kind is offered; the simulator is the default.
+        QCOMPARE(w.deviceChooser()->count(), 4);
+        QCOMPARE(w.deviceChooser()->currentData().toString(), QString("sim"));
         QTest::keyClick(&w, Qt::Key_Space);
         QTRY_VERIFY(w.session()->running());
         QTest::keyClick(&w, Qt::Key_Space);

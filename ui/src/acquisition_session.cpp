@@ -42,6 +42,7 @@ void AcquisitionSession::start(std::unique_ptr<Device> device, double windowSeco
             emit finished();
         }
     });
+    connect(runner_->device(), &Device::problem, this, &AcquisitionSession::deviceProblem);
     runner_->prepare();
     runner_->start();
     timer_.start(static_cast<int>(1000.0 / drainHz));

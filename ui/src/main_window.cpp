@@ -8,7 +8,14 @@
 #include <QStatusBar>
 
 #include "swaylab/core/version.h"
+#include "swaylab/devices/reader.h"
+#include "swaylab/devices/replay_device.h"
+#include "swaylab/devices/serial_device.h"
 #include "swaylab/devices/simulator_device.h"
+#include "swaylab/devices/wbb_device.h"
+
+#include <QFileDialog>
+#include <QInputDialog>
 #include "swaylab/storage/study.h"
 #include "swaylab/ui/acquisition_session.h"
 #include "swaylab/ui/live_view.h"
@@ -33,7 +40,15 @@ MainWindow::MainWindow(const QString& studyDir, QWidget* parent) : QMainWindow(p
 
     auto* tb = addToolBar(tr("Acquisition"));
     tb->setObjectName("acquisitionToolbar");
-    startAction_ = tb->addAction(tr("Start simulator"));
+    deviceChooser_ = new QComboBox(this);
+    deviceChooser_->setObjectName("deviceChooser");
+    deviceChooser_->setAccessibleName(tr("Device"));
+    deviceChooser_->addItem(tr("Simulator"), QStringLiteral("sim"));
+    deviceChooser_->addItem(tr("Serial device…"), QStringLiteral("serial"));
+    deviceChooser_->addItem(tr("Wii Balance Board…"), QStringLiteral("wbb"));
+    deviceChooser_->addItem(tr("Replay a file…"), QStringLiteral("replay"));
+    tb->addWidget(deviceChooser_);
+    startAction_ = tb->addAction(tr("Start"));
     startAction_->setShortcut(Qt::Key_Space);
     startAction_->setToolTip(tr("Start or stop recording (Space)"));
     connect(startAction_, &QAction::triggered, this, [this] {
@@ -45,6 +60,8 @@ MainWindow::MainWindow(const QString& studyDir, QWidget* parent) : QMainWindow(p
     connect(session_, &AcquisitionSession::deviceState, this, [this](DeviceState s, const QString& msg) {
         statusBar()->showMessage(tr("Device: %1 %2").arg(QString::fromLatin1(toString(s)), msg));
     });
+    connect(session_, &AcquisitionSession::deviceProblem, this,
+            [this](const QString& msg) { statusBar()->showMessage(msg, 8000); });
     statusBar()->showMessage(tr("Device: none"));
 
     if (!studyDir.isEmpty()) {
@@ -86,9 +103,53 @@ void MainWindow::startSimulator(const SimulationParams& p) {
     startAction_->setText(tr("Stop"));
 }
 
+void MainWindow::startSelectedDevice() {
+    const QString kind = deviceChooser_->currentData().toString();
+    std::unique_ptr<Device> dev;
+    if (kind == "sim") {
+        startSimulator();
+        return;
+    }
+    if (kind == "serial") {
+        bool ok = false;
+        const QString port =
+            QInputDialog::getText(this, tr("Serial device"), tr("Port (SwayLab line protocol):"),
+                                  QLineEdit::Normal, QStringLiteral("/dev/ttyUSB0"), &ok);
+        if (!ok || port.isEmpty()) return;
+        dev = std::make_unique<SerialDevice>(port);
+    } else if (kind == "wbb") {
+        QStringList found;
+        for (const auto& b : discoverBalanceBoards()) found << QString::fromStdString(b.path);
+        bool ok = false;
+        const QString path =
+            found.isEmpty()
+                ? QInputDialog::getText(this, tr("Wii Balance Board"),
+                                        tr("No board found (pair it and load hid-wiimote). Event device:"),
+                                        QLineEdit::Normal, QStringLiteral("/dev/input/event0"), &ok)
+                : QInputDialog::getItem(this, tr("Wii Balance Board"), tr("Board:"), found, 0, false, &ok);
+        if (!ok || path.isEmpty()) return;
+        dev = std::make_unique<WbbDevice>(path);
+    } else {
+        const QString file = QFileDialog::getOpenFileName(
+            this, tr("Replay a recording"), QString(),
+            tr("Recordings (*.h5 *.c3d *.C3D *.csv *.tsv *.txt);;All files (*)"));
+        if (file.isEmpty()) return;
+        try {
+            dev = std::make_unique<ReplayDevice>(readRecording(file.toStdString()),
+                                                 ReplayDevice::Pacing::RealTime, 1.0,
+                                                 "replay:" + file.toStdString());
+        } catch (const std::exception& e) {
+            QMessageBox::warning(this, tr("Replay"), QString::fromStdString(e.what()));
+            return;
+        }
+    }
+    session_->start(std::move(dev));
+    startAction_->setText(tr("Stop"));
+}
+
 void MainWindow::stopAcquisition() {
     session_->stop();
-    startAction_->setText(tr("Start simulator"));
+    startAction_->setText(tr("Start"));
 }
 
 void MainWindow::closeEvent(QCloseEvent* e) {

@@ -39,6 +39,8 @@ class AcquisitionSession : public QObject {
     /// Once per drain that brought data.
     void updated();
     void deviceState(swaylab::DeviceState state, QString message);
+    /// Checksum errors, sequence gaps, taring messages: one line for the status bar.
+    void deviceProblem(QString message);
     void finished();
 
   private:

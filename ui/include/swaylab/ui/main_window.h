@@ -1,4 +1,5 @@
 #pragma once
+#include <QComboBox>
 #include <QListWidget>
 #include <QMainWindow>
 #include <QToolBar>
@@ -23,6 +24,9 @@ class MainWindow : public QMainWindow {
     QListWidget* patientList() const { return patients_; }
     /// Starts the simulator (real-time pacing) as the live device.
     void startSimulator(const SimulationParams& p = {});
+    /// Starts the device chosen in the toolbar (asks for the port or file where needed).
+    void startSelectedDevice();
+    QComboBox* deviceChooser() const { return deviceChooser_; }
     void stopAcquisition();
 
   protected:
@@ -34,6 +38,7 @@ class MainWindow : public QMainWindow {
     LiveView* live_;
     QListWidget* patients_;
     QAction* startAction_;
+    QComboBox* deviceChooser_;
     std::unique_ptr<Study> study_;
 };
 
