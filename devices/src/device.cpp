@@ -36,6 +36,15 @@ void Device::deliver(SampleBlock&& b) {
     if (buffer_) buffer_->push(std::move(b));
 }
 
+void Device::deliverOpenBlock(Recording& open) {
+    if (open.time.empty()) return;
+    SampleBlock b;
+    b.device_time = open.time.front();
+    b.data = std::move(open);
+    open = Recording{};
+    deliver(std::move(b));
+}
+
 DeviceRunner::DeviceRunner(std::unique_ptr<Device> device, std::size_t bufferBlocks, QObject* parent)
     : QObject(parent), buffer_(std::make_shared<BlockRingBuffer>(bufferBlocks)) {
     qRegisterMetaType<swaylab::DeviceState>();

@@ -276,12 +276,7 @@ void SerialDevice::handleLine(const QByteArray& line) {
 }
 
 void SerialDevice::flushBlock() {
-    if (block_.time.empty()) return;
-    SampleBlock b;
-    b.device_time = block_.time.front();
-    b.data = std::move(block_);
-    block_ = Recording{};
-    deliver(std::move(b));
+    deliverOpenBlock(block_);
 }
 
 }  // namespace swaylab

@@ -163,12 +163,7 @@ void WbbDevice::onReadable() {
 }
 
 void WbbDevice::flushBlock() {
-    if (block_.time.empty()) return;
-    SampleBlock b;
-    b.device_time = block_.time.front();
-    b.data = std::move(block_);
-    block_ = Recording{};
-    deliver(std::move(b));
+    deliverOpenBlock(block_);
 }
 
 }  // namespace swaylab

@@ -31,7 +31,8 @@ struct C3dPlate {
     double corners[4][3];     // [m]
     double centre[3];         // mean of the corners [m]
     double axes[3][3];        // plate axes x, y, z as unit vectors in the lab frame
-    double cal[6][6];         // calibration matrix applied to (Fx Fy Fz Mx My Mz): CAL_MATRIX for type 4, else identity
+    double cal[6]
+              [6];  // calibration matrix applied to (Fx Fy Fz Mx My Mz): CAL_MATRIX for type 4, else identity
 };
 
 struct C3dFile {

@@ -61,6 +61,9 @@ class Device : public QObject {
   protected:
     void setState(DeviceState s, const QString& msg = {});
     void deliver(SampleBlock&& b);
+    /// Hands over the samples accumulated in `open` as one block (device time = its first time stamp)
+    /// and leaves `open` empty; does nothing when it holds no samples.
+    void deliverOpenBlock(Recording& open);
     std::shared_ptr<BlockRingBuffer> buffer_;
     std::uint64_t sequence_ = 0;
 
