@@ -419,7 +419,54 @@ int cmdPatients(const std::vector<std::string>& args) {
         }
         return 0;
     }
-    throw UsageError("patients: unknown action '" + verb + "' (expected add or list)");
+    auto idArg = [&]() -> qint64 {
+        if (p.positional.size() < 2) throw UsageError("patients " + verb + ": expected a patient ID");
+        bool ok = false;
+        const qint64 id = QString::fromStdString(p.positional[1]).toLongLong(&ok);
+        if (!ok) throw UsageError("patients " + verb + ": '" + p.positional[1] + "' is not a patient ID");
+        return id;
+    };
+    if (verb == "show" || verb == "edit") {
+        const qint64 id = idArg();
+        auto pt = study.patient(id);
+        if (!pt) throw std::runtime_error("patients " + verb + ": no patient with id " + std::to_string(id));
+        if (verb == "edit") {
+            if (auto v = p.get("name")) pt->name = QString::fromStdString(*v);
+            if (auto v = p.number("height-cm")) pt->height_cm = *v;
+            if (auto v = p.number("mass-kg")) pt->mass_kg = *v;
+            if (auto v = p.get("birth-date")) pt->birth_date = QString::fromStdString(*v);
+            if (auto v = p.get("sex")) pt->sex = QString::fromStdString(*v);
+            if (auto v = p.get("mrn")) pt->mrn = QString::fromStdString(*v);
+            study.editPatient(id, *pt);
+            pt = study.patient(id);
+        }
+        if (p.has("json") || verb == "show") {
+            QJsonObject o;
+            o["id"] = pt->id;
+            o["mrn"] = pt->mrn;
+            o["name"] = pt->name;
+            o["birth_date"] = pt->birth_date;
+            o["sex"] = pt->sex;
+            o["height_cm"] = pt->height_cm;
+            o["mass_kg"] = pt->mass_kg;
+            o["last_visit"] = pt->last_visit;
+            QJsonArray trials;
+            for (const auto& t : study.listTrials(id)) trials.append(t.uuid);
+            o["trials"] = trials;
+            std::fputs(QJsonDocument(o).toJson().constData(), stdout);
+        }
+        return 0;
+    }
+    if (verb == "delete") {
+        study.deletePatient(idArg());
+        return 0;
+    }
+    if (verb == "restore") {
+        study.restorePatient(idArg());
+        return 0;
+    }
+    throw UsageError("patients: unknown action '" + verb +
+                     "' (expected add, list, show, edit, delete or restore)");
 }
 
 int cmdImport(const std::vector<std::string>& args) {

@@ -130,36 +130,56 @@ void Study::migrate() {
                             " is newer than this software supports (" +
                             QString::number(kRegistrySchemaVersion) + ")")
                                .toStdString());
-    if (v >= 1) return;
+    if (v == kRegistrySchemaVersion) return;
+    // One transaction for all steps: a failed migration leaves the old schema untouched.
     QSqlDatabase db = QSqlDatabase::database(connection_);
     db.transaction();
     try {
-        exec(connection_,
-             QStringLiteral(
-                 "CREATE TABLE patients (id INTEGER PRIMARY KEY AUTOINCREMENT, mrn TEXT, name TEXT NOT NULL,"
-                 " birth_date TEXT, sex TEXT, height_cm REAL NOT NULL, mass_kg REAL NOT NULL, notes TEXT,"
-                 " dominant_side TEXT, deleted INTEGER NOT NULL DEFAULT 0, created_utc TEXT NOT NULL)"));
-        exec(connection_, QStringLiteral("CREATE INDEX patients_name ON patients(name COLLATE NOCASE)"));
-        exec(connection_, QStringLiteral("CREATE INDEX patients_mrn ON patients(mrn)"));
-        exec(connection_,
-             QStringLiteral(
-                 "CREATE TABLE sessions (id INTEGER PRIMARY KEY AUTOINCREMENT, patient_id INTEGER NOT NULL"
-                 " REFERENCES patients(id), started_utc TEXT NOT NULL, examiner TEXT, notes TEXT,"
-                 " deleted INTEGER NOT NULL DEFAULT 0)"));
-        exec(connection_,
-             QStringLiteral(
-                 "CREATE TABLE trials (uuid TEXT PRIMARY KEY, patient_id INTEGER NOT NULL REFERENCES "
-                 "patients(id),"
-                 " session_id INTEGER REFERENCES sessions(id), protocol TEXT, condition TEXT, repetition "
-                 "INTEGER,"
-                 " status TEXT NOT NULL, device TEXT, recorded_utc TEXT, duration_s REAL, samples INTEGER,"
-                 " summary_json TEXT, deleted INTEGER NOT NULL DEFAULT 0)"));
-        exec(connection_, QStringLiteral("CREATE INDEX trials_patient ON trials(patient_id)"));
-        exec(connection_,
-             QStringLiteral("CREATE TABLE audit_log (id INTEGER PRIMARY KEY AUTOINCREMENT, at_utc TEXT NOT "
-                            "NULL, who TEXT NOT NULL,"
-                            " action TEXT NOT NULL, tbl TEXT NOT NULL, row_key TEXT, detail TEXT)"));
-        exec(connection_, QStringLiteral("PRAGMA user_version = 1"));
+        if (v < 1) {
+            exec(connection_,
+                 QStringLiteral(
+                     "CREATE TABLE patients (id INTEGER PRIMARY KEY AUTOINCREMENT, mrn TEXT, name TEXT NOT "
+                     "NULL,"
+                     " birth_date TEXT, sex TEXT, height_cm REAL NOT NULL, mass_kg REAL NOT NULL, notes TEXT,"
+                     " dominant_side TEXT, deleted INTEGER NOT NULL DEFAULT 0, created_utc TEXT NOT NULL)"));
+            exec(connection_, QStringLiteral("CREATE INDEX patients_name ON patients(name COLLATE NOCASE)"));
+            exec(connection_, QStringLiteral("CREATE INDEX patients_mrn ON patients(mrn)"));
+            exec(
+                connection_,
+                QStringLiteral(
+                    "CREATE TABLE sessions (id INTEGER PRIMARY KEY AUTOINCREMENT, patient_id INTEGER NOT NULL"
+                    " REFERENCES patients(id), started_utc TEXT NOT NULL, examiner TEXT, notes TEXT,"
+                    " deleted INTEGER NOT NULL DEFAULT 0)"));
+            exec(
+                connection_,
+                QStringLiteral(
+                    "CREATE TABLE trials (uuid TEXT PRIMARY KEY, patient_id INTEGER NOT NULL REFERENCES "
+                    "patients(id),"
+                    " session_id INTEGER REFERENCES sessions(id), protocol TEXT, condition TEXT, repetition "
+                    "INTEGER,"
+                    " status TEXT NOT NULL, device TEXT, recorded_utc TEXT, duration_s REAL, samples INTEGER,"
+                    " summary_json TEXT, deleted INTEGER NOT NULL DEFAULT 0)"));
+            exec(connection_, QStringLiteral("CREATE INDEX trials_patient ON trials(patient_id)"));
+            exec(connection_,
+                 QStringLiteral(
+                     "CREATE TABLE audit_log (id INTEGER PRIMARY KEY AUTOINCREMENT, at_utc TEXT NOT "
+                     "NULL, who TEXT NOT NULL,"
+                     " action TEXT NOT NULL, tbl TEXT NOT NULL, row_key TEXT, detail TEXT)"));
+        }
+        if (v < 2) {
+            // v2: review of trials (accept / reject with a reason, notes) and the time of a soft delete.
+            exec(connection_,
+                 QStringLiteral(
+                     "ALTER TABLE trials ADD COLUMN review_status TEXT NOT NULL DEFAULT 'pending'"));
+            exec(connection_, QStringLiteral("ALTER TABLE trials ADD COLUMN review_reason TEXT"));
+            exec(connection_, QStringLiteral("ALTER TABLE trials ADD COLUMN notes TEXT"));
+            exec(connection_, QStringLiteral("ALTER TABLE patients ADD COLUMN deleted_utc TEXT"));
+            exec(connection_, QStringLiteral("ALTER TABLE trials ADD COLUMN deleted_utc TEXT"));
+        }
+        exec(connection_, QStringLiteral("PRAGMA user_version = %1").arg(kRegistrySchemaVersion));
+        if (v > 0)
+            audit(QStringLiteral("migrate"), QStringLiteral("schema"), QString::number(v),
+                  QStringLiteral("schema %1 → %2").arg(v).arg(kRegistrySchemaVersion));
         db.commit();
     } catch (...) {
         db.rollback();
@@ -224,6 +244,88 @@ std::vector<Patient> Study::listPatients(const QString& search) const {
         p.notes = q.value(7).toString();
         p.dominant_side = q.value(8).toString();
         p.last_visit = q.value(9).toString();
+        out.push_back(p);
+    }
+    return out;
+}
+
+void Study::editPatient(qint64 id, const Patient& p) {
+    const auto old = patient(id);
+    if (!old) throw StorageError("patient " + std::to_string(id) + ": no such patient");
+    if (p.name.trimmed().isEmpty()) throw StorageError("patient: a name is required");
+    if (!(p.height_cm >= 50 && p.height_cm <= 250)) throw StorageError("patient: height must be 50–250 cm");
+    if (!(p.mass_kg >= 10 && p.mass_kg <= 300)) throw StorageError("patient: mass must be 10–300 kg");
+    // What changed, field by field, for the audit log.
+    QStringList changes;
+    auto cmp = [&](const char* field, const QString& a, const QString& b) {
+        if (a != b) changes << QStringLiteral("%1: %2 → %3").arg(QLatin1String(field), a, b);
+    };
+    cmp("mrn", old->mrn, p.mrn);
+    cmp("name", old->name, p.name.trimmed());
+    cmp("birth_date", old->birth_date, p.birth_date);
+    cmp("sex", old->sex, p.sex);
+    cmp("height_cm", QString::number(old->height_cm), QString::number(p.height_cm));
+    cmp("mass_kg", QString::number(old->mass_kg), QString::number(p.mass_kg));
+    cmp("notes", old->notes, p.notes);
+    cmp("dominant_side", old->dominant_side, p.dominant_side);
+    if (changes.isEmpty()) return;
+    QSqlDatabase db = QSqlDatabase::database(connection_);
+    db.transaction();
+    try {
+        exec(connection_,
+             QStringLiteral(
+                 "UPDATE patients SET mrn = ?, name = ?, birth_date = ?, sex = ?, height_cm = ?, mass_kg = ?,"
+                 " notes = ?, dominant_side = ? WHERE id = ?"),
+             {p.mrn, p.name.trimmed(), p.birth_date, p.sex, p.height_cm, p.mass_kg, p.notes, p.dominant_side,
+              id});
+        audit(QStringLiteral("edit"), QStringLiteral("patients"), QString::number(id), changes.join("; "));
+        db.commit();
+    } catch (...) {
+        db.rollback();
+        throw;
+    }
+}
+
+void Study::setDeleted(const QString& table, const QString& keyColumn, const QVariant& key, bool deleted) {
+    QSqlDatabase db = QSqlDatabase::database(connection_);
+    db.transaction();
+    try {
+        auto q = exec(
+            connection_,
+            QStringLiteral("UPDATE %1 SET deleted = ?, deleted_utc = ? WHERE %2 = ?").arg(table, keyColumn),
+            {deleted ? 1 : 0, deleted ? QDateTime::currentDateTimeUtc().toString(Qt::ISODate) : QString(),
+             key});
+        if (q.numRowsAffected() != 1)
+            throw StorageError((table + " " + key.toString() + ": no such row").toStdString());
+        audit(deleted ? QStringLiteral("delete") : QStringLiteral("restore"), table, key.toString(), {});
+        db.commit();
+    } catch (...) {
+        db.rollback();
+        throw;
+    }
+}
+
+void Study::deletePatient(qint64 id) {
+    setDeleted(QStringLiteral("patients"), QStringLiteral("id"), id, true);
+}
+void Study::restorePatient(qint64 id) {
+    setDeleted(QStringLiteral("patients"), QStringLiteral("id"), id, false);
+}
+void Study::deleteTrial(const QString& uuid) {
+    setDeleted(QStringLiteral("trials"), QStringLiteral("uuid"), uuid, true);
+}
+void Study::restoreTrial(const QString& uuid) {
+    setDeleted(QStringLiteral("trials"), QStringLiteral("uuid"), uuid, false);
+}
+
+std::vector<Patient> Study::deletedPatients() const {
+    auto q =
+        exec(connection_, QStringLiteral("SELECT id, name FROM patients WHERE deleted = 1 ORDER BY name"));
+    std::vector<Patient> out;
+    while (q.next()) {
+        Patient p;
+        p.id = q.value(0).toLongLong();
+        p.name = q.value(1).toString();
         out.push_back(p);
     }
     return out;

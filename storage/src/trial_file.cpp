@@ -38,19 +38,29 @@ struct Handle {
 
 class Writer {
   public:
+    // The file is built in memory (HDF5 core driver, no backing store) so that HDF5 never writes to
+    // disk: a full disk or an I/O error then happens in our own atomic writer, which reports it and
+    // leaves nothing behind (HDF5 crashes at exit after a failed flush of a file on disk).
     explicit Writer(const std::string& path) : path_(path) {
-        file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+        Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+        H5Pset_fapl_core(fapl, 1 << 20, 0);
+        file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
         if (file_ < 0) throw StorageError(path + ": cannot create the HDF5 file");
     }
     ~Writer() {
         if (file_ >= 0) H5Fclose(file_);
     }
-    void close() {
-        if (H5Fclose(file_) < 0) {
-            file_ = -1;
-            throw StorageError(path_ + ": closing the HDF5 file failed (disk full?)");
-        }
+    /// The complete file image; closes the in-memory file.
+    std::string image() {
+        if (H5Fflush(file_, H5F_SCOPE_GLOBAL) < 0) throw StorageError(path_ + ": HDF5 flush failed");
+        const ssize_t n = H5Fget_file_image(file_, nullptr, 0);
+        if (n <= 0) throw StorageError(path_ + ": cannot take the HDF5 file image");
+        std::string bytes(static_cast<std::size_t>(n), '\0');
+        if (H5Fget_file_image(file_, bytes.data(), bytes.size()) != n)
+            throw StorageError(path_ + ": cannot take the HDF5 file image");
+        H5Fclose(file_);
         file_ = -1;
+        return bytes;
     }
     hid_t root() const { return file_; }
     hid_t group(const std::string& name) {
@@ -136,8 +146,9 @@ std::string num(double v) {
 void writeTrialFile(const std::string& path, const Recording& rec, const TrialInfo& info,
                     const TrialResult* result) {
     quietHdf5();
-    writeAtomically(path, [&](const std::string& tmp) {
-        Writer w(tmp);
+    std::string bytes;
+    {
+        Writer w(path);
         const std::string r = "/";
         w.attr(r, "schema", "swaylab-trial");
         w.attr(r, "schema_version", static_cast<double>(kTrialSchemaVersion));
@@ -274,8 +285,9 @@ void writeTrialFile(const std::string& path, const Recording& rec, const TrialIn
                 w.series("/derived/imu_angle_ml", result->imu->theta_ml, "rad");
             }
         }
-        w.close();
-    });
+        bytes = w.image();
+    }
+    writeFileAtomically(path, bytes);
 }
 
 namespace {

@@ -70,6 +70,87 @@ class TestStudy : public QObject {
         QCOMPARE(::stat(path.toLocal8Bit().constData(), &st), 0);
         QCOMPARE(st.st_mode & 0777, 0700u);
     }
+    void migratesAVersion1Registry() {
+        // A registry as the first release wrote it (schema 1), made here with plain SQL.
+        QTemporaryDir dir;
+        QDir().mkpath(dir.filePath("s/trials"));
+        {
+            QSqlDatabase db = QSqlDatabase::addDatabase("QSQLITE", "v1");
+            db.setDatabaseName(dir.filePath("s/study.sqlite"));
+            QVERIFY(db.open());
+            QSqlQuery q(db);
+            for (const char* sql :
+                 {"CREATE TABLE patients (id INTEGER PRIMARY KEY AUTOINCREMENT, mrn TEXT, name TEXT NOT "
+                  "NULL, birth_date TEXT,"
+                  " sex TEXT, height_cm REAL NOT NULL, mass_kg REAL NOT NULL, notes TEXT, dominant_side TEXT,"
+                  " deleted INTEGER NOT NULL DEFAULT 0, created_utc TEXT NOT NULL)",
+                  "CREATE TABLE sessions (id INTEGER PRIMARY KEY AUTOINCREMENT, patient_id INTEGER NOT NULL "
+                  "REFERENCES"
+                  " patients(id), started_utc TEXT NOT NULL, examiner TEXT, notes TEXT, deleted INTEGER NOT "
+                  "NULL DEFAULT 0)",
+                  "CREATE TABLE trials (uuid TEXT PRIMARY KEY, patient_id INTEGER NOT NULL REFERENCES "
+                  "patients(id),"
+                  " session_id INTEGER REFERENCES sessions(id), protocol TEXT, condition TEXT, repetition "
+                  "INTEGER,"
+                  " status TEXT NOT NULL, device TEXT, recorded_utc TEXT, duration_s REAL, samples INTEGER,"
+                  " summary_json TEXT, deleted INTEGER NOT NULL DEFAULT 0)",
+                  "CREATE TABLE audit_log (id INTEGER PRIMARY KEY AUTOINCREMENT, at_utc TEXT NOT NULL, who "
+                  "TEXT NOT NULL,"
+                  " action TEXT NOT NULL, tbl TEXT NOT NULL, row_key TEXT, detail TEXT)",
+                  "INSERT INTO patients (name, height_cm, mass_kg, created_utc) VALUES ('Old Patient', 170, "
+                  "65, '2025-01-01')",
+                  "INSERT INTO trials (uuid, patient_id, status, duration_s, samples) VALUES ('u-1', 1, "
+                  "'complete', 60, 6000)",
+                  "PRAGMA user_version = 1"})
+                QVERIFY2(q.exec(sql), sql);
+            db.close();
+        }
+        QSqlDatabase::removeDatabase("v1");
+        Study s(dir.filePath("s"), "migrator");
+        QCOMPARE(s.schemaVersion(), 2);
+        QCOMPARE(s.listPatients().front().name, QString("Old Patient"));
+        QCOMPARE(s.listTrials().front().samples, qint64{6000});
+        QCOMPARE(s.integrityCheck(), QString("ok"));
+        s.deleteTrial("u-1");  // uses the v2 column deleted_utc
+        QVERIFY(s.listTrials().empty());
+    }
+    void editAuditAndSoftDelete() {
+        QTemporaryDir dir;
+        Study s(dir.filePath("s"), "examiner1");
+        Patient p;
+        p.name = "Giulia Neri";
+        p.height_cm = 160;
+        p.mass_kg = 55;
+        const qint64 id = s.addPatient(p);
+        p.mass_kg = 57.5;
+        p.mrn = "M-9";
+        s.editPatient(id, p);
+        QCOMPARE(s.patient(id)->mass_kg, 57.5);
+        Patient bad = p;
+        bad.mass_kg = 500;
+        QVERIFY_THROWS_EXCEPTION(StorageError, s.editPatient(id, bad));
+        QCOMPARE(s.patient(id)->mass_kg, 57.5);  // nothing changed by the refused edit
+        s.deletePatient(id);
+        QVERIFY(s.listPatients().empty());
+        QCOMPARE(s.deletedPatients().size(), std::size_t{1});
+        s.restorePatient(id);
+        QCOMPARE(s.listPatients().size(), std::size_t{1});
+        QSqlDatabase db = QSqlDatabase::addDatabase("QSQLITE", "audit2");
+        db.setDatabaseName(dir.filePath("s/study.sqlite"));
+        QVERIFY(db.open());
+        QSqlQuery q(db);
+        QVERIFY(q.exec("SELECT action, detail, who FROM audit_log ORDER BY id"));
+        QStringList actions, details;
+        while (q.next()) {
+            actions << q.value(0).toString();
+            details << q.value(1).toString();
+            QCOMPARE(q.value(2).toString(), QString("examiner1"));
+        }
+        QCOMPARE(actions, (QStringList{"create", "edit", "delete", "restore"}));
+        QVERIFY2(details[1].contains("mass_kg: 55 → 57.5") && details[1].contains("mrn:  → M-9"),
+                 qPrintable(details[1]));
+        db.close();
+    }
 };
 
 QTEST_GUILESS_MAIN(TestStudy)

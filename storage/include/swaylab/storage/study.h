@@ -3,6 +3,7 @@
 // Registry access goes through Qt Sql with the SQLite driver: WAL mode, foreign keys, a busy
 // timeout for concurrent GUI and CLI processes, bound parameters only, transactions for changes.
 #include <QString>
+#include <QVariant>
 #include <optional>
 #include <vector>
 
@@ -10,7 +11,7 @@
 
 namespace swaylab {
 
-inline constexpr int kRegistrySchemaVersion = 1;
+inline constexpr int kRegistrySchemaVersion = 2;  // 1: first release; 2: trial review, delete times
 
 struct Patient {
     qint64 id = 0;
@@ -49,6 +50,14 @@ class Study {
     qint64 addPatient(const Patient& p);
     std::vector<Patient> listPatients(const QString& search = {}) const;
     std::optional<Patient> patient(qint64 id) const;
+    /// Validated update; the audit log records each changed field as "field: old → new".
+    void editPatient(qint64 id, const Patient& p);
+    /// Soft delete and restore: rows stay in the registry (and trial files on disk), hidden from lists.
+    void deletePatient(qint64 id);
+    void restorePatient(qint64 id);
+    void deleteTrial(const QString& uuid);
+    void restoreTrial(const QString& uuid);
+    std::vector<Patient> deletedPatients() const;
 
     /// Writes the trial file atomically, then its registry row in one transaction.
     QString storeTrial(const Recording& rec, TrialInfo info, const TrialResult* result);
@@ -57,6 +66,7 @@ class Study {
   private:
     void migrate();
     void recoverJournals();
+    void setDeleted(const QString& table, const QString& keyColumn, const QVariant& key, bool deleted);
     std::vector<QString> recovered_;
     void audit(const QString& action, const QString& table, const QString& key, const QString& detail);
     QString dir_, connection_, user_;

@@ -1,0 +1,97 @@
+// Faults at the boundary: a full disk (RLIMIT_FSIZE in the child) and a corrupted trial file give a
+// clear error, and nothing already stored is damaged.
+#include <signal.h>
+#include <sys/resource.h>
+
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include "swaylab/storage/study.h"
+
+using namespace swaylab;
+
+namespace {
+struct Run {
+    int code;
+    QByteArray out, err;
+};
+Run cli(const QStringList& args, rlim_t fileLimit = RLIM_INFINITY) {
+    QProcess p;
+    p.setChildProcessModifier([fileLimit] {
+        if (fileLimit != RLIM_INFINITY) {
+            ::signal(SIGXFSZ, SIG_IGN);  // writes past the limit then fail with EFBIG, as on a full disk
+            rlimit r{fileLimit, fileLimit};
+            ::setrlimit(RLIMIT_FSIZE, &r);
+        }
+    });
+    p.start(SWAYLAB_CLI, args);
+    p.waitForFinished(120000);
+    return {p.exitCode(), p.readAllStandardOutput(), p.readAllStandardError()};
+}
+}  // namespace
+
+class TestFaults : public QObject {
+    Q_OBJECT
+  private slots:
+    void fullDiskLeavesTheStudyIntact() {
+        QTemporaryDir dir;
+        const QString study = dir.filePath("s");
+        const auto add = cli({"patients", "--study", study, "add", "--name", "Disk Test", "--height-cm",
+                              "170", "--mass-kg", "70"});
+        QCOMPARE(add.code, 0);
+        const QString pid = QString::fromLatin1(add.out.trimmed());
+        const QString small = dir.filePath("small.h5"), big = dir.filePath("big.h5");
+        QCOMPARE(cli({"simulate", "--out", small, "--duration", "5"}).code, 0);
+        QCOMPARE(cli({"simulate", "--out", big, "--duration", "300", "--fp-rate", "1000"}).code, 0);
+        QCOMPARE(cli({"import", "--study", study, "--patient", pid, small}).code, 0);
+        const QByteArray before = [&] {
+            QFile f(study + "/study.sqlite");
+            f.open(QIODevice::ReadOnly);
+            return f.readAll();
+        }();
+        // 1 MB per file: the 300-s trial file cannot be written.
+        const auto r = cli({"import", "--study", study, "--patient", pid, big}, 1 << 20);
+        QCOMPARE(r.code, 1);
+        QCOMPARE(r.err.count('\n'), 1);
+        QVERIFY2(r.err.contains(".h5") && (r.err.contains("disk full") || r.err.contains("too large")),
+                 r.err.constData());
+        // No temporary file left, the registry still opens, passes its check, and holds the first trial only.
+        QStringList leftovers = QDir(study + "/trials").entryList(QDir::Files | QDir::Hidden);
+        QCOMPARE(leftovers.size(), 1);
+        Study s(study);
+        QCOMPARE(s.integrityCheck(), QString("ok"));
+        QCOMPARE(s.listTrials().size(), std::size_t{1});
+        QVERIFY(readTrialFile(s.trialPath(s.listTrials().front().uuid).toStdString()).recording.samples() ==
+                500);
+        Q_UNUSED(before);
+    }
+    void corruptTrialFileIsReportedAndTheRestWorks() {
+        QTemporaryDir dir;
+        const QString study = dir.filePath("s");
+        const QString pid = QString::fromLatin1(
+            cli({"patients", "--study", study, "add", "--name", "C", "--height-cm", "170", "--mass-kg", "70"})
+                .out.trimmed());
+        const QString t = dir.filePath("t.h5");
+        QCOMPARE(cli({"simulate", "--out", t, "--duration", "12"}).code, 0);
+        QCOMPARE(cli({"import", "--study", study, "--patient", pid, t, t}).code, 0);
+        Study s(study);
+        const auto trials = s.listTrials();
+        QCOMPARE(trials.size(), std::size_t{2});
+        const QString broken = s.trialPath(trials[0].uuid);
+        {
+            QFile f(broken);
+            QVERIFY(f.open(QIODevice::ReadWrite));
+            f.seek(f.size() / 2);
+            f.write(QByteArray(4096, '\xAB'));  // damage the middle of the file
+        }
+        const auto bad = cli({"analyze", broken});
+        QCOMPARE(bad.code, 1);
+        QVERIFY2(bad.err.contains(trials[0].uuid.toLatin1()), bad.err.constData());
+        QCOMPARE(cli({"analyze", s.trialPath(trials[1].uuid)}).code, 0);
+        QCOMPARE(cli({"trials", "--study", study}).code, 0);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestFaults)
+#include "tst_faults.moc"
