@@ -159,6 +159,20 @@ SimulationParams simulationFrom(const Parsed& p) {
     return s;
 }
 
+volatile std::sig_atomic_t gBatchStop = 0;
+extern "C" void onBatchStop(int) {
+    gBatchStop = 1;
+}
+bool gStopRequestedForBatch() {
+    static bool installed = [] {
+        std::signal(SIGINT, onBatchStop);
+        std::signal(SIGTERM, onBatchStop);
+        return true;
+    }();
+    (void)installed;
+    return gBatchStop != 0;
+}
+
 std::string csvNumber(double v) {
     if (!std::isfinite(v)) return "";
     char buf[32];
@@ -547,6 +561,47 @@ int cmdTrials(const std::vector<std::string>& args) {
                         static_cast<long long>(t.samples));
     }
     return 0;
+}
+
+int cmdBatch(const std::vector<std::string>& args) {
+    if (wantsHelp(args)) {
+        std::printf(
+            "Usage: swaylab-cli batch --study DIR [--reanalyze] [--rebuild-index] [conventions]\n"
+            "--rebuild-index  rebuild the registry's trial rows from the trial files alone\n"
+            "--reanalyze      re-analyse every trial with the given conventions (progress on stderr)\n\n%s",
+            kConventionHelp);
+        return 0;
+    }
+    const auto p =
+        parse("batch", args,
+              join(conventionOptions(),
+                   std::vector<OptionSpec>{{"study", true}, {"reanalyze", false}, {"rebuild-index", false}}));
+    const auto dir = p.get("study");
+    if (!dir) throw UsageError("batch: --study DIR is required");
+    if (!p.has("reanalyze") && !p.has("rebuild-index"))
+        throw UsageError("batch: give --reanalyze and/or --rebuild-index");
+    Study study(QString::fromStdString(*dir));
+    std::vector<std::string> errors;
+    if (p.has("rebuild-index")) {
+        const auto n = study.rebuildIndex(&errors);
+        std::printf("rebuilt %zu trial row(s)\n", n);
+    }
+    if (p.has("reanalyze")) {
+        QElapsedTimer t;
+        t.start();
+        const auto n = study.reanalyze(
+            analysisOptionsFrom(p),
+            [](std::size_t done, std::size_t total) {
+                if (total > 0 && (done % 10 == 0 || done == total))
+                    std::fprintf(stderr, "\r%zu/%zu", done, total);
+                return !gStopRequestedForBatch();
+            },
+            &errors);
+        std::fprintf(stderr, "\n");
+        std::printf("re-analysed %zu trial(s) in %.2f s\n", n, static_cast<double>(t.elapsed()) / 1000.0);
+    }
+    for (const auto& e : errors) std::fprintf(stderr, "swaylab-cli: %s\n", e.c_str());
+    return errors.empty() ? 0 : 1;
 }
 
 namespace {

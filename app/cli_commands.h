@@ -11,4 +11,5 @@ int cmdPatients(const std::vector<std::string>& args);
 int cmdImport(const std::vector<std::string>& args);
 int cmdTrials(const std::vector<std::string>& args);
 int cmdRecord(const std::vector<std::string>& args);
+int cmdBatch(const std::vector<std::string>& args);
 }  // namespace swaylab::cli

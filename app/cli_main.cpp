@@ -24,9 +24,10 @@ Commands:
   patients   add and list patients of a study
   trials     list the trials of a study
   record     record one trial headless (simulator, serial device or Wii Balance Board)
+  batch      re-analyse a study, or rebuild its registry from the trial files
   demo       headless end-to-end demo: simulated subject, recorded trial, analysis, stored result
 
-Planned (not in this version): report, batch.
+Planned (not in this version): report, batch --export.
 
 Options:
   --help       this text
@@ -58,7 +59,8 @@ int main(int argc, char** argv) {
         if (cmd == "import") return swaylab::cli::cmdImport(rest);
         if (cmd == "trials") return swaylab::cli::cmdTrials(rest);
         if (cmd == "record") return swaylab::cli::cmdRecord(rest);
-        if (cmd == "report" || cmd == "batch") {
+        if (cmd == "batch") return swaylab::cli::cmdBatch(rest);
+        if (cmd == "report") {
             std::fprintf(stderr, "swaylab-cli: '%s' is not available in this version yet\n", cmd.c_str());
             return 1;
         }

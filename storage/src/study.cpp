@@ -6,6 +6,7 @@
 
 #include <QDateTime>
 #include <QDir>
+#include <QFileInfo>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QSqlDatabase>
@@ -369,6 +370,92 @@ QString Study::storeTrial(const Recording& rec, TrialInfo info, const TrialResul
         throw;
     }
     return uuid;
+}
+
+namespace {
+QString summaryJson(const std::vector<std::pair<std::string, std::optional<double>>>& m) {
+    QJsonObject o;
+    for (const auto& [id, v] : m)
+        if (v) o[QString::fromStdString(id)] = *v;
+    return QString::fromUtf8(QJsonDocument(o).toJson(QJsonDocument::Compact));
+}
+const char* kSummaryIds[] = {"cop.ellipse_area_95", "cop.mean_velocity", "cop.mean_power_frequency",
+                             "cop.path_length", "com.equilibrium_score"};
+}  // namespace
+
+std::size_t Study::rebuildIndex(std::vector<std::string>* errors) {
+    QDir td(dir_ + "/trials");
+    std::size_t written = 0;
+    QSqlDatabase db = QSqlDatabase::database(connection_);
+    for (const QString& f : td.entryList({QStringLiteral("*.h5")}, QDir::Files)) {
+        const QString path = td.filePath(f);
+        try {
+            const TrialFileContents c = readTrialFile(path.toStdString());
+            const QString uuid = QString::fromStdString(
+                c.info.uuid.empty() ? QFileInfo(f).completeBaseName().toStdString() : c.info.uuid);
+            const qint64 pid = QString::fromStdString(c.info.patient_id).toLongLong();
+            std::vector<std::pair<std::string, std::optional<double>>> sum;
+            for (const char* id : kSummaryIds)
+                for (const auto& m : c.measures)
+                    if (m.id == id) sum.emplace_back(id, m.value);
+            db.transaction();
+            auto has = exec(connection_, QStringLiteral("SELECT COUNT(*) FROM patients WHERE id = ?"), {pid});
+            if (has.next() && has.value(0).toInt() == 0)
+                exec(connection_,
+                     QStringLiteral("INSERT INTO patients (id, name, height_cm, mass_kg, created_utc, notes) "
+                                    "VALUES (?, ?, ?, ?, ?, ?)"),
+                     {pid, QStringLiteral("(patient %1, rebuilt from trial files)").arg(pid),
+                      c.recording.subject.height_m.value_or(1.70) * 100.0,
+                      c.recording.subject.mass_kg.value_or(70.0),
+                      QDateTime::currentDateTimeUtc().toString(Qt::ISODate),
+                      QStringLiteral("re-created by rebuild-index from the subject snapshot of trial %1")
+                          .arg(uuid)});
+            exec(
+                connection_,
+                QStringLiteral("INSERT OR REPLACE INTO trials (uuid, patient_id, protocol, condition, "
+                               "repetition, status, device,"
+                               " recorded_utc, duration_s, samples, summary_json) VALUES (?, ?, ?, ?, ?, ?, "
+                               "?, ?, ?, ?, ?)"),
+                {uuid, pid, QString::fromStdString(c.info.protocol), QString::fromStdString(c.info.condition),
+                 c.info.repetition, QString::fromStdString(c.info.status),
+                 QString::fromStdString(c.info.device), QString::fromStdString(c.info.recorded_utc),
+                 c.recording.duration(), static_cast<qint64>(c.recording.samples()), summaryJson(sum)});
+            audit(QStringLiteral("rebuild"), QStringLiteral("trials"), uuid, f);
+            db.commit();
+            ++written;
+        } catch (const std::exception& e) {
+            db.rollback();
+            if (errors) errors->push_back(e.what());
+        }
+    }
+    return written;
+}
+
+std::size_t Study::reanalyze(const AnalysisOptions& opt,
+                             const std::function<bool(std::size_t, std::size_t)>& progress,
+                             std::vector<std::string>* errors) {
+    const auto rows = listTrials();
+    std::size_t done = 0;
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        if (progress && !progress(i, rows.size())) break;
+        const QString path = trialPath(rows[i].uuid);
+        try {
+            TrialFileContents c = readTrialFile(path.toStdString());
+            const TrialResult r = analyze(c.recording, opt);
+            writeTrialFile(path.toStdString(), c.recording, c.info, &r);
+            std::vector<std::pair<std::string, std::optional<double>>> sum;
+            for (const char* id : kSummaryIds) sum.emplace_back(id, r.measures.value(id));
+            exec(connection_, QStringLiteral("UPDATE trials SET summary_json = ? WHERE uuid = ?"),
+                 {summaryJson(sum), rows[i].uuid});
+            ++done;
+        } catch (const std::exception& e) {
+            if (errors) errors->push_back(e.what());
+        }
+    }
+    if (progress) progress(rows.size(), rows.size());
+    audit(QStringLiteral("reanalyze"), QStringLiteral("trials"), QString::number(done),
+          QStringLiteral("%1 trial(s)").arg(done));
+    return done;
 }
 
 std::vector<TrialRow> Study::listTrials(std::optional<qint64> patientId) const {

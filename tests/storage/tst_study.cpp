@@ -151,6 +151,60 @@ class TestStudy : public QObject {
                  qPrintable(details[1]));
         db.close();
     }
+    void rebuildIndexFromTrialFilesAlone() {
+        QTemporaryDir dir;
+        const QString path = dir.filePath("s");
+        std::vector<QString> uuids;
+        {
+            Study s(path);
+            Patient p;
+            p.name = "Index Test";
+            p.height_cm = 181;
+            p.mass_kg = 77;
+            const qint64 id = s.addPatient(p);
+            SimulationParams sp;
+            sp.duration_s = 12;
+            sp.height_m = 1.81;
+            sp.mass_kg = 77;
+            for (const char* c : {"eo-firm", "ec-firm"}) {
+                sp.condition = c;
+                const Recording rec = simulate(sp);
+                const TrialResult r = analyze(rec, AnalysisOptions{});
+                TrialInfo info;
+                info.patient_id = std::to_string(id);
+                info.condition = c;
+                info.protocol = "romberg";
+                uuids.push_back(s.storeTrial(rec, info, &r));
+            }
+        }
+        // The registry is lost entirely; only the trial files remain.
+        for (const char* f : {"/study.sqlite", "/study.sqlite-wal", "/study.sqlite-shm"})
+            QFile::remove(path + f);
+        Study s(path);
+        QVERIFY(s.listTrials().empty());
+        std::vector<std::string> errors;
+        QCOMPARE(s.rebuildIndex(&errors), std::size_t{2});
+        QVERIFY(errors.empty());
+        const auto trials = s.listTrials();
+        QCOMPARE(trials.size(), std::size_t{2});
+        for (const auto& t : trials) {
+            QVERIFY(std::find(uuids.begin(), uuids.end(), t.uuid) != uuids.end());
+            QCOMPARE(t.protocol, QString("romberg"));
+            QCOMPARE(t.samples, qint64{1200});
+            QVERIFY(t.summary_json.contains("cop.ellipse_area_95"));
+        }
+        const auto pts = s.listPatients();
+        QCOMPARE(pts.size(), std::size_t{1});
+        QCOMPARE(pts.front().height_cm, 181.0);  // from the subject snapshot in the file
+        // Re-analysis with other conventions rewrites the results in place.
+        AnalysisOptions o;
+        o.conventions = Conventions::fromPreset("prieto1996");
+        QCOMPARE(s.reanalyze(o), std::size_t{2});
+        const auto c = readTrialFile(s.trialPath(trials.front().uuid).toStdString());
+        bool confidence = false;
+        for (const auto& [k, v] : c.conventions) confidence |= k == "ellipse" && v == "confidence";
+        QVERIFY(confidence);
+    }
 };
 
 QTEST_GUILESS_MAIN(TestStudy)

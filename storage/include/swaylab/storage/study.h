@@ -4,6 +4,7 @@
 // timeout for concurrent GUI and CLI processes, bound parameters only, transactions for changes.
 #include <QString>
 #include <QVariant>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -62,6 +63,16 @@ class Study {
     /// Writes the trial file atomically, then its registry row in one transaction.
     QString storeTrial(const Recording& rec, TrialInfo info, const TrialResult* result);
     std::vector<TrialRow> listTrials(std::optional<qint64> patientId = std::nullopt) const;
+
+    /// Rebuilds the trial rows from the trial files alone (a patient missing from the registry is
+    /// re-created from the file's subject snapshot). Returns the number of rows written; files that
+    /// cannot be read are listed in `errors` and skipped.
+    std::size_t rebuildIndex(std::vector<std::string>* errors = nullptr);
+    /// Re-analyses every trial with `opt`, rewriting each file's results atomically and its summary.
+    /// `progress(done, total)` may return false to cancel. Returns the number re-analysed.
+    std::size_t reanalyze(const AnalysisOptions& opt,
+                          const std::function<bool(std::size_t, std::size_t)>& progress = {},
+                          std::vector<std::string>* errors = nullptr);
 
   private:
     void migrate();
