@@ -19,7 +19,12 @@ LiveView::LiveView(QWidget* parent) : QWidget(parent) {
     stabilogram_->yAxis->setRange(-40, 40);
     stabilogram_->setMinimumSize(320, 320);
     trail_ = new QCPCurve(stabilogram_->xAxis, stabilogram_->yAxis);
-    trail_->setPen(QPen(QColor(30, 90, 200), 1.5));
+    // Live plots redraw 30 times a second: cosmetic 1-px pens and no antialiasing on the data keep
+    // Qt's raster engine on its fast line path (wide antialiased pens cost ~40 % of a core).
+    QPen trailPen(QColor(30, 90, 200), 0);
+    trailPen.setCosmetic(true);
+    trail_->setPen(trailPen);
+    stabilogram_->setNotAntialiasedElements(QCP::aePlottables);
     trail_->setName(tr("COP"));
 
     series_ = new QCustomPlot(this);
@@ -32,9 +37,12 @@ LiveView::LiveView(QWidget* parent) : QWidget(parent) {
         rect->axis(QCPAxis::atLeft)->setLabel(i == 0 ? tr("AP [mm]") : tr("ML [mm]"));
         rect->axis(QCPAxis::atBottom)->setLabel(tr("time [s]"));
         auto* g = series_->addGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
-        g->setPen(QPen(i == 0 ? QColor(200, 60, 40) : QColor(40, 140, 60), 1.2));
+        QPen pen(i == 0 ? QColor(200, 60, 40) : QColor(40, 140, 60), 0);
+        pen.setCosmetic(true);
+        g->setPen(pen);
     }
     series_->setMinimumSize(420, 320);
+    series_->setNotAntialiasedElements(QCP::aePlottables);
 
     status_ = new QLabel(tr("No device running"), this);
     status_->setObjectName("liveStatus");
