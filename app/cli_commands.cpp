@@ -370,6 +370,21 @@ int cmdConvert(const std::vector<std::string>& args) {
     return 0;
 }
 
+namespace {
+QJsonObject patientJson(const Patient& pt) {
+    QJsonObject o;
+    o["id"] = pt.id;
+    o["mrn"] = pt.mrn;
+    o["name"] = pt.name;
+    o["birth_date"] = pt.birth_date;
+    o["sex"] = pt.sex;
+    o["height_cm"] = pt.height_cm;
+    o["mass_kg"] = pt.mass_kg;
+    o["last_visit"] = pt.last_visit;
+    return o;
+}
+}  // namespace
+
 int cmdPatients(const std::vector<std::string>& args) {
     if (wantsHelp(args)) {
         std::puts(
@@ -412,18 +427,7 @@ int cmdPatients(const std::vector<std::string>& args) {
         const auto list = study.listPatients();
         if (p.has("json")) {
             QJsonArray a;
-            for (const auto& pt : list) {
-                QJsonObject o;
-                o["id"] = pt.id;
-                o["mrn"] = pt.mrn;
-                o["name"] = pt.name;
-                o["birth_date"] = pt.birth_date;
-                o["sex"] = pt.sex;
-                o["height_cm"] = pt.height_cm;
-                o["mass_kg"] = pt.mass_kg;
-                o["last_visit"] = pt.last_visit;
-                a.append(o);
-            }
+            for (const auto& pt : list) a.append(patientJson(pt));
             std::fputs(QJsonDocument(a).toJson().constData(), stdout);
         } else {
             for (const auto& pt : list)
@@ -455,15 +459,7 @@ int cmdPatients(const std::vector<std::string>& args) {
             pt = study.patient(id);
         }
         if (p.has("json") || verb == "show") {
-            QJsonObject o;
-            o["id"] = pt->id;
-            o["mrn"] = pt->mrn;
-            o["name"] = pt->name;
-            o["birth_date"] = pt->birth_date;
-            o["sex"] = pt->sex;
-            o["height_cm"] = pt->height_cm;
-            o["mass_kg"] = pt->mass_kg;
-            o["last_visit"] = pt->last_visit;
+            QJsonObject o = patientJson(*pt);
             QJsonArray trials;
             for (const auto& t : study.listTrials(id)) trials.append(t.uuid);
             o["trials"] = trials;
