@@ -159,18 +159,19 @@ SimulationParams simulationFrom(const Parsed& p) {
     return s;
 }
 
-volatile std::sig_atomic_t gBatchStop = 0;
-extern "C" void onBatchStop(int) {
-    gBatchStop = 1;
+// SIGINT / SIGTERM ask a long command (record, batch) to stop cleanly; installed on first use.
+volatile std::sig_atomic_t gStopSignal = 0;
+extern "C" void onStopSignal(int) {
+    gStopSignal = 1;
 }
-bool gStopRequestedForBatch() {
-    static bool installed = [] {
-        std::signal(SIGINT, onBatchStop);
-        std::signal(SIGTERM, onBatchStop);
+bool stopRequested() {
+    static const bool installed = [] {
+        std::signal(SIGINT, onStopSignal);
+        std::signal(SIGTERM, onStopSignal);
         return true;
     }();
     (void)installed;
-    return gBatchStop != 0;
+    return gStopSignal != 0;
 }
 
 std::string csvNumber(double v) {
@@ -590,7 +591,7 @@ int cmdBatch(const std::vector<std::string>& args) {
             [](std::size_t done, std::size_t total) {
                 if (total > 0 && (done % 10 == 0 || done == total))
                     std::fprintf(stderr, "\r%zu/%zu", done, total);
-                return !gStopRequestedForBatch();
+                return !stopRequested();
             },
             &errors);
         std::fprintf(stderr, "\n");
@@ -599,13 +600,6 @@ int cmdBatch(const std::vector<std::string>& args) {
     for (const auto& e : errors) std::fprintf(stderr, "swaylab-cli: %s\n", e.c_str());
     return errors.empty() ? 0 : 1;
 }
-
-namespace {
-volatile std::sig_atomic_t gStopRequested = 0;
-extern "C" void onStopSignal(int) {
-    gStopRequested = 1;
-}
-}  // namespace
 
 int cmdRecord(const std::vector<std::string>& args) {
     if (wantsHelp(args)) {
@@ -680,8 +674,7 @@ int cmdRecord(const std::vector<std::string>& args) {
     QObject::connect(runner.device(), &Device::problem, &context, [](const QString& m) {
         std::fprintf(stderr, "swaylab-cli: %s\n", m.toUtf8().constData());
     });
-    std::signal(SIGINT, onStopSignal);
-    std::signal(SIGTERM, onStopSignal);
+    stopRequested();  // installs the handlers before acquisition starts
     QElapsedTimer clock;
     QTimer drain;
     drain.setInterval(50);
@@ -701,7 +694,7 @@ int cmdRecord(const std::vector<std::string>& args) {
             appendBlock(rec, b.data);
         }
         const bool timeUp = clock.isValid() && clock.elapsed() > static_cast<qint64>(duration * 1000) + 2000;
-        if (finished || gStopRequested || timeUp) loop.quit();
+        if (finished || stopRequested() || timeUp) loop.quit();
     });
     runner.prepare();
     runner.start();
@@ -724,7 +717,7 @@ int cmdRecord(const std::vector<std::string>& args) {
     rec.condition = condition;
     rec.metadata["acquisition.dropped_samples"] = std::to_string(runner.buffer()->droppedSamples());
     rec.metadata["acquisition.dropped_blocks"] = std::to_string(runner.buffer()->droppedBlocks());
-    info.status = gStopRequested ? "aborted" : failure.isEmpty() ? "complete" : "aborted";
+    info.status = stopRequested() ? "aborted" : failure.isEmpty() ? "complete" : "aborted";
     if (!failure.isEmpty()) info.notes = "stopped early: " + failure.toStdString();
     const TrialResult r = analyze(rec, AnalysisOptions{});
     study.storeTrial(rec, info, &r);

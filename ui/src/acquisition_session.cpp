@@ -32,7 +32,6 @@ void AcquisitionSession::start(std::unique_ptr<Device> device, double windowSeco
     lastDisplayT_ = -1e9;
     expectedSeq_ = 0;
     seqGaps_ = 0;
-    const DeviceDescriptor d = device->descriptor();
     // Buffer for ~10 s of 20-ms blocks: the GUI may stall briefly without losing data.
     runner_ = std::make_unique<DeviceRunner>(std::move(device), 512);
     connect(runner_->device(), &Device::stateChanged, this, [this](DeviceState s, const QString& msg) {
@@ -46,7 +45,6 @@ void AcquisitionSession::start(std::unique_ptr<Device> device, double windowSeco
     runner_->prepare();
     runner_->start();
     timer_.start(static_cast<int>(1000.0 / drainHz));
-    (void)d;
 }
 
 void AcquisitionSession::stop() {
