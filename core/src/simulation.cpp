@@ -44,6 +44,13 @@ void SimulationParams::validate() const {
     range("height [m]", height_m, 0.5, 2.5);
     range("mass [kg]", mass_kg, 10, 300);
     conditionModel(condition);
+    range("step-on time [s]", step_on_at_s, 0, duration_s);
+    for (const auto& c : lean) {
+        range("lean time [s]", c.t_s, 0, duration_s);
+        range("lean ap [rad]", c.ap_rad, -0.3, 0.3);
+        range("lean ml [rad]", c.ml_rad, -0.3, 0.3);
+        range("lean movement time [s]", c.move_s, 0, 10);
+    }
 }
 
 namespace {
@@ -124,12 +131,53 @@ Recording BodySimulator::emptyRecording() const {
     return r;
 }
 
-double BodySimulator::step(Plane& pl, double j0) {
+std::vector<LeanCommand> losLeans(const std::array<LosTarget, 8>& targets, const std::vector<double>& cues,
+                                  double reach, double reaction_s, double hold_s, double move_s) {
+    constexpr double deg = 3.14159265358979323846 / 180.0;
+    std::vector<LeanCommand> out;
+    for (std::size_t i = 0; i < targets.size() && i < cues.size(); ++i) {
+        out.push_back(
+            {cues[i] + reaction_s, reach * targets[i].ap_deg * deg, reach * targets[i].ml_deg * deg, move_s});
+        out.push_back({cues[i] + hold_s, 0.0, 0.0, move_s * 1.5});
+    }
+    return out;
+}
+
+BodySimulator::Lean BodySimulator::leanRef(double t, bool apAxis) const {
+    double from = 0;
+    Lean out;
+    for (const auto& c : p_.lean) {
+        if (t < c.t_s) break;
+        const double to = apAxis ? c.ap_rad : c.ml_rad;
+        const double tau = c.move_s > 0 ? std::min(1.0, (t - c.t_s) / c.move_s) : 1.0;
+        const double s = tau * tau * tau * (10.0 - 15.0 * tau + 6.0 * tau * tau);
+        const bool moving = c.move_s > 0 && tau < 1.0;
+        const double sd = moving ? 30.0 * tau * tau * (1.0 - tau) * (1.0 - tau) / c.move_s : 0.0;
+        const double sdd =
+            moving ? (60.0 * tau - 180.0 * tau * tau + 120.0 * tau * tau * tau) / (c.move_s * c.move_s) : 0.0;
+        out = {from + (to - from) * s, (to - from) * sd, (to - from) * sdd};
+        from = to;
+    }
+    return out;
+}
+
+double BodySimulator::step(Plane& pl, double j0, bool apAxis) {
     const double mgd = p_.mass_kg * kGravity * pend_.d_m;
     const auto& c = pl.c;
     const std::size_t lag = static_cast<std::size_t>(std::llround(c.delay_s / dtInt_));
     const std::size_t idx = (internal_ + delaySteps_ - (lag % delaySteps_)) % delaySteps_;
-    const double thD = pl.histTheta[idx], omD = pl.histOmega[idx];
+    double thD = pl.histTheta[idx], omD = pl.histOmega[idx];
+    double ff = 0.0, thNow = pl.theta;
+    if (!p_.lean.empty()) {
+        // Track the voluntary lean: delayed feedback on the error, feed-forward of the planned
+        // movement's inverse dynamics, passive stiffness about the reference.
+        const double t = static_cast<double>(internal_) * dtInt_;
+        const Lean d = leanRef(t - c.delay_s, apAxis), now = leanRef(t, apAxis);
+        thD -= d.r;
+        omD -= d.rd;
+        thNow -= now.r;
+        ff = mgd * now.r - j0 * now.rdd;  // inverse dynamics of the planned movement
+    }
     // Coloured torque noise: white noise through two first-order low-pass stages at noise_hz
     // (a second-order roll-off), scaled to a stationary σ = noise_rel·mgd:
     // var = σin²·(1 + a²)/(1 − a²)³ for two cascaded AR(1) stages with coefficient a.
@@ -138,7 +186,8 @@ double BodySimulator::step(Plane& pl, double j0) {
     pl.noise1 = pl.noise1 * a + sigmaIn * normal(0);
     pl.noise = pl.noise * a + pl.noise1;
     const double torque =
-        mgd * (c.kp_rel * thD + c.kd_rel * omD + c.passive_rel * pl.theta + c.bpas_rel * pl.omega + pl.noise);
+        mgd * (c.kp_rel * thD + c.kd_rel * omD + c.passive_rel * thNow + c.bpas_rel * pl.omega + pl.noise) +
+        ff;
     pl.acc = (mgd * pl.theta - torque) / j0;
     // Symplectic Euler: θ_{i+1} − 2θ_i + θ_{i−1} = dt²·θ̈_i exactly, so the plate's COP and force
     // (from θ̈_i) and the COM (from θ_i) obey the discrete pendulum relation.
@@ -164,8 +213,8 @@ std::size_t BodySimulator::generate(std::size_t count, Recording& out) {
     while (made < count && produced_ < total_) {
         for (std::size_t s = 0; s < substeps_; ++s) {
             const double t = static_cast<double>(internal_) * dtInt_;
-            const double thAp = step(ap_, pend_.j0_ap);
-            const double thMl = step(ml_, pend_.j0_ml);
+            const double thAp = step(ap_, pend_.j0_ap, true);
+            const double thMl = step(ml_, pend_.j0_ml, false);
             // ap_.acc is θ̈ at time t; thAp is θ at time t; omega is now θ̇ at t + dt/2-ish.
             const double omAp = ap_.omega - 0.5 * dtInt_ * ap_.acc, omMl = ml_.omega - 0.5 * dtInt_ * ml_.acc;
             if (p_.imu) {
@@ -202,6 +251,7 @@ std::size_t BodySimulator::generate(std::size_t count, Recording& out) {
                     fz = 2.0;
                     fx = fy = 0.0;
                 }
+                if (t < p_.step_on_at_s) fz = fx = fy = 0.0;  // nobody on the plate yet
                 const double tz = 0.0;
                 const double drift = p_.fz_drift_n * t / p_.duration_s;
                 const double fzm = fz + drift + p_.fz_noise_n * normal(1);

@@ -8,12 +8,16 @@
 // 93:189). From the one motion it derives, consistently: COM = d·θ, COP = COM − ẍ_COM/k,
 // horizontal ground reaction m·ẍ_COM, a six-axis plate (with origin offset, noise and offset drift),
 // a four-load-cell board, and a lower-trunk IMU per lecture §2 (bias, noise, mounting tilt).
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "swaylab/core/anthropometry.h"
 #include "swaylab/core/errors.h"
+#include "swaylab/core/los.h"
 #include "swaylab/core/types.h"
 
 namespace swaylab {
@@ -36,6 +40,15 @@ struct ConditionModel {
 /// Parameters per condition eo-firm, ec-firm, eo-foam, ec-foam (tuned so that the simulated COP
 /// measures fall in the BDS normative ranges). Throws AnalysisError for an unknown condition.
 ConditionModel conditionModel(const std::string& condition);
+
+/// A voluntary lean: from time t_s the reference sway angle moves to (ap, ml) [rad] along a
+/// minimum-jerk path lasting move_s [s] (Flash & Hogan 1985), e.g. the targets of a limits-of-
+/// stability test. The controller tracks the reference with gravity feed-forward.
+struct LeanCommand {
+    double t_s = 0;
+    double ap_rad = 0, ml_rad = 0;
+    double move_s = 1.0;
+};
 
 struct SimulationParams {
     double duration_s = 60.0;
@@ -64,10 +77,18 @@ struct SimulationParams {
     double gyro_bias = 0.005;             // [rad/s]
     std::optional<ConditionModel> model;  // overrides the condition's parameters when set
     double step_off_at_s = -1.0;          // ≥ 0: the subject steps off the plate at this time (fz → 0)
+    double step_on_at_s = 0.0;            // the plate is empty before this time [s] (for taring)
+    std::vector<LeanCommand> lean;        // voluntary leans, in time order
 
     /// Throws AnalysisError naming the parameter when out of range.
     void validate() const;
 };
+
+/// The voluntary leans of a simulated limits-of-stability test: after each cue, a reaction time,
+/// a lean to `reach` × the target position, a hold, and a return to upright `hold_s` after the cue.
+std::vector<LeanCommand> losLeans(const std::array<LosTarget, 8>& targets, const std::vector<double>& cues,
+                                  double reach, double reaction_s = 0.45, double hold_s = 6.0,
+                                  double move_s = 1.0);
 
 /// Generates a complete recording with ground truth. Deterministic for a given seed.
 Recording simulate(const SimulationParams& p);
@@ -93,7 +114,12 @@ class BodySimulator {
         double theta = 0, omega = 0, acc = 0, noise = 0, noise1 = 0;
         std::vector<double> histTheta, histOmega;  // ring for the feedback delay
     };
-    double step(Plane& pl, double j0);
+    double step(Plane& pl, double j0, bool apAxis);
+    /// Reference lean angle, rate and acceleration [rad], [rad/s], [rad/s²] of one axis at time t.
+    struct Lean {
+        double r = 0, rd = 0, rdd = 0;
+    };
+    Lean leanRef(double t, bool apAxis) const;
     SimulationParams p_;
     PendulumParams pend_;
     Plane ap_, ml_;
