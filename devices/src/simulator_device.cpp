@@ -6,8 +6,13 @@
 
 namespace swaylab {
 
-SimulatorDevice::SimulatorDevice(const SimulationParams& p, Pacing pacing, double blockSeconds)
-    : params_(p), pacing_(pacing), blockSeconds_(blockSeconds) {}
+SimulatorDevice::SimulatorDevice(const SimulationParams& p, Pacing pacing, double blockSeconds, double speed)
+    : params_(p), pacing_(pacing), blockSeconds_(blockSeconds), speed_(speed > 0 ? speed : 1.0) {}
+
+void SimulatorDevice::lean(double ap_rad, double ml_rad, double reaction_s, double move_s) {
+    if (!sim_) return;
+    sim_->addLean({sim_->time() + reaction_s, ap_rad, ml_rad, move_s});
+}
 
 DeviceDescriptor SimulatorDevice::descriptor() const {
     DeviceDescriptor d;
@@ -79,7 +84,7 @@ void SimulatorDevice::tick() {
         want = static_cast<std::size_t>(std::max(1.0, 0.5 * params_.fp_rate_hz));
     } else {
         // Absolute deadline: everything due by now, whatever the timer's jitter.
-        const double elapsed = static_cast<double>(clock_.nsecsElapsed()) * 1e-9;
+        const double elapsed = static_cast<double>(clock_.nsecsElapsed()) * 1e-9 * speed_;
         const auto due = static_cast<std::size_t>(std::floor(elapsed * params_.fp_rate_hz));
         if (due <= sim_->producedPlateSamples()) return;
         want = due - sim_->producedPlateSamples();

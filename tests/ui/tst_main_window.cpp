@@ -3,10 +3,12 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <QTableView>
 #include "swaylab/storage/study.h"
 #include "swaylab/ui/acquisition_session.h"
 #include "swaylab/ui/live_view.h"
 #include "swaylab/ui/main_window.h"
+#include "swaylab/ui/patients_panel.h"
 
 using namespace swaylab;
 
@@ -64,8 +66,9 @@ class TestMainWindow : public QObject {
             s.addPatient(p);
         }
         MainWindow w(dir.path());
-        QCOMPARE(w.patientList()->count(), 1);
-        QVERIFY(w.patientList()->item(0)->text().contains("Anna Verdi"));
+        QCOMPARE(w.patients()->visibleRows(), 1);
+        QCOMPARE(w.patients()->table()->model()->index(0, PatientsPanel::Name).data().toString(),
+                 QString("Anna Verdi"));
     }
 };
 

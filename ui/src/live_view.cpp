@@ -9,6 +9,34 @@
 
 namespace swaylab {
 
+namespace {
+// Trail segments by age [s]: newest first, each lighter.
+constexpr std::array<double, 5> kTrailAges = {0.0, 2.0, 5.0, 10.0, 20.0};
+constexpr std::array<int, 4> kTrailAlpha = {255, 150, 80, 35};
+
+QPen cosmeticPen(const QColor& c, Qt::PenStyle style = Qt::SolidLine) {
+    QPen p(c, 0, style);
+    p.setCosmetic(true);
+    return p;
+}
+
+QLabel* chip(QWidget* parent, const char* name, const QString& accessible) {
+    auto* l = new QLabel(parent);
+    l->setObjectName(QString::fromLatin1(name));
+    l->setAccessibleName(accessible);
+    l->setMargin(4);
+    l->setAutoFillBackground(true);
+    return l;
+}
+
+void setChip(QLabel* l, const QString& text, int level) {
+    static const char* colours[3] = {"#d8f0d8", "#fbe8b0", "#f4c0c0"};  // ok, warning, problem
+    l->setText(text);
+    l->setStyleSheet(
+        QStringLiteral("background:%1; border-radius:3px; padding:2px 6px;").arg(colours[level]));
+}
+}  // namespace
+
 LiveView::LiveView(QWidget* parent) : QWidget(parent) {
     stabilogram_ = new QCustomPlot(this);
     stabilogram_->setObjectName("stabilogram");
@@ -18,40 +46,84 @@ LiveView::LiveView(QWidget* parent) : QWidget(parent) {
     stabilogram_->xAxis->setRange(-40, 40);
     stabilogram_->yAxis->setRange(-40, 40);
     stabilogram_->setMinimumSize(320, 320);
-    trail_ = new QCPCurve(stabilogram_->xAxis, stabilogram_->yAxis);
     // Live plots redraw 30 times a second: cosmetic 1-px pens and no antialiasing on the data keep
     // Qt's raster engine on its fast line path (wide antialiased pens cost ~40 % of a core).
-    QPen trailPen(QColor(30, 90, 200), 0);
-    trailPen.setCosmetic(true);
-    trail_->setPen(trailPen);
+    for (std::size_t i = 0; i < trail_.size(); ++i) {
+        trail_[i] = new QCPCurve(stabilogram_->xAxis, stabilogram_->yAxis);
+        QColor c(30, 90, 200);
+        c.setAlpha(kTrailAlpha[i]);
+        trail_[i]->setPen(cosmeticPen(c));
+        trail_[i]->setName(i == 0 ? tr("COP (last 2 s)") : tr("COP, older"));
+    }
+    comDot_ = stabilogram_->addGraph();
+    comDot_->setLineStyle(QCPGraph::lsNone);
+    comDot_->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, QColor(220, 110, 0), 12));
+    comDot_->setName(tr("COM (live estimate)"));
+    copDot_ = stabilogram_->addGraph();
+    copDot_->setLineStyle(QCPGraph::lsNone);
+    copDot_->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle, QColor(30, 90, 200), 7));
+    copDot_->setName(tr("COP now"));
+    stabilogram_->legend->setVisible(true);
+    stabilogram_->legend->removeItem(stabilogram_->legend->itemCount() - 1);  // COP now
+    for (int i = 3; i >= 1; --i) stabilogram_->legend->removeItem(i);         // older trail parts
     stabilogram_->setNotAntialiasedElements(QCP::aePlottables);
-    trail_->setName(tr("COP"));
 
     series_ = new QCustomPlot(this);
     series_->setObjectName("timeseries");
-    series_->setAccessibleName(tr("COP time series"));
+    series_->setAccessibleName(tr("COP and COM time series"));
     series_->plotLayout()->clear();
     for (int i = 0; i < 2; ++i) {
         auto* rect = new QCPAxisRect(series_);
         series_->plotLayout()->addElement(i, 0, rect);
         rect->axis(QCPAxis::atLeft)->setLabel(i == 0 ? tr("AP [mm]") : tr("ML [mm]"));
         rect->axis(QCPAxis::atBottom)->setLabel(tr("time [s]"));
-        auto* g = series_->addGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
-        QPen pen(i == 0 ? QColor(200, 60, 40) : QColor(40, 140, 60), 0);
-        pen.setCosmetic(true);
-        g->setPen(pen);
+        auto* cop = series_->addGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+        cop->setPen(cosmeticPen(i == 0 ? QColor(200, 60, 40) : QColor(40, 140, 60)));
+        cop->setName(tr("COP"));
+        auto* com = series_->addGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+        com->setPen(cosmeticPen(QColor(220, 110, 0)));
+        com->setName(tr("COM"));
     }
     series_->setMinimumSize(420, 320);
     series_->setNotAntialiasedElements(QCP::aePlottables);
 
+    imu_ = new QCustomPlot(this);
+    imu_->setObjectName("imuPlot");
+    imu_->setAccessibleName(tr("Trunk sway angle"));
+    imu_->yAxis->setLabel(tr("trunk angle [°]"));
+    imu_->xAxis->setLabel(tr("time [s]"));
+    for (int i = 0; i < 2; ++i) {
+        auto* g = imu_->addGraph();
+        g->setPen(cosmeticPen(i == 0 ? QColor(200, 60, 40) : QColor(40, 140, 60)));
+        g->setName(i == 0 ? tr("AP") : tr("ML"));
+    }
+    imu_->legend->setVisible(true);
+    imu_->setNotAntialiasedElements(QCP::aePlottables);
+    imu_->setMinimumHeight(130);
+    imu_->hide();  // until an IMU delivers data
+
     status_ = new QLabel(tr("No device running"), this);
     status_->setObjectName("liveStatus");
+    load_ = chip(this, "loadIndicator", tr("Load on the plate"));
+    drops_ = chip(this, "dropIndicator", tr("Dropped samples"));
+    clip_ = chip(this, "clipIndicator", tr("Clipped samples"));
+    setChip(load_, tr("Load —"), 1);
+    setChip(drops_, tr("Drops 0"), 0);
+    setChip(clip_, tr("Clipping 0"), 0);
     auto* plots = new QHBoxLayout;
     plots->addWidget(stabilogram_, 1);
-    plots->addWidget(series_, 2);
+    auto* right = new QVBoxLayout;
+    right->addWidget(series_, 3);
+    right->addWidget(imu_, 1);
+    plots->addLayout(right, 2);
+    auto* indicators = new QHBoxLayout;
+    indicators->addWidget(load_);
+    indicators->addWidget(drops_);
+    indicators->addWidget(clip_);
+    indicators->addWidget(status_, 1);
     auto* lay = new QVBoxLayout(this);
     lay->addLayout(plots, 1);
-    lay->addWidget(status_);
+    lay->addLayout(indicators);
 }
 
 void LiveView::attach(AcquisitionSession* s) {
@@ -60,55 +132,121 @@ void LiveView::attach(AcquisitionSession* s) {
 }
 
 int LiveView::trailPoints() const {
-    return trail_->data()->size();
+    int n = 0;
+    for (auto* c : trail_) n += c->data()->size();
+    return n;
 }
 
 void LiveView::refresh() {
     if (!session_) return;
     const LiveSeries& c = session_->cop();
+    const LiveSeries& m = session_->com();
     const int n = static_cast<int>(c.t.size());
     if (n == 0) return;
-    // Trail: the last 10 s of COP (mm), relative to the first sample's mean position.
-    QVector<double> idx, x, y, t, ap, ml;
     const double tEnd = c.t.back();
-    const int trailStart = [&] {
-        int i = n - 1;
-        while (i > 0 && c.t[static_cast<std::size_t>(i - 1)] >= tEnd - 10.0) --i;
-        return i;
-    }();
-    for (int i = trailStart; i < n; ++i) {
-        idx.push_back(i);
-        x.push_back(c.ml[static_cast<std::size_t>(i)] * 1e3);
-        y.push_back(c.ap[static_cast<std::size_t>(i)] * 1e3);
+    // Fading trail: segments of the last 20 s by age, sharing their end points.
+    int hi = n;
+    bool ok = false;
+    QCPRange rx, ry;
+    bool haveRange = false;
+    for (std::size_t s = 0; s < trail_.size(); ++s) {
+        int lo = hi;
+        while (lo > 0 && c.t[static_cast<std::size_t>(lo - 1)] >= tEnd - kTrailAges[s + 1]) --lo;
+        QVector<double> idx, x, y;
+        const int from = std::max(0, lo - 1);
+        for (int i = from; i < hi; ++i) {
+            const auto k = static_cast<std::size_t>(i);
+            if (!std::isfinite(c.ap[k])) continue;
+            idx.push_back(i);
+            x.push_back(c.ml[k] * 1e3);
+            y.push_back(c.ap[k] * 1e3);
+        }
+        trail_[s]->setData(idx, x, y, true);
+        if (s <= 2 && !x.isEmpty()) {  // scale to the last 10 s
+            const QCPRange a = trail_[s]->getKeyRange(ok), b = trail_[s]->getValueRange(ok);
+            if (!haveRange)
+                rx = a, ry = b, haveRange = true;
+            else
+                rx.expand(a), ry.expand(b);
+        }
+        hi = lo;
     }
-    trail_->setData(idx, x, y, true);
+    const std::size_t last = static_cast<std::size_t>(n - 1);
+    comDot_->setData(QVector<double>{m.ml.empty() ? 0 : m.ml.back() * 1e3},
+                     QVector<double>{m.ap.empty() ? 0 : m.ap.back() * 1e3});
+    if (std::isfinite(c.ap[last]))
+        copDot_->setData(QVector<double>{c.ml[last] * 1e3}, QVector<double>{c.ap[last] * 1e3});
+    // Time series: COP and COM, ap and ml.
+    QVector<double> t(n), ap(n), ml(n), cap(n), cml(n);
     for (int i = 0; i < n; ++i) {
-        t.push_back(c.t[static_cast<std::size_t>(i)]);
-        ap.push_back(c.ap[static_cast<std::size_t>(i)] * 1e3);
-        ml.push_back(c.ml[static_cast<std::size_t>(i)] * 1e3);
+        const auto k = static_cast<std::size_t>(i);
+        t[i] = c.t[k];
+        ap[i] = c.ap[k] * 1e3;
+        ml[i] = c.ml[k] * 1e3;
+        cap[i] = k < m.ap.size() ? m.ap[k] * 1e3 : qQNaN();
+        cml[i] = k < m.ml.size() ? m.ml[k] * 1e3 : qQNaN();
     }
     series_->graph(0)->setData(t, ap, true);
-    series_->graph(1)->setData(t, ml, true);
+    series_->graph(1)->setData(t, cap, true);
+    series_->graph(2)->setData(t, ml, true);
+    series_->graph(3)->setData(t, cml, true);
     const double t0 = std::max(0.0, tEnd - 60.0);
     for (int i = 0; i < 2; ++i) {
         auto* rect = series_->axisRect(i);
         rect->axis(QCPAxis::atBottom)->setRange(t0, std::max(t0 + 10.0, tEnd));
-        series_->graph(i)->rescaleValueAxis(false, true);
+        series_->graph(2 * i)->rescaleValueAxis(false, true);
         auto* va = rect->axis(QCPAxis::atLeft);
         if (va->range().size() < 10) va->setRange(va->range().center() - 5, va->range().center() + 5);
     }
-    // Keep the stabilogram square and centred on the trail.
-    bool ok = false;
-    const QCPRange rx = trail_->getKeyRange(ok), ry = trail_->getValueRange(ok);
-    const double half = std::max({20.0, rx.size() * 0.6, ry.size() * 0.6});
-    stabilogram_->xAxis->setRange(rx.center() - half, rx.center() + half);
-    stabilogram_->yAxis->setRange(ry.center() - half, ry.center() + half);
-    // 1 mm is the same length on both axes, so the sway's shape is not distorted.
+    // IMU trunk angle, when there is one.
+    const LiveSeries& a = session_->imuAngle();
+    if (!a.t.empty()) {
+        if (!imu_->isVisible()) imu_->show();
+        const int k = static_cast<int>(a.t.size());
+        QVector<double> it(k), iap(k), iml(k);
+        for (int i = 0; i < k; ++i) {
+            const auto j = static_cast<std::size_t>(i);
+            it[i] = a.t[j];
+            iap[i] = a.ap[j] * 180.0 / M_PI;
+            iml[i] = a.ml[j] * 180.0 / M_PI;
+        }
+        imu_->graph(0)->setData(it, iap, true);
+        imu_->graph(1)->setData(it, iml, true);
+        imu_->xAxis->setRange(t0, std::max(t0 + 10.0, tEnd));
+        imu_->yAxis->setRange(-2, 2);
+        bool found = false;
+        for (int g = 0; g < 2; ++g) {
+            const QCPRange r = imu_->graph(g)->getValueRange(found);
+            if (found)
+                imu_->yAxis->setRange(std::min(imu_->yAxis->range().lower, r.lower - 0.2),
+                                      std::max(imu_->yAxis->range().upper, r.upper + 0.2));
+        }
+        imu_->replot(QCustomPlot::rpQueuedReplot);
+    }
+    // Square stabilogram centred on the recent trail, 1 mm the same length on both axes.
+    if (haveRange) {
+        const double half = std::max({20.0, rx.size() * 0.6, ry.size() * 0.6});
+        stabilogram_->xAxis->setRange(rx.center() - half, rx.center() + half);
+        stabilogram_->yAxis->setRange(ry.center() - half, ry.center() + half);
+    }
     stabilogram_->yAxis->setScaleRatio(stabilogram_->xAxis, 1.0);
-    status_->setText(tr("t = %1 s   load %2 N   dropped %3 samples")
-                         .arg(tEnd, 0, 'f', 1)
-                         .arg(session_->lastLoadN(), 0, 'f', 0)
-                         .arg(session_->droppedSamples()));
+    // Quality indicators.
+    const double load = session_->lastLoadN();
+    if (bodyWeight_ > 0) {
+        const double pct = 100.0 * load / bodyWeight_;
+        setChip(load_, tr("Load %1 N (%2 % BW)").arg(load, 0, 'f', 0).arg(pct, 0, 'f', 0),
+                std::abs(pct - 100) <= 15 ? 0
+                : pct < 30                ? 2
+                                          : 1);
+    } else {
+        setChip(load_, tr("Load %1 N").arg(load, 0, 'f', 0), load > 150 ? 0 : 1);
+    }
+    const auto dropped = session_->droppedSamples();
+    const auto gaps = session_->sequenceGaps();
+    setChip(drops_, tr("Drops %1 · gaps %2").arg(dropped).arg(gaps), dropped + gaps > 0 ? 2 : 0);
+    const auto clipped = session_->clippedSamples();
+    setChip(clip_, tr("Clipping %1").arg(clipped), clipped > 0 ? 2 : 0);
+    status_->setText(tr("t = %1 s").arg(tEnd, 0, 'f', 1));
     stabilogram_->replot(QCustomPlot::rpQueuedReplot);
     series_->replot(QCustomPlot::rpQueuedReplot);
     ++replots_;

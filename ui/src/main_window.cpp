@@ -1,11 +1,24 @@
 #include "swaylab/ui/main_window.h"
 
 #include <QAction>
+#include <QApplication>
 #include <QCloseEvent>
 #include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFutureWatcher>
+#include <QInputDialog>
+#include <QLabel>
+#include <QMenuBar>
 #include <QMessageBox>
+#include <QProgressDialog>
 #include <QSettings>
+#include <QSplitter>
+#include <QStackedWidget>
 #include <QStatusBar>
+#include <QTabWidget>
+#include <QUndoStack>
+#include <QtConcurrent/QtConcurrentRun>
 
 #include "swaylab/core/version.h"
 #include "swaylab/devices/reader.h"
@@ -13,30 +26,63 @@
 #include "swaylab/devices/serial_device.h"
 #include "swaylab/devices/simulator_device.h"
 #include "swaylab/devices/wbb_device.h"
-
-#include <QFileDialog>
-#include <QInputDialog>
 #include "swaylab/storage/study.h"
 #include "swaylab/ui/acquisition_session.h"
 #include "swaylab/ui/live_view.h"
+#include "swaylab/ui/los_view.h"
+#include "swaylab/ui/patient_page.h"
+#include "swaylab/ui/patients_panel.h"
+#include "swaylab/ui/protocol_panel.h"
 
 namespace swaylab {
 
 MainWindow::MainWindow(const QString& studyDir, QWidget* parent) : QMainWindow(parent) {
     setObjectName("mainWindow");
     setWindowTitle(tr("SwayLab %1").arg(QString::fromLatin1(kVersion)));
+    setWindowIcon(QIcon(QStringLiteral(":/icons/swaylab.svg")));
     session_ = new AcquisitionSession(this);
+
     live_ = new LiveView(this);
     live_->attach(session_);
-    setCentralWidget(live_);
+    los_ = new LosView(this);
+    los_->attach(session_);
+    liveStack_ = new QStackedWidget(this);
+    liveStack_->addWidget(live_);
+    liveStack_->addWidget(los_);
+    protocolPanel_ = new ProtocolPanel(this);
+    protocolPanel_->setMaximumWidth(420);
+    try {
+        protocolPanel_->setProtocols(loadProtocols());
+    } catch (const std::exception& e) {
+        QMessageBox::warning(this, tr("Protocols"), QString::fromStdString(e.what()));
+    }
+    connect(protocolPanel_, &ProtocolPanel::startRequested, this, [this](int i) {
+        if (i >= 0 && i < static_cast<int>(protocolPanel_->protocols().size()))
+            startProtocol(protocolPanel_->protocols()[static_cast<std::size_t>(i)].id);
+    });
+    auto* acquisition = new QSplitter(this);
+    acquisition->setObjectName("acquisitionSplitter");
+    acquisition->addWidget(protocolPanel_);
+    acquisition->addWidget(liveStack_);
+    acquisition->setStretchFactor(1, 1);
 
-    patients_ = new QListWidget(this);
-    patients_->setObjectName("patientList");
-    patients_->setAccessibleName(tr("Patients"));
+    page_ = new PatientPage(this);
+    tabs_ = new QTabWidget(this);
+    tabs_->setObjectName("mainTabs");
+    tabs_->addTab(page_, tr("&Patient"));
+    tabs_->addTab(acquisition, tr("&Acquisition"));
+    setCentralWidget(tabs_);
+
+    patients_ = new PatientsPanel(this);
     auto* dock = new QDockWidget(tr("Patients"), this);
     dock->setObjectName("patientsDock");
     dock->setWidget(patients_);
     addDockWidget(Qt::LeftDockWidgetArea, dock);
+    connect(patients_, &PatientsPanel::patientSelected, this, &MainWindow::onPatientSelected);
+    connect(patients_, &PatientsPanel::patientsChanged, this, [this] { page_->refresh(); });
+    connect(patients_, &PatientsPanel::message, this, [this](const QString& m) { showMessage(m); });
+    connect(patients_, &PatientsPanel::filesDropped, this,
+            [this](qint64 id, const QStringList& files) { importFiles(id, files); });
 
     auto* tb = addToolBar(tr("Acquisition"));
     tb->setObjectName("acquisitionToolbar");
@@ -47,55 +93,164 @@ MainWindow::MainWindow(const QString& studyDir, QWidget* parent) : QMainWindow(p
     deviceChooser_->addItem(tr("Serial device…"), QStringLiteral("serial"));
     deviceChooser_->addItem(tr("Wii Balance Board…"), QStringLiteral("wbb"));
     deviceChooser_->addItem(tr("Replay a file…"), QStringLiteral("replay"));
+    tb->addWidget(new QLabel(tr(" Device: "), this));
     tb->addWidget(deviceChooser_);
     startAction_ = tb->addAction(tr("Start"));
+    startAction_->setObjectName("startAction");
     startAction_->setShortcut(Qt::Key_Space);
     startAction_->setToolTip(tr("Start or stop recording (Space)"));
-    connect(startAction_, &QAction::triggered, this, [this] {
-        if (session_->running())
-            stopAcquisition();
-        else
-            startSimulator();
-    });
+    connect(startAction_, &QAction::triggered, this, &MainWindow::toggleRecording);
+    connect(deviceChooser_, &QComboBox::currentIndexChanged, this, [this] { session_->clearTare(); });
+
+    deviceStatus_ = new QLabel(tr("Device: none"), this);
+    deviceStatus_->setObjectName("deviceStatus");
+    statusBar()->addPermanentWidget(deviceStatus_);
     connect(session_, &AcquisitionSession::deviceState, this, [this](DeviceState s, const QString& msg) {
-        statusBar()->showMessage(tr("Device: %1 %2").arg(QString::fromLatin1(toString(s)), msg));
+        deviceStatus_->setText(tr("Device: %1 %2").arg(QString::fromLatin1(toString(s)), msg));
+        if (s == DeviceState::Error) showMessage(tr("Device error: %1").arg(msg), 15000);
     });
     connect(session_, &AcquisitionSession::deviceProblem, this,
-            [this](const QString& msg) { statusBar()->showMessage(msg, 8000); });
-    statusBar()->showMessage(tr("Device: none"));
+            [this](const QString& msg) { showMessage(msg); });
+    buildMenus();
 
-    if (!studyDir.isEmpty()) {
-        try {
-            study_ = std::make_unique<Study>(studyDir);
-        } catch (const std::exception& e) {
-            QMessageBox::warning(
-                this, tr("Study"),
-                tr("Cannot open the study %1: %2").arg(studyDir, QString::fromStdString(e.what())));
-        }
-    }
-    reloadPatients();
+    if (!studyDir.isEmpty()) openStudy(studyDir);
+    patients_->setStudy(study_.get());
     QSettings settings;
     restoreGeometry(settings.value("mainWindow/geometry").toByteArray());
     restoreState(settings.value("mainWindow/state").toByteArray());
-    if (geometry().width() < 900) resize(1200, 720);
+    if (geometry().width() < 900) resize(1280, 800);
 }
 
 MainWindow::~MainWindow() {
+    delete run_;
     session_->stop();
 }
 
-void MainWindow::reloadPatients() {
-    patients_->clear();
-    if (!study_) {
-        patients_->addItem(tr("(no study open)"));
-        return;
+void MainWindow::showMessage(const QString& m, int ms) {
+    statusBar()->showMessage(m, ms);
+}
+
+bool MainWindow::openStudy(const QString& dir) {
+    try {
+        auto s = std::make_unique<Study>(dir);
+        study_ = std::move(s);
+    } catch (const std::exception& e) {
+        QMessageBox::warning(this, tr("Study"),
+                             tr("Cannot open the study %1: %2").arg(dir, QString::fromStdString(e.what())));
+        return false;
     }
-    for (const auto& p : study_->listPatients()) {
-        auto* it = new QListWidgetItem(tr("%1  —  %2 cm, %3 kg").arg(p.name).arg(p.height_cm).arg(p.mass_kg));
-        it->setData(Qt::UserRole, p.id);
-        patients_->addItem(it);
+    QSettings().setValue("lastStudy", QFileInfo(dir).absoluteFilePath());
+    patients_->setStudy(study_.get());
+    page_->show(study_.get(), 0);
+    setWindowTitle(
+        tr("SwayLab %1 — %2").arg(QString::fromLatin1(kVersion), QFileInfo(dir).absoluteFilePath()));
+    if (!study_->recovered().empty())
+        QMessageBox::information(
+            this, tr("Recovered trials"),
+            tr("%n recording(s) interrupted last time were recovered from the journal and "
+               "stored with the status \"recovered\".",
+               nullptr, static_cast<int>(study_->recovered().size())));
+    return true;
+}
+
+void MainWindow::buildMenus() {
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    QAction* newStudy = file->addAction(tr("&New study…"), this, [this] {
+        const QString d = QFileDialog::getExistingDirectory(this, tr("Folder for the new study"));
+        if (!d.isEmpty()) openStudy(d);
+    });
+    newStudy->setObjectName("newStudyAction");
+    file->addAction(tr("&Open study…"), QKeySequence::Open, this, [this] {
+        const QString d = QFileDialog::getExistingDirectory(this, tr("Open a study folder"));
+        if (!d.isEmpty()) openStudy(d);
+    });
+    file->addAction(tr("&Import recordings…"), QKeySequence(tr("Ctrl+I")), this, [this] {
+        const qint64 id = patients_->selectedPatientId();
+        if (!id) {
+            showMessage(tr("Select a patient first."));
+            return;
+        }
+        const QStringList f = QFileDialog::getOpenFileNames(
+            this, tr("Import recordings"), QString(),
+            tr("Recordings (*.c3d *.C3D *.csv *.tsv *.txt *.h5);;All files (*)"));
+        if (!f.isEmpty()) importFiles(id, f);
+    });
+    file->addSeparator();
+    file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    QAction* undo = patients_->undoStack()->createUndoAction(this, tr("&Undo"));
+    undo->setShortcut(QKeySequence::Undo);
+    QAction* redo = patients_->undoStack()->createRedoAction(this, tr("&Redo"));
+    redo->setShortcut(QKeySequence::Redo);
+    edit->addAction(undo);
+    edit->addAction(redo);
+    edit->addSeparator();
+    edit->addAction(tr("&New patient…"), QKeySequence::New, patients_, &PatientsPanel::newPatientDialog);
+    edit->addAction(tr("&Edit patient…"), QKeySequence(Qt::Key_F2), patients_,
+                    &PatientsPanel::editSelectedDialog);
+    QAction* del =
+        edit->addAction(tr("&Delete patient…"), patients_, &PatientsPanel::deleteSelectedConfirmed);
+    del->setShortcut(QKeySequence::Delete);
+    del->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+    patients_->addAction(del);
+    edit->addAction(tr("&Find patient"), QKeySequence::Find, this, [this] {
+        patients_->searchField()->setFocus();
+        patients_->searchField()->selectAll();
+    });
+
+    QMenu* acq = menuBar()->addMenu(tr("&Acquisition"));
+    acq->addAction(startAction_);
+    acq->addAction(tr("&Tare"), QKeySequence(tr("Ctrl+T")), this, [this] {
+        if (run_)
+            run_->tareNow();
+        else if (session_->running())
+            session_->tareNext();
+    });
+    QAction* abort = acq->addAction(tr("&Abort run"), QKeySequence(Qt::Key_Escape), this, [this] {
+        if (run_) run_->abort();
+    });
+    abort->setObjectName("abortAction");
+
+    QMenu* help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(tr("&About SwayLab"), this, [this] {
+        QMessageBox::about(
+            this, tr("About SwayLab"),
+            tr("<b>SwayLab %1</b><br>Open-source posturography workstation.<br>GPL-3.0-or-later.")
+                .arg(QString::fromLatin1(kVersion)));
+    });
+}
+
+void MainWindow::onPatientSelected(qint64 id) {
+    page_->show(study_.get(), id);
+    if (study_ && id)
+        if (const auto p = study_->patient(id)) live_->setBodyWeight(p->mass_kg * kGravity);
+}
+
+void MainWindow::toggleRecording() {
+    if (run_) {
+        switch (run_->phase()) {
+            case GuidedSession::Phase::Ready:
+                run_->startTrial();
+                return;
+            case GuidedSession::Phase::Tare:
+                run_->tareNow();
+                return;
+            case GuidedSession::Phase::Recording:
+            case GuidedSession::Phase::Countdown:
+                run_->stopTrial();
+                return;
+            case GuidedSession::Phase::Flagged:
+                run_->redo();
+                return;
+            default:
+                return;
+        }
     }
-    if (patients_->count() == 0) patients_->addItem(tr("(no patients yet)"));
+    if (session_->running())
+        stopAcquisition();
+    else
+        startSelectedDevice();
 }
 
 void MainWindow::startSimulator(const SimulationParams& p) {
@@ -104,55 +259,197 @@ void MainWindow::startSimulator(const SimulationParams& p) {
 }
 
 void MainWindow::startSelectedDevice() {
-    const QString kind = deviceChooser_->currentData().toString();
-    std::unique_ptr<Device> dev;
-    if (kind == "sim") {
-        startSimulator();
-        return;
-    }
-    if (kind == "serial") {
-        bool ok = false;
-        const QString port =
-            QInputDialog::getText(this, tr("Serial device"), tr("Port (SwayLab line protocol):"),
-                                  QLineEdit::Normal, QStringLiteral("/dev/ttyUSB0"), &ok);
-        if (!ok || port.isEmpty()) return;
-        dev = std::make_unique<SerialDevice>(port);
-    } else if (kind == "wbb") {
-        QStringList found;
-        for (const auto& b : discoverBalanceBoards()) found << QString::fromStdString(b.path);
-        bool ok = false;
-        const QString path =
-            found.isEmpty()
-                ? QInputDialog::getText(this, tr("Wii Balance Board"),
-                                        tr("No board found (pair it and load hid-wiimote). Event device:"),
-                                        QLineEdit::Normal, QStringLiteral("/dev/input/event0"), &ok)
-                : QInputDialog::getItem(this, tr("Wii Balance Board"), tr("Board:"), found, 0, false, &ok);
-        if (!ok || path.isEmpty()) return;
-        dev = std::make_unique<WbbDevice>(path);
-    } else {
-        const QString file = QFileDialog::getOpenFileName(
-            this, tr("Replay a recording"), QString(),
-            tr("Recordings (*.h5 *.c3d *.C3D *.csv *.tsv *.txt);;All files (*)"));
-        if (file.isEmpty()) return;
-        try {
-            dev = std::make_unique<ReplayDevice>(readRecording(file.toStdString()),
-                                                 ReplayDevice::Pacing::RealTime, 1.0,
-                                                 "replay:" + file.toStdString());
-        } catch (const std::exception& e) {
-            QMessageBox::warning(this, tr("Replay"), QString::fromStdString(e.what()));
-            return;
-        }
-    }
+    bool ok = false;
+    Patient none;
+    auto factory = deviceFactory(none, &ok);
+    if (!ok) return;
+    ProtocolStep step;
+    step.condition.simModel = QStringLiteral("eo-firm");
+    Protocol free;
+    free.duration_s = 600;
+    auto dev = factory(step, free);
+    if (!dev) return;
     session_->start(std::move(dev));
     startAction_->setText(tr("Stop"));
 }
 
+GuidedSession::DeviceFactory MainWindow::deviceFactory(const Patient& pt, bool* ok) {
+    *ok = true;
+    const QString kind = deviceChooser_->currentData().toString();
+    QSettings settings;
+    if (kind == "sim") {
+        const double h = pt.height_cm > 0 ? pt.height_cm / 100.0 : 1.70,
+                     m = pt.mass_kg > 0 ? pt.mass_kg : 70.0;
+        return [h, m](const ProtocolStep& s, const Protocol& p) -> std::unique_ptr<Device> {
+            SimulationParams sp;
+            sp.height_m = h;
+            sp.mass_kg = m;
+            sp.condition = s.condition.simModel.toStdString();
+            sp.duration_s = std::min(7200.0, p.trialSeconds() + 600.0);  // the examiner may take a while
+            sp.step_on_at_s = 1.0;                                       // empty plate first: tare
+            sp.seed = static_cast<std::uint64_t>(QDateTime::currentMSecsSinceEpoch());
+            return std::make_unique<SimulatorDevice>(sp, SimulatorDevice::Pacing::RealTime);
+        };
+    }
+    if (kind == "serial") {
+        const QString port = QInputDialog::getText(
+            this, tr("Serial device"), tr("Port (SwayLab line protocol):"), QLineEdit::Normal,
+            settings.value("devices/serialPort", "/dev/ttyUSB0").toString(), ok);
+        if (!*ok || port.isEmpty()) return *ok = false, GuidedSession::DeviceFactory{};
+        settings.setValue("devices/serialPort", port);
+        return [port](const ProtocolStep&, const Protocol&) { return std::make_unique<SerialDevice>(port); };
+    }
+    if (kind == "wbb") {
+        QStringList found;
+        for (const auto& b : discoverBalanceBoards()) found << QString::fromStdString(b.path);
+        const QString path =
+            found.isEmpty()
+                ? QInputDialog::getText(this, tr("Wii Balance Board"),
+                                        tr("No board found (pair it and load hid-wiimote). Event device:"),
+                                        QLineEdit::Normal, QStringLiteral("/dev/input/event0"), ok)
+                : QInputDialog::getItem(this, tr("Wii Balance Board"), tr("Board:"), found, 0, false, ok);
+        if (!*ok || path.isEmpty()) return *ok = false, GuidedSession::DeviceFactory{};
+        return [path](const ProtocolStep&, const Protocol&) { return std::make_unique<WbbDevice>(path); };
+    }
+    const QString file =
+        QFileDialog::getOpenFileName(this, tr("Replay a recording"), QString(),
+                                     tr("Recordings (*.h5 *.c3d *.C3D *.csv *.tsv *.txt);;All files (*)"));
+    if (file.isEmpty()) return *ok = false, GuidedSession::DeviceFactory{};
+    std::shared_ptr<Recording> rec;
+    try {
+        rec = std::make_shared<Recording>(readRecording(file.toStdString()));
+    } catch (const std::exception& e) {
+        QMessageBox::warning(this, tr("Replay"), QString::fromStdString(e.what()));
+        return *ok = false, GuidedSession::DeviceFactory{};
+    }
+    return [rec, file](const ProtocolStep&, const Protocol&) {
+        return std::make_unique<ReplayDevice>(*rec, ReplayDevice::Pacing::RealTime, 1.0,
+                                              "replay:" + file.toStdString());
+    };
+}
+
+GuidedSession* MainWindow::startProtocol(const QString& protocolId, GuidedOptions opt,
+                                         GuidedSession::DeviceFactory factory) {
+    const qint64 pid = patients_->selectedPatientId();
+    const auto pt = study_ && pid ? study_->patient(pid) : std::nullopt;
+    if (!pt) {
+        QMessageBox::information(this, tr("Protocol"),
+                                 tr("Select a patient first (or create one with Ctrl+N)."));
+        return nullptr;
+    }
+    const auto& all = protocolPanel_->protocols();
+    const auto it =
+        std::find_if(all.begin(), all.end(), [&](const Protocol& p) { return p.id == protocolId; });
+    if (it == all.end()) return nullptr;
+    if (!factory) {
+        bool ok = false;
+        factory = deviceFactory(*pt, &ok);
+        if (!ok) return nullptr;
+        if (deviceChooser_->currentData().toString() == "sim")
+            opt.auto_tare = true;  // its plate starts empty
+    }
+    if (opt.examiner.isEmpty())
+        opt.examiner = QSettings().value("examiner", qEnvironmentVariable("USER")).toString();
+    if (QSettings().value("speakInstructions", false).toBool()) opt.speak = true;
+    delete run_;
+    session_->stop();
+    auto* g = new GuidedSession(session_, study_.get(), *pt, *it, std::move(factory), opt, this);
+    run_ = g;
+    protocolPanel_->selectProtocol(protocolId);
+    protocolPanel_->attach(g);
+    live_->setBodyWeight(pt->mass_kg * kGravity);
+    liveStack_->setCurrentWidget(it->los ? static_cast<QWidget*>(los_) : live_);
+    tabs_->setCurrentIndex(1);
+    if (it->los) {
+        los_->setTargets(g->losTargetsDeg());
+        los_->setComHeight(pendulumParams(Anthropometry::Breniere, pt->height_cm / 100.0, pt->mass_kg).d_m);
+        connect(g, &GuidedSession::losTargetChanged, los_, &LosView::setActiveTarget);
+        connect(g, &GuidedSession::trialStored, this, [this, g] { los_->showResults(g->losResults()); });
+    }
+    connect(g, &GuidedSession::problem, this, [this](const QString& m) {
+        showMessage(m, 20000);
+        QMessageBox* box = new QMessageBox(QMessageBox::Warning, tr("Acquisition"), m, QMessageBox::Ok, this);
+        box->setObjectName("acquisitionProblem");
+        box->setAttribute(Qt::WA_DeleteOnClose);
+        box->open();  // not modal-blocking: the run goes on
+    });
+    connect(g, &GuidedSession::trialStored, this, [this] {
+        page_->refresh();
+        patients_->reload();
+    });
+    connect(g, &GuidedSession::phaseChanged, this, [this](GuidedSession::Phase p) {
+        startAction_->setText(p == GuidedSession::Phase::Recording ? tr("Stop") : tr("Start"));
+    });
+    g->begin();
+    return g;
+}
+
+int MainWindow::importFiles(qint64 patientId, const QStringList& files, QStringList* problems) {
+    const auto pt = study_ ? study_->patient(patientId) : std::nullopt;
+    if (!pt) return 0;
+    QProgressDialog progress(tr("Importing %n recording(s)…", nullptr, static_cast<int>(files.size())),
+                             tr("Cancel"), 0, static_cast<int>(files.size()), this);
+    progress.setObjectName("importProgress");
+    progress.setWindowModality(Qt::WindowModal);
+    progress.setMinimumDuration(300);
+    QStringList errs;
+    int stored = 0;
+    for (int i = 0; i < files.size(); ++i) {
+        if (progress.wasCanceled()) {
+            errs << tr("Import cancelled: %n file(s) not imported.", nullptr,
+                       static_cast<int>(files.size() - i));
+            break;
+        }
+        progress.setValue(i);
+        progress.setLabelText(tr("Reading %1…").arg(QFileInfo(files[i]).fileName()));
+        const std::string path = files[i].toStdString();
+        const double h = pt->height_cm / 100.0, m = pt->mass_kg;
+        // Reading and analysis run in a worker thread; the event loop keeps the window alive.
+        QFutureWatcher<std::pair<Recording, TrialResult>> w;
+        QEventLoop loop;
+        connect(&w, &QFutureWatcherBase::finished, &loop, &QEventLoop::quit);
+        w.setFuture(QtConcurrent::run([path, h, m] {
+            Recording rec = readRecording(path);
+            rec.subject.height_m = h;
+            rec.subject.mass_kg = m;
+            TrialResult r = analyze(rec, AnalysisOptions{});
+            return std::make_pair(std::move(rec), std::move(r));
+        }));
+        loop.exec();
+        try {
+            auto [rec, result] = w.result();
+            TrialInfo info;
+            info.patient_id = std::to_string(pt->id);
+            info.protocol = "import";
+            info.condition = rec.condition;
+            info.device = "import:" + QFileInfo(files[i]).fileName().toStdString();
+            study_->storeTrial(rec, info, &result);
+            ++stored;
+        } catch (const std::exception& e) {
+            errs << QStringLiteral("%1: %2").arg(QFileInfo(files[i]).fileName(),
+                                                 QString::fromStdString(e.what()));
+        }
+    }
+    progress.setValue(static_cast<int>(files.size()));
+    page_->refresh();
+    patients_->reload();
+    showMessage(tr("Imported %1 of %2 recording(s) into %3.").arg(stored).arg(files.size()).arg(pt->name));
+    if (problems)
+        *problems = errs;
+    else if (!errs.isEmpty())
+        QMessageBox::warning(this, tr("Import"),
+                             tr("Some files were not imported:\n%1").arg(errs.join("\n")));
+    return stored;
+}
+
 void MainWindow::stopAcquisition() {
+    if (run_) run_->abort();
     session_->stop();
     startAction_->setText(tr("Start"));
 }
 
 void MainWindow::closeEvent(QCloseEvent* e) {
+    if (run_ && run_->phase() == GuidedSession::Phase::Recording) run_->abort();
     session_->stop();
     QSettings settings;
     settings.setValue("mainWindow/geometry", saveGeometry());

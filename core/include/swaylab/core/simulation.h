@@ -107,6 +107,10 @@ class BodySimulator {
     std::size_t totalPlateSamples() const { return total_; }
     std::size_t producedPlateSamples() const { return produced_; }
     bool finished() const { return produced_ >= total_; }
+    /// Schedules a voluntary lean (a live subject reacting to a cue); t_s must not precede the
+    /// current simulation time.
+    void addLean(const LeanCommand& c) { p_.lean.push_back(c); }
+    double time() const { return static_cast<double>(produced_) / p_.fp_rate_hz; }
 
   private:
     struct Plane {

@@ -1,11 +1,15 @@
 #pragma once
 // Live view: COP stabilogram (ml horizontal, ap vertical, as seen from above, anterior up) with a
-// trail, and ap/ml time series scrolling over the last window. One coalesced replot per drain.
+// fading trail and the current COM; ap/ml time series of COP and COM over the last window; the
+// trunk sway angle when an IMU is connected; and signal-quality indicators (load, drops, clipping).
+// One coalesced replot per drain (30 Hz), time-bounded decimated buffers, no per-sample signals.
 #include <QLabel>
 #include <QWidget>
+#include <array>
 
 class QCustomPlot;
 class QCPCurve;
+class QCPGraph;
 
 namespace swaylab {
 
@@ -18,9 +22,15 @@ class LiveView : public QWidget {
     void attach(AcquisitionSession* s);
     QCustomPlot* stabilogram() const { return stabilogram_; }
     QCustomPlot* timeSeries() const { return series_; }
-    /// Points currently shown in the stabilogram trail.
+    QCustomPlot* imuPlot() const { return imu_; }
+    /// Points currently shown in the stabilogram trail (all fading segments).
     int trailPoints() const;
     std::uint64_t replots() const { return replots_; }
+    /// Body weight [N] for the load indicator (0: unknown).
+    void setBodyWeight(double n) { bodyWeight_ = n; }
+    QLabel* loadIndicator() const { return load_; }
+    QLabel* dropIndicator() const { return drops_; }
+    QLabel* clipIndicator() const { return clip_; }
 
   public slots:
     void refresh();
@@ -29,8 +39,12 @@ class LiveView : public QWidget {
     AcquisitionSession* session_ = nullptr;
     QCustomPlot* stabilogram_;
     QCustomPlot* series_;
-    QCPCurve* trail_;
-    QLabel* status_;
+    QCustomPlot* imu_;
+    std::array<QCPCurve*, 4> trail_{};  // newest → oldest, fading
+    QCPGraph* comDot_ = nullptr;
+    QCPGraph* copDot_ = nullptr;
+    QLabel *status_, *load_, *drops_, *clip_;
+    double bodyWeight_ = 0;
     std::uint64_t replots_ = 0;
 };
 

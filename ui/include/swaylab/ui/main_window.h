@@ -1,16 +1,27 @@
 #pragma once
+// The workstation's main window: patients (dock), the patient page, guided acquisition with the
+// live view or the limits-of-stability screen, menus with the usual shortcuts, drag-and-drop import.
 #include <QComboBox>
-#include <QListWidget>
 #include <QMainWindow>
+#include <QPointer>
 #include <QToolBar>
 #include <memory>
 
 #include "swaylab/core/simulation.h"
+#include "swaylab/ui/guided_session.h"
+
+class QTabWidget;
+class QStackedWidget;
+class QLabel;
 
 namespace swaylab {
 
 class AcquisitionSession;
 class LiveView;
+class LosView;
+class PatientPage;
+class PatientsPanel;
+class ProtocolPanel;
 class Study;
 
 class MainWindow : public QMainWindow {
@@ -19,27 +30,53 @@ class MainWindow : public QMainWindow {
     /// `studyDir` may be empty (no study open yet).
     explicit MainWindow(const QString& studyDir = {}, QWidget* parent = nullptr);
     ~MainWindow() override;
+    bool openStudy(const QString& dir);
+    Study* study() const { return study_.get(); }
     LiveView* liveView() const { return live_; }
+    LosView* losView() const { return los_; }
     AcquisitionSession* session() const { return session_; }
-    QListWidget* patientList() const { return patients_; }
-    /// Starts the simulator (real-time pacing) as the live device.
+    PatientsPanel* patients() const { return patients_; }
+    PatientPage* patientPage() const { return page_; }
+    ProtocolPanel* protocolPanel() const { return protocolPanel_; }
+    QTabWidget* tabs() const { return tabs_; }
+    GuidedSession* run() const { return run_; }
+    QComboBox* deviceChooser() const { return deviceChooser_; }
+    QLabel* deviceStatus() const { return deviceStatus_; }
+    /// Starts the simulator (real-time pacing) as a free-running live device (no protocol).
     void startSimulator(const SimulationParams& p = {});
     /// Starts the device chosen in the toolbar (asks for the port or file where needed).
     void startSelectedDevice();
-    QComboBox* deviceChooser() const { return deviceChooser_; }
     void stopAcquisition();
+    /// Runs a protocol for the selected patient. Without a factory, devices come from the
+    /// toolbar's choice. Returns nullptr (and says why) when no patient is selected.
+    GuidedSession* startProtocol(const QString& protocolId, GuidedOptions opt = {},
+                                 GuidedSession::DeviceFactory factory = {});
+    /// Imports recordings into a patient: read and analysed in a worker thread, stored here, with a
+    /// progress dialog that can cancel. Returns the number stored; problems are listed per file.
+    int importFiles(qint64 patientId, const QStringList& files, QStringList* problems = nullptr);
 
   protected:
     void closeEvent(QCloseEvent* e) override;
 
   private:
-    void reloadPatients();
+    void buildMenus();
+    void onPatientSelected(qint64 id);
+    void toggleRecording();
+    GuidedSession::DeviceFactory deviceFactory(const Patient& p, bool* ok);
+    void showMessage(const QString& m, int ms = 8000);
     AcquisitionSession* session_;
     LiveView* live_;
-    QListWidget* patients_;
+    LosView* los_;
+    PatientsPanel* patients_;
+    PatientPage* page_;
+    ProtocolPanel* protocolPanel_;
+    QTabWidget* tabs_;
+    QStackedWidget* liveStack_;
     QAction* startAction_;
     QComboBox* deviceChooser_;
+    QLabel* deviceStatus_;
     std::unique_ptr<Study> study_;
+    QPointer<GuidedSession> run_;
 };
 
 }  // namespace swaylab

@@ -1,0 +1,288 @@
+// Guided protocols in the real main window, offscreen: a full Romberg run with the simulator in
+// fast mode ending with two analysed trials in the study; a step-off that stops and flags the
+// trial, then a redo; a serial device (pseudo-terminal) pulled mid-trial whose recorded part is
+// kept; and the limits-of-stability test with its per-direction measures.
+#include <pty.h>
+#include <termios.h>
+#include <unistd.h>
+
+#include <QLabel>
+#include <QListWidget>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include "swaylab/devices/serial_device.h"
+#include "swaylab/devices/simulator_device.h"
+#include "swaylab/storage/study.h"
+#include "swaylab/ui/acquisition_session.h"
+#include "swaylab/ui/guided_session.h"
+#include "swaylab/ui/los_view.h"
+#include "swaylab/ui/main_window.h"
+#include "swaylab/ui/patients_panel.h"
+#include "swaylab/ui/protocol.h"
+#include "swaylab/ui/protocol_panel.h"
+
+using namespace swaylab;
+
+namespace {
+qint64 addPatient(MainWindow& w) {
+    Patient p;
+    p.name = "Elena Conti";
+    p.mrn = "EC-77";
+    p.birth_date = "1949-09-09";
+    p.height_cm = 165;
+    p.mass_kg = 68;
+    const qint64 id = w.patients()->createPatient(p);
+    w.patients()->selectPatient(id);
+    return id;
+}
+GuidedOptions fastOptions() {
+    GuidedOptions o;
+    o.auto_tare = true;
+    o.auto_start = true;
+    o.fast = true;
+    o.countdown_s = 0;
+    o.seed = 5;
+    o.examiner = "test";
+    return o;
+}
+// A simulator for 165 cm / 68 kg, empty plate for the first second.
+SimulationParams simFor(const ProtocolStep& s, const Protocol& p) {
+    SimulationParams sp;
+    sp.height_m = 1.65;
+    sp.mass_kg = 68;
+    sp.condition = s.condition.simModel.toStdString();
+    sp.duration_s = p.trialSeconds() + 10;
+    sp.step_on_at_s = 1.0;
+    sp.seed = 100 + static_cast<std::uint64_t>(s.repetition) * 7 +
+              static_cast<std::uint64_t>(s.condition.id.size());
+    return sp;
+}
+QByteArray dataLine(std::uint64_t seq, const std::vector<double>& v) {
+    QByteArray p = QByteArray::number(static_cast<qulonglong>(seq));
+    for (double x : v) p += "," + QByteArray::number(x, 'f', 3);
+    return p + "*" + serialChecksum(p) + "\n";
+}
+}  // namespace
+
+class TestProtocols : public QObject {
+    Q_OBJECT
+  private slots:
+    void initTestCase() {
+        QCoreApplication::setOrganizationName("SwayLabTest");
+        QCoreApplication::setApplicationName("tst_ui_protocols");
+    }
+    void protocolsAreData() {
+        const auto all = loadProtocols();
+        QStringList ids;
+        for (const auto& p : all) ids << p.id;
+        for (const char* id :
+             {"quiet-stance", "romberg", "mctsib", "tandem", "single-leg", "limits-of-stability"})
+            QVERIFY2(ids.contains(id), id);
+        const auto& mctsib = all[static_cast<std::size_t>(ids.indexOf("mctsib"))];
+        QCOMPARE(mctsib.conditions.size(), std::size_t{4});
+        for (const auto& c : mctsib.conditions) QVERIFY(!c.instructions.isEmpty());
+        // Randomised order is reproducible from the recorded seed and keeps every condition.
+        Protocol r = mctsib;
+        r.randomize = true;
+        r.repetitions = 2;
+        const auto a = protocolSteps(r, 42), b = protocolSteps(r, 42);
+        QCOMPARE(a.size(), std::size_t{8});
+        for (std::size_t i = 0; i < a.size(); ++i) QCOMPARE(a[i].condition.id, b[i].condition.id);
+        // A broken protocol file names the file and the field.
+        QTemporaryDir dir;
+        QFile f(dir.filePath("bad.json"));
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(
+            R"({"format":"swaylab-protocols","protocols":[{"id":"x","name":"X","duration_s":-3,"conditions":[]}]})");
+        f.close();
+        try {
+            loadProtocols(f.fileName());
+            QFAIL("no error");
+        } catch (const std::exception& e) {
+            const QString m = QString::fromUtf8(e.what());
+            QVERIFY2(m.contains("bad.json") && m.contains("duration_s"), qPrintable(m));
+        }
+    }
+    void fullRombergInFastMode() {
+        QTemporaryDir dir;
+        MainWindow w(dir.path());
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        const qint64 pid = addPatient(w);
+        GuidedSession* g =
+            w.startProtocol("romberg", fastOptions(), [](const ProtocolStep& s, const Protocol& p) {
+                return std::make_unique<SimulatorDevice>(simFor(s, p), SimulatorDevice::Pacing::Fast);
+            });
+        QVERIFY(g);
+        QTRY_COMPARE_WITH_TIMEOUT(g->phase(), GuidedSession::Phase::Finished, 60000);
+        QVERIFY(w.protocolPanel()->phaseLabel()->text().contains("Finished"));
+        const auto trials = w.study()->listTrials(pid);
+        QCOMPARE(trials.size(), std::size_t{2});
+        QStringList conditions;
+        for (const auto& t : trials) {
+            conditions << t.condition;
+            QCOMPARE(t.status, QString("complete"));
+            QCOMPARE(t.protocol, QString("romberg"));
+            QVERIFY2(std::abs(t.duration_s - 30.0) < 0.011, qPrintable(QString::number(t.duration_s)));
+            // Analysed: the stored file has the measures, in the BDS normative range.
+            const auto c = readTrialFile(w.study()->trialPath(t.uuid).toStdString());
+            const auto area = std::find_if(c.measures.begin(), c.measures.end(), [](const StoredMeasure& m) {
+                return m.id == "cop.ellipse_area_95";
+            });
+            QVERIFY(area != c.measures.end() && area->value);
+            QVERIFY2(*area->value > 0.2e-4 && *area->value < 20e-4,
+                     qPrintable(QString::number(*area->value)));
+            // The trial starts on the loaded plate, tared: the mean load is the body weight.
+            double fz = 0;
+            for (double v : c.recording.plates[0].fz) fz += v;
+            fz /= static_cast<double>(c.recording.samples());
+            QVERIFY2(std::abs(fz - 68 * kGravity) < 5.0, qPrintable(QString::number(fz)));
+            QVERIFY(c.recording.metadata.count("acquisition.tare_offsets"));
+        }
+        conditions.sort();
+        QCOMPARE(conditions, QStringList({"ec-firm", "eo-firm"}));
+        QCOMPARE(w.protocolPanel()->trialList()->count(), 2);
+    }
+    void stepOffStopsAndFlagsThenRedo() {
+        QTemporaryDir dir;
+        MainWindow w(dir.path());
+        const qint64 pid = addPatient(w);
+        int calls = 0;
+        GuidedSession* g = w.startProtocol(
+            "quiet-stance", fastOptions(), [&calls](const ProtocolStep& s, const Protocol& p) {
+                SimulationParams sp = simFor(s, p);
+                if (calls++ == 0) sp.step_off_at_s = 12.0;  // first trial only
+                return std::make_unique<SimulatorDevice>(sp, SimulatorDevice::Pacing::Fast);
+            });
+        QVERIFY(g);
+        QTRY_COMPARE_WITH_TIMEOUT(g->phase(), GuidedSession::Phase::Flagged, 30000);
+        QVERIFY2(g->message().contains("stepped off"), qPrintable(g->message()));
+        QVERIFY(w.protocolPanel()->button("redoTrial")->isEnabled());
+        auto trials = w.study()->listTrials(pid);
+        QCOMPARE(trials.size(), std::size_t{1});
+        QCOMPARE(trials[0].status, QString("flagged"));
+        // Recording began after the weight check (plate loaded from 1 s, 1 s steady): ~10 s kept.
+        QVERIFY2(trials[0].duration_s > 9.0 && trials[0].duration_s < 11.0,
+                 qPrintable(QString::number(trials[0].duration_s)));
+        const auto c = readTrialFile(w.study()->trialPath(trials[0].uuid).toStdString());
+        QVERIFY(QString::fromStdString(c.recording.metadata.at("trial.flag")).contains("stepped off"));
+        // Redo through the panel's button: the same condition and repetition, now complete.
+        QTest::mouseClick(w.protocolPanel()->button("redoTrial"), Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(w.study()->listTrials(pid).size() == 2, 30000);
+        trials = w.study()->listTrials(pid);
+        int complete = 0;
+        for (const auto& t : trials) complete += t.status == "complete" && t.repetition == 1;
+        QCOMPARE(complete, 1);
+        // Abort: the run ends, nothing recorded is lost.
+        g->abort();
+        QTRY_COMPARE(g->phase(), GuidedSession::Phase::Aborted);
+        QVERIFY(w.study()->listTrials(pid).size() >= 2);
+    }
+    void serialDisconnectKeepsTheRecordedPart() {
+        int master = -1, slave = -1;
+        char name[256];
+        QCOMPARE(::openpty(&master, &slave, name, nullptr, nullptr), 0);
+        termios t;
+        ::tcgetattr(slave, &t);
+        ::cfmakeraw(&t);
+        ::tcsetattr(slave, TCSANOW, &t);
+        QTemporaryDir dir;
+        MainWindow w(dir.path());
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        const qint64 pid = addPatient(w);
+        const QString port = QString::fromLatin1(name);
+        GuidedSession* g = w.startProtocol(
+            "quiet-stance", fastOptions(),
+            [port](const ProtocolStep&, const Protocol&) { return std::make_unique<SerialDevice>(port); });
+        QVERIFY(g);
+        QTRY_VERIFY(w.session()->device() && w.session()->device()->state() == DeviceState::Running);
+        ::close(slave);
+        // 0.5 s of empty plate (offsets of a few newtons), then 6 s of a 68-kg patient on 4 cells.
+        QByteArray out = "#SWAYLAB,1,RATE=100,CHANNELS=tl[N];tr[N];bl[N];br[N]\n";
+        const double q = 68 * kGravity / 4;
+        for (std::uint64_t s = 0; s < 650; ++s) {
+            const double on = s < 50 ? 0.0 : 1.0, sway = 3.0 * std::sin(0.02 * static_cast<double>(s));
+            out += dataLine(s, {2.0 + on * (q + sway), 1.5 + on * (q + sway), 2.5 + on * (q - sway),
+                                1.0 + on * (q - sway)});
+        }
+        for (qsizetype off = 0; off < out.size();) {
+            const ssize_t n = ::write(master, out.constData() + off, static_cast<size_t>(out.size() - off));
+            QVERIFY(n > 0);
+            off += n;
+        }
+        QTRY_VERIFY_WITH_TIMEOUT(w.session()->samples() >= 650, 10000);
+        QCOMPARE(g->phase(), GuidedSession::Phase::Recording);
+        ::close(master);  // pull the cable mid-trial
+        QTRY_COMPARE_WITH_TIMEOUT(g->phase(), GuidedSession::Phase::Flagged, 10000);
+        const auto trials = w.study()->listTrials(pid);
+        QCOMPARE(trials.size(), std::size_t{1});
+        QCOMPARE(trials[0].status, QString("incomplete"));
+        // Recording started after 0.5 s tare + 1 s weight check: 5 s of the 6.5 s kept.
+        QVERIFY2(std::abs(trials[0].duration_s - 5.0) < 0.05,
+                 qPrintable(QString::number(trials[0].duration_s)));
+        // The user is told, in a message and in the status bar.
+        auto* box = w.findChild<QMessageBox*>("acquisitionProblem");
+        QVERIFY(box);
+        QVERIFY2(box->text().contains("disconnected") && box->text().contains("kept"),
+                 qPrintable(box->text()));
+        QVERIFY2(
+            w.deviceStatus()->text().contains("error") && w.deviceStatus()->text().contains("disconnected"),
+            qPrintable(w.deviceStatus()->text()));
+        const auto c = readTrialFile(w.study()->trialPath(trials[0].uuid).toStdString());
+        QVERIFY(c.recording.load_cells);
+        QCOMPARE(c.recording.samples(), std::size_t{500});
+    }
+    void limitsOfStabilityGivesPerDirectionMeasures() {
+        QTemporaryDir dir;
+        MainWindow w(dir.path());
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        const qint64 pid = addPatient(w);
+        GuidedOptions o = fastOptions();
+        o.fast = false;  // real-time pacing (10× faster): the simulated subject reacts to the cues
+        GuidedSession* g =
+            w.startProtocol("limits-of-stability", o, [](const ProtocolStep& s, const Protocol& p) {
+                SimulationParams sp = simFor(s, p);
+                sp.duration_s = p.trialSeconds() + 20;
+                sp.imu = false;
+                return std::make_unique<SimulatorDevice>(sp, SimulatorDevice::Pacing::RealTime, 0.02, 10.0);
+            });
+        QVERIFY(g);
+        QVERIFY(w.losView()->isVisible());
+        QTRY_VERIFY_WITH_TIMEOUT(w.losView()->activeTarget() >= 0, 20000);
+        QTRY_COMPARE_WITH_TIMEOUT(g->phase(), GuidedSession::Phase::Finished, 60000);
+        const auto& r = g->losResults();
+        QCOMPARE(r.size(), std::size_t{8});
+        for (const auto& d : r) {
+            const QString id = QString::fromStdString(d.target.id);
+            QVERIFY2(d.reason.empty(), qPrintable(id + ": " + QString::fromStdString(d.reason)));
+            QVERIFY(d.reaction_time_s && d.movement_velocity_deg_s && d.endpoint_excursion_pct &&
+                    d.maximum_excursion_pct && d.directional_control_pct);
+            // The simulated subject leans to 85 % of each target 0.45 s after seeing it (plus the
+            // display latency of one drain at 10× speed).
+            QVERIFY2(*d.reaction_time_s > 0.3 && *d.reaction_time_s < 1.3,
+                     qPrintable(id + QString(" rt %1").arg(*d.reaction_time_s)));
+            QVERIFY2(std::abs(*d.maximum_excursion_pct - 85) < 12,
+                     qPrintable(id + QString(" mxe %1").arg(*d.maximum_excursion_pct)));
+            QVERIFY2(*d.directional_control_pct > 60,
+                     qPrintable(id + QString(" dcl %1").arg(*d.directional_control_pct)));
+        }
+        // The screen's table: 8 directions and the composite; and the stored trial has them too.
+        QCOMPARE(w.losView()->results()->rowCount(), 9);
+        const auto trials = w.study()->listTrials(pid);
+        QCOMPARE(trials.size(), std::size_t{1});
+        const auto c = readTrialFile(w.study()->trialPath(trials[0].uuid).toStdString());
+        int los = 0;
+        for (const auto& m : c.measures)
+            if (m.id.rfind("los.", 0) == 0 && m.value) ++los;
+        QCOMPARE(los, 40);
+    }
+};
+
+QTEST_MAIN(TestProtocols)
+#include "tst_protocols.moc"

@@ -1,0 +1,37 @@
+#pragma once
+// A patient's page: demographics and the history of visits (trials grouped by day) and trials.
+#include <QWidget>
+
+#include "swaylab/storage/study.h"
+
+class QLabel;
+class QTreeWidget;
+
+namespace swaylab {
+
+class PatientPage : public QWidget {
+    Q_OBJECT
+  public:
+    explicit PatientPage(QWidget* parent = nullptr);
+    void show(Study* study, qint64 patientId);
+    void refresh();
+    qint64 patientId() const { return id_; }
+    QTreeWidget* history() const { return history_; }
+    QLabel* demographics() const { return header_; }
+    /// Trials shown (children of the visit rows).
+    int trialCount() const;
+
+  signals:
+    void trialActivated(QString uuid);
+
+  private:
+    Study* study_ = nullptr;
+    qint64 id_ = 0;
+    QLabel* header_;
+    QTreeWidget* history_;
+};
+
+/// Age in whole years at `on` from an ISO birth date; −1 when unknown.
+int ageYears(const QString& birthIso, const QDate& on);
+
+}  // namespace swaylab

@@ -1,0 +1,109 @@
+#pragma once
+// Patients: a searchable, sortable list with the last visit; create and edit with validation;
+// undo of every change; soft delete with confirmation; files dropped on a patient are imported.
+#include <QDialog>
+#include <QSortFilterProxyModel>
+#include <QStandardItemModel>
+#include <QWidget>
+
+#include "swaylab/storage/study.h"
+
+class QLabel;
+class QLineEdit;
+class QComboBox;
+class QTableView;
+class QUndoStack;
+class QPushButton;
+class QPlainTextEdit;
+class QDialogButtonBox;
+
+namespace swaylab {
+
+/// What is wrong with a patient record, one clinician-readable line per problem (empty: valid).
+/// `birthText` is the birth date as typed (YYYY-MM-DD); `today` bounds it.
+QStringList patientProblems(const Patient& p, const QString& birthText, const QDate& today);
+
+class PatientDialog : public QDialog {
+    Q_OBJECT
+  public:
+    explicit PatientDialog(const Patient& initial, QWidget* parent = nullptr);
+    Patient patient() const;
+    QStringList problems() const;
+    bool modified() const;
+    QLineEdit* field(const QString& objectName) const;
+    QLabel* errorLabel() const { return errors_; }
+
+  public slots:
+    void accept() override;
+    void reject() override;
+
+  private:
+    Patient initial_;
+    QLineEdit *mrn_, *name_, *birth_, *height_, *mass_;
+    QComboBox *sex_, *side_;
+    QPlainTextEdit* notes_;
+    QLabel* errors_;
+};
+
+/// Filters on the name and MRN columns only, case-insensitively, as the user types.
+class PatientFilter : public QSortFilterProxyModel {
+    Q_OBJECT
+  public:
+    using QSortFilterProxyModel::QSortFilterProxyModel;
+    void setQuery(const QString& q) {
+        query_ = q.trimmed();
+        invalidateFilter();
+    }
+
+  protected:
+    bool filterAcceptsRow(int row, const QModelIndex& parent) const override;
+
+  private:
+    QString query_;
+};
+
+class PatientsPanel : public QWidget {
+    Q_OBJECT
+  public:
+    enum Column { Name, Mrn, BirthDate, Sex, LastVisit, ColumnCount };
+    explicit PatientsPanel(QWidget* parent = nullptr);
+    void setStudy(Study* study);
+    void reload();
+    qint64 selectedPatientId() const;
+    void selectPatient(qint64 id);
+    QUndoStack* undoStack() const { return undo_; }
+    QLineEdit* searchField() const { return search_; }
+    QTableView* table() const { return table_; }
+    int visibleRows() const;
+
+    /// The actions, also used by the main window's menus and by tests (no dialog when `p` is given).
+    qint64 createPatient(const Patient& p);
+    void editPatient(qint64 id, const Patient& p);
+    void deletePatient(qint64 id);
+
+  public slots:
+    void newPatientDialog();
+    void editSelectedDialog();
+    /// Asks for confirmation; returns whether the patient was deleted.
+    bool deleteSelectedConfirmed();
+
+  signals:
+    void patientSelected(qint64 id);
+    void patientsChanged();
+    void filesDropped(qint64 patientId, QStringList files);
+    void message(QString text);
+
+  protected:
+    bool eventFilter(QObject* o, QEvent* e) override;
+
+  private:
+    Study* study_ = nullptr;
+    QStandardItemModel* model_;
+    PatientFilter* proxy_;
+    QLineEdit* search_;
+    QTableView* table_;
+    QUndoStack* undo_;
+    QLabel* empty_;
+};
+
+}  // namespace swaylab

@@ -1,0 +1,49 @@
+#pragma once
+// Clinical test protocols, defined as data in resources/protocols/protocols.json (compiled into
+// the application as :/protocols/protocols.json; a user file of the same format can replace it).
+#include <QString>
+#include <QStringList>
+#include <vector>
+
+namespace swaylab {
+
+struct ProtocolCondition {
+    QString id;     // stored with the trial; matches the norms (eo-firm, ec-firm, ...)
+    QString label;  // shown to the clinician
+    QString surface, vision, stance;
+    QString instructions;  // shown to the patient (and spoken when speech is on)
+    QString simModel;      // simulator condition model for demonstrations
+};
+
+struct LosSettings {
+    double target_percent = 100.0;  // % of the theoretical limits
+    double lead_s = 2.0;            // quiet stance before the first cue [s]
+    double window_s = 8.0;          // time allowed per target [s]
+    double return_s = 3.0;          // back to the centre before the next cue [s]
+};
+
+struct Protocol {
+    QString id, name, description;
+    bool los = false;          // limits-of-stability protocol (targets instead of quiet stance)
+    double duration_s = 30.0;  // per trial [s] (LOS: derived from the targets)
+    int repetitions = 1;
+    bool randomize = false;  // shuffle the conditions within each repetition
+    bool checkStepOff = true, checkFootLift = true;
+    LosSettings losSettings;
+    std::vector<ProtocolCondition> conditions;
+    /// LOS trial length: lead + 8 × (window + return) [s].
+    double trialSeconds() const;
+};
+
+/// One trial of a protocol run, in order.
+struct ProtocolStep {
+    ProtocolCondition condition;
+    int repetition = 1;
+};
+
+/// Parses a protocol file; throws std::runtime_error naming the file, the protocol and the field.
+std::vector<Protocol> loadProtocols(const QString& path = QStringLiteral(":/protocols/protocols.json"));
+/// The trials of a run: repetitions × conditions, each block shuffled with `seed` when randomised.
+std::vector<ProtocolStep> protocolSteps(const Protocol& p, unsigned seed);
+
+}  // namespace swaylab

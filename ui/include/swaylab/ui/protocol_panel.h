@@ -1,0 +1,48 @@
+#pragma once
+// The guided-acquisition panel: the protocol chooser and, during a run, the phase, the patient's
+// instructions in large type, the countdown, the elapsed and remaining time, and the examiner's
+// buttons (Tare, Skip weight check, Start, Redo, Keep and continue, Abort).
+#include <QWidget>
+#include <vector>
+
+#include "swaylab/ui/guided_session.h"
+#include "swaylab/ui/protocol.h"
+
+class QComboBox;
+class QLabel;
+class QProgressBar;
+class QPushButton;
+class QListWidget;
+
+namespace swaylab {
+
+class ProtocolPanel : public QWidget {
+    Q_OBJECT
+  public:
+    explicit ProtocolPanel(QWidget* parent = nullptr);
+    void setProtocols(std::vector<Protocol> p);
+    const std::vector<Protocol>& protocols() const { return protocols_; }
+    int currentProtocol() const;
+    void selectProtocol(const QString& id);
+    /// Follows a run (nullptr: no run).
+    void attach(GuidedSession* g);
+    QPushButton* button(const QString& objectName) const;
+    QLabel* phaseLabel() const { return phase_; }
+    QLabel* instructions() const { return instructions_; }
+    QListWidget* trialList() const { return trials_; }
+
+  signals:
+    void startRequested(int protocolIndex);
+
+  private:
+    void update(GuidedSession::Phase p, const QString& msg);
+    std::vector<Protocol> protocols_;
+    GuidedSession* run_ = nullptr;
+    QComboBox* chooser_;
+    QLabel *description_, *phase_, *instructions_, *countdown_, *time_;
+    QProgressBar* progress_;
+    QPushButton *start_, *tare_, *skip_, *go_, *redo_, *keep_, *abort_;
+    QListWidget* trials_;
+};
+
+}  // namespace swaylab

@@ -1,0 +1,479 @@
+#include "swaylab/ui/guided_session.h"
+
+#include <QDateTime>
+#include <QProcess>
+#include <QStandardPaths>
+#include <QtConcurrent/QtConcurrentRun>
+#include <cmath>
+
+#include "swaylab/core/anthropometry.h"
+#include "swaylab/devices/replay_device.h"
+#include "swaylab/devices/simulator_device.h"
+#include "swaylab/ui/acquisition_session.h"
+
+namespace swaylab {
+
+namespace {
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+}
+
+GuidedSession::GuidedSession(AcquisitionSession* acq, Study* study, const Patient& patient, Protocol protocol,
+                             DeviceFactory factory, GuidedOptions opt, QObject* parent)
+    : QObject(parent),
+      acq_(acq),
+      study_(study),
+      patient_(patient),
+      protocol_(std::move(protocol)),
+      factory_(std::move(factory)),
+      opt_(std::move(opt)) {
+    seed_ = opt_.seed ? opt_.seed : static_cast<unsigned>(QDateTime::currentMSecsSinceEpoch() & 0x7fffffff);
+    steps_ = protocolSteps(protocol_, seed_);
+    targets_ = losTargets(LosLimits{}, protocol_.losSettings.target_percent);
+    connect(acq_, &AcquisitionSession::updated, this, &GuidedSession::onData);
+    connect(acq_, &AcquisitionSession::finished, this, &GuidedSession::onDeviceEnded);
+    connect(acq_, &AcquisitionSession::deviceState, this, [this](DeviceState s, const QString& m) {
+        if (s == DeviceState::Error) deviceMessage_ = m;
+    });
+    connect(acq_, &AcquisitionSession::tared, this, [this](const QString& summary) {
+        if (phase_ == Phase::Tare) {
+            cursor_ = acq_->samples();
+            setPhase(Phase::WeightCheck, tr("%1 Ask the patient to step onto the plate.").arg(summary));
+            onData();
+        }
+    });
+    countdownTimer_.setInterval(1000);
+    connect(&countdownTimer_, &QTimer::timeout, this, [this] {
+        if (--countdownLeft_ > 0) {
+            emit countdownTick(countdownLeft_);
+            return;
+        }
+        countdownTimer_.stop();
+        beginRecording();
+    });
+    connect(&watcher_, &QFutureWatcher<std::shared_ptr<Pending>>::finished, this, &GuidedSession::onAnalysed);
+}
+
+GuidedSession::~GuidedSession() {
+    watcher_.waitForFinished();
+}
+
+QString GuidedSession::phaseName(Phase p) {
+    switch (p) {
+        case Phase::Idle:
+            return tr("Idle");
+        case Phase::Tare:
+            return tr("Tare");
+        case Phase::WeightCheck:
+            return tr("Weight check");
+        case Phase::Ready:
+            return tr("Ready");
+        case Phase::Countdown:
+            return tr("Countdown");
+        case Phase::Recording:
+            return tr("Recording");
+        case Phase::Analysing:
+            return tr("Analysing");
+        case Phase::Flagged:
+            return tr("Trial stopped");
+        case Phase::Finished:
+            return tr("Finished");
+        case Phase::Aborted:
+            return tr("Aborted");
+    }
+    return {};
+}
+
+const ProtocolStep* GuidedSession::currentStep() const {
+    return step_ >= 0 && step_ < static_cast<int>(steps_.size()) ? &steps_[static_cast<std::size_t>(step_)]
+                                                                 : nullptr;
+}
+
+double GuidedSession::bodyWeightN() const {
+    return patient_.mass_kg > 0 ? patient_.mass_kg * kGravity : 0.0;
+}
+
+double GuidedSession::elapsedSeconds() const {
+    if (phase_ != Phase::Recording) return 0.0;
+    const double fs = acq_->recording().fs;
+    return fs > 0 ? static_cast<double>(acq_->samples() - std::min(acq_->samples(), recordStart_)) / fs : 0.0;
+}
+
+void GuidedSession::setPhase(Phase p, const QString& msg) {
+    phase_ = p;
+    message_ = msg;
+    emit phaseChanged(p, msg);
+}
+
+void GuidedSession::speak(const QString& text) {
+    if (!opt_.speak) return;
+    for (const char* prog : {"espeak-ng", "spd-say"}) {
+        const QString exe = QStandardPaths::findExecutable(QString::fromLatin1(prog));
+        if (!exe.isEmpty()) {
+            QProcess::startDetached(exe, {text});
+            return;
+        }
+    }
+}
+
+void GuidedSession::begin() {
+    if (steps_.empty()) {
+        setPhase(Phase::Finished, tr("The protocol has no trials."));
+        emit runFinished(0, false);
+        return;
+    }
+    acq_->setSubject(
+        patient_.height_cm > 0 ? std::optional<double>(patient_.height_cm / 100.0) : std::nullopt,
+        patient_.mass_kg > 0 ? std::optional<double>(patient_.mass_kg) : std::nullopt);
+    step_ = 0;
+    startStepDevice();
+}
+
+void GuidedSession::startStepDevice() {
+    const ProtocolStep& s = *currentStep();
+    deviceEnded_ = false;
+    deviceMessage_.clear();
+    losTarget_ = -1;
+    cues_.clear();
+    lowRun_ = liftRun_ = 0;
+    std::unique_ptr<Device> dev = factory_(s, protocol_);
+    if (!dev) {
+        setPhase(Phase::Aborted, tr("No device to record with."));
+        emit runFinished(static_cast<int>(stored_.size()), true);
+        return;
+    }
+    deviceId_ = dev->descriptor().id;
+    acq_->start(std::move(dev), 60.0);
+    cursor_ = 0;
+    if (!acq_->tare()) {
+        setPhase(Phase::Tare, tr("Make sure nobody is on the plate, then press Tare."));
+        if (opt_.auto_tare) tareNow();
+    } else {
+        setPhase(Phase::WeightCheck, tr("%1 (%2 of %3): ask the patient to stand on the plate.")
+                                         .arg(s.condition.label)
+                                         .arg(step_ + 1)
+                                         .arg(steps_.size()));
+    }
+}
+
+void GuidedSession::tareNow() {
+    if (phase_ != Phase::Tare) return;
+    acq_->tareNext(opt_.tare_s);
+    message_ = tr("Taring… keep the plate empty.");
+    emit phaseChanged(phase_, message_);
+}
+
+void GuidedSession::continueWithoutWeightCheck() {
+    if (phase_ != Phase::WeightCheck) return;
+    cursor_ = acq_->samples();
+    setPhase(Phase::Ready,
+             tr("Weight check skipped by the examiner. %1").arg(currentStep()->condition.instructions));
+}
+
+void GuidedSession::startTrial() {
+    if (phase_ != Phase::Ready) return;
+    speak(currentStep()->condition.instructions);
+    if (opt_.countdown_s < 1.0) {
+        beginRecording();
+        return;
+    }
+    countdownLeft_ = static_cast<int>(std::lround(opt_.countdown_s));
+    setPhase(Phase::Countdown, currentStep()->condition.instructions);
+    emit countdownTick(countdownLeft_);
+    countdownTimer_.start();
+}
+
+void GuidedSession::beginRecording() {
+    recordStart_ = opt_.fast ? cursor_ : acq_->samples();
+    scanPos_ = recordStart_;
+    lowRun_ = liftRun_ = 0;
+    losTarget_ = -1;
+    cues_.clear();
+    setPhase(Phase::Recording, tr("Recording %1 (repetition %2).")
+                                   .arg(currentStep()->condition.label)
+                                   .arg(currentStep()->repetition));
+    onData();
+}
+
+void GuidedSession::onData() {
+    const std::size_t n = acq_->samples();
+    const double fs = acq_->recording().fs;
+    if (fs <= 0) return;
+    const double bw = bodyWeightN();
+    if (phase_ == Phase::WeightCheck) {
+        const std::size_t w =
+            std::max<std::size_t>(2, static_cast<std::size_t>(std::lround(opt_.weight_window_s * fs)));
+        // Scan forward from the cursor for the first steady window near the body weight.
+        double sum = 0;
+        std::size_t from = cursor_;
+        for (std::size_t i = cursor_; i < n; ++i) {
+            const double f = acq_->loadAt(i);
+            const bool ok = bw > 0 ? std::abs(f - bw) <= opt_.weight_tolerance * bw : f >= opt_.min_load_n;
+            if (!ok) {
+                from = i + 1;
+                sum = 0;
+                continue;
+            }
+            sum += f;
+            if (i + 1 - from >= w) {
+                cursor_ = i + 1;
+                const double mean = sum / static_cast<double>(i + 1 - from);
+                setPhase(Phase::Ready, tr("Load %1 N (%2 kg). %3")
+                                           .arg(mean, 0, 'f', 0)
+                                           .arg(mean / kGravity, 0, 'f', 1)
+                                           .arg(currentStep()->condition.instructions));
+                if (opt_.auto_start) startTrial();
+                return;
+            }
+        }
+        cursor_ = from;  // nothing before here can start a steady window any more
+        return;
+    }
+    if (phase_ != Phase::Recording) return;
+    const std::size_t need = static_cast<std::size_t>(std::lround(trialSeconds() * fs));
+    const std::size_t minRun =
+        std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(opt_.check_min_s * fs)));
+    const auto& L = protocol_.losSettings;
+    for (std::size_t i = scanPos_; i < n; ++i) {
+        const double rel = static_cast<double>(i - recordStart_) / fs;
+        if (i - recordStart_ >= need) {
+            scanPos_ = i;
+            finishTrial(QStringLiteral("complete"), {}, recordStart_ + need);
+            return;
+        }
+        const double f = acq_->loadAt(i);
+        if (protocol_.checkStepOff && bw > 0) {
+            lowRun_ = f < opt_.step_off_fraction * bw ? lowRun_ + 1 : 0;
+            if (lowRun_ >= minRun) {
+                const std::size_t at = i + 1 - lowRun_;
+                finishTrial(QStringLiteral("flagged"),
+                            tr("the patient stepped off the plate at %1 s")
+                                .arg(static_cast<double>(at - recordStart_) / fs, 0, 'f', 1),
+                            at);
+                return;
+            }
+        }
+        if (protocol_.checkFootLift) {
+            if (const auto lr = acq_->leftRightAt(i); lr && f > 0) {
+                const bool leftUp = lr->first < opt_.foot_lift_fraction * f;
+                const bool rightUp = lr->second < opt_.foot_lift_fraction * f;
+                liftRun_ = leftUp || rightUp ? liftRun_ + 1 : 0;
+                if (leftUp) liftSide_ = tr("left");
+                if (rightUp) liftSide_ = tr("right");
+                if (liftRun_ >= minRun) {
+                    const std::size_t at = i + 1 - liftRun_;
+                    finishTrial(QStringLiteral("flagged"),
+                                tr("the %1 foot lifted at %2 s")
+                                    .arg(liftSide_)
+                                    .arg(static_cast<double>(at - recordStart_) / fs, 0, 'f', 1),
+                                at);
+                    return;
+                }
+            }
+        }
+        if (protocol_.los) {
+            const double cycle = L.window_s + L.return_s;
+            int target = -1;
+            if (rel >= L.lead_s) {
+                const int k = static_cast<int>(std::floor((rel - L.lead_s) / cycle));
+                const double in = rel - L.lead_s - k * cycle;
+                if (k < 8 && in < L.window_s) target = k;
+            }
+            if (target != losTarget_) {
+                if (target >= 0) cues_.push_back(rel);
+                losTarget_ = target;
+                emit losTargetChanged(target);
+                // The simulated subject sees the screen too.
+                if (auto* sim = qobject_cast<SimulatorDevice*>(acq_->device())) {
+                    const double ap =
+                        target >= 0 ? 0.85 * targets_[static_cast<std::size_t>(target)].ap_deg * kDeg : 0;
+                    const double ml =
+                        target >= 0 ? 0.85 * targets_[static_cast<std::size_t>(target)].ml_deg * kDeg : 0;
+                    const double rt = target >= 0 ? 0.45 : 0.2;
+                    QMetaObject::invokeMethod(sim, [sim, ap, ml, rt] { sim->lean(ap, ml, rt, 1.0); });
+                }
+            }
+        }
+    }
+    scanPos_ = n;
+    emit recordingProgress(static_cast<double>(n - recordStart_) / fs, trialSeconds());
+}
+
+void GuidedSession::onDeviceEnded() {
+    deviceEnded_ = true;
+    const QString why = deviceMessage_.isEmpty() ? tr("the device stopped sending data") : deviceMessage_;
+    if (phase_ == Phase::Recording) {
+        onData();  // whatever arrived last
+        if (phase_ != Phase::Recording) return;
+        emit problem(tr("Recording interrupted: %1. The part recorded so far is kept.").arg(why));
+        finishTrial(QStringLiteral("incomplete"), tr("device: %1").arg(why), acq_->samples());
+    } else if (phase_ == Phase::Tare || phase_ == Phase::WeightCheck || phase_ == Phase::Ready ||
+               phase_ == Phase::Countdown) {
+        countdownTimer_.stop();
+        emit problem(tr("The device stopped before the trial: %1.").arg(why));
+        setPhase(Phase::Flagged,
+                 tr("The device stopped before the trial started (%1). Check it, then redo.").arg(why));
+    }
+}
+
+void GuidedSession::finishTrial(const QString& status, const QString& reason, std::size_t end) {
+    const ProtocolStep& s = *currentStep();
+    setPhase(Phase::Analysing, tr("Analysing %1…").arg(s.condition.label));
+    acq_->stop();  // its last drain re-enters onData, which ignores the Analysing phase
+    auto p = std::make_shared<Pending>();
+    const Recording& all = acq_->recording();
+    end = std::min(end, all.samples());
+    std::size_t imuFrom = 0;
+    p->rec = sliceRecording(all, std::min(recordStart_, end), end, imuFrom);
+    Recording& rec = p->rec;
+    rec.condition = s.condition.id.toStdString();
+    if (patient_.height_cm > 0) rec.subject.height_m = patient_.height_cm / 100.0;
+    if (patient_.mass_kg > 0) rec.subject.mass_kg = patient_.mass_kg;
+    rec.metadata["protocol.id"] = protocol_.id.toStdString();
+    rec.metadata["protocol.condition_label"] = s.condition.label.toStdString();
+    rec.metadata["protocol.surface"] = s.condition.surface.toStdString();
+    rec.metadata["protocol.vision"] = s.condition.vision.toStdString();
+    rec.metadata["protocol.stance"] = s.condition.stance.toStdString();
+    rec.metadata["protocol.order_seed"] = std::to_string(seed_);
+    rec.metadata["protocol.randomized"] = protocol_.randomize ? "true" : "false";
+    rec.metadata["trial.status"] = status.toStdString();
+    if (!reason.isEmpty()) rec.metadata["trial.flag"] = reason.toStdString();
+    p->info.patient_id = std::to_string(patient_.id);
+    p->info.protocol = protocol_.id.toStdString();
+    p->info.condition = s.condition.id.toStdString();
+    p->info.repetition = s.repetition;
+    p->info.status = status.toStdString();
+    p->info.examiner = opt_.examiner.toStdString();
+    p->info.notes = reason.toStdString();
+    p->info.device = deviceId_;
+    rec.metadata["device.id"] = deviceId_;
+    p->label = s.condition.label;
+    p->reason = reason;
+    std::vector<double> cues = cues_;
+    const bool los = protocol_.los;
+    if (los) {
+        std::string c;
+        for (double v : cues) c += (c.empty() ? "" : ",") + std::to_string(v);
+        rec.metadata["los.cues_s"] = c;
+        rec.metadata["los.target_percent"] = std::to_string(protocol_.losSettings.target_percent);
+        rec.metadata["los.limits_deg"] = "anterior 8.0, posterior 4.5, left 8.0, right 8.0 (Nashner 1993)";
+    }
+    const auto targets = targets_;
+    const double window = protocol_.losSettings.window_s;
+    watcher_.setFuture(QtConcurrent::run([p, los, cues, targets, window]() {
+        AnalysisOptions opt;
+        p->result = analyze(p->rec, opt);
+        if (los && p->result.pendulum && !p->result.com.empty()) {
+            Series ap, ml;
+            comAngles(p->result.com.front().ap, p->result.com.front().ml, p->result.pendulum->d_m, ap, ml);
+            LosOptions lo;
+            lo.window_s = window;
+            // Cues are relative to the trial start; the analysed COM starts at result.start_time.
+            std::vector<double> rel;
+            for (double c : cues) rel.push_back(c - p->result.start_time);
+            p->los = losMeasures(ap, ml, p->result.fs, targets, rel, lo);
+            for (const auto& d : p->los) {
+                const std::string base = "los." + d.target.id + ".";
+                auto put = [&](const char* name, const std::optional<double>& v, double scale,
+                               const char* unit) {
+                    if (v)
+                        p->result.measures.set(base + name, *v * scale, unit);
+                    else
+                        p->result.measures.null(base + name, unit,
+                                                d.reason.empty() ? "not computed" : d.reason);
+                };
+                put("reaction_time", d.reaction_time_s, 1.0, "s");
+                put("movement_velocity", d.movement_velocity_deg_s, kDeg, "rad/s");
+                put("endpoint_excursion", d.endpoint_excursion_pct, 1.0, "%");
+                put("maximum_excursion", d.maximum_excursion_pct, 1.0, "%");
+                put("directional_control", d.directional_control_pct, 1.0, "%");
+            }
+        }
+        return p;
+    }));
+}
+
+void GuidedSession::onAnalysed() {
+    std::shared_ptr<Pending> p = watcher_.result();
+    StoredTrialInfo st;
+    st.condition = QString::fromStdString(p->info.condition);
+    st.label = p->label;
+    st.status = QString::fromStdString(p->info.status);
+    st.reason = p->reason;
+    st.repetition = p->info.repetition;
+    st.duration_s = p->rec.duration();
+    try {
+        st.uuid = study_->storeTrial(p->rec, p->info, &p->result);
+    } catch (const std::exception& e) {
+        // Nothing is lost: the journal of the study keeps raw data only for live recording; here the
+        // examiner is told at once and may retry (the run stays on this trial).
+        emit problem(tr("The trial could not be stored: %1").arg(QString::fromStdString(e.what())));
+        setPhase(Phase::Flagged,
+                 tr("Storing failed: %1. Free disk space or check the study folder, then redo.")
+                     .arg(QString::fromStdString(e.what())));
+        return;
+    }
+    stored_.push_back(st);
+    if (protocol_.los) losResults_ = p->los;
+    emit trialStored(st.uuid, st.label, st.status);
+    if (abortAfterStore_) {
+        abortAfterStore_ = false;
+        setPhase(Phase::Aborted, tr("Run aborted; %1 trial(s) stored.").arg(stored_.size()));
+        emit runFinished(static_cast<int>(stored_.size()), true);
+        return;
+    }
+    if (st.status == QLatin1String("complete")) {
+        advance();
+    } else {
+        setPhase(
+            Phase::Flagged,
+            tr("%1 stopped: %2. Redo this trial, keep it and go on, or abort.").arg(st.label, st.reason));
+    }
+}
+
+void GuidedSession::advance() {
+    ++step_;
+    if (step_ >= static_cast<int>(steps_.size())) {
+        setPhase(Phase::Finished, tr("Protocol complete: %1 trial(s) stored.").arg(stored_.size()));
+        emit runFinished(static_cast<int>(stored_.size()), false);
+        return;
+    }
+    startStepDevice();
+}
+
+void GuidedSession::stopTrial() {
+    if (phase_ == Phase::Countdown) {
+        countdownTimer_.stop();
+        setPhase(Phase::Ready, tr("Countdown cancelled. %1").arg(currentStep()->condition.instructions));
+    } else if (phase_ == Phase::Recording) {
+        finishTrial(QStringLiteral("flagged"), tr("stopped by the examiner"), acq_->samples());
+    }
+}
+
+void GuidedSession::redo() {
+    if (phase_ != Phase::Flagged) return;
+    startStepDevice();
+}
+
+void GuidedSession::keepAndContinue() {
+    if (phase_ != Phase::Flagged) return;
+    advance();
+}
+
+void GuidedSession::abort() {
+    countdownTimer_.stop();
+    if (phase_ == Phase::Recording) {
+        abortAfterStore_ = true;
+        finishTrial(QStringLiteral("aborted"), tr("aborted by the examiner"), acq_->samples());
+        return;
+    }
+    if (phase_ == Phase::Analysing) {
+        abortAfterStore_ = true;
+        return;
+    }
+    if (phase_ == Phase::Finished || phase_ == Phase::Aborted) return;
+    acq_->stop();
+    setPhase(Phase::Aborted, tr("Run aborted; %1 trial(s) stored.").arg(stored_.size()));
+    emit runFinished(static_cast<int>(stored_.size()), true);
+}
+
+}  // namespace swaylab
