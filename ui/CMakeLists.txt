@@ -1,6 +1,7 @@
 # swaylab_ui: Qt Widgets + QCustomPlot. Depends on every module above; nothing depends on it.
 add_library(swaylab_ui STATIC
   src/acquisition_session.cpp
+  src/first_run_dialog.cpp
   src/guided_session.cpp
   src/live_view.cpp
   src/los_view.cpp
@@ -10,6 +11,7 @@ add_library(swaylab_ui STATIC
   src/protocol.cpp
   src/protocol_panel.cpp
   include/swaylab/ui/acquisition_session.h
+  include/swaylab/ui/first_run_dialog.h
   include/swaylab/ui/guided_session.h
   include/swaylab/ui/live_view.h
   include/swaylab/ui/los_view.h
@@ -18,6 +20,7 @@ add_library(swaylab_ui STATIC
   include/swaylab/ui/patients_panel.h
   include/swaylab/ui/protocol.h
   include/swaylab/ui/protocol_panel.h
+  include/swaylab/ui/square_box.h
 )
 target_include_directories(swaylab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(swaylab_ui PUBLIC swaylab_storage swaylab_devices swaylab_core

@@ -94,12 +94,18 @@ std::vector<LosDirectionResult> losMeasures(const Series& apIn, const Series& ml
         auto perp = [&](std::size_t i) { return -ap[i] * um + ml[i] * ua; };
         auto speed = [&](std::size_t i) { return std::hypot(vap[i], vml[i]); };
         auto pvel = [&](std::size_t i) { return vap[i] * ua + vml[i] * um; };
+        // Onset: the first sample of a run of at least 100 ms above the speed threshold while
+        // approaching the target (sway noise crosses the threshold only briefly).
         std::size_t onset = c1;
-        for (std::size_t i = c0; i < c1; ++i)
-            if (speed(i) >= opt.onset_speed_deg_s && pvel(i) > 0) {
-                onset = i;
+        const std::size_t hold = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(0.1 * fs)));
+        std::size_t run = 0;
+        for (std::size_t i = c0; i < c1; ++i) {
+            run = speed(i) >= opt.onset_speed_deg_s && pvel(i) > 0 ? run + 1 : 0;
+            if (run >= hold) {
+                onset = i + 1 - run;
                 break;
             }
+        }
         double maxP = proj(c0);
         for (std::size_t i = c0; i < c1; ++i) maxP = std::max(maxP, proj(i));
         r.maximum_excursion_pct = 100.0 * maxP / r.target.limit_deg;

@@ -3,9 +3,14 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <QAbstractButton>
+#include <QHeaderView>
+#include <QLineEdit>
+#include <QPushButton>
 #include <QTableView>
 #include "swaylab/storage/study.h"
 #include "swaylab/ui/acquisition_session.h"
+#include "swaylab/ui/first_run_dialog.h"
 #include "swaylab/ui/live_view.h"
 #include "swaylab/ui/main_window.h"
 #include "swaylab/ui/patients_panel.h"
@@ -69,6 +74,49 @@ class TestMainWindow : public QObject {
         QCOMPARE(w.patients()->visibleRows(), 1);
         QCOMPARE(w.patients()->table()->model()->index(0, PatientsPanel::Name).data().toString(),
                  QString("Anna Verdi"));
+    }
+    void firstRunDialogGivesAFolder() {
+        FirstRunDialog d;
+        QVERIFY(!d.folderField()->text().isEmpty());
+        QTemporaryDir dir;
+        d.folderField()->setText(dir.filePath("new study"));
+        QTimer::singleShot(0, &d, [&d] { d.findChild<QPushButton*>("openStudy")->click(); });
+        QCOMPARE(d.exec(), int(QDialog::Accepted));
+        QCOMPARE(d.studyDir(), dir.filePath("new study"));
+        // The folder becomes a study when the main window opens it, and is remembered.
+        MainWindow w(d.studyDir());
+        QVERIFY(w.study());
+        QVERIFY(QFileInfo::exists(dir.filePath("new study/study.sqlite")));
+        QCOMPARE(QSettings().value("lastStudy").toString(),
+                 QFileInfo(dir.filePath("new study")).absoluteFilePath());
+    }
+    void layoutIsSavedAndControlsHaveNames() {
+        {
+            MainWindow w;
+            w.show();
+            QVERIFY(QTest::qWaitForWindowExposed(&w));
+            // Accessible names (screen readers) on every input control; buttons carry their text.
+            for (QWidget* c : w.findChildren<QWidget*>()) {
+                if (!c->isVisibleTo(&w)) continue;
+                if (qobject_cast<QLineEdit*>(c) || qobject_cast<QComboBox*>(c) ||
+                    qobject_cast<QAbstractItemView*>(c) || qobject_cast<QCustomPlot*>(c)) {
+                    if (qobject_cast<QComboBox*>(c->parentWidget()) || qobject_cast<QHeaderView*>(c))
+                        continue;
+                    QVERIFY2(!c->accessibleName().isEmpty(),
+                             qPrintable(c->metaObject()->className() + QString(" ") + c->objectName()));
+                }
+                if (auto* b = qobject_cast<QAbstractButton*>(c))
+                    QVERIFY2(
+                        !b->text().isEmpty() || !b->accessibleName().isEmpty() || !b->toolTip().isEmpty(),
+                        qPrintable(b->objectName()));
+            }
+            w.resize(1180, 740);  // fits a 1280 × 800 screen
+            w.close();
+        }
+        QVERIFY(!QSettings().value("mainWindow/geometry").toByteArray().isEmpty());
+        MainWindow again;
+        QVERIFY2(std::abs(again.width() - 1180) <= 2 && std::abs(again.height() - 740) <= 40,
+                 qPrintable(QString("%1x%2").arg(again.width()).arg(again.height())));
     }
 };
 

@@ -52,8 +52,10 @@ void AcquisitionSession::start(std::unique_ptr<Device> device, double windowSeco
     // Buffer for ~10 s of 20-ms blocks: the GUI may stall briefly without losing data.
     runner_ = std::make_unique<DeviceRunner>(std::move(device), 512);
     const std::uint64_t gen = ++generation_;
+    lastState_ = DeviceState::Idle;
     connect(runner_->device(), &Device::stateChanged, this, [this, gen](DeviceState s, const QString& msg) {
         if (gen != generation_) return;  // a late signal of a device already replaced
+        lastState_ = s;
         emit deviceState(s, msg);
         if (s == DeviceState::Finished || s == DeviceState::Error) {
             drain();
@@ -75,6 +77,8 @@ void AcquisitionSession::stop() {
         runner_->shutdown();
         drain();
         runner_.reset();
+        if (lastState_ != DeviceState::Error && lastState_ != DeviceState::Finished)
+            emit deviceState(DeviceState::Stopped, QString());  // an error stays on show
     }
 }
 

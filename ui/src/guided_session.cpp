@@ -188,9 +188,8 @@ void GuidedSession::beginRecording() {
     lowRun_ = liftRun_ = 0;
     losTarget_ = -1;
     cues_.clear();
-    setPhase(Phase::Recording, tr("Recording %1 (repetition %2).")
-                                   .arg(currentStep()->condition.label)
-                                   .arg(currentStep()->repetition));
+    // The patient's instructions stay on screen while recording (e.g. "keep your eyes closed").
+    setPhase(Phase::Recording, currentStep()->condition.instructions);
     onData();
 }
 

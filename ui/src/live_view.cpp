@@ -6,6 +6,7 @@
 #include <QVBoxLayout>
 
 #include "swaylab/ui/acquisition_session.h"
+#include "swaylab/ui/square_box.h"
 
 namespace swaylab {
 
@@ -45,7 +46,7 @@ LiveView::LiveView(QWidget* parent) : QWidget(parent) {
     stabilogram_->yAxis->setLabel(tr("AP [mm] (anterior +)"));
     stabilogram_->xAxis->setRange(-40, 40);
     stabilogram_->yAxis->setRange(-40, 40);
-    stabilogram_->setMinimumSize(320, 320);
+    stabilogram_->setMinimumSize(240, 240);
     // Live plots redraw 30 times a second: cosmetic 1-px pens and no antialiasing on the data keep
     // Qt's raster engine on its fast line path (wide antialiased pens cost ~40 % of a core).
     for (std::size_t i = 0; i < trail_.size(); ++i) {
@@ -64,6 +65,11 @@ LiveView::LiveView(QWidget* parent) : QWidget(parent) {
     copDot_->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle, QColor(30, 90, 200), 7));
     copDot_->setName(tr("COP now"));
     stabilogram_->legend->setVisible(true);
+    QFont lf = font();
+    lf.setPointSizeF(lf.pointSizeF() * 0.85);
+    stabilogram_->legend->setFont(lf);
+    stabilogram_->legend->setBrush(QColor(255, 255, 255, 200));
+    stabilogram_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignBottom | Qt::AlignRight);
     stabilogram_->legend->removeItem(stabilogram_->legend->itemCount() - 1);  // COP now
     for (int i = 3; i >= 1; --i) stabilogram_->legend->removeItem(i);         // older trail parts
     stabilogram_->setNotAntialiasedElements(QCP::aePlottables);
@@ -84,7 +90,7 @@ LiveView::LiveView(QWidget* parent) : QWidget(parent) {
         com->setPen(cosmeticPen(QColor(220, 110, 0)));
         com->setName(tr("COM"));
     }
-    series_->setMinimumSize(420, 320);
+    series_->setMinimumSize(300, 240);
     series_->setNotAntialiasedElements(QCP::aePlottables);
 
     imu_ = new QCustomPlot(this);
@@ -111,7 +117,7 @@ LiveView::LiveView(QWidget* parent) : QWidget(parent) {
     setChip(drops_, tr("Drops 0"), 0);
     setChip(clip_, tr("Clipping 0"), 0);
     auto* plots = new QHBoxLayout;
-    plots->addWidget(stabilogram_, 1);
+    plots->addWidget(new SquareBox(stabilogram_, this), 3);
     auto* right = new QVBoxLayout;
     right->addWidget(series_, 3);
     right->addWidget(imu_, 1);
@@ -246,7 +252,7 @@ void LiveView::refresh() {
     setChip(drops_, tr("Drops %1 · gaps %2").arg(dropped).arg(gaps), dropped + gaps > 0 ? 2 : 0);
     const auto clipped = session_->clippedSamples();
     setChip(clip_, tr("Clipping %1").arg(clipped), clipped > 0 ? 2 : 0);
-    status_->setText(tr("t = %1 s").arg(tEnd, 0, 'f', 1));
+    status_->setText(tr("device time %1 s").arg(tEnd, 0, 'f', 1));
     stabilogram_->replot(QCustomPlot::rpQueuedReplot);
     series_->replot(QCustomPlot::rpQueuedReplot);
     ++replots_;

@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "swaylab/ui/acquisition_session.h"
+#include "swaylab/ui/square_box.h"
 
 namespace swaylab {
 
@@ -38,20 +39,21 @@ LosView::LosView(QWidget* parent) : QWidget(parent) {
     plot_->xAxis->setLabel(tr("ML sway angle [°] (right +)"));
     plot_->yAxis->setLabel(tr("AP sway angle [°] (anterior +)"));
     plot_->xAxis->setRange(-10, 10);
-    plot_->yAxis->setRange(-7, 10);
-    plot_->setMinimumSize(420, 420);
-    limits_ = plot_->addGraph();
-    limits_->setPen(QPen(QColor(120, 120, 120), 1, Qt::DashLine));
+    plot_->yAxis->setRange(-7, 13);
+    plot_->setMinimumSize(300, 300);
+    limits_ = new QCPCurve(plot_->xAxis, plot_->yAxis);
+    limits_->setPen(QPen(QColor(120, 120, 120), 1.5, Qt::DashLine));
     limits_->setName(tr("theoretical limits (Nashner 1993)"));
-    trail_ = plot_->addGraph();
-    trail_->setPen(QPen(QColor(220, 110, 0, 120), 1));
-    trail_->setLineStyle(QCPGraph::lsLine);
+    trail_ = new QCPCurve(plot_->xAxis, plot_->yAxis);  // a path, not a function of ml
+    trail_->setPen(QPen(QColor(220, 110, 0, 160), 1.5));
     trail_->setName(tr("COM path"));
     cursor_ = plot_->addGraph();
     cursor_->setLineStyle(QCPGraph::lsNone);
     cursor_->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, QColor(220, 110, 0), 16));
     cursor_->setName(tr("COM"));
     plot_->legend->setVisible(true);
+    plot_->legend->setBrush(QColor(255, 255, 255, 210));
+    plot_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
     auto* centre = new QCPItemEllipse(plot_);
     centre->topLeft->setCoords(-0.6, 0.6);
     centre->bottomRight->setCoords(0.6, -0.6);
@@ -71,16 +73,28 @@ LosView::LosView(QWidget* parent) : QWidget(parent) {
     table_ = new QTableWidget(0, 6, this);
     table_->setObjectName("losResults");
     table_->setAccessibleName(tr("Limits of stability results per direction"));
-    table_->setHorizontalHeaderLabels({tr("Direction"), tr("Reaction time [s]"),
-                                       tr("Movement velocity [°/s]"), tr("Endpoint excursion [%]"),
-                                       tr("Maximum excursion [%]"), tr("Directional control [%]")});
+    // NeuroCom's abbreviations, with the full names as tooltips.
+    const QStringList full = {tr("Direction"),
+                              tr("Reaction time [s]"),
+                              tr("Movement velocity [°/s]"),
+                              tr("Endpoint excursion [% of limit]"),
+                              tr("Maximum excursion [% of limit]"),
+                              tr("Directional control [%]")};
+    const QStringList abbrev = {tr("Direction"), tr("RT [s]"),  tr("MVL [°/s]"),
+                                tr("EPE [%]"),   tr("MXE [%]"), tr("DCL [%]")};
+    for (int c = 0; c < 6; ++c) {
+        auto* h = new QTableWidgetItem(abbrev[c]);
+        h->setToolTip(full[c]);
+        table_->setHorizontalHeaderItem(c, h);
+    }
     table_->verticalHeader()->hide();
-    table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     auto* lay = new QVBoxLayout(this);
     lay->addWidget(prompt_);
-    lay->addWidget(plot_, 3);
-    lay->addWidget(table_, 1);
+    lay->addWidget(new SquareBox(plot_, this), 3);
+    lay->addWidget(table_, 2);
+    table_->setMinimumHeight(200);
     setTargets(losTargets(LosLimits{}, 100));
 }
 
@@ -107,9 +121,7 @@ void LosView::setTargets(const std::array<LosTarget, 8>& t) {
         x << rr * sa;
         y << rr * ca;
     }
-    limits_->setData(x, y, false);
-    limits_->setLineStyle(QCPGraph::lsNone);
-    limits_->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDot, QColor(120, 120, 120), 2));
+    limits_->setData(x, y);
     plot_->replot();
 }
 
@@ -148,7 +160,7 @@ void LosView::refresh() {
         x << std::atan2(m.ml[i] - centreMl_, d_) * kRad;
         y << std::atan2(m.ap[i] - centreAp_, d_) * kRad;
     }
-    trail_->setData(x, y, false);
+    trail_->setData(x, y);
     if (!x.isEmpty()) cursor_->setData(QVector<double>{x.back()}, QVector<double>{y.back()});
     plot_->yAxis->setScaleRatio(plot_->xAxis, 1.0);
     plot_->replot(QCustomPlot::rpQueuedReplot);

@@ -50,7 +50,7 @@ MainWindow::MainWindow(const QString& studyDir, QWidget* parent) : QMainWindow(p
     liveStack_->addWidget(live_);
     liveStack_->addWidget(los_);
     protocolPanel_ = new ProtocolPanel(this);
-    protocolPanel_->setMaximumWidth(420);
+    protocolPanel_->setMaximumWidth(360);
     try {
         protocolPanel_->setProtocols(loadProtocols());
     } catch (const std::exception& e) {
@@ -67,6 +67,7 @@ MainWindow::MainWindow(const QString& studyDir, QWidget* parent) : QMainWindow(p
     acquisition->setStretchFactor(1, 1);
 
     page_ = new PatientPage(this);
+    for (const auto& p : protocolPanel_->protocols()) page_->setProtocolName(p.id, p.name);
     tabs_ = new QTabWidget(this);
     tabs_->setObjectName("mainTabs");
     tabs_->addTab(page_, tr("&Patient"));
@@ -78,6 +79,7 @@ MainWindow::MainWindow(const QString& studyDir, QWidget* parent) : QMainWindow(p
     dock->setObjectName("patientsDock");
     dock->setWidget(patients_);
     addDockWidget(Qt::LeftDockWidgetArea, dock);
+    resizeDocks({dock}, {430}, Qt::Horizontal);
     connect(patients_, &PatientsPanel::patientSelected, this, &MainWindow::onPatientSelected);
     connect(patients_, &PatientsPanel::patientsChanged, this, [this] { page_->refresh(); });
     connect(patients_, &PatientsPanel::message, this, [this](const QString& m) { showMessage(m); });
@@ -118,7 +120,10 @@ MainWindow::MainWindow(const QString& studyDir, QWidget* parent) : QMainWindow(p
     QSettings settings;
     restoreGeometry(settings.value("mainWindow/geometry").toByteArray());
     restoreState(settings.value("mainWindow/state").toByteArray());
-    if (geometry().width() < 900) resize(1280, 800);
+    if (geometry().width() < 900) {
+        resize(1280, 800);
+        resizeDocks({dock}, {430}, Qt::Horizontal);
+    }
 }
 
 MainWindow::~MainWindow() {
@@ -151,6 +156,17 @@ bool MainWindow::openStudy(const QString& dir) {
                "stored with the status \"recovered\".",
                nullptr, static_cast<int>(study_->recovered().size())));
     return true;
+}
+
+bool MainWindow::selectPatient(const QString& mrnOrId) {
+    if (!study_) return false;
+    for (const auto& p : study_->listPatients())
+        if (p.mrn == mrnOrId || QString::number(p.id) == mrnOrId) {
+            patients_->selectPatient(p.id);
+            onPatientSelected(p.id);
+            return true;
+        }
+    return false;
 }
 
 void MainWindow::buildMenus() {
@@ -380,6 +396,16 @@ GuidedSession* MainWindow::startProtocol(const QString& protocolId, GuidedOption
     connect(g, &GuidedSession::phaseChanged, this, [this](GuidedSession::Phase p) {
         startAction_->setText(p == GuidedSession::Phase::Recording ? tr("Stop") : tr("Start"));
     });
+    // Acquisition uses the whole width; the patient list comes back when the run ends.
+    auto* dock = findChild<QDockWidget*>("patientsDock");
+    const bool dockWasVisible = dock && dock->isVisible();
+    if (dock) dock->hide();
+    connect(g, &GuidedSession::runFinished, this, [this, dock, dockWasVisible] {
+        if (dock && dockWasVisible) dock->show();
+        page_->refresh();
+    });
+    protocolPanel_->setPatient(
+        tr("%1 · MRN %2 · %3 cm · %4 kg").arg(pt->name, pt->mrn).arg(pt->height_cm).arg(pt->mass_kg));
     g->begin();
     return g;
 }

@@ -82,7 +82,8 @@ void PatientPage::refresh() {
         auto* v = new QTreeWidgetItem(history_);
         QStringList protocols;
         for (const auto& t : trials)
-            if (!protocols.contains(t.protocol)) protocols << t.protocol;
+            if (!protocols.contains(protocolNames_.value(t.protocol, t.protocol)))
+                protocols << protocolNames_.value(t.protocol, t.protocol);
         v->setText(0, tr("Visit %1").arg(day));
         v->setText(1, protocols.join(", "));
         v->setText(2, tr("%n trial(s)", nullptr, static_cast<int>(trials.size())));
@@ -94,7 +95,7 @@ void PatientPage::refresh() {
             it->setData(0, Qt::UserRole, t.uuid);
             it->setText(
                 0, QDateTime::fromString(t.recorded_utc, Qt::ISODate).toLocalTime().toString("HH:mm:ss"));
-            it->setText(1, t.protocol);
+            it->setText(1, protocolNames_.value(t.protocol, t.protocol));
             it->setText(2, t.condition);
             it->setText(3, QString::number(t.repetition));
             it->setText(4, t.status);

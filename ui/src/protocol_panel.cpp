@@ -15,6 +15,12 @@ ProtocolPanel::ProtocolPanel(QWidget* parent) : QWidget(parent) {
     chooser_ = new QComboBox(this);
     chooser_->setObjectName("protocolChooser");
     chooser_->setAccessibleName(tr("Protocol"));
+    patient_ = new QLabel(this);
+    patient_->setObjectName("runPatient");
+    patient_->setWordWrap(true);
+    QFont ptf = patient_->font();
+    ptf.setBold(true);
+    patient_->setFont(ptf);
     description_ = new QLabel(this);
     description_->setWordWrap(true);
     start_ = new QPushButton(tr("Start &protocol"), this);
@@ -26,6 +32,7 @@ ProtocolPanel::ProtocolPanel(QWidget* parent) : QWidget(parent) {
     pf.setBold(true);
     pf.setPointSizeF(pf.pointSizeF() * 1.2);
     phase_->setFont(pf);
+    phase_->setWordWrap(true);
     instructions_ = new QLabel(this);
     instructions_->setObjectName("instructions");
     instructions_->setAccessibleName(tr("Instructions for the patient"));
@@ -76,6 +83,7 @@ ProtocolPanel::ProtocolPanel(QWidget* parent) : QWidget(parent) {
     grid->addWidget(keep_, 2, 1);
     grid->addWidget(abort_, 3, 0, 1, 2);
     auto* lay = new QVBoxLayout(this);
+    lay->addWidget(patient_);
     lay->addWidget(chooser_);
     lay->addWidget(description_);
     lay->addWidget(start_);
@@ -112,6 +120,10 @@ int ProtocolPanel::currentProtocol() const {
 
 void ProtocolPanel::selectProtocol(const QString& id) {
     chooser_->setCurrentIndex(chooser_->findData(id));
+}
+
+void ProtocolPanel::setPatient(const QString& text) {
+    patient_->setText(text);
 }
 
 QPushButton* ProtocolPanel::button(const QString& objectName) const {
@@ -153,7 +165,7 @@ void ProtocolPanel::update(GuidedSession::Phase p, const QString& msg) {
     using P = GuidedSession::Phase;
     const bool running = run_ && p != P::Idle && p != P::Finished && p != P::Aborted;
     const ProtocolStep* s = run_ ? run_->currentStep() : nullptr;
-    phase_->setText(run_ && s && running ? tr("%1 — %2 (%3 of %4)")
+    phase_->setText(run_ && s && running ? tr("%1 — %2 (trial %3 of %4)")
                                                .arg(GuidedSession::phaseName(p), s->condition.label)
                                                .arg(run_->stepIndex() + 1)
                                                .arg(run_->steps().size())

@@ -10,8 +10,8 @@
 // through the two neighbouring limits.
 //
 // Measures per direction (definitions of the NeuroCom LOS protocol, computed from the COM angle):
-//   reaction_time [s]       cue → movement onset (COM speed first exceeds onset_speed_deg_s and the
-//                           projection on the target direction keeps rising);
+//   reaction_time [s]       cue → movement onset (the first of ≥ 100 ms of samples whose COM speed
+//                           exceeds onset_speed_deg_s while approaching the target);
 //   movement_velocity [°/s] mean speed between 5 % and 95 % of the distance from the onset position to
 //                           the primary endpoint;
 //   endpoint_excursion [%]  projection of the primary endpoint (the end of the first movement: the

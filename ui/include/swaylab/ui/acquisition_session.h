@@ -88,7 +88,8 @@ class AcquisitionSession : public QObject {
            lastLoad_ = 0.0;
     std::uint64_t drains_ = 0, expectedSeq_ = 0, seqGaps_ = 0, clipped_ = 0;
     bool haveLayout_ = false;
-    std::uint64_t generation_ = 0;  // which device the queued state signals belong to
+    std::uint64_t generation_ = 0;
+    DeviceState lastState_ = DeviceState::Idle;  // which device the queued state signals belong to
     // Live COM filter state [m], [m/s] and gain k [s⁻²].
     double k_ = 9.0, comAp_ = 0, comMl_ = 0, comVap_ = 0, comVml_ = 0;
     bool comInit_ = false;

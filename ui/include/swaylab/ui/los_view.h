@@ -9,6 +9,7 @@
 class QCustomPlot;
 class QCPItemEllipse;
 class QCPGraph;
+class QCPCurve;
 class QTableWidget;
 class QLabel;
 
@@ -41,7 +42,8 @@ class LosView : public QWidget {
     QLabel* prompt_;
     std::array<QCPItemEllipse*, 8> targetItems_{};
     std::array<LosTarget, 8> targets_{};
-    QCPGraph *cursor_ = nullptr, *trail_ = nullptr, *limits_ = nullptr;
+    QCPGraph* cursor_ = nullptr;
+    QCPCurve *trail_ = nullptr, *limits_ = nullptr;
     double d_ = 0.9, centreAp_ = 0, centreMl_ = 0;
     bool centred_ = false;
     int active_ = -1;

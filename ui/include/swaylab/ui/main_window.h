@@ -31,6 +31,8 @@ class MainWindow : public QMainWindow {
     explicit MainWindow(const QString& studyDir = {}, QWidget* parent = nullptr);
     ~MainWindow() override;
     bool openStudy(const QString& dir);
+    /// Selects the patient with this MRN (or numeric id); false when there is none.
+    bool selectPatient(const QString& mrnOrId);
     Study* study() const { return study_.get(); }
     LiveView* liveView() const { return live_; }
     LosView* losView() const { return los_; }

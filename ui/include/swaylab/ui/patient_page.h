@@ -1,5 +1,6 @@
 #pragma once
 // A patient's page: demographics and the history of visits (trials grouped by day) and trials.
+#include <QHash>
 #include <QWidget>
 
 #include "swaylab/storage/study.h"
@@ -15,6 +16,8 @@ class PatientPage : public QWidget {
     explicit PatientPage(QWidget* parent = nullptr);
     void show(Study* study, qint64 patientId);
     void refresh();
+    /// Display names of protocol ids (from the protocol file).
+    void setProtocolName(const QString& id, const QString& name) { protocolNames_[id] = name; }
     qint64 patientId() const { return id_; }
     QTreeWidget* history() const { return history_; }
     QLabel* demographics() const { return header_; }
@@ -29,6 +32,7 @@ class PatientPage : public QWidget {
     qint64 id_ = 0;
     QLabel* header_;
     QTreeWidget* history_;
+    QHash<QString, QString> protocolNames_;
 };
 
 /// Age in whole years at `on` from an ISO birth date; −1 when unknown.

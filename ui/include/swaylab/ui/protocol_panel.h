@@ -27,6 +27,7 @@ class ProtocolPanel : public QWidget {
     /// Follows a run (nullptr: no run).
     void attach(GuidedSession* g);
     QPushButton* button(const QString& objectName) const;
+    void setPatient(const QString& text);
     QLabel* phaseLabel() const { return phase_; }
     QLabel* instructions() const { return instructions_; }
     QListWidget* trialList() const { return trials_; }
@@ -39,7 +40,7 @@ class ProtocolPanel : public QWidget {
     std::vector<Protocol> protocols_;
     GuidedSession* run_ = nullptr;
     QComboBox* chooser_;
-    QLabel *description_, *phase_, *instructions_, *countdown_, *time_;
+    QLabel *patient_, *description_, *phase_, *instructions_, *countdown_, *time_;
     QProgressBar* progress_;
     QPushButton *start_, *tare_, *skip_, *go_, *redo_, *keep_, *abort_;
     QListWidget* trials_;
