@@ -1,6 +1,12 @@
-# Two thin entry points: wiring only.
+# Thin entry points: wiring only.
 add_executable(swaylab-cli cli_main.cpp cli_args.cpp cli_commands.cpp)
 target_link_libraries(swaylab-cli PRIVATE swaylab_storage swaylab_devices swaylab_core Qt6::Core)
+# `swaylab-cli report` runs this program (next to swaylab-cli), so the analysis commands stay free
+# of GUI libraries and start fast.
+add_executable(swaylab-report report_main.cpp)
+target_link_libraries(swaylab-report PRIVATE swaylab_report)
+target_compile_definitions(swaylab-cli PRIVATE SWAYLAB_REPORT_EXE="swaylab-report")
+add_dependencies(swaylab-cli swaylab-report)
 
 if(SWAYLAB_BUILD_GUI)
   add_executable(swaylab gui_main.cpp)

@@ -1,6 +1,9 @@
 // swaylab-cli: the headless interface (contract: shared architecture.md). Exit 0 on success, 2 on bad
 // usage, 1 on a failure explained in one line on stderr.
+#include <unistd.h>
+
 #include <QCoreApplication>
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <iostream>
@@ -27,7 +30,9 @@ Commands:
   batch      re-analyse a study, or rebuild its registry from the trial files
   demo       headless end-to-end demo: simulated subject, recorded trial, analysis, stored result
 
-Planned (not in this version): report, batch --export.
+  report     the A4 PDF report of a visit (swaylab-cli report --help)
+
+Planned (not in this version): batch --export.
 
 Options:
   --help       this text
@@ -61,7 +66,16 @@ int main(int argc, char** argv) {
         if (cmd == "record") return swaylab::cli::cmdRecord(rest);
         if (cmd == "batch") return swaylab::cli::cmdBatch(rest);
         if (cmd == "report") {
-            std::fprintf(stderr, "swaylab-cli: '%s' is not available in this version yet\n", cmd.c_str());
+            // The report needs Qt Gui (fonts, PDF); it lives in swaylab-report beside this program.
+            const QString exe =
+                QCoreApplication::applicationDirPath() + QStringLiteral("/" SWAYLAB_REPORT_EXE);
+            std::vector<char*> av;
+            const QByteArray path = exe.toLocal8Bit();
+            av.push_back(const_cast<char*>(path.constData()));
+            for (int i = 1; i < argc; ++i) av.push_back(argv[i]);
+            av.push_back(nullptr);
+            ::execv(path.constData(), av.data());
+            std::fprintf(stderr, "swaylab-cli: cannot run %s: %s\n", path.constData(), std::strerror(errno));
             return 1;
         }
         if (cmd.rfind("--", 0) == 0) {

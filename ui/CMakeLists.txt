@@ -1,3 +1,22 @@
+# swaylab_report: normative comparison and the clinical PDF report. Qt Gui only (no widgets), so
+# that `swaylab-report` (run by `swaylab-cli report`) stays a small headless program.
+add_library(swaylab_report STATIC
+  src/measure_text.cpp
+  src/norms.cpp
+  src/report.cpp
+  include/swaylab/ui/measure_text.h
+  include/swaylab/ui/norms.h
+  include/swaylab/ui/report.h
+)
+target_include_directories(swaylab_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(swaylab_report PUBLIC swaylab_storage swaylab_core Qt6::Gui)
+qt_add_resources(swaylab_report swaylab_norms
+  PREFIX "/"
+  BASE "${CMAKE_SOURCE_DIR}/resources"
+  FILES
+    "${CMAKE_SOURCE_DIR}/resources/norms/bds2016.json"
+    "${CMAKE_SOURCE_DIR}/resources/norms/pds2017.json")
+
 # swaylab_ui: Qt Widgets + QCustomPlot. Depends on every module above; nothing depends on it.
 add_library(swaylab_ui STATIC
   src/acquisition_session.cpp
@@ -23,11 +42,11 @@ add_library(swaylab_ui STATIC
   include/swaylab/ui/square_box.h
 )
 target_include_directories(swaylab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(swaylab_ui PUBLIC swaylab_storage swaylab_devices swaylab_core
+target_link_libraries(swaylab_ui PUBLIC swaylab_report swaylab_storage swaylab_devices swaylab_core
   Qt6::Widgets Qt6::PrintSupport Qt6::Concurrent Qt6::Svg QCustomPlotQt6::QCustomPlotQt6)
 set_target_properties(swaylab_ui PROPERTIES AUTOMOC ON)
-# Protocols, icons (and later norms and translations) compiled in; qt_add_resources on a static
-# library makes an object library that every executable linking swaylab_ui pulls in.
+# Protocols and icons compiled in; qt_add_resources on a static library makes an object library
+# that every executable linking swaylab_ui pulls in.
 qt_add_resources(swaylab_ui swaylab_resources
   PREFIX "/"
   BASE "${CMAKE_SOURCE_DIR}/resources"

@@ -1,4 +1,5 @@
 #include "swaylab/core/conventions.h"
+#include <algorithm>
 
 #include <charconv>
 #include <cmath>
@@ -236,6 +237,45 @@ void Conventions::set(const std::string& option, const std::string& value) {
     } else {
         throw AnalysisError("unknown convention option --" + option);
     }
+}
+
+Conventions Conventions::fromDescription(const std::vector<std::pair<std::string, std::string>>& d) {
+    Conventions c;
+    auto strip = [](std::string v, const std::string& suffix) {
+        if (v.size() > suffix.size() && v.compare(v.size() - suffix.size(), suffix.size(), suffix) == 0)
+            v.resize(v.size() - suffix.size());
+        return v;
+    };
+    for (const auto& [k, v] : d) {
+        if (k == "preset") {
+            c.preset = v;
+        } else if (k == "welch_window" || k == "welch_scaling") {
+            continue;  // fixed: Hann, density
+        } else if (k == "fz_threshold") {
+            // "5 % body weight, else 20 N"
+            const auto pct = v.find(" %");
+            const auto els = v.find("else ");
+            if (pct == std::string::npos || els == std::string::npos)
+                throw AnalysisError("fz_threshold: cannot read '" + v + "'");
+            c.fz_threshold_fraction = std::stod(v.substr(0, pct)) / 100.0;
+            c.fz_threshold_n = std::stod(strip(v.substr(els + 5), " N"));
+        } else {
+            std::string name = k;
+            for (char& ch : name)
+                if (ch == '_') ch = '-';
+            std::string val = strip(strip(v, " Hz"), " s");
+            if (val == "none") val = "0";
+            if (name == "band") {
+                const auto colon = val.find(':');
+                if (colon != std::string::npos && val.substr(colon + 1) == "nyquist")
+                    val = val.substr(0, colon) + ":0";
+            }
+            const auto names = optionNames();
+            if (std::find(names.begin(), names.end(), name) == names.end()) continue;
+            c.set(name, val);
+        }
+    }
+    return c;
 }
 
 std::vector<std::pair<std::string, std::string>> Conventions::describe() const {

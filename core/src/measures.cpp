@@ -91,6 +91,32 @@ double ellipseArea95(const Series& ap, const Series& ml, const Conventions& c) {
     return ellipseAreaFromMoments(sxx, syy, sxy, static_cast<double>(n), c);
 }
 
+Ellipse ellipse95(const Series& ap, const Series& ml, const Conventions& c) {
+    Ellipse e;
+    const std::size_t n = ap.size();
+    if (n < 3 || ml.size() != n) return e;
+    e.centre_ap = dsp::mean(ap);
+    e.centre_ml = dsp::mean(ml);
+    double sxx = 0, syy = 0, sxy = 0;  // ml–ml, ap–ap, ml–ap
+    for (std::size_t i = 0; i < n; ++i) {
+        const double a = ap[i] - e.centre_ap, m = ml[i] - e.centre_ml;
+        sxx += m * m;
+        syy += a * a;
+        sxy += a * m;
+    }
+    const double tr = sxx + syy, det = sxx * syy - sxy * sxy;
+    const double disc = std::sqrt(std::max(0.0, tr * tr / 4 - det));
+    const double l1 = tr / 2 + disc, l2 = std::max(0.0, tr / 2 - disc);
+    const double area = ellipseArea95(ap, ml, c);
+    if (!(l1 > 0 && l2 > 0 && std::isfinite(area))) return e;
+    const double s = std::sqrt(area / (3.14159265358979323846 * std::sqrt(l1 * l2)));
+    e.a = s * std::sqrt(l1);
+    e.b = s * std::sqrt(l2);
+    e.angle = 0.5 * std::atan2(2 * sxy, sxx - syy);
+    e.valid = true;
+    return e;
+}
+
 void timeDomainMeasures(const Series& apIn, const Series& mlIn, double fs, const Conventions& c,
                         const std::string& signal, MeasureSet& out) {
     const std::vector<std::pair<const char*, const char*>> per = {

@@ -461,7 +461,8 @@ std::size_t Study::reanalyze(const AnalysisOptions& opt,
 std::vector<TrialRow> Study::listTrials(std::optional<qint64> patientId) const {
     QString sql = QStringLiteral(
         "SELECT uuid, patient_id, protocol, condition, status, device, recorded_utc, repetition,"
-        " duration_s, samples, summary_json FROM trials WHERE deleted = 0");
+        " duration_s, samples, summary_json, review_status, review_reason, notes FROM trials WHERE deleted = "
+        "0");
     QVariantList args;
     if (patientId) {
         sql += QStringLiteral(" AND patient_id = ?");
@@ -483,9 +484,46 @@ std::vector<TrialRow> Study::listTrials(std::optional<qint64> patientId) const {
         t.duration_s = q.value(8).toDouble();
         t.samples = q.value(9).toLongLong();
         t.summary_json = q.value(10).toString();
+        t.review_status = q.value(11).toString();
+        t.review_reason = q.value(12).toString();
+        t.notes = q.value(13).toString();
         out.push_back(t);
     }
     return out;
+}
+
+std::optional<TrialRow> Study::trial(const QString& uuid) const {
+    for (auto& t : listTrials())
+        if (t.uuid == uuid) return t;
+    return std::nullopt;
+}
+
+void Study::setReview(const QString& uuid, const QString& status, const QString& reason,
+                      const QString& notes) {
+    if (status != QLatin1String("pending") && status != QLatin1String("accepted") &&
+        status != QLatin1String("rejected"))
+        throw StorageError("trial " + uuid.toStdString() + ": review status '" + status.toStdString() +
+                           "' is not one of pending, accepted, rejected");
+    if (status == QLatin1String("rejected") && reason.trimmed().isEmpty())
+        throw StorageError("trial " + uuid.toStdString() + ": a reason is required to reject a trial");
+    const auto old = trial(uuid);
+    if (!old) throw StorageError("trial " + uuid.toStdString() + ": no such trial");
+    QSqlDatabase db = QSqlDatabase::database(connection_);
+    db.transaction();
+    try {
+        exec(connection_,
+             QStringLiteral(
+                 "UPDATE trials SET review_status = ?, review_reason = ?, notes = ? WHERE uuid = ?"),
+             {status, reason, notes, uuid});
+        audit(QStringLiteral("review"), QStringLiteral("trials"), uuid,
+              QStringLiteral("review: %1 → %2%3")
+                  .arg(old->review_status, status,
+                       reason.isEmpty() ? QString() : QStringLiteral(" (%1)").arg(reason)));
+        db.commit();
+    } catch (...) {
+        db.rollback();
+        throw;
+    }
 }
 
 }  // namespace swaylab

@@ -66,6 +66,24 @@ class TestConventions : public QObject {
         QCOMPARE(r.com.front().method, std::string("zero_point"));
         QVERIFY(r.measures.find("com_ip_filter.rms.ap"));
     }
+    void descriptionRoundTrips() {
+        for (const auto& name : Conventions::presetNames()) {
+            Conventions c = Conventions::fromPreset(name);
+            QVERIFY(Conventions::fromDescription(c.describe()).describe() == c.describe());
+        }
+        Conventions c;
+        c.set("ellipse", "confidence");
+        c.set("velocity-divisor", "n-1");
+        c.set("welch-segment", "20");
+        c.set("welch-nfft", "signal");
+        c.set("band", "0.15:5");
+        c.set("lowpass", "10");
+        c.set("trim", "2.5");
+        c.fz_threshold_fraction = 0.1;
+        const auto back = Conventions::fromDescription(c.describe());
+        QVERIFY(back.describe() == c.describe());
+        QVERIFY(!back.sameMeasureConventions(Conventions::preset_bds()));
+    }
 };
 
 QTEST_APPLESS_MAIN(TestConventions)

@@ -50,6 +50,9 @@ struct Conventions {
     /// Throws AnalysisError with the expected values when the name or value is not valid.
     void set(const std::string& option, const std::string& value);
     static std::vector<std::string> optionNames();
+    /// The inverse of describe(): conventions from the (name, value) pairs recorded with a result.
+    /// Unknown names (a newer version's options) are ignored; malformed values throw AnalysisError.
+    static Conventions fromDescription(const std::vector<std::pair<std::string, std::string>>& d);
 
     /// Every option as (name, value) in a stable order, for JSON, HDF5 attributes and reports.
     std::vector<std::pair<std::string, std::string>> describe() const;

@@ -32,6 +32,14 @@ class MeasureSet {
     std::vector<std::pair<std::string, Measure>> items_;
 };
 
+/// The 95 % ellipse as a shape for plots: centre, semi-axes and the angle of the major axis from the
+/// ml axis towards ap [rad], scaled so that π·a·b equals ellipseArea95 under the same convention.
+struct Ellipse {
+    double centre_ap = 0, centre_ml = 0, a = 0, b = 0, angle = 0;
+    bool valid = false;
+};
+Ellipse ellipse95(const Series& ap, const Series& ml, const Conventions& c);
+
 /// Minimum durations below which a family of measures is null with reason "trial too short".
 inline constexpr double kMinTimeDomainSeconds = 2.0;
 inline constexpr double kMinSpectralSeconds = 10.0;

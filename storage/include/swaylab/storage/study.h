@@ -28,7 +28,9 @@ struct TrialRow {
     int repetition = 1;
     double duration_s = 0;
     qint64 samples = 0;
-    QString summary_json;  // key measures for lists and trends
+    QString summary_json;                               // key measures for lists and trends
+    QString review_status = QStringLiteral("pending");  // pending | accepted | rejected
+    QString review_reason, notes;
 };
 
 class Study {
@@ -63,6 +65,10 @@ class Study {
     /// Writes the trial file atomically, then its registry row in one transaction.
     QString storeTrial(const Recording& rec, TrialInfo info, const TrialResult* result);
     std::vector<TrialRow> listTrials(std::optional<qint64> patientId = std::nullopt) const;
+    std::optional<TrialRow> trial(const QString& uuid) const;
+    /// The clinician's review: accepted or rejected (a reason is required to reject), and notes.
+    /// Audited; throws StorageError for an unknown trial or status.
+    void setReview(const QString& uuid, const QString& status, const QString& reason, const QString& notes);
 
     /// Rebuilds the trial rows from the trial files alone (a patient missing from the registry is
     /// re-created from the file's subject snapshot). Returns the number of rows written; files that

@@ -1,0 +1,63 @@
+#pragma once
+// Normative comparison: published tables (resources/norms/*.json, each with its citation) of
+// mean ± SD by age group and condition, the z-score and a percentile band of a patient's value,
+// and the refusal when the trial's conventions differ from those the norms were computed with.
+#include <QString>
+#include <optional>
+#include <vector>
+
+#include "swaylab/core/conventions.h"
+
+namespace swaylab {
+
+struct NormEntry {
+    QString group, condition, measure;  // measure: SwayLab measure id (SI)
+    double mean = 0, sd = 0;            // in the table's unit
+    double to_si = 1;                   // table unit → SI factor
+    QString unit;                       // the table's unit (cm^2, cm/s, Hz)
+};
+
+struct NormTable {
+    QString id, name, citation, statistic, groupNote, preset;
+    struct Group {
+        QString id, label;
+        double age_min = 0, age_max = 200;  // [years), lower bound inclusive
+    };
+    std::vector<Group> groups;
+    std::vector<NormEntry> entries;
+    QString groupFor(double ageYears) const;
+    const NormEntry* find(const QString& group, const QString& condition, const QString& measure) const;
+};
+
+/// Loads one table; throws std::runtime_error naming the file and the field.
+NormTable loadNormTable(const QString& path);
+/// The tables shipped in the resources (BDS 2016, PDS 2017).
+std::vector<NormTable> builtinNormTables();
+
+enum class NormBand { Typical, Borderline, Outside, BelowTypical };
+
+struct NormComparison {
+    bool refused = false;
+    QString reason;  // why refused, in words (the differing conventions), or why there is no norm
+    std::optional<double> z, percentile;  // percentile from the normal approximation [0, 100]
+    NormBand band = NormBand::Typical;
+    std::optional<NormEntry> norm;  // a copy: the comparison outlives the table
+    QString group;
+};
+
+/// Compares `valueSi` of `measure` for a patient of `ageYears` in `condition` with the table.
+/// `conventions` are those recorded with the trial's results ((name, value) pairs). Sway measures
+/// are worse when larger: z ≤ 1 typical, 1 < z ≤ 2 borderline, z > 2 outside, z < −2 below typical.
+NormComparison compareWithNorms(const NormTable& t, const QString& measure, double valueSi, double ageYears,
+                                const QString& condition,
+                                const std::vector<std::pair<std::string, std::string>>& conventions);
+
+/// The option differences between recorded conventions and a preset ("ellipse: confidence ≠ prediction").
+QStringList conventionDifferences(const std::vector<std::pair<std::string, std::string>>& recorded,
+                                  const std::string& preset);
+
+QString bandText(NormBand b);
+/// Standard normal cumulative distribution.
+double normalCdf(double z);
+
+}  // namespace swaylab

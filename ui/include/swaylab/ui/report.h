@@ -1,0 +1,71 @@
+#pragma once
+// The clinical report of one visit: clinic header, patient, test date and examiner; per condition
+// the stabilogram with its 95 % ellipse, the COP/COM time series and the measure table against the
+// norms; Romberg quotients and sensory ratios; quality flags; a footer with the method, the
+// conventions, the software version and the page numbers. Rendered as real text (QTextDocument)
+// onto any paged device: QPdfWriter for `swaylab-cli report`, QPrinter for print and preview.
+#include <QImage>
+#include <QPagedPaintDevice>
+#include <QString>
+#include <QStringList>
+#include <optional>
+#include <vector>
+
+#include "swaylab/core/analysis.h"
+#include "swaylab/storage/study.h"
+#include "swaylab/ui/norms.h"
+
+namespace swaylab {
+
+struct ReportOptions {
+    QString clinic = QStringLiteral("SwayLab posturography");  // header, may hold several lines
+    QString examiner;                                          // empty: from the trials
+    bool anonymised = false;  // no name, MRN or birth date: a pseudonym and the age only
+    QString normsId = QStringLiteral("bds2016");
+    bool cm = true;  // display units: cm (as the norms) or mm
+};
+
+struct ReportMeasure {
+    std::string id;
+    QString name, unit;
+    std::optional<double> value;  // display units; median over the condition's trials
+    double valueSi = 0;
+    std::string unitSi, reason;
+    std::optional<NormComparison> norm;
+};
+
+struct ReportCondition {
+    QString condition, label;
+    std::vector<QString> uuids;  // complete trials used (the median is over these)
+    std::vector<ReportMeasure> measures;
+    TrialResult plotted;  // the first trial, re-analysed with its recorded conventions, for the plots
+    std::vector<std::pair<std::string, std::string>> conventions;
+    QStringList quality;
+};
+
+struct ReportData {
+    Patient patient;
+    QString displayName, visitDate, examiner, protocols;
+    int age = -1;
+    std::vector<ReportCondition> conditions;
+    QStringList ratios;   // Romberg quotients, sensory ratios, equilibrium scores
+    QStringList quality;  // every flag of every trial
+    QString conventionsText, normsCitation, normsName, version;
+};
+
+/// Collects the visit (`day` YYYY-MM-DD; empty: the latest) of a patient. Trials rejected in review
+/// are left out; flagged or incomplete ones are listed in the quality section but not in medians.
+/// Throws std::runtime_error when the patient or the visit has no trials.
+ReportData buildReport(const Study& study, qint64 patientId, const QString& day, const ReportOptions& opt);
+
+/// Draws the report on `device` (A4 expected). Returns the number of pages.
+int renderReport(const ReportData& data, const ReportOptions& opt, QPagedPaintDevice* device);
+/// Writes a PDF atomically (temporary file, then rename). Throws std::runtime_error with the path.
+int writeReportPdf(const ReportData& data, const ReportOptions& opt, const QString& path);
+
+/// Plots as images (also used by the review screen's exports): stabilogram with the ellipse
+/// (mm, ml horizontal, 1:1), and ap/ml time series of COP and COM.
+QImage stabilogramImage(const TrialResult& r, const Conventions& c, QSize size, bool cm);
+QImage timeSeriesImage(const TrialResult& r, QSize size, bool cm);
+
+}  // namespace swaylab

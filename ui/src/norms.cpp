@@ -1,0 +1,173 @@
+#include "swaylab/ui/norms.h"
+
+#include <QDir>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <cmath>
+#include <stdexcept>
+
+namespace swaylab {
+
+namespace {
+[[noreturn]] void fail(const QString& path, const QString& where, const QString& what) {
+    throw std::runtime_error(QStringLiteral("%1: %2: %3").arg(path, where, what).toStdString());
+}
+}  // namespace
+
+QString NormTable::groupFor(double age) const {
+    for (const auto& g : groups)
+        if (age >= g.age_min && age < g.age_max) return g.id;
+    return {};
+}
+
+const NormEntry* NormTable::find(const QString& group, const QString& condition,
+                                 const QString& measure) const {
+    for (const auto& e : entries)
+        if (e.group == group && e.condition == condition && e.measure == measure) return &e;
+    return nullptr;
+}
+
+NormTable loadNormTable(const QString& path) {
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly)) fail(path, "open", f.errorString());
+    QJsonParseError err{};
+    const QJsonObject o = QJsonDocument::fromJson(f.readAll(), &err).object();
+    if (err.error != QJsonParseError::NoError)
+        fail(path, QStringLiteral("byte %1").arg(err.offset), err.errorString());
+    if (o.value("format").toString() != QLatin1String("swaylab-norms"))
+        fail(path, "root", "\"format\" must be \"swaylab-norms\"");
+    NormTable t;
+    t.id = o.value("id").toString();
+    t.name = o.value("name").toString();
+    t.citation = o.value("citation").toString();
+    if (t.citation.isEmpty()) fail(path, "root", "a norms table needs its \"citation\"");
+    t.statistic = o.value("statistic").toString();
+    t.groupNote = o.value("group_note").toString();
+    t.preset = o.value("conventions_preset").toString();
+    if (t.preset.isEmpty())
+        fail(path, "root", "\"conventions_preset\" is required (the conventions of the norms)");
+    for (const auto& gv : o.value("groups").toArray()) {
+        const QJsonObject g = gv.toObject();
+        t.groups.push_back({g.value("id").toString(), g.value("label").toString(),
+                            g.value("age_min").toDouble(0), g.value("age_max").toDouble(200)});
+    }
+    const QJsonObject units = o.value("units").toObject();
+    const QJsonArray table = o.value("table").toArray();
+    for (int i = 0; i < table.size(); ++i) {
+        const QJsonObject row = table.at(i).toObject();
+        const QJsonObject ms = row.value("measures").toObject();
+        for (auto it = ms.begin(); it != ms.end(); ++it) {
+            const QJsonObject u = units.value(it.key()).toObject();
+            if (u.isEmpty())
+                fail(path, QStringLiteral("table[%1]").arg(i),
+                     QStringLiteral("no unit for %1").arg(it.key()));
+            NormEntry e;
+            e.group = row.value("group").toString();
+            e.condition = row.value("condition").toString();
+            e.measure = it.key();
+            e.mean = it.value().toObject().value("mean").toDouble(NAN);
+            e.sd = it.value().toObject().value("sd").toDouble(NAN);
+            if (!(e.sd > 0) || !std::isfinite(e.mean))
+                fail(path, QStringLiteral("table[%1].%2").arg(i).arg(it.key()),
+                     "mean and a positive sd are required");
+            e.unit = u.value("unit").toString();
+            e.to_si = u.value("to_si").toDouble(1.0);
+            t.entries.push_back(e);
+        }
+    }
+    return t;
+}
+
+std::vector<NormTable> builtinNormTables() {
+    std::vector<NormTable> out;
+    for (const char* f : {":/norms/bds2016.json", ":/norms/pds2017.json"})
+        out.push_back(loadNormTable(QString::fromLatin1(f)));
+    return out;
+}
+
+double normalCdf(double z) {
+    return 0.5 * std::erfc(-z / std::sqrt(2.0));
+}
+
+QString bandText(NormBand b) {
+    switch (b) {
+        case NormBand::Typical:
+            return QObject::tr("within norms (≤ 84th percentile)");
+        case NormBand::Borderline:
+            return QObject::tr("borderline (84th–97.7th percentile)");
+        case NormBand::Outside:
+            return QObject::tr("above norms (> 97.7th percentile)");
+        case NormBand::BelowTypical:
+            return QObject::tr("below norms (< 2.3rd percentile)");
+    }
+    return {};
+}
+
+QStringList conventionDifferences(const std::vector<std::pair<std::string, std::string>>& recorded,
+                                  const std::string& preset) {
+    QStringList out;
+    Conventions c;
+    try {
+        c = Conventions::fromPreset(preset);
+    } catch (const std::exception& e) {
+        return {QString::fromStdString(e.what())};
+    }
+    Conventions r;
+    try {
+        r = Conventions::fromDescription(recorded);
+    } catch (const std::exception& e) {
+        return {QString::fromStdString(e.what())};
+    }
+    if (r.sameMeasureConventions(c)) return {};
+    const auto want = c.describe();
+    for (const auto& [k, v] : recorded) {
+        for (const auto& [wk, wv] : want)
+            if (wk == k && wv != v && k != "preset")
+                out << QStringLiteral("%1: %2 ≠ %3")
+                           .arg(QString::fromStdString(k), QString::fromStdString(v),
+                                QString::fromStdString(wv));
+    }
+    if (out.isEmpty())
+        out << QObject::tr("the conventions differ from preset %1").arg(QString::fromStdString(preset));
+    return out;
+}
+
+NormComparison compareWithNorms(const NormTable& t, const QString& measure, double valueSi, double ageYears,
+                                const QString& condition,
+                                const std::vector<std::pair<std::string, std::string>>& conventions) {
+    NormComparison c;
+    const QStringList diff = conventionDifferences(conventions, t.preset.toStdString());
+    if (!diff.isEmpty()) {
+        c.refused = true;
+        c.reason = QObject::tr(
+                       "not compared: the trial was analysed with other conventions than the norms "
+                       "(%1 preset): %2")
+                       .arg(t.preset, diff.join("; "));
+        return c;
+    }
+    c.group = t.groupFor(ageYears);
+    if (c.group.isEmpty()) {
+        c.refused = true;
+        c.reason = QObject::tr("no age group of %1 for age %2").arg(t.name).arg(ageYears);
+        return c;
+    }
+    const NormEntry* found = t.find(c.group, condition, measure);
+    if (found) c.norm = *found;
+    if (!c.norm) {
+        c.refused = true;
+        c.reason = QObject::tr("%1 has no norm for %2 in condition %3").arg(t.name, measure, condition);
+        return c;
+    }
+    const double x = valueSi / c.norm->to_si;
+    c.z = (x - c.norm->mean) / c.norm->sd;
+    c.percentile = 100.0 * normalCdf(*c.z);
+    c.band = *c.z > 2    ? NormBand::Outside
+             : *c.z > 1  ? NormBand::Borderline
+             : *c.z < -2 ? NormBand::BelowTypical
+                         : NormBand::Typical;
+    return c;
+}
+
+}  // namespace swaylab
