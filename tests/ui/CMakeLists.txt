@@ -1,3 +1,4 @@
 swaylab_test(tst_ui_main_window tst_main_window.cpp swaylab_ui)
 swaylab_test(tst_ui_patients tst_patients.cpp swaylab_ui)
 swaylab_test(tst_ui_protocols tst_protocols.cpp swaylab_ui)
+swaylab_test(tst_ui_report tst_report.cpp swaylab_report)

@@ -413,6 +413,8 @@ int renderReport(const ReportData& d, const ReportOptions& opt, QPagedPaintDevic
     doc.setDocumentMargin(0);
     QFont base("DejaVu Sans");
     base.setPointSizeF(9);
+    // No ligatures: "fi" stays two letters, so that copied or extracted text reads "firm", not "ﬁrm".
+    base.setStyleStrategy(QFont::PreferNoShaping);
     doc.setDefaultFont(base);
     doc.setPageSize(QSizeF(page.width(), page.height() - footerH));
     // HTML sizes are CSS pixels (1/96 in), whatever the device's resolution.
@@ -494,7 +496,8 @@ int renderReport(const ReportData& d, const ReportOptions& opt, QPagedPaintDevic
                 }
             }
             h += QStringLiteral(
-                     "<tr><td>%1</td><td align='right'>%2</td><td>%3</td><td>%4</td><td align='right' "
+                     "<tr><td style='white-space:nowrap'>%1</td><td "
+                     "align='right'>%2</td><td>%3</td><td>%4</td><td align='right' "
                      "style='background:%7'>%5</td><td style='background:%7'>%6</td></tr>")
                      .arg(m.name.toHtmlEscaped(),
                           m.value

@@ -1,0 +1,152 @@
+// The clinical report from `swaylab-cli report` on a study with the real BDS trials (eyes open and
+// eyes closed, firm), checked through the text pdftotext extracts: the patient, the conditions,
+// the measure names with values and units, the Romberg quotient, the norms; the anonymised variant;
+// and the normative comparison itself (z-score by hand, refusal on other conventions).
+#include <QProcess>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QtTest>
+#include <algorithm>
+
+#include "swaylab/ui/norms.h"
+
+using namespace swaylab;
+
+namespace {
+const QString kData = QStringLiteral(SWAYLAB_SHARED_DATA "/bds");
+QString run(const QStringList& args, int* code = nullptr) {
+    QProcess p;
+    p.start(QStringLiteral(SWAYLAB_CLI), args);
+    p.waitForFinished(120000);
+    if (code) *code = p.exitCode();
+    return QString::fromUtf8(p.readAllStandardOutput() + p.readAllStandardError());
+}
+QString pdfText(const QString& pdf) {
+    QProcess p;
+    p.start("pdftotext", {"-layout", pdf, "-"});
+    p.waitForFinished(60000);
+    return QString::fromUtf8(p.readAllStandardOutput());
+}
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+}  // namespace
+
+class TestReport : public QObject {
+    Q_OBJECT
+  private slots:
+    void zScoreByHandAndRefusal() {
+        const auto tables = builtinNormTables();
+        QCOMPARE(tables.size(), std::size_t{2});
+        const NormTable& bds = tables[0];
+        QVERIFY(bds.citation.contains("PeerJ 4:e2648"));
+        const auto describe = Conventions::preset_bds().describe();
+        // 0.945 cm² for a 33-year-old, eyes open firm: (0.945 − 2.492) / 2.149.
+        const auto c = compareWithNorms(bds, "cop.ellipse_area_95", 0.945e-4, 33, "eo-firm", describe);
+        QVERIFY(!c.refused);
+        QCOMPARE(c.group, QString("young"));
+        QVERIFY(std::abs(*c.z - (0.945 - 2.492) / 2.149) < 1e-12);
+        QVERIFY(std::abs(*c.percentile - 100 * normalCdf((0.945 - 2.492) / 2.149)) < 1e-9);
+        QCOMPARE(c.band, NormBand::Typical);
+        // Old group, eyes closed foam, velocity 7 cm/s: z = (7 − 4.375)/1.111 > 2 → outside.
+        const auto o = compareWithNorms(bds, "cop.mean_velocity", 0.07, 71, "ec-foam", describe);
+        QCOMPARE(o.group, QString("old"));
+        QVERIFY(std::abs(*o.z - (7 - 4.375) / 1.111) < 1e-12);
+        QCOMPARE(o.band, NormBand::Outside);
+        // Another ellipse convention: refused, and the reason names the option.
+        Conventions other = Conventions::preset_bds();
+        other.set("ellipse", "confidence");
+        const auto r =
+            compareWithNorms(bds, "cop.ellipse_area_95", 0.945e-4, 33, "eo-firm", other.describe());
+        QVERIFY(r.refused);
+        QVERIFY(!r.z);
+        QVERIFY2(r.reason.contains("ellipse: confidence") && r.reason.contains("prediction"),
+                 qPrintable(r.reason));
+        // A condition without norms is said, not guessed.
+        const auto n = compareWithNorms(bds, "cop.mean_velocity", 0.01, 33, "tandem-eo", describe);
+        QVERIFY(n.refused && n.reason.contains("no norm"));
+    }
+    void cliReportOnRealBdsTrials() {
+        if (!QFileInfo::exists(kData + "/BDS00001.txt"))
+            QSKIP("../shared/data/bds is absent: no real trials to report on");
+        if (QStandardPaths::findExecutable("pdftotext").isEmpty())
+            QFAIL("pdftotext (poppler-utils) is missing");
+        QTemporaryDir dir;
+        const QString study = dir.filePath("study");
+        int code = 0;
+        run({"patients", "--study", study, "add", "--name", "Sofia Marino", "--height-cm", "157.5",
+             "--mass-kg", "54.2", "--birth-date", "1993-05-02", "--sex", "F", "--mrn", "BDS-1"},
+            &code);
+        QCOMPARE(code, 0);
+        QStringList eo = {"import", "--study", study, "--patient", "1", "--condition", "eo-firm"};
+        QStringList ec = {"import", "--study", study, "--patient", "1", "--condition", "ec-firm"};
+        for (int i = 1; i <= 3; ++i) eo << kData + QString("/BDS%1.txt").arg(i, 5, 10, QChar('0'));
+        for (int i = 4; i <= 6; ++i) ec << kData + QString("/BDS%1.txt").arg(i, 5, 10, QChar('0'));
+        run(eo, &code);
+        QCOMPARE(code, 0);
+        run(ec, &code);
+        QCOMPARE(code, 0);
+        const QString pdf = dir.filePath("report.pdf");
+        const QString out = run({"report", "--study", study, "--patient", "1", "--out", pdf, "--clinic",
+                                 "Ambulatorio di Posturografia", "--examiner", "Dr. L. Ferri"},
+                                &code);
+        QVERIFY2(code == 0, qPrintable(out));
+        QVERIFY(out.contains("page(s)"));
+        const QString text = pdfText(pdf);
+        for (const char* s : {"Sofia Marino", "BDS-1", "Ambulatorio di Posturografia", "Dr. L. Ferri",
+                              "Eyes open, firm surface", "Eyes closed, firm surface", "95 % ellipse area",
+                              "mean velocity", "mean power frequency", "cm²", "cm/s", "Hz",
+                              "Romberg quotient", "Santos", "Page 1 of", "preset bds"})
+            QVERIFY2(text.contains(QString::fromUtf8(s)), s);
+        // The values are the medians of the authors' published values for these trials.
+        QFile ref(kData + "/reference_values.csv");
+        QVERIFY(ref.open(QIODevice::ReadOnly));
+        const QStringList header = QString::fromUtf8(ref.readLine()).trimmed().split(',');
+        const int colFile = 0, colArea = static_cast<int>(header.indexOf("COParea_cm2")),
+                  colVel = static_cast<int>(header.indexOf("COPvelo_cm_s"));
+        QVERIFY(colArea > 0 && colVel > 0);
+        std::vector<double> areaEo, areaEc, velEo;
+        while (!ref.atEnd()) {
+            const QStringList f = QString::fromUtf8(ref.readLine()).trimmed().split(',');
+            if (f.size() <= std::max(colArea, colVel)) continue;
+            const int n = QString(f[colFile]).remove(QRegularExpression("[^0-9]")).toInt();
+            if (n >= 1 && n <= 3)
+                areaEo.push_back(f[colArea].toDouble()), velEo.push_back(f[colVel].toDouble());
+            if (n >= 4 && n <= 6) areaEc.push_back(f[colArea].toDouble());
+        }
+        QCOMPARE(areaEo.size(), std::size_t{3});
+        const QString a = QString::number(median(areaEo), 'f', 3), v = QString::number(median(velEo), 'f', 3);
+        QVERIFY2(text.contains(
+                     QRegularExpression("95 % ellipse area\\s+" + QRegularExpression::escape(a) + "\\s+cm²")),
+                 qPrintable("area " + a));
+        QVERIFY2(text.contains(QRegularExpression("COP mean velocity\\s+" + QRegularExpression::escape(v) +
+                                                  "\\s+cm/s")),
+                 qPrintable("velocity " + v));
+        const QString rq = QString::number(median(areaEc) / median(areaEo), 'f', 2);
+        QVERIFY2(text.contains(QRegularExpression("Romberg quotient.*95 % ellipse area: " +
+                                                  QRegularExpression::escape(rq))),
+                 qPrintable("Romberg " + rq));
+        // z against the BDS young eyes-open norm, by hand.
+        const QString z = QString::number((median(areaEo) - 2.492) / 2.149, 'f', 2);
+        QVERIFY2(text.contains(z), qPrintable("z " + z));
+        // Anonymised: no name, MRN or birth date.
+        const QString anon = dir.filePath("anon.pdf");
+        run({"report", "--study", study, "--patient", "BDS-1", "--out", anon, "--anonymise"}, &code);
+        QCOMPARE(code, 0);
+        const QString at = pdfText(anon);
+        QVERIFY(!at.contains("Sofia") && !at.contains("Marino") && !at.contains("BDS-1") &&
+                !at.contains("1993"));
+        QVERIFY(at.contains(QRegularExpression("Patient\\s+Patient [0-9A-F]{8}")));
+        QVERIFY(at.contains("33 years"));
+        // Bad input: an unknown patient is a clear error, no file.
+        const QString bad =
+            run({"report", "--study", study, "--patient", "99", "--out", dir.filePath("x.pdf")}, &code);
+        QCOMPARE(code, 1);
+        QVERIFY(bad.contains("no patient"));
+        QVERIFY(!QFileInfo::exists(dir.filePath("x.pdf")));
+    }
+};
+
+QTEST_MAIN(TestReport)
+#include "tst_report.moc"
