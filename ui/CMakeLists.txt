@@ -29,6 +29,9 @@ add_library(swaylab_ui STATIC
   src/patients_panel.cpp
   src/protocol.cpp
   src/protocol_panel.cpp
+  src/review_view.cpp
+  src/settings_dialog.cpp
+  src/trends_view.cpp
   include/swaylab/ui/acquisition_session.h
   include/swaylab/ui/first_run_dialog.h
   include/swaylab/ui/guided_session.h
@@ -39,6 +42,9 @@ add_library(swaylab_ui STATIC
   include/swaylab/ui/patients_panel.h
   include/swaylab/ui/protocol.h
   include/swaylab/ui/protocol_panel.h
+  include/swaylab/ui/review_view.h
+  include/swaylab/ui/settings_dialog.h
+  include/swaylab/ui/trends_view.h
   include/swaylab/ui/square_box.h
 )
 target_include_directories(swaylab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

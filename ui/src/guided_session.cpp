@@ -358,8 +358,10 @@ void GuidedSession::finishTrial(const QString& status, const QString& reason, st
     }
     const auto targets = targets_;
     const double window = protocol_.losSettings.window_s;
-    watcher_.setFuture(QtConcurrent::run([p, los, cues, targets, window]() {
+    const Conventions conv = opt_.conventions ? *opt_.conventions : Conventions{};
+    watcher_.setFuture(QtConcurrent::run([p, los, cues, targets, window, conv]() {
         AnalysisOptions opt;
+        opt.conventions = conv;
         p->result = analyze(p->rec, opt);
         if (los && p->result.pendulum && !p->result.com.empty()) {
             Series ap, ml;

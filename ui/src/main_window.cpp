@@ -20,6 +20,8 @@
 #include <QUndoStack>
 #include <QtConcurrent/QtConcurrentRun>
 
+#include <QPrintPreviewDialog>
+#include <QPrinter>
 #include "swaylab/core/version.h"
 #include "swaylab/devices/reader.h"
 #include "swaylab/devices/replay_device.h"
@@ -33,6 +35,10 @@
 #include "swaylab/ui/patient_page.h"
 #include "swaylab/ui/patients_panel.h"
 #include "swaylab/ui/protocol_panel.h"
+#include "swaylab/ui/report.h"
+#include "swaylab/ui/review_view.h"
+#include "swaylab/ui/settings_dialog.h"
+#include "swaylab/ui/trends_view.h"
 
 namespace swaylab {
 
@@ -72,6 +78,18 @@ MainWindow::MainWindow(const QString& studyDir, QWidget* parent) : QMainWindow(p
     tabs_->setObjectName("mainTabs");
     tabs_->addTab(page_, tr("&Patient"));
     tabs_->addTab(acquisition, tr("&Acquisition"));
+    review_ = new ReviewView(this);
+    trends_ = new TrendsView(this);
+    tabs_->addTab(review_, tr("&Review"));
+    tabs_->addTab(trends_, tr("T&rends"));
+    connect(page_, &PatientPage::trialActivated, this, [this](const QString& uuid) {
+        review_->setDisplayUnitsCm(AppSettings::load().cm);
+        if (review_->showTrial(study_.get(), uuid)) tabs_->setCurrentWidget(review_);
+    });
+    connect(review_, &ReviewView::reviewChanged, this, [this] {
+        page_->refresh();
+        trends_->show(study_.get(), patients_->selectedPatientId());
+    });
     setCentralWidget(tabs_);
 
     patients_ = new PatientsPanel(this);
@@ -192,6 +210,8 @@ void MainWindow::buildMenus() {
         if (!f.isEmpty()) importFiles(id, f);
     });
     file->addSeparator();
+    file->addAction(tr("&Settings…"), QKeySequence::Preferences, this, &MainWindow::openSettings);
+    file->addSeparator();
     file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 
     QMenu* edit = menuBar()->addMenu(tr("&Edit"));
@@ -228,6 +248,18 @@ void MainWindow::buildMenus() {
     });
     abort->setObjectName("abortAction");
 
+    QMenu* report = menuBar()->addMenu(tr("Re&port"));
+    report->addAction(tr("Print &preview…"), QKeySequence::Print, this, &MainWindow::printPreview);
+    report->addAction(tr("&Export PDF…"), QKeySequence(tr("Ctrl+E")), this, [this] {
+        const QString f =
+            QFileDialog::getSaveFileName(this, tr("Export the report"), tr("report.pdf"), tr("PDF (*.pdf)"));
+        if (!f.isEmpty()) exportReport(f, QSettings().value("report/anonymised", false).toBool());
+    });
+    QAction* anon = report->addAction(tr("&Anonymised"));
+    anon->setCheckable(true);
+    anon->setChecked(QSettings().value("report/anonymised", false).toBool());
+    connect(anon, &QAction::toggled, this, [](bool on) { QSettings().setValue("report/anonymised", on); });
+
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&About SwayLab"), this, [this] {
         QMessageBox::about(
@@ -239,6 +271,7 @@ void MainWindow::buildMenus() {
 
 void MainWindow::onPatientSelected(qint64 id) {
     page_->show(study_.get(), id);
+    trends_->show(study_.get(), id);
     if (study_ && id)
         if (const auto p = study_->patient(id)) live_->setBodyWeight(p->mass_kg * kGravity);
 }
@@ -366,6 +399,13 @@ GuidedSession* MainWindow::startProtocol(const QString& protocolId, GuidedOption
     }
     if (opt.examiner.isEmpty())
         opt.examiner = QSettings().value("examiner", qEnvironmentVariable("USER")).toString();
+    if (!opt.conventions) {
+        try {
+            opt.conventions = AppSettings::load().conventions();
+        } catch (const std::exception& e) {
+            showMessage(tr("Analysis settings ignored: %1").arg(QString::fromStdString(e.what())));
+        }
+    }
     if (QSettings().value("speakInstructions", false).toBool()) opt.speak = true;
     delete run_;
     session_->stop();
@@ -434,11 +474,18 @@ int MainWindow::importFiles(qint64 patientId, const QStringList& files, QStringL
         QFutureWatcher<std::pair<Recording, TrialResult>> w;
         QEventLoop loop;
         connect(&w, &QFutureWatcherBase::finished, &loop, &QEventLoop::quit);
-        w.setFuture(QtConcurrent::run([path, h, m] {
+        Conventions conv;
+        try {
+            conv = AppSettings::load().conventions();
+        } catch (const std::exception&) {
+        }
+        w.setFuture(QtConcurrent::run([path, h, m, conv] {
             Recording rec = readRecording(path);
             rec.subject.height_m = h;
             rec.subject.mass_kg = m;
-            TrialResult r = analyze(rec, AnalysisOptions{});
+            AnalysisOptions ao;
+            ao.conventions = conv;
+            TrialResult r = analyze(rec, ao);
             return std::make_pair(std::move(rec), std::move(r));
         }));
         loop.exec();
@@ -466,6 +513,68 @@ int MainWindow::importFiles(qint64 patientId, const QStringList& files, QStringL
         QMessageBox::warning(this, tr("Import"),
                              tr("Some files were not imported:\n%1").arg(errs.join("\n")));
     return stored;
+}
+
+namespace {
+ReportOptions reportOptions(bool anonymised) {
+    const AppSettings s = AppSettings::load();
+    ReportOptions o;
+    o.clinic = s.clinic;
+    o.examiner = s.examiner;
+    o.cm = s.cm;
+    o.anonymised = anonymised;
+    return o;
+}
+}  // namespace
+
+int MainWindow::exportReport(const QString& path, bool anonymised, const QString& day) {
+    const qint64 id = patients_->selectedPatientId();
+    if (!study_ || !id) {
+        showMessage(tr("Select a patient first."));
+        return 0;
+    }
+    try {
+        const ReportOptions o = reportOptions(anonymised);
+        const int pages = writeReportPdf(buildReport(*study_, id, day, o), o, path);
+        showMessage(tr("Report written: %1 (%2 page(s)).").arg(path).arg(pages));
+        return pages;
+    } catch (const std::exception& e) {
+        QMessageBox::warning(this, tr("Report"), QString::fromStdString(e.what()));
+        return 0;
+    }
+}
+
+void MainWindow::printPreview() {
+    const qint64 id = patients_->selectedPatientId();
+    if (!study_ || !id) {
+        showMessage(tr("Select a patient first."));
+        return;
+    }
+    const ReportOptions o = reportOptions(QSettings().value("report/anonymised", false).toBool());
+    ReportData data;
+    try {
+        data = buildReport(*study_, id, {}, o);
+    } catch (const std::exception& e) {
+        QMessageBox::warning(this, tr("Report"), QString::fromStdString(e.what()));
+        return;
+    }
+    QPrinter printer(QPrinter::HighResolution);
+    printer.setPageSize(QPageSize(QPageSize::A4));
+    printer.setPageMargins(QMarginsF(15, 12, 15, 10), QPageLayout::Millimeter);
+    QPrintPreviewDialog preview(&printer, this);
+    preview.setObjectName("reportPreview");
+    connect(&preview, &QPrintPreviewDialog::paintRequested, this,
+            [&](QPrinter* p) { renderReport(data, o, p); });
+    preview.exec();
+}
+
+void MainWindow::openSettings() {
+    SettingsDialog d(AppSettings::load(), this);
+    if (d.exec() != QDialog::Accepted) return;
+    const AppSettings s = d.settings();
+    s.save();
+    review_->setDisplayUnitsCm(s.cm);
+    showMessage(tr("Settings saved."));
 }
 
 void MainWindow::stopAcquisition() {

@@ -1,5 +1,7 @@
 #include "swaylab/ui/patient_page.h"
 
+#include "swaylab/ui/report.h"
+
 #include <QDate>
 #include <QHeaderView>
 #include <QJsonDocument>
@@ -37,9 +39,14 @@ PatientPage::PatientPage(QWidget* parent) : QWidget(parent) {
         const QString uuid = it->data(0, Qt::UserRole).toString();
         if (!uuid.isEmpty()) emit trialActivated(uuid);
     });
+    summary_ = new QLabel(this);
+    summary_->setObjectName("sessionSummary");
+    summary_->setWordWrap(true);
+    summary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
     auto* lay = new QVBoxLayout(this);
     lay->addWidget(header_);
     lay->addWidget(history_, 1);
+    lay->addWidget(summary_);
     header_->setText(tr("<i>Select a patient in the list.</i>"));
 }
 
@@ -60,6 +67,7 @@ void PatientPage::refresh() {
     const auto p = study_ && id_ ? study_->patient(id_) : std::nullopt;
     if (!p) {
         header_->setText(tr("<i>Select a patient in the list.</i>"));
+        summary_->clear();
         return;
     }
     const int age = ageYears(p->birth_date, QDate::currentDate());
@@ -109,6 +117,17 @@ void PatientPage::refresh() {
         }
     }
     history_->expandAll();
+    // Session summary of the latest visit: Romberg quotients, sensory ratios, equilibrium scores
+    // (medians of the repetitions, as the norms use them).
+    try {
+        const ReportData d = buildReport(*study_, id_, {}, ReportOptions{});
+        summary_->setText(
+            d.ratios.isEmpty()
+                ? QString()
+                : tr("<b>Session summary, %1</b><br>%2").arg(d.visitDate, d.ratios.join("<br>")));
+    } catch (const std::exception&) {
+        summary_->clear();
+    }
     for (int c = 0; c < history_->columnCount(); ++c) history_->resizeColumnToContents(c);
 }
 

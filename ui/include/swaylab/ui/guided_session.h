@@ -13,6 +13,7 @@
 #include <array>
 #include <functional>
 #include <memory>
+#include <optional>
 
 #include "swaylab/core/analysis.h"
 #include "swaylab/core/los.h"
@@ -41,6 +42,7 @@ struct GuidedOptions {
     bool speak = false;  // speak the instructions (espeak-ng or spd-say when installed)
     QString examiner;
     unsigned seed = 0;  // condition order when randomised (0: from the clock); recorded with the trial
+    std::optional<Conventions> conventions;  // analysis conventions (default: preset bds)
 };
 
 struct StoredTrialInfo {

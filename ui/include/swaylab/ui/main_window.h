@@ -22,6 +22,8 @@ class LosView;
 class PatientPage;
 class PatientsPanel;
 class ProtocolPanel;
+class ReviewView;
+class TrendsView;
 class Study;
 
 class MainWindow : public QMainWindow {
@@ -41,6 +43,12 @@ class MainWindow : public QMainWindow {
     PatientPage* patientPage() const { return page_; }
     ProtocolPanel* protocolPanel() const { return protocolPanel_; }
     QTabWidget* tabs() const { return tabs_; }
+    ReviewView* review() const { return review_; }
+    TrendsView* trends() const { return trends_; }
+    /// The report of the selected patient's latest visit (or `day`) as PDF; returns the pages.
+    int exportReport(const QString& path, bool anonymised, const QString& day = {});
+    void printPreview();
+    void openSettings();
     GuidedSession* run() const { return run_; }
     QComboBox* deviceChooser() const { return deviceChooser_; }
     QLabel* deviceStatus() const { return deviceStatus_; }
@@ -71,6 +79,8 @@ class MainWindow : public QMainWindow {
     LosView* los_;
     PatientsPanel* patients_;
     PatientPage* page_;
+    ReviewView* review_;
+    TrendsView* trends_;
     ProtocolPanel* protocolPanel_;
     QTabWidget* tabs_;
     QStackedWidget* liveStack_;

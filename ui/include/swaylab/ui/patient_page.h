@@ -21,6 +21,7 @@ class PatientPage : public QWidget {
     qint64 patientId() const { return id_; }
     QTreeWidget* history() const { return history_; }
     QLabel* demographics() const { return header_; }
+    QLabel* sessionSummary() const { return summary_; }
     /// Trials shown (children of the visit rows).
     int trialCount() const;
 
@@ -30,7 +31,7 @@ class PatientPage : public QWidget {
   private:
     Study* study_ = nullptr;
     qint64 id_ = 0;
-    QLabel* header_;
+    QLabel *header_, *summary_;
     QTreeWidget* history_;
     QHash<QString, QString> protocolNames_;
 };

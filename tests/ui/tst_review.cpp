@@ -1,0 +1,204 @@
+// Review, norms, trends and exports in the real widgets: a trial with its ellipse and table, a
+// z-score matching a hand calculation from the norms table, a comparison refused on other
+// conventions, trends over three visits with the MDC, plot exports in PNG/SVG/PDF, the table as
+// tab-separated text, the review stored in the study, and the report from the GUI.
+#include <qcustomplot.h>
+
+#include <QComboBox>
+#include <QLabel>
+#include <QTabWidget>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QTreeWidget>
+#include <QtTest>
+
+#include "swaylab/core/analysis.h"
+#include "swaylab/core/simulation.h"
+#include "swaylab/storage/study.h"
+#include "swaylab/ui/main_window.h"
+#include "swaylab/ui/patient_page.h"
+#include "swaylab/ui/patients_panel.h"
+#include "swaylab/ui/review_view.h"
+#include "swaylab/ui/trends_view.h"
+
+using namespace swaylab;
+
+namespace {
+QString store(Study& s, qint64 pid, const QString& day, int rep, std::uint64_t seed, const Conventions& c,
+              const char* condition = "eo-firm") {
+    SimulationParams sp;
+    sp.duration_s = 30;
+    sp.height_m = 1.70;
+    sp.mass_kg = 68;
+    sp.condition = condition;
+    sp.seed = seed;
+    const Recording rec = simulate(sp);
+    AnalysisOptions o;
+    o.conventions = c;
+    const TrialResult r = analyze(rec, o);
+    TrialInfo info;
+    info.patient_id = std::to_string(pid);
+    info.protocol = "quiet-stance";
+    info.condition = condition;
+    info.repetition = rep;
+    info.recorded_utc = QStringLiteral("%1T10:0%2:00Z").arg(day).arg(rep).toStdString();
+    info.examiner = "Dr. Test";
+    return s.storeTrial(rec, info, &r);
+}
+}  // namespace
+
+class TestReview : public QObject {
+    Q_OBJECT
+  private slots:
+    void initTestCase() {
+        QCoreApplication::setOrganizationName("SwayLabTest");
+        QCoreApplication::setApplicationName("tst_ui_review");
+    }
+    void reviewNormsTrendsExports() {
+        QTemporaryDir dir;
+        QStringList uuids;
+        QString prieto;
+        {
+            Study s(dir.path());
+            Patient p;
+            p.name = "Carla Fontana";
+            p.mrn = "CF-3";
+            p.birth_date = "1985-02-10";  // 41 at the visits: young group
+            p.height_cm = 170;
+            p.mass_kg = 68;
+            const qint64 pid = s.addPatient(p);
+            int seed = 1;
+            for (const char* day : {"2026-01-12", "2026-04-20", "2026-09-07"})
+                for (int r = 1; r <= 3; ++r)
+                    uuids << store(s, pid, day, r, static_cast<std::uint64_t>(seed++),
+                                   Conventions::preset_bds());
+            prieto = store(s, pid, "2026-09-07", 4, 99, Conventions::preset_prieto1996(), "ec-firm");
+        }
+        MainWindow w(dir.path());
+        w.resize(1400, 900);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        w.patients()->selectPatient(w.study()->listPatients().front().id);
+        QCOMPARE(w.patientPage()->trialCount(), 10);
+        QCOMPARE(w.patientPage()->history()->topLevelItemCount(), 3);
+        // Double-click the first trial of the first visit (newest first: 2026-09-07).
+        QTreeWidget* tree = w.patientPage()->history();
+        QTreeWidgetItem* item = nullptr;
+        for (int i = 0; i < tree->topLevelItemCount() && !item; ++i)
+            for (int c = 0; c < tree->topLevelItem(i)->childCount(); ++c)
+                if (tree->topLevelItem(i)->child(c)->data(0, Qt::UserRole).toString() == uuids.front())
+                    item = tree->topLevelItem(i)->child(c);
+        QVERIFY(item);
+        tree->scrollToItem(item);
+        const QPoint at = tree->visualItemRect(item).center();
+        QTest::mouseClick(tree->viewport(), Qt::LeftButton, Qt::NoModifier,
+                          at);  // a double-click follows a press
+        QTest::mouseDClick(tree->viewport(), Qt::LeftButton, Qt::NoModifier, at);
+        QTRY_COMPARE(w.tabs()->currentWidget(), static_cast<QWidget*>(w.review()));
+        ReviewView* rv = w.review();
+        QCOMPARE(rv->uuid(), uuids.front());
+        // 1. The ellipse drawn is the stored 95 % prediction ellipse; another convention redraws it.
+        const auto file = readTrialFile(w.study()->trialPath(uuids.front()).toStdString());
+        double stored = 0;
+        for (const auto& m : file.measures)
+            if (m.id == "cop.ellipse_area_95") stored = *m.value;
+        QVERIFY(stored > 0);
+        QVERIFY2(std::abs(rv->shownEllipseArea() - stored) < 1e-9 * stored,
+                 qPrintable(QString("%1 vs %2").arg(rv->shownEllipseArea()).arg(stored)));
+        QVERIFY(rv->plot("stabilogram")->plottableCount() >= 2);
+        rv->ellipseChooser()->setCurrentIndex(rv->ellipseChooser()->findData("confidence"));
+        {
+            // The same COP, the confidence ellipse of Prieto et al. 1996 computed here directly.
+            AnalysisOptions o;
+            o.all_com_methods = false;
+            const TrialResult r = analyze(file.recording, o);
+            Conventions conf = Conventions::preset_bds();
+            conf.set("ellipse", "confidence");
+            const double expected = ellipseArea95(r.cop.ap, r.cop.ml, conf);
+            QVERIFY(std::abs(rv->shownEllipseArea() - expected) < 1e-9 * expected);
+            QVERIFY(std::abs(expected - stored) > 1e-7 * stored);  // close for long trials, not equal
+        }
+        // Every COM method is selectable and drawn.
+        QVERIFY(rv->comChooser()->count() >= 4);
+        rv->comChooser()->setCurrentIndex(rv->comChooser()->findData("zero_point"));
+        QVERIFY(rv->plot("timeseries")->graphCount() == 4);
+        QVERIFY(rv->plot("spectrum")->graphCount() == 2 && rv->plot("diffusion")->graphCount() == 2);
+        // 2. The table: id, name, value, unit; and the z-score by hand from the BDS table
+        //    (young, eyes open, firm: 2.492 ± 2.149 cm²).
+        QTableWidget* t = rv->table();
+        int areaRow = -1;
+        for (int r = 0; r < t->rowCount(); ++r)
+            if (t->item(r, 0)->text() == "cop.ellipse_area_95") areaRow = r;
+        QVERIFY(areaRow >= 0);
+        QCOMPARE(t->item(areaRow, 3)->text(), QString("cm²"));
+        QVERIFY(std::abs(t->item(areaRow, 2)->data(Qt::UserRole).toDouble() - stored * 1e4) < 1e-9);
+        const double zHand = (stored * 1e4 - 2.492) / 2.149;
+        QVERIFY(t->item(areaRow, 5));
+        QVERIFY2(std::abs(t->item(areaRow, 5)->data(Qt::UserRole).toDouble() - zHand) < 1e-12,
+                 qPrintable(t->item(areaRow, 5)->text()));
+        QCOMPARE(t->item(areaRow, 5)->text(), QString::number(zHand, 'f', 2));
+        // 3. Copy as tab-separated text.
+        rv->copyTable();
+        const QString tsv = QApplication::clipboard()->text();
+        QVERIFY(tsv.startsWith("Id\tMeasure\tValue\tUnit"));
+        QVERIFY(tsv.contains("\ncop.ellipse_area_95\t"));
+        // 4. Exports in each format.
+        for (const char* ext : {"png", "svg", "pdf"}) {
+            const QString f = dir.filePath(QString("stab.%1").arg(ext));
+            QVERIFY2(rv->exportPlot("stabilogram", f), ext);
+            QFile in(f);
+            QVERIFY(in.open(QIODevice::ReadOnly));
+            const QByteArray head = in.read(400);
+            if (QString(ext) == "png") QVERIFY(!QImage(f).isNull() && QImage(f).width() >= 640);
+            if (QString(ext) == "svg") QVERIFY(head.contains("<svg"));
+            if (QString(ext) == "pdf") QVERIFY(head.startsWith("%PDF"));
+        }
+        QVERIFY(rv->exportPlot("timeseries", dir.filePath("ts.svg")));
+        // 5. Review: reject with a reason, stored and audited; the list shows it.
+        QVERIFY(rv->setReview("rejected", "patient talked"));
+        QCOMPARE(w.study()->trial(uuids.front())->review_status, QString("rejected"));
+        QCOMPARE(w.study()->trial(uuids.front())->review_reason, QString("patient talked"));
+        QVERIFY_THROWS_EXCEPTION(std::exception, w.study()->setReview(uuids.front(), "rejected", "", ""));
+        QVERIFY(rv->setReview("accepted", ""));
+        // 6. Refused: a trial analysed with the prieto1996 preset is not compared with the BDS norms.
+        QVERIFY(rv->showTrial(w.study(), prieto));
+        QVERIFY2(rv->normStatus()->text().contains("not compared") &&
+                     rv->normStatus()->text().contains("ellipse: confidence"),
+                 qPrintable(rv->normStatus()->text()));
+        for (int r = 0; r < rv->table()->rowCount(); ++r)
+            if (rv->table()->item(r, 0)->text() == "cop.ellipse_area_95") QVERIFY(!rv->table()->item(r, 5));
+        // 7. Trends over the three visits, with the MDC from the repetitions.
+        TrendsView* tv = w.trends();
+        tv->conditionChooser()->setCurrentIndex(tv->conditionChooser()->findData("eo-firm"));
+        tv->measureChooser()->setCurrentIndex(tv->measureChooser()->findData("cop.mean_velocity"));
+        QCOMPARE(tv->trend().points.size(), std::size_t{3});
+        QCOMPARE(tv->trend().points[0].day, QString("2026-01-12"));
+        QVERIFY(tv->trend().mdc && *tv->trend().mdc > 0);
+        QCOMPARE(tv->trend().points[0].trials, 3);
+        QCOMPARE(tv->plot()->graph(0)->dataCount(), 3);
+        // Hand check of the MDC: pooled within-visit SD of the velocities, × 1.96·√2.
+        double ss = 0;
+        int dof = 0;
+        for (int v = 0; v < 3; ++v) {
+            std::vector<double> x;
+            for (int r = 0; r < 3; ++r) {
+                const auto f = readTrialFile(w.study()->trialPath(uuids[v * 3 + r]).toStdString());
+                for (const auto& m : f.measures)
+                    if (m.id == "cop.mean_velocity") x.push_back(*m.value);
+            }
+            const double mean = (x[0] + x[1] + x[2]) / 3;
+            for (double y : x) ss += (y - mean) * (y - mean);
+            dof += 2;
+        }
+        QVERIFY(std::abs(*tv->trend().mdc - 1.96 * std::sqrt(2.0) * std::sqrt(ss / dof)) < 1e-12);
+        // 8. The report from the GUI, as PDF.
+        QVERIFY(w.exportReport(dir.filePath("gui-report.pdf"), false) >= 1);
+        QFile pdf(dir.filePath("gui-report.pdf"));
+        QVERIFY(pdf.open(QIODevice::ReadOnly) && pdf.read(4) == "%PDF");
+        // The session summary on the patient page (latest visit).
+        QVERIFY(!w.patientPage()->sessionSummary()->text().isEmpty());
+    }
+};
+
+QTEST_MAIN(TestReview)
+#include "tst_review.moc"

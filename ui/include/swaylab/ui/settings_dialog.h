@@ -1,0 +1,51 @@
+#pragma once
+// Settings (QSettings): devices (plate geometry and origin, load-cell axis signs, serial port),
+// analysis (preset, ellipse, COM method), display units, the report's clinic header and examiner,
+// and the language (English, Italiano; applied at the next start).
+#include <QDialog>
+
+#include "swaylab/core/conventions.h"
+#include "swaylab/core/types.h"
+
+class QComboBox;
+class QDoubleSpinBox;
+class QLineEdit;
+class QPlainTextEdit;
+class QCheckBox;
+
+namespace swaylab {
+
+struct AppSettings {
+    PlateGeometry plate;                    // [m]
+    bool flip_ap = false, flip_ml = false;  // load-cell boards mounted the other way round
+    QString serialPort = QStringLiteral("/dev/ttyUSB0");
+    QString preset = QStringLiteral("bds");
+    QString ellipse = QStringLiteral("prediction");
+    QString comMethod = QStringLiteral("ip_filter");
+    bool cm = true;
+    QString clinic = QStringLiteral("SwayLab posturography");
+    QString examiner;
+    QString language = QStringLiteral("en");
+    bool speak = false;
+    static AppSettings load();
+    void save() const;
+    /// The analysis conventions these settings choose (preset, then the overrides).
+    Conventions conventions() const;
+};
+
+class SettingsDialog : public QDialog {
+    Q_OBJECT
+  public:
+    explicit SettingsDialog(const AppSettings& s, QWidget* parent = nullptr);
+    AppSettings settings() const;
+
+  private:
+    AppSettings initial_;
+    QDoubleSpinBox *len_, *wid_, *oap_, *oml_, *odown_;
+    QCheckBox *flipAp_, *flipMl_, *speak_;
+    QLineEdit *port_, *examiner_;
+    QComboBox *preset_, *ellipse_, *com_, *units_, *language_;
+    QPlainTextEdit* clinic_;
+};
+
+}  // namespace swaylab

@@ -1,0 +1,532 @@
+#include "swaylab/ui/review_view.h"
+
+#include <qcustomplot.h>
+
+#include <QApplication>
+#include <QClipboard>
+#include <QComboBox>
+#include <QDate>
+#include <QFileDialog>
+#include <QFormLayout>
+#include <QGridLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineEdit>
+#include <QMenu>
+#include <QMessageBox>
+#include <QPlainTextEdit>
+#include <QPushButton>
+#include <QSplitter>
+#include <QSvgGenerator>
+#include <QTabWidget>
+#include <QTableWidget>
+#include <QVBoxLayout>
+#include <cmath>
+
+#include "swaylab/core/diffusion.h"
+#include "swaylab/storage/trial_file.h"
+#include "swaylab/ui/measure_text.h"
+#include "swaylab/ui/patient_page.h"
+
+namespace swaylab {
+
+namespace {
+QCustomPlot* makePlot(QWidget* parent, const char* name, const QString& accessible) {
+    auto* p = new QCustomPlot(parent);
+    p->setObjectName(QString::fromLatin1(name));
+    p->setAccessibleName(accessible);
+    p->setMinimumSize(260, 200);
+    p->setContextMenuPolicy(Qt::CustomContextMenu);
+    return p;
+}
+QPen pen(const QColor& c, double w = 1.0, Qt::PenStyle s = Qt::SolidLine) {
+    QPen p(c, w, s);
+    return p;
+}
+}  // namespace
+
+ReviewView::ReviewView(QWidget* parent) : QWidget(parent) {
+    setObjectName("reviewView");
+    try {
+        tables_ = builtinNormTables();
+    } catch (const std::exception&) {
+    }
+    header_ = new QLabel(tr("<i>Open a trial from the patient page (double-click).</i>"), this);
+    header_->setObjectName("reviewHeader");
+    header_->setTextFormat(Qt::RichText);
+    ellipse_ = new QComboBox(this);
+    ellipse_->setObjectName("ellipseChooser");
+    ellipse_->setAccessibleName(tr("Ellipse convention"));
+    ellipse_->addItem(tr("95 % prediction ellipse (BDS norms)"), "prediction");
+    ellipse_->addItem(tr("95 % confidence ellipse (Prieto 1996)"), "confidence");
+    ellipse_->addItem(tr("χ² ellipse (5.991)"), "chi2");
+    com_ = new QComboBox(this);
+    com_->setObjectName("comChooser");
+    com_->setAccessibleName(tr("COM method"));
+    norms_ = new QComboBox(this);
+    norms_->setObjectName("normsChooser");
+    norms_->setAccessibleName(tr("Normative data"));
+    for (const auto& t : tables_) norms_->addItem(t.name, t.id);
+    connect(ellipse_, &QComboBox::currentIndexChanged, this, &ReviewView::redraw);
+    connect(com_, &QComboBox::currentIndexChanged, this, &ReviewView::redraw);
+    connect(norms_, &QComboBox::currentIndexChanged, this, &ReviewView::fillTable);
+
+    stab_ = makePlot(this, "stabilogram", tr("Stabilogram with the 95 % ellipse"));
+    series_ = makePlot(this, "timeseries", tr("COP and COM time series"));
+    spectrum_ = makePlot(this, "spectrum", tr("Power spectrum"));
+    diffusion_ = makePlot(this, "diffusion", tr("Stabilogram-diffusion plot"));
+    imu_ = makePlot(this, "imu", tr("Trunk sway angle"));
+    for (QCustomPlot* p : {stab_, series_, spectrum_, diffusion_, imu_})
+        connect(p, &QWidget::customContextMenuRequested, this, [this, p](const QPoint& at) {
+            QMenu m(this);
+            for (const char* ext : {"png", "svg", "pdf"})
+                m.addAction(
+                    tr("Export as %1…").arg(QString::fromLatin1(ext).toUpper()), this, [this, p, ext] {
+                        const QString f = QFileDialog::getSaveFileName(
+                            this, tr("Export plot"), p->objectName() + "." + QString::fromLatin1(ext));
+                        if (!f.isEmpty() && !exportPlot(p->objectName(), f))
+                            QMessageBox::warning(this, tr("Export"), tr("Cannot write %1.").arg(f));
+                    });
+            m.exec(p->mapToGlobal(at));
+        });
+    auto* plots = new QTabWidget(this);
+    plots->setObjectName("reviewPlots");
+    auto* first = new QWidget(this);
+    auto* fl = new QHBoxLayout(first);
+    fl->addWidget(stab_, 1);
+    fl->addWidget(series_, 2);
+    plots->addTab(first, tr("Stabilogram and time series"));
+    auto* second = new QWidget(this);
+    auto* sl = new QHBoxLayout(second);
+    sl->addWidget(spectrum_);
+    sl->addWidget(diffusion_);
+    plots->addTab(second, tr("Spectrum and diffusion"));
+    plots->addTab(imu_, tr("Trunk (IMU)"));
+
+    table_ = new QTableWidget(0, 7, this);
+    table_->setObjectName("measureTable");
+    table_->setAccessibleName(tr("Measures"));
+    table_->setHorizontalHeaderLabels(
+        {tr("Id"), tr("Measure"), tr("Value"), tr("Unit"), tr("Norm"), tr("z"), tr("Band")});
+    table_->verticalHeader()->hide();
+    table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    table_->setSelectionMode(QAbstractItemView::ExtendedSelection);
+    auto* copy = new QAction(tr("Copy as tab-separated text"), table_);
+    copy->setShortcut(QKeySequence::Copy);
+    copy->setShortcutContext(Qt::WidgetShortcut);
+    connect(copy, &QAction::triggered, this, &ReviewView::copyTable);
+    table_->addAction(copy);
+    table_->setContextMenuPolicy(Qt::ActionsContextMenu);
+    footnote_ = new QLabel(this);
+    footnote_->setObjectName("conventionFootnote");
+    footnote_->setWordWrap(true);
+    QFont small = footnote_->font();
+    small.setPointSizeF(small.pointSizeF() * 0.85);
+    footnote_->setFont(small);
+    normStatus_ = new QLabel(this);
+    normStatus_->setObjectName("normStatus");
+    normStatus_->setWordWrap(true);
+    flags_ = new QLabel(this);
+    flags_->setObjectName("qualityFlags");
+    flags_->setWordWrap(true);
+
+    notes_ = new QPlainTextEdit(this);
+    notes_->setObjectName("reviewNotes");
+    notes_->setAccessibleName(tr("Notes on the trial"));
+    notes_->setMaximumHeight(70);
+    reason_ = new QLineEdit(this);
+    reason_->setObjectName("reviewReason");
+    reason_->setAccessibleName(tr("Reason for rejecting"));
+    reason_->setPlaceholderText(tr("Reason (required to reject), e.g. patient talked, arm movement"));
+    auto* accept = new QPushButton(tr("Acc&ept trial"), this);
+    accept->setObjectName("acceptTrial");
+    auto* reject = new QPushButton(tr("Re&ject trial"), this);
+    reject->setObjectName("rejectTrial");
+    connect(accept, &QPushButton::clicked, this, [this] { setReview("accepted", reason_->text()); });
+    connect(reject, &QPushButton::clicked, this, [this] {
+        if (reason_->text().trimmed().isEmpty()) {
+            QMessageBox::information(this, tr("Reject trial"),
+                                     tr("Give the reason for rejecting the trial."));
+            reason_->setFocus();
+            return;
+        }
+        setReview("rejected", reason_->text());
+    });
+    auto* copyBtn = new QPushButton(tr("&Copy table"), this);
+    copyBtn->setObjectName("copyTable");
+    connect(copyBtn, &QPushButton::clicked, this, &ReviewView::copyTable);
+
+    auto* choosers = new QHBoxLayout;
+    choosers->addWidget(new QLabel(tr("Ellipse:"), this));
+    choosers->addWidget(ellipse_);
+    choosers->addWidget(new QLabel(tr("COM:"), this));
+    choosers->addWidget(com_);
+    choosers->addWidget(new QLabel(tr("Norms:"), this));
+    choosers->addWidget(norms_);
+    choosers->addStretch(1);
+    auto* right = new QVBoxLayout;
+    right->addWidget(table_, 1);
+    right->addWidget(normStatus_);
+    right->addWidget(footnote_);
+    right->addWidget(flags_);
+    right->addWidget(new QLabel(tr("Notes:"), this));
+    right->addWidget(notes_);
+    right->addWidget(reason_);
+    auto* rb = new QHBoxLayout;
+    rb->addWidget(accept);
+    rb->addWidget(reject);
+    rb->addWidget(copyBtn);
+    right->addLayout(rb);
+    auto* rw = new QWidget(this);
+    rw->setLayout(right);
+    auto* split = new QSplitter(this);
+    split->addWidget(plots);
+    split->addWidget(rw);
+    split->setStretchFactor(0, 3);
+    split->setStretchFactor(1, 2);
+    auto* lay = new QVBoxLayout(this);
+    lay->addWidget(header_);
+    lay->addLayout(choosers);
+    lay->addWidget(split, 1);
+}
+
+QCustomPlot* ReviewView::plot(const QString& name) const {
+    for (QCustomPlot* p : {stab_, series_, spectrum_, diffusion_, imu_})
+        if (p->objectName() == name) return p;
+    return nullptr;
+}
+
+void ReviewView::setDisplayUnitsCm(bool cm) {
+    cm_ = cm;
+    redraw();
+    fillTable();
+}
+
+bool ReviewView::showTrial(Study* study, const QString& uuid) {
+    study_ = study;
+    try {
+        file_ = readTrialFile(study->trialPath(uuid).toStdString());
+    } catch (const std::exception& e) {
+        header_->setText(
+            tr("<b>Cannot open the trial:</b> %1").arg(QString::fromStdString(e.what()).toHtmlEscaped()));
+        return false;
+    }
+    uuid_ = uuid;
+    try {
+        conventions_ = Conventions::fromDescription(file_.conventions);
+    } catch (const std::exception&) {
+        conventions_ = Conventions{};
+    }
+    AnalysisOptions opt;
+    opt.conventions = conventions_;
+    opt.all_com_methods = true;
+    result_ = analyze(file_.recording, opt);
+    const auto pt = study->patient(QString::fromStdString(file_.info.patient_id).toLongLong());
+    const QString day = QString::fromStdString(file_.info.recorded_utc).left(10);
+    age_ = pt ? ageYears(pt->birth_date, QDate::fromString(day, Qt::ISODate)) : -1;
+    const auto row = study->trial(uuid);
+    header_->setText(tr("<b>%1</b> · %2 · %3, repetition %4 · %5 · status <b>%6</b> · review <b>%7</b>")
+                         .arg(pt ? pt->name.toHtmlEscaped() : tr("unknown patient"), day,
+                              QString::fromStdString(file_.info.condition))
+                         .arg(file_.info.repetition)
+                         .arg(QString::fromStdString(file_.info.protocol),
+                              QString::fromStdString(file_.info.status),
+                              row ? row->review_status : QStringLiteral("?")));
+    notes_->setPlainText(row ? row->notes : QString());
+    reason_->setText(row ? row->review_reason : QString());
+    {
+        const QSignalBlocker b(ellipse_);
+        ellipse_->setCurrentIndex(
+            std::max(0, ellipse_->findData(QString::fromLatin1(toString(conventions_.ellipse)))));
+    }
+    {
+        const QSignalBlocker b(com_);
+        com_->clear();
+        for (const auto& c : result_.com)
+            com_->addItem(QString::fromStdString(c.method), QString::fromStdString(c.method));
+    }
+    QStringList flags;
+    for (const auto& f : result_.quality.flags)
+        if (f.severity != Severity::Info)
+            flags << QStringLiteral("⚠ %1 (%2 samples from %3 s)")
+                         .arg(QString::fromStdString(f.message))
+                         .arg(f.count)
+                         .arg(f.first_time, 0, 'f', 1);
+    flags_->setText(flags.isEmpty() ? tr("No quality flags.") : flags.join("\n"));
+    flags_->setStyleSheet(flags.isEmpty() ? QString() : QStringLiteral("color:#a05000;"));
+    redraw();
+    fillTable();
+    return true;
+}
+
+void ReviewView::redraw() {
+    for (QCustomPlot* p : {stab_, series_, spectrum_, diffusion_, imu_}) {
+        p->clearPlottables();
+        p->clearItems();
+    }
+    const double k = cm_ ? 100.0 : 1000.0;
+    const QString u = cm_ ? QStringLiteral("cm") : QStringLiteral("mm");
+    const Series& ap = result_.cop.ap;
+    const Series& ml = result_.cop.ml;
+    if (ap.empty()) {
+        for (QCustomPlot* p : {stab_, series_, spectrum_, diffusion_, imu_}) p->replot();
+        return;
+    }
+    // Stabilogram and the ellipse under the chosen convention.
+    Conventions c = conventions_;
+    c.set("ellipse", ellipse_->currentData().toString().toStdString());
+    auto* path = new QCPCurve(stab_->xAxis, stab_->yAxis);
+    QVector<double> x, y;
+    for (std::size_t i = 0; i < ap.size(); ++i) x << ml[i] * k, y << ap[i] * k;
+    path->setData(x, y);
+    path->setPen(pen(QColor(30, 90, 200)));
+    path->setName(tr("COP"));
+    const Ellipse e = ellipse95(ap, ml, c);
+    shownArea_ = e.valid ? 3.14159265358979323846 * e.a * e.b : 0;
+    if (e.valid) {
+        auto* el = new QCPCurve(stab_->xAxis, stab_->yAxis);
+        QVector<double> ex, ey;
+        for (int i = 0; i <= 180; ++i) {
+            const double t = i * 2 * 3.14159265358979323846 / 180;
+            const double px = e.a * std::cos(t), py = e.b * std::sin(t);
+            ex << (e.centre_ml + px * std::cos(e.angle) - py * std::sin(e.angle)) * k;
+            ey << (e.centre_ap + px * std::sin(e.angle) + py * std::cos(e.angle)) * k;
+        }
+        el->setData(ex, ey);
+        el->setPen(pen(QColor(200, 40, 40), 2));
+        el->setName(
+            tr("%1 ellipse: %2 %3²").arg(ellipse_->currentText()).arg(shownArea_ * k * k, 0, 'f', 2).arg(u));
+    }
+    stab_->xAxis->setLabel(tr("ML [%1] (right +)").arg(u));
+    stab_->yAxis->setLabel(tr("AP [%1] (anterior +)").arg(u));
+    stab_->rescaleAxes();
+    const double half = std::max(stab_->xAxis->range().size(), stab_->yAxis->range().size()) * 0.55;
+    stab_->xAxis->setRange(stab_->xAxis->range().center() - half, stab_->xAxis->range().center() + half);
+    stab_->yAxis->setRange(stab_->yAxis->range().center() - half, stab_->yAxis->range().center() + half);
+    stab_->legend->setVisible(true);
+    stab_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignBottom | Qt::AlignRight);
+    // Time series: COP and the chosen COM, with quality flags shaded.
+    series_->plotLayout()->clear();
+    const double fs = result_.fs;
+    const ComEstimate* com = result_.comMethod(com_->currentData().toString().toStdString());
+    if (!com && !result_.com.empty()) com = &result_.com.front();
+    for (int a = 0; a < 2; ++a) {
+        auto* rect = new QCPAxisRect(series_);
+        series_->plotLayout()->addElement(a, 0, rect);
+        rect->axis(QCPAxis::atLeft)->setLabel(a == 0 ? tr("AP [%1]").arg(u) : tr("ML [%1]").arg(u));
+        rect->axis(QCPAxis::atBottom)->setLabel(tr("time [s]"));
+        const Series& s = a == 0 ? ap : ml;
+        QVector<double> t(static_cast<int>(s.size())), v(static_cast<int>(s.size()));
+        for (std::size_t i = 0; i < s.size(); ++i)
+            t[static_cast<int>(i)] = result_.start_time + static_cast<double>(i) / fs,
+            v[static_cast<int>(i)] = s[i] * k;
+        auto* g = series_->addGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+        g->setData(t, v, true);
+        g->setPen(pen(a == 0 ? QColor(200, 60, 40) : QColor(40, 140, 60)));
+        g->setName(tr("COP"));
+        if (com) {
+            const Series& cs = a == 0 ? com->ap : com->ml;
+            QVector<double> cv(static_cast<int>(cs.size()));
+            for (std::size_t i = 0; i < cs.size(); ++i) cv[static_cast<int>(i)] = cs[i] * k;
+            auto* cg = series_->addGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+            cg->setData(t.mid(0, cv.size()), cv, true);
+            cg->setPen(pen(QColor(220, 110, 0), 2));
+            cg->setName(tr("COM (%1)").arg(QString::fromStdString(com->method)));
+        }
+        rect->axis(QCPAxis::atBottom)->setRange(t.front(), t.back());
+        g->rescaleValueAxis(false, true);
+        // Quality flags: shade where they start, for the samples they concern.
+        for (const auto& f : result_.quality.flags) {
+            if (f.severity == Severity::Info || f.count == 0) continue;
+            auto* r = new QCPItemRect(series_);
+            r->setClipAxisRect(rect);
+            r->topLeft->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+            r->bottomRight->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+            r->topLeft->setCoords(f.first_time, 1e6);
+            r->bottomRight->setCoords(f.first_time + std::max(0.05, static_cast<double>(f.count) / fs), -1e6);
+            r->setBrush(QColor(255, 160, 0, 60));
+            r->setPen(Qt::NoPen);
+        }
+    }
+    // Spectrum (Welch, the trial's conventions), ap and ml.
+    spectrum_->xAxis->setLabel(tr("frequency [Hz]"));
+    spectrum_->yAxis->setLabel(tr("PSD [%1²/Hz]").arg(u));
+    spectrum_->yAxis->setScaleType(QCPAxis::stLogarithmic);
+    spectrum_->yAxis->setTicker(QSharedPointer<QCPAxisTickerLog>(new QCPAxisTickerLog));
+    for (int a = 0; a < 2; ++a) {
+        const auto sp = swaySpectrum(a == 0 ? ap : ml, fs, conventions_);
+        QVector<double> f, p;
+        for (std::size_t i = 1; i < sp.f.size() && sp.f[i] <= 5.0; ++i)
+            f << sp.f[i], p << std::max(1e-12, sp.p[i] * k * k);
+        auto* g = spectrum_->addGraph();
+        g->setData(f, p, true);
+        g->setPen(pen(a == 0 ? QColor(200, 60, 40) : QColor(40, 140, 60)));
+        g->setName(a == 0 ? tr("AP") : tr("ML"));
+    }
+    spectrum_->rescaleAxes();
+    spectrum_->legend->setVisible(true);
+    // Stabilogram diffusion: MSD against the lag, log–log.
+    diffusion_->xAxis->setLabel(tr("Δt [s]"));
+    diffusion_->yAxis->setLabel(tr("⟨Δr²⟩ [%1²]").arg(u));
+    for (QCPAxis* ax : {diffusion_->xAxis, diffusion_->yAxis}) {
+        ax->setScaleType(QCPAxis::stLogarithmic);
+        ax->setTicker(QSharedPointer<QCPAxisTickerLog>(new QCPAxisTickerLog));
+    }
+    const std::size_t maxLag = std::min<std::size_t>(ap.size() / 2, static_cast<std::size_t>(10.0 * fs));
+    if (maxLag > 2) {
+        for (int a = 0; a < 2; ++a) {
+            const Series msd = meanSquareDisplacement(a == 0 ? ap : ml, maxLag);
+            QVector<double> lag, m;
+            for (std::size_t i = 1; i < msd.size(); ++i)
+                lag << static_cast<double>(i) / fs, m << std::max(1e-12, msd[i] * k * k);
+            auto* g = diffusion_->addGraph();
+            g->setData(lag, m, true);
+            g->setPen(pen(a == 0 ? QColor(200, 60, 40) : QColor(40, 140, 60)));
+            g->setName(a == 0 ? tr("AP") : tr("ML"));
+        }
+        diffusion_->rescaleAxes();
+        diffusion_->legend->setVisible(true);
+    }
+    // IMU sway angle.
+    imu_->xAxis->setLabel(tr("time [s]"));
+    imu_->yAxis->setLabel(tr("trunk sway angle [°]"));
+    if (result_.imu && !result_.imu->theta_ap.empty()) {
+        for (int a = 0; a < 2; ++a) {
+            const Series& th = a == 0 ? result_.imu->theta_ap : result_.imu->theta_ml;
+            QVector<double> t, v;
+            for (std::size_t i = 0; i < th.size(); ++i)
+                t << static_cast<double>(i) / result_.imu->fs, v << th[i] * 180 / 3.14159265358979323846;
+            auto* g = imu_->addGraph();
+            g->setData(t, v, true);
+            g->setPen(pen(a == 0 ? QColor(200, 60, 40) : QColor(40, 140, 60)));
+            g->setName(a == 0 ? tr("AP") : tr("ML"));
+        }
+        imu_->rescaleAxes();
+        imu_->legend->setVisible(true);
+    } else {
+        auto* t = new QCPItemText(imu_);
+        t->position->setType(QCPItemPosition::ptAxisRectRatio);
+        t->position->setCoords(0.5, 0.5);
+        t->setText(tr("No IMU was used in this trial."));
+    }
+    for (QCustomPlot* p : {stab_, series_, spectrum_, diffusion_, imu_}) p->replot();
+}
+
+void ReviewView::fillTable() {
+    table_->setRowCount(0);
+    const NormTable* t = nullptr;
+    for (const auto& x : tables_)
+        if (x.id == norms_->currentData().toString()) t = &x;
+    QStringList refused;
+    for (const auto& m : file_.measures) {
+        const int row = table_->rowCount();
+        table_->insertRow(row);
+        table_->setItem(row, 0, new QTableWidgetItem(QString::fromStdString(m.id)));
+        table_->setItem(row, 1, new QTableWidgetItem(measureName(m.id)));
+        if (m.value) {
+            const DisplayValue dv = displayValue(*m.value, m.unit, cm_);
+            auto* v = new QTableWidgetItem(QString::number(dv.value, 'g', 5));
+            v->setData(Qt::UserRole, dv.value);
+            v->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+            table_->setItem(row, 2, v);
+            table_->setItem(row, 3, new QTableWidgetItem(dv.unit));
+        } else {
+            table_->setItem(row, 2, new QTableWidgetItem(tr("null")));
+            table_->item(row, 2)->setToolTip(QString::fromStdString(m.reason));
+            table_->setItem(row, 3, new QTableWidgetItem(QString::fromStdString(m.reason)));
+        }
+        const bool normed = m.id == "cop.ellipse_area_95" || m.id == "cop.mean_velocity" ||
+                            m.id == "cop.mean_power_frequency";
+        if (t && normed && m.value && age_ >= 0) {
+            const auto c = compareWithNorms(*t, QString::fromStdString(m.id), *m.value, age_,
+                                            QString::fromStdString(file_.info.condition), file_.conventions);
+            if (c.refused) {
+                refused << c.reason;
+                table_->setItem(row, 6, new QTableWidgetItem(tr("not compared")));
+            } else {
+                table_->setItem(row, 4,
+                                new QTableWidgetItem(QStringLiteral("%1 ± %2 %3 (%4)")
+                                                         .arg(c.norm->mean)
+                                                         .arg(c.norm->sd)
+                                                         .arg(QString(c.norm->unit).replace("^2", "²"))
+                                                         .arg(c.group)));
+                auto* z = new QTableWidgetItem(QString::number(*c.z, 'f', 2));
+                z->setData(Qt::UserRole, *c.z);
+                table_->setItem(row, 5, z);
+                auto* b = new QTableWidgetItem(bandText(c.band) +
+                                               QStringLiteral(" · P%1").arg(*c.percentile, 0, 'f', 0));
+                const QColor col = c.band == NormBand::Outside      ? QColor(244, 192, 192)
+                                   : c.band == NormBand::Borderline ? QColor(251, 232, 176)
+                                                                    : QColor(216, 240, 216);
+                z->setBackground(col);
+                b->setBackground(col);
+                table_->setItem(row, 6, b);
+            }
+        }
+    }
+    refused.removeDuplicates();
+    normStatus_->setText(refused.isEmpty() ? (t ? tr("Norms: %1.").arg(t->citation) : QString())
+                                           : refused.join("\n"));
+    normStatus_->setStyleSheet(refused.isEmpty() ? QString() : QStringLiteral("color:#a00000;"));
+    QStringList conv;
+    for (const auto& [k, v] : file_.conventions)
+        conv << QStringLiteral("%1 = %2").arg(QString::fromStdString(k), QString::fromStdString(v));
+    footnote_->setText(tr("Conventions of these results: %1").arg(conv.join("; ")));
+}
+
+QString ReviewView::tableText() const {
+    QStringList lines;
+    QStringList head;
+    for (int c = 0; c < table_->columnCount(); ++c) head << table_->horizontalHeaderItem(c)->text();
+    lines << head.join('\t');
+    for (int r = 0; r < table_->rowCount(); ++r) {
+        QStringList cells;
+        for (int c = 0; c < table_->columnCount(); ++c)
+            cells << (table_->item(r, c) ? table_->item(r, c)->text() : QString());
+        lines << cells.join('\t');
+    }
+    return lines.join('\n') + '\n';
+}
+
+void ReviewView::copyTable() {
+    QApplication::clipboard()->setText(tableText());
+}
+
+bool ReviewView::exportPlot(const QString& name, const QString& path) {
+    QCustomPlot* p = plot(name);
+    if (!p) return false;
+    const QString ext = QFileInfo(path).suffix().toLower();
+    const int w = std::max(640, p->width()), h = std::max(480, p->height());
+    if (ext == "png") return p->savePng(path, w, h, 2.0);
+    if (ext == "pdf") return p->savePdf(path, w, h);
+    if (ext == "svg") {
+        QSvgGenerator svg;
+        svg.setFileName(path);
+        svg.setSize(QSize(w, h));
+        svg.setViewBox(QRect(0, 0, w, h));
+        svg.setTitle(name);
+        svg.setDescription(tr("SwayLab plot"));
+        QCPPainter painter;
+        if (!painter.begin(&svg)) return false;
+        p->toPainter(&painter, w, h);
+        painter.end();
+        return QFileInfo(path).size() > 0;
+    }
+    return false;
+}
+
+bool ReviewView::setReview(const QString& status, const QString& reason) {
+    if (!study_ || uuid_.isEmpty()) return false;
+    try {
+        study_->setReview(uuid_, status, reason, notes_->toPlainText());
+    } catch (const std::exception& e) {
+        QMessageBox::warning(this, tr("Review"), QString::fromStdString(e.what()));
+        return false;
+    }
+    showTrial(study_, uuid_);
+    emit reviewChanged(uuid_);
+    return true;
+}
+
+}  // namespace swaylab

@@ -1,0 +1,192 @@
+#include "swaylab/ui/settings_dialog.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDialogButtonBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPlainTextEdit>
+#include <QSettings>
+#include <QTabWidget>
+#include <QVBoxLayout>
+
+namespace swaylab {
+
+AppSettings AppSettings::load() {
+    QSettings q;
+    AppSettings s;
+    s.plate.length_ap = q.value("plate/length_m", s.plate.length_ap).toDouble();
+    s.plate.width_ml = q.value("plate/width_m", s.plate.width_ml).toDouble();
+    s.plate.surface_from_origin_ap = q.value("plate/origin_ap_m", 0.0).toDouble();
+    s.plate.surface_from_origin_ml = q.value("plate/origin_ml_m", 0.0).toDouble();
+    s.plate.surface_from_origin_down = q.value("plate/origin_down_m", 0.0).toDouble();
+    s.flip_ap = q.value("plate/flip_ap", false).toBool();
+    s.flip_ml = q.value("plate/flip_ml", false).toBool();
+    s.serialPort = q.value("devices/serialPort", s.serialPort).toString();
+    s.preset = q.value("analysis/preset", s.preset).toString();
+    s.ellipse = q.value("analysis/ellipse", s.ellipse).toString();
+    s.comMethod = q.value("analysis/com_method", s.comMethod).toString();
+    s.cm = q.value("display/units", "cm").toString() == "cm";
+    s.clinic = q.value("report/clinic", s.clinic).toString();
+    s.examiner = q.value("examiner", s.examiner).toString();
+    s.language = q.value("language", s.language).toString();
+    s.speak = q.value("speakInstructions", false).toBool();
+    return s;
+}
+
+void AppSettings::save() const {
+    QSettings q;
+    q.setValue("plate/length_m", plate.length_ap);
+    q.setValue("plate/width_m", plate.width_ml);
+    q.setValue("plate/origin_ap_m", plate.surface_from_origin_ap);
+    q.setValue("plate/origin_ml_m", plate.surface_from_origin_ml);
+    q.setValue("plate/origin_down_m", plate.surface_from_origin_down);
+    q.setValue("plate/flip_ap", flip_ap);
+    q.setValue("plate/flip_ml", flip_ml);
+    q.setValue("devices/serialPort", serialPort);
+    q.setValue("analysis/preset", preset);
+    q.setValue("analysis/ellipse", ellipse);
+    q.setValue("analysis/com_method", comMethod);
+    q.setValue("display/units", cm ? "cm" : "mm");
+    q.setValue("report/clinic", clinic);
+    q.setValue("examiner", examiner);
+    q.setValue("language", language);
+    q.setValue("speakInstructions", speak);
+}
+
+Conventions AppSettings::conventions() const {
+    Conventions c = Conventions::fromPreset(preset.toStdString());
+    c.set("ellipse", ellipse.toStdString());
+    c.set("com-method", comMethod.toStdString());
+    return c;
+}
+
+SettingsDialog::SettingsDialog(const AppSettings& s, QWidget* parent) : QDialog(parent), initial_(s) {
+    setObjectName("settingsDialog");
+    setWindowTitle(tr("Settings"));
+    auto mm = [this](const char* name, double v, double lo, double hi, const QString& acc) {
+        auto* b = new QDoubleSpinBox(this);
+        b->setObjectName(QString::fromLatin1(name));
+        b->setAccessibleName(acc);
+        b->setRange(lo, hi);
+        b->setDecimals(1);
+        b->setSuffix(QStringLiteral(" mm"));
+        b->setValue(v * 1000.0);
+        return b;
+    };
+    len_ = mm("plateLength", s.plate.length_ap, 100, 2000, tr("Plate length (AP)"));
+    wid_ = mm("plateWidth", s.plate.width_ml, 100, 2000, tr("Plate width (ML)"));
+    oap_ = mm("originAp", s.plate.surface_from_origin_ap, -500, 500, tr("Origin offset AP"));
+    oml_ = mm("originMl", s.plate.surface_from_origin_ml, -500, 500, tr("Origin offset ML"));
+    odown_ = mm("originDown", s.plate.surface_from_origin_down, -200, 200, tr("Origin offset down"));
+    flipAp_ = new QCheckBox(tr("Reverse the AP axis (board turned round)"), this);
+    flipAp_->setChecked(s.flip_ap);
+    flipMl_ = new QCheckBox(tr("Reverse the ML axis"), this);
+    flipMl_->setChecked(s.flip_ml);
+    port_ = new QLineEdit(s.serialPort, this);
+    port_->setObjectName("serialPort");
+    port_->setAccessibleName(tr("Serial port"));
+    auto* dev = new QWidget(this);
+    auto* df = new QFormLayout(dev);
+    df->addRow(tr("Plate length (AP):"), len_);
+    df->addRow(tr("Plate width (ML):"), wid_);
+    df->addRow(tr("Surface centre from the transducer origin, AP:"), oap_);
+    df->addRow(tr("… ML:"), oml_);
+    df->addRow(tr("… down (negative: origin below the surface):"), odown_);
+    df->addRow(flipAp_);
+    df->addRow(flipMl_);
+    df->addRow(tr("Serial port:"), port_);
+
+    preset_ = new QComboBox(this);
+    preset_->setObjectName("preset");
+    preset_->setAccessibleName(tr("Analysis preset"));
+    for (const auto& p : Conventions::presetNames())
+        preset_->addItem(QString::fromStdString(p), QString::fromStdString(p));
+    preset_->setCurrentIndex(std::max(0, preset_->findData(s.preset)));
+    ellipse_ = new QComboBox(this);
+    ellipse_->setObjectName("ellipse");
+    ellipse_->setAccessibleName(tr("Ellipse"));
+    ellipse_->addItem(tr("prediction (BDS norms)"), "prediction");
+    ellipse_->addItem(tr("confidence (Prieto 1996)"), "confidence");
+    ellipse_->addItem(tr("χ²"), "chi2");
+    ellipse_->setCurrentIndex(std::max(0, ellipse_->findData(s.ellipse)));
+    com_ = new QComboBox(this);
+    com_->setObjectName("comMethod");
+    com_->setAccessibleName(tr("COM method"));
+    for (const char* m : {"ip_filter", "zero_point", "instantaneous", "lowpass", "imu"}) com_->addItem(m, m);
+    com_->setCurrentIndex(std::max(0, com_->findData(s.comMethod)));
+    units_ = new QComboBox(this);
+    units_->setObjectName("units");
+    units_->setAccessibleName(tr("Display units"));
+    units_->addItem(tr("centimetres (cm, cm², cm/s)"), "cm");
+    units_->addItem(tr("millimetres (mm, mm², mm/s)"), "mm");
+    units_->setCurrentIndex(s.cm ? 0 : 1);
+    auto* an = new QWidget(this);
+    auto* af = new QFormLayout(an);
+    af->addRow(tr("Preset:"), preset_);
+    af->addRow(tr("Ellipse:"), ellipse_);
+    af->addRow(tr("COM method:"), com_);
+    af->addRow(tr("Display units:"), units_);
+    auto* warn = new QLabel(
+        tr("Norms are compared only with results analysed with the norms' conventions (preset bds)."), this);
+    warn->setWordWrap(true);
+    af->addRow(warn);
+
+    clinic_ = new QPlainTextEdit(s.clinic, this);
+    clinic_->setObjectName("clinic");
+    clinic_->setAccessibleName(tr("Clinic header"));
+    clinic_->setMaximumHeight(80);
+    examiner_ = new QLineEdit(s.examiner, this);
+    examiner_->setObjectName("examiner");
+    examiner_->setAccessibleName(tr("Examiner"));
+    language_ = new QComboBox(this);
+    language_->setObjectName("language");
+    language_->setAccessibleName(tr("Language"));
+    language_->addItem(QStringLiteral("English"), "en");
+    language_->addItem(QStringLiteral("Italiano"), "it");
+    language_->setCurrentIndex(std::max(0, language_->findData(s.language)));
+    speak_ = new QCheckBox(tr("Speak the instructions (espeak-ng)"), this);
+    speak_->setChecked(s.speak);
+    auto* rep = new QWidget(this);
+    auto* rf = new QFormLayout(rep);
+    rf->addRow(tr("Clinic header:"), clinic_);
+    rf->addRow(tr("Examiner:"), examiner_);
+    rf->addRow(tr("Language (next start):"), language_);
+    rf->addRow(speak_);
+
+    auto* tabs = new QTabWidget(this);
+    tabs->addTab(dev, tr("Devices"));
+    tabs->addTab(an, tr("Analysis"));
+    tabs->addTab(rep, tr("Report and language"));
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
+    connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
+    connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
+    auto* lay = new QVBoxLayout(this);
+    lay->addWidget(tabs);
+    lay->addWidget(buttons);
+}
+
+AppSettings SettingsDialog::settings() const {
+    AppSettings s = initial_;
+    s.plate.length_ap = len_->value() / 1000.0;
+    s.plate.width_ml = wid_->value() / 1000.0;
+    s.plate.surface_from_origin_ap = oap_->value() / 1000.0;
+    s.plate.surface_from_origin_ml = oml_->value() / 1000.0;
+    s.plate.surface_from_origin_down = odown_->value() / 1000.0;
+    s.flip_ap = flipAp_->isChecked();
+    s.flip_ml = flipMl_->isChecked();
+    s.serialPort = port_->text().trimmed();
+    s.preset = preset_->currentData().toString();
+    s.ellipse = ellipse_->currentData().toString();
+    s.comMethod = com_->currentData().toString();
+    s.cm = units_->currentData().toString() == "cm";
+    s.clinic = clinic_->toPlainText();
+    s.examiner = examiner_->text().trimmed();
+    s.language = language_->currentData().toString();
+    s.speak = speak_->isChecked();
+    return s;
+}
+
+}  // namespace swaylab
