@@ -22,7 +22,7 @@ if(SWAYLAB_SANITIZE)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(Qt6 REQUIRED COMPONENTS Core Widgets PrintSupport Sql Test SerialPort Concurrent Svg)
+find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets PrintSupport Sql Test SerialPort Concurrent Svg LinguistTools)
 find_package(QCustomPlotQt6 REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C CXX)
 qt_standard_project_setup()

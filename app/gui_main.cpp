@@ -40,6 +40,7 @@ int main(int argc, char** argv) {
     parser.addOption(patientOpt);
     parser.addOption(protocolOpt);
     parser.process(app);
+    swaylab::installLanguage(QSettings().value("language").toString());
     // --study DIR, else the last study, else the first-run dialog.
     QString study = parser.value(studyOpt);
     if (study.isEmpty()) {

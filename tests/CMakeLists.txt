@@ -7,7 +7,8 @@ function(swaylab_test name source)
   target_link_libraries(${name} PRIVATE ${ARGN} Qt6::Test)
   target_compile_definitions(${name} PRIVATE
     SWAYLAB_SHARED_DATA="${SWAYLAB_SHARED_DATA}"
-    SWAYLAB_CLI="$<TARGET_FILE:swaylab-cli>")
+    SWAYLAB_CLI="$<TARGET_FILE:swaylab-cli>"
+    SWAYLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   set_target_properties(${name} PROPERTIES AUTOMOC ON)
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 600)

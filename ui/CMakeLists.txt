@@ -59,3 +59,10 @@ qt_add_resources(swaylab_ui swaylab_resources
   FILES
     "${CMAKE_SOURCE_DIR}/resources/protocols/protocols.json"
     "${CMAKE_SOURCE_DIR}/resources/icons/swaylab.svg")
+
+# Translations: resources/translations/swaylab_<lang>.ts → .qm, embedded as :/translations/.
+# scripts/update-translations re-extracts the strings and applies the Italian dictionary.
+qt_add_translations(swaylab_ui
+  TS_FILES "${CMAKE_SOURCE_DIR}/resources/translations/swaylab_it.ts"
+  RESOURCE_PREFIX "/translations"
+  LUPDATE_OPTIONS -locations none)

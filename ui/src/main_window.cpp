@@ -9,6 +9,7 @@
 #include <QFutureWatcher>
 #include <QInputDialog>
 #include <QLabel>
+#include <QLibraryInfo>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QProgressDialog>
@@ -17,6 +18,7 @@
 #include <QStackedWidget>
 #include <QStatusBar>
 #include <QTabWidget>
+#include <QTranslator>
 #include <QUndoStack>
 #include <QtConcurrent/QtConcurrentRun>
 
@@ -41,6 +43,25 @@
 #include "swaylab/ui/trends_view.h"
 
 namespace swaylab {
+
+bool installLanguage(const QString& language) {
+    const QString lang = language.isEmpty() ? QLocale::system().name().left(2) : language;
+    if (lang == QLatin1String("en")) return true;
+    auto* app = new QTranslator(qApp);
+    if (!app->load(QStringLiteral(":/translations/swaylab_%1.qm").arg(lang))) {
+        delete app;
+        return false;
+    }
+    QCoreApplication::installTranslator(app);
+    auto* qt = new QTranslator(qApp);  // Qt's standard buttons and dialogs (qt6-translations-l10n)
+    if (qt->load(QLocale(lang), QStringLiteral("qtbase"), QStringLiteral("_"),
+                 QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
+        QCoreApplication::installTranslator(qt);
+    else
+        delete qt;
+    QLocale::setDefault(QLocale(lang));
+    return true;
+}
 
 MainWindow::MainWindow(const QString& studyDir, QWidget* parent) : QMainWindow(parent) {
     setObjectName("mainWindow");

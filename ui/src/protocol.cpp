@@ -4,6 +4,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QLocale>
 #include <algorithm>
 #include <random>
 #include <stdexcept>
@@ -21,6 +22,12 @@ namespace {
 }
 QString text(const QJsonObject& o, const char* key, const QString& path, const QString& where,
              bool required) {
+    // The user's language first (name@it), then the English text.
+    const QString lang = QLocale().name().left(2);
+    if (lang != QLatin1String("en")) {
+        const QJsonValue t = o.value(QLatin1String(key) + QLatin1Char('@') + lang);
+        if (t.isString() && !t.toString().isEmpty()) return t.toString();
+    }
     const QJsonValue v = o.value(QLatin1String(key));
     if (v.isUndefined()) {
         if (required) fail(path, where, QStringLiteral("missing \"%1\" (text expected)").arg(key));

@@ -26,6 +26,10 @@ class ReviewView;
 class TrendsView;
 class Study;
 
+/// Installs the translations of `language` ("en", "it"; empty: the system's) for SwayLab and, when
+/// installed, Qt's own dialogs, and sets the default locale. Returns false when there is none.
+bool installLanguage(const QString& language);
+
 class MainWindow : public QMainWindow {
     Q_OBJECT
   public:

@@ -1,0 +1,1964 @@
+<?xml version='1.0' encoding='utf-8'?>
+<TS version="2.1" language="it_IT">
+<context>
+    <name>LosView</name>
+    <message>
+        <source>Forward</source>
+        <translation>Avanti</translation>
+    </message>
+    <message>
+        <source>Forward right</source>
+        <translation>Avanti a destra</translation>
+    </message>
+    <message>
+        <source>Right</source>
+        <translation>Destra</translation>
+    </message>
+    <message>
+        <source>Backward right</source>
+        <translation>Indietro a destra</translation>
+    </message>
+    <message>
+        <source>Backward</source>
+        <translation>Indietro</translation>
+    </message>
+    <message>
+        <source>Backward left</source>
+        <translation>Indietro a sinistra</translation>
+    </message>
+    <message>
+        <source>Left</source>
+        <translation>Sinistra</translation>
+    </message>
+    <message>
+        <source>Forward left</source>
+        <translation>Avanti a sinistra</translation>
+    </message>
+</context>
+<context>
+    <name>Measures</name>
+    <message>
+        <source>mean distance</source>
+        <translation>distanza media</translation>
+    </message>
+    <message>
+        <source>RMS distance</source>
+        <translation>distanza RMS</translation>
+    </message>
+    <message>
+        <source>range</source>
+        <translation>escursione</translation>
+    </message>
+    <message>
+        <source>path length</source>
+        <translation>lunghezza del percorso</translation>
+    </message>
+    <message>
+        <source>mean velocity</source>
+        <translation>velocità media</translation>
+    </message>
+    <message>
+        <source>mean frequency</source>
+        <translation>frequenza media</translation>
+    </message>
+    <message>
+        <source>95 % ellipse area</source>
+        <translation>area dell'ellisse al 95 %</translation>
+    </message>
+    <message>
+        <source>95 % circle area</source>
+        <translation>area del cerchio al 95 %</translation>
+    </message>
+    <message>
+        <source>sway area per second</source>
+        <translation>area di oscillazione al secondo</translation>
+    </message>
+    <message>
+        <source>fractal dimension</source>
+        <translation>dimensione frattale</translation>
+    </message>
+    <message>
+        <source>total power</source>
+        <translation>potenza totale</translation>
+    </message>
+    <message>
+        <source>median frequency (F50)</source>
+        <translation>frequenza mediana (F50)</translation>
+    </message>
+    <message>
+        <source>95 % power frequency (F95)</source>
+        <translation>frequenza al 95 % della potenza (F95)</translation>
+    </message>
+    <message>
+        <source>centroidal frequency</source>
+        <translation>frequenza centroide</translation>
+    </message>
+    <message>
+        <source>frequency dispersion</source>
+        <translation>dispersione in frequenza</translation>
+    </message>
+    <message>
+        <source>mean power frequency</source>
+        <translation>frequenza media di potenza</translation>
+    </message>
+    <message>
+        <source>equilibrium score</source>
+        <translation>punteggio di equilibrio</translation>
+    </message>
+    <message>
+        <source>reaction time</source>
+        <translation>tempo di reazione</translation>
+    </message>
+    <message>
+        <source>movement velocity</source>
+        <translation>velocità del movimento</translation>
+    </message>
+    <message>
+        <source>endpoint excursion</source>
+        <translation>escursione al punto finale</translation>
+    </message>
+    <message>
+        <source>maximum excursion</source>
+        <translation>escursione massima</translation>
+    </message>
+    <message>
+        <source>directional control</source>
+        <translation>controllo direzionale</translation>
+    </message>
+</context>
+<context>
+    <name>QObject</name>
+    <message>
+        <source>within norms (≤ 84th percentile)</source>
+        <translation>nella norma (≤ 84° percentile)</translation>
+    </message>
+    <message>
+        <source>borderline (84th–97.7th percentile)</source>
+        <translation>al limite (84°–97,7° percentile)</translation>
+    </message>
+    <message>
+        <source>above norms (&gt; 97.7th percentile)</source>
+        <translation>sopra la norma (&gt; 97,7° percentile)</translation>
+    </message>
+    <message>
+        <source>below norms (&lt; 2.3rd percentile)</source>
+        <translation>sotto la norma (&lt; 2,3° percentile)</translation>
+    </message>
+    <message>
+        <source>the conventions differ from preset %1</source>
+        <translation>le convenzioni differiscono dal preset %1</translation>
+    </message>
+    <message>
+        <source>not compared: the trial was analysed with other conventions than the norms (%1 preset): %2</source>
+        <translation>non confrontato: la prova è stata analizzata con convenzioni diverse da quelle dei valori normativi (preset %1): %2</translation>
+    </message>
+    <message>
+        <source>no age group of %1 for age %2</source>
+        <translation>nessuna fascia d'età di %1 per l'età %2</translation>
+    </message>
+    <message>
+        <source>%1 has no norm for %2 in condition %3</source>
+        <translation>%1 non ha valori normativi per %2 nella condizione %3</translation>
+    </message>
+    <message>
+        <source>Name is required.</source>
+        <translation>Il nome è obbligatorio.</translation>
+    </message>
+    <message>
+        <source>Medical record number (MRN) is required.</source>
+        <translation>Il numero di cartella clinica (MRN) è obbligatorio.</translation>
+    </message>
+    <message>
+        <source>Birth date is required (YYYY-MM-DD).</source>
+        <translation>La data di nascita è obbligatoria (AAAA-MM-GG).</translation>
+    </message>
+    <message>
+        <source>Birth date "%1" is not a date; write it as YYYY-MM-DD, e.g. 1961-04-23.</source>
+        <translation>La data di nascita "%1" non è una data; scriverla come AAAA-MM-GG, ad es. 1961-04-23.</translation>
+    </message>
+    <message>
+        <source>Birth date %1 is in the future.</source>
+        <translation>La data di nascita %1 è nel futuro.</translation>
+    </message>
+    <message>
+        <source>Birth date %1 gives an age over 120 years.</source>
+        <translation>La data di nascita %1 dà un'età superiore a 120 anni.</translation>
+    </message>
+    <message>
+        <source>Height must be between 50 and 250 cm (got %1).</source>
+        <translation>L'altezza deve essere tra 50 e 250 cm (inserito %1).</translation>
+    </message>
+    <message>
+        <source>Mass must be between 10 and 300 kg (got %1).</source>
+        <translation>La massa deve essere tra 10 e 300 kg (inserito %1).</translation>
+    </message>
+    <message>
+        <source>add patient %1</source>
+        <translation>aggiunta paziente %1</translation>
+    </message>
+    <message>
+        <source>edit patient %1</source>
+        <translation>modifica paziente %1</translation>
+    </message>
+    <message>
+        <source>delete patient %1</source>
+        <translation>eliminazione paziente %1</translation>
+    </message>
+    <message>
+        <source>ML [%1] (right +)</source>
+        <translation>ML [%1] (destra +)</translation>
+    </message>
+    <message>
+        <source>AP [%1] (anterior +)</source>
+        <translation>AP [%1] (anteriore +)</translation>
+    </message>
+    <message>
+        <source>95 % ellipse (%1)</source>
+        <translation>ellisse al 95 % (%1)</translation>
+    </message>
+    <message>
+        <source>time [s]</source>
+        <translation>tempo [s]</translation>
+    </message>
+    <message>
+        <source>AP [%1], mean removed</source>
+        <translation>AP [%1], media sottratta</translation>
+    </message>
+    <message>
+        <source>ML [%1], mean removed</source>
+        <translation>ML [%1], media sottratta</translation>
+    </message>
+    <message>
+        <source>COP (thin), COM %1 (thick)</source>
+        <translation>COP (sottile), COM %1 (spesso)</translation>
+    </message>
+    <message>
+        <source>COP</source>
+        <translation>COP</translation>
+    </message>
+    <message>
+        <source>Patient %1</source>
+        <translation>Paziente %1</translation>
+    </message>
+    <message>
+        <source>%1, trial %2: rejected in review (%3); not used.</source>
+        <translation>%1, prova %2: scartata in revisione (%3); non usata.</translation>
+    </message>
+    <message>
+        <source>%1: the trial file cannot be read (%2); not used.</source>
+        <translation>%1: il file della prova non si può leggere (%2); non usato.</translation>
+    </message>
+    <message>
+        <source>%1, trial %2: %3</source>
+        <translation>%1, prova %2: %3</translation>
+    </message>
+    <message>
+        <source>%1, trial %2: %3 (%4 s recorded); not used in the medians.</source>
+        <translation>%1, prova %2: %3 (%4 s registrati); non usata nelle mediane.</translation>
+    </message>
+    <message>
+        <source>%1, %2: %3</source>
+        <translation>%1, %2: %3</translation>
+    </message>
+    <message>
+        <source>Romberg quotient (eyes closed / eyes open, firm)</source>
+        <translation>Quoziente di Romberg (occhi chiusi / occhi aperti, superficie rigida)</translation>
+    </message>
+    <message>
+        <source>Romberg quotient on foam (eyes closed / eyes open, foam)</source>
+        <translation>Quoziente di Romberg su gommapiuma (occhi chiusi / occhi aperti, gommapiuma)</translation>
+    </message>
+    <message>
+        <source>Somatosensory ratio (mCTSIB: eyes closed firm / eyes open firm)</source>
+        <translation>Rapporto somatosensoriale (mCTSIB: occhi chiusi rigida / occhi aperti rigida)</translation>
+    </message>
+    <message>
+        <source>Visual ratio (mCTSIB: eyes open foam / eyes open firm)</source>
+        <translation>Rapporto visivo (mCTSIB: occhi aperti gommapiuma / occhi aperti rigida)</translation>
+    </message>
+    <message>
+        <source>Vestibular ratio (mCTSIB: eyes closed foam / eyes open firm)</source>
+        <translation>Rapporto vestibolare (mCTSIB: occhi chiusi gommapiuma / occhi aperti rigida)</translation>
+    </message>
+    <message>
+        <source>Equilibrium score, %1: %2</source>
+        <translation>Punteggio di equilibrio, %1: %2</translation>
+    </message>
+    <message>
+        <source>Posturography report</source>
+        <translation>Referto posturografico</translation>
+    </message>
+    <message>
+        <source>&lt;tr&gt;&lt;td&gt;&lt;b&gt;Patient&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%1&lt;/td&gt;&lt;td&gt;&lt;b&gt;Test date&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%2&lt;/td&gt;&lt;/tr&gt;</source>
+        <translation>&lt;tr&gt;&lt;td&gt;&lt;b&gt;Paziente&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%1&lt;/td&gt;&lt;td&gt;&lt;b&gt;Data dell'esame&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%2&lt;/td&gt;&lt;/tr&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;tr&gt;&lt;td&gt;&lt;b&gt;Age&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%1 years&lt;/td&gt;&lt;td&gt;&lt;b&gt;Examiner&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%2&lt;/td&gt;&lt;/tr&gt;</source>
+        <translation>&lt;tr&gt;&lt;td&gt;&lt;b&gt;Età&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%1 anni&lt;/td&gt;&lt;td&gt;&lt;b&gt;Esaminatore&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%2&lt;/td&gt;&lt;/tr&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;tr&gt;&lt;td&gt;&lt;b&gt;MRN&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%1&lt;/td&gt;&lt;td&gt;&lt;b&gt;Examiner&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%2&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Born&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%3 (%4 years)&lt;/td&gt;&lt;td&gt;&lt;b&gt;Sex&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%5&lt;/td&gt;&lt;/tr&gt;</source>
+        <translation>&lt;tr&gt;&lt;td&gt;&lt;b&gt;MRN&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%1&lt;/td&gt;&lt;td&gt;&lt;b&gt;Esaminatore&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%2&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Nato/a&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%3 (%4 anni)&lt;/td&gt;&lt;td&gt;&lt;b&gt;Sesso&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%5&lt;/td&gt;&lt;/tr&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;tr&gt;&lt;td&gt;&lt;b&gt;Height&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%1 cm&lt;/td&gt;&lt;td&gt;&lt;b&gt;Mass&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%2 kg&lt;/td&gt;&lt;/tr&gt;</source>
+        <translation>&lt;tr&gt;&lt;td&gt;&lt;b&gt;Altezza&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%1 cm&lt;/td&gt;&lt;td&gt;&lt;b&gt;Massa&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%2 kg&lt;/td&gt;&lt;/tr&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;tr&gt;&lt;td&gt;&lt;b&gt;Protocol&lt;/b&gt;&lt;/td&gt;&lt;td colspan='3'&gt;%1&lt;/td&gt;&lt;/tr&gt;</source>
+        <translation>&lt;tr&gt;&lt;td&gt;&lt;b&gt;Protocollo&lt;/b&gt;&lt;/td&gt;&lt;td colspan='3'&gt;%1&lt;/td&gt;&lt;/tr&gt;</translation>
+    </message>
+    <message numerus="yes">
+        <source>&lt;h3 style='color:#1f4e8c'&gt;%1&lt;/h3&gt;&lt;p&gt;%n trial(s); values are the median of the trials, as in the norms.&lt;/p&gt;</source>
+        <translation>
+            <numerusform>&lt;h3 style='color:#1f4e8c'&gt;%1&lt;/h3&gt;&lt;p&gt;%n prova/e; i valori sono la mediana delle prove, come nei valori normativi.&lt;/p&gt;</numerusform><numerusform>&lt;h3 style='color:#1f4e8c'&gt;%1&lt;/h3&gt;&lt;p&gt;%n prova/e; i valori sono la mediana delle prove, come nei valori normativi.&lt;/p&gt;</numerusform></translation>
+    </message>
+    <message>
+        <source>&lt;tr style='background:#e8eef7'&gt;&lt;th align='left'&gt;Measure&lt;/th&gt;&lt;th align='right'&gt;Value&lt;/th&gt;&lt;th align='left'&gt;Unit&lt;/th&gt;&lt;th align='left'&gt;Norm (mean ± SD)&lt;/th&gt;&lt;th align='right'&gt;z&lt;/th&gt;&lt;th align='left'&gt;Percentile band&lt;/th&gt;&lt;/tr&gt;</source>
+        <translation>&lt;tr style='background:#e8eef7'&gt;&lt;th align='left'&gt;Misura&lt;/th&gt;&lt;th align='right'&gt;Valore&lt;/th&gt;&lt;th align='left'&gt;Unità&lt;/th&gt;&lt;th align='left'&gt;Norma (media ± DS)&lt;/th&gt;&lt;th align='right'&gt;z&lt;/th&gt;&lt;th align='left'&gt;Fascia di percentile&lt;/th&gt;&lt;/tr&gt;</translation>
+    </message>
+    <message>
+        <source>n/a: %1</source>
+        <translation>n.d.: %1</translation>
+    </message>
+    <message>
+        <source>&lt;h3 style='color:#1f4e8c'&gt;Session summary&lt;/h3&gt;&lt;ul&gt;</source>
+        <translation>&lt;h3 style='color:#1f4e8c'&gt;Riepilogo della seduta&lt;/h3&gt;&lt;ul&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;h3 style='color:#1f4e8c'&gt;Quality&lt;/h3&gt;</source>
+        <translation>&lt;h3 style='color:#1f4e8c'&gt;Qualità&lt;/h3&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;No quality flags.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;Nessuna segnalazione di qualità.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;h3 style='color:#1f4e8c'&gt;Method&lt;/h3&gt;&lt;p&gt;COP from the force plate; COM by the inverted-pendulum filter; measures after Prieto et al. (1996) and Santos &amp;amp; Duarte (2016). Norms: %1.&lt;/p&gt;&lt;p style='font-size:7pt'&gt;Conventions: %2&lt;/p&gt;</source>
+        <translation>&lt;h3 style='color:#1f4e8c'&gt;Metodo&lt;/h3&gt;&lt;p&gt;COP dalla pedana di forza; COM con il filtro del pendolo inverso; misure secondo Prieto et al. (1996) e Santos &amp;amp; Duarte (2016). Valori normativi: %1.&lt;/p&gt;&lt;p style='font-size:7pt'&gt;Convenzioni: %2&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>SwayLab %1 · preset %2 · COM %3 · %4</source>
+        <translation>SwayLab %1 · preset %2 · COM %3 · %4</translation>
+    </message>
+    <message>
+        <source>Page %1 of %2</source>
+        <translation>Pagina %1 di %2</translation>
+    </message>
+    <message>
+        <source>Posturography report — %1</source>
+        <translation>Referto posturografico — %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>MDC95 = 1.96·√2·SEM (Weir 2005), SEM from this patient's repeated trials within visits (%n degree(s) of freedom)</source>
+        <translation>
+            <numerusform>MDC95 = 1,96·√2·SEM (Weir 2005), SEM dalle prove ripetute di questo paziente nelle visite (%n grado/i di libertà)</numerusform><numerusform>MDC95 = 1,96·√2·SEM (Weir 2005), SEM dalle prove ripetute di questo paziente nelle visite (%n grado/i di libertà)</numerusform></translation>
+    </message>
+    <message>
+        <source>No MDC: it needs repeated trials within a visit (no published MDC for these conventions is shipped).</source>
+        <translation>Nessuna MDC: servono prove ripetute nella stessa visita (non è fornita una MDC pubblicata per queste convenzioni).</translation>
+    </message>
+</context>
+<context>
+    <name>Report</name>
+    <message>
+        <source>Eyes open, firm surface</source>
+        <translation>Occhi aperti, superficie rigida</translation>
+    </message>
+    <message>
+        <source>Eyes closed, firm surface</source>
+        <translation>Occhi chiusi, superficie rigida</translation>
+    </message>
+    <message>
+        <source>Eyes open, foam surface</source>
+        <translation>Occhi aperti, gommapiuma</translation>
+    </message>
+    <message>
+        <source>Eyes closed, foam surface</source>
+        <translation>Occhi chiusi, gommapiuma</translation>
+    </message>
+    <message>
+        <source>Tandem stance, eyes open</source>
+        <translation>Stazione in tandem, occhi aperti</translation>
+    </message>
+    <message>
+        <source>Single-leg stance, left</source>
+        <translation>Stazione monopodalica, sinistra</translation>
+    </message>
+    <message>
+        <source>Single-leg stance, right</source>
+        <translation>Stazione monopodalica, destra</translation>
+    </message>
+    <message>
+        <source>Limits of stability</source>
+        <translation>Limiti di stabilità</translation>
+    </message>
+</context>
+<context>
+    <name>swaylab::AcquisitionSession</name>
+    <message>
+        <source>Plate tared over %1 samples (vertical offset %2 N).</source>
+        <translation>Pedana azzerata su %1 campioni (offset verticale %2 N).</translation>
+    </message>
+</context>
+<context>
+    <name>swaylab::FirstRunDialog</name>
+    <message>
+        <source>Welcome to SwayLab</source>
+        <translation>Benvenuti in SwayLab</translation>
+    </message>
+    <message>
+        <source>&lt;h3&gt;Welcome to SwayLab&lt;/h3&gt;&lt;p&gt;SwayLab keeps patients, visits and trials in a &lt;b&gt;study&lt;/b&gt;: a folder holding the patient registry (&lt;tt&gt;study.sqlite&lt;/tt&gt;) and one HDF5 file per trial. Choose a new, empty folder to create a study, or an existing study folder to open it.&lt;/p&gt;&lt;p&gt;Studies can be backed up by copying the folder while SwayLab is closed.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;Benvenuti in SwayLab&lt;/h3&gt;&lt;p&gt;SwayLab conserva pazienti, visite e prove in uno &lt;b&gt;studio&lt;/b&gt;: una cartella con l'anagrafica dei pazienti (&lt;tt&gt;study.sqlite&lt;/tt&gt;) e un file HDF5 per prova. Scegliere una cartella nuova e vuota per creare uno studio, o la cartella di uno studio esistente per aprirlo.&lt;/p&gt;&lt;p&gt;Per il backup di uno studio basta copiarne la cartella a SwayLab chiuso.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>Study folder</source>
+        <translation>Cartella dello studio</translation>
+    </message>
+    <message>
+        <source>&amp;Browse…</source>
+        <translation>&amp;Sfoglia…</translation>
+    </message>
+    <message>
+        <source>&amp;Create or open study</source>
+        <translation>&amp;Crea o apri lo studio</translation>
+    </message>
+</context>
+<context>
+    <name>swaylab::GuidedSession</name>
+    <message>
+        <source>%1 Ask the patient to step onto the plate.</source>
+        <translation>%1 Chiedere al paziente di salire sulla pedana.</translation>
+    </message>
+    <message>
+        <source>Idle</source>
+        <translation>In attesa</translation>
+    </message>
+    <message>
+        <source>Tare</source>
+        <translation>Azzeramento</translation>
+    </message>
+    <message>
+        <source>Weight check</source>
+        <translation>Controllo del peso</translation>
+    </message>
+    <message>
+        <source>Ready</source>
+        <translation>Pronto</translation>
+    </message>
+    <message>
+        <source>Countdown</source>
+        <translation>Conto alla rovescia</translation>
+    </message>
+    <message>
+        <source>Recording</source>
+        <translation>Registrazione</translation>
+    </message>
+    <message>
+        <source>Analysing</source>
+        <translation>Analisi</translation>
+    </message>
+    <message>
+        <source>Trial stopped</source>
+        <translation>Prova interrotta</translation>
+    </message>
+    <message>
+        <source>Finished</source>
+        <translation>Terminato</translation>
+    </message>
+    <message>
+        <source>Aborted</source>
+        <translation>Annullato</translation>
+    </message>
+    <message>
+        <source>The protocol has no trials.</source>
+        <translation>Il protocollo non ha prove.</translation>
+    </message>
+    <message>
+        <source>No device to record with.</source>
+        <translation>Nessun dispositivo per registrare.</translation>
+    </message>
+    <message>
+        <source>Make sure nobody is on the plate, then press Tare.</source>
+        <translation>Verificare che la pedana sia libera, poi premere Azzera.</translation>
+    </message>
+    <message>
+        <source>%1 (%2 of %3): ask the patient to stand on the plate.</source>
+        <translation>%1 (%2 di %3): chiedere al paziente di salire sulla pedana.</translation>
+    </message>
+    <message>
+        <source>Taring… keep the plate empty.</source>
+        <translation>Azzeramento… lasciare la pedana libera.</translation>
+    </message>
+    <message>
+        <source>Weight check skipped by the examiner. %1</source>
+        <translation>Controllo del peso saltato dall'esaminatore. %1</translation>
+    </message>
+    <message>
+        <source>Load %1 N (%2 kg). %3</source>
+        <translation>Carico %1 N (%2 kg). %3</translation>
+    </message>
+    <message>
+        <source>the patient stepped off the plate at %1 s</source>
+        <translation>il paziente è sceso dalla pedana a %1 s</translation>
+    </message>
+    <message>
+        <source>left</source>
+        <translation>sinistro</translation>
+    </message>
+    <message>
+        <source>right</source>
+        <translation>destro</translation>
+    </message>
+    <message>
+        <source>the %1 foot lifted at %2 s</source>
+        <translation>il piede %1 si è sollevato a %2 s</translation>
+    </message>
+    <message>
+        <source>the device stopped sending data</source>
+        <translation>il dispositivo ha smesso di inviare dati</translation>
+    </message>
+    <message>
+        <source>Recording interrupted: %1. The part recorded so far is kept.</source>
+        <translation>Registrazione interrotta: %1. La parte registrata finora è conservata.</translation>
+    </message>
+    <message>
+        <source>device: %1</source>
+        <translation>dispositivo: %1</translation>
+    </message>
+    <message>
+        <source>The device stopped before the trial: %1.</source>
+        <translation>Il dispositivo si è fermato prima della prova: %1.</translation>
+    </message>
+    <message>
+        <source>The device stopped before the trial started (%1). Check it, then redo.</source>
+        <translation>Il dispositivo si è fermato prima dell'inizio della prova (%1). Controllarlo, poi ripetere.</translation>
+    </message>
+    <message>
+        <source>Analysing %1…</source>
+        <translation>Analisi di %1…</translation>
+    </message>
+    <message>
+        <source>The trial could not be stored: %1</source>
+        <translation>Impossibile salvare la prova: %1</translation>
+    </message>
+    <message>
+        <source>Storing failed: %1. Free disk space or check the study folder, then redo.</source>
+        <translation>Salvataggio non riuscito: %1. Liberare spazio su disco o controllare la cartella dello studio, poi ripetere.</translation>
+    </message>
+    <message>
+        <source>Run aborted; %1 trial(s) stored.</source>
+        <translation>Sessione annullata; %1 prova/e salvata/e.</translation>
+    </message>
+    <message>
+        <source>%1 stopped: %2. Redo this trial, keep it and go on, or abort.</source>
+        <translation>%1 interrotta: %2. Ripetere la prova, tenerla e proseguire, oppure annullare.</translation>
+    </message>
+    <message>
+        <source>Protocol complete: %1 trial(s) stored.</source>
+        <translation>Protocollo completato: %1 prova/e salvata/e.</translation>
+    </message>
+    <message>
+        <source>Countdown cancelled. %1</source>
+        <translation>Conto alla rovescia annullato. %1</translation>
+    </message>
+    <message>
+        <source>stopped by the examiner</source>
+        <translation>interrotta dall'esaminatore</translation>
+    </message>
+    <message>
+        <source>aborted by the examiner</source>
+        <translation>annullata dall'esaminatore</translation>
+    </message>
+</context>
+<context>
+    <name>swaylab::LiveView</name>
+    <message>
+        <source>COP stabilogram</source>
+        <translation>Stabilogramma del COP</translation>
+    </message>
+    <message>
+        <source>ML [mm] (right +)</source>
+        <translation>ML [mm] (destra +)</translation>
+    </message>
+    <message>
+        <source>AP [mm] (anterior +)</source>
+        <translation>AP [mm] (anteriore +)</translation>
+    </message>
+    <message>
+        <source>COP (last 2 s)</source>
+        <translation>COP (ultimi 2 s)</translation>
+    </message>
+    <message>
+        <source>COP, older</source>
+        <translation>COP, precedente</translation>
+    </message>
+    <message>
+        <source>COM (live estimate)</source>
+        <translation>COM (stima in tempo reale)</translation>
+    </message>
+    <message>
+        <source>COP now</source>
+        <translation>COP attuale</translation>
+    </message>
+    <message>
+        <source>COP and COM time series</source>
+        <translation>Serie temporali di COP e COM</translation>
+    </message>
+    <message>
+        <source>AP [mm]</source>
+        <translation>AP [mm]</translation>
+    </message>
+    <message>
+        <source>ML [mm]</source>
+        <translation>ML [mm]</translation>
+    </message>
+    <message>
+        <source>time [s]</source>
+        <translation>tempo [s]</translation>
+    </message>
+    <message>
+        <source>COP</source>
+        <translation>COP</translation>
+    </message>
+    <message>
+        <source>COM</source>
+        <translation>COM</translation>
+    </message>
+    <message>
+        <source>Trunk sway angle</source>
+        <translation>Angolo di oscillazione del tronco</translation>
+    </message>
+    <message>
+        <source>trunk angle [°]</source>
+        <translation>angolo del tronco [°]</translation>
+    </message>
+    <message>
+        <source>AP</source>
+        <translation>AP</translation>
+    </message>
+    <message>
+        <source>ML</source>
+        <translation>ML</translation>
+    </message>
+    <message>
+        <source>No device running</source>
+        <translation>Nessun dispositivo attivo</translation>
+    </message>
+    <message>
+        <source>Load on the plate</source>
+        <translation>Carico sulla pedana</translation>
+    </message>
+    <message>
+        <source>Dropped samples</source>
+        <translation>Campioni persi</translation>
+    </message>
+    <message>
+        <source>Clipped samples</source>
+        <translation>Campioni saturati</translation>
+    </message>
+    <message>
+        <source>Load —</source>
+        <translation>Carico —</translation>
+    </message>
+    <message>
+        <source>Drops 0</source>
+        <translation>Persi 0</translation>
+    </message>
+    <message>
+        <source>Clipping 0</source>
+        <translation>Saturazione 0</translation>
+    </message>
+    <message>
+        <source>Load %1 N (%2 % BW)</source>
+        <translation>Carico %1 N (%2 % del peso)</translation>
+    </message>
+    <message>
+        <source>Load %1 N</source>
+        <translation>Carico %1 N</translation>
+    </message>
+    <message>
+        <source>Drops %1 · gaps %2</source>
+        <translation>Persi %1 · lacune %2</translation>
+    </message>
+    <message>
+        <source>Clipping %1</source>
+        <translation>Saturazione %1</translation>
+    </message>
+    <message>
+        <source>device time %1 s</source>
+        <translation>tempo del dispositivo %1 s</translation>
+    </message>
+</context>
+<context>
+    <name>swaylab::LosView</name>
+    <message>
+        <source>Limits of stability targets</source>
+        <translation>Bersagli dei limiti di stabilità</translation>
+    </message>
+    <message>
+        <source>ML sway angle [°] (right +)</source>
+        <translation>angolo di oscillazione ML [°] (destra +)</translation>
+    </message>
+    <message>
+        <source>AP sway angle [°] (anterior +)</source>
+        <translation>angolo di oscillazione AP [°] (anteriore +)</translation>
+    </message>
+    <message>
+        <source>theoretical limits (Nashner 1993)</source>
+        <translation>limiti teorici (Nashner 1993)</translation>
+    </message>
+    <message>
+        <source>COM path</source>
+        <translation>traiettoria del COM</translation>
+    </message>
+    <message>
+        <source>COM</source>
+        <translation>COM</translation>
+    </message>
+    <message>
+        <source>Targets appear one at a time. Lean towards the lit target, hold, and come back.</source>
+        <translation>I bersagli compaiono uno alla volta. Inclinarsi verso il bersaglio acceso, mantenere e tornare al centro.</translation>
+    </message>
+    <message>
+        <source>Limits of stability results per direction</source>
+        <translation>Risultati dei limiti di stabilità per direzione</translation>
+    </message>
+    <message>
+        <source>Direction</source>
+        <translation>Direzione</translation>
+    </message>
+    <message>
+        <source>Reaction time [s]</source>
+        <translation>Tempo di reazione [s]</translation>
+    </message>
+    <message>
+        <source>Movement velocity [°/s]</source>
+        <translation>Velocità del movimento [°/s]</translation>
+    </message>
+    <message>
+        <source>Endpoint excursion [% of limit]</source>
+        <translation>Escursione al punto finale [% del limite]</translation>
+    </message>
+    <message>
+        <source>Maximum excursion [% of limit]</source>
+        <translation>Escursione massima [% del limite]</translation>
+    </message>
+    <message>
+        <source>Directional control [%]</source>
+        <translation>Controllo direzionale [%]</translation>
+    </message>
+    <message>
+        <source>RT [s]</source>
+        <translation>TR [s]</translation>
+    </message>
+    <message>
+        <source>MVL [°/s]</source>
+        <translation>VM [°/s]</translation>
+    </message>
+    <message>
+        <source>EPE [%]</source>
+        <translation>EPF [%]</translation>
+    </message>
+    <message>
+        <source>MXE [%]</source>
+        <translation>EM [%]</translation>
+    </message>
+    <message>
+        <source>DCL [%]</source>
+        <translation>CD [%]</translation>
+    </message>
+    <message>
+        <source>Lean towards the green target: %1.</source>
+        <translation>Inclinarsi verso il bersaglio verde: %1.</translation>
+    </message>
+    <message>
+        <source>Come back to the centre and stand still.</source>
+        <translation>Tornare al centro e restare fermi.</translation>
+    </message>
+    <message>
+        <source>Composite (mean)</source>
+        <translation>Composito (media)</translation>
+    </message>
+</context>
+<context>
+    <name>swaylab::MainWindow</name>
+    <message>
+        <source>SwayLab %1</source>
+        <translation>SwayLab %1</translation>
+    </message>
+    <message>
+        <source>Protocols</source>
+        <translation>Protocolli</translation>
+    </message>
+    <message>
+        <source>&amp;Patient</source>
+        <translation>&amp;Paziente</translation>
+    </message>
+    <message>
+        <source>&amp;Acquisition</source>
+        <translation>&amp;Acquisizione</translation>
+    </message>
+    <message>
+        <source>&amp;Review</source>
+        <translation>&amp;Revisione</translation>
+    </message>
+    <message>
+        <source>T&amp;rends</source>
+        <translation>&amp;Andamento</translation>
+    </message>
+    <message>
+        <source>Patients</source>
+        <translation>Pazienti</translation>
+    </message>
+    <message>
+        <source>Acquisition</source>
+        <translation>Acquisizione</translation>
+    </message>
+    <message>
+        <source>Device</source>
+        <translation>Dispositivo</translation>
+    </message>
+    <message>
+        <source>Simulator</source>
+        <translation>Simulatore</translation>
+    </message>
+    <message>
+        <source>Serial device…</source>
+        <translation>Dispositivo seriale…</translation>
+    </message>
+    <message>
+        <source>Wii Balance Board…</source>
+        <translation>Wii Balance Board…</translation>
+    </message>
+    <message>
+        <source>Replay a file…</source>
+        <translation>Riproduci un file…</translation>
+    </message>
+    <message>
+        <source> Device: </source>
+        <translation> Dispositivo: </translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>Avvia</translation>
+    </message>
+    <message>
+        <source>Start or stop recording (Space)</source>
+        <translation>Avvia o ferma la registrazione (Spazio)</translation>
+    </message>
+    <message>
+        <source>Device: none</source>
+        <translation>Dispositivo: nessuno</translation>
+    </message>
+    <message>
+        <source>Device: %1 %2</source>
+        <translation>Dispositivo: %1 %2</translation>
+    </message>
+    <message>
+        <source>Device error: %1</source>
+        <translation>Errore del dispositivo: %1</translation>
+    </message>
+    <message>
+        <source>Study</source>
+        <translation>Studio</translation>
+    </message>
+    <message>
+        <source>Cannot open the study %1: %2</source>
+        <translation>Impossibile aprire lo studio %1: %2</translation>
+    </message>
+    <message>
+        <source>SwayLab %1 — %2</source>
+        <translation>SwayLab %1 — %2</translation>
+    </message>
+    <message>
+        <source>Recovered trials</source>
+        <translation>Prove recuperate</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n recording(s) interrupted last time were recovered from the journal and stored with the status "recovered".</source>
+        <translation>
+            <numerusform>%n registrazione/i interrotta/e l'ultima volta è/sono stata/e recuperata/e dal giornale e salvata/e con lo stato "recovered".</numerusform><numerusform>%n registrazione/i interrotta/e l'ultima volta è/sono stata/e recuperata/e dal giornale e salvata/e con lo stato "recovered".</numerusform></translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>&amp;File</translation>
+    </message>
+    <message>
+        <source>&amp;New study…</source>
+        <translation>&amp;Nuovo studio…</translation>
+    </message>
+    <message>
+        <source>Folder for the new study</source>
+        <translation>Cartella per il nuovo studio</translation>
+    </message>
+    <message>
+        <source>&amp;Open study…</source>
+        <translation>&amp;Apri studio…</translation>
+    </message>
+    <message>
+        <source>Open a study folder</source>
+        <translation>Apri la cartella di uno studio</translation>
+    </message>
+    <message>
+        <source>&amp;Import recordings…</source>
+        <translation>&amp;Importa registrazioni…</translation>
+    </message>
+    <message>
+        <source>Ctrl+I</source>
+        <translation>Ctrl+I</translation>
+    </message>
+    <message>
+        <source>Select a patient first.</source>
+        <translation>Selezionare prima un paziente.</translation>
+    </message>
+    <message>
+        <source>Import recordings</source>
+        <translation>Importa registrazioni</translation>
+    </message>
+    <message>
+        <source>Recordings (*.c3d *.C3D *.csv *.tsv *.txt *.h5);;All files (*)</source>
+        <translation>Registrazioni (*.c3d *.C3D *.csv *.tsv *.txt *.h5);;Tutti i file (*)</translation>
+    </message>
+    <message>
+        <source>&amp;Settings…</source>
+        <translation>&amp;Impostazioni…</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>&amp;Esci</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>&amp;Modifica</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>&amp;Annulla</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>&amp;Ripeti</translation>
+    </message>
+    <message>
+        <source>&amp;New patient…</source>
+        <translation>&amp;Nuovo paziente…</translation>
+    </message>
+    <message>
+        <source>&amp;Edit patient…</source>
+        <translation>&amp;Modifica paziente…</translation>
+    </message>
+    <message>
+        <source>&amp;Delete patient…</source>
+        <translation>&amp;Elimina paziente…</translation>
+    </message>
+    <message>
+        <source>&amp;Find patient</source>
+        <translation>&amp;Cerca paziente</translation>
+    </message>
+    <message>
+        <source>&amp;Tare</source>
+        <translation>&amp;Azzera</translation>
+    </message>
+    <message>
+        <source>Ctrl+T</source>
+        <translation>Ctrl+T</translation>
+    </message>
+    <message>
+        <source>&amp;Abort run</source>
+        <translation>A&amp;nnulla la sessione</translation>
+    </message>
+    <message>
+        <source>Re&amp;port</source>
+        <translation>Re&amp;ferto</translation>
+    </message>
+    <message>
+        <source>Print &amp;preview…</source>
+        <translation>&amp;Anteprima di stampa…</translation>
+    </message>
+    <message>
+        <source>&amp;Export PDF…</source>
+        <translation>&amp;Esporta PDF…</translation>
+    </message>
+    <message>
+        <source>Ctrl+E</source>
+        <translation>Ctrl+E</translation>
+    </message>
+    <message>
+        <source>Export the report</source>
+        <translation>Esporta il referto</translation>
+    </message>
+    <message>
+        <source>report.pdf</source>
+        <translation>referto.pdf</translation>
+    </message>
+    <message>
+        <source>PDF (*.pdf)</source>
+        <translation>PDF (*.pdf)</translation>
+    </message>
+    <message>
+        <source>&amp;Anonymised</source>
+        <translation>A&amp;nonimo</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>&amp;Aiuto</translation>
+    </message>
+    <message>
+        <source>&amp;About SwayLab</source>
+        <translation>&amp;Informazioni su SwayLab</translation>
+    </message>
+    <message>
+        <source>About SwayLab</source>
+        <translation>Informazioni su SwayLab</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;SwayLab %1&lt;/b&gt;&lt;br&gt;Open-source posturography workstation.&lt;br&gt;GPL-3.0-or-later.</source>
+        <translation>&lt;b&gt;SwayLab %1&lt;/b&gt;&lt;br&gt;Postazione di posturografia open source.&lt;br&gt;GPL-3.0-or-later.</translation>
+    </message>
+    <message>
+        <source>Stop</source>
+        <translation>Ferma</translation>
+    </message>
+    <message>
+        <source>Serial device</source>
+        <translation>Dispositivo seriale</translation>
+    </message>
+    <message>
+        <source>Port (SwayLab line protocol):</source>
+        <translation>Porta (protocollo di linea SwayLab):</translation>
+    </message>
+    <message>
+        <source>Wii Balance Board</source>
+        <translation>Wii Balance Board</translation>
+    </message>
+    <message>
+        <source>No board found (pair it and load hid-wiimote). Event device:</source>
+        <translation>Nessuna pedana trovata (associarla e caricare hid-wiimote). Dispositivo di eventi:</translation>
+    </message>
+    <message>
+        <source>Board:</source>
+        <translation>Pedana:</translation>
+    </message>
+    <message>
+        <source>Replay a recording</source>
+        <translation>Riproduci una registrazione</translation>
+    </message>
+    <message>
+        <source>Recordings (*.h5 *.c3d *.C3D *.csv *.tsv *.txt);;All files (*)</source>
+        <translation>Registrazioni (*.h5 *.c3d *.C3D *.csv *.tsv *.txt);;Tutti i file (*)</translation>
+    </message>
+    <message>
+        <source>Replay</source>
+        <translation>Riproduzione</translation>
+    </message>
+    <message>
+        <source>Protocol</source>
+        <translation>Protocollo</translation>
+    </message>
+    <message>
+        <source>Select a patient first (or create one with Ctrl+N).</source>
+        <translation>Selezionare prima un paziente (o crearne uno con Ctrl+N).</translation>
+    </message>
+    <message>
+        <source>Analysis settings ignored: %1</source>
+        <translation>Impostazioni di analisi ignorate: %1</translation>
+    </message>
+    <message>
+        <source>%1 · MRN %2 · %3 cm · %4 kg</source>
+        <translation>%1 · MRN %2 · %3 cm · %4 kg</translation>
+    </message>
+    <message numerus="yes">
+        <source>Importing %n recording(s)…</source>
+        <translation>
+            <numerusform>Importazione di %n registrazione/i…</numerusform><numerusform>Importazione di %n registrazione/i…</numerusform></translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Annulla</translation>
+    </message>
+    <message numerus="yes">
+        <source>Import cancelled: %n file(s) not imported.</source>
+        <translation>
+            <numerusform>Importazione annullata: %n file non importato/i.</numerusform><numerusform>Importazione annullata: %n file non importato/i.</numerusform></translation>
+    </message>
+    <message>
+        <source>Reading %1…</source>
+        <translation>Lettura di %1…</translation>
+    </message>
+    <message>
+        <source>Imported %1 of %2 recording(s) into %3.</source>
+        <translation>Importate %1 di %2 registrazioni per %3.</translation>
+    </message>
+    <message>
+        <source>Import</source>
+        <translation>Importazione</translation>
+    </message>
+    <message>
+        <source>Some files were not imported:
+%1</source>
+        <translation>Alcuni file non sono stati importati:
+%1</translation>
+    </message>
+    <message>
+        <source>Report written: %1 (%2 page(s)).</source>
+        <translation>Referto scritto: %1 (%2 pagina/e).</translation>
+    </message>
+    <message>
+        <source>Report</source>
+        <translation>Referto</translation>
+    </message>
+    <message>
+        <source>Settings saved.</source>
+        <translation>Impostazioni salvate.</translation>
+    </message>
+</context>
+<context>
+    <name>swaylab::PatientDialog</name>
+    <message>
+        <source>Edit patient</source>
+        <translation>Modifica paziente</translation>
+    </message>
+    <message>
+        <source>New patient</source>
+        <translation>Nuovo paziente</translation>
+    </message>
+    <message>
+        <source>Medical record number</source>
+        <translation>Numero di cartella clinica</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>Nome</translation>
+    </message>
+    <message>
+        <source>Birth date</source>
+        <translation>Data di nascita</translation>
+    </message>
+    <message>
+        <source>YYYY-MM-DD</source>
+        <translation>AAAA-MM-GG</translation>
+    </message>
+    <message>
+        <source>Height in cm</source>
+        <translation>Altezza in cm</translation>
+    </message>
+    <message>
+        <source>Mass in kg</source>
+        <translation>Massa in kg</translation>
+    </message>
+    <message>
+        <source>Sex</source>
+        <translation>Sesso</translation>
+    </message>
+    <message>
+        <source>Female</source>
+        <translation>Femmina</translation>
+    </message>
+    <message>
+        <source>Male</source>
+        <translation>Maschio</translation>
+    </message>
+    <message>
+        <source>Other / not stated</source>
+        <translation>Altro / non dichiarato</translation>
+    </message>
+    <message>
+        <source>Dominant side</source>
+        <translation>Lato dominante</translation>
+    </message>
+    <message>
+        <source>Not recorded</source>
+        <translation>Non registrato</translation>
+    </message>
+    <message>
+        <source>Right</source>
+        <translation>Destra</translation>
+    </message>
+    <message>
+        <source>Left</source>
+        <translation>Sinistra</translation>
+    </message>
+    <message>
+        <source>Notes</source>
+        <translation>Note</translation>
+    </message>
+    <message>
+        <source>&amp;Name:</source>
+        <translation>&amp;Nome:</translation>
+    </message>
+    <message>
+        <source>&amp;MRN:</source>
+        <translation>&amp;MRN:</translation>
+    </message>
+    <message>
+        <source>&amp;Birth date:</source>
+        <translation>&amp;Data di nascita:</translation>
+    </message>
+    <message>
+        <source>&amp;Sex:</source>
+        <translation>&amp;Sesso:</translation>
+    </message>
+    <message>
+        <source>&amp;Height [cm]:</source>
+        <translation>&amp;Altezza [cm]:</translation>
+    </message>
+    <message>
+        <source>M&amp;ass [kg]:</source>
+        <translation>M&amp;assa [kg]:</translation>
+    </message>
+    <message>
+        <source>&amp;Dominant side:</source>
+        <translation>Lato do&amp;minante:</translation>
+    </message>
+    <message>
+        <source>N&amp;otes:</source>
+        <translation>N&amp;ote:</translation>
+    </message>
+    <message>
+        <source>("%1" is not a number)</source>
+        <translation>("%1" non è un numero)</translation>
+    </message>
+    <message>
+        <source>Discard changes?</source>
+        <translation>Scartare le modifiche?</translation>
+    </message>
+    <message>
+        <source>You have changed this patient's record. Discard the changes?</source>
+        <translation>La scheda del paziente è stata modificata. Scartare le modifiche?</translation>
+    </message>
+</context>
+<context>
+    <name>swaylab::PatientPage</name>
+    <message>
+        <source>Visits and trials</source>
+        <translation>Visite e prove</translation>
+    </message>
+    <message>
+        <source>Visit / trial</source>
+        <translation>Visita / prova</translation>
+    </message>
+    <message>
+        <source>Protocol</source>
+        <translation>Protocollo</translation>
+    </message>
+    <message>
+        <source>Condition</source>
+        <translation>Condizione</translation>
+    </message>
+    <message>
+        <source>Rep.</source>
+        <translation>Rip.</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>Stato</translation>
+    </message>
+    <message>
+        <source>Duration [s]</source>
+        <translation>Durata [s]</translation>
+    </message>
+    <message>
+        <source>Area 95 % [cm²]</source>
+        <translation>Area 95 % [cm²]</translation>
+    </message>
+    <message>
+        <source>Velocity [cm/s]</source>
+        <translation>Velocità [cm/s]</translation>
+    </message>
+    <message>
+        <source>&lt;i&gt;Select a patient in the list.&lt;/i&gt;</source>
+        <translation>&lt;i&gt;Selezionare un paziente nell'elenco.&lt;/i&gt;</translation>
+    </message>
+    <message>
+        <source>female</source>
+        <translation>femmina</translation>
+    </message>
+    <message>
+        <source>male</source>
+        <translation>maschio</translation>
+    </message>
+    <message>
+        <source>sex not stated</source>
+        <translation>sesso non dichiarato</translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;%1&lt;/h2&gt;&lt;p&gt;MRN &lt;b&gt;%2&lt;/b&gt; · born %3 (%4 years) · %5 · %6 cm · %7 kg · BMI %8%9&lt;/p&gt;</source>
+        <translation>&lt;h2&gt;%1&lt;/h2&gt;&lt;p&gt;MRN &lt;b&gt;%2&lt;/b&gt; · nato/a il %3 (%4 anni) · %5 · %6 cm · %7 kg · IMC %8%9&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>?</source>
+        <translation>?</translation>
+    </message>
+    <message>
+        <source>Visit %1</source>
+        <translation>Visita %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n trial(s)</source>
+        <translation>
+            <numerusform>%n prova/e</numerusform><numerusform>%n prova/e</numerusform></translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Session summary, %1&lt;/b&gt;&lt;br&gt;%2</source>
+        <translation>&lt;b&gt;Riepilogo della seduta, %1&lt;/b&gt;&lt;br&gt;%2</translation>
+    </message>
+</context>
+<context>
+    <name>swaylab::PatientsPanel</name>
+    <message>
+        <source>Name</source>
+        <translation>Nome</translation>
+    </message>
+    <message>
+        <source>MRN</source>
+        <translation>MRN</translation>
+    </message>
+    <message>
+        <source>Born</source>
+        <translation>Nato/a</translation>
+    </message>
+    <message>
+        <source>Sex</source>
+        <translation>Sesso</translation>
+    </message>
+    <message>
+        <source>Last visit</source>
+        <translation>Ultima visita</translation>
+    </message>
+    <message>
+        <source>Search patients by name or MRN</source>
+        <translation>Cerca pazienti per nome o MRN</translation>
+    </message>
+    <message>
+        <source>Search name or MRN…  (Ctrl+F)</source>
+        <translation>Cerca nome o MRN…  (Ctrl+F)</translation>
+    </message>
+    <message>
+        <source>Patients</source>
+        <translation>Pazienti</translation>
+    </message>
+    <message>
+        <source>Drop recordings (C3D, CSV/TSV, HDF5) on a patient to import them</source>
+        <translation>Trascinare le registrazioni (C3D, CSV/TSV, HDF5) su un paziente per importarle</translation>
+    </message>
+    <message>
+        <source>&amp;New…</source>
+        <translation>&amp;Nuovo…</translation>
+    </message>
+    <message>
+        <source>New patient (Ctrl+N)</source>
+        <translation>Nuovo paziente (Ctrl+N)</translation>
+    </message>
+    <message>
+        <source>&amp;Edit…</source>
+        <translation>&amp;Modifica…</translation>
+    </message>
+    <message>
+        <source>&amp;Delete</source>
+        <translation>&amp;Elimina</translation>
+    </message>
+    <message>
+        <source>Move the patient to the deleted list (Del); undo with Ctrl+Z</source>
+        <translation>Sposta il paziente tra gli eliminati (Canc); annulla con Ctrl+Z</translation>
+    </message>
+    <message>
+        <source>No study is open. Use File ▸ New study or File ▸ Open study.</source>
+        <translation>Nessuno studio aperto. Usare File ▸ Nuovo studio o File ▸ Apri studio.</translation>
+    </message>
+    <message>
+        <source>No patients yet: press New… to add the first.</source>
+        <translation>Ancora nessun paziente: premere Nuovo… per aggiungere il primo.</translation>
+    </message>
+    <message>
+        <source>Patient %1 added.</source>
+        <translation>Paziente %1 aggiunto.</translation>
+    </message>
+    <message>
+        <source>Patient %1 saved (Ctrl+Z undoes).</source>
+        <translation>Paziente %1 salvato (Ctrl+Z annulla).</translation>
+    </message>
+    <message>
+        <source>Patient %1 moved to the deleted list (Ctrl+Z restores).</source>
+        <translation>Paziente %1 spostato tra gli eliminati (Ctrl+Z ripristina).</translation>
+    </message>
+    <message>
+        <source>New patient</source>
+        <translation>Nuovo paziente</translation>
+    </message>
+    <message>
+        <source>Edit patient</source>
+        <translation>Modifica paziente</translation>
+    </message>
+    <message>
+        <source>Delete patient</source>
+        <translation>Elimina paziente</translation>
+    </message>
+    <message>
+        <source>Delete %1 (MRN %2)? The patient and the trials are hidden from the lists; the files stay in the study, and Edit ▸ Undo brings them back.</source>
+        <translation>Eliminare %1 (MRN %2)? Il paziente e le prove non compaiono più negli elenchi; i file restano nello studio e Modifica ▸ Annulla li ripristina.</translation>
+    </message>
+</context>
+<context>
+    <name>swaylab::ProtocolPanel</name>
+    <message>
+        <source>Protocol</source>
+        <translation>Protocollo</translation>
+    </message>
+    <message>
+        <source>Start &amp;protocol</source>
+        <translation>Avvia il &amp;protocollo</translation>
+    </message>
+    <message>
+        <source>Run the chosen protocol for the selected patient</source>
+        <translation>Esegue il protocollo scelto per il paziente selezionato</translation>
+    </message>
+    <message>
+        <source>No protocol running</source>
+        <translation>Nessun protocollo in corso</translation>
+    </message>
+    <message>
+        <source>Instructions for the patient</source>
+        <translation>Istruzioni per il paziente</translation>
+    </message>
+    <message>
+        <source>Trial progress</source>
+        <translation>Avanzamento della prova</translation>
+    </message>
+    <message>
+        <source>&amp;Tare</source>
+        <translation>&amp;Azzera</translation>
+    </message>
+    <message>
+        <source>Zero the plate: nobody on it</source>
+        <translation>Azzera la pedana: nessuno sopra</translation>
+    </message>
+    <message>
+        <source>S&amp;kip weight check</source>
+        <translation>Salta il controllo del &amp;peso</translation>
+    </message>
+    <message>
+        <source>Go on although the load differs from the recorded mass</source>
+        <translation>Prosegue anche se il carico differisce dalla massa registrata</translation>
+    </message>
+    <message>
+        <source>Start trial (Space)</source>
+        <translation>Avvia la prova (Spazio)</translation>
+    </message>
+    <message>
+        <source>Instructions and countdown, then recording</source>
+        <translation>Istruzioni e conto alla rovescia, poi registrazione</translation>
+    </message>
+    <message>
+        <source>&amp;Redo trial</source>
+        <translation>&amp;Ripeti la prova</translation>
+    </message>
+    <message>
+        <source>Record this condition again</source>
+        <translation>Registra di nuovo questa condizione</translation>
+    </message>
+    <message>
+        <source>Keep and &amp;continue</source>
+        <translation>Tieni e &amp;continua</translation>
+    </message>
+    <message>
+        <source>Keep the stopped trial and go to the next condition</source>
+        <translation>Tiene la prova interrotta e passa alla condizione successiva</translation>
+    </message>
+    <message>
+        <source>&amp;Abort</source>
+        <translation>A&amp;nnulla</translation>
+    </message>
+    <message>
+        <source>End the run; what was recorded is kept</source>
+        <translation>Termina la sessione; quanto registrato è conservato</translation>
+    </message>
+    <message>
+        <source>Trials of this run</source>
+        <translation>Prove di questa sessione</translation>
+    </message>
+    <message>
+        <source>%1
+%2 condition(s) × %3, %4 s each.</source>
+        <translation>%1
+%2 condizione/i × %3, %4 s ciascuna.</translation>
+    </message>
+    <message>
+        <source>Elapsed %1 s · remaining %2 s</source>
+        <translation>Trascorsi %1 s · restanti %2 s</translation>
+    </message>
+    <message>
+        <source>%1 — %2</source>
+        <translation>%1 — %2</translation>
+    </message>
+    <message>
+        <source>%1 — %2 (trial %3 of %4)</source>
+        <translation>%1 — %2 (prova %3 di %4)</translation>
+    </message>
+</context>
+<context>
+    <name>swaylab::ReviewView</name>
+    <message>
+        <source>&lt;i&gt;Open a trial from the patient page (double-click).&lt;/i&gt;</source>
+        <translation>&lt;i&gt;Aprire una prova dalla pagina del paziente (doppio clic).&lt;/i&gt;</translation>
+    </message>
+    <message>
+        <source>Ellipse convention</source>
+        <translation>Convenzione dell'ellisse</translation>
+    </message>
+    <message>
+        <source>95 % prediction ellipse (BDS norms)</source>
+        <translation>ellisse di predizione al 95 % (norme BDS)</translation>
+    </message>
+    <message>
+        <source>95 % confidence ellipse (Prieto 1996)</source>
+        <translation>ellisse di confidenza al 95 % (Prieto 1996)</translation>
+    </message>
+    <message>
+        <source>χ² ellipse (5.991)</source>
+        <translation>ellisse χ² (5,991)</translation>
+    </message>
+    <message>
+        <source>COM method</source>
+        <translation>Metodo del COM</translation>
+    </message>
+    <message>
+        <source>Normative data</source>
+        <translation>Dati normativi</translation>
+    </message>
+    <message>
+        <source>Stabilogram with the 95 % ellipse</source>
+        <translation>Stabilogramma con l'ellisse al 95 %</translation>
+    </message>
+    <message>
+        <source>COP and COM time series</source>
+        <translation>Serie temporali di COP e COM</translation>
+    </message>
+    <message>
+        <source>Power spectrum</source>
+        <translation>Spettro di potenza</translation>
+    </message>
+    <message>
+        <source>Stabilogram-diffusion plot</source>
+        <translation>Grafico di diffusione dello stabilogramma</translation>
+    </message>
+    <message>
+        <source>Trunk sway angle</source>
+        <translation>Angolo di oscillazione del tronco</translation>
+    </message>
+    <message>
+        <source>Export as %1…</source>
+        <translation>Esporta come %1…</translation>
+    </message>
+    <message>
+        <source>Export plot</source>
+        <translation>Esporta il grafico</translation>
+    </message>
+    <message>
+        <source>Export</source>
+        <translation>Esportazione</translation>
+    </message>
+    <message>
+        <source>Cannot write %1.</source>
+        <translation>Impossibile scrivere %1.</translation>
+    </message>
+    <message>
+        <source>Stabilogram and time series</source>
+        <translation>Stabilogramma e serie temporali</translation>
+    </message>
+    <message>
+        <source>Spectrum and diffusion</source>
+        <translation>Spettro e diffusione</translation>
+    </message>
+    <message>
+        <source>Trunk (IMU)</source>
+        <translation>Tronco (IMU)</translation>
+    </message>
+    <message>
+        <source>Measures</source>
+        <translation>Misure</translation>
+    </message>
+    <message>
+        <source>Id</source>
+        <translation>Id</translation>
+    </message>
+    <message>
+        <source>Measure</source>
+        <translation>Misura</translation>
+    </message>
+    <message>
+        <source>Value</source>
+        <translation>Valore</translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation>Unità</translation>
+    </message>
+    <message>
+        <source>Norm</source>
+        <translation>Norma</translation>
+    </message>
+    <message>
+        <source>z</source>
+        <translation>z</translation>
+    </message>
+    <message>
+        <source>Band</source>
+        <translation>Fascia</translation>
+    </message>
+    <message>
+        <source>Copy as tab-separated text</source>
+        <translation>Copia come testo separato da tabulazioni</translation>
+    </message>
+    <message>
+        <source>Notes on the trial</source>
+        <translation>Note sulla prova</translation>
+    </message>
+    <message>
+        <source>Reason for rejecting</source>
+        <translation>Motivo dello scarto</translation>
+    </message>
+    <message>
+        <source>Reason (required to reject), e.g. patient talked, arm movement</source>
+        <translation>Motivo (obbligatorio per scartare), ad es. il paziente ha parlato, movimento del braccio</translation>
+    </message>
+    <message>
+        <source>Acc&amp;ept trial</source>
+        <translation>Acc&amp;etta la prova</translation>
+    </message>
+    <message>
+        <source>Re&amp;ject trial</source>
+        <translation>&amp;Scarta la prova</translation>
+    </message>
+    <message>
+        <source>Reject trial</source>
+        <translation>Scarta la prova</translation>
+    </message>
+    <message>
+        <source>Give the reason for rejecting the trial.</source>
+        <translation>Indicare il motivo dello scarto della prova.</translation>
+    </message>
+    <message>
+        <source>&amp;Copy table</source>
+        <translation>&amp;Copia la tabella</translation>
+    </message>
+    <message>
+        <source>Ellipse:</source>
+        <translation>Ellisse:</translation>
+    </message>
+    <message>
+        <source>COM:</source>
+        <translation>COM:</translation>
+    </message>
+    <message>
+        <source>Norms:</source>
+        <translation>Norme:</translation>
+    </message>
+    <message>
+        <source>Notes:</source>
+        <translation>Note:</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Cannot open the trial:&lt;/b&gt; %1</source>
+        <translation>&lt;b&gt;Impossibile aprire la prova:&lt;/b&gt; %1</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;%1&lt;/b&gt; · %2 · %3, repetition %4 · %5 · status &lt;b&gt;%6&lt;/b&gt; · review &lt;b&gt;%7&lt;/b&gt;</source>
+        <translation>&lt;b&gt;%1&lt;/b&gt; · %2 · %3, ripetizione %4 · %5 · stato &lt;b&gt;%6&lt;/b&gt; · revisione &lt;b&gt;%7&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>unknown patient</source>
+        <translation>paziente sconosciuto</translation>
+    </message>
+    <message>
+        <source>No quality flags.</source>
+        <translation>Nessuna segnalazione di qualità.</translation>
+    </message>
+    <message>
+        <source>COP</source>
+        <translation>COP</translation>
+    </message>
+    <message>
+        <source>%1 ellipse: %2 %3²</source>
+        <translation>ellisse %1: %2 %3²</translation>
+    </message>
+    <message>
+        <source>ML [%1] (right +)</source>
+        <translation>ML [%1] (destra +)</translation>
+    </message>
+    <message>
+        <source>AP [%1] (anterior +)</source>
+        <translation>AP [%1] (anteriore +)</translation>
+    </message>
+    <message>
+        <source>AP [%1]</source>
+        <translation>AP [%1]</translation>
+    </message>
+    <message>
+        <source>ML [%1]</source>
+        <translation>ML [%1]</translation>
+    </message>
+    <message>
+        <source>time [s]</source>
+        <translation>tempo [s]</translation>
+    </message>
+    <message>
+        <source>COM (%1)</source>
+        <translation>COM (%1)</translation>
+    </message>
+    <message>
+        <source>frequency [Hz]</source>
+        <translation>frequenza [Hz]</translation>
+    </message>
+    <message>
+        <source>PSD [%1²/Hz]</source>
+        <translation>DSP [%1²/Hz]</translation>
+    </message>
+    <message>
+        <source>AP</source>
+        <translation>AP</translation>
+    </message>
+    <message>
+        <source>ML</source>
+        <translation>ML</translation>
+    </message>
+    <message>
+        <source>Δt [s]</source>
+        <translation>Δt [s]</translation>
+    </message>
+    <message>
+        <source>⟨Δr²⟩ [%1²]</source>
+        <translation>⟨Δr²⟩ [%1²]</translation>
+    </message>
+    <message>
+        <source>trunk sway angle [°]</source>
+        <translation>angolo di oscillazione del tronco [°]</translation>
+    </message>
+    <message>
+        <source>No IMU was used in this trial.</source>
+        <translation>In questa prova non è stata usata una IMU.</translation>
+    </message>
+    <message>
+        <source>null</source>
+        <translation>nullo</translation>
+    </message>
+    <message>
+        <source>not compared</source>
+        <translation>non confrontato</translation>
+    </message>
+    <message>
+        <source>Norms: %1.</source>
+        <translation>Valori normativi: %1.</translation>
+    </message>
+    <message>
+        <source>Conventions of these results: %1</source>
+        <translation>Convenzioni di questi risultati: %1</translation>
+    </message>
+    <message>
+        <source>SwayLab plot</source>
+        <translation>Grafico SwayLab</translation>
+    </message>
+    <message>
+        <source>Review</source>
+        <translation>Revisione</translation>
+    </message>
+</context>
+<context>
+    <name>swaylab::SettingsDialog</name>
+    <message>
+        <source>Settings</source>
+        <translation>Impostazioni</translation>
+    </message>
+    <message>
+        <source>Plate length (AP)</source>
+        <translation>Lunghezza della pedana (AP)</translation>
+    </message>
+    <message>
+        <source>Plate width (ML)</source>
+        <translation>Larghezza della pedana (ML)</translation>
+    </message>
+    <message>
+        <source>Origin offset AP</source>
+        <translation>Scostamento dell'origine AP</translation>
+    </message>
+    <message>
+        <source>Origin offset ML</source>
+        <translation>Scostamento dell'origine ML</translation>
+    </message>
+    <message>
+        <source>Origin offset down</source>
+        <translation>Scostamento dell'origine verso il basso</translation>
+    </message>
+    <message>
+        <source>Reverse the AP axis (board turned round)</source>
+        <translation>Inverti l'asse AP (pedana girata)</translation>
+    </message>
+    <message>
+        <source>Reverse the ML axis</source>
+        <translation>Inverti l'asse ML</translation>
+    </message>
+    <message>
+        <source>Serial port</source>
+        <translation>Porta seriale</translation>
+    </message>
+    <message>
+        <source>Plate length (AP):</source>
+        <translation>Lunghezza della pedana (AP):</translation>
+    </message>
+    <message>
+        <source>Plate width (ML):</source>
+        <translation>Larghezza della pedana (ML):</translation>
+    </message>
+    <message>
+        <source>Surface centre from the transducer origin, AP:</source>
+        <translation>Centro della superficie dall'origine del trasduttore, AP:</translation>
+    </message>
+    <message>
+        <source>… ML:</source>
+        <translation>… ML:</translation>
+    </message>
+    <message>
+        <source>… down (negative: origin below the surface):</source>
+        <translation>… verso il basso (negativo: origine sotto la superficie):</translation>
+    </message>
+    <message>
+        <source>Serial port:</source>
+        <translation>Porta seriale:</translation>
+    </message>
+    <message>
+        <source>Analysis preset</source>
+        <translation>Preset di analisi</translation>
+    </message>
+    <message>
+        <source>Ellipse</source>
+        <translation>Ellisse</translation>
+    </message>
+    <message>
+        <source>prediction (BDS norms)</source>
+        <translation>predizione (norme BDS)</translation>
+    </message>
+    <message>
+        <source>confidence (Prieto 1996)</source>
+        <translation>confidenza (Prieto 1996)</translation>
+    </message>
+    <message>
+        <source>χ²</source>
+        <translation>χ²</translation>
+    </message>
+    <message>
+        <source>COM method</source>
+        <translation>Metodo del COM</translation>
+    </message>
+    <message>
+        <source>Display units</source>
+        <translation>Unità di visualizzazione</translation>
+    </message>
+    <message>
+        <source>centimetres (cm, cm², cm/s)</source>
+        <translation>centimetri (cm, cm², cm/s)</translation>
+    </message>
+    <message>
+        <source>millimetres (mm, mm², mm/s)</source>
+        <translation>millimetri (mm, mm², mm/s)</translation>
+    </message>
+    <message>
+        <source>Preset:</source>
+        <translation>Preset:</translation>
+    </message>
+    <message>
+        <source>Ellipse:</source>
+        <translation>Ellisse:</translation>
+    </message>
+    <message>
+        <source>COM method:</source>
+        <translation>Metodo del COM:</translation>
+    </message>
+    <message>
+        <source>Display units:</source>
+        <translation>Unità di visualizzazione:</translation>
+    </message>
+    <message>
+        <source>Norms are compared only with results analysed with the norms' conventions (preset bds).</source>
+        <translation>Il confronto con i valori normativi si fa solo con risultati analizzati con le loro convenzioni (preset bds).</translation>
+    </message>
+    <message>
+        <source>Clinic header</source>
+        <translation>Intestazione dell'ambulatorio</translation>
+    </message>
+    <message>
+        <source>Examiner</source>
+        <translation>Esaminatore</translation>
+    </message>
+    <message>
+        <source>Language</source>
+        <translation>Lingua</translation>
+    </message>
+    <message>
+        <source>Speak the instructions (espeak-ng)</source>
+        <translation>Leggi ad alta voce le istruzioni (espeak-ng)</translation>
+    </message>
+    <message>
+        <source>Clinic header:</source>
+        <translation>Intestazione dell'ambulatorio:</translation>
+    </message>
+    <message>
+        <source>Examiner:</source>
+        <translation>Esaminatore:</translation>
+    </message>
+    <message>
+        <source>Language (next start):</source>
+        <translation>Lingua (al prossimo avvio):</translation>
+    </message>
+    <message>
+        <source>Devices</source>
+        <translation>Dispositivi</translation>
+    </message>
+    <message>
+        <source>Analysis</source>
+        <translation>Analisi</translation>
+    </message>
+    <message>
+        <source>Report and language</source>
+        <translation>Referto e lingua</translation>
+    </message>
+</context>
+<context>
+    <name>swaylab::TrendsView</name>
+    <message>
+        <source>Condition</source>
+        <translation>Condizione</translation>
+    </message>
+    <message>
+        <source>Measure</source>
+        <translation>Misura</translation>
+    </message>
+    <message>
+        <source>Trend across visits</source>
+        <translation>Andamento nelle visite</translation>
+    </message>
+    <message>
+        <source>Condition:</source>
+        <translation>Condizione:</translation>
+    </message>
+    <message>
+        <source>Measure:</source>
+        <translation>Misura:</translation>
+    </message>
+    <message>
+        <source>median of the visit</source>
+        <translation>mediana della visita</translation>
+    </message>
+    <message>
+        <source>change beyond the MDC</source>
+        <translation>variazione oltre la MDC</translation>
+    </message>
+    <message>
+        <source>visit</source>
+        <translation>visita</translation>
+    </message>
+    <message>
+        <source>Shaded: first visit ± MDC (%1 %2). %3</source>
+        <translation>In ombra: prima visita ± MDC (%1 %2). %3</translation>
+    </message>
+</context>
+</TS>

@@ -1,0 +1,160 @@
+// The main screens in Italian, offscreen: every visible text on the patient list and page, the
+// acquisition screen (live view and protocol panel), the limits-of-stability screen, the review
+// and the trends, and every menu, is checked against the English sources of the translation file:
+// no text that has an Italian translation may appear in English.
+#include <QAbstractButton>
+#include <QDockWidget>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineEdit>
+#include <QMenuBar>
+#include <QRegularExpression>
+#include <QTabWidget>
+#include <QTemporaryDir>
+#include <QTreeWidget>
+#include <QXmlStreamReader>
+#include <QtTest>
+
+#include "swaylab/core/analysis.h"
+#include "swaylab/core/simulation.h"
+#include "swaylab/storage/study.h"
+#include "swaylab/ui/main_window.h"
+#include "swaylab/ui/patients_panel.h"
+#include "swaylab/ui/protocol_panel.h"
+#include "swaylab/ui/review_view.h"
+
+using namespace swaylab;
+
+namespace {
+QString plain(QString s) {
+    s.remove(QRegularExpression("<[^>]*>"));
+    s.remove('&');
+    return s.trimmed();
+}
+// English sources whose Italian text differs (those must never be on screen in Italian).
+QSet<QString> translatableSources() {
+    QFile f(QStringLiteral(SWAYLAB_SOURCE_DIR "/resources/translations/swaylab_it.ts"));
+    if (!f.open(QIODevice::ReadOnly)) return {};
+    QXmlStreamReader x(&f);
+    QSet<QString> out;
+    QString src;
+    while (!x.atEnd()) {
+        x.readNext();
+        if (x.isStartElement() && x.name() == QLatin1String("source")) src = x.readElementText();
+        if (x.isStartElement() && x.name() == QLatin1String("translation")) {
+            const QString t = x.readElementText(QXmlStreamReader::IncludeChildElements);
+            if (!t.isEmpty() && plain(t) != plain(src) && !src.contains('%')) out.insert(plain(src));
+        }
+    }
+    return out;
+}
+QStringList visibleTexts(QWidget* root) {
+    QStringList t;
+    for (QWidget* w : root->findChildren<QWidget*>()) {
+        if (!w->isVisibleTo(root) || !w->isVisible()) continue;
+        if (auto* l = qobject_cast<QLabel*>(w)) t << l->text();
+        if (auto* b = qobject_cast<QAbstractButton*>(w)) t << b->text() << b->toolTip();
+        if (auto* e = qobject_cast<QLineEdit*>(w)) t << e->placeholderText();
+        if (auto* tw = qobject_cast<QTabWidget*>(w))
+            for (int i = 0; i < tw->count(); ++i) t << tw->tabText(i);
+        if (auto* d = qobject_cast<QDockWidget*>(w)) t << d->windowTitle();
+        if (auto* h = qobject_cast<QHeaderView*>(w))
+            if (h->model())
+                for (int i = 0; i < h->count(); ++i)
+                    t << h->model()->headerData(i, h->orientation()).toString();
+        if (auto* tree = qobject_cast<QTreeWidget*>(w))
+            for (int i = 0; i < tree->columnCount(); ++i) t << tree->headerItem()->text(i);
+        t << w->accessibleName();
+    }
+    return t;
+}
+}  // namespace
+
+class TestItalian : public QObject {
+    Q_OBJECT
+  private slots:
+    void initTestCase() {
+        QCoreApplication::setOrganizationName("SwayLabTest");
+        QCoreApplication::setApplicationName("tst_ui_italian");
+        QVERIFY(installLanguage("it"));
+    }
+    void mainScreensHaveNoEnglishLeft() {
+        const QSet<QString> english = translatableSources();
+        QVERIFY2(english.size() > 300, qPrintable(QString::number(english.size())));
+        QTemporaryDir dir;
+        QString uuid;
+        {
+            Study s(dir.path());
+            Patient p;
+            p.name = "Giulia Ricci";
+            p.mrn = "GR-1";
+            p.birth_date = "1950-03-03";
+            p.height_cm = 163;
+            p.mass_kg = 60;
+            const qint64 id = s.addPatient(p);
+            SimulationParams sp;
+            sp.duration_s = 30;
+            const Recording rec = simulate(sp);
+            const TrialResult r = analyze(rec, AnalysisOptions{});
+            TrialInfo info;
+            info.patient_id = std::to_string(id);
+            info.protocol = "romberg";
+            info.condition = "eo-firm";
+            uuid = s.storeTrial(rec, info, &r);
+        }
+        MainWindow w(dir.path());
+        w.resize(1400, 900);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        w.patients()->selectPatient(w.study()->listPatients().front().id);
+        QStringList seen;
+        auto check = [&](const char* screen) {
+            for (const QString& raw : visibleTexts(&w)) {
+                for (const QString& line : plain(raw).split('\n')) {
+                    const QString t = line.trimmed();
+                    if (t.isEmpty()) continue;
+                    QVERIFY2(!english.contains(t),
+                             qPrintable(QString("%1: untranslated \"%2\"").arg(screen, t)));
+                    seen << t;
+                }
+            }
+        };
+        check("patients");
+        QVERIFY(seen.contains("Paziente") || seen.contains("Pazienti"));
+        // Menus and their actions.
+        for (QAction* m : w.menuBar()->actions()) {
+            QVERIFY2(!english.contains(plain(m->text())), qPrintable(m->text()));
+            if (m->menu())
+                for (QAction* a : m->menu()->actions())
+                    if (!a->isSeparator())
+                        QVERIFY2(!english.contains(plain(a->text())), qPrintable(a->text()));
+        }
+        QVERIFY(plain(w.menuBar()->actions().at(1)->text()) == "Modifica");
+        w.tabs()->setCurrentIndex(1);
+        check("acquisition");
+        QVERIFY(w.protocolPanel()->phaseLabel()->text() == "Nessun protocollo in corso");
+        QVERIFY(w.review()->showTrial(w.study(), uuid));
+        w.tabs()->setCurrentWidget(w.review());
+        check("review");
+        w.tabs()->setCurrentIndex(3);
+        check("trends");
+        // Protocol names and instructions come from the protocol file's Italian texts.
+        bool romberg = false;
+        for (const auto& p : w.protocolPanel()->protocols())
+            romberg |= p.name.startsWith("Romberg (occhi aperti");
+        QVERIFY(romberg);
+        // The limits-of-stability screen during a run.
+        GuidedOptions o;
+        o.countdown_s = 0;
+        o.auto_tare = true;
+        GuidedSession* g = w.startProtocol("limits-of-stability", o);
+        QVERIFY(g);
+        check("limits of stability");
+        QVERIFY(w.protocolPanel()->instructions()->text().contains("pedana"));
+        g->abort();
+        QVERIFY(seen.size() > 60);
+    }
+};
+
+QTEST_MAIN(TestItalian)
+#include "tst_italian.moc"
