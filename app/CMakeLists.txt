@@ -12,3 +12,12 @@ if(SWAYLAB_BUILD_GUI)
   add_executable(swaylab gui_main.cpp)
   target_link_libraries(swaylab PRIVATE swaylab_ui)
 endif()
+
+include(GNUInstallDirs)
+install(TARGETS swaylab-cli swaylab-report RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(SWAYLAB_BUILD_GUI)
+  install(TARGETS swaylab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(FILES ${CMAKE_SOURCE_DIR}/resources/swaylab.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
+  install(FILES ${CMAKE_SOURCE_DIR}/resources/icons/swaylab.svg
+          DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
+endif()

@@ -35,6 +35,8 @@ int main(int argc, char** argv) {
                                    "Start this protocol for the patient (quiet-stance, romberg, "
                                    "mctsib, tandem, single-leg, limits-of-stability).",
                                    "ID");
+    QCommandLineOption reviewOpt("review", "Open this trial (UUID) on the review screen.", "UUID");
+    parser.addOption(reviewOpt);
     parser.addOption(studyOpt);
     parser.addOption(demoOpt);
     parser.addOption(patientOpt);
@@ -57,6 +59,8 @@ int main(int argc, char** argv) {
     if (parser.isSet(patientOpt) && !w.selectPatient(parser.value(patientOpt)))
         qWarning("swaylab: no patient with MRN or id %s in %s", qPrintable(parser.value(patientOpt)),
                  qPrintable(study));
+    if (parser.isSet(reviewOpt) && !w.reviewTrial(parser.value(reviewOpt)))
+        qWarning("swaylab: no trial %s in %s", qPrintable(parser.value(reviewOpt)), qPrintable(study));
     if (parser.isSet(protocolOpt)) {
         swaylab::GuidedOptions opt;
         opt.auto_start = parser.isSet(demoOpt);

@@ -164,7 +164,7 @@ IT = {
 '&Copy table': '&Copia la tabella', 'Ellipse:': 'Ellisse:', 'COM:': 'COM:', 'Norms:': 'Norme:', 'Notes:': 'Note:',
 '<b>Cannot open the trial:</b> %1': '<b>Impossibile aprire la prova:</b> %1',
 '<b>%1</b> · %2 · %3, repetition %4 · %5 · status <b>%6</b> · review <b>%7</b>': '<b>%1</b> · %2 · %3, ripetizione %4 · %5 · stato <b>%6</b> · revisione <b>%7</b>',
-'unknown patient': 'paziente sconosciuto', 'No quality flags.': 'Nessuna segnalazione di qualità.', '%1 ellipse: %2 %3²': 'ellisse %1: %2 %3²',
+'unknown patient': 'paziente sconosciuto', 'No quality flags.': 'Nessuna segnalazione di qualità.', '95 % ellipse: %1 %2²': 'ellisse al 95 %: %1 %2²',
 'AP [%1]': 'AP [%1]', 'ML [%1]': 'ML [%1]', 'COM (%1)': 'COM (%1)', 'frequency [Hz]': 'frequenza [Hz]', 'PSD [%1²/Hz]': 'DSP [%1²/Hz]', 'Δt [s]': 'Δt [s]',
 '⟨Δr²⟩ [%1²]': '⟨Δr²⟩ [%1²]', 'trunk sway angle [°]': 'angolo di oscillazione del tronco [°]', 'No IMU was used in this trial.': 'In questa prova non è stata usata una IMU.',
 'null': 'nullo', 'not compared': 'non confrontato', 'Norms: %1.': 'Valori normativi: %1.', 'Conventions of these results: %1': 'Convenzioni di questi risultati: %1',

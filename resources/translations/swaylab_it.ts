@@ -1679,10 +1679,6 @@
         <translation>COP</translation>
     </message>
     <message>
-        <source>%1 ellipse: %2 %3²</source>
-        <translation>ellisse %1: %2 %3²</translation>
-    </message>
-    <message>
         <source>ML [%1] (right +)</source>
         <translation>ML [%1] (destra +)</translation>
     </message>
@@ -1761,6 +1757,10 @@
     <message>
         <source>Review</source>
         <translation>Revisione</translation>
+    </message>
+    <message>
+        <source>95 % ellipse: %1 %2²</source>
+        <translation>ellisse al 95 %: %1 %2²</translation>
     </message>
 </context>
 <context>

@@ -12,13 +12,16 @@
 #include <QTreeWidget>
 #include <QtTest>
 
+#include <QPrinter>
 #include "swaylab/core/analysis.h"
 #include "swaylab/core/simulation.h"
 #include "swaylab/storage/study.h"
 #include "swaylab/ui/main_window.h"
 #include "swaylab/ui/patient_page.h"
 #include "swaylab/ui/patients_panel.h"
+#include "swaylab/ui/report.h"
 #include "swaylab/ui/review_view.h"
+#include "swaylab/ui/settings_dialog.h"
 #include "swaylab/ui/trends_view.h"
 
 using namespace swaylab;
@@ -128,20 +131,20 @@ class TestReview : public QObject {
         QTableWidget* t = rv->table();
         int areaRow = -1;
         for (int r = 0; r < t->rowCount(); ++r)
-            if (t->item(r, 0)->text() == "cop.ellipse_area_95") areaRow = r;
+            if (t->item(r, 6)->text() == "cop.ellipse_area_95") areaRow = r;
         QVERIFY(areaRow >= 0);
-        QCOMPARE(t->item(areaRow, 3)->text(), QString("cm²"));
-        QVERIFY(std::abs(t->item(areaRow, 2)->data(Qt::UserRole).toDouble() - stored * 1e4) < 1e-9);
+        QCOMPARE(t->item(areaRow, 2)->text(), QString("cm²"));
+        QVERIFY(std::abs(t->item(areaRow, 1)->data(Qt::UserRole).toDouble() - stored * 1e4) < 1e-9);
         const double zHand = (stored * 1e4 - 2.492) / 2.149;
-        QVERIFY(t->item(areaRow, 5));
-        QVERIFY2(std::abs(t->item(areaRow, 5)->data(Qt::UserRole).toDouble() - zHand) < 1e-12,
-                 qPrintable(t->item(areaRow, 5)->text()));
-        QCOMPARE(t->item(areaRow, 5)->text(), QString::number(zHand, 'f', 2));
+        QVERIFY(t->item(areaRow, 4));
+        QVERIFY2(std::abs(t->item(areaRow, 4)->data(Qt::UserRole).toDouble() - zHand) < 1e-12,
+                 qPrintable(t->item(areaRow, 4)->text()));
+        QCOMPARE(t->item(areaRow, 4)->text(), QString::number(zHand, 'f', 2));
         // 3. Copy as tab-separated text.
         rv->copyTable();
         const QString tsv = QApplication::clipboard()->text();
-        QVERIFY(tsv.startsWith("Id\tMeasure\tValue\tUnit"));
-        QVERIFY(tsv.contains("\ncop.ellipse_area_95\t"));
+        QVERIFY(tsv.startsWith("Measure\tValue\tUnit\tNorm\tz\tBand\tId"));
+        QVERIFY(tsv.contains("\tcop.ellipse_area_95\n"));
         // 4. Exports in each format.
         for (const char* ext : {"png", "svg", "pdf"}) {
             const QString f = dir.filePath(QString("stab.%1").arg(ext));
@@ -166,7 +169,7 @@ class TestReview : public QObject {
                      rv->normStatus()->text().contains("ellipse: confidence"),
                  qPrintable(rv->normStatus()->text()));
         for (int r = 0; r < rv->table()->rowCount(); ++r)
-            if (rv->table()->item(r, 0)->text() == "cop.ellipse_area_95") QVERIFY(!rv->table()->item(r, 5));
+            if (rv->table()->item(r, 6)->text() == "cop.ellipse_area_95") QVERIFY(!rv->table()->item(r, 4));
         // 7. Trends over the three visits, with the MDC from the repetitions.
         TrendsView* tv = w.trends();
         tv->conditionChooser()->setCurrentIndex(tv->conditionChooser()->findData("eo-firm"));
@@ -197,6 +200,41 @@ class TestReview : public QObject {
         QVERIFY(pdf.open(QIODevice::ReadOnly) && pdf.read(4) == "%PDF");
         // The session summary on the patient page (latest visit).
         QVERIFY(!w.patientPage()->sessionSummary()->text().isEmpty());
+        // Print path: the same renderer on a QPrinter (PDF output here; a real printer in the clinic).
+        {
+            QPrinter printer(QPrinter::HighResolution);
+            printer.setOutputFormat(QPrinter::PdfFormat);
+            printer.setOutputFileName(dir.filePath("printed.pdf"));
+            printer.setPageSize(QPageSize(QPageSize::A4));
+            const ReportOptions o;
+            const int pages =
+                renderReport(buildReport(*w.study(), w.patients()->selectedPatientId(), {}, o), o, &printer);
+            QVERIFY(pages >= 1);
+        }
+        QVERIFY(QFileInfo(dir.filePath("printed.pdf")).size() > 1000);
+    }
+    void settingsRoundTrip() {
+        AppSettings s;
+        s.plate.length_ap = 0.6;
+        s.plate.surface_from_origin_down = -0.041;
+        s.preset = "prieto1996";
+        s.ellipse = "chi2";
+        s.cm = false;
+        s.clinic = "Clinica\nRiga 2";
+        s.language = "it";
+        s.save();
+        SettingsDialog d(AppSettings::load());
+        const AppSettings back = d.settings();
+        QCOMPARE(back.plate.length_ap, 0.6);
+        QCOMPARE(back.plate.surface_from_origin_down, -0.041);
+        QCOMPARE(back.preset, QString("prieto1996"));
+        QCOMPARE(back.ellipse, QString("chi2"));
+        QVERIFY(!back.cm);
+        QCOMPARE(back.language, QString("it"));
+        const Conventions c = back.conventions();
+        QCOMPARE(c.ellipse, EllipseKind::Chi2);
+        QCOMPARE(c.preset, std::string("prieto1996"));
+        AppSettings{}.save();  // leave the defaults for the other tests
     }
 };
 

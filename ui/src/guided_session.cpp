@@ -335,6 +335,24 @@ void GuidedSession::finishTrial(const QString& status, const QString& reason, st
     rec.metadata["protocol.order_seed"] = std::to_string(seed_);
     rec.metadata["protocol.randomized"] = protocol_.randomize ? "true" : "false";
     rec.metadata["trial.status"] = status.toStdString();
+    const bool ownGeometry = deviceId_.rfind("sim", 0) == 0 || deviceId_.rfind("replay", 0) == 0;
+    if (opt_.plate && !ownGeometry && !rec.plates.empty()) {
+        const PlateGeometry keep = rec.geometry.empty() ? PlateGeometry{} : rec.geometry.front();
+        PlateGeometry g = *opt_.plate;
+        g.centre_ap = keep.centre_ap;
+        g.centre_ml = keep.centre_ml;
+        if (rec.geometry.empty()) rec.geometry.resize(1);
+        rec.geometry.front() = g;
+        rec.metadata["plate.geometry"] = "from the settings";
+    }
+    if (rec.load_cells && (opt_.flip_ap || opt_.flip_ml)) {
+        // A board turned round: swap the cells so that tl is the subject's front-left again.
+        LoadCells& c = *rec.load_cells;
+        if (opt_.flip_ml) std::swap(c.tl, c.tr), std::swap(c.bl, c.br);
+        if (opt_.flip_ap) std::swap(c.tl, c.bl), std::swap(c.tr, c.br);
+        rec.metadata["load_cells.flipped"] =
+            std::string(opt_.flip_ap ? "ap" : "") + (opt_.flip_ml ? " ml" : "");
+    }
     if (!reason.isEmpty()) rec.metadata["trial.flag"] = reason.toStdString();
     p->info.patient_id = std::to_string(patient_.id);
     p->info.protocol = protocol_.id.toStdString();

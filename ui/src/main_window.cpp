@@ -420,6 +420,12 @@ GuidedSession* MainWindow::startProtocol(const QString& protocolId, GuidedOption
     }
     if (opt.examiner.isEmpty())
         opt.examiner = QSettings().value("examiner", qEnvironmentVariable("USER")).toString();
+    if (!opt.plate) {
+        const AppSettings st = AppSettings::load();
+        if (QSettings().contains("plate/length_m")) opt.plate = st.plate;
+        opt.flip_ap = st.flip_ap;
+        opt.flip_ml = st.flip_ml;
+    }
     if (!opt.conventions) {
         try {
             opt.conventions = AppSettings::load().conventions();
@@ -563,6 +569,17 @@ int MainWindow::exportReport(const QString& path, bool anonymised, const QString
         QMessageBox::warning(this, tr("Report"), QString::fromStdString(e.what()));
         return 0;
     }
+}
+
+bool MainWindow::reviewTrial(const QString& uuid) {
+    const auto t = study_ ? study_->trial(uuid) : std::nullopt;
+    if (!t) return false;
+    patients_->selectPatient(t->patient_id);
+    onPatientSelected(t->patient_id);
+    review_->setDisplayUnitsCm(AppSettings::load().cm);
+    if (!review_->showTrial(study_.get(), uuid)) return false;
+    tabs_->setCurrentWidget(review_);
+    return true;
 }
 
 void MainWindow::printPreview() {

@@ -27,6 +27,7 @@
 #include "swaylab/storage/trial_file.h"
 #include "swaylab/ui/measure_text.h"
 #include "swaylab/ui/patient_page.h"
+#include "swaylab/ui/square_box.h"
 
 namespace swaylab {
 
@@ -93,7 +94,7 @@ ReviewView::ReviewView(QWidget* parent) : QWidget(parent) {
     plots->setObjectName("reviewPlots");
     auto* first = new QWidget(this);
     auto* fl = new QHBoxLayout(first);
-    fl->addWidget(stab_, 1);
+    fl->addWidget(new SquareBox(stab_, this), 1);  // equal spans on a square: 1 cm = 1 cm
     fl->addWidget(series_, 2);
     plots->addTab(first, tr("Stabilogram and time series"));
     auto* second = new QWidget(this);
@@ -107,7 +108,7 @@ ReviewView::ReviewView(QWidget* parent) : QWidget(parent) {
     table_->setObjectName("measureTable");
     table_->setAccessibleName(tr("Measures"));
     table_->setHorizontalHeaderLabels(
-        {tr("Id"), tr("Measure"), tr("Value"), tr("Unit"), tr("Norm"), tr("z"), tr("Band")});
+        {tr("Measure"), tr("Value"), tr("Unit"), tr("Norm"), tr("z"), tr("Band"), tr("Id")});
     table_->verticalHeader()->hide();
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
@@ -166,7 +167,6 @@ ReviewView::ReviewView(QWidget* parent) : QWidget(parent) {
     choosers->addWidget(norms_);
     choosers->addStretch(1);
     auto* right = new QVBoxLayout;
-    right->addWidget(table_, 1);
     right->addWidget(normStatus_);
     right->addWidget(footnote_);
     right->addWidget(flags_);
@@ -180,9 +180,15 @@ ReviewView::ReviewView(QWidget* parent) : QWidget(parent) {
     right->addLayout(rb);
     auto* rw = new QWidget(this);
     rw->setLayout(right);
-    auto* split = new QSplitter(this);
+    auto* bottom = new QSplitter(this);
+    bottom->addWidget(table_);
+    bottom->addWidget(rw);
+    bottom->setStretchFactor(0, 5);
+    bottom->setStretchFactor(1, 2);
+    auto* split = new QSplitter(Qt::Vertical, this);
+    split->setObjectName("reviewSplitter");
     split->addWidget(plots);
-    split->addWidget(rw);
+    split->addWidget(bottom);
     split->setStretchFactor(0, 3);
     split->setStretchFactor(1, 2);
     auto* lay = new QVBoxLayout(this);
@@ -295,8 +301,7 @@ void ReviewView::redraw() {
         }
         el->setData(ex, ey);
         el->setPen(pen(QColor(200, 40, 40), 2));
-        el->setName(
-            tr("%1 ellipse: %2 %3²").arg(ellipse_->currentText()).arg(shownArea_ * k * k, 0, 'f', 2).arg(u));
+        el->setName(tr("95 % ellipse: %1 %2²").arg(shownArea_ * k * k, 0, 'f', 2).arg(u));
     }
     stab_->xAxis->setLabel(tr("ML [%1] (right +)").arg(u));
     stab_->yAxis->setLabel(tr("AP [%1] (anterior +)").arg(u));
@@ -305,7 +310,9 @@ void ReviewView::redraw() {
     stab_->xAxis->setRange(stab_->xAxis->range().center() - half, stab_->xAxis->range().center() + half);
     stab_->yAxis->setRange(stab_->yAxis->range().center() - half, stab_->yAxis->range().center() + half);
     stab_->legend->setVisible(true);
-    stab_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignBottom | Qt::AlignRight);
+    stab_->legend->setBrush(QColor(255, 255, 255, 210));
+    stab_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
+
     // Time series: COP and the chosen COM, with quality flags shaded.
     series_->plotLayout()->clear();
     const double fs = result_.fs;
@@ -422,19 +429,19 @@ void ReviewView::fillTable() {
     for (const auto& m : file_.measures) {
         const int row = table_->rowCount();
         table_->insertRow(row);
-        table_->setItem(row, 0, new QTableWidgetItem(QString::fromStdString(m.id)));
-        table_->setItem(row, 1, new QTableWidgetItem(measureName(m.id)));
+        table_->setItem(row, 6, new QTableWidgetItem(QString::fromStdString(m.id)));
+        table_->setItem(row, 0, new QTableWidgetItem(measureName(m.id)));
         if (m.value) {
             const DisplayValue dv = displayValue(*m.value, m.unit, cm_);
             auto* v = new QTableWidgetItem(QString::number(dv.value, 'g', 5));
             v->setData(Qt::UserRole, dv.value);
             v->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
-            table_->setItem(row, 2, v);
-            table_->setItem(row, 3, new QTableWidgetItem(dv.unit));
+            table_->setItem(row, 1, v);
+            table_->setItem(row, 2, new QTableWidgetItem(dv.unit));
         } else {
-            table_->setItem(row, 2, new QTableWidgetItem(tr("null")));
-            table_->item(row, 2)->setToolTip(QString::fromStdString(m.reason));
-            table_->setItem(row, 3, new QTableWidgetItem(QString::fromStdString(m.reason)));
+            table_->setItem(row, 1, new QTableWidgetItem(tr("null")));
+            table_->item(row, 1)->setToolTip(QString::fromStdString(m.reason));
+            table_->setItem(row, 2, new QTableWidgetItem(QString::fromStdString(m.reason)));
         }
         const bool normed = m.id == "cop.ellipse_area_95" || m.id == "cop.mean_velocity" ||
                             m.id == "cop.mean_power_frequency";
@@ -443,9 +450,9 @@ void ReviewView::fillTable() {
                                             QString::fromStdString(file_.info.condition), file_.conventions);
             if (c.refused) {
                 refused << c.reason;
-                table_->setItem(row, 6, new QTableWidgetItem(tr("not compared")));
+                table_->setItem(row, 5, new QTableWidgetItem(tr("not compared")));
             } else {
-                table_->setItem(row, 4,
+                table_->setItem(row, 3,
                                 new QTableWidgetItem(QStringLiteral("%1 ± %2 %3 (%4)")
                                                          .arg(c.norm->mean)
                                                          .arg(c.norm->sd)
@@ -453,7 +460,7 @@ void ReviewView::fillTable() {
                                                          .arg(c.group)));
                 auto* z = new QTableWidgetItem(QString::number(*c.z, 'f', 2));
                 z->setData(Qt::UserRole, *c.z);
-                table_->setItem(row, 5, z);
+                table_->setItem(row, 4, z);
                 auto* b = new QTableWidgetItem(bandText(c.band) +
                                                QStringLiteral(" · P%1").arg(*c.percentile, 0, 'f', 0));
                 const QColor col = c.band == NormBand::Outside      ? QColor(244, 192, 192)
@@ -461,7 +468,7 @@ void ReviewView::fillTable() {
                                                                     : QColor(216, 240, 216);
                 z->setBackground(col);
                 b->setBackground(col);
-                table_->setItem(row, 6, b);
+                table_->setItem(row, 5, b);
             }
         }
     }

@@ -43,6 +43,9 @@ struct GuidedOptions {
     QString examiner;
     unsigned seed = 0;  // condition order when randomised (0: from the clock); recorded with the trial
     std::optional<Conventions> conventions;  // analysis conventions (default: preset bds)
+    /// Plate geometry from the settings, for devices that do not report their own (serial, WBB).
+    std::optional<PlateGeometry> plate;
+    bool flip_ap = false, flip_ml = false;  // load-cell boards mounted the other way round
 };
 
 struct StoredTrialInfo {

@@ -52,6 +52,8 @@ class MainWindow : public QMainWindow {
     /// The report of the selected patient's latest visit (or `day`) as PDF; returns the pages.
     int exportReport(const QString& path, bool anonymised, const QString& day = {});
     void printPreview();
+    /// Opens a stored trial on the review screen (selects its patient).
+    bool reviewTrial(const QString& uuid);
     void openSettings();
     GuidedSession* run() const { return run_; }
     QComboBox* deviceChooser() const { return deviceChooser_; }
