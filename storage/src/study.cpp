@@ -1,4 +1,5 @@
 #include "swaylab/storage/study.h"
+#include <unistd.h>
 
 #include "swaylab/storage/journal.h"
 
@@ -52,6 +53,16 @@ Study::Study(const QString& dir, const QString& user)
             ::chmod(p.toLocal8Bit().constData(), 0700);
         }
     }
+    // A study SwayLab cannot write is refused at once, with the reason, before anything is touched
+    // (::access uses the effective user, as the writes would).
+    for (const QString& p : {dir_, dir_ + QStringLiteral("/trials"), dir_ + QStringLiteral("/journal"),
+                             dir_ + QStringLiteral("/study.sqlite")})
+        if (QFile::exists(p) && ::access(p.toLocal8Bit().constData(), W_OK) != 0)
+            throw StorageError(
+                (p + ": the study is read-only for " + user_ +
+                 " (no write permission): SwayLab writes its registry, journal and trial files "
+                 "there; copy the study to a writable folder or fix its permissions")
+                    .toStdString());
     connection_ = QStringLiteral("swaylab-study-%1").arg(connectionCounter.fetch_add(1));
     const QString dbPath = dir_ + "/study.sqlite";
     const bool fresh = !QFile::exists(dbPath);

@@ -2,6 +2,7 @@
 // clear error, and nothing already stored is damaged.
 #include <signal.h>
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <QProcess>
 #include <QTemporaryDir>
@@ -16,9 +17,12 @@ struct Run {
     int code;
     QByteArray out, err;
 };
-Run cli(const QStringList& args, rlim_t fileLimit = RLIM_INFINITY) {
+Run cli(const QStringList& args, rlim_t fileLimit = RLIM_INFINITY, bool asNobody = false) {
     QProcess p;
-    p.setChildProcessModifier([fileLimit] {
+    p.setChildProcessModifier([fileLimit, asNobody] {
+        if (asNobody) {  // another user, who may read the study but not write it
+            if (::setgid(65534) != 0 || ::setuid(65534) != 0) ::_exit(99);
+        }
         if (fileLimit != RLIM_INFINITY) {
             ::signal(SIGXFSZ, SIG_IGN);  // writes past the limit then fail with EFBIG, as on a full disk
             rlimit r{fileLimit, fileLimit};
@@ -65,6 +69,65 @@ class TestFaults : public QObject {
         QVERIFY(readTrialFile(s.trialPath(s.listTrials().front().uuid).toStdString()).recording.samples() ==
                 500);
         Q_UNUSED(before);
+    }
+    void readOnlyStudyGivesAClearError() {
+        QTemporaryDir dir;
+        const QString study = dir.filePath("ro");
+        QCOMPARE(cli({"patients", "--study", study, "add", "--name", "Read Only", "--height-cm", "170",
+                      "--mass-kg", "70"})
+                     .code,
+                 0);
+        const bool root = ::geteuid() == 0;
+        // Readable by everyone, writable by nobody else (as root, the CLI runs as user 'nobody').
+        for (const QString& d : {dir.path(), study, study + "/trials", study + "/journal"})
+            QVERIFY(QFile::setPermissions(
+                d, QFileDevice::ReadOwner | QFileDevice::ExeOwner | QFileDevice::ReadOther |
+                       QFileDevice::ExeOther | QFileDevice::ReadGroup | QFileDevice::ExeGroup |
+                       (root ? QFileDevice::WriteOwner : QFileDevice::Permissions{})));
+        for (const QString& f : QDir(study).entryList(QDir::Files))
+            QFile::setPermissions(study + "/" + f,
+                                  QFileDevice::ReadOwner | QFileDevice::ReadOther | QFileDevice::ReadGroup |
+                                      (root ? QFileDevice::WriteOwner : QFileDevice::Permissions{}));
+        const auto r = cli({"patients", "--study", study, "add", "--name", "Should Fail", "--height-cm",
+                            "170", "--mass-kg", "70"},
+                           RLIM_INFINITY, root);
+        QVERIFY2(r.code != 99, "cannot switch to user nobody");
+        QCOMPARE(r.code, 1);
+        QVERIFY2(r.err.contains("read-only") && r.err.contains(study.toUtf8()), r.err.constData());
+        QCOMPARE(r.err.count('\n'), 1);
+        // Nothing changed: the owner still opens it, with its one patient.
+        QFile::setPermissions(study,
+                              QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ExeOwner);
+        for (const QString& f : QDir(study).entryList(QDir::Files))
+            QFile::setPermissions(study + "/" + f, QFileDevice::ReadOwner | QFileDevice::WriteOwner);
+        Study s(study);
+        QCOMPARE(s.listPatients().size(), std::size_t{1});
+        QCOMPARE(s.integrityCheck(), QString("ok"));
+    }
+    void twoImportersAtOnceBothSucceed() {
+        QTemporaryDir dir;
+        const QString study = dir.filePath("c");
+        const auto add = cli({"patients", "--study", study, "add", "--name", "Two Importers", "--height-cm",
+                              "170", "--mass-kg", "70"});
+        QCOMPARE(add.code, 0);
+        const QString pid = QString::fromLatin1(add.out.trimmed());
+        QStringList a = {"import", "--study", study, "--patient", pid}, b = a;
+        for (int i = 0; i < 6; ++i) {
+            const QString f = dir.filePath(QString("t%1.h5").arg(i));
+            QCOMPARE(cli({"simulate", "--out", f, "--duration", "20", "--seed", QString::number(i + 1)}).code,
+                     0);
+            (i % 2 ? b : a) << f;
+        }
+        // Both processes write the registry at the same moments (busy timeout and retries).
+        QProcess p1, p2;
+        p1.start(SWAYLAB_CLI, a);
+        p2.start(SWAYLAB_CLI, b);
+        QVERIFY(p1.waitForFinished(120000) && p2.waitForFinished(120000));
+        QVERIFY2(p1.exitCode() == 0, p1.readAllStandardError().constData());
+        QVERIFY2(p2.exitCode() == 0, p2.readAllStandardError().constData());
+        Study s(study);
+        QCOMPARE(s.listTrials().size(), std::size_t{6});
+        QCOMPARE(s.integrityCheck(), QString("ok"));
     }
     void corruptTrialFileIsReportedAndTheRestWorks() {
         QTemporaryDir dir;
