@@ -18,6 +18,7 @@
 #include "swaylab/devices/serial_device.h"
 #include "swaylab/devices/simulator_device.h"
 #include "swaylab/devices/wbb_device.h"
+#include "swaylab/storage/exports.h"
 #include "swaylab/storage/journal.h"
 #include "swaylab/storage/results_json.h"
 #include "swaylab/storage/study.h"
@@ -174,84 +175,6 @@ bool stopRequested() {
     return gStopSignal != 0;
 }
 
-std::string csvNumber(double v) {
-    if (!std::isfinite(v)) return "";
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.9g", v);
-    return buf;
-}
-
-std::string toCsv(const Recording& rec, const TrialResult& r) {
-    std::vector<std::pair<std::string, const Series*>> cols;
-    std::vector<Series> owned;
-    owned.reserve(64);
-    const std::size_t n = rec.samples();
-    Series time = rec.time;
-    if (time.size() != n) {
-        time.resize(n);
-        for (std::size_t i = 0; i < n; ++i) time[i] = static_cast<double>(i) / rec.fs;
-    }
-    cols.push_back({"time[s]", &time});
-    // C3D plates are written in the file's lab frame from the extra channels (fp<i>_*).
-    const bool labFramePlates =
-        rec.metadata.count("source.format") && rec.metadata.at("source.format") == "c3d";
-    for (std::size_t p = 0; p < rec.plates.size() && !labFramePlates; ++p) {
-        const std::string pre = rec.plates.size() > 1 ? "fp" + std::to_string(p + 1) + "_" : "";
-        const auto& s = rec.plates[p];
-        cols.push_back({pre + "fx[N]", &s.fx});
-        cols.push_back({pre + "fy[N]", &s.fy});
-        cols.push_back({pre + "fz[N]", &s.fz});
-        cols.push_back({pre + "mx[N.m]", &s.mx});
-        cols.push_back({pre + "my[N.m]", &s.my});
-        cols.push_back({pre + "mz[N.m]", &s.mz});
-    }
-    for (const auto& e : rec.extra)
-        if (e.values.size() == n)
-            cols.push_back({e.name + (e.unit.empty() ? "" : "[" + e.unit + "]"), &e.values});
-    // Derived series on the raw time base (empty cells outside the analysed stretch).
-    const auto offset = static_cast<std::size_t>(std::llround(r.start_time * rec.fs));
-    auto place = [&](const Series& s) -> const Series* {
-        Series full(n, std::nan(""));
-        if (std::abs(r.fs - rec.fs) < 1e-9)
-            for (std::size_t i = 0; i < s.size() && offset + i < n; ++i) full[offset + i] = s[i];
-        owned.push_back(std::move(full));
-        return &owned.back();
-    };
-    if (!r.cop.ap.empty()) {
-        // COP cells are empty where the load was too low.
-        Series ap = r.cop.ap, ml = r.cop.ml;
-        for (std::size_t i = 0; i < ap.size() && i < r.cop.valid.size(); ++i)
-            if (!r.cop.valid[i]) ap[i] = ml[i] = std::nan("");
-        cols.push_back({"cop_ap[m]", place(ap)});
-        cols.push_back({"cop_ml[m]", place(ml)});
-    }
-    for (const auto& c : r.com) {
-        cols.push_back({"com_ap_" + c.method + "[m]", place(c.ap)});
-        cols.push_back({"com_ml_" + c.method + "[m]", place(c.ml)});
-    }
-    if (r.imu && !r.cop.ap.empty()) {
-        cols.push_back({"imu_angle_ap[rad]", place(dsp::resample(r.imu->theta_ap, r.imu->fs, r.fs))});
-        cols.push_back({"imu_angle_ml[rad]", place(dsp::resample(r.imu->theta_ml, r.imu->fs, r.fs))});
-        if (const ComEstimate* ic = r.comMethod("imu")) {
-            cols.push_back({"imu_com_ap[m]", place(ic->ap)});
-            cols.push_back({"imu_com_ml[m]", place(ic->ml)});
-        }
-    }
-    std::string out;
-    out.reserve(n * cols.size() * 12 + 256);
-    for (std::size_t c = 0; c < cols.size(); ++c) out += (c ? "," : "") + cols[c].first;
-    out += "\n";
-    for (std::size_t i = 0; i < n; ++i) {
-        for (std::size_t c = 0; c < cols.size(); ++c) {
-            if (c) out += ',';
-            const Series& s = *cols[c].second;
-            if (i < s.size()) out += csvNumber(s[i]);
-        }
-        out += '\n';
-    }
-    return out;
-}
-
 }  // namespace
 
 int cmdSimulate(const std::vector<std::string>& args) {
@@ -363,7 +286,7 @@ int cmdConvert(const std::vector<std::string>& args) {
         info.device = "import:" + QFileInfo(QString::fromStdString(in)).fileName().toStdString();
         writeTrialFile(out, rec, info, &r);
     } else if (suffix == "csv") {
-        writeFileAtomically(out, toCsv(rec, r));
+        writeFileAtomically(out, trialCsv(rec, r));
     } else {
         throw UsageError("convert: OUT must end in .h5 or .csv");
     }
@@ -563,20 +486,31 @@ int cmdTrials(const std::vector<std::string>& args) {
 int cmdBatch(const std::vector<std::string>& args) {
     if (wantsHelp(args)) {
         std::printf(
-            "Usage: swaylab-cli batch --study DIR [--reanalyze] [--rebuild-index] [conventions]\n"
+            "Usage: swaylab-cli batch --study DIR [--reanalyze] [--rebuild-index] [--export OUT "
+            "[--anonymise]\n"
+            "                          [--no-csv]] [conventions]\n"
             "--rebuild-index  rebuild the registry's trial rows from the trial files alone\n"
-            "--reanalyze      re-analyse every trial with the given conventions (progress on stderr)\n\n%s",
+            "--reanalyze      re-analyse every trial with the given conventions (progress on stderr)\n"
+            "--export OUT     OUT/results.json (every measure of every trial), OUT/summary.csv (one row per\n"
+            "                 trial) and OUT/trials/<uuid>.csv (raw channels, COP, each COM, IMU angle)\n"
+            "--anonymise      research export: pseudonymous patient ids, age in years, days since the first\n"
+            "                 visit; no names, MRNs, birth dates or dates\n"
+            "--no-csv         leave out the per-trial CSV files\n\n%s",
             kConventionHelp);
         return 0;
     }
-    const auto p =
-        parse("batch", args,
-              join(conventionOptions(),
-                   std::vector<OptionSpec>{{"study", true}, {"reanalyze", false}, {"rebuild-index", false}}));
+    const auto p = parse("batch", args,
+                         join(conventionOptions(), std::vector<OptionSpec>{{"study", true},
+                                                                           {"reanalyze", false},
+                                                                           {"rebuild-index", false},
+                                                                           {"export", true},
+                                                                           {"anonymise", false},
+                                                                           {"anonymize", false},
+                                                                           {"no-csv", false}}));
     const auto dir = p.get("study");
     if (!dir) throw UsageError("batch: --study DIR is required");
-    if (!p.has("reanalyze") && !p.has("rebuild-index"))
-        throw UsageError("batch: give --reanalyze and/or --rebuild-index");
+    if (!p.has("reanalyze") && !p.has("rebuild-index") && !p.get("export"))
+        throw UsageError("batch: give --reanalyze, --rebuild-index and/or --export OUT");
     Study study(QString::fromStdString(*dir));
     std::vector<std::string> errors;
     if (p.has("rebuild-index")) {
@@ -596,6 +530,23 @@ int cmdBatch(const std::vector<std::string>& args) {
             &errors);
         std::fprintf(stderr, "\n");
         std::printf("re-analysed %zu trial(s) in %.2f s\n", n, static_cast<double>(t.elapsed()) / 1000.0);
+    }
+    if (const auto out = p.get("export")) {
+        ExportOptions eo;
+        eo.anonymise = p.has("anonymise") || p.has("anonymize");
+        eo.csv = !p.has("no-csv");
+        QElapsedTimer t;
+        t.start();
+        const auto r =
+            exportStudy(study, QString::fromStdString(*out), eo, [](std::size_t done, std::size_t total) {
+                if (total > 0 && (done % 10 == 0 || done == total))
+                    std::fprintf(stderr, "\r%zu/%zu", done, total);
+                return !stopRequested();
+            });
+        std::fprintf(stderr, "\n");
+        errors.insert(errors.end(), r.errors.begin(), r.errors.end());
+        std::printf("exported %zu trial(s) to %s in %.2f s%s\n", r.trials, out->c_str(),
+                    static_cast<double>(t.elapsed()) / 1000.0, eo.anonymise ? " (anonymised)" : "");
     }
     for (const auto& e : errors) std::fprintf(stderr, "swaylab-cli: %s\n", e.c_str());
     return errors.empty() ? 0 : 1;

@@ -27,12 +27,9 @@ Commands:
   patients   add and list patients of a study
   trials     list the trials of a study
   record     record one trial headless (simulator, serial device or Wii Balance Board)
-  batch      re-analyse a study, or rebuild its registry from the trial files
+  batch      re-analyse a study, rebuild its registry from the trial files, or export it (CSV, JSON, anonymised)
   demo       headless end-to-end demo: simulated subject, recorded trial, analysis, stored result
-
   report     the A4 PDF report of a visit (swaylab-cli report --help)
-
-Planned (not in this version): batch --export.
 
 Options:
   --help       this text

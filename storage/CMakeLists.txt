@@ -5,6 +5,7 @@ add_library(swaylab_storage STATIC
   src/study.cpp
   src/results_json.cpp
   src/journal.cpp
+  src/exports.cpp
 )
 target_include_directories(swaylab_storage PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(swaylab_storage PRIVATE ${HDF5_INCLUDE_DIRS})

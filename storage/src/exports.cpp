@@ -1,0 +1,257 @@
+#include "swaylab/storage/exports.h"
+
+#include <QCryptographicHash>
+#include <QDate>
+#include <QDir>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QRandomGenerator>
+#include <cmath>
+#include <map>
+
+#include "swaylab/core/dsp.h"
+#include "swaylab/core/version.h"
+#include "swaylab/storage/atomic_file.h"
+#include "swaylab/storage/trial_file.h"
+
+namespace swaylab {
+
+namespace {
+std::string csvNumber(double v) {
+    if (!std::isfinite(v)) return "";
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.9g", v);
+    return buf;
+}
+
+}  // namespace
+
+std::string trialCsv(const Recording& rec, const TrialResult& r) {
+    std::vector<std::pair<std::string, const Series*>> cols;
+    std::vector<Series> owned;
+    owned.reserve(64);
+    const std::size_t n = rec.samples();
+    Series time = rec.time;
+    if (time.size() != n) {
+        time.resize(n);
+        for (std::size_t i = 0; i < n; ++i) time[i] = static_cast<double>(i) / rec.fs;
+    }
+    cols.push_back({"time[s]", &time});
+    // C3D plates are written in the file's lab frame from the extra channels (fp<i>_*).
+    const bool labFramePlates =
+        rec.metadata.count("source.format") && rec.metadata.at("source.format") == "c3d";
+    for (std::size_t p = 0; p < rec.plates.size() && !labFramePlates; ++p) {
+        const std::string pre = rec.plates.size() > 1 ? "fp" + std::to_string(p + 1) + "_" : "";
+        const auto& s = rec.plates[p];
+        cols.push_back({pre + "fx[N]", &s.fx});
+        cols.push_back({pre + "fy[N]", &s.fy});
+        cols.push_back({pre + "fz[N]", &s.fz});
+        cols.push_back({pre + "mx[N.m]", &s.mx});
+        cols.push_back({pre + "my[N.m]", &s.my});
+        cols.push_back({pre + "mz[N.m]", &s.mz});
+    }
+    for (const auto& e : rec.extra)
+        if (e.values.size() == n)
+            cols.push_back({e.name + (e.unit.empty() ? "" : "[" + e.unit + "]"), &e.values});
+    // Derived series on the raw time base (empty cells outside the analysed stretch).
+    const auto offset = static_cast<std::size_t>(std::llround(r.start_time * rec.fs));
+    auto place = [&](const Series& s) -> const Series* {
+        Series full(n, std::nan(""));
+        if (std::abs(r.fs - rec.fs) < 1e-9)
+            for (std::size_t i = 0; i < s.size() && offset + i < n; ++i) full[offset + i] = s[i];
+        owned.push_back(std::move(full));
+        return &owned.back();
+    };
+    if (!r.cop.ap.empty()) {
+        // COP cells are empty where the load was too low.
+        Series ap = r.cop.ap, ml = r.cop.ml;
+        for (std::size_t i = 0; i < ap.size() && i < r.cop.valid.size(); ++i)
+            if (!r.cop.valid[i]) ap[i] = ml[i] = std::nan("");
+        cols.push_back({"cop_ap[m]", place(ap)});
+        cols.push_back({"cop_ml[m]", place(ml)});
+    }
+    for (const auto& c : r.com) {
+        cols.push_back({"com_ap_" + c.method + "[m]", place(c.ap)});
+        cols.push_back({"com_ml_" + c.method + "[m]", place(c.ml)});
+    }
+    if (r.imu && !r.cop.ap.empty()) {
+        cols.push_back({"imu_angle_ap[rad]", place(dsp::resample(r.imu->theta_ap, r.imu->fs, r.fs))});
+        cols.push_back({"imu_angle_ml[rad]", place(dsp::resample(r.imu->theta_ml, r.imu->fs, r.fs))});
+        if (const ComEstimate* ic = r.comMethod("imu")) {
+            cols.push_back({"imu_com_ap[m]", place(ic->ap)});
+            cols.push_back({"imu_com_ml[m]", place(ic->ml)});
+        }
+    }
+    std::string out;
+    out.reserve(n * cols.size() * 12 + 256);
+    for (std::size_t c = 0; c < cols.size(); ++c) out += (c ? "," : "") + cols[c].first;
+    out += "\n";
+    for (std::size_t i = 0; i < n; ++i) {
+        for (std::size_t c = 0; c < cols.size(); ++c) {
+            if (c) out += ',';
+            const Series& s = *cols[c].second;
+            if (i < s.size()) out += csvNumber(s[i]);
+        }
+        out += '\n';
+    }
+    return out;
+}
+
+namespace {
+int ageAt(const QString& birth, const QDate& on) {
+    const QDate b = QDate::fromString(birth, Qt::ISODate);
+    if (!b.isValid() || !on.isValid()) return -1;
+    int a = on.year() - b.year();
+    if (on.month() < b.month() || (on.month() == b.month() && on.day() < b.day())) --a;
+    return a;
+}
+QString csvText(QString s) {
+    if (s.contains(',') || s.contains('"') || s.contains('\n')) s = '"' + s.replace('"', "\"\"") + '"';
+    return s;
+}
+}  // namespace
+
+QString patientPseudonym(const Study& study, qint64 patientId) {
+    const QString saltPath = study.dir() + QStringLiteral("/.pseudonym-salt");
+    QByteArray salt;
+    QFile f(saltPath);
+    if (f.open(QIODevice::ReadOnly)) salt = f.readAll();
+    if (salt.size() < 16) {
+        salt.resize(32);
+        for (auto& c : salt) c = static_cast<char>(QRandomGenerator::system()->generate() & 0xff);
+        writeFileAtomically(saltPath.toStdString(), salt.toStdString());
+    }
+    const QByteArray h = QCryptographicHash::hash(
+        salt + QByteArray::number(static_cast<qlonglong>(patientId)), QCryptographicHash::Sha256);
+    return QStringLiteral("P-") + QString::fromLatin1(h.toHex().left(10)).toUpper();
+}
+
+ExportSummary exportStudy(const Study& study, const QString& out, const ExportOptions& opt,
+                          const std::function<bool(std::size_t, std::size_t)>& progress) {
+    ExportSummary sum;
+    if (!QDir().mkpath(out + QStringLiteral("/trials")))
+        throw StorageError((out + ": cannot create the export folder").toStdString());
+    for (const QString& d : {out, out + QStringLiteral("/trials")})
+        QFile::setPermissions(
+            d, QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ExeOwner);  // 0700
+    const auto rows = study.listTrials();
+    std::map<qint64, std::optional<Patient>> patients;
+    std::map<qint64, QString> firstVisit;
+    for (const auto& t : rows) {
+        if (!patients.count(t.patient_id)) patients[t.patient_id] = study.patient(t.patient_id);
+        QString& fv = firstVisit[t.patient_id];
+        if (fv.isEmpty() || t.recorded_utc.left(10) < fv) fv = t.recorded_utc.left(10);
+    }
+    QJsonArray results;
+    QString summary =
+        QStringLiteral(
+            "trial,patient,age_years,sex,height_cm,mass_kg,%1protocol,condition,repetition,status,review,"
+            "duration_s,"
+            "cop.ellipse_area_95[m^2],cop.mean_velocity[m/s],cop.mean_power_frequency[Hz],cop.path_length[m],"
+            "com.equilibrium_score[1]\n")
+            .arg(opt.anonymise ? QStringLiteral("days_since_first_visit,")
+                               : QStringLiteral("mrn,name,recorded_utc,"));
+    std::size_t done = 0;
+    for (const auto& t : rows) {
+        if (progress && !progress(done, rows.size())) break;
+        ++done;
+        TrialFileContents c;
+        try {
+            c = readTrialFile(study.trialPath(t.uuid).toStdString());
+        } catch (const std::exception& e) {
+            sum.errors.push_back(e.what());
+            continue;
+        }
+        const auto& p = patients[t.patient_id];
+        const QDate day = QDate::fromString(t.recorded_utc.left(10), Qt::ISODate);
+        const int age = p ? ageAt(p->birth_date, day) : -1;
+        QJsonObject o;
+        o["trial"] = t.uuid;
+        o["patient"] =
+            opt.anonymise ? QJsonValue(patientPseudonym(study, t.patient_id)) : QJsonValue(t.patient_id);
+        if (!opt.anonymise && p) {
+            o["mrn"] = p->mrn;
+            o["name"] = p->name;
+            o["birth_date"] = p->birth_date;
+            o["recorded_utc"] = t.recorded_utc;
+        }
+        const int days =
+            static_cast<int>(QDate::fromString(firstVisit[t.patient_id], Qt::ISODate).daysTo(day));
+        if (opt.anonymise) o["days_since_first_visit"] = days;
+        o["age_years"] = age >= 0 ? QJsonValue(age) : QJsonValue();
+        o["sex"] = p ? p->sex : QString();
+        o["height_cm"] = p ? p->height_cm : 0;
+        o["mass_kg"] = p ? p->mass_kg : 0;
+        o["protocol"] = t.protocol;
+        o["condition"] = t.condition;
+        o["repetition"] = t.repetition;
+        o["status"] = t.status;
+        o["review"] = t.review_status;
+        o["duration_s"] = t.duration_s;
+        o["software_version"] = QString::fromStdString(c.software_version);
+        QJsonObject conv, measures;
+        for (const auto& [k, v] : c.conventions) conv[QString::fromStdString(k)] = QString::fromStdString(v);
+        o["conventions"] = conv;
+        std::map<std::string, std::optional<double>> key;
+        for (const auto& m : c.measures) {
+            QJsonObject mo;
+            mo["unit"] = QString::fromStdString(m.unit);
+            if (m.value) {
+                mo["value"] = *m.value;
+            } else {
+                mo["value"] = QJsonValue();
+                mo["reason"] = QString::fromStdString(m.reason);
+            }
+            measures[QString::fromStdString(m.id)] = mo;
+            key[m.id] = m.value;
+        }
+        o["measures"] = measures;
+        results.append(o);
+        auto num = [&](const char* id) {
+            const auto it = key.find(id);
+            return it != key.end() && it->second ? QString::number(*it->second, 'g', 10) : QString();
+        };
+        QStringList row = {
+            t.uuid,
+            opt.anonymise ? patientPseudonym(study, t.patient_id) : QString::number(t.patient_id),
+            age >= 0 ? QString::number(age) : QString(),
+            p ? p->sex : QString(),
+            p ? QString::number(p->height_cm) : QString(),
+            p ? QString::number(p->mass_kg) : QString()};
+        if (opt.anonymise)
+            row << QString::number(days);
+        else
+            row << csvText(p ? p->mrn : QString()) << csvText(p ? p->name : QString()) << t.recorded_utc;
+        row << csvText(t.protocol) << csvText(t.condition) << QString::number(t.repetition) << t.status
+            << t.review_status << QString::number(t.duration_s, 'f', 3) << num("cop.ellipse_area_95")
+            << num("cop.mean_velocity") << num("cop.mean_power_frequency") << num("cop.path_length")
+            << num("com.equilibrium_score");
+        summary += row.join(',') + '\n';
+        if (opt.csv) {
+            AnalysisOptions ao;
+            try {
+                ao.conventions = Conventions::fromDescription(c.conventions);
+            } catch (const std::exception&) {
+            }
+            const TrialResult r = analyze(c.recording, ao);
+            writeFileAtomically(
+                (out + QStringLiteral("/trials/") + t.uuid + QStringLiteral(".csv")).toStdString(),
+                trialCsv(c.recording, r));
+        }
+        ++sum.trials;
+    }
+    QJsonObject root;
+    root["format"] = QStringLiteral("swaylab-export");
+    root["software_version"] = QString::fromLatin1(kVersion);
+    root["anonymised"] = opt.anonymise;
+    root["trials"] = results;
+    writeFileAtomically((out + QStringLiteral("/results.json")).toStdString(),
+                        QJsonDocument(root).toJson(QJsonDocument::Indented).toStdString());
+    writeFileAtomically((out + QStringLiteral("/summary.csv")).toStdString(), summary.toStdString());
+    if (progress) progress(done, rows.size());
+    return sum;
+}
+
+}  // namespace swaylab
