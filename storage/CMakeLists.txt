@@ -10,4 +10,6 @@ add_library(swaylab_storage STATIC
 target_include_directories(swaylab_storage PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(swaylab_storage PRIVATE ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(swaylab_storage PRIVATE ${HDF5_DEFINITIONS})
-target_link_libraries(swaylab_storage PUBLIC swaylab_core swaylab_devices Qt6::Core Qt6::Sql PRIVATE ${HDF5_C_LIBRARIES} Eigen3::Eigen)
+# zlib: the trial writer deflates HDF5 chunks itself, in parallel (see Writer::writeQueuedChunks).
+find_package(ZLIB REQUIRED)
+target_link_libraries(swaylab_storage PUBLIC swaylab_core swaylab_devices Qt6::Core Qt6::Sql PRIVATE ${HDF5_C_LIBRARIES} Eigen3::Eigen ZLIB::ZLIB)

@@ -4,6 +4,7 @@
 
 #include <Eigen/Dense>
 
+#include <zlib.h>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -11,6 +12,7 @@
 #include <ctime>
 #include <fstream>
 #include <mutex>
+#include <thread>
 
 #include "swaylab/core/version.h"
 #include "swaylab/devices/reader.h"
@@ -52,6 +54,7 @@ class Writer {
     }
     /// The complete file image; closes the in-memory file.
     std::string image() {
+        writeQueuedChunks();
         if (H5Fflush(file_, H5F_SCOPE_GLOBAL) < 0) throw StorageError(path_ + ": HDF5 flush failed");
         const ssize_t n = H5Fget_file_image(file_, nullptr, 0);
         if (n <= 0) throw StorageError(path_ + ": cannot take the HDF5 file image");
@@ -63,6 +66,60 @@ class Writer {
         return bytes;
     }
     hid_t root() const { return file_; }
+    static constexpr hsize_t kChunk = 16384;  // samples per chunk
+
+    struct Queued {
+        std::string name;
+        Series data;
+        std::size_t chunk;  // samples per chunk of this dataset
+    };
+    struct ChunkJob {
+        const Queued* q;
+        std::size_t index;  // chunk number
+        std::vector<unsigned char> out;
+        int status = Z_OK;
+    };
+
+    void writeQueuedChunks() {
+        std::vector<ChunkJob> jobs;
+        for (const auto& q : queued_)
+            for (std::size_t c = 0; c * q.chunk < q.data.size(); ++c) jobs.push_back({&q, c, {}, Z_OK});
+        // Shuffle (byte planes of the 8-byte doubles) + deflate level 4, as H5Z shuffle + deflate.
+        auto work = [&jobs](std::size_t from, std::size_t step) {
+            std::vector<unsigned char> plane;
+            for (std::size_t j = from; j < jobs.size(); j += step) {
+                ChunkJob& job = jobs[j];
+                const std::size_t n = job.q->chunk, begin = job.index * n;
+                const std::size_t have = std::min(n, job.q->data.size() - begin);
+                // A partial last chunk is stored full size (zeros past the end), as HDF5 does.
+                std::vector<double> full(n, 0.0);
+                std::memcpy(full.data(), job.q->data.data() + begin, have * sizeof(double));
+                const auto* bytes = reinterpret_cast<const unsigned char*>(full.data());
+                plane.resize(n * sizeof(double));
+                for (std::size_t b = 0; b < sizeof(double); ++b)
+                    for (std::size_t i = 0; i < n; ++i) plane[b * n + i] = bytes[i * sizeof(double) + b];
+                uLongf len = compressBound(static_cast<uLong>(plane.size()));
+                job.out.resize(len);
+                job.status =
+                    compress2(job.out.data(), &len, plane.data(), static_cast<uLong>(plane.size()), 4);
+                job.out.resize(len);
+            }
+        };
+        const std::size_t threads = std::max<std::size_t>(
+            1, std::min<std::size_t>({jobs.size(), std::thread::hardware_concurrency(), 4}));
+        std::vector<std::thread> pool;
+        for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(work, t, threads);
+        work(0, threads);
+        for (auto& t : pool) t.join();
+        for (const auto& job : jobs) {
+            if (job.status != Z_OK) throw StorageError(path_ + ": compressing " + job.q->name + " failed");
+            Handle ds(H5Dopen2(file_, job.q->name.c_str(), H5P_DEFAULT), H5Dclose);
+            const hsize_t offset = static_cast<hsize_t>(job.index * job.q->chunk);
+            if (ds < 0 || H5Dwrite_chunk(ds, H5P_DEFAULT, 0, &offset, job.out.size(), job.out.data()) < 0)
+                throw StorageError(path_ + ": writing " + job.q->name + " failed (disk full?)");
+        }
+        queued_.clear();
+    }
     hid_t group(const std::string& name) {
         hid_t g = H5Gcreate2(file_, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
         if (g < 0) throw StorageError(path_ + ": cannot create group " + name);
@@ -74,7 +131,7 @@ class Writer {
         Handle space(H5Screate_simple(1, &n, nullptr), H5Sclose);
         Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
         if (n > 0) {
-            const hsize_t chunk = std::min<hsize_t>(n, 16384);
+            const hsize_t chunk = std::min<hsize_t>(n, kChunk);
             H5Pset_chunk(dcpl, 1, &chunk);
             H5Pset_shuffle(dcpl);
             H5Pset_deflate(dcpl, 4);
@@ -82,8 +139,10 @@ class Writer {
         Handle ds(H5Dcreate2(file_, name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, dcpl, H5P_DEFAULT),
                   H5Dclose);
         if (ds < 0) throw StorageError(path_ + ": cannot create dataset " + name);
-        if (n > 0 && H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
-            throw StorageError(path_ + ": writing " + name + " failed (disk full?)");
+        // The chunks are shuffled and deflated by us, in parallel, and written with H5Dwrite_chunk
+        // when the image is taken: the same bytes HDF5's shuffle + deflate filters would produce,
+        // so any HDF5 reader reads the file, at a fraction of the single-threaded filter time.
+        if (n > 0) queued_.push_back({name, v, static_cast<std::size_t>(std::min<hsize_t>(n, kChunk))});
         if (!unit.empty()) attr(name, "unit", unit);
     }
     void strings(const std::string& name, const std::vector<std::string>& v) {
@@ -123,6 +182,7 @@ class Writer {
 
   private:
     std::string path_;
+    std::vector<Queued> queued_;
     hid_t file_ = -1;
 };
 
