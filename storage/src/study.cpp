@@ -447,6 +447,25 @@ std::size_t Study::reanalyze(const AnalysisOptions& opt,
                              std::vector<std::string>* errors) {
     const auto rows = listTrials();
     std::size_t done = 0;
+    // The registry's summaries are committed in groups (one fsync per group, not per trial); each
+    // trial file is still replaced atomically on its own. After a crash mid-way, the summaries of
+    // at most one group are stale and a new --reanalyze brings them in step.
+    std::vector<std::pair<QString, QString>> pending;
+    auto commit = [&] {
+        if (pending.empty()) return;
+        QSqlDatabase db = QSqlDatabase::database(connection_);
+        db.transaction();
+        try {
+            for (const auto& [uuid, json] : pending)
+                exec(connection_, QStringLiteral("UPDATE trials SET summary_json = ? WHERE uuid = ?"),
+                     {json, uuid});
+            db.commit();
+        } catch (...) {
+            db.rollback();
+            throw;
+        }
+        pending.clear();
+    };
     for (std::size_t i = 0; i < rows.size(); ++i) {
         if (progress && !progress(i, rows.size())) break;
         const QString path = trialPath(rows[i].uuid);
@@ -456,13 +475,14 @@ std::size_t Study::reanalyze(const AnalysisOptions& opt,
             writeTrialFile(path.toStdString(), c.recording, c.info, &r);
             std::vector<std::pair<std::string, std::optional<double>>> sum;
             for (const char* id : kSummaryIds) sum.emplace_back(id, r.measures.value(id));
-            exec(connection_, QStringLiteral("UPDATE trials SET summary_json = ? WHERE uuid = ?"),
-                 {summaryJson(sum), rows[i].uuid});
+            pending.emplace_back(rows[i].uuid, summaryJson(sum));
             ++done;
         } catch (const std::exception& e) {
             if (errors) errors->push_back(e.what());
         }
+        if (pending.size() >= 64) commit();
     }
+    commit();
     if (progress) progress(rows.size(), rows.size());
     audit(QStringLiteral("reanalyze"), QStringLiteral("trials"), QString::number(done),
           QStringLiteral("%1 trial(s)").arg(done));
