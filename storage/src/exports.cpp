@@ -100,13 +100,6 @@ std::string trialCsv(const Recording& rec, const TrialResult& r) {
 }
 
 namespace {
-int ageAt(const QString& birth, const QDate& on) {
-    const QDate b = QDate::fromString(birth, Qt::ISODate);
-    if (!b.isValid() || !on.isValid()) return -1;
-    int a = on.year() - b.year();
-    if (on.month() < b.month() || (on.month() == b.month() && on.day() < b.day())) --a;
-    return a;
-}
 QString csvText(QString s) {
     if (s.contains(',') || s.contains('"') || s.contains('\n')) s = '"' + s.replace('"', "\"\"") + '"';
     return s;
@@ -166,7 +159,7 @@ ExportSummary exportStudy(const Study& study, const QString& out, const ExportOp
         }
         const auto& p = patients[t.patient_id];
         const QDate day = QDate::fromString(t.recorded_utc.left(10), Qt::ISODate);
-        const int age = p ? ageAt(p->birth_date, day) : -1;
+        const int age = p ? ageYears(p->birth_date, day) : -1;
         QJsonObject o;
         o["trial"] = t.uuid;
         o["patient"] =

@@ -557,4 +557,12 @@ void Study::setReview(const QString& uuid, const QString& status, const QString&
     }
 }
 
+int ageYears(const QString& birthIso, const QDate& on) {
+    const QDate b = QDate::fromString(birthIso, Qt::ISODate);
+    if (!b.isValid() || !on.isValid()) return -1;
+    int a = on.year() - b.year();
+    if (on.month() < b.month() || (on.month() == b.month() && on.day() < b.day())) --a;
+    return a;
+}
+
 }  // namespace swaylab

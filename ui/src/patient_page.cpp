@@ -13,14 +13,6 @@
 
 namespace swaylab {
 
-int ageYears(const QString& birthIso, const QDate& on) {
-    const QDate b = QDate::fromString(birthIso, Qt::ISODate);
-    if (!b.isValid()) return -1;
-    int a = on.year() - b.year();
-    if (on.month() < b.month() || (on.month() == b.month() && on.day() < b.day())) --a;
-    return a;
-}
-
 PatientPage::PatientPage(QWidget* parent) : QWidget(parent) {
     setObjectName("patientPage");
     header_ = new QLabel(this);

@@ -35,14 +35,6 @@ const std::vector<std::string> kReportMeasures = {
     "cop.path_length",      "cop.f95.ap",           "cop.f95.ml",
     "com.equilibrium_score"};
 
-int ageAt(const QString& birth, const QDate& on) {
-    const QDate b = QDate::fromString(birth, Qt::ISODate);
-    if (!b.isValid() || !on.isValid()) return -1;
-    int a = on.year() - b.year();
-    if (on.month() < b.month() || (on.month() == b.month() && on.day() < b.day())) --a;
-    return a;
-}
-
 double median(std::vector<double> v) {
     std::sort(v.begin(), v.end());
     const std::size_t n = v.size();
@@ -112,6 +104,25 @@ void drawAxes(QPainter& p, const QRectF& r, double x0, double x1, double y0, dou
     p.restore();
 }
 
+// A polyline through the points that exist (gaps where `at` gives none).
+template <class F>
+QPainterPath polyline(std::size_t n, F at) {
+    QPainterPath path;
+    bool started = false;
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::optional<QPointF> q = at(i);
+        if (!q) {
+            started = false;
+            continue;
+        }
+        if (!started)
+            path.moveTo(*q), started = true;
+        else
+            path.lineTo(*q);
+    }
+    return path;
+}
+
 }  // namespace
 
 QImage stabilogramImage(const TrialResult& r, const Conventions& c, QSize size, bool cm) {
@@ -142,19 +153,11 @@ QImage stabilogramImage(const TrialResult& r, const Conventions& c, QSize size, 
     auto X = [&](double x) { return plot.left() + (x * k - x0) / (x1 - x0) * plot.width(); };
     auto Y = [&](double y) { return plot.bottom() - (y * k - y0) / (y1 - y0) * plot.height(); };
     p.setClipRect(plot);
-    QPainterPath path;
-    bool started = false;
-    for (std::size_t i = 0; i < ap.size(); ++i) {
-        if (!std::isfinite(ap[i]) || !std::isfinite(ml[i])) {
-            started = false;
-            continue;
-        }
-        const QPointF q(X(ml[i]), Y(ap[i]));
-        if (!started)
-            path.moveTo(q), started = true;
-        else
-            path.lineTo(q);
-    }
+    const QPainterPath path = polyline(ap.size(), [&](std::size_t i) {
+        return std::isfinite(ap[i]) && std::isfinite(ml[i])
+                   ? std::optional<QPointF>(QPointF(X(ml[i]), Y(ap[i])))
+                   : std::nullopt;
+    });
     p.setPen(QPen(QColor(30, 90, 200), 1.2));
     p.drawPath(path);
     if (e.valid) {
@@ -207,20 +210,12 @@ QImage timeSeriesImage(const TrialResult& r, QSize size, bool cm) {
                            : QObject::tr("ML [%1], mean removed").arg(u));
         p.setClipRect(plot);
         auto draw = [&](const Series& s, const QColor& c, double w) {
-            QPainterPath path;
-            bool st = false;
-            for (std::size_t i = 0; i < s.size(); ++i) {
-                if (!std::isfinite(s[i])) {
-                    st = false;
-                    continue;
-                }
-                const QPointF q(plot.left() + (static_cast<double>(i) / fs) / std::max(1.0, T) * plot.width(),
-                                plot.bottom() - ((s[i] - mean) * k - lo) / (hi - lo) * plot.height());
-                if (!st)
-                    path.moveTo(q), st = true;
-                else
-                    path.lineTo(q);
-            }
+            const QPainterPath path = polyline(s.size(), [&](std::size_t i) {
+                if (!std::isfinite(s[i])) return std::optional<QPointF>();
+                return std::optional<QPointF>(
+                    QPointF(plot.left() + (static_cast<double>(i) / fs) / std::max(1.0, T) * plot.width(),
+                            plot.bottom() - ((s[i] - mean) * k - lo) / (hi - lo) * plot.height()));
+            });
             p.setPen(QPen(c, w));
             p.drawPath(path);
         };
@@ -247,7 +242,7 @@ ReportData buildReport(const Study& study, qint64 patientId, const QString& dayI
     d.patient = *pt;
     d.visitDate = day;
     d.version = QString::fromLatin1(kVersion);
-    d.age = ageAt(pt->birth_date, QDate::fromString(day, Qt::ISODate));
+    d.age = ageYears(pt->birth_date, QDate::fromString(day, Qt::ISODate));
     if (opt.anonymised) {
         const QByteArray h =
             QCryptographicHash::hash((pt->mrn + pt->name).toUtf8(), QCryptographicHash::Sha256);

@@ -2,6 +2,7 @@
 // A study folder: <study>/study.sqlite (registry) + trials/<uuid>.h5 + journal/.
 // Registry access goes through Qt Sql with the SQLite driver: WAL mode, foreign keys, a busy
 // timeout for concurrent GUI and CLI processes, bound parameters only, transactions for changes.
+#include <QDate>
 #include <QString>
 #include <QVariant>
 #include <functional>
@@ -90,5 +91,8 @@ class Study {
 };
 
 QString newUuid();
+
+/// Age in whole years on `on` from an ISO birth date (YYYY-MM-DD); −1 when either is unknown.
+int ageYears(const QString& birthIso, const QDate& on);
 
 }  // namespace swaylab

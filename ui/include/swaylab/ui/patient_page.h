@@ -36,7 +36,4 @@ class PatientPage : public QWidget {
     QHash<QString, QString> protocolNames_;
 };
 
-/// Age in whole years at `on` from an ISO birth date; −1 when unknown.
-int ageYears(const QString& birthIso, const QDate& on);
-
 }  // namespace swaylab
