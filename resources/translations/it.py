@@ -183,4 +183,6 @@ IT = {
 'Analysis': 'Analisi', 'Report and language': 'Referto e lingua', 'Trend across visits': 'Andamento nelle visite', 'Condition:': 'Condizione:', 'Measure:': 'Misura:',
 'median of the visit': 'mediana della visita', 'change beyond the MDC': 'variazione oltre la MDC', 'visit': 'visita',
 'Shaded: first visit ± MDC (%1 %2). %3': 'In ombra: prima visita ± MDC (%1 %2). %3',
+'idle': 'inattivo', 'ready': 'pronto', 'running': 'in funzione', 'stopped': 'fermo', 'finished': 'terminato',
+'error': 'errore', 'released': 'rilasciato',
 }

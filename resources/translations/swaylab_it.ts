@@ -1112,6 +1112,34 @@
         <source>Settings saved.</source>
         <translation>Impostazioni salvate.</translation>
     </message>
+    <message>
+        <source>idle</source>
+        <translation>inattivo</translation>
+    </message>
+    <message>
+        <source>ready</source>
+        <translation>pronto</translation>
+    </message>
+    <message>
+        <source>running</source>
+        <translation>in funzione</translation>
+    </message>
+    <message>
+        <source>stopped</source>
+        <translation>fermo</translation>
+    </message>
+    <message>
+        <source>finished</source>
+        <translation>terminato</translation>
+    </message>
+    <message>
+        <source>error</source>
+        <translation>errore</translation>
+    </message>
+    <message>
+        <source>released</source>
+        <translation>rilasciato</translation>
+    </message>
 </context>
 <context>
     <name>swaylab::PatientDialog</name>

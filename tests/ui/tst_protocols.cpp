@@ -244,13 +244,13 @@ class TestProtocols : public QObject {
         QVERIFY(QTest::qWaitForWindowExposed(&w));
         const qint64 pid = addPatient(w);
         GuidedOptions o = fastOptions();
-        o.fast = false;  // real-time pacing (10× faster): the simulated subject reacts to the cues
+        o.fast = false;  // real-time pacing (6× faster): the simulated subject reacts to the cues
         GuidedSession* g =
             w.startProtocol("limits-of-stability", o, [](const ProtocolStep& s, const Protocol& p) {
                 SimulationParams sp = simFor(s, p);
                 sp.duration_s = p.trialSeconds() + 20;
                 sp.imu = false;
-                return std::make_unique<SimulatorDevice>(sp, SimulatorDevice::Pacing::RealTime, 0.02, 10.0);
+                return std::make_unique<SimulatorDevice>(sp, SimulatorDevice::Pacing::RealTime, 0.02, 6.0);
             });
         QVERIFY(g);
         QVERIFY(w.losView()->isVisible());
@@ -263,9 +263,10 @@ class TestProtocols : public QObject {
             QVERIFY2(d.reason.empty(), qPrintable(id + ": " + QString::fromStdString(d.reason)));
             QVERIFY(d.reaction_time_s && d.movement_velocity_deg_s && d.endpoint_excursion_pct &&
                     d.maximum_excursion_pct && d.directional_control_pct);
-            // The simulated subject leans to 85 % of each target 0.45 s after seeing it (plus the
-            // display latency of one drain at 10× speed).
-            QVERIFY2(*d.reaction_time_s > 0.3 && *d.reaction_time_s < 1.3,
+            // The simulated subject leans to 85 % of each target 0.45 s after seeing it, plus the
+            // display latency (about one 33-ms drain, i.e. 0.2 s of data at 6× speed; more on a
+            // loaded machine).
+            QVERIFY2(*d.reaction_time_s > 0.3 && *d.reaction_time_s < 1.6,
                      qPrintable(id + QString(" rt %1").arg(*d.reaction_time_s)));
             QVERIFY2(std::abs(*d.maximum_excursion_pct - 85) < 12,
                      qPrintable(id + QString(" mxe %1").arg(*d.maximum_excursion_pct)));

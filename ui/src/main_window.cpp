@@ -63,6 +63,28 @@ bool installLanguage(const QString& language) {
     return true;
 }
 
+namespace {
+QString stateText(DeviceState s) {
+    switch (s) {
+        case DeviceState::Idle:
+            return MainWindow::tr("idle");
+        case DeviceState::Prepared:
+            return MainWindow::tr("ready");
+        case DeviceState::Running:
+            return MainWindow::tr("running");
+        case DeviceState::Stopped:
+            return MainWindow::tr("stopped");
+        case DeviceState::Finished:
+            return MainWindow::tr("finished");
+        case DeviceState::Error:
+            return MainWindow::tr("error");
+        case DeviceState::Released:
+            return MainWindow::tr("released");
+    }
+    return {};
+}
+}  // namespace
+
 MainWindow::MainWindow(const QString& studyDir, QWidget* parent) : QMainWindow(parent) {
     setObjectName("mainWindow");
     setWindowTitle(tr("SwayLab %1").arg(QString::fromLatin1(kVersion)));
@@ -147,7 +169,7 @@ MainWindow::MainWindow(const QString& studyDir, QWidget* parent) : QMainWindow(p
     deviceStatus_->setObjectName("deviceStatus");
     statusBar()->addPermanentWidget(deviceStatus_);
     connect(session_, &AcquisitionSession::deviceState, this, [this](DeviceState s, const QString& msg) {
-        deviceStatus_->setText(tr("Device: %1 %2").arg(QString::fromLatin1(toString(s)), msg));
+        deviceStatus_->setText(tr("Device: %1 %2").arg(stateText(s), msg));
         if (s == DeviceState::Error) showMessage(tr("Device error: %1").arg(msg), 15000);
     });
     connect(session_, &AcquisitionSession::deviceProblem, this,
