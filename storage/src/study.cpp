@@ -353,8 +353,13 @@ QString Study::storeTrial(const Recording& rec, TrialInfo info, const TrialResul
     if (info.uuid.empty()) info.uuid = newUuid().toStdString();
     if (info.recorded_utc.empty())
         info.recorded_utc = QDateTime::currentDateTimeUtc().toString(Qt::ISODate).toStdString();
+    writeTrialFile(trialPath(QString::fromStdString(info.uuid)).toStdString(), rec, info, result);
+    return registerTrial(info, rec.duration(), static_cast<qint64>(rec.samples()), result);
+}
+
+QString Study::registerTrial(const TrialInfo& info, double duration_s, qint64 samples,
+                             const TrialResult* result) {
     const QString uuid = QString::fromStdString(info.uuid);
-    writeTrialFile(trialPath(uuid).toStdString(), rec, info, result);
     QJsonObject summary;
     if (result)
         for (const char* id : {"cop.ellipse_area_95", "cop.mean_velocity", "cop.mean_power_frequency",
@@ -371,7 +376,7 @@ QString Study::storeTrial(const Recording& rec, TrialInfo info, const TrialResul
             {uuid, QString::fromStdString(info.patient_id).toLongLong(),
              QString::fromStdString(info.protocol), QString::fromStdString(info.condition), info.repetition,
              QString::fromStdString(info.status), QString::fromStdString(info.device),
-             QString::fromStdString(info.recorded_utc), rec.duration(), static_cast<qint64>(rec.samples()),
+             QString::fromStdString(info.recorded_utc), duration_s, samples,
              QString::fromUtf8(QJsonDocument(summary).toJson(QJsonDocument::Compact))});
         audit(QStringLiteral("create"), QStringLiteral("trials"), uuid,
               QString::fromStdString(info.condition));

@@ -20,6 +20,14 @@
 namespace swaylab {
 namespace {
 
+// Debian's HDF5 is the serial (not thread-safe) build: every HDF5 call of SwayLab runs under this
+// lock, so a worker thread writing a trial and the GUI reading one never overlap. The writer's chunk
+// compression (zlib only) runs outside HDF5 and in parallel.
+std::recursive_mutex& hdf5Lock() {
+    static std::recursive_mutex m;
+    return m;
+}
+
 // HDF5 error printing is turned off once; errors are reported through exceptions with context.
 void quietHdf5() {
     static std::once_flag once;
@@ -205,6 +213,7 @@ std::string num(double v) {
 
 void writeTrialFile(const std::string& path, const Recording& rec, const TrialInfo& info,
                     const TrialResult* result) {
+    std::unique_lock<std::recursive_mutex> lock(hdf5Lock());
     quietHdf5();
     std::string bytes;
     {
@@ -347,6 +356,7 @@ void writeTrialFile(const std::string& path, const Recording& rec, const TrialIn
         }
         bytes = w.image();
     }
+    lock.unlock();  // the disk write needs no HDF5
     writeFileAtomically(path, bytes);
 }
 
@@ -454,6 +464,7 @@ class Reader {
 }  // namespace
 
 TrialFileContents readTrialFile(const std::string& path) {
+    const std::lock_guard<std::recursive_mutex> lock(hdf5Lock());
     quietHdf5();
     Reader r(path);
     TrialFileContents c;
@@ -609,6 +620,7 @@ std::array<std::pair<int, double>, 3> parseAxes(const std::string& path, const s
 }  // namespace
 
 Recording readImuHdf5(const std::string& path, const std::string& axesSpec, const std::string& sensorWanted) {
+    const std::lock_guard<std::recursive_mutex> lock(hdf5Lock());
     quietHdf5();
     const auto axes = parseAxes(path, axesSpec);
     Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
@@ -699,6 +711,7 @@ void registerStorageReaders() {
                         return head.size() >= 8 && std::memcmp(head.data(), "\x89HDF\r\n\x1a\n", 8) == 0;
                     },
                     [](const std::string& path, const ReadOptions& opt) {
+                        const std::lock_guard<std::recursive_mutex> lock(hdf5Lock());
                         quietHdf5();
                         bool apdm = false;
                         {

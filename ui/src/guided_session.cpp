@@ -377,7 +377,12 @@ void GuidedSession::finishTrial(const QString& status, const QString& reason, st
     const auto targets = targets_;
     const double window = protocol_.losSettings.window_s;
     const Conventions conv = opt_.conventions ? *opt_.conventions : Conventions{};
-    watcher_.setFuture(QtConcurrent::run([p, los, cues, targets, window, conv]() {
+    // The trial file is written in the worker too (HDF5 + fsync); only the registry row is written
+    // back on the GUI thread.
+    p->info.uuid = newUuid().toStdString();
+    p->info.recorded_utc = QDateTime::currentDateTimeUtc().toString(Qt::ISODate).toStdString();
+    const std::string filePath = study_->trialPath(QString::fromStdString(p->info.uuid)).toStdString();
+    watcher_.setFuture(QtConcurrent::run([p, los, cues, targets, window, conv, filePath]() {
         AnalysisOptions opt;
         opt.conventions = conv;
         p->result = analyze(p->rec, opt);
@@ -407,6 +412,11 @@ void GuidedSession::finishTrial(const QString& status, const QString& reason, st
                 put("directional_control", d.directional_control_pct, 1.0, "%");
             }
         }
+        try {
+            writeTrialFile(filePath, p->rec, p->info, &p->result);
+        } catch (const std::exception& e) {
+            p->writeError = QString::fromStdString(e.what());
+        }
         return p;
     }));
 }
@@ -421,7 +431,9 @@ void GuidedSession::onAnalysed() {
     st.repetition = p->info.repetition;
     st.duration_s = p->rec.duration();
     try {
-        st.uuid = study_->storeTrial(p->rec, p->info, &p->result);
+        if (!p->writeError.isEmpty()) throw StorageError(p->writeError.toStdString());
+        st.uuid = study_->registerTrial(p->info, p->rec.duration(), static_cast<qint64>(p->rec.samples()),
+                                        &p->result);
     } catch (const std::exception& e) {
         // Nothing is lost: the journal of the study keeps raw data only for live recording; here the
         // examiner is told at once and may retry (the run stays on this trial).

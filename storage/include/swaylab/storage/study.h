@@ -65,6 +65,11 @@ class Study {
 
     /// Writes the trial file atomically, then its registry row in one transaction.
     QString storeTrial(const Recording& rec, TrialInfo info, const TrialResult* result);
+    /// The registry half of storeTrial, for a trial file already written at trialPath(info.uuid)
+    /// (by a worker thread: the registry connection belongs to the thread that opened the study).
+    /// `info.uuid` and `info.recorded_utc` must be set.
+    QString registerTrial(const TrialInfo& info, double duration_s, qint64 samples,
+                          const TrialResult* result);
     std::vector<TrialRow> listTrials(std::optional<qint64> patientId = std::nullopt) const;
     std::optional<TrialRow> trial(const QString& uuid) const;
     /// The clinician's review: accepted or rejected (a reason is required to reject), and notes.

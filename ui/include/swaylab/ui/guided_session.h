@@ -151,6 +151,7 @@ class GuidedSession : public QObject {
         TrialResult result;
         std::vector<LosDirectionResult> los;
         QString label, reason;
+        QString writeError;  // the trial file could not be written (worker thread)
     };
     QFutureWatcher<std::shared_ptr<Pending>> watcher_;
     std::vector<StoredTrialInfo> stored_;
