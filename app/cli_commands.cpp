@@ -517,17 +517,15 @@ int cmdBatch(const std::vector<std::string>& args) {
         const auto n = study.rebuildIndex(&errors);
         std::printf("rebuilt %zu trial row(s)\n", n);
     }
+    // Progress on stderr for the long passes; Ctrl-C stops between trials.
+    const auto progress = [](std::size_t done, std::size_t total) {
+        if (total > 0 && (done % 10 == 0 || done == total)) std::fprintf(stderr, "\r%zu/%zu", done, total);
+        return !stopRequested();
+    };
     if (p.has("reanalyze")) {
         QElapsedTimer t;
         t.start();
-        const auto n = study.reanalyze(
-            analysisOptionsFrom(p),
-            [](std::size_t done, std::size_t total) {
-                if (total > 0 && (done % 10 == 0 || done == total))
-                    std::fprintf(stderr, "\r%zu/%zu", done, total);
-                return !stopRequested();
-            },
-            &errors);
+        const auto n = study.reanalyze(analysisOptionsFrom(p), progress, &errors);
         std::fprintf(stderr, "\n");
         std::printf("re-analysed %zu trial(s) in %.2f s\n", n, static_cast<double>(t.elapsed()) / 1000.0);
     }
@@ -537,12 +535,7 @@ int cmdBatch(const std::vector<std::string>& args) {
         eo.csv = !p.has("no-csv");
         QElapsedTimer t;
         t.start();
-        const auto r =
-            exportStudy(study, QString::fromStdString(*out), eo, [](std::size_t done, std::size_t total) {
-                if (total > 0 && (done % 10 == 0 || done == total))
-                    std::fprintf(stderr, "\r%zu/%zu", done, total);
-                return !stopRequested();
-            });
+        const auto r = exportStudy(study, QString::fromStdString(*out), eo, progress);
         std::fprintf(stderr, "\n");
         errors.insert(errors.end(), r.errors.begin(), r.errors.end());
         std::printf("exported %zu trial(s) to %s in %.2f s%s\n", r.trials, out->c_str(),

@@ -5,6 +5,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -27,6 +28,11 @@ const NormEntry* NormTable::find(const QString& group, const QString& condition,
     for (const auto& e : entries)
         if (e.group == group && e.condition == condition && e.measure == measure) return &e;
     return nullptr;
+}
+
+bool NormTable::hasNorms(const QString& measure) const {
+    return std::any_of(entries.begin(), entries.end(),
+                       [&](const NormEntry& e) { return e.measure == measure; });
 }
 
 NormTable loadNormTable(const QString& path) {

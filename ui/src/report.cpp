@@ -261,6 +261,7 @@ ReportData buildReport(const Study& study, qint64 patientId, const QString& dayI
     if (norms) d.normsCitation = norms->citation, d.normsName = norms->name;
     QStringList examiners, protocols;
     std::map<QString, std::size_t> index;
+    std::vector<std::map<std::string, std::vector<double>>> values;  // per condition: measure → trials
     for (const auto& t : all) {
         if (t.recorded_utc.left(10) != day) continue;
         if (!protocols.contains(t.protocol)) protocols << t.protocol;
@@ -308,9 +309,12 @@ ReportData buildReport(const Study& study, qint64 patientId, const QString& dayI
             ao.all_com_methods = false;
             rc.plotted = analyze(c.recording, ao);
             d.conditions.push_back(std::move(rc));
+            values.emplace_back();
         }
         ReportCondition& rc = d.conditions[index[t.condition]];
         rc.uuids.push_back(t.uuid);
+        for (const auto& sm : c.measures)
+            if (sm.value) values[index[t.condition]][sm.id].push_back(*sm.value);
         // The measures present in the condition's trials, in report order.
         for (const auto& id : kReportMeasures) {
             auto it = std::find_if(rc.measures.begin(), rc.measures.end(),
@@ -332,24 +336,17 @@ ReportData buildReport(const Study& study, qint64 patientId, const QString& dayI
     if (d.conditions.empty() && d.quality.isEmpty())
         throw std::runtime_error("report: no trials of " + pt->name.toStdString() + " on " +
                                  day.toStdString());
-    // Medians over the trials of each condition (read again: few small numbers per trial).
-    for (auto& rc : d.conditions) {
-        std::map<std::string, std::vector<double>> values;
-        for (const auto& uuid : rc.uuids) {
-            const auto c = readTrialFile(study.trialPath(uuid).toStdString());
-            for (const auto& sm : c.measures)
-                if (sm.value) values[sm.id].push_back(*sm.value);
-        }
+    // Medians over the trials of each condition.
+    for (std::size_t ci = 0; ci < d.conditions.size(); ++ci) {
+        ReportCondition& rc = d.conditions[ci];
         for (auto& m : rc.measures) {
-            const auto& v = values[m.id];
+            const auto& v = values[ci][m.id];
             if (v.empty()) continue;
             m.valueSi = median(v);
             const DisplayValue dv = displayValue(m.valueSi, m.unitSi, opt.cm);
             m.value = dv.value;
             m.unit = dv.unit;
-            if (norms && d.age >= 0 &&
-                (m.id == "cop.ellipse_area_95" || m.id == "cop.mean_velocity" ||
-                 m.id == "cop.mean_power_frequency"))
+            if (norms && d.age >= 0 && norms->hasNorms(QString::fromStdString(m.id)))
                 m.norm = compareWithNorms(*norms, QString::fromStdString(m.id), m.valueSi, d.age,
                                           rc.condition, rc.conventions);
         }

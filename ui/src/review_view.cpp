@@ -443,8 +443,7 @@ void ReviewView::fillTable() {
             table_->item(row, 1)->setToolTip(QString::fromStdString(m.reason));
             table_->setItem(row, 2, new QTableWidgetItem(QString::fromStdString(m.reason)));
         }
-        const bool normed = m.id == "cop.ellipse_area_95" || m.id == "cop.mean_velocity" ||
-                            m.id == "cop.mean_power_frequency";
+        const bool normed = t && t->hasNorms(QString::fromStdString(m.id));
         if (t && normed && m.value && age_ >= 0) {
             const auto c = compareWithNorms(*t, QString::fromStdString(m.id), *m.value, age_,
                                             QString::fromStdString(file_.info.condition), file_.conventions);

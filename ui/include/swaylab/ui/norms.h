@@ -27,6 +27,8 @@ struct NormTable {
     std::vector<NormEntry> entries;
     QString groupFor(double ageYears) const;
     const NormEntry* find(const QString& group, const QString& condition, const QString& measure) const;
+    /// Whether the table has norms for this measure id (in any group or condition).
+    bool hasNorms(const QString& measure) const;
 };
 
 /// Loads one table; throws std::runtime_error naming the file and the field.
