@@ -113,45 +113,6 @@ std::string fmtValue(const Measure& m) {
     return buf;
 }
 
-FftWisdomCache::FftWisdomCache() {
-    const char* off = std::getenv("SWAYLAB_FFT_CACHE");
-    if (off && std::string(off) == "off") return;
-    std::string dir;
-    if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x)
-        dir = x;
-    else if (const char* h = std::getenv("HOME"); h && *h)
-        dir = std::string(h) + "/.cache";
-    else
-        return;
-    path_ = dir + "/swaylab/fftw-wisdom";
-    std::ifstream in(path_, std::ios::binary);
-    if (!in) return;
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    if (dsp::addFftWisdom(ss.str())) loaded_ = ss.str();
-}
-
-FftWisdomCache::~FftWisdomCache() {
-    if (path_.empty()) return;
-    const std::string now = dsp::fftWisdom();
-    if (now.empty() || now == loaded_) return;
-    const std::string dir = path_.substr(0, path_.rfind('/'));
-    ::mkdir(dir.substr(0, dir.rfind('/')).c_str(), 0700);
-    ::mkdir(dir.c_str(), 0700);
-    const std::string tmp = path_ + "." + std::to_string(::getpid()) + ".tmp";
-    {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        if (!out) return;
-        out << now;
-        if (!out.flush()) {
-            ::unlink(tmp.c_str());
-            return;
-        }
-    }
-    ::chmod(tmp.c_str(), 0600);
-    if (::rename(tmp.c_str(), path_.c_str()) != 0) ::unlink(tmp.c_str());
-}
-
 int helpOrVersion(const std::vector<std::string>& args) {
     if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
         std::fputs(kMainHelp, stdout);

@@ -41,21 +41,6 @@ extern const char* const kReaderHelp;
 ReadOptions readOptionsFrom(const Parsed& p);
 AnalysisOptions analysisOptionsFrom(const Parsed& p);
 std::string fmtValue(const Measure& m);
-/// FFT plans kept between runs (FFTW wisdom) in $XDG_CACHE_HOME/swaylab/fftw-wisdom, else
-/// ~/.cache/swaylab/fftw-wisdom: loaded on construction, saved (atomically, mode 0600) on destruction
-/// when the run planned new sizes. SWAYLAB_FFT_CACHE=off disables it. A missing, unreadable or stale
-/// file only means planning again; it is never an error.
-class FftWisdomCache {
-  public:
-    FftWisdomCache();
-    ~FftWisdomCache();
-    FftWisdomCache(const FftWisdomCache&) = delete;
-    FftWisdomCache& operator=(const FftWisdomCache&) = delete;
-
-  private:
-    std::string path_, loaded_;
-};
-
 /// The plain-text table of `analyze` without --json.
 std::string tableText(const std::string& input, const TrialResult& r);
 

@@ -64,6 +64,5 @@ int main(int argc, char** argv) {
     if (args[0] != "analyze" || !analyzeHere(rest))
         return swaylab::cli::execSibling(SWAYLAB_FULL_CLI_EXE, argc, argv);
     swaylab::tuneHeapForShortRun();
-    const swaylab::cli::FftWisdomCache fftPlans;
     return swaylab::cli::runReportingErrors([&] { return swaylab::cli::cmdAnalyze(rest); });
 }

@@ -2,6 +2,7 @@
 add_library(swaylab_core STATIC
   src/conventions.cpp
   src/dsp.cpp
+  src/fft.cpp
   src/geometry.cpp
   src/cop.cpp
   src/anthropometry.cpp
@@ -16,10 +17,7 @@ add_library(swaylab_core STATIC
 )
 target_include_directories(swaylab_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_BINARY_DIR}/generated)
-# FFTW (Debian libfftw3-dev) as the backend of Eigen's FFT module: 3–5× faster than the built-in kissfft
-# for the long Welch segments and diffusion correlations of 1000 Hz trials.
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
-target_compile_definitions(swaylab_core PRIVATE EIGEN_FFTW_DEFAULT)
-target_link_libraries(swaylab_core PUBLIC Eigen3::Eigen PRIVATE PkgConfig::FFTW3)
+# Fourier transforms are SwayLab's own (src/fft.cpp): FFTW's planner set-up (~2 ms, plus 1–8 ms per
+# transform size) cost more than a whole `swaylab-cli analyze` run.
+target_link_libraries(swaylab_core PUBLIC Eigen3::Eigen)
 target_compile_features(swaylab_core PUBLIC cxx_std_20)

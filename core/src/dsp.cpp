@@ -1,34 +1,15 @@
 #include "swaylab/core/dsp.h"
 
-#include <fftw3.h>
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <complex>
-#include <mutex>
 #include <numbers>
-
-#include <unsupported/Eigen/FFT>
 
 #include "swaylab/core/errors.h"
 
 namespace swaylab::dsp {
 
-namespace {
-// FFTW's planner is not thread-safe and Eigen plans lazily inside fwd()/inv(): every transform
-// holds this lock (executing plans is cheap next to the analysis around it).
-std::mutex& fftMutex() {
-    static std::mutex m;
-    return m;
-}
-// One instance for the process (used under fftMutex): each size is planned once, whichever thread
-// asks first. Planning is what costs (2–4 ms per size with FFTW_ESTIMATE on this machine, against
-// ~20 µs to execute a 3000-point transform), so sharing plans matters more than parallel execution.
-Eigen::FFT<double>& sharedFft() {
-    static Eigen::FFT<double> fft(Eigen::FFT<double>::impl_type(), Eigen::FFT<double>::HalfSpectrum);
-    return fft;
-}
-}  // namespace
 
 using std::numbers::pi;
 
@@ -282,13 +263,7 @@ Spectrum welch(const Series& x, double fs, std::size_t nperseg, std::size_t nove
         detrendInPlace(buf, detrend);
         std::fill(seg.begin(), seg.end(), 0.0);
         for (std::size_t i = 0; i < nperseg; ++i) seg[i] = buf[i] * w[i];
-        if (nfft % 2 == 0) {
-            realFft(seg, spec);
-        } else {
-            std::lock_guard lock(fftMutex());
-            static Eigen::FFT<double> odd;  // odd lengths: the full complex transform
-            odd.fwd(spec, seg);
-        }
+        realFft(seg, spec);
         for (std::size_t k = 0; k < bins; ++k) out.p[k] += std::norm(spec[k]);
     }
     for (std::size_t k = 0; k < bins; ++k) {
@@ -300,38 +275,11 @@ Spectrum welch(const Series& x, double fs, std::size_t nperseg, std::size_t nove
     return out;
 }
 
-void realFft(const std::vector<double>& in, std::vector<std::complex<double>>& out) {
-    out.resize(in.size() / 2 + 1);
-    std::lock_guard lock(fftMutex());
-    sharedFft().fwd(out.data(), in.data(), static_cast<Eigen::Index>(in.size()));
-}
-
-void inverseRealFft(const std::vector<std::complex<double>>& half, std::size_t n, std::vector<double>& out) {
-    out.resize(n);
-    std::lock_guard lock(fftMutex());
-    sharedFft().inv(out.data(), half.data(), static_cast<Eigen::Index>(n));
-}
-
 double roundToDecimals(double v, int decimals) {
     if (decimals < 0 || !std::isfinite(v)) return v;
     static constexpr double kPow10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9};
     const double s = kPow10[std::min(decimals, 9)];
     return std::nearbyint(v * s) / s + 0.0;  // + 0.0: a device reads 0, not -0
-}
-
-std::string fftWisdom() {
-    std::lock_guard lock(fftMutex());
-    char* w = fftw_export_wisdom_to_string();
-    if (!w) return {};
-    std::string s(w);
-    fftw_free(w);
-    return s;
-}
-
-bool addFftWisdom(const std::string& wisdom) {
-    if (wisdom.empty()) return false;
-    std::lock_guard lock(fftMutex());
-    return fftw_import_wisdom_from_string(wisdom.c_str()) != 0;
 }
 
 std::size_t fastFftSize(std::size_t n) {

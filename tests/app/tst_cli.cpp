@@ -5,6 +5,7 @@
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <QCryptographicHash>
 
 namespace {
 struct Run {
@@ -41,47 +42,43 @@ class TestCli : public QObject {
             QCOMPARE(cli({c, "--help"}).code, 0);
     }
     // `analyze` of text runs in the lean swaylab-cli (no Qt loaded); swaylab-cli-full gives the same
-    // document. FFTW plans are cached between runs; a run with the cache gives identical numbers.
-    void leanAnalyzeMatchesFullCliAndFftCache() {
+    // document. Several inputs are analysed in parallel: each trial equals its single-input run, in
+    // input order. The lean program hashes the bytes it parsed: the same SHA-256 as Qt's.
+    void leanAnalyzeMatchesFullCli() {
         QTemporaryDir dir;
-        const QString h5 = dir.filePath("t.h5"), csv = dir.filePath("t.csv");
+        const QString h5 = dir.filePath("t.h5"), csv = dir.filePath("t.csv"), csv2 = dir.filePath("u.csv");
         QCOMPARE(cli({"simulate", "--out", h5, "--duration", "30", "--seed", "5", "--no-imu"}).code, 0);
         QCOMPARE(cli({"convert", h5, csv}).code, 0);
+        QCOMPARE(cli({"simulate", "--out", h5, "--duration", "20", "--seed", "6", "--no-imu"}).code, 0);
+        QCOMPARE(cli({"convert", h5, csv2}).code, 0);
         const QString full = QFileInfo(SWAYLAB_CLI).absolutePath() + "/swaylab-cli-full";
-        auto run = [&](const QString& exe, const QString& cache) {
+        auto run = [&](const QString& exe, const QStringList& inputs) {
             QProcess p;
-            QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-            env.insert("XDG_CACHE_HOME", cache);
-            p.setProcessEnvironment(env);
-            p.start(exe, {"analyze", csv, "--json", "--height-cm", "170", "--mass-kg", "70"});
+            p.start(exe, QStringList{"analyze"} + inputs + QStringList{"--json", "--height-cm", "170", "--mass-kg", "70"});
             p.waitForFinished(60000);
             return Run{p.exitCode(), p.readAllStandardOutput(), p.readAllStandardError()};
         };
-        const QString cache = dir.filePath("cache");
-        const Run cold = run(SWAYLAB_CLI, cache);
-        QCOMPARE(cold.code, 0);
-        const QFileInfo wisdom(cache + "/swaylab/fftw-wisdom");
-        QVERIFY(wisdom.exists());
-        QCOMPARE(wisdom.permissions() & (QFile::ReadGroup | QFile::ReadOther), QFileDevice::Permissions());
-        const Run warm = run(SWAYLAB_CLI, cache);
-        const Run viaFull = run(full, dir.filePath("other-cache"));
-        QCOMPARE(warm.code, 0);
+        const Run lean = run(SWAYLAB_CLI, {csv}), viaFull = run(full, {csv});
+        QCOMPARE(lean.code, 0);
         QCOMPARE(viaFull.code, 0);
-        const QJsonObject a = QJsonDocument::fromJson(cold.out).object(),
-                          b = QJsonDocument::fromJson(warm.out).object(),
+        const QJsonObject a = QJsonDocument::fromJson(lean.out).object(),
                           c = QJsonDocument::fromJson(viaFull.out).object();
         QVERIFY(!a.isEmpty());
-        QCOMPARE(a, b);
         QCOMPARE(a, c);
-        QVERIFY(a["trials"].toArray().at(0).toObject()["measures"].toObject().size() > 100);
-        // A corrupt cache is ignored, not an error.
-        QFile w(wisdom.filePath());
-        QVERIFY(w.open(QIODevice::WriteOnly | QIODevice::Truncate));
-        w.write("(fftw-3.3.10 fftw_wisdom #x garbage");
-        w.close();
-        const Run junk = run(SWAYLAB_CLI, cache);
-        QCOMPARE(junk.code, 0);
-        QCOMPARE(QJsonDocument::fromJson(junk.out).object(), a);
+        const QJsonObject t = a["trials"].toArray().at(0).toObject();
+        QVERIFY(t["measures"].toObject().size() > 100);
+        QFile f(csv);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QCOMPARE(t["sha256"].toString(),
+                 QString(QCryptographicHash::hash(f.readAll(), QCryptographicHash::Sha256).toHex()));
+        const Run both = run(SWAYLAB_CLI, {csv2, csv, csv2}), second = run(SWAYLAB_CLI, {csv2});
+        QCOMPARE(both.code, 0);
+        const QJsonArray trials = QJsonDocument::fromJson(both.out).object()["trials"].toArray();
+        QCOMPARE(trials.size(), 3);
+        const QJsonObject u = QJsonDocument::fromJson(second.out).object()["trials"].toArray().at(0).toObject();
+        QCOMPARE(trials.at(0).toObject(), u);
+        QCOMPARE(trials.at(1).toObject(), t);
+        QCOMPARE(trials.at(2).toObject(), u);
     }
     void simulateAnalyzeJsonContract() {
         QTemporaryDir dir;

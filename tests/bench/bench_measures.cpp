@@ -2,7 +2,11 @@
 // measures, and (where present) IMU sway. Inputs from the simulator (seed 1, eo-firm).
 #include <benchmark/benchmark.h>
 
+#include <complex>
+#include <vector>
+
 #include "swaylab/core/analysis.h"
+#include "swaylab/core/dsp.h"
 #include "swaylab/core/process_tuning.h"
 #include "swaylab/core/simulation.h"
 
@@ -40,6 +44,21 @@ BENCHMARK(BM_FullMeasureSet)
     ->Args({300, 1000, 0, 0})
     ->Args({600, 1000, 0, 0})
     ->Unit(benchmark::kMillisecond);
+
+// One real transform (forward) of the lengths the analysis uses: Welch segments of 60-s trials at
+// 100 Hz (3000) and 1000 Hz (30000), diffusion correlations (7200 and 72000), and a length with a
+// large prime factor (2·1009, Bluestein).
+static void BM_RealFft(benchmark::State& st) {
+    const auto n = static_cast<std::size_t>(st.range(0));
+    std::vector<double> x(n);
+    for (std::size_t i = 0; i < n; ++i) x[i] = std::sin(0.01 * static_cast<double>(i * i % 977));
+    std::vector<std::complex<double>> X;
+    for (auto _ : st) {
+        dsp::realFft(x, X);
+        benchmark::DoNotOptimize(X.data());
+    }
+}
+BENCHMARK(BM_RealFft)->Arg(3000)->Arg(7200)->Arg(30000)->Arg(72000)->Arg(2018)->Unit(benchmark::kMicrosecond);
 
 static void BM_Simulate(benchmark::State& st) {
     SimulationParams p;

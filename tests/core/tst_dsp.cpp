@@ -1,5 +1,8 @@
 #include <QtTest>
 #include <cmath>
+#include <complex>
+#include <random>
+#include <thread>
 #include <numbers>
 
 #include "swaylab/core/dsp.h"
@@ -7,9 +10,112 @@
 using namespace swaylab;
 using std::numbers::pi;
 
+
+// Direct DFT in long double: the reference the FFT is checked against.
+std::vector<std::complex<long double>> directDft(const std::vector<std::complex<double>>& x) {
+    const std::size_t n = x.size();
+    std::vector<std::complex<long double>> X(n), w(n);
+    for (std::size_t t = 0; t < n; ++t) {
+        const long double a = -2.0L * std::numbers::pi_v<long double> * static_cast<long double>(t) /
+                              static_cast<long double>(n);
+        w[t] = {std::cos(a), std::sin(a)};
+    }
+    for (std::size_t k = 0; k < n; ++k) {
+        std::complex<long double> acc = 0;
+        for (std::size_t t = 0, kt = 0; t < n; ++t, kt = (kt + k) % n) acc += std::complex<long double>(x[t]) * w[kt];
+        X[k] = acc;
+    }
+    return X;
+}
+// max |a − b| / max |b|
+template <class A, class B>
+double relErr(const A& a, const B& b, std::size_t count) {
+    long double e = 0, m = 0;
+    for (std::size_t k = 0; k < count; ++k) {
+        e = std::max(e, std::abs(std::complex<long double>(a[k]) - std::complex<long double>(b[k])));
+        m = std::max(m, std::abs(std::complex<long double>(b[k])));
+    }
+    return static_cast<double>(e / m);
+}
+std::vector<double> noise(std::size_t n, unsigned seed) {
+    std::mt19937_64 g(seed);
+    std::normal_distribution<double> d;
+    std::vector<double> x(n);
+    for (auto& v : x) v = d(g);
+    return x;
+}
+
 class TestDsp : public QObject {
     Q_OBJECT
   private slots:
+    // The FFT against a direct DFT: every length 1–64 (every radix path, primes 7–61 by the generic
+    // butterfly or Bluestein), the lengths the analysis uses (3000, 7200: radices 4, 2, 3, 5) and
+    // lengths with large prime factors (Bluestein).
+    void complexFftMatchesDirectDft() {
+        std::vector<std::size_t> sizes;
+        for (std::size_t n = 1; n <= 64; ++n) sizes.push_back(n);
+        for (std::size_t n : {96, 97, 121, 210, 243, 625, 1000, 1009, 2 * 1009, 3000, 3 * 37 * 4})
+            sizes.push_back(n);
+        for (std::size_t n : sizes) {
+            const auto re = noise(n, 7 + n), im = noise(n, 1000 + n);
+            std::vector<std::complex<double>> x(n), X;
+            for (std::size_t i = 0; i < n; ++i) x[i] = {re[i], im[i]};
+            dsp::complexFft(x, X);
+            const double e = relErr(X, directDft(x), n);
+            QVERIFY2(e < 1e-14 * std::max(1.0, std::log2(static_cast<double>(n))),
+                     qPrintable(QString("n=%1 relative error %2").arg(n).arg(e)));
+        }
+    }
+    void realFftMatchesDirectDftAndInverts() {
+        for (std::size_t n : {1, 2, 3, 4, 5, 6, 7, 8, 15, 16, 30, 62, 97, 194, 1000, 1500, 2018, 3000, 7200, 6401}) {
+            const auto x = noise(n, 99 + n);
+            std::vector<std::complex<double>> xc(x.begin(), x.end()), half;
+            dsp::realFft(x, half);
+            QCOMPARE(half.size(), n / 2 + 1);
+            const double e = relErr(half, directDft(xc), half.size());
+            QVERIFY2(e < 2e-14 * std::max(1.0, std::log2(static_cast<double>(n))),
+                     qPrintable(QString("n=%1 relative error %2").arg(n).arg(e)));
+            std::vector<double> back;
+            dsp::inverseRealFft(half, n, back);
+            QCOMPARE(back.size(), n);
+            double worst = 0;
+            for (std::size_t i = 0; i < n; ++i) worst = std::max(worst, std::abs(back[i] - x[i]));
+            QVERIFY2(worst < 1e-13, qPrintable(QString("n=%1 round trip %2").arg(n).arg(worst)));
+        }
+    }
+    void fftOfKnownSignals() {
+        // A cosine of 5 cycles in 3000 samples: two bins of n/2, everything else zero.
+        const std::size_t n = 3000;
+        std::vector<double> x(n);
+        for (std::size_t i = 0; i < n; ++i) x[i] = std::cos(2 * pi * 5.0 * static_cast<double>(i) / n);
+        std::vector<std::complex<double>> X;
+        dsp::realFft(x, X);
+        for (std::size_t k = 0; k < X.size(); ++k)
+            QVERIFY2(std::abs(std::abs(X[k]) - (k == 5 ? n / 2.0 : 0.0)) < 1e-10, qPrintable(QString::number(k)));
+        // An impulse at t = 1: X[k] = e^{-2πik/n}.
+        std::vector<double> d(7200, 0.0);
+        d[1] = 1.0;
+        dsp::realFft(d, X);
+        for (std::size_t k = 0; k < X.size(); ++k) {
+            const double a = -2 * pi * static_cast<double>(k) / 7200.0;
+            QVERIFY(std::abs(X[k] - std::complex<double>(std::cos(a), std::sin(a))) < 1e-14);
+        }
+    }
+    void fftIsThreadSafe() {
+        // Plans are built by whichever thread asks first; all threads must get the same numbers.
+        const auto x = noise(4420, 5);
+        std::vector<std::complex<double>> ref;
+        dsp::realFft(std::vector<double>(x.begin(), x.begin() + 4410), ref);
+        std::vector<std::vector<std::complex<double>>> out(4);
+        std::vector<std::thread> ts;
+        for (std::size_t t = 0; t < out.size(); ++t)
+            ts.emplace_back([&, t] {
+                for (std::size_t n : {4412 + 2 * t, std::size_t{4410}})
+                    dsp::realFft(std::vector<double>(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(n)), out[t]);
+            });
+        for (auto& t : ts) t.join();
+        for (const auto& o : out) QVERIFY(o == ref);
+    }
     void butterworthHalfPowerAtCorrectedCutoff() {
         // After forward–backward filtering the gain at the requested cut-off must be 1/√2.
         const double fs = 100, fc = 5;

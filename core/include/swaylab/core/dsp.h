@@ -59,16 +59,16 @@ Spectrum welch(const Series& x, double fs, std::size_t nperseg, std::size_t nove
 /// Linear resampling after an anti-alias zero-phase low-pass at 0.45·min(fs, fsOut) when down-sampling.
 Series resample(const Series& x, double fs, double fsOut);
 
-/// Real FFT helpers over one process-wide Eigen::FFT instance (FFTW plans are cached per size, so
-/// repeated transforms of the same length cost no planning). Half spectrum: n/2 + 1 bins.
+/// Discrete Fourier transforms (core/src/fft.cpp: mixed-radix Stockham FFT, Bluestein for lengths with
+/// a prime factor above 31). Forward: X[k] = Σ x[t]·e^{-2πi kt/n}; the inverse includes the 1/n.
+/// Plans (factorisation and unit roots) are built once per length, shared by all threads, and cost
+/// microseconds, so short processes pay no planning. realFft gives the half spectrum (n/2 + 1 bins) of
+/// any length; inverseRealFft takes it back to n real samples (imaginary parts of the 0 and n/2 bins
+/// are ignored, as for a real signal).
 void realFft(const std::vector<double>& in, std::vector<std::complex<double>>& halfSpectrum);
 void inverseRealFft(const std::vector<std::complex<double>>& halfSpectrum, std::size_t n,
                     std::vector<double>& out);
-/// FFTW's accumulated plans ("wisdom") as text, and adding text exported earlier. A short-lived
-/// process that imports the wisdom of its predecessors plans each known size in ~0.05 ms instead of
-/// 2–4 ms. The caller stores the text (core does no I/O). addFftWisdom returns false for bad text.
-std::string fftWisdom();
-bool addFftWisdom(const std::string& wisdom);
+void complexFft(const std::vector<std::complex<double>>& in, std::vector<std::complex<double>>& out);
 /// The smallest n' >= n whose only prime factors are 2, 3 and 5 (fast FFT sizes).
 std::size_t fastFftSize(std::size_t n);
 

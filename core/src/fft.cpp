@@ -1,0 +1,426 @@
+// SwayLab's own discrete Fourier transform: mixed-radix (4, 2, 3, 5 and any other prime) Stockham
+// autosort FFT, with Bluestein's chirp-z algorithm for lengths with a prime factor above 31.
+//
+// Why not FFTW: FFTW's planner costs ~2.2 ms to set up and 1.3–8 ms per transform size even with
+// FFTW_ESTIMATE (measured on this project's 2-core CI machine), which dominated a `swaylab-cli
+// analyze` process of a few milliseconds. A plan here is a factorisation plus a table of unit roots
+// (a few µs), and plans are immutable once built, so threads transform in parallel without a lock.
+//
+// References: Stockham autosort formulation as in C. Van Loan, Computational Frameworks for the Fast
+// Fourier Transform (SIAM 1992), §1.7; real transform of even length through a half-length complex
+// transform, ibid. §4.2 (also Press et al., Numerical Recipes 3rd ed. §12.3); L. Bluestein, "A linear
+// filtering approach to the computation of the discrete Fourier transform", IEEE Trans. Audio
+// Electroacoust. 18 (1970) 451–455.
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <cstring>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <numbers>
+#include <vector>
+
+#include "swaylab/core/dsp.h"
+
+namespace swaylab::dsp {
+
+namespace {
+
+using cd = std::complex<double>;
+
+// Plain products: std::complex's operator* checks for NaN/∞ recovery (a libgcc call per product).
+inline cd mul(cd a, cd b) {
+    return {a.real() * b.real() - a.imag() * b.imag(), a.real() * b.imag() + a.imag() * b.real()};
+}
+inline cd mulConj(cd a, cd b) {  // a · conj(b)
+    return {a.real() * b.real() + a.imag() * b.imag(), a.imag() * b.real() - a.real() * b.imag()};
+}
+inline cd timesMinusI(cd a) { return {a.imag(), -a.real()}; }
+
+// e^{-2πi t/n} for t < count (count ≤ n), from n/8 + 1 sine–cosine pairs where n allows: the other
+// octants follow exactly (swaps and sign changes), which keeps every root correctly rounded.
+std::vector<cd> unitRoots(std::size_t n, std::size_t count) {
+    std::vector<cd> w(count);
+    const double step = 2.0 * std::numbers::pi / static_cast<double>(n);
+    auto direct = [&](std::size_t t) { return cd(std::cos(step * static_cast<double>(t)), -std::sin(step * static_cast<double>(t))); };
+    if (n % 8 != 0) {
+        for (std::size_t t = 0; t < count; ++t) w[t] = direct(t);
+        return w;
+    }
+    const std::size_t q = n / 4, o = n / 8;
+    std::vector<cd> first(q + 1);  // t ∈ [0, n/4]
+    for (std::size_t t = 0; t <= o; ++t) first[t] = direct(t);
+    for (std::size_t t = o + 1; t <= q; ++t) first[t] = {-first[q - t].imag(), -first[q - t].real()};
+    for (std::size_t t = 0; t < count; ++t) {
+        const std::size_t quadrant = t / q, u = t % q;
+        const cd r = first[u];
+        switch (quadrant) {  // multiply by (−i)^quadrant
+            case 0: w[t] = r; break;
+            case 1: w[t] = timesMinusI(r); break;
+            case 2: w[t] = -r; break;
+            default: w[t] = {-r.imag(), r.real()}; break;
+        }
+    }
+    return w;
+}
+
+struct Stage {
+    unsigned radix = 0;
+    std::size_t m = 0, s = 0;  // sub-length after this stage, and the stride of this stage
+    std::vector<cd> tw;        // tw[p·(radix−1) + k−1] = e^{-2πi p k / (radix·m)}
+    std::vector<cd> roots;     // generic radix: e^{-2πi t / radix}, t < radix
+};
+
+struct ComplexPlan {
+    std::size_t n = 0;
+    std::vector<Stage> stages;
+    // Bluestein: chirp[t] = e^{-iπ t²/n}, and the transform of the conjugate chirp filter of length M.
+    bool bluestein = false;
+    std::size_t M = 0;
+    const ComplexPlan* sub = nullptr;
+    std::vector<cd> chirp, filter;
+};
+
+struct RealPlan {
+    std::size_t n = 0;           // real length (even)
+    const ComplexPlan* half = nullptr;
+    std::vector<cd> w;           // e^{-2πi k / n}, k < n/2
+};
+
+constexpr unsigned kLargestDirectPrime = 31;
+
+std::vector<unsigned> factorise(std::size_t n) {
+    std::vector<unsigned> f;
+    while (n % 4 == 0) f.push_back(4), n /= 4;
+    while (n % 2 == 0) f.push_back(2), n /= 2;
+    for (unsigned p = 3; static_cast<std::size_t>(p) * p <= n; p += 2)
+        while (n % p == 0) f.push_back(p), n /= p;
+    if (n > 1) f.push_back(static_cast<unsigned>(std::min<std::size_t>(n, 0xffffffffu)));
+    return f;
+}
+
+// Plans live for the process: built once per length under the lock, read without it afterwards.
+std::mutex& planMutex() {
+    static std::mutex m;
+    return m;
+}
+
+const ComplexPlan& complexPlan(std::size_t n);
+
+std::unique_ptr<ComplexPlan> buildComplexPlan(std::size_t n) {
+    auto plan = std::make_unique<ComplexPlan>();
+    plan->n = n;
+    const std::vector<unsigned> f = factorise(n);
+    if (!f.empty() && f.back() > kLargestDirectPrime) {
+        plan->bluestein = true;
+        std::size_t M = 1;
+        while (M < 2 * n - 1) M *= 2;
+        plan->M = M;
+        plan->chirp.resize(n);
+        const double step = std::numbers::pi / static_cast<double>(n);
+        // t² mod 2n keeps the angle small (e^{-iπ t²/n} has period 2n in t²); (t+1)² = t² + 2t + 1.
+        std::size_t t2 = 0;
+        for (std::size_t t = 0; t < n; ++t) {
+            plan->chirp[t] = {std::cos(step * static_cast<double>(t2)), -std::sin(step * static_cast<double>(t2))};
+            t2 = (t2 + (2 * t + 1) % (2 * n)) % (2 * n);
+        }
+        return plan;  // the filter needs the sub-plan: completed by the caller outside construction
+    }
+    const std::vector<cd> roots = unitRoots(n, n);
+    std::size_t len = n, s = 1;
+    for (unsigned r : f) {
+        Stage st;
+        st.radix = r;
+        st.m = len / r;
+        st.s = s;
+        st.tw.resize(st.m * (r - 1));
+        const std::size_t scale = n / len;  // e^{-2πi pk/len} = roots[pk·scale mod n]
+        for (std::size_t p = 0; p < st.m; ++p)
+            for (unsigned k = 1; k < r; ++k) st.tw[p * (r - 1) + (k - 1)] = roots[(p * k * scale) % n];
+        if (r != 2 && r != 3 && r != 4 && r != 5) {
+            st.roots.resize(r);
+            for (unsigned t = 0; t < r; ++t) st.roots[t] = roots[(static_cast<std::size_t>(t) * (n / r)) % n];
+        }
+        plan->stages.push_back(std::move(st));
+        len /= r;
+        s *= r;
+    }
+    return plan;
+}
+
+void transform(const ComplexPlan& p, cd* x, cd* y, cd*& result);
+
+const ComplexPlan& complexPlan(std::size_t n) {
+    static std::map<std::size_t, std::unique_ptr<ComplexPlan>> plans;
+    {
+        std::lock_guard lock(planMutex());
+        if (auto it = plans.find(n); it != plans.end()) return *it->second;
+    }
+    std::unique_ptr<ComplexPlan> plan = buildComplexPlan(n);
+    if (plan->bluestein) {
+        plan->sub = &complexPlan(plan->M);
+        std::vector<cd> b(plan->M, cd(0.0, 0.0)), work(plan->M);
+        b[0] = std::conj(plan->chirp[0]);
+        for (std::size_t t = 1; t < n; ++t) b[t] = b[plan->M - t] = std::conj(plan->chirp[t]);
+        cd* out = nullptr;
+        transform(*plan->sub, b.data(), work.data(), out);
+        plan->filter.assign(out, out + plan->M);
+    }
+    std::lock_guard lock(planMutex());
+    auto [it, inserted] = plans.emplace(n, std::move(plan));  // another thread may have won: keep its
+    return *it->second;
+}
+
+const RealPlan& realPlan(std::size_t n) {
+    static std::map<std::size_t, std::unique_ptr<RealPlan>> plans;
+    {
+        std::lock_guard lock(planMutex());
+        if (auto it = plans.find(n); it != plans.end()) return *it->second;
+    }
+    auto plan = std::make_unique<RealPlan>();
+    plan->n = n;
+    plan->half = &complexPlan(n / 2);
+    plan->w = unitRoots(n, n / 2);
+    std::lock_guard lock(planMutex());
+    auto [it, inserted] = plans.emplace(n, std::move(plan));
+    return *it->second;
+}
+
+// One Stockham pass: length-(radix·m) transforms at stride s, from x to y.
+void pass(const Stage& st, const cd* x, cd* y) {
+    const std::size_t m = st.m, s = st.s;
+    const cd* tw = st.tw.data();
+    switch (st.radix) {
+        case 2:
+            for (std::size_t p = 0; p < m; ++p) {
+                const cd w1 = tw[p];
+                const cd* a = x + s * p;
+                cd* b = y + s * 2 * p;
+                for (std::size_t q = 0; q < s; ++q) {
+                    const cd a0 = a[q], a1 = a[q + s * m];
+                    b[q] = a0 + a1;
+                    b[q + s] = mul(a0 - a1, w1);
+                }
+            }
+            return;
+        case 4:
+            for (std::size_t p = 0; p < m; ++p) {
+                const cd w1 = tw[3 * p], w2 = tw[3 * p + 1], w3 = tw[3 * p + 2];
+                const cd* a = x + s * p;
+                cd* b = y + s * 4 * p;
+                const std::size_t sm = s * m;
+                for (std::size_t q = 0; q < s; ++q) {
+                    const cd a0 = a[q], a1 = a[q + sm], a2 = a[q + 2 * sm], a3 = a[q + 3 * sm];
+                    const cd s02 = a0 + a2, d02 = a0 - a2, s13 = a1 + a3, d13 = timesMinusI(a1 - a3);
+                    b[q] = s02 + s13;
+                    b[q + s] = mul(d02 + d13, w1);
+                    b[q + 2 * s] = mul(s02 - s13, w2);
+                    b[q + 3 * s] = mul(d02 - d13, w3);
+                }
+            }
+            return;
+        case 3: {
+            constexpr double h = 0.86602540378443864676;  // sin(2π/3)
+            for (std::size_t p = 0; p < m; ++p) {
+                const cd w1 = tw[2 * p], w2 = tw[2 * p + 1];
+                const cd* a = x + s * p;
+                cd* b = y + s * 3 * p;
+                const std::size_t sm = s * m;
+                for (std::size_t q = 0; q < s; ++q) {
+                    const cd a0 = a[q], a1 = a[q + sm], a2 = a[q + 2 * sm];
+                    const cd t1 = a1 + a2, t2 = a0 - 0.5 * t1, t3 = timesMinusI(h * (a1 - a2));
+                    b[q] = a0 + t1;
+                    b[q + s] = mul(t2 + t3, w1);
+                    b[q + 2 * s] = mul(t2 - t3, w2);
+                }
+            }
+            return;
+        }
+        case 5: {
+            constexpr double c1 = 0.30901699437494742410, c2 = -0.80901699437494742410;  // cos 2π/5, 4π/5
+            constexpr double s1 = 0.95105651629515357212, s2 = 0.58778525229247312917;   // sin 2π/5, 4π/5
+            for (std::size_t p = 0; p < m; ++p) {
+                const cd* w = tw + 4 * p;
+                const cd* a = x + s * p;
+                cd* b = y + s * 5 * p;
+                const std::size_t sm = s * m;
+                for (std::size_t q = 0; q < s; ++q) {
+                    const cd a0 = a[q], a1 = a[q + sm], a2 = a[q + 2 * sm], a3 = a[q + 3 * sm], a4 = a[q + 4 * sm];
+                    const cd t1 = a1 + a4, t2 = a2 + a3, t3 = a1 - a4, t4 = a2 - a3;
+                    const cd m1 = a0 + c1 * t1 + c2 * t2, m2 = a0 + c2 * t1 + c1 * t2;
+                    const cd n1 = timesMinusI(s1 * t3 + s2 * t4), n2 = timesMinusI(s2 * t3 - s1 * t4);
+                    b[q] = a0 + t1 + t2;
+                    b[q + s] = mul(m1 + n1, w[0]);
+                    b[q + 2 * s] = mul(m2 + n2, w[1]);
+                    b[q + 3 * s] = mul(m2 - n2, w[2]);
+                    b[q + 4 * s] = mul(m1 - n1, w[3]);
+                }
+            }
+            return;
+        }
+        default: {
+            const unsigned r = st.radix;
+            const cd* roots = st.roots.data();
+            std::vector<cd> a(r);
+            for (std::size_t p = 0; p < m; ++p) {
+                const cd* w = tw + (r - 1) * p;
+                for (std::size_t q = 0; q < s; ++q) {
+                    for (unsigned j = 0; j < r; ++j) a[j] = x[q + s * (p + j * m)];
+                    for (unsigned k = 0; k < r; ++k) {
+                        cd acc = a[0];
+                        std::size_t t = 0;
+                        for (unsigned j = 1; j < r; ++j) {
+                            t += k;
+                            if (t >= r) t -= r;
+                            acc += mul(a[j], roots[t]);
+                        }
+                        y[q + s * (r * p + k)] = k ? mul(acc, w[k - 1]) : acc;
+                    }
+                }
+            }
+            return;
+        }
+    }
+}
+
+// Forward transform of x (length p.n; x and y are both overwritten); `result` is x or y.
+void transform(const ComplexPlan& p, cd* x, cd* y, cd*& result) {
+    if (p.bluestein) {
+        const std::size_t n = p.n, M = p.M;
+        std::vector<cd> a(M, cd(0.0, 0.0)), work(M);
+        for (std::size_t t = 0; t < n; ++t) a[t] = mul(x[t], p.chirp[t]);
+        cd* A = nullptr;
+        transform(*p.sub, a.data(), work.data(), A);
+        // Inverse of A·filter by the conjugate trick: ifft(v) = conj(fft(conj(v))) / M.
+        cd* other = A == a.data() ? work.data() : a.data();
+        for (std::size_t k = 0; k < M; ++k) A[k] = std::conj(mul(A[k], p.filter[k]));
+        cd* c = nullptr;
+        transform(*p.sub, A, other, c);
+        const double inv = 1.0 / static_cast<double>(M);
+        for (std::size_t k = 0; k < n; ++k) x[k] = mul(std::conj(c[k]) * inv, p.chirp[k]);
+        result = x;
+        return;
+    }
+    cd* in = x;
+    cd* out = y;
+    for (const Stage& st : p.stages) {
+        pass(st, in, out);
+        std::swap(in, out);
+    }
+    result = in;
+}
+
+// Per-thread scratch (two buffers), grown as needed and kept: transforms allocate nothing in steady
+// state.
+struct Scratch {
+    std::vector<cd> a, b;
+    void ensure(std::size_t n) {
+        if (a.size() < n) a.resize(n), b.resize(n);
+    }
+};
+Scratch& scratch() {
+    thread_local Scratch s;
+    return s;
+}
+
+}  // namespace
+
+void complexFft(const std::vector<std::complex<double>>& in, std::vector<std::complex<double>>& out) {
+    const std::size_t n = in.size();
+    out.resize(n);
+    if (n <= 1) {
+        std::copy(in.begin(), in.end(), out.begin());
+        return;
+    }
+    const ComplexPlan& p = complexPlan(n);
+    Scratch& s = scratch();
+    s.ensure(n);
+    std::copy(in.begin(), in.end(), s.a.begin());
+    cd* r = nullptr;
+    transform(p, s.a.data(), s.b.data(), r);
+    std::copy(r, r + n, out.begin());
+}
+
+void realFft(const std::vector<double>& in, std::vector<std::complex<double>>& out) {
+    const std::size_t n = in.size();
+    out.resize(n / 2 + 1);
+    if (n == 0) return;
+    if (n == 1) {
+        out[0] = in[0];
+        return;
+    }
+    Scratch& s = scratch();
+    if (n % 2) {  // odd length: the full complex transform of the real sequence
+        const ComplexPlan& p = complexPlan(n);
+        s.ensure(n);
+        for (std::size_t i = 0; i < n; ++i) s.a[i] = in[i];
+        cd* r = nullptr;
+        transform(p, s.a.data(), s.b.data(), r);
+        std::copy(r, r + out.size(), out.begin());
+        return;
+    }
+    const std::size_t N = n / 2;
+    const RealPlan& rp = realPlan(n);
+    s.ensure(N);
+    for (std::size_t j = 0; j < N; ++j) s.a[j] = {in[2 * j], in[2 * j + 1]};
+    cd* Z = nullptr;
+    if (N == 1)
+        Z = s.a.data();
+    else
+        transform(*rp.half, s.a.data(), s.b.data(), Z);
+    // X[k] = E[k] + W^k O[k], E = (Z[k] + conj Z[N−k]) / 2, O = (Z[k] − conj Z[N−k]) / (2i).
+    out[0] = {Z[0].real() + Z[0].imag(), 0.0};
+    out[N] = {Z[0].real() - Z[0].imag(), 0.0};
+    for (std::size_t k = 1; k < N; ++k) {
+        const cd zk = Z[k], zc = std::conj(Z[N - k]);
+        const cd e = 0.5 * (zk + zc), o = timesMinusI(0.5 * (zk - zc));
+        out[k] = e + mul(rp.w[k], o);
+    }
+}
+
+void inverseRealFft(const std::vector<std::complex<double>>& half, std::size_t n, std::vector<double>& out) {
+    out.assign(n, 0.0);
+    if (n == 0 || half.empty()) return;
+    auto bin = [&](std::size_t k) { return k < half.size() ? half[k] : cd(0.0, 0.0); };
+    if (n == 1) {
+        out[0] = bin(0).real();
+        return;
+    }
+    Scratch& s = scratch();
+    if (n % 2) {  // odd: the Hermitian full spectrum, inverse by the conjugate trick
+        const ComplexPlan& p = complexPlan(n);
+        s.ensure(n);
+        s.a[0] = {bin(0).real(), -0.0};
+        for (std::size_t k = 1; k <= n / 2; ++k) {
+            s.a[k] = std::conj(bin(k));
+            s.a[n - k] = bin(k);
+        }
+        cd* r = nullptr;
+        transform(p, s.a.data(), s.b.data(), r);
+        const double inv = 1.0 / static_cast<double>(n);
+        for (std::size_t i = 0; i < n; ++i) out[i] = r[i].real() * inv;
+        return;
+    }
+    const std::size_t N = n / 2;
+    const RealPlan& rp = realPlan(n);
+    s.ensure(N);
+    // The imaginary parts of the 0 and n/2 bins of a real signal's spectrum are zero: ignore them.
+    const cd x0(bin(0).real(), 0.0), xN(bin(N).real(), 0.0);
+    for (std::size_t k = 0; k < N; ++k) {
+        const cd a = k == 0 ? x0 : bin(k);
+        const cd b = std::conj(k == 0 ? xN : bin(N - k));
+        const cd e = 0.5 * (a + b), o = mulConj(0.5 * (a - b), rp.w[k]);
+        const cd z = e + cd(-o.imag(), o.real());  // E + i·O
+        s.a[k] = std::conj(z);                     // conjugate trick for the inverse
+    }
+    cd* r = s.a.data();
+    if (N > 1) transform(*rp.half, s.a.data(), s.b.data(), r);
+    const double inv = 1.0 / static_cast<double>(N);
+    for (std::size_t j = 0; j < N; ++j) {
+        out[2 * j] = r[j].real() * inv;
+        out[2 * j + 1] = -r[j].imag() * inv;
+    }
+}
+
+}  // namespace swaylab::dsp
