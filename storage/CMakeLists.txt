@@ -1,9 +1,8 @@
 # swaylab_results: the JSON form of a result and file digests, without Qt (used by the lean
 # `swaylab-cli analyze` and by swaylab_storage).
-find_package(OpenSSL REQUIRED COMPONENTS Crypto)
-add_library(swaylab_results STATIC src/results_text.cpp)
+add_library(swaylab_results STATIC src/results_text.cpp src/sha256.cpp)
 target_include_directories(swaylab_results PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(swaylab_results PUBLIC swaylab_core PRIVATE OpenSSL::Crypto)
+target_link_libraries(swaylab_results PUBLIC swaylab_core)
 
 # swaylab_storage: the study (SQLite registry through Qt Sql) and one HDF5 file per trial.
 add_library(swaylab_storage STATIC

@@ -1,11 +1,8 @@
 #include "swaylab/storage/results_text.h"
 
-// OpenSSL's one-shot SHA-256 functions (deprecated in 3.0 in favour of EVP, still supported): they
-// use the CPU's SHA instructions like EVP but skip EVP's provider set-up, which costs 2–6 ms on first
-// use, more than hashing six 0.5-MB files.
-#define OPENSSL_SUPPRESS_DEPRECATED
+#include "swaylab/storage/sha256.h"
+
 #include <fcntl.h>
-#include <openssl/sha.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -163,27 +160,18 @@ std::string trialResultJsonText(const std::string& input, const std::string& sha
 std::string fileSha256Hex(const std::string& path) {
     const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
     if (fd < 0) return {};
-    SHA256_CTX ctx;
-    bool ok = SHA256_Init(&ctx) == 1;
-    std::unique_ptr<unsigned char[]> buf(new unsigned char[1 << 20]);
-    while (ok) {
-        const ssize_t n = ::read(fd, buf.get(), 1 << 20);
+    Sha256 h;
+    bool ok = true;
+    std::unique_ptr<unsigned char[]> buf(new unsigned char[1 << 18]);
+    for (;;) {
+        const ssize_t n = ::read(fd, buf.get(), 1 << 18);
         if (n < 0 && errno == EINTR) continue;
         if (n < 0) ok = false;
         if (n <= 0) break;
-        ok = SHA256_Update(&ctx, buf.get(), static_cast<std::size_t>(n)) == 1;
+        h.update(buf.get(), static_cast<std::size_t>(n));
     }
     ::close(fd);
-    unsigned char md[SHA256_DIGEST_LENGTH];
-    const unsigned int len = SHA256_DIGEST_LENGTH;
-    if (!ok || SHA256_Final(md, &ctx) != 1) return {};
-    static const char* hex = "0123456789abcdef";
-    std::string s(2 * len, '0');
-    for (unsigned int i = 0; i < len; ++i) {
-        s[2 * i] = hex[md[i] >> 4];
-        s[2 * i + 1] = hex[md[i] & 15];
-    }
-    return s;
+    return ok ? toHex(h.finish()) : std::string();
 }
 
 }  // namespace swaylab

@@ -13,7 +13,7 @@ namespace swaylab {
 /// double; non-finite numbers are null.
 std::string trialResultJsonText(const std::string& input, const std::string& sha256, const TrialResult& r,
                                 int indent = 4);
-/// SHA-256 of a file's bytes as lower-case hex (OpenSSL), empty if the file cannot be read.
+/// SHA-256 of a file's bytes as lower-case hex (sha256.h), empty if the file cannot be read.
 std::string fileSha256Hex(const std::string& path);
 /// `s` as a JSON string literal, quotes included.
 std::string jsonString(const std::string& s);
