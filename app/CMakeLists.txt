@@ -9,10 +9,12 @@ target_link_libraries(swaylab_cli_common PUBLIC Threads::Threads)
 
 add_executable(swaylab-cli cli_main.cpp)
 target_link_libraries(swaylab-cli PRIVATE swaylab_cli_common)
-# The C++ runtime linked in: one shared library fewer to load and relocate at every start (~1 ms).
-# Not with the sanitizers, whose runtime must see the shared C++ library.
+# A fully static, position-dependent program: no dynamic loader, no shared library to map and
+# relocate at every start (a page fault costs ~11 µs on the CI machine; `--version` took 5.5 ms with
+# shared libraries, 1.3 ms static). Not with the sanitizers, whose runtime must be shared.
 if(NOT SWAYLAB_SANITIZE)
-  target_link_options(swaylab-cli PRIVATE -static-libstdc++ -static-libgcc)
+  set_target_properties(swaylab-cli PROPERTIES POSITION_INDEPENDENT_CODE OFF)
+  target_link_options(swaylab-cli PRIVATE -static -no-pie)
 endif()
 target_compile_definitions(swaylab-cli PRIVATE SWAYLAB_FULL_CLI_EXE="swaylab-cli-full")
 add_dependencies(swaylab-cli swaylab-cli-full)

@@ -6,6 +6,9 @@
 #include <cstdio>
 #include <exception>
 #include <thread>
+#include <chrono>
+#include <cstdlib>
+static double nowus(){return std::chrono::duration<double,std::micro>(std::chrono::steady_clock::now().time_since_epoch()).count();}
 
 #include "cli_analyze.h"
 #include "cli_common.h"
@@ -43,9 +46,16 @@ int cmdAnalyze(const std::vector<std::string>& args) {
         for (std::size_t i = next++; i < n; i = next++) {
             const std::string& in = p.positional[i];
             try {
+                double t0=nowus();
                 const Recording rec = readRecording(in, ro);
+                double t1=nowus();
                 const TrialResult r = analyze(rec, ao);
-                items[i].text = json ? trialResultJsonText(in, fileSha256Hex(in), r, 4) : tableText(in, r);
+                double t2=nowus();
+                auto h = fileSha256Hex(in);
+                double t3=nowus();
+                items[i].text = json ? trialResultJsonText(in, h, r, 4) : tableText(in, r);
+                double t4=nowus();
+                if (std::getenv("PROF")) std::fprintf(stderr,"file %zu read %.0f analyze %.0f sha %.0f json %.0f\n",i,t1-t0,t2-t1,t3-t2,t4-t3);
             } catch (...) {
                 items[i].error = std::current_exception();
             }

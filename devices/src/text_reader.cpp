@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cstring>
 #include <cmath>
 #include <cstdint>
 #include <fstream>
@@ -271,6 +272,43 @@ bool fastDecimal(const char* b, const char* e, double& out) {
     return true;
 }
 
+// One data row of plain decimals, [+-]digits[.digits] separated by `delim` and ending at '\n' ("\r\n")
+// or the end of the text: the rows of every device export seen so far. Writes the ncol values to
+// `out` exactly as fastDecimal would (m / 10^k) and returns the position after the row, or nullptr for
+// anything else (blanks, quotes, exponents, NaN, empty fields, a wrong field count...), which the
+// general path then reads or rejects with its message. One pass over the characters, no copies.
+const char* plainRow(const char* p, const char* end, char delim, std::size_t ncol, double* out) {
+    static constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8, 1e9,
+                                        1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18};
+    for (std::size_t c = 0; c < ncol; ++c) {
+        bool neg = false;
+        if (p < end && (*p == '-' || *p == '+')) neg = *p++ == '-';
+        std::uint64_t m = 0;
+        const char* start = p;
+        while (p < end && static_cast<unsigned>(*p - '0') < 10) m = m * 10 + static_cast<unsigned>(*p++ - '0');
+        std::ptrdiff_t frac = 0, digits = p - start;
+        if (p < end && *p == '.') {
+            const char* f = ++p;
+            while (p < end && static_cast<unsigned>(*p - '0') < 10) m = m * 10 + static_cast<unsigned>(*p++ - '0');
+            frac = p - f;
+            digits += frac;
+        }
+        if (digits == 0 || digits > 18 || m > (std::uint64_t{1} << 53)) return nullptr;
+        const double v = static_cast<double>(m) / kPow10[frac];
+        out[c] = neg ? -v : v;
+        if (c + 1 < ncol) {
+            if (p >= end || *p != delim) return nullptr;
+            ++p;
+        }
+    }
+    if (p < end && *p == '\r') ++p;
+    if (p < end) {
+        if (*p != '\n') return nullptr;
+        ++p;
+    }
+    return p;
+}
+
 }  // namespace
 
 Recording parseDelimitedText(const std::string& text, const std::string& name, const ReadOptions& opt) {
@@ -388,10 +426,10 @@ Recording parseDelimitedTextView(std::string_view text, const std::string& name,
     // Data rows.
     std::vector<Series> cols(ncol);
     // Rows are at most the remaining lines: reserve exactly that (no over-allocation to touch).
-    const std::size_t estimate =
-        static_cast<std::size_t>(std::count(
-            text.begin() + static_cast<std::ptrdiff_t>(std::min(pos, text.size())), text.end(), '\n')) +
-        1;
+    std::size_t estimate = 1;  // newlines by memchr (std::count runs byte by byte: 30 % of the parse)
+    for (const char *q = text.data() + std::min(pos, text.size()), *e = text.data() + text.size();
+         (q = static_cast<const char*>(std::memchr(q, '\n', static_cast<std::size_t>(e - q)))) != nullptr; ++q)
+        ++estimate;
     for (auto& c : cols) c.reserve(estimate);
     bool decimalComma = false;
     bool decided = false;
@@ -399,7 +437,17 @@ Recording parseDelimitedTextView(std::string_view text, const std::string& name,
     std::vector<std::string_view> fields;
     fields.reserve(ncol + 1);
     auto isBlank = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '"' || c == '\''; };
-    while (nextLine(line)) {
+    std::vector<double> row(ncol);
+    for (;;) {
+        if (decided && !decimalComma && !ws && pos < text.size()) {
+            if (const char* next = plainRow(text.data() + pos, text.data() + text.size(), delim, ncol, row.data())) {
+                for (std::size_t c = 0; c < ncol; ++c) cols[c].push_back(row[c] * factor[c]);
+                pos = static_cast<std::size_t>(next - text.data());
+                ++lineNo;
+                continue;
+            }
+        }
+        if (!nextLine(line)) break;
         // Fields as views into the line: no allocation per cell on the common path.
         std::string_view lv(line);
         std::size_t b0 = 0;

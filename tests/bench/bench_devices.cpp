@@ -8,7 +8,11 @@
 
 #include "swaylab/devices/c3d_reader.h"
 #include "swaylab/devices/c3d_writer.h"
+#include "swaylab/devices/reader.h"
 #include "swaylab/devices/ring_buffer.h"
+#include "swaylab/storage/sha256.h"
+#include <fstream>
+#include <sstream>
 
 using namespace swaylab;
 
@@ -89,5 +93,46 @@ static void BM_C3dReadFile10MB(benchmark::State& st) {
     std::remove(path.c_str());
 }
 BENCHMARK(BM_C3dReadFile10MB)->Unit(benchmark::kMillisecond);
+
+// A 60-s BDS trial as text (9 columns, 6000 rows, ~0.5 MB): ../shared/data/bds/BDS00001.txt when
+// present, else the same layout written here with 6-decimal values.
+static const std::string& bdsText() {
+    static const std::string text = [] {
+        for (const char* p : {"../shared/data/bds/BDS00001.txt", "../../shared/data/bds/BDS00001.txt",
+                              "../../../shared/data/bds/BDS00001.txt"}) {
+            std::ifstream in(p, std::ios::binary);
+            if (in) {
+                std::ostringstream ss;
+                ss << in.rdbuf();
+                return ss.str();
+            }
+        }
+        std::string t = "Time[s]\tFx[N]\tFy[N]\tFz[N]\tMx[Nm]\tMy[Nm]\tMz[Nm]\tCOPx[cm]\tCOPy[cm]\n";
+        char line[256];
+        for (int i = 1; i <= 6000; ++i) {
+            const double u = 0.01 * i;
+            std::snprintf(line, sizeof line, "%.3f\t%.6f\t%.6f\t%.6f\t%.6f\t%.6f\t%.6f\t%.6f\t%.6f\n", u,
+                          -1.6 + std::sin(u), -3.7 + std::cos(u), 539.0 + std::sin(3 * u), 5.38 + std::sin(0.5 * u),
+                          43.06 + std::cos(0.4 * u), -0.57, -7.98 + 0.1 * std::sin(u), 0.99 + 0.1 * std::cos(u));
+            t += line;
+        }
+        return t;
+    }();
+    return text;
+}
+
+static void BM_BdsTextParse(benchmark::State& st) {
+    const std::string& t = bdsText();
+    for (auto _ : st) benchmark::DoNotOptimize(parseDelimitedTextView(t, "bench.txt", {}).samples());
+    st.SetBytesProcessed(static_cast<std::int64_t>(st.iterations()) * static_cast<std::int64_t>(t.size()));
+}
+BENCHMARK(BM_BdsTextParse)->Unit(benchmark::kMicrosecond);
+
+static void BM_Sha256(benchmark::State& st) {
+    const std::string& t = bdsText();
+    for (auto _ : st) benchmark::DoNotOptimize(sha256Hex(t));
+    st.SetBytesProcessed(static_cast<std::int64_t>(st.iterations()) * static_cast<std::int64_t>(t.size()));
+}
+BENCHMARK(BM_Sha256)->Unit(benchmark::kMicrosecond);
 
 BENCHMARK_MAIN();

@@ -1,6 +1,9 @@
 #include <QtTest>
 
+#include <charconv>
 #include <cstdio>
+#include <cstring>
+#include <random>
 
 #include "swaylab/core/analysis.h"
 #include "swaylab/core/simulation.h"
@@ -11,6 +14,55 @@ using namespace swaylab;
 class TestTextReader : public QObject {
     Q_OBJECT
   private slots:
+    // Rows of plain decimals take a one-pass fast path; every value must be the double from_chars
+    // gives for its text, bit for bit, with rows the fast path refuses (blanks, '+', exponents, nan,
+    // CRLF, 17–19 digits) mixed in and read by the general path.
+    void plainRowsParseBitIdenticalToFromChars() {
+        std::mt19937_64 g(3);
+        std::string text = "Time[s]\tFx[N]\tFy[N]\tFz[N]\tMx[Nm]\tMy[Nm]\tMz[Nm]\tCOPx[cm]\tCOPy[cm]\n";
+        std::vector<std::vector<std::string>> tokens;
+        const char* odd[] = {" 1.5", "+2.25", "1e-3", "-4.5E2", "12345678901234567", "1234567890123456789", "-.5", "7."};
+        for (int i = 0; i < 3000; ++i) {
+            std::vector<std::string> row;
+            char b[64];
+            std::snprintf(b, sizeof b, "%.3f", 0.01 * (i + 1));
+            row.push_back(b);
+            for (int c = 1; c < 9; ++c) {
+                const int decimals = static_cast<int>(g() % 10);
+                const double v = (static_cast<double>(g() % 2000001) - 1000000.0) / 997.0 * (c == 3 ? 1.0 : 0.1);
+                std::snprintf(b, sizeof b, "%.*f", decimals, c == 3 ? 500.0 + std::abs(v) : v);
+                row.push_back(b);
+            }
+            if (i % 97 == 5) row[1 + i % 8] = odd[(i / 97) % 8];
+            tokens.push_back(row);
+            for (int c = 0; c < 9; ++c) text += row[static_cast<std::size_t>(c)] + (c < 8 ? "\t" : (i % 89 == 1 ? "\r\n" : "\n"));
+        }
+        const Recording r = parseDelimitedText(text, "mem.txt", {});
+        QCOMPARE(r.samples(), tokens.size());
+        auto ref = [](std::string t) {
+            while (!t.empty() && (t.front() == ' ' || t.front() == '+')) t.erase(0, 1);
+            double v = 0;
+            std::from_chars(t.data(), t.data() + t.size(), v);
+            return v;
+        };
+        auto same = [](double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+        for (std::size_t i = 0; i < tokens.size(); ++i) {
+            const auto& t = tokens[i];
+            QVERIFY2(same(r.time[i], ref(t[0])), qPrintable(QString::fromStdString(t[0])));
+            const SixAxis& p = r.plates[0];
+            const double got[6] = {p.fx[i], p.fy[i], p.fz[i], p.mx[i], p.my[i], p.mz[i]};
+            for (int c = 0; c < 6; ++c)
+                QVERIFY2(same(got[c], ref(t[static_cast<std::size_t>(c) + 1])),
+                         qPrintable(QString("row %1 column %2: %3").arg(i).arg(c + 1).arg(QString::fromStdString(t[static_cast<std::size_t>(c) + 1]))));
+        }
+        // A bad value is still named with its line, whichever path met it.
+        try {
+            parseDelimitedText(text + "30.01\t1\t2\t3\t4\t5\t6x\t7\t8\n", "mem.txt", {});
+            QFAIL("no error");
+        } catch (const ReadError& e) {
+            QVERIFY2(std::string(e.what()).find("line 3002") != std::string::npos, e.what());
+        }
+    }
     void bdsLayoutWithUnits() {
         const std::string text =
             "Time[s]\tFx[N]\tFy[N]\tFz[N]\tMx[Nm]\tMy[Nm]\tMz[Nm]\tCOPx[cm]\tCOPy[cm]\n"
