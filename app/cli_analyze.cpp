@@ -6,13 +6,11 @@
 #include <cstdio>
 #include <exception>
 #include <thread>
-#include <chrono>
-#include <cstdlib>
-static double nowus(){return std::chrono::duration<double,std::micro>(std::chrono::steady_clock::now().time_since_epoch()).count();}
 
 #include "cli_analyze.h"
 #include "cli_common.h"
 #include "swaylab/storage/results_text.h"
+#include "swaylab/storage/sha256.h"
 
 namespace swaylab::cli {
 
@@ -43,19 +41,16 @@ int cmdAnalyze(const std::vector<std::string>& args) {
     std::vector<Item> items(n);
     std::atomic<std::size_t> next{0};
     auto work = [&] {
+        FileBuffer buffer;  // per worker: pre-faulted once, reused for every file it reads
         for (std::size_t i = next++; i < n; i = next++) {
             const std::string& in = p.positional[i];
             try {
-                double t0=nowus();
-                const Recording rec = readRecording(in, ro);
-                double t1=nowus();
+                std::string_view bytes;
+                const Recording rec = readRecording(in, ro, buffer, bytes);
                 const TrialResult r = analyze(rec, ao);
-                double t2=nowus();
-                auto h = fileSha256Hex(in);
-                double t3=nowus();
-                items[i].text = json ? trialResultJsonText(in, h, r, 4) : tableText(in, r);
-                double t4=nowus();
-                if (std::getenv("PROF")) std::fprintf(stderr,"file %zu read %.0f analyze %.0f sha %.0f json %.0f\n",i,t1-t0,t2-t1,t3-t2,t4-t3);
+                // The digest of the bytes just parsed (read once); other formats hash the file.
+                const std::string sha = bytes.data() ? sha256Hex(bytes) : fileSha256Hex(in);
+                items[i].text = json ? trialResultJsonText(in, sha, r, 4) : tableText(in, r);
             } catch (...) {
                 items[i].error = std::current_exception();
             }

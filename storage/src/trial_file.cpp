@@ -835,7 +835,7 @@ void registerStorageReaders() {
                         }
                         return apdm ? readImuHdf5(path, opt.imu_axes, opt.imu_sensor)
                                     : readTrialFile(path).recording;
-                    }});
+                    }, {}});
 }
 
 }  // namespace swaylab

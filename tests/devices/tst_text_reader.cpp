@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstring>
 #include <random>
+#include <utility>
 
 #include "swaylab/core/analysis.h"
 #include "swaylab/core/simulation.h"
@@ -241,6 +242,64 @@ class TestTextReader : public QObject {
         }
         QVERIFY_THROWS_EXCEPTION(ReadError, parseDelimitedText("a,b\n1,2\n", "n.csv", {}));
         QVERIFY_THROWS_EXCEPTION(ReadError, readRecording("/nonexistent/file.csv"));
+    }
+    // readRecording with a FileBuffer reads a file once for parsing and digest: the same Recording as
+    // the path-only call, `bytes` equal to the file's content, the buffer reused across files of
+    // different sizes, and the same clear errors for folders, missing and empty files.
+    void bufferedReadEqualsPathRead() {
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        auto write = [&](const QString& name, const std::string& text) {
+            const std::string path = dir.filePath(name).toStdString();
+            std::FILE* f = std::fopen(path.c_str(), "wb");
+            std::fwrite(text.data(), 1, text.size(), f);
+            std::fclose(f);
+            return path;
+        };
+        std::string big = "Time[s]\tFx[N]\tFy[N]\tFz[N]\tMx[Nm]\tMy[Nm]\tMz[Nm]\tCOPx[cm]\tCOPy[cm]\n";
+        for (int i = 1; i <= 20000; ++i) {
+            char row[160];
+            std::snprintf(row, sizeof row, "%.2f\t-1.6\t-3.7\t%.1f\t5.38\t43.06\t-0.57\t%.2f\t%.2f\n", i * 0.01,
+                          530.0 + (i % 17), -7.0 - (i % 13) * 0.01, 0.5 + (i % 7) * 0.01);
+            big += row;
+        }
+        const std::string small = "time,cop_ap,cop_ml\n0,0.01,0.02\n0.01,0.011,0.019\n0.02,0.012,0.018\n";
+        const std::string pBig = write("big.txt", big), pSmall = write("small.csv", small);
+        FileBuffer buffer;
+        for (const auto& [path, text] : {std::pair{pSmall, small}, {pBig, big}, {pSmall, small}}) {
+            std::string_view bytes;
+            const Recording a = readRecording(path, {}, buffer, bytes);
+            const Recording b = readRecording(path, {});
+            QVERIFY(bytes.data() != nullptr);
+            QVERIFY(bytes == text);
+            QCOMPARE(a.samples(), b.samples());
+            QCOMPARE(a.fs, b.fs);
+            QVERIFY(a.cop_ap == b.cop_ap && a.cop_ml == b.cop_ml && a.time == b.time);
+            QCOMPARE(a.plates.size(), b.plates.size());
+            for (std::size_t k = 0; k < a.plates.size(); ++k) QVERIFY(a.plates[k].fz == b.plates[k].fz);
+            QVERIFY(a.metadata == b.metadata);
+        }
+        auto message = [&](const std::string& path) {
+            std::string_view bytes;
+            try {
+                readRecording(path, {}, buffer, bytes);
+            } catch (const ReadError& e) {
+                return std::string(e.what());
+            }
+            return std::string("no error");
+        };
+        const std::string folder = message(dir.path().toStdString());
+        QVERIFY2(folder.find("is a folder") != std::string::npos, folder.c_str());
+        const std::string missing = message(dir.filePath("none.csv").toStdString());
+        QVERIFY2(missing.find("none.csv") != std::string::npos && missing.find("cannot open") != std::string::npos,
+                 missing.c_str());
+        const std::string empty = message(write("empty.csv", ""));
+        QVERIFY2(empty.find("empty.csv") != std::string::npos && empty.find("empty") != std::string::npos,
+                 empty.c_str());
+        ReadOptions tiny;
+        tiny.max_bytes = 100;
+        std::string_view bytes;
+        QVERIFY_THROWS_EXCEPTION(ReadError, readRecording(pBig, tiny, buffer, bytes));
     }
     void imuCsvInGAndDegreesPerSecond() {
         const std::string text =

@@ -45,12 +45,38 @@ struct ReaderEntry {
     /// Returns true when the first bytes and the file name look like this format.
     std::function<bool(const std::string& path, const std::string& head)> sniff;
     std::function<Recording(const std::string& path, const ReadOptions& opt)> read;
+    /// Optional: parses the file's bytes already in memory (`path` for messages only). Readers that
+    /// have it let readRecording(path, opt, buffer, bytes) read a file once for parsing and digest.
+    std::function<Recording(std::string_view bytes, const std::string& path, const ReadOptions& opt)> parse;
+};
+
+/// A reusable buffer for whole files. Its memory is mapped pre-faulted (MAP_POPULATE) and reused
+/// from file to file: reading a 0.5-MB file is one copy from the page cache, not ~128 page faults
+/// (~11 µs each on the CI machine's virtual machine). One per thread.
+class FileBuffer {
+  public:
+    FileBuffer() = default;
+    ~FileBuffer();
+    FileBuffer(const FileBuffer&) = delete;
+    FileBuffer& operator=(const FileBuffer&) = delete;
+    /// The whole content of the regular file `path` (valid until the next read); throws ReadError
+    /// naming the file when it cannot be opened or read, or is larger than maxBytes.
+    std::string_view read(const std::string& path, std::size_t maxBytes);
+
+  private:
+    char* data_ = nullptr;
+    std::size_t capacity_ = 0;
 };
 
 void registerReader(ReaderEntry e);
 std::vector<std::string> readerNames();
 /// Picks the reader (opt.format or auto-detection) and reads the file.
 Recording readRecording(const std::string& path, const ReadOptions& opt = {});
+/// The same, reading the file only once into `buffer` when the chosen reader parses from memory:
+/// `bytes` is then the file's content (for its digest), else empty with a null data() (the reader
+/// read the file itself, or it is not a regular file).
+Recording readRecording(const std::string& path, const ReadOptions& opt, FileBuffer& buffer,
+                        std::string_view& bytes);
 
 /// The delimited-text reader (CSV/TSV, BDS layout, AMTI-style exports, IMU CSV).
 Recording readDelimitedText(const std::string& path, const ReadOptions& opt);
