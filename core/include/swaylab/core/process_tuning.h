@@ -9,6 +9,13 @@
 // so a short-lived `swaylab-cli analyze` spent more time in faults than in the analysis (969 faults
 // for one 60-s trial). tuneHeapForShortRun() reserves the heap top once and asks for transparent huge
 // pages on it: memory is still only allocated where it is touched, but 2 MiB at a time.
+//
+// For that the heap must start on a 2-MiB boundary, and nothing in it may be touched before the
+// advice: a 2-MiB range with one 4-KiB page already present is never given a huge page at fault time.
+// So the program break is first moved to 4 KiB below a boundary; malloc's header for the reserve
+// lands in that page, and everything from the boundary on is advised before its first touch. (With
+// the reserve misaligned, the first 1.6 MiB of the heap, 40 % of an analysis' working set, faulted in
+// 4-KiB pages: 444 faults for six BDS trials instead of 78.)
 #include <malloc.h>
 #include <sys/mman.h>
 #include <unistd.h>
@@ -28,9 +35,15 @@ inline void tuneAllocatorForAnalysis() {
 inline void tuneHeapForShortRun(std::size_t reserve_bytes = std::size_t{48} << 20) {
     tuneAllocatorForAnalysis();
     mallopt(M_ARENA_MAX, 1);
+    constexpr std::uintptr_t huge = std::uintptr_t{2} << 20, page = 4096;
+    const auto brk0 = reinterpret_cast<std::uintptr_t>(sbrk(0));
+    if (brk0 != static_cast<std::uintptr_t>(-1)) {
+        // malloc treats the moved break as foreign memory and starts its heap top after it.
+        const auto start = ((brk0 + page + huge - 1) & ~(huge - 1)) - page;
+        if (start > brk0) (void)sbrk(static_cast<intptr_t>(start - brk0));
+    }
     void* p = std::malloc(reserve_bytes);
     if (!p) return;
-    constexpr std::uintptr_t huge = std::uintptr_t{2} << 20;
     const auto b = (reinterpret_cast<std::uintptr_t>(p) + huge - 1) & ~(huge - 1);
     const auto e = (reinterpret_cast<std::uintptr_t>(p) + reserve_bytes) & ~(huge - 1);
     if (e > b) madvise(reinterpret_cast<void*>(b), e - b, MADV_HUGEPAGE);
