@@ -3,11 +3,11 @@
 #include "swaylab/devices/c3d_reader.h"
 
 #include <fcntl.h>
-#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
 
 #include <algorithm>
 #include <fstream>
@@ -128,7 +128,7 @@ Recording readRecording(const std::string& path, const ReadOptions& opt, FileBuf
 }
 
 FileBuffer::~FileBuffer() {
-    if (data_) ::munmap(data_, capacity_);
+    std::free(data_);
 }
 
 std::string_view FileBuffer::read(const std::string& path, std::size_t maxBytes) {
@@ -145,11 +145,11 @@ std::string_view FileBuffer::read(const std::string& path, std::size_t maxBytes)
         throw ReadError(path, "", "file too large (" + std::to_string(size) + " bytes)");
     }
     if (size + 1 > capacity_) {
-        if (data_) ::munmap(data_, capacity_);
+        std::free(data_);
         data_ = nullptr;
         const std::size_t page = 4096, cap = (size + 1 + (size >> 2) + page - 1) / page * page;
-        void* p = ::mmap(nullptr, cap, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_POPULATE, -1, 0);
-        if (p == MAP_FAILED) {
+        void* p = std::malloc(cap);
+        if (!p) {
             ::close(fd);
             capacity_ = 0;
             throw ReadError(path, "", "out of memory reading " + std::to_string(size) + " bytes");

@@ -50,9 +50,10 @@ struct ReaderEntry {
     std::function<Recording(std::string_view bytes, const std::string& path, const ReadOptions& opt)> parse;
 };
 
-/// A reusable buffer for whole files. Its memory is mapped pre-faulted (MAP_POPULATE) and reused
-/// from file to file: reading a 0.5-MB file is one copy from the page cache, not ~128 page faults
-/// (~11 µs each on the CI machine's virtual machine). One per thread.
+/// A reusable buffer for whole files, kept from file to file: after the first file, reading a 0.5-MB
+/// file is one copy from the page cache into memory already mapped, without page faults (~11 µs
+/// each on the CI machine's virtual machine). One per thread. (Pre-faulting it with MAP_POPULATE was
+/// measured slower: 2.2 ms instead of 0.6 ms to read and parse a 60-s BDS trial, populate included.)
 class FileBuffer {
   public:
     FileBuffer() = default;
