@@ -1,8 +1,12 @@
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include <algorithm>
+#include <bit>
 #include <charconv>
 #include <cstring>
 #include <cmath>
@@ -272,6 +276,42 @@ bool fastDecimal(const char* b, const char* e, double& out) {
     return true;
 }
 
+// Reads the run of decimal digits at p (at most 18 in total with `digits` already read) into
+// m = m·10^k + value, advancing p; returns false when the digits would exceed 18.
+//
+// Eight bytes at a time where eight are available (SWAR, little-endian): subtracting '0' from every
+// byte leaves 0..9 in digit bytes; a byte is flagged when it is not a digit (its high bit after
+// subtraction, or after adding 0x76 to 10..0x89). Borrows and carries only move towards later bytes,
+// so the bytes before the first flagged one are exact, and so is the flag of that first non-digit.
+// The n leading digits are then shifted to the top of the word (leading zeros below) and combined
+// pairwise: bytes 10·b[i] + b[i+1], then two multiplications gather the four pairs into one number.
+inline bool readDigits(const char*& p, const char* end, std::uint64_t& m, std::ptrdiff_t& digits) {
+    if constexpr (std::endian::native == std::endian::little) {
+        while (end - p >= 8) {
+            std::uint64_t w;
+            std::memcpy(&w, p, 8);
+            const std::uint64_t d = w - 0x3030303030303030ULL;
+            const std::uint64_t flag = (d | (d + 0x7676767676767676ULL)) & 0x8080808080808080ULL;
+            const int n = flag ? std::countr_zero(flag) >> 3 : 8;
+            if (n == 0) return true;
+            if ((digits += n) > 18) return false;
+            std::uint64_t v = n == 8 ? d : d << (8 * (8 - n));
+            v = v * 10 + (v >> 8);  // byte 2j: the two-digit number of digits 2j, 2j+1
+            v = (((v & 0x000000FF000000FFULL) * (100 + (1000000ULL << 32))) +
+                 (((v >> 16) & 0x000000FF000000FFULL) * (1 + (10000ULL << 32)))) >> 32;
+            static constexpr std::uint64_t kPow10[] = {1, 10, 100, 1000, 10000, 100000, 1000000, 10000000, 100000000};
+            m = m * kPow10[n] + v;
+            p += n;
+            if (n < 8) return true;
+        }
+    }
+    for (; p < end && static_cast<unsigned>(*p - '0') < 10; ++p) {
+        if (++digits > 18) return false;
+        m = m * 10 + static_cast<unsigned>(*p - '0');
+    }
+    return true;
+}
+
 // One data row of plain decimals, [+-]digits[.digits] separated by `delim` and ending at '\n' ("\r\n")
 // or the end of the text: the rows of every device export seen so far. Writes the ncol values to
 // `out` exactly as fastDecimal would (m / 10^k) and returns the position after the row, or nullptr for
@@ -284,16 +324,16 @@ const char* plainRow(const char* p, const char* end, char delim, std::size_t nco
         bool neg = false;
         if (p < end && (*p == '-' || *p == '+')) neg = *p++ == '-';
         std::uint64_t m = 0;
-        const char* start = p;
-        while (p < end && static_cast<unsigned>(*p - '0') < 10) m = m * 10 + static_cast<unsigned>(*p++ - '0');
-        std::ptrdiff_t frac = 0, digits = p - start;
+        std::ptrdiff_t digits = 0;
+        if (!readDigits(p, end, m, digits)) return nullptr;
+        std::ptrdiff_t frac = 0;
         if (p < end && *p == '.') {
-            const char* f = ++p;
-            while (p < end && static_cast<unsigned>(*p - '0') < 10) m = m * 10 + static_cast<unsigned>(*p++ - '0');
-            frac = p - f;
-            digits += frac;
+            ++p;
+            const std::ptrdiff_t before = digits;
+            if (!readDigits(p, end, m, digits)) return nullptr;
+            frac = digits - before;
         }
-        if (digits == 0 || digits > 18 || m > (std::uint64_t{1} << 53)) return nullptr;
+        if (digits == 0 || m > (std::uint64_t{1} << 53)) return nullptr;
         const double v = static_cast<double>(m) / kPow10[frac];
         out[c] = neg ? -v : v;
         if (c + 1 < ncol) {
@@ -307,6 +347,21 @@ const char* plainRow(const char* p, const char* end, char delim, std::size_t nco
         ++p;
     }
     return p;
+}
+
+// The number of '\n' in [p, end): 16 bytes per step where SSE2 is there (every x86-64), else bytewise.
+// (memchr per line cost 6000 calls for a 60-s trial, and std::count runs byte by byte.)
+std::size_t countNewlines(const char* p, const char* end) {
+    std::size_t n = 0;
+#if defined(__SSE2__)
+    const __m128i nl = _mm_set1_epi8('\n');
+    for (; end - p >= 16; p += 16) {
+        const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
+        n += static_cast<std::size_t>(std::popcount(static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(v, nl)))));
+    }
+#endif
+    for (; p < end; ++p) n += *p == '\n';
+    return n;
 }
 
 }  // namespace
@@ -426,10 +481,8 @@ Recording parseDelimitedTextView(std::string_view text, const std::string& name,
     // Data rows.
     std::vector<Series> cols(ncol);
     // Rows are at most the remaining lines: reserve exactly that (no over-allocation to touch).
-    std::size_t estimate = 1;  // newlines by memchr (std::count runs byte by byte: 30 % of the parse)
-    for (const char *q = text.data() + std::min(pos, text.size()), *e = text.data() + text.size();
-         (q = static_cast<const char*>(std::memchr(q, '\n', static_cast<std::size_t>(e - q)))) != nullptr; ++q)
-        ++estimate;
+    const std::size_t estimate =
+        1 + countNewlines(text.data() + std::min(pos, text.size()), text.data() + text.size());
     for (auto& c : cols) c.reserve(estimate);
     bool decimalComma = false;
     bool decided = false;
