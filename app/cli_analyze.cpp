@@ -41,15 +41,18 @@ int cmdAnalyze(const std::vector<std::string>& args) {
     std::vector<Item> items(n);
     std::atomic<std::size_t> next{0};
     auto work = [&] {
-        FileBuffer buffer;  // per worker: pre-faulted once, reused for every file it reads
+        FileBuffer buffer;  // per worker, reused for every file it reads
         for (std::size_t i = next++; i < n; i = next++) {
             const std::string& in = p.positional[i];
             try {
-                std::string_view bytes;
-                const Recording rec = readRecording(in, ro, buffer, bytes);
+                // The digest of the bytes as they are parsed (read once, each block while in cache);
+                // formats read by their own reader (C3D) hash the file.
+                Sha256 digest;
+                bool digested = false;
+                const Recording rec = readRecording(
+                    in, ro, buffer, [&](std::string_view b) { digest.update(b.data(), b.size()); }, digested);
                 const TrialResult r = analyze(rec, ao);
-                // The digest of the bytes just parsed (read once); other formats hash the file.
-                const std::string sha = bytes.data() ? sha256Hex(bytes) : fileSha256Hex(in);
+                const std::string sha = digested ? toHex(digest.finish()) : fileSha256Hex(in);
                 items[i].text = json ? trialResultJsonText(in, sha, r, 4) : tableText(in, r);
             } catch (...) {
                 items[i].error = std::current_exception();

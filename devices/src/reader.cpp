@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstring>
 #include <cstdlib>
 
 #include <algorithm>
@@ -33,7 +34,10 @@ std::vector<ReaderEntry>& registry() {
                              return u >= 0x20 || c == '\n' || c == '\r' || c == '\t' || u >= 0x80;
                          });
                      },
-                     readDelimitedText, parseDelimitedTextView});
+                     readDelimitedText,
+                     [](const std::string& path, const ReadOptions& opt, std::size_t size) -> std::unique_ptr<BlockParser> {
+                         return std::make_unique<DelimitedTextParser>(path, opt, size);
+                     }});
         v.insert(v.begin(),
                  ReaderEntry{"c3d", "C3D (c3d.org) with force platforms of types 1–4",
                              [](const std::string& path, const std::string& head) {
@@ -98,77 +102,82 @@ const ReaderEntry& pickReader(const std::vector<ReaderEntry>& entries, const std
 }  // namespace
 
 Recording readRecording(const std::string& path, const ReadOptions& opt) {
-    refuseFolder(path);
-    const std::vector<ReaderEntry> entries = entriesNow();
-    std::string head;
-    if (opt.format == "auto") {
-        std::ifstream in(path, std::ios::binary);
-        if (!in) throw ReadError(path, "", "cannot open the file (missing or not readable)");
-        head.assign(4096, '\0');
-        in.read(head.data(), static_cast<std::streamsize>(head.size()));
-        head.resize(static_cast<std::size_t>(in.gcount()));
-    }
-    return pickReader(entries, path, opt, head).read(path, opt);
+    FileBuffer buffer;
+    bool all = false;
+    return readRecording(path, opt, buffer, nullptr, all);
 }
 
 Recording readRecording(const std::string& path, const ReadOptions& opt, FileBuffer& buffer,
-                        std::string_view& bytes) {
-    bytes = {};
+                        const std::function<void(std::string_view)>& onBytes, bool& sawAllBytes) {
+    sawAllBytes = false;
     refuseFolder(path);
-    struct stat st {};
-    if (::stat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode) ||
-        static_cast<std::size_t>(st.st_size) > opt.max_bytes)
-        return readRecording(path, opt);  // streams, missing and oversized files: as before
     const std::vector<ReaderEntry> entries = entriesNow();
-    const std::string_view all = buffer.read(path, opt.max_bytes);
-    const ReaderEntry& e = pickReader(entries, path, opt, std::string(all.substr(0, 4096)));
-    if (!e.parse) return e.read(path, opt);
-    bytes = all;
-    return e.parse(all, path, opt);
-}
-
-FileBuffer::~FileBuffer() {
-    std::free(data_);
-}
-
-std::string_view FileBuffer::read(const std::string& path, std::size_t maxBytes) {
-    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0) throw ReadError(path, "", "cannot open the file (missing or not readable)");
-    struct stat st {};
-    if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
-        ::close(fd);
-        throw ReadError(path, "", "not a regular file");
-    }
-    const auto size = static_cast<std::size_t>(st.st_size);
-    if (size > maxBytes) {
-        ::close(fd);
-        throw ReadError(path, "", "file too large (" + std::to_string(size) + " bytes)");
-    }
-    if (size + 1 > capacity_) {
-        std::free(data_);
-        data_ = nullptr;
-        const std::size_t page = 4096, cap = (size + 1 + (size >> 2) + page - 1) / page * page;
-        void* p = std::malloc(cap);
-        if (!p) {
-            ::close(fd);
-            capacity_ = 0;
-            throw ReadError(path, "", "out of memory reading " + std::to_string(size) + " bytes");
+    struct Fd {
+        int fd;
+        ~Fd() {
+            if (fd >= 0) ::close(fd);
         }
-        data_ = static_cast<char*>(p);
-        capacity_ = cap;
+    } f{::open(path.c_str(), O_RDONLY | O_CLOEXEC)};
+    if (f.fd < 0) throw ReadError(path, "", "cannot open the file (missing or not readable)");
+    std::size_t size = 0;  // 0: unknown (a pipe)
+    {
+        struct stat st {};
+        if (::fstat(f.fd, &st) == 0 && S_ISREG(st.st_mode)) {
+            size = static_cast<std::size_t>(st.st_size);
+            if (size > opt.max_bytes)
+                throw ReadError(path, "", "file too large (" + std::to_string(size) + " bytes)");
+        }
     }
-    std::size_t got = 0;
-    while (got < size) {
-        const ssize_t n = ::read(fd, data_ + got, size - got);
-        if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) break;
-        got += static_cast<std::size_t>(n);
+    std::size_t filled = 0, total = 0;
+    bool eof = false;
+    // Reads until the buffer is full or the input ends.
+    auto fill = [&] {
+        while (filled < buffer.capacity() && !eof) {
+            const ssize_t n = ::read(f.fd, buffer.data() + filled, buffer.capacity() - filled);
+            if (n < 0 && errno == EINTR) continue;
+            if (n < 0)
+                throw ReadError(path, "byte " + std::to_string(total),
+                                std::string("read error (") + std::strerror(errno) + ")");
+            if (n == 0) {
+                eof = true;
+                break;
+            }
+            filled += static_cast<std::size_t>(n);
+            total += static_cast<std::size_t>(n);
+            if (total > opt.max_bytes)
+                throw ReadError(path, "",
+                                "input too large (more than " + std::to_string(opt.max_bytes) + " bytes)");
+        }
+    };
+    buffer.reserve(FileBuffer::kBlock);
+    fill();
+    const std::size_t head = std::min<std::size_t>(filled, 4096);
+    const ReaderEntry& e = pickReader(entries, path, opt, std::string(buffer.data(), head));
+    if (!e.blocks) return e.read(path, opt);
+    const std::unique_ptr<BlockParser> parser = e.blocks(path, opt, size);
+    if (onBytes) onBytes({buffer.data(), filled});
+    for (;;) {
+        const std::size_t used = parser->feed({buffer.data(), filled}, eof);
+        if (eof) break;
+        std::memmove(buffer.data(), buffer.data() + used, filled - used);
+        filled -= used;
+        if (filled == buffer.capacity()) buffer.reserve(2 * buffer.capacity());  // a line longer than a block
+        const std::size_t before = filled;
+        fill();
+        if (onBytes && filled > before) onBytes({buffer.data() + before, filled - before});
     }
-    ::close(fd);
-    if (got != size)
-        throw ReadError(path, "byte " + std::to_string(got),
-                        "could not read the whole file (" + std::to_string(size) + " bytes expected)");
-    return {data_, size};
+    sawAllBytes = true;
+    return parser->finish();
+}
+
+FileBuffer::~FileBuffer() { std::free(data_); }
+
+void FileBuffer::reserve(std::size_t n) {
+    if (n <= capacity_) return;
+    void* p = std::realloc(data_, n);
+    if (!p) throw std::bad_alloc();
+    data_ = static_cast<char*>(p);
+    capacity_ = n;
 }
 
 }  // namespace swaylab

@@ -371,37 +371,43 @@ std::size_t countNewlines(const char* p, const char* end) {
 
 }  // namespace
 
-Recording parseDelimitedText(const std::string& text, const std::string& name, const ReadOptions& opt) {
-    return parseDelimitedTextView(text, name, opt);
-}
-
-Recording parseDelimitedTextView(std::string_view text, const std::string& name, const ReadOptions& opt) {
-    std::size_t pos = 0, lineNo = 0;
-    auto nextLine = [&](std::string& line) {
-        if (pos >= text.size()) return false;
-        auto nl = text.find('\n', pos);
-        if (nl == std::string_view::npos) nl = text.size();
-        line.assign(text.substr(pos, nl - pos));
-        if (!line.empty() && line.back() == '\r') line.pop_back();
-        pos = nl + 1;
-        ++lineNo;
-        return true;
-    };
+// The parser's state between pieces of text: the header's meaning, the columns read so far, and the
+// line number for messages.
+struct DelimitedTextParser::State {
+    State(std::string n, ReadOptions o, std::size_t hint) : name(std::move(n)), opt(std::move(o)), sizeHint(hint) {}
+    const std::string name;
+    const ReadOptions opt;
+    const std::size_t sizeHint;
+    std::size_t offset = 0;  // bytes used by earlier pieces
+    std::size_t lineNo = 0;
+    bool haveHeader = false, reserved = false;
     std::string line;
-    // Header: the first non-empty line that is not a comment.
-    bool haveHeader = false;
-    while (nextLine(line)) {
-        const std::string t = trim(line);
-        if (t.empty() || t[0] == '#') continue;
-        haveHeader = true;
-        break;
-    }
-    if (!haveHeader)
-        throw ReadError(name, "line 1", "no header row: expected column names such as Time[s] Fx[N] ...");
-    const std::size_t headerLine = lineNo;
-    // Delimiter: tab, semicolon, comma, else runs of spaces.
+    std::size_t headerLine = 0;
     char delim = ' ';
     bool ws = false;
+    std::vector<Header> headers;
+    std::size_t ncol = 0;
+    std::vector<PdsColumn> pds;
+    bool pdsLayout = false;
+    std::vector<std::string> roleOf;
+    std::vector<double> factor;
+    std::vector<Series> cols;
+    bool decimalComma = false;
+    bool decided = false;
+    std::string cell;
+    std::vector<std::string_view> fields;
+    std::vector<double> row;
+
+    static bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '"' || c == '\''; }
+    void header();
+    std::size_t feed(std::string_view text, bool last);
+    Recording finish();
+};
+
+// The header row (in `line`): delimiter, layout, roles and unit factors.
+void DelimitedTextParser::State::header() {
+    // Delimiter: tab, semicolon, comma, else runs of spaces.
+    headerLine = lineNo;
     if (line.find('\t') != std::string::npos)
         delim = '\t';
     else if (line.find(';') != std::string::npos)
@@ -410,9 +416,8 @@ Recording parseDelimitedTextView(std::string_view text, const std::string& name,
         delim = ',';
     else
         ws = true;
-    std::vector<Header> headers;
     for (const auto& c : split(line, delim, ws)) headers.push_back(parseHeader(c));
-    const std::size_t ncol = headers.size();
+    ncol = headers.size();
     if (ncol < 2)
         throw ReadError(name, "line " + std::to_string(headerLine),
                         "expected at least two columns in the header");
@@ -421,8 +426,8 @@ Recording parseDelimitedTextView(std::string_view text, const std::string& name,
     // frame (X = ap, Y = up, Z = ml to the right), two plates (suffix 1 and 2) and their resultant
     // (no suffix), each as Fx Fy Fz COPx COPz Ty: ground *reaction* forces [N] on the subject, the COP
     // [m] in the lab frame and the free moment about the vertical [N.m]. Recognised by a COPz column.
-    std::vector<PdsColumn> pds(ncol);
-    const bool pdsLayout = std::any_of(headers.begin(), headers.end(), [](const Header& h) {
+    pds.assign(ncol, PdsColumn{});
+    pdsLayout = std::any_of(headers.begin(), headers.end(), [](const Header& h) {
         return h.name == "copz" || h.name == "copz1" || h.name == "copz2";
     });
     if (pdsLayout) {
@@ -441,7 +446,7 @@ Recording parseDelimitedTextView(std::string_view text, const std::string& name,
     }
 
     // Roles: --column overrides, then aliases.
-    std::vector<std::string> roleOf(ncol);
+    roleOf.assign(ncol, std::string());
     for (const auto& [role, header] : opt.columns) {
         bool known = false;
         for (const auto& [r, _] : roleAliases()) known |= r == role;
@@ -469,7 +474,7 @@ Recording parseDelimitedTextView(std::string_view text, const std::string& name,
         }
     }
     // Unit factors.
-    std::vector<double> factor(ncol, 1.0);
+    factor.assign(ncol, 1.0);
     for (std::size_t c = 0; c < ncol; ++c) {
         if (!pds[c].quantity.empty()) factor[c] = pds[c].factor;
         if (roleOf[c].empty()) continue;
@@ -483,19 +488,53 @@ Recording parseDelimitedTextView(std::string_view text, const std::string& name,
                 "unit '" + u + "' does not fit " + roleOf[c] + ": expected " + expectedUnits(kind));
         factor[c] = *f;
     }
-    // Data rows.
-    std::vector<Series> cols(ncol);
-    // Rows are at most the remaining lines: reserve exactly that (no over-allocation to touch).
-    const std::size_t estimate =
-        1 + countNewlines(text.data() + std::min(pos, text.size()), text.data() + text.size());
-    for (auto& c : cols) c.reserve(estimate);
-    bool decimalComma = false;
-    bool decided = false;
-    std::string cell;
-    std::vector<std::string_view> fields;
+    cols.assign(ncol, Series());
     fields.reserve(ncol + 1);
-    auto isBlank = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '"' || c == '\''; };
-    std::vector<double> row(ncol);
+    row.assign(ncol, 0.0);
+}
+
+std::size_t DelimitedTextParser::State::feed(std::string_view text, bool last) {
+    // Only complete lines, unless this is the last piece.
+    if (!last) {
+        const auto nl = text.rfind('\n');
+        if (nl == std::string_view::npos) return 0;
+        text = text.substr(0, nl + 1);
+    }
+    std::size_t pos = 0;
+    auto nextLine = [&](std::string& out) {
+        if (pos >= text.size()) return false;
+        auto nl = text.find('\n', pos);
+        if (nl == std::string_view::npos) nl = text.size();
+        out.assign(text.substr(pos, nl - pos));
+        if (!out.empty() && out.back() == '\r') out.pop_back();
+        pos = nl + 1;
+        ++lineNo;
+        return true;
+    };
+    // Header: the first non-empty line that is not a comment.
+    while (!haveHeader && nextLine(line)) {
+        const std::string t = trim(line);
+        if (t.empty() || t[0] == '#') continue;
+        haveHeader = true;
+        header();
+    }
+    if (!haveHeader) {
+        offset += text.size();
+        return text.size();
+    }
+    if (!reserved) {
+        // Rows are at most the remaining lines: reserve that (no over-allocation to touch), scaled
+        // from this piece to the whole input when more is to come.
+        const char* b = text.data() + std::min(pos, text.size());
+        double rows = static_cast<double>(1 + countNewlines(b, text.data() + text.size()));
+        const std::size_t seen = offset + text.size(), here = text.size() - std::min(pos, text.size());
+        if (!last && sizeHint > seen && here > 0)
+            rows = rows * static_cast<double>(sizeHint - offset - std::min(pos, text.size())) /
+                       static_cast<double>(here) * 1.02 + 16.0;
+        const auto estimate = static_cast<std::size_t>(std::min(rows, 1e9));
+        for (auto& c : cols) c.reserve(estimate);
+        reserved = true;
+    }
     for (;;) {
         if (decided && !decimalComma && !ws && pos < text.size()) {
             if (const char* next = plainRow(text.data() + pos, text.data() + text.size(), delim, ncol, row.data())) {
@@ -531,7 +570,7 @@ Recording parseDelimitedTextView(std::string_view text, const std::string& name,
                 i = j + 1;
             }
         }
-        auto trimView = [&](std::string_view f) {
+        auto trimView = [](std::string_view f) {
             while (!f.empty() && isBlank(f.front())) f.remove_prefix(1);
             while (!f.empty() && isBlank(f.back())) f.remove_suffix(1);
             return f;
@@ -580,6 +619,13 @@ Recording parseDelimitedTextView(std::string_view text, const std::string& name,
             cols[c].push_back(v * factor[c]);
         }
     }
+    offset += text.size();
+    return text.size();
+}
+
+Recording DelimitedTextParser::State::finish() {
+    if (!haveHeader)
+        throw ReadError(name, "line 1", "no header row: expected column names such as Time[s] Fx[N] ...");
     const std::size_t n = cols.empty() ? 0 : cols.front().size();
     if (n == 0)
         throw ReadError(name, "line " + std::to_string(headerLine + 1), "no data rows after the header");
@@ -674,53 +720,30 @@ Recording parseDelimitedTextView(std::string_view text, const std::string& name,
     return r;
 }
 
+DelimitedTextParser::DelimitedTextParser(std::string name, ReadOptions opt, std::size_t sizeHint)
+    : s_(std::make_unique<State>(std::move(name), std::move(opt), sizeHint)) {}
+DelimitedTextParser::~DelimitedTextParser() = default;
+std::size_t DelimitedTextParser::feed(std::string_view bytes, bool last) { return s_->feed(bytes, last); }
+Recording DelimitedTextParser::finish() { return s_->finish(); }
+
+Recording parseDelimitedText(const std::string& text, const std::string& name, const ReadOptions& opt) {
+    return parseDelimitedTextView(text, name, opt);
+}
+
+Recording parseDelimitedTextView(std::string_view text, const std::string& name, const ReadOptions& opt) {
+    DelimitedTextParser p(name, opt, text.size());
+    p.feed(text, true);
+    return p.finish();
+}
+
+
 Recording readDelimitedText(const std::string& path, const ReadOptions& opt) {
-    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0) throw ReadError(path, "", "cannot open the file (missing or not readable)");
-    struct stat st {};
-    if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode)) {
-        const auto size = static_cast<std::size_t>(st.st_size);
-        if (size > opt.max_bytes) {
-            ::close(fd);
-            throw ReadError(path, "", "file too large (" + std::to_string(size) + " bytes)");
-        }
-        if (size == 0) {
-            ::close(fd);
-            return parseDelimitedTextView({}, path, opt);
-        }
-        std::string text(size, '\0');
-        std::size_t got = 0;
-        while (got < size) {
-            const ssize_t n = ::read(fd, text.data() + got, size - got);
-            if (n < 0 && errno == EINTR) continue;
-            if (n <= 0) break;
-            got += static_cast<std::size_t>(n);
-        }
-        ::close(fd);
-        if (got != size)
-            throw ReadError(path, "byte " + std::to_string(got),
-                            "could not read the whole file (" + std::to_string(size) + " bytes expected)");
-        return parseDelimitedTextView(text, path, opt);
-    }
-    // Pipes and other streams: read what is there, up to the limit.
-    std::string text;
-    char buf[1 << 16];
-    for (;;) {
-        const ssize_t n = ::read(fd, buf, sizeof buf);
-        if (n < 0) {
-            ::close(fd);
-            throw ReadError(path, "byte " + std::to_string(text.size()), "read error");
-        }
-        if (n == 0) break;
-        text.append(buf, static_cast<std::size_t>(n));
-        if (text.size() > opt.max_bytes) {
-            ::close(fd);
-            throw ReadError(path, "",
-                            "input too large (more than " + std::to_string(opt.max_bytes) + " bytes)");
-        }
-    }
-    ::close(fd);
-    return parseDelimitedTextView(text, path, opt);
+    // Files and pipes alike, in blocks: memory for one block besides the columns.
+    ReadOptions text = opt;
+    text.format = "text";
+    FileBuffer buffer;
+    bool all = false;
+    return readRecording(path, text, buffer, nullptr, all);
 }
 
 }  // namespace swaylab

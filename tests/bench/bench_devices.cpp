@@ -135,4 +135,27 @@ static void BM_Sha256(benchmark::State& st) {
 }
 BENCHMARK(BM_Sha256)->Unit(benchmark::kMicrosecond);
 
+// What `swaylab-cli analyze` does before the analysis: the file read in 64-kB blocks (page cache),
+// each block parsed and hashed while in cache, the buffer reused from file to file.
+static void BM_BdsReadParseDigest(benchmark::State& st) {
+    const std::string& t = bdsText();
+    const std::string path = "/tmp/swaylab_bench_bds.txt";
+    {
+        std::ofstream out(path, std::ios::binary);
+        out << t;
+    }
+    FileBuffer buffer;
+    for (auto _ : st) {
+        Sha256 h;
+        bool all = false;
+        const Recording r =
+            readRecording(path, {}, buffer, [&](std::string_view b) { h.update(b.data(), b.size()); }, all);
+        benchmark::DoNotOptimize(h.finish());
+        benchmark::DoNotOptimize(r.samples());
+    }
+    st.SetBytesProcessed(static_cast<std::int64_t>(st.iterations()) * static_cast<std::int64_t>(t.size()));
+    std::remove(path.c_str());
+}
+BENCHMARK(BM_BdsReadParseDigest)->Unit(benchmark::kMicrosecond);
+
 BENCHMARK_MAIN();

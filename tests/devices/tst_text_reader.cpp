@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cstdio>
 #include <cstring>
+#include <algorithm>
 #include <random>
 #include <utility>
 
@@ -243,10 +244,11 @@ class TestTextReader : public QObject {
         QVERIFY_THROWS_EXCEPTION(ReadError, parseDelimitedText("a,b\n1,2\n", "n.csv", {}));
         QVERIFY_THROWS_EXCEPTION(ReadError, readRecording("/nonexistent/file.csv"));
     }
-    // readRecording with a FileBuffer reads a file once for parsing and digest: the same Recording as
-    // the path-only call, `bytes` equal to the file's content, the buffer reused across files of
-    // different sizes, and the same clear errors for folders, missing and empty files.
-    void bufferedReadEqualsPathRead() {
+    // Files are read in blocks (FileBuffer::kBlock) and parsed as they come: the Recording equals the
+    // one-shot parse of the whole text, every byte reaches onBytes once and in order (the digest),
+    // a line longer than a block grows the buffer, the buffer is reused across files of different
+    // sizes, and folders, missing, empty and oversized files give the same clear errors.
+    void blockReadEqualsWholeTextParse() {
         QTemporaryDir dir;
         QVERIFY(dir.isValid());
         auto write = [&](const QString& name, const std::string& text) {
@@ -259,19 +261,25 @@ class TestTextReader : public QObject {
         std::string big = "Time[s]\tFx[N]\tFy[N]\tFz[N]\tMx[Nm]\tMy[Nm]\tMz[Nm]\tCOPx[cm]\tCOPy[cm]\n";
         for (int i = 1; i <= 20000; ++i) {
             char row[160];
-            std::snprintf(row, sizeof row, "%.2f\t-1.6\t-3.7\t%.1f\t5.38\t43.06\t-0.57\t%.2f\t%.2f\n", i * 0.01,
-                          530.0 + (i % 17), -7.0 - (i % 13) * 0.01, 0.5 + (i % 7) * 0.01);
+            std::snprintf(row, sizeof row, "%.2f\t-1.6\t-3.7\t%.1f\t5.38\t43.06\t-0.57\t%.2f\t%.2f%s", i * 0.01,
+                          530.0 + (i % 17), -7.0 - (i % 13) * 0.01, 0.5 + (i % 7) * 0.01,
+                          i % 101 == 3 ? "\r\n" : "\n");
             big += row;
+            if (i % 5000 == 0) big += "# a comment between rows\n";
         }
-        const std::string small = "time,cop_ap,cop_ml\n0,0.01,0.02\n0.01,0.011,0.019\n0.02,0.012,0.018\n";
-        const std::string pBig = write("big.txt", big), pSmall = write("small.csv", small);
+        // A comment line of 150 kB (longer than two blocks) before the header.
+        const std::string longLine = "# " + std::string(150000, 'x') + "\ntime;cop_ap;cop_ml\n0;0,01;0,02\n0,01;0,011;0,019\n";
+        const std::string small = "time,cop_ap,cop_ml\n0,0.01,0.02\n0.01,0.011,0.019\n0.02,0.012,0.018";  // no final newline
+        const std::string pBig = write("big.txt", big), pSmall = write("small.csv", small),
+                          pLong = write("long.csv", longLine);
         FileBuffer buffer;
-        for (const auto& [path, text] : {std::pair{pSmall, small}, {pBig, big}, {pSmall, small}}) {
-            std::string_view bytes;
-            const Recording a = readRecording(path, {}, buffer, bytes);
-            const Recording b = readRecording(path, {});
-            QVERIFY(bytes.data() != nullptr);
-            QVERIFY(bytes == text);
+        for (const auto& [path, text] : {std::pair{pSmall, small}, {pBig, big}, {pLong, longLine}, {pSmall, small}}) {
+            std::string seen;
+            bool all = false;
+            const Recording a = readRecording(path, {}, buffer, [&](std::string_view b) { seen += b; }, all);
+            const Recording b = parseDelimitedText(text, path, {});
+            QVERIFY(all);
+            QVERIFY(seen == text);
             QCOMPARE(a.samples(), b.samples());
             QCOMPARE(a.fs, b.fs);
             QVERIFY(a.cop_ap == b.cop_ap && a.cop_ml == b.cop_ml && a.time == b.time);
@@ -279,10 +287,12 @@ class TestTextReader : public QObject {
             for (std::size_t k = 0; k < a.plates.size(); ++k) QVERIFY(a.plates[k].fz == b.plates[k].fz);
             QVERIFY(a.metadata == b.metadata);
         }
-        auto message = [&](const std::string& path) {
-            std::string_view bytes;
+        QCOMPARE(readRecording(pBig).samples(), std::size_t{20000});
+        QCOMPARE(readRecording(pLong).cop_ap[1], 0.011);  // decimal commas after a 150-kB line
+        auto message = [&](const std::string& path, const ReadOptions& o = {}) {
+            bool all = false;
             try {
-                readRecording(path, {}, buffer, bytes);
+                readRecording(path, o, buffer, nullptr, all);
             } catch (const ReadError& e) {
                 return std::string(e.what());
             }
@@ -298,8 +308,42 @@ class TestTextReader : public QObject {
                  empty.c_str());
         ReadOptions tiny;
         tiny.max_bytes = 100;
-        std::string_view bytes;
-        QVERIFY_THROWS_EXCEPTION(ReadError, readRecording(pBig, tiny, buffer, bytes));
+        const std::string large = message(pBig, tiny);
+        QVERIFY2(large.find("too large") != std::string::npos, large.c_str());
+        // A bad value far into the file is named with its line, whichever block it fell in.
+        std::string bad = big;
+        bad.insert(bad.find("\n180.00\t") + 1, "179.995\t1\t2\t3x\t4\t5\t6\t7\t8\n");
+        const std::string badMsg = message(write("bad.txt", bad));
+        std::size_t line = 1 + static_cast<std::size_t>(std::count(bad.begin(), bad.begin() + static_cast<std::ptrdiff_t>(bad.find("179.995")), '\n'));
+        QVERIFY2(badMsg.find("bad.txt") != std::string::npos && badMsg.find("line " + std::to_string(line)) != std::string::npos &&
+                     badMsg.find("3x") != std::string::npos,
+                 badMsg.c_str());
+    }
+    // The parser fed in pieces of any size gives the one-shot result: pieces from 1 byte to 3 kB,
+    // cut anywhere (inside numbers, between '\r' and '\n', inside the header).
+    void piecewiseFeedEqualsOneShot() {
+        std::string text = "# exported\nTime[s]\tFx[N]\tFy[N]\tFz[N]\tMx[Nm]\tMy[Nm]\tMz[Nm]\tCOPx[cm]\tCOPy[cm]\r\n";
+        std::mt19937 g(11);
+        for (int i = 1; i <= 3000; ++i)
+            text += std::to_string(i * 0.01) + "\t-1.6\t-3.7\t" + std::to_string(500 + g() % 100) + ".25\t5.38\t43.06\t-0.57\t" +
+                    std::to_string(-7.0 + (g() % 1000) * 1e-3) + "\t0.5\r\n";
+        const Recording whole = parseDelimitedText(text, "p.txt", {});
+        for (std::size_t maxPiece : {std::size_t{1}, std::size_t{7}, std::size_t{64}, std::size_t{3000}}) {
+            DelimitedTextParser p("p.txt", {}, text.size());
+            std::string pending;
+            std::size_t at = 0;
+            while (at < text.size()) {
+                const std::size_t k = std::min(text.size() - at, 1 + g() % maxPiece);
+                pending.append(text, at, k);
+                at += k;
+                const std::size_t used = p.feed(pending, at == text.size());
+                pending.erase(0, used);
+            }
+            const Recording r = p.finish();
+            QCOMPARE(r.samples(), whole.samples());
+            QVERIFY(r.cop_ap == whole.cop_ap && r.time == whole.time && r.plates[0].fz == whole.plates[0].fz);
+            QCOMPARE(r.fs, whole.fs);
+        }
     }
     void imuCsvInGAndDegreesPerSecond() {
         const std::string text =

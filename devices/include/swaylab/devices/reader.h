@@ -4,6 +4,7 @@
 // or byte offset) and what was expected. No allocation is larger than the file size justifies.
 #include <functional>
 #include <map>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -39,30 +40,43 @@ struct ReadOptions {
     std::string imu_sensor;  // sensor id under /Sensors; empty: the first one
 };
 
+/// A parser fed with a file's bytes in pieces: feed() reads what it can from the start of `bytes`
+/// (all of it when `last`) and returns how many bytes it used; the unused rest comes again at the
+/// start of the next piece. finish() returns the recording or throws ReadError.
+class BlockParser {
+  public:
+    virtual ~BlockParser() = default;
+    virtual std::size_t feed(std::string_view bytes, bool last) = 0;
+    virtual Recording finish() = 0;
+};
+
 struct ReaderEntry {
     std::string name;  // e.g. "text", "c3d", "h5"
     std::string description;
     /// Returns true when the first bytes and the file name look like this format.
     std::function<bool(const std::string& path, const std::string& head)> sniff;
     std::function<Recording(const std::string& path, const ReadOptions& opt)> read;
-    /// Optional: parses the file's bytes already in memory (`path` for messages only). Readers that
-    /// have it let readRecording(path, opt, buffer, bytes) read a file once for parsing and digest.
-    std::function<Recording(std::string_view bytes, const std::string& path, const ReadOptions& opt)> parse;
+    /// Optional: a parser fed with the file's bytes block by block (`size`: the file's size, 0 when
+    /// unknown). Readers that have it read a file once, in blocks of FileBuffer::kBlock, for both
+    /// parsing and a digest (readRecording with onBytes), in memory bounded by the block size.
+    std::function<std::unique_ptr<BlockParser>(const std::string& path, const ReadOptions& opt, std::size_t size)>
+        blocks;
 };
 
-/// A reusable buffer for whole files, kept from file to file: after the first file, reading a 0.5-MB
-/// file is one copy from the page cache into memory already mapped, without page faults (~11 µs
-/// each on the CI machine's virtual machine). One per thread. (Pre-faulting it with MAP_POPULATE was
-/// measured slower: 2.2 ms instead of 0.6 ms to read and parse a 60-s BDS trial, populate included.)
+/// Memory for reading files in blocks, kept from file to file (one per thread): after the first
+/// file, reading is a copy from the page cache into memory already mapped and in cache, without
+/// page faults (~11 µs each on the CI machine's virtual machine).
 class FileBuffer {
   public:
+    static constexpr std::size_t kBlock = std::size_t{64} << 10;
     FileBuffer() = default;
     ~FileBuffer();
     FileBuffer(const FileBuffer&) = delete;
     FileBuffer& operator=(const FileBuffer&) = delete;
-    /// The whole content of the regular file `path` (valid until the next read); throws ReadError
-    /// naming the file when it cannot be opened or read, or is larger than maxBytes.
-    std::string_view read(const std::string& path, std::size_t maxBytes);
+    /// Grows to at least n bytes, keeping the content; throws std::bad_alloc.
+    void reserve(std::size_t n);
+    char* data() { return data_; }
+    std::size_t capacity() const { return capacity_; }
 
   private:
     char* data_ = nullptr;
@@ -73,14 +87,31 @@ void registerReader(ReaderEntry e);
 std::vector<std::string> readerNames();
 /// Picks the reader (opt.format or auto-detection) and reads the file.
 Recording readRecording(const std::string& path, const ReadOptions& opt = {});
-/// The same, reading the file only once into `buffer` when the chosen reader parses from memory:
-/// `bytes` is then the file's content (for its digest), else empty with a null data() (the reader
-/// read the file itself, or it is not a regular file).
+/// The same, with the memory for its blocks, and the file's bytes handed in order to `onBytes` (may
+/// be empty) while they are read. `sawAllBytes` says whether they were: true for readers that parse
+/// blocks (text); false for the others, which read the file themselves (C3D, HDF5).
 Recording readRecording(const std::string& path, const ReadOptions& opt, FileBuffer& buffer,
-                        std::string_view& bytes);
+                        const std::function<void(std::string_view)>& onBytes, bool& sawAllBytes);
 
 /// The delimited-text reader (CSV/TSV, BDS layout, AMTI-style exports, IMU CSV).
 Recording readDelimitedText(const std::string& path, const ReadOptions& opt);
+/// The delimited-text parser fed piece by piece (a file read in blocks, or all of it at once).
+/// `sizeHint`, the whole input's size when known, sizes the columns from the first piece.
+class DelimitedTextParser : public BlockParser {
+  public:
+    DelimitedTextParser(std::string name, ReadOptions opt, std::size_t sizeHint = 0);
+    ~DelimitedTextParser() override;
+    DelimitedTextParser(const DelimitedTextParser&) = delete;
+    DelimitedTextParser& operator=(const DelimitedTextParser&) = delete;
+    std::size_t feed(std::string_view bytes, bool last) override;
+    /// The recording; throws ReadError (naming the input and line) when it is not one.
+    Recording finish() override;
+
+  private:
+    struct State;
+    std::unique_ptr<State> s_;
+};
+
 /// Parses text already in memory (`name` is used in error messages).
 Recording parseDelimitedText(const std::string& text, const std::string& name, const ReadOptions& opt);
 Recording parseDelimitedTextView(std::string_view text, const std::string& name, const ReadOptions& opt);
