@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace swaylab {
 
@@ -73,15 +74,23 @@ std::vector<std::uint8_t> findNonFinite(const std::vector<const Series*>& ch) {
 
 std::size_t countSaturated(const Series& x, std::size_t minRun) {
     if (x.size() < minRun) return 0;
+    // Extremes of the finite values (|v| < ∞ is false for NaN and ±∞), without branches.
     double lo = INFINITY, hi = -INFINITY;
-    for (double v : x)
-        if (std::isfinite(v)) {
-            lo = std::min(lo, v);
-            hi = std::max(hi, v);
-        }
+    for (double v : x) {
+        const bool finite = std::abs(v) < INFINITY;
+        lo = finite && v < lo ? v : lo;
+        hi = finite && v > hi ? v : hi;
+    }
     if (!(hi > lo)) return 0;  // a constant channel is not saturation
+    // Runs need at least minRun samples at the extreme: count them first (the common answer is no).
+    std::size_t atLo = 0, atHi = 0;
+    for (double v : x) {
+        atLo += v == lo;
+        atHi += v == hi;
+    }
     std::size_t total = 0;
-    for (double extreme : {lo, hi}) {
+    for (auto [extreme, count] : {std::pair{lo, atLo}, std::pair{hi, atHi}}) {
+        if (count < minRun) continue;
         std::size_t run = 0;
         for (std::size_t i = 0; i <= x.size(); ++i) {
             if (i < x.size() && x[i] == extreme) {

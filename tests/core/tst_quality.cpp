@@ -94,6 +94,24 @@ class TestQuality : public QObject {
         QVERIFY(res.quality.has("time_duplicate"));
         QVERIFY(res.quality.has("saturation"));
     }
+    // The saturation count: samples in runs of >= minRun at the channel's finite minimum or maximum;
+    // shorter runs, other values, NaN/∞ and constant channels count nothing.
+    void saturationCountsRunsAtTheExtremes() {
+        Series x(200);
+        for (std::size_t i = 0; i < x.size(); ++i) x[i] = std::sin(0.1 * static_cast<double>(i));
+        QCOMPARE(countSaturated(x), std::size_t{0});
+        for (std::size_t i = 20; i < 27; ++i) x[i] = 1.5;   // 7 at the maximum
+        for (std::size_t i = 60; i < 64; ++i) x[i] = 1.5;   // 4: too short
+        for (std::size_t i = 100; i < 105; ++i) x[i] = -2;  // 5 at the minimum
+        x[150] = std::nan("");
+        x[151] = INFINITY;
+        x[152] = -INFINITY;
+        QCOMPARE(countSaturated(x), std::size_t{12});
+        QCOMPARE(countSaturated(x, 4), std::size_t{16});
+        QCOMPARE(countSaturated(x, 8), std::size_t{0});
+        QCOMPARE(countSaturated(Series(50, 3.0)), std::size_t{0});
+        QCOMPARE(countSaturated(Series(3, 1.0), 5), std::size_t{0});
+    }
     void hugeInputIsHandled() {
         // 2 hours at 100 Hz: analysed without trouble (no O(n²) step).
         const std::size_t n = 720000;
