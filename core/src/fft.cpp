@@ -12,6 +12,7 @@
 // filtering approach to the computation of the discrete Fourier transform", IEEE Trans. Audio
 // Electroacoust. 18 (1970) 451–455.
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <complex>
 #include <cstring>
@@ -22,6 +23,11 @@
 #include <vector>
 
 #include "swaylab/core/dsp.h"
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#define SWAYLAB_FFT_AVX 1
+#endif
 
 namespace swaylab::dsp {
 
@@ -187,8 +193,119 @@ const RealPlan& realPlan(std::size_t n) {
     return *it->second;
 }
 
+std::atomic<bool> g_forceScalar{false};
+
+#ifdef SWAYLAB_FFT_AVX
+// Passes of radix 2–5 with AVX, two butterflies (q, q+1) per step where the stride s is even (every
+// pass but the first of an even length). The same operations in the same order as pass() below
+// (products not fused, a·w as ar·wr − ai·wi and ai·wr + ar·wi), so the results are bit-identical
+// to the scalar passes (tested): only the speed depends on the CPU.
+#define SWAYLAB_AVX __attribute__((target("avx")))
+SWAYLAB_AVX inline __m256d load2(const cd* p) { return _mm256_loadu_pd(reinterpret_cast<const double*>(p)); }
+SWAYLAB_AVX inline void store2(cd* p, __m256d v) { _mm256_storeu_pd(reinterpret_cast<double*>(p), v); }
+struct Twiddle {
+    __m256d re, im;
+};
+SWAYLAB_AVX inline Twiddle broadcast(cd w) { return {_mm256_set1_pd(w.real()), _mm256_set1_pd(w.imag())}; }
+SWAYLAB_AVX inline __m256d mul2(__m256d a, const Twiddle& w) {
+    return _mm256_addsub_pd(_mm256_mul_pd(a, w.re), _mm256_mul_pd(_mm256_permute_pd(a, 0b0101), w.im));
+}
+SWAYLAB_AVX inline __m256d timesMinusI2(__m256d a) {  // (re, im) → (im, −re)
+    return _mm256_xor_pd(_mm256_permute_pd(a, 0b0101), _mm256_setr_pd(0.0, -0.0, 0.0, -0.0));
+}
+SWAYLAB_AVX inline __m256d add(__m256d a, __m256d b) { return _mm256_add_pd(a, b); }
+SWAYLAB_AVX inline __m256d sub(__m256d a, __m256d b) { return _mm256_sub_pd(a, b); }
+SWAYLAB_AVX inline __m256d scale(double c, __m256d a) { return _mm256_mul_pd(_mm256_set1_pd(c), a); }
+
+SWAYLAB_AVX void passAvx(const Stage& st, const cd* x, cd* y) {
+    const std::size_t m = st.m, s = st.s, sm = s * m;
+    const cd* tw = st.tw.data();
+    switch (st.radix) {
+        case 2:
+            for (std::size_t p = 0; p < m; ++p) {
+                const Twiddle w1 = broadcast(tw[p]);
+                const cd* a = x + s * p;
+                cd* b = y + s * 2 * p;
+                for (std::size_t q = 0; q < s; q += 2) {
+                    const __m256d a0 = load2(a + q), a1 = load2(a + q + sm);
+                    store2(b + q, add(a0, a1));
+                    store2(b + q + s, mul2(sub(a0, a1), w1));
+                }
+            }
+            return;
+        case 4:
+            for (std::size_t p = 0; p < m; ++p) {
+                const Twiddle w1 = broadcast(tw[3 * p]), w2 = broadcast(tw[3 * p + 1]), w3 = broadcast(tw[3 * p + 2]);
+                const cd* a = x + s * p;
+                cd* b = y + s * 4 * p;
+                for (std::size_t q = 0; q < s; q += 2) {
+                    const __m256d a0 = load2(a + q), a1 = load2(a + q + sm), a2 = load2(a + q + 2 * sm),
+                                  a3 = load2(a + q + 3 * sm);
+                    const __m256d s02 = add(a0, a2), d02 = sub(a0, a2), s13 = add(a1, a3),
+                                  d13 = timesMinusI2(sub(a1, a3));
+                    store2(b + q, add(s02, s13));
+                    store2(b + q + s, mul2(add(d02, d13), w1));
+                    store2(b + q + 2 * s, mul2(sub(s02, s13), w2));
+                    store2(b + q + 3 * s, mul2(sub(d02, d13), w3));
+                }
+            }
+            return;
+        case 3: {
+            constexpr double h = 0.86602540378443864676;  // sin(2π/3)
+            for (std::size_t p = 0; p < m; ++p) {
+                const Twiddle w1 = broadcast(tw[2 * p]), w2 = broadcast(tw[2 * p + 1]);
+                const cd* a = x + s * p;
+                cd* b = y + s * 3 * p;
+                for (std::size_t q = 0; q < s; q += 2) {
+                    const __m256d a0 = load2(a + q), a1 = load2(a + q + sm), a2 = load2(a + q + 2 * sm);
+                    const __m256d t1 = add(a1, a2), t2 = sub(a0, scale(0.5, t1)),
+                                  t3 = timesMinusI2(scale(h, sub(a1, a2)));
+                    store2(b + q, add(a0, t1));
+                    store2(b + q + s, mul2(add(t2, t3), w1));
+                    store2(b + q + 2 * s, mul2(sub(t2, t3), w2));
+                }
+            }
+            return;
+        }
+        default: {  // 5
+            constexpr double c1 = 0.30901699437494742410, c2 = -0.80901699437494742410;
+            constexpr double s1 = 0.95105651629515357212, s2 = 0.58778525229247312917;
+            for (std::size_t p = 0; p < m; ++p) {
+                const Twiddle w1 = broadcast(tw[4 * p]), w2 = broadcast(tw[4 * p + 1]), w3 = broadcast(tw[4 * p + 2]),
+                              w4 = broadcast(tw[4 * p + 3]);
+                const cd* a = x + s * p;
+                cd* b = y + s * 5 * p;
+                for (std::size_t q = 0; q < s; q += 2) {
+                    const __m256d a0 = load2(a + q), a1 = load2(a + q + sm), a2 = load2(a + q + 2 * sm),
+                                  a3 = load2(a + q + 3 * sm), a4 = load2(a + q + 4 * sm);
+                    const __m256d t1 = add(a1, a4), t2 = add(a2, a3), t3 = sub(a1, a4), t4 = sub(a2, a3);
+                    const __m256d m1 = add(add(a0, scale(c1, t1)), scale(c2, t2)),
+                                  m2 = add(add(a0, scale(c2, t1)), scale(c1, t2));
+                    const __m256d n1 = timesMinusI2(add(scale(s1, t3), scale(s2, t4))),
+                                  n2 = timesMinusI2(sub(scale(s2, t3), scale(s1, t4)));
+                    store2(b + q, add(add(a0, t1), t2));
+                    store2(b + q + s, mul2(add(m1, n1), w1));
+                    store2(b + q + 2 * s, mul2(add(m2, n2), w2));
+                    store2(b + q + 3 * s, mul2(sub(m2, n2), w3));
+                    store2(b + q + 4 * s, mul2(sub(m1, n1), w4));
+                }
+            }
+            return;
+        }
+    }
+}
+
+bool useAvx() {
+    static const bool has = __builtin_cpu_supports("avx");
+    return has && !g_forceScalar.load(std::memory_order_relaxed);
+}
+#endif
+
 // One Stockham pass: length-(radix·m) transforms at stride s, from x to y.
 void pass(const Stage& st, const cd* x, cd* y) {
+#ifdef SWAYLAB_FFT_AVX
+    if (st.s % 2 == 0 && st.radix <= 5 && useAvx()) return passAvx(st, x, y);
+#endif
     const std::size_t m = st.m, s = st.s;
     const cd* tw = st.tw.data();
     switch (st.radix) {
@@ -325,6 +442,15 @@ Scratch& scratch() {
 }
 
 }  // namespace
+
+void forceScalarFft(bool on) { g_forceScalar.store(on); }
+
+const char* fftImplementation() {
+#ifdef SWAYLAB_FFT_AVX
+    if (useAvx()) return "avx";
+#endif
+    return "scalar";
+}
 
 void complexFft(const std::vector<std::complex<double>>& in, std::vector<std::complex<double>>& out) {
     const std::size_t n = in.size();

@@ -47,9 +47,10 @@ BENCHMARK(BM_FullMeasureSet)
 
 // One real transform (forward) of the lengths the analysis uses: Welch segments of 60-s trials at
 // 100 Hz (3000) and 1000 Hz (30000), diffusion correlations (7200 and 72000), and a length with a
-// large prime factor (2·1009, Bluestein).
+// large prime factor (2·1009, Bluestein). Second argument 1: the scalar passes (no AVX).
 static void BM_RealFft(benchmark::State& st) {
     const auto n = static_cast<std::size_t>(st.range(0));
+    dsp::forceScalarFft(st.range(1) != 0);
     std::vector<double> x(n);
     for (std::size_t i = 0; i < n; ++i) x[i] = std::sin(0.01 * static_cast<double>(i * i % 977));
     std::vector<std::complex<double>> X;
@@ -57,8 +58,10 @@ static void BM_RealFft(benchmark::State& st) {
         dsp::realFft(x, X);
         benchmark::DoNotOptimize(X.data());
     }
+    st.SetLabel(st.range(1) ? "scalar" : dsp::fftImplementation());
+    dsp::forceScalarFft(false);
 }
-BENCHMARK(BM_RealFft)->Arg(3000)->Arg(7200)->Arg(30000)->Arg(72000)->Arg(2018)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_RealFft)->ArgsProduct({{3000, 7200, 30000, 72000, 2018}, {0, 1}})->Unit(benchmark::kMicrosecond);
 
 static void BM_Simulate(benchmark::State& st) {
     SimulationParams p;

@@ -1,4 +1,6 @@
 #include <QtTest>
+
+#include <cstring>
 #include <cmath>
 #include <complex>
 #include <random>
@@ -99,6 +101,33 @@ class TestDsp : public QObject {
         for (std::size_t k = 0; k < X.size(); ++k) {
             const double a = -2 * pi * static_cast<double>(k) / 7200.0;
             QVERIFY(std::abs(X[k] - std::complex<double>(std::cos(a), std::sin(a))) < 1e-14);
+        }
+    }
+    // The AVX passes (two butterflies at a time) give the scalar passes' results bit for bit: the same
+    // operations in the same order. On a CPU without AVX both runs are the scalar code.
+    void simdAndScalarFftAreBitIdentical() {
+        qInfo("FFT implementation: %s", dsp::fftImplementation());
+        std::vector<std::size_t> sizes;
+        for (std::size_t n = 1; n <= 130; ++n) sizes.push_back(n);
+        for (std::size_t n : {1000, 2018, 3000, 3600, 6400, 7200, 8192, 30000, 61440, 72000}) sizes.push_back(n);
+        auto same = [](const auto& a, const auto& b) {
+            return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(a[0])) == 0;
+        };
+        for (std::size_t n : sizes) {
+            const auto re = noise(n, 5 + n), im = noise(n, 500 + n);
+            std::vector<std::complex<double>> x(n), fast, slow, half, halfSlow;
+            for (std::size_t i = 0; i < n; ++i) x[i] = {re[i], im[i]};
+            std::vector<double> back, backSlow;
+            dsp::forceScalarFft(false);
+            dsp::complexFft(x, fast);
+            dsp::realFft(re, half);
+            dsp::inverseRealFft(half, n, back);
+            dsp::forceScalarFft(true);
+            dsp::complexFft(x, slow);
+            dsp::realFft(re, halfSlow);
+            dsp::inverseRealFft(halfSlow, n, backSlow);
+            dsp::forceScalarFft(false);
+            QVERIFY2(same(fast, slow) && same(half, halfSlow) && same(back, backSlow), qPrintable(QString("n=%1").arg(n)));
         }
     }
     void fftIsThreadSafe() {

@@ -69,6 +69,10 @@ void realFft(const std::vector<double>& in, std::vector<std::complex<double>>& h
 void inverseRealFft(const std::vector<std::complex<double>>& halfSpectrum, std::size_t n,
                     std::vector<double>& out);
 void complexFft(const std::vector<std::complex<double>>& in, std::vector<std::complex<double>>& out);
+/// "avx" when the passes run two butterflies at a time (x86-64 with AVX), else "scalar"; the results
+/// are bit-identical either way. forceScalarFft(true) selects the scalar passes (for tests).
+const char* fftImplementation();
+void forceScalarFft(bool on);
 /// The smallest n' >= n whose only prime factors are 2, 3 and 5 (fast FFT sizes).
 std::size_t fastFftSize(std::size_t n);
 
