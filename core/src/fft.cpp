@@ -217,82 +217,99 @@ SWAYLAB_AVX inline __m256d add(__m256d a, __m256d b) { return _mm256_add_pd(a, b
 SWAYLAB_AVX inline __m256d sub(__m256d a, __m256d b) { return _mm256_sub_pd(a, b); }
 SWAYLAB_AVX inline __m256d scale(double c, __m256d a) { return _mm256_mul_pd(_mm256_set1_pd(c), a); }
 
-SWAYLAB_AVX void passAvx(const Stage& st, const cd* x, cd* y) {
+// One butterfly of radix R on a[0..R) (two at a time), twiddles w[0..R−1) for outputs 1..R−1.
+template <unsigned R>
+SWAYLAB_AVX inline void butterfly(const __m256d* a, const Twiddle* w, __m256d* out) {
+    if constexpr (R == 2) {
+        out[0] = add(a[0], a[1]);
+        out[1] = mul2(sub(a[0], a[1]), w[0]);
+    } else if constexpr (R == 4) {
+        const __m256d s02 = add(a[0], a[2]), d02 = sub(a[0], a[2]), s13 = add(a[1], a[3]),
+                      d13 = timesMinusI2(sub(a[1], a[3]));
+        out[0] = add(s02, s13);
+        out[1] = mul2(add(d02, d13), w[0]);
+        out[2] = mul2(sub(s02, s13), w[1]);
+        out[3] = mul2(sub(d02, d13), w[2]);
+    } else if constexpr (R == 3) {
+        constexpr double h = 0.86602540378443864676;  // sin(2π/3)
+        const __m256d t1 = add(a[1], a[2]), t2 = sub(a[0], scale(0.5, t1)), t3 = timesMinusI2(scale(h, sub(a[1], a[2])));
+        out[0] = add(a[0], t1);
+        out[1] = mul2(add(t2, t3), w[0]);
+        out[2] = mul2(sub(t2, t3), w[1]);
+    } else {
+        static_assert(R == 5);
+        constexpr double c1 = 0.30901699437494742410, c2 = -0.80901699437494742410;
+        constexpr double s1 = 0.95105651629515357212, s2 = 0.58778525229247312917;
+        const __m256d t1 = add(a[1], a[4]), t2 = add(a[2], a[3]), t3 = sub(a[1], a[4]), t4 = sub(a[2], a[3]);
+        const __m256d m1 = add(add(a[0], scale(c1, t1)), scale(c2, t2)), m2 = add(add(a[0], scale(c2, t1)), scale(c1, t2));
+        const __m256d n1 = timesMinusI2(add(scale(s1, t3), scale(s2, t4))),
+                      n2 = timesMinusI2(sub(scale(s2, t3), scale(s1, t4)));
+        out[0] = add(add(a[0], t1), t2);
+        out[1] = mul2(add(m1, n1), w[0]);
+        out[2] = mul2(add(m2, n2), w[1]);
+        out[3] = mul2(sub(m2, n2), w[2]);
+        out[4] = mul2(sub(m1, n1), w[3]);
+    }
+}
+
+// Stride s even: the pairs (q, q+1) share their twiddles.
+template <unsigned R>
+SWAYLAB_AVX void passAvxStrided(const Stage& st, const cd* x, cd* y) {
     const std::size_t m = st.m, s = st.s, sm = s * m;
-    const cd* tw = st.tw.data();
-    switch (st.radix) {
-        case 2:
-            for (std::size_t p = 0; p < m; ++p) {
-                const Twiddle w1 = broadcast(tw[p]);
-                const cd* a = x + s * p;
-                cd* b = y + s * 2 * p;
-                for (std::size_t q = 0; q < s; q += 2) {
-                    const __m256d a0 = load2(a + q), a1 = load2(a + q + sm);
-                    store2(b + q, add(a0, a1));
-                    store2(b + q + s, mul2(sub(a0, a1), w1));
-                }
-            }
-            return;
-        case 4:
-            for (std::size_t p = 0; p < m; ++p) {
-                const Twiddle w1 = broadcast(tw[3 * p]), w2 = broadcast(tw[3 * p + 1]), w3 = broadcast(tw[3 * p + 2]);
-                const cd* a = x + s * p;
-                cd* b = y + s * 4 * p;
-                for (std::size_t q = 0; q < s; q += 2) {
-                    const __m256d a0 = load2(a + q), a1 = load2(a + q + sm), a2 = load2(a + q + 2 * sm),
-                                  a3 = load2(a + q + 3 * sm);
-                    const __m256d s02 = add(a0, a2), d02 = sub(a0, a2), s13 = add(a1, a3),
-                                  d13 = timesMinusI2(sub(a1, a3));
-                    store2(b + q, add(s02, s13));
-                    store2(b + q + s, mul2(add(d02, d13), w1));
-                    store2(b + q + 2 * s, mul2(sub(s02, s13), w2));
-                    store2(b + q + 3 * s, mul2(sub(d02, d13), w3));
-                }
-            }
-            return;
-        case 3: {
-            constexpr double h = 0.86602540378443864676;  // sin(2π/3)
-            for (std::size_t p = 0; p < m; ++p) {
-                const Twiddle w1 = broadcast(tw[2 * p]), w2 = broadcast(tw[2 * p + 1]);
-                const cd* a = x + s * p;
-                cd* b = y + s * 3 * p;
-                for (std::size_t q = 0; q < s; q += 2) {
-                    const __m256d a0 = load2(a + q), a1 = load2(a + q + sm), a2 = load2(a + q + 2 * sm);
-                    const __m256d t1 = add(a1, a2), t2 = sub(a0, scale(0.5, t1)),
-                                  t3 = timesMinusI2(scale(h, sub(a1, a2)));
-                    store2(b + q, add(a0, t1));
-                    store2(b + q + s, mul2(add(t2, t3), w1));
-                    store2(b + q + 2 * s, mul2(sub(t2, t3), w2));
-                }
-            }
-            return;
-        }
-        default: {  // 5
-            constexpr double c1 = 0.30901699437494742410, c2 = -0.80901699437494742410;
-            constexpr double s1 = 0.95105651629515357212, s2 = 0.58778525229247312917;
-            for (std::size_t p = 0; p < m; ++p) {
-                const Twiddle w1 = broadcast(tw[4 * p]), w2 = broadcast(tw[4 * p + 1]), w3 = broadcast(tw[4 * p + 2]),
-                              w4 = broadcast(tw[4 * p + 3]);
-                const cd* a = x + s * p;
-                cd* b = y + s * 5 * p;
-                for (std::size_t q = 0; q < s; q += 2) {
-                    const __m256d a0 = load2(a + q), a1 = load2(a + q + sm), a2 = load2(a + q + 2 * sm),
-                                  a3 = load2(a + q + 3 * sm), a4 = load2(a + q + 4 * sm);
-                    const __m256d t1 = add(a1, a4), t2 = add(a2, a3), t3 = sub(a1, a4), t4 = sub(a2, a3);
-                    const __m256d m1 = add(add(a0, scale(c1, t1)), scale(c2, t2)),
-                                  m2 = add(add(a0, scale(c2, t1)), scale(c1, t2));
-                    const __m256d n1 = timesMinusI2(add(scale(s1, t3), scale(s2, t4))),
-                                  n2 = timesMinusI2(sub(scale(s2, t3), scale(s1, t4)));
-                    store2(b + q, add(add(a0, t1), t2));
-                    store2(b + q + s, mul2(add(m1, n1), w1));
-                    store2(b + q + 2 * s, mul2(add(m2, n2), w2));
-                    store2(b + q + 3 * s, mul2(sub(m2, n2), w3));
-                    store2(b + q + 4 * s, mul2(sub(m1, n1), w4));
-                }
-            }
-            return;
+    for (std::size_t p = 0; p < m; ++p) {
+        Twiddle w[R - 1];
+        for (unsigned k = 0; k + 1 < R; ++k) w[k] = broadcast(st.tw[(R - 1) * p + k]);
+        const cd* a = x + s * p;
+        cd* b = y + s * R * p;
+        for (std::size_t q = 0; q < s; q += 2) {
+            __m256d in[R], out[R];
+            for (unsigned j = 0; j < R; ++j) in[j] = load2(a + q + j * sm);
+            butterfly<R>(in, w, out);
+            for (unsigned k = 0; k < R; ++k) store2(b + q + k * s, out[k]);
         }
     }
+}
+
+// Stride 1 (the first pass): pairs (p, p+1), each with its own twiddles; returns how many p it did.
+template <unsigned R>
+SWAYLAB_AVX std::size_t passAvxFirst(const Stage& st, const cd* x, cd* y) {
+    const std::size_t m = st.m, pairs = m / 2 * 2;
+    for (std::size_t p = 0; p < pairs; p += 2) {
+        Twiddle w[R - 1];
+        for (unsigned k = 0; k + 1 < R; ++k) {
+            const __m256d t = _mm256_set_m128d(_mm_loadu_pd(reinterpret_cast<const double*>(&st.tw[(R - 1) * (p + 1) + k])),
+                                               _mm_loadu_pd(reinterpret_cast<const double*>(&st.tw[(R - 1) * p + k])));
+            w[k] = {_mm256_movedup_pd(t), _mm256_permute_pd(t, 0b1111)};
+        }
+        __m256d in[R], out[R];
+        for (unsigned j = 0; j < R; ++j) in[j] = load2(x + p + j * m);
+        butterfly<R>(in, w, out);
+        for (unsigned k = 0; k < R; ++k) {
+            _mm_storeu_pd(reinterpret_cast<double*>(y + R * p + k), _mm256_castpd256_pd128(out[k]));
+            _mm_storeu_pd(reinterpret_cast<double*>(y + R * (p + 1) + k), _mm256_extractf128_pd(out[k], 1));
+        }
+    }
+    return pairs;
+}
+
+// The AVX part of a pass; returns the first p left to the scalar code (m when it did all).
+SWAYLAB_AVX std::size_t passAvx(const Stage& st, const cd* x, cd* y) {
+    if (st.s % 2 == 0) {
+        switch (st.radix) {
+            case 2: passAvxStrided<2>(st, x, y); return st.m;
+            case 3: passAvxStrided<3>(st, x, y); return st.m;
+            case 4: passAvxStrided<4>(st, x, y); return st.m;
+            case 5: passAvxStrided<5>(st, x, y); return st.m;
+        }
+    } else if (st.s == 1) {
+        switch (st.radix) {
+            case 2: return passAvxFirst<2>(st, x, y);
+            case 3: return passAvxFirst<3>(st, x, y);
+            case 4: return passAvxFirst<4>(st, x, y);
+            case 5: return passAvxFirst<5>(st, x, y);
+        }
+    }
+    return 0;
 }
 
 bool useAvx() {
@@ -303,14 +320,16 @@ bool useAvx() {
 
 // One Stockham pass: length-(radix·m) transforms at stride s, from x to y.
 void pass(const Stage& st, const cd* x, cd* y) {
+    std::size_t p0 = 0;  // butterflies p < p0 are done
 #ifdef SWAYLAB_FFT_AVX
-    if (st.s % 2 == 0 && st.radix <= 5 && useAvx()) return passAvx(st, x, y);
+    if (useAvx()) p0 = passAvx(st, x, y);
+    if (p0 == st.m) return;
 #endif
     const std::size_t m = st.m, s = st.s;
     const cd* tw = st.tw.data();
     switch (st.radix) {
         case 2:
-            for (std::size_t p = 0; p < m; ++p) {
+            for (std::size_t p = p0; p < m; ++p) {
                 const cd w1 = tw[p];
                 const cd* a = x + s * p;
                 cd* b = y + s * 2 * p;
@@ -322,7 +341,7 @@ void pass(const Stage& st, const cd* x, cd* y) {
             }
             return;
         case 4:
-            for (std::size_t p = 0; p < m; ++p) {
+            for (std::size_t p = p0; p < m; ++p) {
                 const cd w1 = tw[3 * p], w2 = tw[3 * p + 1], w3 = tw[3 * p + 2];
                 const cd* a = x + s * p;
                 cd* b = y + s * 4 * p;
@@ -339,7 +358,7 @@ void pass(const Stage& st, const cd* x, cd* y) {
             return;
         case 3: {
             constexpr double h = 0.86602540378443864676;  // sin(2π/3)
-            for (std::size_t p = 0; p < m; ++p) {
+            for (std::size_t p = p0; p < m; ++p) {
                 const cd w1 = tw[2 * p], w2 = tw[2 * p + 1];
                 const cd* a = x + s * p;
                 cd* b = y + s * 3 * p;
@@ -357,7 +376,7 @@ void pass(const Stage& st, const cd* x, cd* y) {
         case 5: {
             constexpr double c1 = 0.30901699437494742410, c2 = -0.80901699437494742410;  // cos 2π/5, 4π/5
             constexpr double s1 = 0.95105651629515357212, s2 = 0.58778525229247312917;   // sin 2π/5, 4π/5
-            for (std::size_t p = 0; p < m; ++p) {
+            for (std::size_t p = p0; p < m; ++p) {
                 const cd* w = tw + 4 * p;
                 const cd* a = x + s * p;
                 cd* b = y + s * 5 * p;
@@ -380,7 +399,7 @@ void pass(const Stage& st, const cd* x, cd* y) {
             const unsigned r = st.radix;
             const cd* roots = st.roots.data();
             std::vector<cd> a(r);
-            for (std::size_t p = 0; p < m; ++p) {
+            for (std::size_t p = p0; p < m; ++p) {
                 const cd* w = tw + (r - 1) * p;
                 for (std::size_t q = 0; q < s; ++q) {
                     for (unsigned j = 0; j < r; ++j) a[j] = x[q + s * (p + j * m)];
