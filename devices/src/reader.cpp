@@ -11,7 +11,6 @@
 #include <cstdlib>
 
 #include <algorithm>
-#include <fstream>
 #include <mutex>
 
 namespace swaylab {
@@ -75,11 +74,6 @@ std::vector<std::string> readerNames() {
 }
 
 namespace {
-void refuseFolder(const std::string& path) {
-    struct stat st {};
-    if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
-        throw ReadError(path, "", "is a folder: expected a recording file (C3D, CSV/TSV, HDF5)");
-}
 std::vector<ReaderEntry> entriesNow() {
     std::lock_guard lock(registryMutex());
     return registry();
@@ -110,7 +104,6 @@ Recording readRecording(const std::string& path, const ReadOptions& opt) {
 Recording readRecording(const std::string& path, const ReadOptions& opt, FileBuffer& buffer,
                         const std::function<void(std::string_view)>& onBytes, bool& sawAllBytes) {
     sawAllBytes = false;
-    refuseFolder(path);
     const std::vector<ReaderEntry> entries = entriesNow();
     struct Fd {
         int fd;
@@ -122,7 +115,10 @@ Recording readRecording(const std::string& path, const ReadOptions& opt, FileBuf
     std::size_t size = 0;  // 0: unknown (a pipe)
     {
         struct stat st {};
-        if (::fstat(f.fd, &st) == 0 && S_ISREG(st.st_mode)) {
+        const bool known = ::fstat(f.fd, &st) == 0;
+        if (known && S_ISDIR(st.st_mode))
+            throw ReadError(path, "", "is a folder: expected a recording file (C3D, CSV/TSV, HDF5)");
+        if (known && S_ISREG(st.st_mode)) {
             size = static_cast<std::size_t>(st.st_size);
             if (size > opt.max_bytes)
                 throw ReadError(path, "", "file too large (" + std::to_string(size) + " bytes)");

@@ -1,6 +1,3 @@
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
@@ -11,7 +8,6 @@
 #include <cstring>
 #include <cmath>
 #include <cstdint>
-#include <fstream>
 #include <sstream>
 #include <string_view>
 
@@ -522,17 +518,15 @@ std::size_t DelimitedTextParser::State::feed(std::string_view text, bool last) {
         offset += text.size();
         return text.size();
     }
-    if (!reserved) {
+    const std::size_t start = std::min(pos, text.size());  // the first data line of this piece
+    if (!reserved && (start < text.size() || last)) {
         // Rows are at most the remaining lines: reserve that (no over-allocation to touch), scaled
         // from this piece to the whole input when more is to come.
-        const char* b = text.data() + std::min(pos, text.size());
-        double rows = static_cast<double>(1 + countNewlines(b, text.data() + text.size()));
-        const std::size_t seen = offset + text.size(), here = text.size() - std::min(pos, text.size());
-        if (!last && sizeHint > seen && here > 0)
-            rows = rows * static_cast<double>(sizeHint - offset - std::min(pos, text.size())) /
-                       static_cast<double>(here) * 1.02 + 16.0;
-        const auto estimate = static_cast<std::size_t>(std::min(rows, 1e9));
-        for (auto& c : cols) c.reserve(estimate);
+        double rows = static_cast<double>(1 + countNewlines(text.data() + start, text.data() + text.size()));
+        const std::size_t here = text.size() - start;
+        if (!last && sizeHint > offset + text.size())
+            rows = rows * static_cast<double>(sizeHint - offset - start) / static_cast<double>(here) * 1.02 + 16.0;
+        for (auto& c : cols) c.reserve(static_cast<std::size_t>(std::min(rows, 1e9)));
         reserved = true;
     }
     for (;;) {
