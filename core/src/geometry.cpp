@@ -1,5 +1,9 @@
 #include "swaylab/core/geometry.h"
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include <algorithm>
 #include <cmath>
 
@@ -40,22 +44,24 @@ double diameter(const Series& ap, const Series& ml) {
     if (n == 0) return 0.0;
     // Akl–Toussaint: points strictly inside the octagon of the extreme points (min/max of ap, ml,
     // ap+ml, ap−ml) cannot be on the hull; dropping them first leaves few points to sort.
-    std::size_t ext[8] = {0, 0, 0, 0, 0, 0, 0, 0};
-    double top[8];
-    auto keys = [&](std::size_t i, double* k) {
-        const double x = ap[i], y = ml[i];
-        k[0] = x, k[1] = x + y, k[2] = y, k[3] = y - x, k[4] = -x, k[5] = -x - y, k[6] = -y, k[7] = x - y;
-    };
-    keys(0, top);
+    // The first index of the largest ap, ap+ml, ml, ml−ap, −ap, −ap−ml, −ml, ap−ml: four maxima and
+    // four minima, kept in registers (an array indexed in the loop lived in memory: 100 instructions
+    // a point).
+    double hx = ap[0], hs = ap[0] + ml[0], hy = ml[0], hd = ml[0] - ap[0];
+    double lx = hx, ls = hs, ly = hy, ld = hd;
+    std::size_t ihx = 0, ihs = 0, ihy = 0, ihd = 0, ilx = 0, ils = 0, ily = 0, ild = 0;
     for (std::size_t i = 1; i < n; ++i) {
-        double k[8];
-        keys(i, k);
-        for (int j = 0; j < 8; ++j)
-            if (k[j] > top[j]) {
-                top[j] = k[j];
-                ext[j] = i;
-            }
+        const double x = ap[i], y = ml[i], sum = x + y, dif = y - x;
+        if (x > hx) hx = x, ihx = i;
+        if (sum > hs) hs = sum, ihs = i;
+        if (y > hy) hy = y, ihy = i;
+        if (dif > hd) hd = dif, ihd = i;
+        if (x < lx) lx = x, ilx = i;
+        if (sum < ls) ls = sum, ils = i;
+        if (y < ly) ly = y, ily = i;
+        if (dif < ld) ld = dif, ild = i;
     }
+    const std::size_t ext[8] = {ihx, ihs, ihy, ihd, ilx, ils, ily, ild};
     std::vector<Point> poly;  // counter-clockwise by construction (directions turn CCW)
     for (int k = 0; k < 8; ++k) {
         const Point q{ap[ext[k]], ml[ext[k]]};
@@ -67,8 +73,10 @@ double diameter(const Series& ap, const Series& ml) {
     pts.reserve(n / 8 + 16);
     // Each octagon edge as a half-plane a·ap + b·ml > c (the same sign as cross(p0, p1, q) > 0), so
     // the test per point is 8 multiply-adds without branches between them.
+    // Fewer than 8 edges are padded with half-planes every point is in (0·ap + 0·ml > −1), so the
+    // loop has a fixed length the compiler unrolls.
     const std::size_t ne = poly.size() >= 3 ? poly.size() : 0;
-    double ea[8], eb[8], ec[8];
+    double ea[8] = {}, eb[8] = {}, ec[8] = {-1, -1, -1, -1, -1, -1, -1, -1};
     for (std::size_t e = 0; e < ne; ++e) {
         const Point& p0 = poly[e];
         const Point& p1 = poly[e + 1 == ne ? 0 : e + 1];
@@ -76,12 +84,29 @@ double diameter(const Series& ap, const Series& ml) {
         eb[e] = p1.ap - p0.ap;
         ec[e] = ea[e] * p0.ap + eb[e] * p0.ml;
     }
+#if defined(__SSE2__)
+    // Two edges per instruction (every x86-64 CPU has SSE2): the same products and sums.
+    __m128d A[4], B[4], C[4];
+    for (int e = 0; e < 4; ++e) {
+        A[e] = _mm_loadu_pd(ea + 2 * e);
+        B[e] = _mm_loadu_pd(eb + 2 * e);
+        C[e] = _mm_loadu_pd(ec + 2 * e);
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        const __m128d x = _mm_set1_pd(ap[i]), y = _mm_set1_pd(ml[i]);
+        __m128d in = _mm_cmpgt_pd(_mm_add_pd(_mm_mul_pd(A[0], x), _mm_mul_pd(B[0], y)), C[0]);
+        for (int e = 1; e < 4; ++e)
+            in = _mm_and_pd(in, _mm_cmpgt_pd(_mm_add_pd(_mm_mul_pd(A[e], x), _mm_mul_pd(B[e], y)), C[e]));
+        if (!(ne > 0 && _mm_movemask_pd(in) == 3)) pts.push_back({ap[i], ml[i]});
+    }
+#else
     for (std::size_t i = 0; i < n; ++i) {
         const double x = ap[i], y = ml[i];
         bool inside = ne > 0;
-        for (std::size_t e = 0; e < ne; ++e) inside &= ea[e] * x + eb[e] * y > ec[e];
+        for (std::size_t e = 0; e < 8; ++e) inside &= ea[e] * x + eb[e] * y > ec[e];
         if (!inside) pts.push_back({x, y});
     }
+#endif
     const auto h = convexHull(std::move(pts));
     const std::size_t m = h.size();
     if (m == 0) return 0.0;

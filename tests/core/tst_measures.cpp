@@ -77,6 +77,21 @@ class TestMeasures : public QObject {
                 brute = std::max(brute, std::hypot(ap[i] - ap[j], ml[i] - ml[j]));
         QVERIFY(std::abs(geometry::diameter(ap, ml) - brute) < 1e-15);
     }
+    // Shapes whose octagon of extreme points has fewer than 8 corners (padded edges) or none.
+    void diameterOfDegenerateShapes() {
+        QCOMPARE(geometry::diameter({0.25}, {0.5}), 0.0);
+        QCOMPARE(geometry::diameter({0, 3}, {0, 4}), 5.0);
+        QCOMPARE(geometry::diameter({0, 1, 2, 3, 1.5}, {0, 1, 2, 3, 1.5}), std::sqrt(18.0));  // collinear
+        // A square with points inside: the diagonal.
+        Series ap = {0, 1, 1, 0}, ml = {0, 0, 1, 1};
+        for (int i = 1; i < 50; ++i) {
+            ap.push_back(0.02 * i);
+            ml.push_back(0.5 + 0.01 * std::sin(i));
+        }
+        QCOMPARE(geometry::diameter(ap, ml), std::sqrt(2.0));
+        // A triangle: its longest side.
+        QCOMPARE(geometry::diameter({0, 4, 0, 1}, {0, 0, 3, 1}), 5.0);
+    }
     void ellipseConventionsDifferAsPublished() {
         std::mt19937 g(3);
         std::normal_distribution<double> d(0, 0.004);
