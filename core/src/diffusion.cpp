@@ -11,12 +11,15 @@ Series meanSquareDisplacement(const Series& xIn, std::size_t maxLag) {
     maxLag = std::min(maxLag, n ? n - 1 : 0);
     Series msd(maxLag + 1, 0.0);
     if (n < 2) return msd;
-    const Series x = dsp::demeaned(xIn);
     // Σ_{i<n−τ} (x[i+τ] − x[i])² = S2(τ..n) + S2(0..n−τ) − 2·R(τ), R by FFT autocorrelation.
-    // Linear (not circular) correlation up to maxLag needs n + maxLag points of zero padding.
+    // Linear (not circular) correlation up to maxLag needs n + maxLag points of zero padding. The
+    // demeaned series is written straight into the padded buffer (x = buf[0..n)).
     const std::size_t len = dsp::fastFftSize(n + maxLag + 1);
-    std::vector<double> buf(len, 0.0);
-    std::copy(x.begin(), x.end(), buf.begin());
+    const double m = dsp::mean(xIn);
+    std::vector<double> buf(len);
+    for (std::size_t i = 0; i < n; ++i) buf[i] = xIn[i] - m;
+    std::fill(buf.begin() + static_cast<std::ptrdiff_t>(n), buf.end(), 0.0);
+    const double* x = buf.data();
     std::vector<std::complex<double>> spec;
     dsp::realFft(buf, spec);
     for (auto& v : spec) v = std::norm(v);

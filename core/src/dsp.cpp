@@ -255,13 +255,12 @@ Spectrum welch(const Series& x, double fs, std::size_t nperseg, std::size_t nove
     out.f.resize(bins);
     out.p.assign(bins, 0.0);
     for (std::size_t k = 0; k < bins; ++k) out.f[k] = static_cast<double>(k) * fs / static_cast<double>(nfft);
-    std::vector<double> seg(nfft, 0.0);
+    std::vector<double> seg(nfft, 0.0);  // [nperseg, nfft) stays zero (padding)
     std::vector<std::complex<double>> spec;
     Series buf(nperseg);
     for (std::size_t s = 0; s < segments; ++s) {
         std::copy_n(x.begin() + static_cast<std::ptrdiff_t>(s * step), nperseg, buf.begin());
         detrendInPlace(buf, detrend);
-        std::fill(seg.begin(), seg.end(), 0.0);
         for (std::size_t i = 0; i < nperseg; ++i) seg[i] = buf[i] * w[i];
         realFft(seg, spec);
         for (std::size_t k = 0; k < bins; ++k) out.p[k] += std::norm(spec[k]);
