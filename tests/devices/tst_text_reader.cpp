@@ -1,10 +1,13 @@
 #include <QtTest>
 
+#include <sys/stat.h>
+
 #include <charconv>
 #include <cstdio>
 #include <cstring>
 #include <algorithm>
 #include <random>
+#include <thread>
 #include <utility>
 
 #include "swaylab/core/analysis.h"
@@ -318,6 +321,35 @@ class TestTextReader : public QObject {
         QVERIFY2(badMsg.find("bad.txt") != std::string::npos && badMsg.find("line " + std::to_string(line)) != std::string::npos &&
                      badMsg.find("3x") != std::string::npos,
                  badMsg.c_str());
+    }
+    // A pipe (size unknown, data in many small writes) reads like the file with the same bytes.
+    void pipeReadsLikeAFile() {
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        const std::string fifo = dir.filePath("live.csv").toStdString();
+        QCOMPARE(::mkfifo(fifo.c_str(), 0600), 0);
+        std::string text = "time,cop_ap[mm],cop_ml[mm]\n";
+        for (int i = 0; i < 20000; ++i)
+            text += std::to_string(i * 0.01) + "," + std::to_string(i % 97) + "." + std::to_string(i % 10) + "," +
+                    std::to_string(-(i % 53)) + "\n";
+        std::thread writer([&] {
+            std::FILE* f = std::fopen(fifo.c_str(), "wb");
+            for (std::size_t at = 0; at < text.size(); at += 1000) {
+                std::fwrite(text.data() + at, 1, std::min<std::size_t>(1000, text.size() - at), f);
+                std::fflush(f);
+            }
+            std::fclose(f);
+        });
+        std::string seen;
+        FileBuffer buffer;
+        bool all = false;
+        const Recording r = readRecording(fifo, {}, buffer, [&](std::string_view b) { seen += b; }, all);
+        writer.join();
+        const Recording ref = parseDelimitedText(text, fifo, {});
+        QVERIFY(all);
+        QVERIFY(seen == text);
+        QCOMPARE(r.samples(), std::size_t{20000});
+        QVERIFY(r.cop_ap == ref.cop_ap && r.cop_ml == ref.cop_ml && r.time == ref.time);
     }
     // The parser fed in pieces of any size gives the one-shot result: pieces from 1 byte to 3 kB,
     // cut anywhere (inside numbers, between '\r' and '\n', inside the header).
