@@ -322,9 +322,11 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
         e -= trim;
     }
     r.start_time = static_cast<double>(b) / fs;
-    for (Series* s : chans) *s = slice(*s, b, e);
-    cop.fz = slice(cop.fz, b, e);
-    cop.valid = sliceV(cop.valid, b, e);
+    if (b != 0 || e != n) {  // else the whole trial: nothing to copy
+        for (Series* s : chans) *s = slice(*s, b, e);
+        cop.fz = slice(cop.fz, b, e);
+        cop.valid = sliceV(cop.valid, b, e);
+    }
     // ---- resample and pre-filter
     if (conv.resample_hz > 0 && conv.resample_hz != fs) {
         for (Series* s : chans) *s = dsp::resample(*s, fs, conv.resample_hz);
@@ -339,15 +341,15 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
         for (Series* s : chans) *s = dsp::zeroPhaseLowpass(*s, fs, conv.lowpass_hz);
     }
     r.fs = fs;
-    r.cop = cop;
-    const std::size_t m = cop.ap.size();
+    r.cop = std::move(cop);  // analysed from here on in the result (no copy)
+    const std::size_t m = r.cop.ap.size();
     if (static_cast<double>(m) / fs < kMinTimeDomainSeconds)
         r.quality.add(
             {"too_short", Severity::Warning, m, 0,
              "analysed part lasts " + fmt(static_cast<double>(m) / fs) + " s: some measures are null"});
 
     // ---- COP measures
-    allMeasures(cop.ap, cop.ml, fs, opt, "cop", r.measures);
+    allMeasures(r.cop.ap, r.cop.ml, fs, opt, "cop", r.measures);
 
     // ---- COM
     std::string noCom;
@@ -380,17 +382,17 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
         const std::string want = toString(conv.com_method);
         // Every estimator when asked for (the default), else only the chosen one.
         auto needed = [&](const char* id) { return opt.all_com_methods || want == id; };
-        if (needed("ip_filter")) all.push_back(comIpFilter(cop.ap, cop.ml, fs, pp.k_ap(), pp.k_ml()));
+        if (needed("ip_filter")) all.push_back(comIpFilter(r.cop.ap, r.cop.ml, fs, pp.k_ap(), pp.k_ml()));
         if (!grfAp.empty() && mass && needed("zero_point"))
-            all.push_back(comZeroPoint(cop.ap, cop.ml, grfAp, grfMl, *mass, fs));
+            all.push_back(comZeroPoint(r.cop.ap, r.cop.ml, grfAp, grfMl, *mass, fs));
         if (!grfAp.empty() && mass && needed("instantaneous"))
-            all.push_back(comInstantaneous(cop.ap, cop.ml, grfAp, grfMl, *mass, pp.k_ap(), pp.k_ml(), fs,
+            all.push_back(comInstantaneous(r.cop.ap, r.cop.ml, grfAp, grfMl, *mass, pp.k_ap(), pp.k_ml(), fs,
                                            std::min(1.0, 0.4 * fs)));
         const double corner = std::sqrt(pp.k_ap()) / (2.0 * std::numbers::pi);
-        if (needed("lowpass")) all.push_back(comLowpass(cop.ap, cop.ml, fs, std::min(corner, 0.4 * fs)));
+        if (needed("lowpass")) all.push_back(comLowpass(r.cop.ap, r.cop.ml, fs, std::min(corner, 0.4 * fs)));
         if (r.imu && needed("imu"))
             all.push_back(comFromImu(r.imu->theta_ap, r.imu->theta_ml, r.imu->fs, pp.d_m, fs, m,
-                                     dsp::mean(cop.ap), dsp::mean(cop.ml)));
+                                     dsp::mean(r.cop.ap), dsp::mean(r.cop.ml)));
         // Default method first.
         auto it =
             std::find_if(all.begin(), all.end(), [&](const ComEstimate& c) { return c.method == want; });
