@@ -256,7 +256,7 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
                 grfMl[i] -= rec.plates[p].fy[i];
             }
         }
-        cop = per.size() == 1 ? per.front() : netCop(per, fzThreshold);
+        cop = per.size() == 1 ? std::move(per.front()) : netCop(per, fzThreshold);
         if (rec.cop_ap.size() == n && rec.cop_ml.size() == n) {
             // The file's own COP is authoritative (as its authors computed their results from it);
             // the forces still give the load mask and the horizontal forces for the COM.

@@ -16,9 +16,10 @@ Series meanSquareDisplacement(const Series& xIn, std::size_t maxLag) {
     // demeaned series is written straight into the padded buffer (x = buf[0..n)).
     const std::size_t len = dsp::fastFftSize(n + maxLag + 1);
     const double m = dsp::mean(xIn);
-    std::vector<double> buf(len);
-    for (std::size_t i = 0; i < n; ++i) buf[i] = xIn[i] - m;
-    std::fill(buf.begin() + static_cast<std::ptrdiff_t>(n), buf.end(), 0.0);
+    std::vector<double> buf;
+    buf.reserve(len);
+    for (std::size_t i = 0; i < n; ++i) buf.push_back(xIn[i] - m);
+    buf.resize(len, 0.0);
     const double* x = buf.data();
     std::vector<std::complex<double>> spec;
     dsp::realFft(buf, spec);
