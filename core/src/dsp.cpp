@@ -10,7 +10,6 @@
 
 namespace swaylab::dsp {
 
-
 using std::numbers::pi;
 
 double mean(const Series& x) {

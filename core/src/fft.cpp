@@ -42,14 +42,18 @@ inline cd mul(cd a, cd b) {
 inline cd mulConj(cd a, cd b) {  // a · conj(b)
     return {a.real() * b.real() + a.imag() * b.imag(), a.imag() * b.real() - a.real() * b.imag()};
 }
-inline cd timesMinusI(cd a) { return {a.imag(), -a.real()}; }
+inline cd timesMinusI(cd a) {
+    return {a.imag(), -a.real()};
+}
 
 // e^{-2πi t/n} for t < count (count ≤ n), from n/8 + 1 sine–cosine pairs where n allows: the other
 // octants follow exactly (swaps and sign changes), which keeps every root correctly rounded.
 std::vector<cd> unitRoots(std::size_t n, std::size_t count) {
     std::vector<cd> w(count);
     const double step = 2.0 * std::numbers::pi / static_cast<double>(n);
-    auto direct = [&](std::size_t t) { return cd(std::cos(step * static_cast<double>(t)), -std::sin(step * static_cast<double>(t))); };
+    auto direct = [&](std::size_t t) {
+        return cd(std::cos(step * static_cast<double>(t)), -std::sin(step * static_cast<double>(t)));
+    };
     if (n % 8 != 0) {
         for (std::size_t t = 0; t < count; ++t) w[t] = direct(t);
         return w;
@@ -62,10 +66,18 @@ std::vector<cd> unitRoots(std::size_t n, std::size_t count) {
         const std::size_t quadrant = t / q, u = t % q;
         const cd r = first[u];
         switch (quadrant) {  // multiply by (−i)^quadrant
-            case 0: w[t] = r; break;
-            case 1: w[t] = timesMinusI(r); break;
-            case 2: w[t] = -r; break;
-            default: w[t] = {-r.imag(), r.real()}; break;
+            case 0:
+                w[t] = r;
+                break;
+            case 1:
+                w[t] = timesMinusI(r);
+                break;
+            case 2:
+                w[t] = -r;
+                break;
+            default:
+                w[t] = {-r.imag(), r.real()};
+                break;
         }
     }
     return w;
@@ -89,9 +101,9 @@ struct ComplexPlan {
 };
 
 struct RealPlan {
-    std::size_t n = 0;           // real length (even)
+    std::size_t n = 0;  // real length (even)
     const ComplexPlan* half = nullptr;
-    std::vector<cd> w;           // e^{-2πi k / n}, k < n/2
+    std::vector<cd> w;  // e^{-2πi k / n}, k < n/2
 };
 
 constexpr unsigned kLargestDirectPrime = 31;
@@ -128,7 +140,8 @@ std::unique_ptr<ComplexPlan> buildComplexPlan(std::size_t n) {
         // t² mod 2n keeps the angle small (e^{-iπ t²/n} has period 2n in t²); (t+1)² = t² + 2t + 1.
         std::size_t t2 = 0;
         for (std::size_t t = 0; t < n; ++t) {
-            plan->chirp[t] = {std::cos(step * static_cast<double>(t2)), -std::sin(step * static_cast<double>(t2))};
+            plan->chirp[t] = {std::cos(step * static_cast<double>(t2)),
+                              -std::sin(step * static_cast<double>(t2))};
             t2 = (t2 + (2 * t + 1) % (2 * n)) % (2 * n);
         }
         return plan;  // the filter needs the sub-plan: completed by the caller outside construction
@@ -201,21 +214,33 @@ std::atomic<bool> g_forceScalar{false};
 // (products not fused, a·w as ar·wr − ai·wi and ai·wr + ar·wi), so the results are bit-identical
 // to the scalar passes (tested): only the speed depends on the CPU.
 #define SWAYLAB_AVX __attribute__((target("avx")))
-SWAYLAB_AVX inline __m256d load2(const cd* p) { return _mm256_loadu_pd(reinterpret_cast<const double*>(p)); }
-SWAYLAB_AVX inline void store2(cd* p, __m256d v) { _mm256_storeu_pd(reinterpret_cast<double*>(p), v); }
+SWAYLAB_AVX inline __m256d load2(const cd* p) {
+    return _mm256_loadu_pd(reinterpret_cast<const double*>(p));
+}
+SWAYLAB_AVX inline void store2(cd* p, __m256d v) {
+    _mm256_storeu_pd(reinterpret_cast<double*>(p), v);
+}
 struct Twiddle {
     __m256d re, im;
 };
-SWAYLAB_AVX inline Twiddle broadcast(cd w) { return {_mm256_set1_pd(w.real()), _mm256_set1_pd(w.imag())}; }
+SWAYLAB_AVX inline Twiddle broadcast(cd w) {
+    return {_mm256_set1_pd(w.real()), _mm256_set1_pd(w.imag())};
+}
 SWAYLAB_AVX inline __m256d mul2(__m256d a, const Twiddle& w) {
     return _mm256_addsub_pd(_mm256_mul_pd(a, w.re), _mm256_mul_pd(_mm256_permute_pd(a, 0b0101), w.im));
 }
 SWAYLAB_AVX inline __m256d timesMinusI2(__m256d a) {  // (re, im) → (im, −re)
     return _mm256_xor_pd(_mm256_permute_pd(a, 0b0101), _mm256_setr_pd(0.0, -0.0, 0.0, -0.0));
 }
-SWAYLAB_AVX inline __m256d add(__m256d a, __m256d b) { return _mm256_add_pd(a, b); }
-SWAYLAB_AVX inline __m256d sub(__m256d a, __m256d b) { return _mm256_sub_pd(a, b); }
-SWAYLAB_AVX inline __m256d scale(double c, __m256d a) { return _mm256_mul_pd(_mm256_set1_pd(c), a); }
+SWAYLAB_AVX inline __m256d add(__m256d a, __m256d b) {
+    return _mm256_add_pd(a, b);
+}
+SWAYLAB_AVX inline __m256d sub(__m256d a, __m256d b) {
+    return _mm256_sub_pd(a, b);
+}
+SWAYLAB_AVX inline __m256d scale(double c, __m256d a) {
+    return _mm256_mul_pd(_mm256_set1_pd(c), a);
+}
 
 // One butterfly of radix R on a[0..R) (two at a time), twiddles w[0..R−1) for outputs 1..R−1.
 template <unsigned R>
@@ -232,7 +257,8 @@ SWAYLAB_AVX inline void butterfly(const __m256d* a, const Twiddle* w, __m256d* o
         out[3] = mul2(sub(d02, d13), w[2]);
     } else if constexpr (R == 3) {
         constexpr double h = 0.86602540378443864676;  // sin(2π/3)
-        const __m256d t1 = add(a[1], a[2]), t2 = sub(a[0], scale(0.5, t1)), t3 = timesMinusI2(scale(h, sub(a[1], a[2])));
+        const __m256d t1 = add(a[1], a[2]), t2 = sub(a[0], scale(0.5, t1)),
+                      t3 = timesMinusI2(scale(h, sub(a[1], a[2])));
         out[0] = add(a[0], t1);
         out[1] = mul2(add(t2, t3), w[0]);
         out[2] = mul2(sub(t2, t3), w[1]);
@@ -241,7 +267,8 @@ SWAYLAB_AVX inline void butterfly(const __m256d* a, const Twiddle* w, __m256d* o
         constexpr double c1 = 0.30901699437494742410, c2 = -0.80901699437494742410;
         constexpr double s1 = 0.95105651629515357212, s2 = 0.58778525229247312917;
         const __m256d t1 = add(a[1], a[4]), t2 = add(a[2], a[3]), t3 = sub(a[1], a[4]), t4 = sub(a[2], a[3]);
-        const __m256d m1 = add(add(a[0], scale(c1, t1)), scale(c2, t2)), m2 = add(add(a[0], scale(c2, t1)), scale(c1, t2));
+        const __m256d m1 = add(add(a[0], scale(c1, t1)), scale(c2, t2)),
+                      m2 = add(add(a[0], scale(c2, t1)), scale(c1, t2));
         const __m256d n1 = timesMinusI2(add(scale(s1, t3), scale(s2, t4))),
                       n2 = timesMinusI2(sub(scale(s2, t3), scale(s1, t4)));
         out[0] = add(add(a[0], t1), t2);
@@ -277,8 +304,9 @@ SWAYLAB_AVX std::size_t passAvxFirst(const Stage& st, const cd* x, cd* y) {
     for (std::size_t p = 0; p < pairs; p += 2) {
         Twiddle w[R - 1];
         for (unsigned k = 0; k + 1 < R; ++k) {
-            const __m256d t = _mm256_set_m128d(_mm_loadu_pd(reinterpret_cast<const double*>(&st.tw[(R - 1) * (p + 1) + k])),
-                                               _mm_loadu_pd(reinterpret_cast<const double*>(&st.tw[(R - 1) * p + k])));
+            const __m256d t =
+                _mm256_set_m128d(_mm_loadu_pd(reinterpret_cast<const double*>(&st.tw[(R - 1) * (p + 1) + k])),
+                                 _mm_loadu_pd(reinterpret_cast<const double*>(&st.tw[(R - 1) * p + k])));
             w[k] = {_mm256_movedup_pd(t), _mm256_permute_pd(t, 0b1111)};
         }
         __m256d in[R], out[R];
@@ -296,17 +324,29 @@ SWAYLAB_AVX std::size_t passAvxFirst(const Stage& st, const cd* x, cd* y) {
 SWAYLAB_AVX std::size_t passAvx(const Stage& st, const cd* x, cd* y) {
     if (st.s % 2 == 0) {
         switch (st.radix) {
-            case 2: passAvxStrided<2>(st, x, y); return st.m;
-            case 3: passAvxStrided<3>(st, x, y); return st.m;
-            case 4: passAvxStrided<4>(st, x, y); return st.m;
-            case 5: passAvxStrided<5>(st, x, y); return st.m;
+            case 2:
+                passAvxStrided<2>(st, x, y);
+                return st.m;
+            case 3:
+                passAvxStrided<3>(st, x, y);
+                return st.m;
+            case 4:
+                passAvxStrided<4>(st, x, y);
+                return st.m;
+            case 5:
+                passAvxStrided<5>(st, x, y);
+                return st.m;
         }
     } else if (st.s == 1) {
         switch (st.radix) {
-            case 2: return passAvxFirst<2>(st, x, y);
-            case 3: return passAvxFirst<3>(st, x, y);
-            case 4: return passAvxFirst<4>(st, x, y);
-            case 5: return passAvxFirst<5>(st, x, y);
+            case 2:
+                return passAvxFirst<2>(st, x, y);
+            case 3:
+                return passAvxFirst<3>(st, x, y);
+            case 4:
+                return passAvxFirst<4>(st, x, y);
+            case 5:
+                return passAvxFirst<5>(st, x, y);
         }
     }
     return 0;
@@ -382,7 +422,8 @@ void pass(const Stage& st, const cd* x, cd* y) {
                 cd* b = y + s * 5 * p;
                 const std::size_t sm = s * m;
                 for (std::size_t q = 0; q < s; ++q) {
-                    const cd a0 = a[q], a1 = a[q + sm], a2 = a[q + 2 * sm], a3 = a[q + 3 * sm], a4 = a[q + 4 * sm];
+                    const cd a0 = a[q], a1 = a[q + sm], a2 = a[q + 2 * sm], a3 = a[q + 3 * sm],
+                             a4 = a[q + 4 * sm];
                     const cd t1 = a1 + a4, t2 = a2 + a3, t3 = a1 - a4, t4 = a2 - a3;
                     const cd m1 = a0 + c1 * t1 + c2 * t2, m2 = a0 + c2 * t1 + c1 * t2;
                     const cd n1 = timesMinusI(s1 * t3 + s2 * t4), n2 = timesMinusI(s2 * t3 - s1 * t4);
@@ -462,7 +503,9 @@ Scratch& scratch() {
 
 }  // namespace
 
-void forceScalarFft(bool on) { g_forceScalar.store(on); }
+void forceScalarFft(bool on) {
+    g_forceScalar.store(on);
+}
 
 const char* fftImplementation() {
 #ifdef SWAYLAB_FFT_AVX

@@ -7,8 +7,8 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <cstring>
 #include <cstdlib>
+#include <cstring>
 
 #include <algorithm>
 #include <mutex>
@@ -34,11 +34,13 @@ std::vector<ReaderEntry>& registry() {
                          });
                      },
                      readDelimitedText,
-                     [](const std::string& path, const ReadOptions& opt, std::size_t size) -> std::unique_ptr<BlockParser> {
+                     [](const std::string& path, const ReadOptions& opt,
+                        std::size_t size) -> std::unique_ptr<BlockParser> {
                          return std::make_unique<DelimitedTextParser>(path, opt, size);
                      }});
         v.insert(v.begin(),
-                 ReaderEntry{"c3d", "C3D (c3d.org) with force platforms of types 1–4",
+                 ReaderEntry{"c3d",
+                             "C3D (c3d.org) with force platforms of types 1–4",
                              [](const std::string& path, const std::string& head) {
                                  const bool ext =
                                      path.size() > 4 && (path.substr(path.size() - 4) == ".c3d" ||
@@ -49,7 +51,8 @@ std::vector<ReaderEntry>& registry() {
                                  return head.size() >= 2 && static_cast<unsigned char>(head[1]) == 0x50 &&
                                         b0 >= 2 && b0 < 0x20 && (ext || head.size() >= 512);
                              },
-                             readC3d, {}});
+                             readC3d,
+                             {}});
         return v;
     }();
     return r;
@@ -91,7 +94,8 @@ const ReaderEntry& pickReader(const std::vector<ReaderEntry>& entries, const std
     if (head.empty()) throw ReadError(path, "offset 0", "the file is empty");
     for (const auto& e : entries)
         if (e.sniff(path, head)) return e;
-    throw ReadError(path, "offset 0", "unrecognised format: expected one of the supported inputs (see --help)");
+    throw ReadError(path, "offset 0",
+                    "unrecognised format: expected one of the supported inputs (see --help)");
 }
 }  // namespace
 
@@ -166,7 +170,9 @@ Recording readRecording(const std::string& path, const ReadOptions& opt, FileBuf
     return parser->finish();
 }
 
-FileBuffer::~FileBuffer() { std::free(data_); }
+FileBuffer::~FileBuffer() {
+    std::free(data_);
+}
 
 void FileBuffer::reserve(std::size_t n) {
     if (n <= capacity_) return;

@@ -5,9 +5,9 @@
 #include <algorithm>
 #include <bit>
 #include <charconv>
-#include <cstring>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <sstream>
 #include <string_view>
 
@@ -294,8 +294,10 @@ inline bool readDigits(const char*& p, const char* end, std::uint64_t& m, std::p
             std::uint64_t v = n == 8 ? d : d << (8 * (8 - n));
             v = v * 10 + (v >> 8);  // byte 2j: the two-digit number of digits 2j, 2j+1
             v = (((v & 0x000000FF000000FFULL) * (100 + (1000000ULL << 32))) +
-                 (((v >> 16) & 0x000000FF000000FFULL) * (1 + (10000ULL << 32)))) >> 32;
-            static constexpr std::uint64_t kPow10[] = {1, 10, 100, 1000, 10000, 100000, 1000000, 10000000, 100000000};
+                 (((v >> 16) & 0x000000FF000000FFULL) * (1 + (10000ULL << 32)))) >>
+                32;
+            static constexpr std::uint64_t kPow10[] = {1,      10,      100,      1000,     10000,
+                                                       100000, 1000000, 10000000, 100000000};
             m = m * kPow10[n] + v;
             p += n;
             if (n < 8) return true;
@@ -370,7 +372,8 @@ std::size_t countNewlines(const char* p, const char* end) {
 // The parser's state between pieces of text: the header's meaning, the columns read so far, and the
 // line number for messages.
 struct DelimitedTextParser::State {
-    State(std::string n, ReadOptions o, std::size_t hint) : name(std::move(n)), opt(std::move(o)), sizeHint(hint) {}
+    State(std::string n, ReadOptions o, std::size_t hint)
+        : name(std::move(n)), opt(std::move(o)), sizeHint(hint) {}
     const std::string name;
     const ReadOptions opt;
     const std::size_t sizeHint;
@@ -525,13 +528,15 @@ std::size_t DelimitedTextParser::State::feed(std::string_view text, bool last) {
         double rows = static_cast<double>(1 + countNewlines(text.data() + start, text.data() + text.size()));
         const std::size_t here = text.size() - start;
         if (!last && sizeHint > offset + text.size())
-            rows = rows * static_cast<double>(sizeHint - offset - start) / static_cast<double>(here) * 1.02 + 16.0;
+            rows = rows * static_cast<double>(sizeHint - offset - start) / static_cast<double>(here) * 1.02 +
+                   16.0;
         for (auto& c : cols) c.reserve(static_cast<std::size_t>(std::min(rows, 1e9)));
         reserved = true;
     }
     for (;;) {
         if (decided && !decimalComma && !ws && pos < text.size()) {
-            if (const char* next = plainRow(text.data() + pos, text.data() + text.size(), delim, ncol, row.data())) {
+            if (const char* next =
+                    plainRow(text.data() + pos, text.data() + text.size(), delim, ncol, row.data())) {
                 for (std::size_t c = 0; c < ncol; ++c) cols[c].push_back(row[c] * factor[c]);
                 pos = static_cast<std::size_t>(next - text.data());
                 ++lineNo;
@@ -717,8 +722,12 @@ Recording DelimitedTextParser::State::finish() {
 DelimitedTextParser::DelimitedTextParser(std::string name, ReadOptions opt, std::size_t sizeHint)
     : s_(std::make_unique<State>(std::move(name), std::move(opt), sizeHint)) {}
 DelimitedTextParser::~DelimitedTextParser() = default;
-std::size_t DelimitedTextParser::feed(std::string_view bytes, bool last) { return s_->feed(bytes, last); }
-Recording DelimitedTextParser::finish() { return s_->finish(); }
+std::size_t DelimitedTextParser::feed(std::string_view bytes, bool last) {
+    return s_->feed(bytes, last);
+}
+Recording DelimitedTextParser::finish() {
+    return s_->finish();
+}
 
 Recording parseDelimitedText(const std::string& text, const std::string& name, const ReadOptions& opt) {
     return parseDelimitedTextView(text, name, opt);
@@ -729,7 +738,6 @@ Recording parseDelimitedTextView(std::string_view text, const std::string& name,
     p.feed(text, true);
     return p.finish();
 }
-
 
 Recording readDelimitedText(const std::string& path, const ReadOptions& opt) {
     // Files and pipes alike, in blocks: memory for one block besides the columns.

@@ -820,7 +820,8 @@ Recording readImuHdf5(const std::string& path, const std::string& axesSpec, cons
 }
 
 void registerStorageReaders() {
-    registerReader({"h5", "HDF5: SwayLab trial file, or an IMU recording in the APDM layout",
+    registerReader({"h5",
+                    "HDF5: SwayLab trial file, or an IMU recording in the APDM layout",
                     [](const std::string&, const std::string& head) {
                         return head.size() >= 8 && std::memcmp(head.data(), "\x89HDF\r\n\x1a\n", 8) == 0;
                     },
@@ -835,7 +836,8 @@ void registerStorageReaders() {
                         }
                         return apdm ? readImuHdf5(path, opt.imu_axes, opt.imu_sensor)
                                     : readTrialFile(path).recording;
-                    }, {}});
+                    },
+                    {}});
 }
 
 }  // namespace swaylab

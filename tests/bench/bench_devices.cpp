@@ -6,13 +6,13 @@
 #include <cstdio>
 #include <thread>
 
+#include <fstream>
+#include <sstream>
 #include "swaylab/devices/c3d_reader.h"
 #include "swaylab/devices/c3d_writer.h"
 #include "swaylab/devices/reader.h"
 #include "swaylab/devices/ring_buffer.h"
 #include "swaylab/storage/sha256.h"
-#include <fstream>
-#include <sstream>
 
 using namespace swaylab;
 
@@ -112,8 +112,9 @@ static const std::string& bdsText() {
         for (int i = 1; i <= 6000; ++i) {
             const double u = 0.01 * i;
             std::snprintf(line, sizeof line, "%.3f\t%.6f\t%.6f\t%.6f\t%.6f\t%.6f\t%.6f\t%.6f\t%.6f\n", u,
-                          -1.6 + std::sin(u), -3.7 + std::cos(u), 539.0 + std::sin(3 * u), 5.38 + std::sin(0.5 * u),
-                          43.06 + std::cos(0.4 * u), -0.57, -7.98 + 0.1 * std::sin(u), 0.99 + 0.1 * std::cos(u));
+                          -1.6 + std::sin(u), -3.7 + std::cos(u), 539.0 + std::sin(3 * u),
+                          5.38 + std::sin(0.5 * u), 43.06 + std::cos(0.4 * u), -0.57,
+                          -7.98 + 0.1 * std::sin(u), 0.99 + 0.1 * std::cos(u));
             t += line;
         }
         return t;
@@ -148,8 +149,8 @@ static void BM_BdsReadParseDigest(benchmark::State& st) {
     for (auto _ : st) {
         Sha256 h;
         bool all = false;
-        const Recording r =
-            readRecording(path, {}, buffer, [&](std::string_view b) { h.update(b.data(), b.size()); }, all);
+        const Recording r = readRecording(
+            path, {}, buffer, [&](std::string_view b) { h.update(b.data(), b.size()); }, all);
         benchmark::DoNotOptimize(h.finish());
         benchmark::DoNotOptimize(r.samples());
     }

@@ -1,17 +1,16 @@
 #include <QtTest>
 
-#include <cstring>
 #include <cmath>
 #include <complex>
+#include <cstring>
+#include <numbers>
 #include <random>
 #include <thread>
-#include <numbers>
 
 #include "swaylab/core/dsp.h"
 
 using namespace swaylab;
 using std::numbers::pi;
-
 
 // Direct DFT in long double: the reference the FFT is checked against.
 std::vector<std::complex<long double>> directDft(const std::vector<std::complex<double>>& x) {
@@ -24,7 +23,8 @@ std::vector<std::complex<long double>> directDft(const std::vector<std::complex<
     }
     for (std::size_t k = 0; k < n; ++k) {
         std::complex<long double> acc = 0;
-        for (std::size_t t = 0, kt = 0; t < n; ++t, kt = (kt + k) % n) acc += std::complex<long double>(x[t]) * w[kt];
+        for (std::size_t t = 0, kt = 0; t < n; ++t, kt = (kt + k) % n)
+            acc += std::complex<long double>(x[t]) * w[kt];
         X[k] = acc;
     }
     return X;
@@ -69,7 +69,8 @@ class TestDsp : public QObject {
         }
     }
     void realFftMatchesDirectDftAndInverts() {
-        for (std::size_t n : {1, 2, 3, 4, 5, 6, 7, 8, 15, 16, 30, 62, 97, 194, 1000, 1500, 2018, 3000, 7200, 6401}) {
+        for (std::size_t n :
+             {1, 2, 3, 4, 5, 6, 7, 8, 15, 16, 30, 62, 97, 194, 1000, 1500, 2018, 3000, 7200, 6401}) {
             const auto x = noise(n, 99 + n);
             std::vector<std::complex<double>> xc(x.begin(), x.end()), half;
             dsp::realFft(x, half);
@@ -93,7 +94,8 @@ class TestDsp : public QObject {
         std::vector<std::complex<double>> X;
         dsp::realFft(x, X);
         for (std::size_t k = 0; k < X.size(); ++k)
-            QVERIFY2(std::abs(std::abs(X[k]) - (k == 5 ? n / 2.0 : 0.0)) < 1e-10, qPrintable(QString::number(k)));
+            QVERIFY2(std::abs(std::abs(X[k]) - (k == 5 ? n / 2.0 : 0.0)) < 1e-10,
+                     qPrintable(QString::number(k)));
         // An impulse at t = 1: X[k] = e^{-2πik/n}.
         std::vector<double> d(7200, 0.0);
         d[1] = 1.0;
@@ -109,7 +111,8 @@ class TestDsp : public QObject {
         qInfo("FFT implementation: %s", dsp::fftImplementation());
         std::vector<std::size_t> sizes;
         for (std::size_t n = 1; n <= 130; ++n) sizes.push_back(n);
-        for (std::size_t n : {1000, 2018, 3000, 3600, 6400, 7200, 8192, 30000, 61440, 72000}) sizes.push_back(n);
+        for (std::size_t n : {1000, 2018, 3000, 3600, 6400, 7200, 8192, 30000, 61440, 72000})
+            sizes.push_back(n);
         auto same = [](const auto& a, const auto& b) {
             return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(a[0])) == 0;
         };
@@ -127,7 +130,8 @@ class TestDsp : public QObject {
             dsp::realFft(re, halfSlow);
             dsp::inverseRealFft(halfSlow, n, backSlow);
             dsp::forceScalarFft(false);
-            QVERIFY2(same(fast, slow) && same(half, halfSlow) && same(back, backSlow), qPrintable(QString("n=%1").arg(n)));
+            QVERIFY2(same(fast, slow) && same(half, halfSlow) && same(back, backSlow),
+                     qPrintable(QString("n=%1").arg(n)));
         }
     }
     void fftIsThreadSafe() {
@@ -140,7 +144,8 @@ class TestDsp : public QObject {
         for (std::size_t t = 0; t < out.size(); ++t)
             ts.emplace_back([&, t] {
                 for (std::size_t n : {4412 + 2 * t, std::size_t{4410}})
-                    dsp::realFft(std::vector<double>(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(n)), out[t]);
+                    dsp::realFft(std::vector<double>(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(n)),
+                                 out[t]);
             });
         for (auto& t : ts) t.join();
         for (const auto& o : out) QVERIFY(o == ref);

@@ -2,10 +2,10 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cstdio>
 #include <cstring>
-#include <algorithm>
 #include <random>
 #include <thread>
 #include <utility>
@@ -26,7 +26,8 @@ class TestTextReader : public QObject {
         std::mt19937_64 g(3);
         std::string text = "Time[s]\tFx[N]\tFy[N]\tFz[N]\tMx[Nm]\tMy[Nm]\tMz[Nm]\tCOPx[cm]\tCOPy[cm]\n";
         std::vector<std::vector<std::string>> tokens;
-        const char* odd[] = {" 1.5", "+2.25", "1e-3", "-4.5E2", "12345678901234567", "1234567890123456789", "-.5", "7."};
+        const char* odd[] = {" 1.5", "+2.25", "1e-3", "-4.5E2", "12345678901234567", "1234567890123456789",
+                             "-.5",  "7."};
         for (int i = 0; i < 3000; ++i) {
             std::vector<std::string> row;
             char b[64];
@@ -34,13 +35,15 @@ class TestTextReader : public QObject {
             row.push_back(b);
             for (int c = 1; c < 9; ++c) {
                 const int decimals = static_cast<int>(g() % 10);
-                const double v = (static_cast<double>(g() % 2000001) - 1000000.0) / 997.0 * (c == 3 ? 1.0 : 0.1);
+                const double v =
+                    (static_cast<double>(g() % 2000001) - 1000000.0) / 997.0 * (c == 3 ? 1.0 : 0.1);
                 std::snprintf(b, sizeof b, "%.*f", decimals, c == 3 ? 500.0 + std::abs(v) : v);
                 row.push_back(b);
             }
             if (i % 97 == 5) row[1 + i % 8] = odd[(i / 97) % 8];
             tokens.push_back(row);
-            for (int c = 0; c < 9; ++c) text += row[static_cast<std::size_t>(c)] + (c < 8 ? "\t" : (i % 89 == 1 ? "\r\n" : "\n"));
+            for (int c = 0; c < 9; ++c)
+                text += row[static_cast<std::size_t>(c)] + (c < 8 ? "\t" : (i % 89 == 1 ? "\r\n" : "\n"));
         }
         const Recording r = parseDelimitedText(text, "mem.txt", {});
         QCOMPARE(r.samples(), tokens.size());
@@ -58,7 +61,10 @@ class TestTextReader : public QObject {
             const double got[6] = {p.fx[i], p.fy[i], p.fz[i], p.mx[i], p.my[i], p.mz[i]};
             for (int c = 0; c < 6; ++c)
                 QVERIFY2(same(got[c], ref(t[static_cast<std::size_t>(c) + 1])),
-                         qPrintable(QString("row %1 column %2: %3").arg(i).arg(c + 1).arg(QString::fromStdString(t[static_cast<std::size_t>(c) + 1]))));
+                         qPrintable(QString("row %1 column %2: %3")
+                                        .arg(i)
+                                        .arg(c + 1)
+                                        .arg(QString::fromStdString(t[static_cast<std::size_t>(c) + 1]))));
         }
         // A bad value is still named with its line, whichever path met it.
         try {
@@ -264,22 +270,26 @@ class TestTextReader : public QObject {
         std::string big = "Time[s]\tFx[N]\tFy[N]\tFz[N]\tMx[Nm]\tMy[Nm]\tMz[Nm]\tCOPx[cm]\tCOPy[cm]\n";
         for (int i = 1; i <= 20000; ++i) {
             char row[160];
-            std::snprintf(row, sizeof row, "%.2f\t-1.6\t-3.7\t%.1f\t5.38\t43.06\t-0.57\t%.2f\t%.2f%s", i * 0.01,
-                          530.0 + (i % 17), -7.0 - (i % 13) * 0.01, 0.5 + (i % 7) * 0.01,
+            std::snprintf(row, sizeof row, "%.2f\t-1.6\t-3.7\t%.1f\t5.38\t43.06\t-0.57\t%.2f\t%.2f%s",
+                          i * 0.01, 530.0 + (i % 17), -7.0 - (i % 13) * 0.01, 0.5 + (i % 7) * 0.01,
                           i % 101 == 3 ? "\r\n" : "\n");
             big += row;
             if (i % 5000 == 0) big += "# a comment between rows\n";
         }
         // A comment line of 150 kB (longer than two blocks) before the header.
-        const std::string longLine = "# " + std::string(150000, 'x') + "\ntime;cop_ap;cop_ml\n0;0,01;0,02\n0,01;0,011;0,019\n";
-        const std::string small = "time,cop_ap,cop_ml\n0,0.01,0.02\n0.01,0.011,0.019\n0.02,0.012,0.018";  // no final newline
+        const std::string longLine =
+            "# " + std::string(150000, 'x') + "\ntime;cop_ap;cop_ml\n0;0,01;0,02\n0,01;0,011;0,019\n";
+        const std::string small =
+            "time,cop_ap,cop_ml\n0,0.01,0.02\n0.01,0.011,0.019\n0.02,0.012,0.018";  // no final newline
         const std::string pBig = write("big.txt", big), pSmall = write("small.csv", small),
                           pLong = write("long.csv", longLine);
         FileBuffer buffer;
-        for (const auto& [path, text] : {std::pair{pSmall, small}, {pBig, big}, {pLong, longLine}, {pSmall, small}}) {
+        for (const auto& [path, text] :
+             {std::pair{pSmall, small}, {pBig, big}, {pLong, longLine}, {pSmall, small}}) {
             std::string seen;
             bool all = false;
-            const Recording a = readRecording(path, {}, buffer, [&](std::string_view b) { seen += b; }, all);
+            const Recording a = readRecording(
+                path, {}, buffer, [&](std::string_view b) { seen += b; }, all);
             const Recording b = parseDelimitedText(text, path, {});
             QVERIFY(all);
             QVERIFY(seen == text);
@@ -304,8 +314,9 @@ class TestTextReader : public QObject {
         const std::string folder = message(dir.path().toStdString());
         QVERIFY2(folder.find("is a folder") != std::string::npos, folder.c_str());
         const std::string missing = message(dir.filePath("none.csv").toStdString());
-        QVERIFY2(missing.find("none.csv") != std::string::npos && missing.find("cannot open") != std::string::npos,
-                 missing.c_str());
+        QVERIFY2(
+            missing.find("none.csv") != std::string::npos && missing.find("cannot open") != std::string::npos,
+            missing.c_str());
         const std::string empty = message(write("empty.csv", ""));
         QVERIFY2(empty.find("empty.csv") != std::string::npos && empty.find("empty") != std::string::npos,
                  empty.c_str());
@@ -317,8 +328,11 @@ class TestTextReader : public QObject {
         std::string bad = big;
         bad.insert(bad.find("\n180.00\t") + 1, "179.995\t1\t2\t3x\t4\t5\t6\t7\t8\n");
         const std::string badMsg = message(write("bad.txt", bad));
-        std::size_t line = 1 + static_cast<std::size_t>(std::count(bad.begin(), bad.begin() + static_cast<std::ptrdiff_t>(bad.find("179.995")), '\n'));
-        QVERIFY2(badMsg.find("bad.txt") != std::string::npos && badMsg.find("line " + std::to_string(line)) != std::string::npos &&
+        std::size_t line =
+            1 + static_cast<std::size_t>(std::count(
+                    bad.begin(), bad.begin() + static_cast<std::ptrdiff_t>(bad.find("179.995")), '\n'));
+        QVERIFY2(badMsg.find("bad.txt") != std::string::npos &&
+                     badMsg.find("line " + std::to_string(line)) != std::string::npos &&
                      badMsg.find("3x") != std::string::npos,
                  badMsg.c_str());
     }
@@ -330,8 +344,8 @@ class TestTextReader : public QObject {
         QCOMPARE(::mkfifo(fifo.c_str(), 0600), 0);
         std::string text = "time,cop_ap[mm],cop_ml[mm]\n";
         for (int i = 0; i < 20000; ++i)
-            text += std::to_string(i * 0.01) + "," + std::to_string(i % 97) + "." + std::to_string(i % 10) + "," +
-                    std::to_string(-(i % 53)) + "\n";
+            text += std::to_string(i * 0.01) + "," + std::to_string(i % 97) + "." + std::to_string(i % 10) +
+                    "," + std::to_string(-(i % 53)) + "\n";
         std::thread writer([&] {
             std::FILE* f = std::fopen(fifo.c_str(), "wb");
             for (std::size_t at = 0; at < text.size(); at += 1000) {
@@ -343,7 +357,8 @@ class TestTextReader : public QObject {
         std::string seen;
         FileBuffer buffer;
         bool all = false;
-        const Recording r = readRecording(fifo, {}, buffer, [&](std::string_view b) { seen += b; }, all);
+        const Recording r = readRecording(
+            fifo, {}, buffer, [&](std::string_view b) { seen += b; }, all);
         writer.join();
         const Recording ref = parseDelimitedText(text, fifo, {});
         QVERIFY(all);
@@ -354,11 +369,12 @@ class TestTextReader : public QObject {
     // The parser fed in pieces of any size gives the one-shot result: pieces from 1 byte to 3 kB,
     // cut anywhere (inside numbers, between '\r' and '\n', inside the header).
     void piecewiseFeedEqualsOneShot() {
-        std::string text = "# exported\nTime[s]\tFx[N]\tFy[N]\tFz[N]\tMx[Nm]\tMy[Nm]\tMz[Nm]\tCOPx[cm]\tCOPy[cm]\r\n";
+        std::string text =
+            "# exported\nTime[s]\tFx[N]\tFy[N]\tFz[N]\tMx[Nm]\tMy[Nm]\tMz[Nm]\tCOPx[cm]\tCOPy[cm]\r\n";
         std::mt19937 g(11);
         for (int i = 1; i <= 3000; ++i)
-            text += std::to_string(i * 0.01) + "\t-1.6\t-3.7\t" + std::to_string(500 + g() % 100) + ".25\t5.38\t43.06\t-0.57\t" +
-                    std::to_string(-7.0 + (g() % 1000) * 1e-3) + "\t0.5\r\n";
+            text += std::to_string(i * 0.01) + "\t-1.6\t-3.7\t" + std::to_string(500 + g() % 100) +
+                    ".25\t5.38\t43.06\t-0.57\t" + std::to_string(-7.0 + (g() % 1000) * 1e-3) + "\t0.5\r\n";
         const Recording whole = parseDelimitedText(text, "p.txt", {});
         for (std::size_t maxPiece : {std::size_t{1}, std::size_t{7}, std::size_t{64}, std::size_t{3000}}) {
             DelimitedTextParser p("p.txt", {}, text.size());

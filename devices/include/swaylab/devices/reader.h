@@ -59,7 +59,8 @@ struct ReaderEntry {
     /// Optional: a parser fed with the file's bytes block by block (`size`: the file's size, 0 when
     /// unknown). Readers that have it read a file once, in blocks of FileBuffer::kBlock, for both
     /// parsing and a digest (readRecording with onBytes), in memory bounded by the block size.
-    std::function<std::unique_ptr<BlockParser>(const std::string& path, const ReadOptions& opt, std::size_t size)>
+    std::function<std::unique_ptr<BlockParser>(const std::string& path, const ReadOptions& opt,
+                                               std::size_t size)>
         blocks;
 };
 
