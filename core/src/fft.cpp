@@ -321,35 +321,28 @@ SWAYLAB_AVX std::size_t passAvxFirst(const Stage& st, const cd* x, cd* y) {
 }
 
 // The AVX part of a pass; returns the first p left to the scalar code (m when it did all).
-SWAYLAB_AVX std::size_t passAvx(const Stage& st, const cd* x, cd* y) {
+template <unsigned R>
+SWAYLAB_AVX std::size_t passAvxRadix(const Stage& st, const cd* x, cd* y) {
     if (st.s % 2 == 0) {
-        switch (st.radix) {
-            case 2:
-                passAvxStrided<2>(st, x, y);
-                return st.m;
-            case 3:
-                passAvxStrided<3>(st, x, y);
-                return st.m;
-            case 4:
-                passAvxStrided<4>(st, x, y);
-                return st.m;
-            case 5:
-                passAvxStrided<5>(st, x, y);
-                return st.m;
-        }
-    } else if (st.s == 1) {
-        switch (st.radix) {
-            case 2:
-                return passAvxFirst<2>(st, x, y);
-            case 3:
-                return passAvxFirst<3>(st, x, y);
-            case 4:
-                return passAvxFirst<4>(st, x, y);
-            case 5:
-                return passAvxFirst<5>(st, x, y);
-        }
+        passAvxStrided<R>(st, x, y);
+        return st.m;
     }
-    return 0;
+    return st.s == 1 ? passAvxFirst<R>(st, x, y) : 0;
+}
+
+SWAYLAB_AVX std::size_t passAvx(const Stage& st, const cd* x, cd* y) {
+    switch (st.radix) {
+        case 2:
+            return passAvxRadix<2>(st, x, y);
+        case 3:
+            return passAvxRadix<3>(st, x, y);
+        case 4:
+            return passAvxRadix<4>(st, x, y);
+        case 5:
+            return passAvxRadix<5>(st, x, y);
+        default:
+            return 0;
+    }
 }
 
 bool useAvx() {
