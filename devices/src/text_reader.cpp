@@ -243,35 +243,6 @@ void applyPdsLayout(const std::vector<PdsColumn>& pds, std::vector<Series>& cols
         "lab frame; converted to forces applied by the subject in x = ap, y = ml, z = down";
 }
 
-// Plain decimals ("-7.988789", "539.066061") without from_chars: with at most 18 digits the digits
-// form an exact integer m < 2^53 (checked) and 10^k (k <= 18) is exact too, so one IEEE division gives
-// the correctly rounded value, bit-identical to from_chars (Clinger 1990, the fast path). Anything
-// else (exponents, more digits, nan, inf) returns false and goes to from_chars.
-bool fastDecimal(const char* b, const char* e, double& out) {
-    static constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8, 1e9,
-                                        1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18};
-    bool neg = false;
-    if (b < e && (*b == '-' || *b == '+')) neg = *b++ == '-';
-    std::uint64_t m = 0;
-    int digits = 0, frac = -1;
-    for (; b < e; ++b) {
-        const char c = *b;
-        if (c >= '0' && c <= '9') {
-            if (++digits > 18) return false;
-            m = m * 10 + static_cast<std::uint64_t>(c - '0');
-            if (frac >= 0) ++frac;
-        } else if (c == '.' && frac < 0) {
-            frac = 0;
-        } else {
-            return false;
-        }
-    }
-    if (digits == 0 || m > (std::uint64_t{1} << 53)) return false;
-    const double v = static_cast<double>(m) / kPow10[frac < 0 ? 0 : frac];
-    out = neg ? -v : v;
-    return true;
-}
-
 // Reads the run of decimal digits at p (at most 18 in total with `digits` already read) into
 // m = m·10^k + value, advancing p; returns false when the digits would exceed 18.
 //
@@ -310,30 +281,48 @@ inline bool readDigits(const char*& p, const char* end, std::uint64_t& m, std::p
     return true;
 }
 
+// Plain decimals ("-7.988789", "539.066061") without from_chars: [+-]digits[.digits] with at most 18
+// digits form an exact integer m < 2^53 (checked) and 10^k (k <= 18) is exact too, so one IEEE
+// division gives the correctly rounded value, bit-identical to from_chars (Clinger 1990, the fast
+// path). Returns the position after the number, or nullptr for anything else (no digits, more than
+// 18, m > 2^53), which goes to from_chars.
+const char* readDecimal(const char* p, const char* end, double& out) {
+    static constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8, 1e9,
+                                        1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18};
+    bool neg = false;
+    if (p < end && (*p == '-' || *p == '+')) neg = *p++ == '-';
+    std::uint64_t m = 0;
+    std::ptrdiff_t digits = 0;
+    if (!readDigits(p, end, m, digits)) return nullptr;
+    std::ptrdiff_t frac = 0;
+    if (p < end && *p == '.') {
+        ++p;
+        const std::ptrdiff_t before = digits;
+        if (!readDigits(p, end, m, digits)) return nullptr;
+        frac = digits - before;
+    }
+    if (digits == 0 || m > (std::uint64_t{1} << 53)) return nullptr;
+    const double v = static_cast<double>(m) / kPow10[frac];
+    out = neg ? -v : v;
+    return p;
+}
+
+// A whole field [b, e) as a plain decimal (see readDecimal); false for anything else.
+bool fastDecimal(const char* b, const char* e, double& out) {
+    double v = 0;
+    if (readDecimal(b, e, v) != e) return false;
+    out = v;
+    return true;
+}
+
 // One data row of plain decimals, [+-]digits[.digits] separated by `delim` and ending at '\n' ("\r\n")
 // or the end of the text: the rows of every device export seen so far. Writes the ncol values to
-// `out` exactly as fastDecimal would (m / 10^k) and returns the position after the row, or nullptr for
+// `out` by readDecimal (m / 10^k) and returns the position after the row, or nullptr for
 // anything else (blanks, quotes, exponents, NaN, empty fields, a wrong field count...), which the
 // general path then reads or rejects with its message. One pass over the characters, no copies.
 const char* plainRow(const char* p, const char* end, char delim, std::size_t ncol, double* out) {
-    static constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8, 1e9,
-                                        1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18};
     for (std::size_t c = 0; c < ncol; ++c) {
-        bool neg = false;
-        if (p < end && (*p == '-' || *p == '+')) neg = *p++ == '-';
-        std::uint64_t m = 0;
-        std::ptrdiff_t digits = 0;
-        if (!readDigits(p, end, m, digits)) return nullptr;
-        std::ptrdiff_t frac = 0;
-        if (p < end && *p == '.') {
-            ++p;
-            const std::ptrdiff_t before = digits;
-            if (!readDigits(p, end, m, digits)) return nullptr;
-            frac = digits - before;
-        }
-        if (digits == 0 || m > (std::uint64_t{1} << 53)) return nullptr;
-        const double v = static_cast<double>(m) / kPow10[frac];
-        out[c] = neg ? -v : v;
+        if (!(p = readDecimal(p, end, out[c]))) return nullptr;
         if (c + 1 < ncol) {
             if (p >= end || *p != delim) return nullptr;
             ++p;
