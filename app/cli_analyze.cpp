@@ -5,7 +5,12 @@
 #include <atomic>
 #include <cstdio>
 #include <exception>
+#include <functional>
 #include <thread>
+#ifdef __linux__
+#include <pthread.h>
+#include <sched.h>
+#endif
 
 #include "cli_analyze.h"
 #include "cli_common.h"
@@ -13,6 +18,66 @@
 #include "swaylab/storage/sha256.h"
 
 namespace swaylab::cli {
+namespace {
+
+// Runs `fn` on `count` threads, the calling one included, and returns when all have returned.
+//
+// Linux places a new thread on its parent's CPU and moves it only at a later load balance; with the
+// parent busy too, the two share that CPU in 4-ms slices meanwhile (seen here: the second worker
+// began 3-4 ms late in about half of the runs, a quarter of a six-trial `analyze`). So each new
+// worker starts on another CPU of the process' affinity set (pthread attribute, in effect before it
+// first runs) and then widens its own affinity back to the whole set, so the scheduler may still move
+// it later. Where that fails (another OS, a restricted set), plain threads.
+void runOnCores(std::size_t count, const std::function<void()>& fn) {
+    if (count <= 1) {
+        fn();
+        return;
+    }
+#ifdef __linux__
+    struct Start {
+        const std::function<void()>* fn;
+        cpu_set_t all;
+    };
+    Start start{&fn, {}};
+    if (sched_getaffinity(0, sizeof start.all, &start.all) == 0) {
+        const int here = sched_getcpu();
+        std::vector<int> others;
+        for (int c = 0; c < CPU_SETSIZE; ++c)
+            if (CPU_ISSET(c, &start.all) && c != here) others.push_back(c);
+        auto body = [](void* arg) -> void* {
+            auto* s = static_cast<Start*>(arg);
+            (void)pthread_setaffinity_np(pthread_self(), sizeof s->all, &s->all);
+            (*s->fn)();  // the workers catch their own exceptions
+            return nullptr;
+        };
+        std::vector<pthread_t> threads;
+        for (std::size_t w = 1; w < count; ++w) {
+            pthread_attr_t attr;
+            pthread_attr_init(&attr);
+            if (!others.empty()) {
+                cpu_set_t one;
+                CPU_ZERO(&one);
+                CPU_SET(others[(w - 1) % others.size()], &one);
+                pthread_attr_setaffinity_np(&attr, sizeof one, &one);
+            }
+            pthread_t t;
+            int rc = pthread_create(&t, &attr, body, &start);
+            pthread_attr_destroy(&attr);
+            if (rc != 0) rc = pthread_create(&t, nullptr, body, &start);  // e.g. that CPU not allowed
+            if (rc == 0) threads.push_back(t);
+        }
+        fn();
+        for (pthread_t t : threads) pthread_join(t, nullptr);
+        return;
+    }
+#endif
+    std::vector<std::thread> pool;
+    for (std::size_t w = 1; w < count; ++w) pool.emplace_back(fn);
+    fn();
+    for (auto& t : pool) t.join();
+}
+
+}  // namespace
 
 int cmdAnalyze(const std::vector<std::string>& args) {
     if (wantsHelp(args)) {
@@ -60,10 +125,7 @@ int cmdAnalyze(const std::vector<std::string>& args) {
         }
     };
     const std::size_t workers = std::min<std::size_t>(n, std::max(1u, std::thread::hardware_concurrency()));
-    std::vector<std::thread> pool;
-    for (std::size_t w = 1; w < workers; ++w) pool.emplace_back(work);
-    work();
-    for (auto& t : pool) t.join();
+    runOnCores(workers, work);
     for (const auto& it : items)
         if (it.error) std::rethrow_exception(it.error);
 
