@@ -1,8 +1,13 @@
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#define SWAYLAB_DECIMAL_SSE41 1
+#endif
 
 #include <algorithm>
+#include <atomic>
 #include <bit>
 #include <charconv>
 #include <cmath>
@@ -281,14 +286,21 @@ inline bool readDigits(const char*& p, const char* end, std::uint64_t& m, std::p
     return true;
 }
 
+// -v when neg, by the sign bit: the compilers turned `neg ? -v : v` into a branch, and signs in
+// force and moment columns are as good as random (a mispredicted branch per second number).
+inline double withSign(double v, bool neg) {
+    return std::bit_cast<double>(std::bit_cast<std::uint64_t>(v) ^ (std::uint64_t{neg} << 63));
+}
+
+constexpr double kExactPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8, 1e9,
+                                  1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18};
+
 // Plain decimals ("-7.988789", "539.066061") without from_chars: [+-]digits[.digits] with at most 18
 // digits form an exact integer m < 2^53 (checked) and 10^k (k <= 18) is exact too, so one IEEE
 // division gives the correctly rounded value, bit-identical to from_chars (Clinger 1990, the fast
 // path). Returns the position after the number, or nullptr for anything else (no digits, more than
 // 18, m > 2^53), which goes to from_chars.
 const char* readDecimal(const char* p, const char* end, double& out) {
-    static constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8, 1e9,
-                                        1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18};
     bool neg = false;
     if (p < end && (*p == '-' || *p == '+')) neg = *p++ == '-';
     std::uint64_t m = 0;
@@ -302,10 +314,86 @@ const char* readDecimal(const char* p, const char* end, double& out) {
         frac = digits - before;
     }
     if (digits == 0 || m > (std::uint64_t{1} << 53)) return nullptr;
-    const double v = static_cast<double>(m) / kPow10[frac];
-    out = neg ? -v : v;
+    const double v = static_cast<double>(m) / kExactPow10[frac];
+    out = withSign(v, neg);
     return p;
 }
+
+#ifdef SWAYLAB_DECIMAL_SSE41
+// The SSE4.1 row reader (chosen at run time). A row is read in two independent streams: the field
+// boundaries (delimiter and '\n' bytes, 16 at a time, as a bit mask) and the numbers between them,
+// each from one 16-byte load. Reading a number no longer waits for the one before it to find its
+// end, which is what bounded the scalar reader (its position was a chain through every digit).
+//
+// A field [b, e) of L <= 15 bytes after the sign: masks of the digit and '.' bytes must cover it with
+// at most one point; two byte shuffles drop the point and right-align the digits (zeros before
+// them); three multiply-adds combine them into two 8-digit halves (the known pmaddubsw/pmaddwd
+// scheme). At most 15 digits, so m < 10^15 < 2^53, and m and the fraction length are exactly those
+// readDecimal finds, hence so is the division's result. Longer fields, and fields or rows too close
+// to the end of the text for a 16-byte load, are readDecimal's, as before.
+struct DecimalShuffles {
+    // dropPoint[q]: bytes before q stay, bytes after it move down one (q = 16: no point).
+    // alignRight[n]: bytes 0..n-1 move to 16-n..15; the rest become zero (index 0x80).
+    alignas(16) std::uint8_t dropPoint[17][16];
+    alignas(16) std::uint8_t alignRight[17][16];
+};
+constexpr DecimalShuffles makeDecimalShuffles() {
+    DecimalShuffles t{};
+    for (int q = 0; q <= 16; ++q)
+        for (int i = 0; i < 16; ++i)
+            t.dropPoint[q][i] = static_cast<std::uint8_t>(i < q ? i : i + 1 < 16 ? i + 1 : 0x80);
+    for (int n = 0; n <= 16; ++n)
+        for (int j = 0; j < 16; ++j)
+            t.alignRight[n][j] = static_cast<std::uint8_t>(j >= 16 - n ? j - (16 - n) : 0x80);
+    return t;
+}
+constexpr DecimalShuffles kDecimalShuffles = makeDecimalShuffles();
+
+// The field [b, e) as a plain decimal into `out`; false when it is not one. Needs b + 17 <= end.
+[[gnu::always_inline]] __attribute__((target("sse4.1"))) inline bool decimalFieldSse41(const char* b,
+                                                                                       const char* e,
+                                                                                       double& out) {
+    const bool neg = *b == '-';
+    const char* p = b + (neg | (*b == '+'));
+    const auto len = static_cast<unsigned>(e - p);
+    if (len == 0 || len > 15) {
+        double v = 0;
+        if (readDecimal(b, e, v) != e) return false;
+        out = v;
+        return true;
+    }
+    const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
+    const __m128i d = _mm_sub_epi8(v, _mm_set1_epi8('0'));
+    const __m128i nine = _mm_set1_epi8(9);
+    const auto digit = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(_mm_max_epu8(d, nine), nine)));
+    const auto point = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(v, _mm_set1_epi8('.'))));
+    const unsigned field = (1u << len) - 1;
+    const unsigned pts = point & field;
+    if (((digit | point) & field) != field || (pts & (pts - 1)) || pts == field) return false;
+    const unsigned q = pts ? static_cast<unsigned>(std::countr_zero(pts)) : 16;
+    const unsigned ndig = len - (pts != 0);
+    const unsigned frac = pts ? len - 1 - q : 0;
+    const auto& t = kDecimalShuffles;
+    __m128i x = _mm_shuffle_epi8(d, _mm_load_si128(reinterpret_cast<const __m128i*>(t.dropPoint[q])));
+    x = _mm_shuffle_epi8(x, _mm_load_si128(reinterpret_cast<const __m128i*>(t.alignRight[ndig])));
+    x = _mm_maddubs_epi16(x, _mm_setr_epi8(10, 1, 10, 1, 10, 1, 10, 1, 10, 1, 10, 1, 10, 1, 10, 1));
+    x = _mm_madd_epi16(x, _mm_setr_epi16(100, 1, 100, 1, 100, 1, 100, 1));
+    x = _mm_packus_epi32(x, x);
+    x = _mm_madd_epi16(x, _mm_setr_epi16(10000, 1, 10000, 1, 0, 0, 0, 0));
+    const auto hi = static_cast<std::uint32_t>(_mm_cvtsi128_si32(x));
+    const auto lo = static_cast<std::uint32_t>(_mm_cvtsi128_si32(_mm_srli_si128(x, 4)));
+    const std::uint64_t m = std::uint64_t{hi} * 100000000u + lo;
+    out = withSign(static_cast<double>(m) / kExactPow10[frac], neg);
+    return true;
+}
+
+bool decimalSse41() {
+    static const bool has = __builtin_cpu_supports("sse4.1");
+    return has;
+}
+#endif
+
+std::atomic<bool> g_scalarDecimals{false};
 
 // A whole field [b, e) as a plain decimal (see readDecimal); false for anything else.
 bool fastDecimal(const char* b, const char* e, double& out) {
@@ -317,12 +405,15 @@ bool fastDecimal(const char* b, const char* e, double& out) {
 
 // One data row of plain decimals, [+-]digits[.digits] separated by `delim` and ending at '\n' ("\r\n")
 // or the end of the text: the rows of every device export seen so far. Writes the ncol values to
-// `out` by readDecimal (m / 10^k) and returns the position after the row, or nullptr for
-// anything else (blanks, quotes, exponents, NaN, empty fields, a wrong field count...), which the
-// general path then reads or rejects with its message. One pass over the characters, no copies.
-const char* plainRow(const char* p, const char* end, char delim, std::size_t ncol, double* out) {
+// `out` by `decimal` (readDecimal or readDecimalSse41: m / 10^k) and returns the position after the
+// row, or nullptr for anything else (blanks, quotes, exponents, NaN, empty fields, a wrong field
+// count...), which the general path then reads or rejects with its message. One pass over the
+// characters, no copies.
+template <class Decimal>
+[[gnu::always_inline]] inline const char* plainRowWith(const char* p, const char* end, char delim,
+                                                       std::size_t ncol, double* out, Decimal decimal) {
     for (std::size_t c = 0; c < ncol; ++c) {
-        if (!(p = readDecimal(p, end, out[c]))) return nullptr;
+        if (!(p = decimal(p, end, out[c]))) return nullptr;
         if (c + 1 < ncol) {
             if (p >= end || *p != delim) return nullptr;
             ++p;
@@ -334,6 +425,50 @@ const char* plainRow(const char* p, const char* end, char delim, std::size_t nco
         ++p;
     }
     return p;
+}
+
+const char* plainRowScalar(const char* p, const char* end, char delim, std::size_t ncol, double* out) {
+    return plainRowWith(p, end, delim, ncol, out, readDecimal);
+}
+#ifdef SWAYLAB_DECIMAL_SSE41
+// plainRowScalar's result for every input (see decimalFieldSse41); rows that come within 32 bytes
+// of `end` are plainRowScalar's.
+__attribute__((target("sse4.1"))) const char* plainRowSse41(const char* p, const char* end, char delim,
+                                                            std::size_t ncol, double* out) {
+    const __m128i vd = _mm_set1_epi8(delim), vn = _mm_set1_epi8('\n');
+    auto boundaries = [&](const char* at) __attribute__((target("sse4.1"))) {
+        const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(at));
+        return static_cast<unsigned>(
+            _mm_movemask_epi8(_mm_or_si128(_mm_cmpeq_epi8(v, vd), _mm_cmpeq_epi8(v, vn))));
+    };
+    const char* base = p;
+    if (end - base < 32) return plainRowScalar(p, end, delim, ncol, out);
+    unsigned mask = boundaries(base);
+    const char* b = p;
+    for (std::size_t c = 0; c < ncol; ++c) {
+        while (mask == 0) {
+            base += 16;
+            if (end - base < 32) return plainRowScalar(p, end, delim, ncol, out);
+            mask = boundaries(base);
+        }
+        const char* e = base + std::countr_zero(mask);
+        mask &= mask - 1;
+        const bool lastField = c + 1 == ncol;
+        if (*e != (lastField ? '\n' : delim)) return nullptr;
+        const char* fe = lastField && e > b && e[-1] == '\r' ? e - 1 : e;
+        if (!decimalFieldSse41(b, fe, out[c])) return nullptr;
+        b = e + 1;
+    }
+    return b;
+}
+#endif
+
+using PlainRowFn = const char* (*)(const char*, const char*, char, std::size_t, double*);
+PlainRowFn plainRowFunction() {
+#ifdef SWAYLAB_DECIMAL_SSE41
+    if (decimalSse41() && !g_scalarDecimals.load(std::memory_order_relaxed)) return plainRowSse41;
+#endif
+    return plainRowScalar;
 }
 
 // The number of '\n' in [p, end): 16 bytes per step where SSE2 is there (every x86-64), else bytewise.
@@ -357,6 +492,17 @@ std::size_t countNewlines(const char* p, const char* end) {
 }
 
 }  // namespace
+
+void forceScalarDecimals(bool on) {
+    g_scalarDecimals.store(on);
+}
+
+const char* decimalImplementation() {
+#ifdef SWAYLAB_DECIMAL_SSE41
+    if (decimalSse41() && !g_scalarDecimals.load(std::memory_order_relaxed)) return "sse4.1";
+#endif
+    return "scalar";
+}
 
 // The parser's state between pieces of text: the header's meaning, the columns read so far, and the
 // line number for messages.
@@ -522,6 +668,7 @@ std::size_t DelimitedTextParser::State::feed(std::string_view text, bool last) {
         for (auto& c : cols) c.reserve(static_cast<std::size_t>(std::min(rows, 1e9)));
         reserved = true;
     }
+    const PlainRowFn plainRow = plainRowFunction();
     for (;;) {
         if (decided && !decimalComma && !ws && pos < text.size()) {
             if (const char* next =

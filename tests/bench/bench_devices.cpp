@@ -122,12 +122,16 @@ static const std::string& bdsText() {
     return text;
 }
 
+// Arg: 0 = the decimal reader the CPU gets (decimalImplementation(), SSE4.1 here), 1 = scalar.
 static void BM_BdsTextParse(benchmark::State& st) {
     const std::string& t = bdsText();
+    forceScalarDecimals(st.range(0) != 0);
+    st.SetLabel(decimalImplementation());
     for (auto _ : st) benchmark::DoNotOptimize(parseDelimitedTextView(t, "bench.txt", {}).samples());
+    forceScalarDecimals(false);
     st.SetBytesProcessed(static_cast<std::int64_t>(st.iterations()) * static_cast<std::int64_t>(t.size()));
 }
-BENCHMARK(BM_BdsTextParse)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_BdsTextParse)->ArgName("scalar")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 static void BM_Sha256(benchmark::State& st) {
     const std::string& t = bdsText();

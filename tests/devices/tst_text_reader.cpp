@@ -21,8 +21,20 @@ class TestTextReader : public QObject {
   private slots:
     // Rows of plain decimals take a one-pass fast path; every value must be the double from_chars
     // gives for its text, bit for bit, with rows the fast path refuses (blanks, '+', exponents, nan,
-    // CRLF, 17–19 digits) mixed in and read by the general path.
+    // CRLF, 17–19 digits) mixed in and read by the general path. Both implementations of the fast
+    // path (SSE4.1, where the CPU has it, and scalar); one column has random digit strings of 1–23
+    // digits, so numbers of 15, 16 and 17 bytes (the SSE4.1 reader's limit) all occur.
+    void plainRowsParseBitIdenticalToFromChars_data() {
+        QTest::addColumn<bool>("scalar");
+        QTest::newRow(decimalImplementation()) << false;
+        QTest::newRow("scalar") << true;
+    }
     void plainRowsParseBitIdenticalToFromChars() {
+        QFETCH(bool, scalar);
+        forceScalarDecimals(scalar);
+        struct Restore {
+            ~Restore() { forceScalarDecimals(false); }
+        } restore;
         std::mt19937_64 g(3);
         std::string text = "Time[s]\tFx[N]\tFy[N]\tFz[N]\tMx[Nm]\tMy[Nm]\tMz[Nm]\tCOPx[cm]\tCOPy[cm]\n";
         std::vector<std::vector<std::string>> tokens;
@@ -38,6 +50,14 @@ class TestTextReader : public QObject {
                 const double v =
                     (static_cast<double>(g() % 2000001) - 1000000.0) / 997.0 * (c == 3 ? 1.0 : 0.1);
                 std::snprintf(b, sizeof b, "%.*f", decimals, c == 3 ? 500.0 + std::abs(v) : v);
+                if (c == 5) {  // random digits: 1–15 before the point, 0–8 after, either sign
+                    std::string t = g() % 2 ? "-" : "";
+                    const int whole = 1 + static_cast<int>(g() % 15), part = static_cast<int>(g() % 9);
+                    for (int k = 0; k < whole; ++k) t += static_cast<char>('0' + g() % 10);
+                    if (part || g() % 4 == 0) t += '.';
+                    for (int k = 0; k < part; ++k) t += static_cast<char>('0' + g() % 10);
+                    std::snprintf(b, sizeof b, "%s", t.c_str());
+                }
                 row.push_back(b);
             }
             if (i % 97 == 5) row[1 + i % 8] = odd[(i / 97) % 8];

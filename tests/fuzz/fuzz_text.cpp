@@ -1,5 +1,6 @@
-// Delimited-text reader: any bytes give a Recording or a ReadError, nothing else; and the parser fed
-// the same bytes in pieces (cut where the input says) gives the same result as all at once.
+// Delimited-text reader: any bytes give a Recording or a ReadError, nothing else; the parser fed
+// the same bytes in pieces (cut where the input says) gives the same result as all at once; and the
+// scalar decimal reader gives the same result as the SSE4.1 one (where the CPU has it).
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
@@ -29,6 +30,9 @@ std::string outcome(const std::string& text, const swaylab::ReadOptions& o, std:
         std::string s = std::to_string(r.samples()) + " " + std::to_string(r.fs);
         for (const auto* v : {&r.time, &r.cop_ap, &r.cop_ml})
             s.append(reinterpret_cast<const char*>(v->data()), v->size() * sizeof(double));
+        for (const auto& pl : r.plates)
+            for (const auto* v : {&pl.fx, &pl.fy, &pl.fz, &pl.mx, &pl.my, &pl.mz})
+                s.append(reinterpret_cast<const char*>(v->data()), v->size() * sizeof(double));
         return s;
     } catch (const swaylab::ReadError& e) {
         return std::string("error: ") + e.what();
@@ -41,6 +45,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     swaylab::ReadOptions o;
     if (size > 0 && data[0] % 3 == 0) o.rate_hz = 100.0;
     const std::size_t piece = 1 + (size > 1 ? data[1] % 61 : 0);
-    if (outcome(text, o, 0) != outcome(text, o, piece)) std::abort();  // pieces must not change the result
+    const std::string whole = outcome(text, o, 0);
+    if (whole != outcome(text, o, piece)) std::abort();  // pieces must not change the result
+    swaylab::forceScalarDecimals(true);
+    const std::string scalar = outcome(text, o, 0);
+    swaylab::forceScalarDecimals(false);
+    if (whole != scalar) std::abort();  // nor the decimal reader
     return 0;
 }

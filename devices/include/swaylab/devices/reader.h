@@ -113,6 +113,12 @@ class DelimitedTextParser : public BlockParser {
     std::unique_ptr<State> s_;
 };
 
+/// Rows of plain decimals are read with SSE4.1 where the CPU has it (decimalImplementation() says
+/// which: "sse4.1" or "scalar"); the values are bit-identical either way. forceScalarDecimals(true)
+/// selects the scalar reader (for tests and benchmarks).
+void forceScalarDecimals(bool on);
+const char* decimalImplementation();
+
 /// Parses text already in memory (`name` is used in error messages).
 Recording parseDelimitedText(const std::string& text, const std::string& name, const ReadOptions& opt);
 Recording parseDelimitedTextView(std::string_view text, const std::string& name, const ReadOptions& opt);
