@@ -77,6 +77,16 @@ void runOnCores(std::size_t count, const std::function<void()>& fn) {
     for (auto& t : pool) t.join();
 }
 
+// The CPUs this process may run on (its affinity set: `taskset`, a container's cpuset), which
+// hardware_concurrency() does not see: two workers on one allowed CPU only take turns in 4-ms slices.
+std::size_t usableCpus() {
+#ifdef __linux__
+    cpu_set_t set;
+    if (sched_getaffinity(0, sizeof set, &set) == 0) return std::max(1, CPU_COUNT(&set));
+#endif
+    return std::max(1u, std::thread::hardware_concurrency());
+}
+
 }  // namespace
 
 int cmdAnalyze(const std::vector<std::string>& args) {
@@ -124,7 +134,7 @@ int cmdAnalyze(const std::vector<std::string>& args) {
             }
         }
     };
-    const std::size_t workers = std::min<std::size_t>(n, std::max(1u, std::thread::hardware_concurrency()));
+    const std::size_t workers = std::min<std::size_t>(n, usableCpus());
     runOnCores(workers, work);
     for (const auto& it : items)
         if (it.error) std::rethrow_exception(it.error);

@@ -316,15 +316,22 @@ void equilibriumScore(const Series& comAp, double height_m, const std::string& s
         out.null(mid, "1", "trial too short");
         return;
     }
+    // θ = atan2(x − x̄, h) is increasing in x, and so is the rounded x − x̄: the extreme angles are
+    // those of the extreme positions (two atan2 calls instead of one per sample, same values).
     const double h = 0.5527 * height_m;
-    const Series x = dsp::demeaned(comAp);
-    double lo = 1e300, hi = -1e300;
-    for (double v : x) {
-        const double th = std::atan2(v, h) * 180.0 / pi;
-        lo = std::min(lo, th);
-        hi = std::max(hi, th);
+    const double m = dsp::mean(comAp);
+    double lo = comAp[0], hi = comAp[0];
+    for (double v : comAp) {
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
     }
-    out.set(mid, 100.0 * (12.5 - (hi - lo)) / 12.5, "1");
+    const double thHi = std::atan2(hi - m, h) * 180.0 / pi, thLo = std::atan2(lo - m, h) * 180.0 / pi;
+    const double range = thHi - thLo;
+    if (!std::isfinite(range)) {
+        out.null(mid, "1", "non-finite COM");
+        return;
+    }
+    out.set(mid, 100.0 * (12.5 - range) / 12.5, "1");
 }
 
 std::optional<double> rombergQuotient(const MeasureSet& eo, const MeasureSet& ec, const std::string& mid) {

@@ -1,6 +1,7 @@
 #include <QtTest>
 #include <cmath>
 #include <numbers>
+#include <numeric>
 #include <random>
 
 #include "swaylab/core/diffusion.h"
@@ -147,6 +148,35 @@ class TestMeasures : public QObject {
         const double D = 1e-8 * fs / 2;
         QVERIFY(std::abs(val(m, "cop.sda_short_diffusion.ap") / D - 1) < 0.1);
         QVERIFY(std::abs(val(m, "cop.sda_short_scaling.ap") - 0.5) < 0.05);
+    }
+    // NeuroCom-style ES = 100·(12.5° − (θmax − θmin))/12.5°, θ = atan((x − x̄)/(0.5527·H)) (science.md):
+    // a COM sinusoid of amplitude A sways through 2·atan(A/h); NaN gives null with its reason.
+    void equilibriumScoreOfAKnownSway() {
+        const double H = 1.70, h = 0.5527 * H, A = 0.02;
+        Series x(6000);
+        for (std::size_t i = 0; i < x.size(); ++i)
+            x[i] = 0.013 + A * std::sin(2 * std::numbers::pi * 0.25 * static_cast<double>(i) / 100.0 + 0.1);
+        // The sampled extremes: the sine's peaks fall between samples by at most 0.1 rad of phase.
+        double lo = 1e9, hi = -1e9;
+        for (double v : x) lo = std::min(lo, v), hi = std::max(hi, v);
+        const double m = std::accumulate(x.begin(), x.end(), 0.0) / static_cast<double>(x.size());
+        const double expected =
+            100.0 * (12.5 - (std::atan((hi - m) / h) - std::atan((lo - m) / h)) * 180.0 / std::numbers::pi) /
+            12.5;
+        MeasureSet out;
+        swaylab::equilibriumScore(x, H, "com", out);
+        QVERIFY(std::abs(val(out, "com.equilibrium_score") - expected) < 1e-9);
+        const double closedForm = 100.0 * (12.5 - 2.0 * std::atan(A / h) * 180.0 / std::numbers::pi) / 12.5;
+        QVERIFY2(std::abs(val(out, "com.equilibrium_score") - closedForm) < 1e-3,
+                 qPrintable(QString::number(val(out, "com.equilibrium_score") - closedForm)));
+        QVERIFY(std::abs(closedForm - 80.5) < 0.5);  // 2·atan(0.02/0.94) = 2.44°
+        x[100] = std::nan("");
+        MeasureSet bad;
+        swaylab::equilibriumScore(x, H, "com", bad);
+        QVERIFY(!bad.value("com.equilibrium_score"));
+        QCOMPARE(bad.find("com.equilibrium_score")->reason, std::string("non-finite COM"));
+        swaylab::equilibriumScore(Series(2, 0.0), H, "short", bad);
+        QVERIFY(!bad.value("short.equilibrium_score"));
     }
     void rombergQuotient() {
         MeasureSet eo, ec;

@@ -1,6 +1,7 @@
 // Bad input never crashes or hangs; it gives a clear null with a reason and a quality flag.
 #include <QtTest>
 #include <cmath>
+#include <random>
 
 #include "swaylab/core/analysis.h"
 #include "swaylab/core/simulation.h"
@@ -111,6 +112,33 @@ class TestQuality : public QObject {
         QCOMPARE(countSaturated(x, 8), std::size_t{0});
         QCOMPARE(countSaturated(Series(50, 3.0)), std::size_t{0});
         QCOMPARE(countSaturated(Series(3, 1.0), 5), std::size_t{0});
+        // Every length from 1 to 70 (the vector loops' tails), extremes and non-finite values at
+        // random places, against a plain count.
+        auto reference = [](const Series& v, std::size_t minRun) {
+            double lo = INFINITY, hi = -INFINITY;
+            for (double a : v)
+                if (std::isfinite(a)) lo = std::min(lo, a), hi = std::max(hi, a);
+            if (!(hi > lo)) return std::size_t{0};
+            std::size_t total = 0;
+            for (double e : {lo, hi})
+                for (std::size_t i = 0; i < v.size();) {
+                    std::size_t j = i;
+                    while (j < v.size() && v[j] == e) ++j;
+                    if (j - i >= minRun) total += j - i;
+                    i = j > i ? j : i + 1;
+                }
+            return total;
+        };
+        std::mt19937 g(7);
+        for (std::size_t len = 1; len <= 70; ++len)
+            for (int rep = 0; rep < 20; ++rep) {
+                Series v(len);
+                for (auto& a : v) a = static_cast<double>(g() % 5) - 2.0;  // many ties at ±2
+                if (g() % 3 == 0) v[g() % len] = std::nan("");
+                if (g() % 4 == 0) v[g() % len] = g() % 2 ? INFINITY : -INFINITY;
+                for (std::size_t minRun : {1, 2, 3})
+                    QCOMPARE(countSaturated(v, minRun), reference(v, minRun));
+            }
     }
     void hugeInputIsHandled() {
         // 2 hours at 100 Hz: analysed without trouble (no O(n²) step).
