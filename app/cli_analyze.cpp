@@ -14,6 +14,7 @@
 
 #include "cli_analyze.h"
 #include "cli_common.h"
+#include "swaylab/core/process_tuning.h"
 #include "swaylab/storage/results_text.h"
 #include "swaylab/storage/sha256.h"
 
@@ -27,7 +28,8 @@ namespace {
 // began 3-4 ms late in about half of the runs, a quarter of a six-trial `analyze`). So each new
 // worker starts on another CPU of the process' affinity set (pthread attribute, in effect before it
 // first runs) and then widens its own affinity back to the whole set, so the scheduler may still move
-// it later. Where that fails (another OS, a restricted set), plain threads.
+// it later. Where that fails (another OS, a restricted set), plain threads. Each worker's malloc
+// arena gets huge pages (process_tuning.h).
 void runOnCores(std::size_t count, const std::function<void()>& fn) {
     if (count <= 1) {
         fn();
@@ -47,6 +49,7 @@ void runOnCores(std::size_t count, const std::function<void()>& fn) {
         auto body = [](void* arg) -> void* {
             auto* s = static_cast<Start*>(arg);
             (void)pthread_setaffinity_np(pthread_self(), sizeof s->all, &s->all);
+            adviseThreadHeapForShortRun();
             (*s->fn)();  // the workers catch their own exceptions
             return nullptr;
         };
@@ -72,7 +75,11 @@ void runOnCores(std::size_t count, const std::function<void()>& fn) {
     }
 #endif
     std::vector<std::thread> pool;
-    for (std::size_t w = 1; w < count; ++w) pool.emplace_back(fn);
+    for (std::size_t w = 1; w < count; ++w)
+        pool.emplace_back([&fn] {
+            adviseThreadHeapForShortRun();
+            fn();
+        });
     fn();
     for (auto& t : pool) t.join();
 }

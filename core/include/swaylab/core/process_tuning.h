@@ -16,6 +16,14 @@
 // lands in that page, and everything from the boundary on is advised before its first touch. (With
 // the reserve misaligned, the first 1.6 MiB of the heap, 40 % of an analysis' working set, faulted in
 // 4-KiB pages: 444 faults for six BDS trials instead of 78.)
+//
+// Worker threads get their own malloc arena (glibc's default): with one arena for all threads, the
+// two workers of `analyze` waited on its lock and wrote to each other's cache lines, and each trial
+// took ~20 % longer than with an arena per thread. A thread's arena is a 64-MiB-aligned mapping that
+// glibc grows by mprotect; adviseThreadHeapForShortRun() asks for huge pages on it from its second
+// 2-MiB range on (the first holds the arena's header, already touched) and parks a 2-MiB block over
+// that first range, so the thread's buffers start on a fresh huge page. Without this, a worker's
+// first trial faulted ~500 4-KiB pages (+2.5 ms).
 #include <malloc.h>
 #include <sys/mman.h>
 #include <unistd.h>
@@ -30,11 +38,10 @@ inline void tuneAllocatorForAnalysis() {
     mallopt(M_MMAP_THRESHOLD, 64 << 20);
 }
 
-/// For short command-line runs: one malloc arena for every thread (so the huge-page heap serves all
-/// of them) and a `reserve_bytes` heap top with MADV_HUGEPAGE. Harmless where THP is unavailable.
+/// For short command-line runs: a `reserve_bytes` heap top with MADV_HUGEPAGE for the main thread's
+/// arena (worker threads: adviseThreadHeapForShortRun). Harmless where THP is unavailable.
 inline void tuneHeapForShortRun(std::size_t reserve_bytes = std::size_t{48} << 20) {
     tuneAllocatorForAnalysis();
-    mallopt(M_ARENA_MAX, 1);
     constexpr std::uintptr_t huge = std::uintptr_t{2} << 20, page = 4096;
     const auto brk0 = reinterpret_cast<std::uintptr_t>(sbrk(0));
     if (brk0 != static_cast<std::uintptr_t>(-1)) {
@@ -48,5 +55,26 @@ inline void tuneHeapForShortRun(std::size_t reserve_bytes = std::size_t{48} << 2
     const auto e = (reinterpret_cast<std::uintptr_t>(p) + reserve_bytes) & ~(huge - 1);
     if (e > b) madvise(reinterpret_cast<void*>(b), e - b, MADV_HUGEPAGE);
     std::free(p);  // stays in the heap (M_TRIM_THRESHOLD), now backed by huge pages when touched
+}
+
+/// Called first thing in a worker thread of a short run (see above). Does nothing for memory of the
+/// main arena (the program break's heap), e.g. when glibc has no arena to spare.
+inline void adviseThreadHeapForShortRun() {
+    constexpr std::uintptr_t heapMax = std::uintptr_t{64} << 20;  // glibc's HEAP_MAX_SIZE, 64-bit
+    constexpr std::uintptr_t huge = std::uintptr_t{2} << 20;
+    void* p = std::malloc(64);  // attaches this thread to its arena
+    if (!p) return;
+    const auto at = reinterpret_cast<std::uintptr_t>(p);
+    const auto brk = reinterpret_cast<std::uintptr_t>(sbrk(0));
+    const bool mainArena =
+        brk != static_cast<std::uintptr_t>(-1) && at < brk && brk - at < (std::uintptr_t{1} << 32);
+    const auto heap = at & ~(heapMax - 1);
+    if (!mainArena && at - heap < huge / 2) {
+        madvise(reinterpret_cast<void*>(heap + huge), heapMax - huge, MADV_HUGEPAGE);
+        // Parked for the thread's life (untouched beyond its header, so it costs no memory).
+        [[maybe_unused]] static thread_local void* volatile parked;
+        parked = std::malloc(huge);
+    }
+    std::free(p);
 }
 }  // namespace swaylab
