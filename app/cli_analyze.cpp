@@ -143,6 +143,13 @@ int cmdAnalyze(const std::vector<std::string>& args) {
     };
     const std::size_t workers = std::min<std::size_t>(n, usableCpus());
     runOnCores(workers, work);
+    for (const auto& it : items)  // a hand-over comes before any error: the full program reports those
+        if (it.error) try {
+                std::rethrow_exception(it.error);
+            } catch (const NeedsFullCli&) {
+                throw;
+            } catch (...) {
+            }
     for (const auto& it : items)
         if (it.error) std::rethrow_exception(it.error);
 

@@ -5,9 +5,6 @@
 // `analyze`, the command run over thousands of files, starts in about a millisecond instead of the
 // ~25 ms it takes to load Qt, HDF5 and their dependencies. Every other command (and `analyze` of an
 // HDF5 input) is handed, with the same arguments, to swaylab-cli-full beside this program.
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <cerrno>
 #include <climits>
 #include <cstdio>
@@ -20,28 +17,21 @@
 #include "cli_common.h"
 #include "swaylab/core/process_tuning.h"
 #include "swaylab/core/version.h"
+#include "swaylab/devices/reader.h"
 
 namespace {
 
-// True when `path` is an HDF5 file (the signature at offset 0, 512, 1024 or 2048). Four 8-byte
-// preads: cheap next to buffered stream reads of whole blocks.
-bool isHdf5(const std::string& path) {
-    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0) return false;
-    bool found = false;
-    for (off_t off : {0, 512, 1024, 2048}) {
-        char sig[8];
-        if (::pread(fd, sig, 8, off) != 8) break;
-        if (std::memcmp(sig, "\x89HDF\r\n\x1a\n", 8) == 0) {
-            found = true;
-            break;
-        }
-    }
-    ::close(fd);
-    return found;
+// The HDF5 signature at offset 0, 512, 1024 or 2048 (after a user block) of the first bytes.
+bool looksHdf5(const std::string& head) {
+    for (std::size_t off : {0, 512, 1024, 2048})
+        if (head.size() >= off + 8 && std::memcmp(head.data() + off, "\x89HDF\r\n\x1a\n", 8) == 0)
+            return true;
+    return false;
 }
 
-// `analyze` stays here unless it needs the HDF5 readers (trial files, APDM IMU files).
+// `analyze` stays here unless its options need the HDF5 readers (APDM IMU files, trial files); an
+// HDF5 input is recognised from the first block read for the analysis (no separate look at every
+// input before it), and then the command goes to swaylab-cli-full (NeedsFullCli).
 bool analyzeHere(const std::vector<std::string>& rest) {
     for (std::size_t i = 0; i < rest.size(); ++i) {
         const std::string& a = rest[i];
@@ -50,7 +40,6 @@ bool analyzeHere(const std::vector<std::string>& rest) {
             return false;
         if ((a == "--format" && i + 1 < rest.size() && rest[i + 1] == "h5") || a == "--format=h5")
             return false;
-        if (a.rfind("--", 0) != 0 && isHdf5(a)) return false;
     }
     return true;
 }
@@ -64,5 +53,16 @@ int main(int argc, char** argv) {
     if (args[0] != "analyze" || !analyzeHere(rest))
         return swaylab::cli::execSibling(SWAYLAB_FULL_CLI_EXE, argc, argv);
     swaylab::tuneHeapForShortRun();
-    return swaylab::cli::runReportingErrors([&] { return swaylab::cli::cmdAnalyze(rest); });
+    swaylab::registerReader({"h5",
+                             "HDF5 (read by swaylab-cli-full)",
+                             [](const std::string&, const std::string& head) { return looksHdf5(head); },
+                             [](const std::string& path, const swaylab::ReadOptions&) -> swaylab::Recording {
+                                 throw swaylab::cli::NeedsFullCli{path};
+                             },
+                             {}});
+    try {
+        return swaylab::cli::runReportingErrors([&] { return swaylab::cli::cmdAnalyze(rest); });
+    } catch (const swaylab::cli::NeedsFullCli&) {
+        return swaylab::cli::execSibling(SWAYLAB_FULL_CLI_EXE, argc, argv);
+    }
 }

@@ -1,11 +1,11 @@
 // swaylab-cli as a whole process: exit codes, messages, the JSON contract, atomic outputs.
+#include <QCryptographicHash>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
-#include <QCryptographicHash>
 
 namespace {
 struct Run {
@@ -54,7 +54,8 @@ class TestCli : public QObject {
         const QString full = QFileInfo(SWAYLAB_CLI).absolutePath() + "/swaylab-cli-full";
         auto run = [&](const QString& exe, const QStringList& inputs) {
             QProcess p;
-            p.start(exe, QStringList{"analyze"} + inputs + QStringList{"--json", "--height-cm", "170", "--mass-kg", "70"});
+            p.start(exe, QStringList{"analyze"} + inputs +
+                             QStringList{"--json", "--height-cm", "170", "--mass-kg", "70"});
             p.waitForFinished(60000);
             return Run{p.exitCode(), p.readAllStandardOutput(), p.readAllStandardError()};
         };
@@ -75,10 +76,23 @@ class TestCli : public QObject {
         QCOMPARE(both.code, 0);
         const QJsonArray trials = QJsonDocument::fromJson(both.out).object()["trials"].toArray();
         QCOMPARE(trials.size(), 3);
-        const QJsonObject u = QJsonDocument::fromJson(second.out).object()["trials"].toArray().at(0).toObject();
+        const QJsonObject u =
+            QJsonDocument::fromJson(second.out).object()["trials"].toArray().at(0).toObject();
         QCOMPARE(trials.at(0).toObject(), u);
         QCOMPARE(trials.at(1).toObject(), t);
         QCOMPARE(trials.at(2).toObject(), u);
+        // An HDF5 input among text ones: the lean program hands the whole command over (found in
+        // the first block it reads) and prints nothing itself; an error in another input is then
+        // reported once, by swaylab-cli-full.
+        const Run mixed = run(SWAYLAB_CLI, {csv, h5}), mixedFull = run(full, {csv, h5});
+        QCOMPARE(mixed.code, 0);
+        QCOMPARE(QJsonDocument::fromJson(mixed.out).object(),
+                 QJsonDocument::fromJson(mixedFull.out).object());
+        QCOMPARE(QJsonDocument::fromJson(mixed.out).object()["trials"].toArray().size(), 2);
+        const Run missing = run(SWAYLAB_CLI, {dir.filePath("none.csv"), h5});
+        QCOMPARE(missing.code, 1);
+        QVERIFY(missing.out.isEmpty());
+        QVERIFY2(missing.err.contains("none.csv") && missing.err.count('\n') == 1, missing.err.constData());
     }
     void simulateAnalyzeJsonContract() {
         QTemporaryDir dir;
