@@ -73,6 +73,7 @@ void diffusionMeasures(const Series& ap, const Series& ml, double fs, const Diff
     const char* axes[] = {"ap", "ml"};
     const double dur = static_cast<double>(ap.size()) / fs;
     const Series* xs[] = {&ap, &ml};
+    Series logLag;
     for (int a = 0; a < 2; ++a) {
         auto put = [&](int k, double v) {
             out.set(signal + "." + names[k][0] + "." + axes[a], v, names[k][1]);
@@ -87,6 +88,11 @@ void diffusionMeasures(const Series& ap, const Series& ml, double fs, const Diff
         }
         const auto maxLag = static_cast<std::size_t>(std::llround(opt.long_max_s * fs));
         const Series msd = meanSquareDisplacement(*xs[a], maxLag);
+        if (logLag.size() != maxLag + 1) {  // log(τ/fs), the same for both axes
+            logLag.assign(maxLag + 1, 0.0);
+            for (std::size_t tau = 1; tau <= maxLag; ++tau)
+                logLag[tau] = std::log(static_cast<double>(tau) / fs);
+        }
         Series ts, ys, lts, lys, tl, yl, ltl, lyl;
         for (std::size_t tau = 1; tau <= maxLag; ++tau) {
             const double t = static_cast<double>(tau) / fs;
@@ -94,14 +100,14 @@ void diffusionMeasures(const Series& ap, const Series& ml, double fs, const Diff
                 ts.push_back(t);
                 ys.push_back(msd[tau]);
                 if (msd[tau] > 0) {
-                    lts.push_back(std::log(t));
+                    lts.push_back(logLag[tau]);
                     lys.push_back(std::log(msd[tau]));
                 }
             } else if (t >= opt.long_min_s - 1e-12) {
                 tl.push_back(t);
                 yl.push_back(msd[tau]);
                 if (msd[tau] > 0) {
-                    ltl.push_back(std::log(t));
+                    ltl.push_back(logLag[tau]);
                     lyl.push_back(std::log(msd[tau]));
                 }
             }

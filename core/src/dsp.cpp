@@ -25,26 +25,44 @@ Series demeaned(const Series& x) {
     return y;
 }
 
-void detrendInPlace(Series& x, Detrend how) {
-    const std::size_t n = x.size();
-    if (n == 0 || how == Detrend::None) return;
+namespace {
+// The trend detrendInPlace removes: x[i] ≈ a + b·(i − ic) (b = 0, ic = 0 for a constant).
+struct Trend {
+    double a = 0, b = 0, ic = 0;
+};
+Trend trendOf(const double* x, std::size_t n, Detrend how) {
+    Trend t;
+    if (n == 0 || how == Detrend::None) return t;
     if (how == Detrend::Constant || n < 2) {
-        const double m = mean(x);
-        for (double& v : x) v -= m;
-        return;
+        double s = 0.0;
+        for (std::size_t i = 0; i < n; ++i) s += x[i];
+        t.a = s / static_cast<double>(n);
+        return t;
     }
-    // Least squares line over index i: x ≈ a + b·(i − ic).
-    const double ic = 0.5 * static_cast<double>(n - 1);
+    // Least squares line over index i.
+    t.ic = 0.5 * static_cast<double>(n - 1);
     double sxx = 0.0, sxy = 0.0, sy = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
-        const double d = static_cast<double>(i) - ic;
+        const double d = static_cast<double>(i) - t.ic;
         sxx += d * d;
         sxy += d * x[i];
         sy += x[i];
     }
-    const double a = sy / static_cast<double>(n);
-    const double b = sxy / sxx;
-    for (std::size_t i = 0; i < n; ++i) x[i] -= a + b * (static_cast<double>(i) - ic);
+    t.a = sy / static_cast<double>(n);
+    t.b = sxy / sxx;
+    return t;
+}
+}  // namespace
+
+void detrendInPlace(Series& x, Detrend how) {
+    const std::size_t n = x.size();
+    if (n == 0 || how == Detrend::None) return;
+    const Trend t = trendOf(x.data(), n, how);
+    if (how == Detrend::Constant || n < 2) {
+        for (double& v : x) v -= t.a;
+        return;
+    }
+    for (std::size_t i = 0; i < n; ++i) x[i] -= t.a + t.b * (static_cast<double>(i) - t.ic);
 }
 
 Series cumulativeTrapezoid(const Series& x, double fs) {
@@ -256,11 +274,12 @@ Spectrum welch(const Series& x, double fs, std::size_t nperseg, std::size_t nove
     for (std::size_t k = 0; k < bins; ++k) out.f[k] = static_cast<double>(k) * fs / static_cast<double>(nfft);
     std::vector<double> seg(nfft, 0.0);  // [nperseg, nfft) stays zero (padding)
     std::vector<std::complex<double>> spec;
-    Series buf(nperseg);
     for (std::size_t s = 0; s < segments; ++s) {
-        std::copy_n(x.begin() + static_cast<std::ptrdiff_t>(s * step), nperseg, buf.begin());
-        detrendInPlace(buf, detrend);
-        for (std::size_t i = 0; i < nperseg; ++i) seg[i] = buf[i] * w[i];
+        // Detrended and windowed in one pass, straight from x (detrendInPlace's arithmetic).
+        const double* xs = x.data() + s * step;
+        const Trend t = trendOf(xs, nperseg, detrend);
+        for (std::size_t i = 0; i < nperseg; ++i)
+            seg[i] = (xs[i] - (t.a + t.b * (static_cast<double>(i) - t.ic))) * w[i];
         realFft(seg, spec);
         for (std::size_t k = 0; k < bins; ++k) out.p[k] += std::norm(spec[k]);
     }
