@@ -62,24 +62,24 @@ std::vector<cd> unitRoots(std::size_t n, std::size_t count) {
     std::vector<cd> first(q + 1);  // t ∈ [0, n/4]
     for (std::size_t t = 0; t <= o; ++t) first[t] = direct(t);
     for (std::size_t t = o + 1; t <= q; ++t) first[t] = {-first[q - t].imag(), -first[q - t].real()};
-    for (std::size_t t = 0; t < count; ++t) {
-        const std::size_t quadrant = t / q, u = t % q;
-        const cd r = first[u];
-        switch (quadrant) {  // multiply by (−i)^quadrant
-            case 0:
-                w[t] = r;
-                break;
-            case 1:
-                w[t] = timesMinusI(r);
-                break;
-            case 2:
-                w[t] = -r;
-                break;
-            default:
-                w[t] = {-r.imag(), r.real()};
-                break;
+    for (std::size_t quadrant = 0, t = 0; t < count; ++quadrant)  // multiply by (−i)^quadrant
+        for (std::size_t u = 0; u < q && t < count; ++u, ++t) {
+            const cd r = first[u];
+            switch (quadrant) {
+                case 0:
+                    w[t] = r;
+                    break;
+                case 1:
+                    w[t] = timesMinusI(r);
+                    break;
+                case 2:
+                    w[t] = -r;
+                    break;
+                default:
+                    w[t] = {-r.imag(), r.real()};
+                    break;
+            }
         }
-    }
     return w;
 }
 
@@ -154,12 +154,14 @@ std::unique_ptr<ComplexPlan> buildComplexPlan(std::size_t n) {
         st.m = len / r;
         st.s = s;
         st.tw.resize(st.m * (r - 1));
-        const std::size_t scale = n / len;  // e^{-2πi pk/len} = roots[pk·scale mod n]
+        // e^{-2πi pk/len} = roots[pk·scale], scale = n/len: p < m and k < r, so pk·scale < m·r·scale = n
+        // (no reduction mod n, which was a division per twiddle).
+        const std::size_t scale = n / len;
         for (std::size_t p = 0; p < st.m; ++p)
-            for (unsigned k = 1; k < r; ++k) st.tw[p * (r - 1) + (k - 1)] = roots[(p * k * scale) % n];
+            for (unsigned k = 1; k < r; ++k) st.tw[p * (r - 1) + (k - 1)] = roots[p * k * scale];
         if (r != 2 && r != 3 && r != 4 && r != 5) {
             st.roots.resize(r);
-            for (unsigned t = 0; t < r; ++t) st.roots[t] = roots[(static_cast<std::size_t>(t) * (n / r)) % n];
+            for (unsigned t = 0; t < r; ++t) st.roots[t] = roots[static_cast<std::size_t>(t) * (n / r)];
         }
         plan->stages.push_back(std::move(st));
         len /= r;
