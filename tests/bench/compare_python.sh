@@ -7,9 +7,10 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 data="$root/../shared/data/bds"
 [ -d "$data" ] || { echo "compare_python: $data is absent"; exit 0; }
 files=$(for i in 01 02 03 04 05 06; do printf '%s ' "$data/BDS000$i.txt"; done)
-# The Python script computes the COP and the ip_filter COM measures: `--com-estimators default` is the
-# same set (plus fractal dimension, equilibrium score, quality flags and the inputs' SHA-256); the
-# second command is the default output, every COM estimator's measures.
+# The Python script computes the measure set of `--com-estimators default` (COP and ip_filter COM
+# measures, fractal dimension, equilibrium score, the inputs' SHA-256; SwayLab adds quality flags),
+# the way notebooks do (values agree to a few per cent: quantiles at bin resolution, other COM edge
+# padding). The second command is the default output, every COM estimator's measures.
 cli="$root/build/app/swaylab-cli analyze $files --json --height-cm 157.5 --mass-kg 54.2"
 py="/usr/bin/python3 $root/tests/bench/python/sway_measures.py $files"
 hyperfine -N --warmup 3 --runs 20 --export-markdown /dev/stdout "$cli --com-estimators default" "$cli" "$py"

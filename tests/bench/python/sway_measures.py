@@ -4,11 +4,16 @@ public analysis notebooks do it (pandas-free: numpy.loadtxt, scipy.signal.welch,
 notebooks use them). Used only as a speed baseline by tests/bench/compare_python.sh; it is not part of
 SwayLab and its numbers are not used by any test.
 
-Per trial: COP from the file, Prieto 1996 time-domain measures per axis and resultant, 95 % prediction
-ellipse, circle area, sway area rate, resultant range (convex hull), Welch spectral measures per axis,
-stabilogram diffusion (MSD up to 10 s), the inverted-pendulum COM by FFT, and the COM measures.
-Prints one JSON document.
+Per trial: the file's SHA-256, COP from the file, Prieto 1996 time-domain measures per axis and
+resultant (mean frequency and fractal dimension included), 95 % prediction ellipse, circle area, sway
+area rate, resultant range (convex hull), Welch spectral measures per axis (as the bds preset: half-
+length Hann segments, half overlapping, mean removed, whole band), stabilogram diffusion (MSD up to 10 s), the inverted-pendulum COM by FFT, the
+COM measures and the COM equilibrium score: the measure set of `swaylab-cli analyze --com-estimators
+default` (which also reports quality flags). Its values agree with SwayLab's to a few per cent (f50/f95
+at bin resolution, other COM edge padding), which is all a speed baseline needs. Prints one JSON
+document.
 """
+import hashlib
 import json
 import sys
 
@@ -29,13 +34,16 @@ def time_domain(ap, ml, fs):
         out[f"range.{name}"] = x.max() - x.min()
         out[f"path_length.{name}"] = np.sum(np.abs(np.diff(x)))
         out[f"mean_velocity.{name}"] = out[f"path_length.{name}"] / (n / fs)
+        out[f"mean_frequency.{name}"] = out[f"mean_velocity.{name}"] / (4 * np.sqrt(2) * out[f"mean_distance.{name}"])
     out["mean_distance"] = rd.mean()
     out["path_length"] = np.sum(np.sqrt(np.diff(ap) ** 2 + np.diff(ml) ** 2))
     out["mean_velocity"] = out["path_length"] / (n / fs)
+    out["mean_frequency"] = out["mean_velocity"] / (2 * np.pi * out["mean_distance"])
     hull = ConvexHull(np.column_stack([ap, ml]))
     v = hull.points[hull.vertices]
     d = np.sqrt(((v[:, None, :] - v[None, :, :]) ** 2).sum(-1))
     out["range"] = d.max()
+    out["fractal_dimension"] = np.log(n - 1) / np.log((n - 1) * out["range"] / out["path_length"])
     cov = np.cov(np.column_stack([ap, ml]), rowvar=False)
     f = stats.f.ppf(0.95, 2, n - 2) * (n - 1) * 2 * (n + 1) / n / (n - 2)
     out["ellipse_area_95"] = np.pi * f * np.sqrt(np.linalg.det(cov))
@@ -98,14 +106,19 @@ def main():
     k = 9.81 * d / (0.0533 * height ** 2 + d ** 2)
     trials = []
     for path in sys.argv[1:]:
+        with open(path, "rb") as fh:
+            sha = hashlib.sha256(fh.read()).hexdigest()
         data = np.loadtxt(path, skiprows=1)
         fs = 1.0 / np.median(np.diff(data[:, 0]))
         ap, ml = data[:, 7] / 100, data[:, 8] / 100
         m = {}
-        for sig, (a, b) in (("cop", (ap, ml)), ("com", (com_ip_filter(ap, fs, k), com_ip_filter(ml, fs, k)))):
+        com_ap = com_ip_filter(ap, fs, k)
+        for sig, (a, b) in (("cop", (ap, ml)), ("com", (com_ap, com_ip_filter(ml, fs, k)))):
             for key, val in {**time_domain(a, b, fs), **spectral(a, b, fs), **diffusion(a, b, fs)}.items():
                 m[f"{sig}.{key}"] = float(val)
-        trials.append({"input": path, "measures": m})
+        theta = np.degrees(np.arctan2(com_ap - com_ap.mean(), 0.5527 * height))
+        m["com.equilibrium_score"] = float(100 * (12.5 - (theta.max() - theta.min())) / 12.5)
+        trials.append({"input": path, "sha256": sha, "measures": m})
     json.dump({"trials": trials}, sys.stdout)
 
 
