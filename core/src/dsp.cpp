@@ -1,5 +1,9 @@
 #include "swaylab/core/dsp.h"
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
@@ -17,6 +21,33 @@ double mean(const Series& x) {
     double s = 0.0;
     for (double v : x) s += v;
     return s / static_cast<double>(x.size());
+}
+
+std::pair<double, double> extremes(const Series& x) {
+    double lo = INFINITY, hi = -INFINITY;
+    std::size_t i = 0;
+    const std::size_t n = x.size();
+    const double* d = x.data();
+#if defined(__SSE2__)
+    if (n >= 8) {
+        __m128d l0 = _mm_set1_pd(INFINITY), l1 = l0, h0 = _mm_set1_pd(-INFINITY), h1 = h0;
+        for (; i + 4 <= n; i += 4) {
+            const __m128d a = _mm_loadu_pd(d + i), b = _mm_loadu_pd(d + i + 2);
+            l0 = _mm_min_pd(l0, a);
+            l1 = _mm_min_pd(l1, b);
+            h0 = _mm_max_pd(h0, a);
+            h1 = _mm_max_pd(h1, b);
+        }
+        const __m128d l = _mm_min_pd(l0, l1), h = _mm_max_pd(h0, h1);
+        lo = std::min(_mm_cvtsd_f64(l), _mm_cvtsd_f64(_mm_unpackhi_pd(l, l)));
+        hi = std::max(_mm_cvtsd_f64(h), _mm_cvtsd_f64(_mm_unpackhi_pd(h, h)));
+    }
+#endif
+    for (; i < n; ++i) {
+        lo = std::min(lo, d[i]);
+        hi = std::max(hi, d[i]);
+    }
+    return {lo, hi};
 }
 
 Series demeaned(const Series& x) {
@@ -278,8 +309,13 @@ Spectrum welch(const Series& x, double fs, std::size_t nperseg, std::size_t nove
         // Detrended and windowed in one pass, straight from x (detrendInPlace's arithmetic).
         const double* xs = x.data() + s * step;
         const Trend t = trendOf(xs, nperseg, detrend);
-        for (std::size_t i = 0; i < nperseg; ++i)
-            seg[i] = (xs[i] - (t.a + t.b * (static_cast<double>(i) - t.ic))) * w[i];
+        if (detrend == Detrend::Linear && nperseg >= 2) {
+            for (std::size_t i = 0; i < nperseg; ++i)
+                seg[i] = (xs[i] - (t.a + t.b * (static_cast<double>(i) - t.ic))) * w[i];
+        } else {  // b = 0, ic = 0: the trend is a + 0·i = a + 0.0 at every i
+            const double a0 = t.a + 0.0;
+            for (std::size_t i = 0; i < nperseg; ++i) seg[i] = (xs[i] - a0) * w[i];
+        }
         realFft(seg, spec);
         for (std::size_t k = 0; k < bins; ++k) out.p[k] += std::norm(spec[k]);
     }

@@ -139,6 +139,8 @@ void timeDomainMeasures(const Series& apIn, const Series& mlIn, double fs, const
     const double T = (N - c.velocity_divisor_ddof) / fs;  // duration for velocities [s]
     const double Tarea = N / fs;
 
+    // Two passes with few accumulators each (one pass with twelve spilled some to the stack, a chain
+    // through memory per sample); every sum still runs in sample order.
     double md[3] = {0, 0, 0}, ss[3] = {0, 0, 0}, path[3] = {0, 0, 0}, sapml = 0.0, swayArea = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
         const double rd = std::sqrt(ap[i] * ap[i] + ml[i] * ml[i]);
@@ -149,17 +151,18 @@ void timeDomainMeasures(const Series& apIn, const Series& mlIn, double fs, const
         ss[1] += ml[i] * ml[i];
         ss[2] += rd * rd;
         sapml += ap[i] * ml[i];
-        if (i + 1 < n) {
-            const double da = ap[i + 1] - ap[i], dm = ml[i + 1] - ml[i];
-            path[0] += std::abs(da);
-            path[1] += std::abs(dm);
-            path[2] += std::sqrt(da * da + dm * dm);
-            swayArea += std::abs(ap[i + 1] * ml[i] - ap[i] * ml[i + 1]);
-        }
+    }
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+        const double da = ap[i + 1] - ap[i], dm = ml[i + 1] - ml[i];
+        path[0] += std::abs(da);
+        path[1] += std::abs(dm);
+        path[2] += std::sqrt(da * da + dm * dm);
+        swayArea += std::abs(ap[i + 1] * ml[i] - ap[i] * ml[i + 1]);
     }
     for (double& v : md) v /= N;
-    const double rangeAp = *std::max_element(ap.begin(), ap.end()) - *std::min_element(ap.begin(), ap.end());
-    const double rangeMl = *std::max_element(ml.begin(), ml.end()) - *std::min_element(ml.begin(), ml.end());
+    const auto [loAp, hiAp] = dsp::extremes(ap);
+    const auto [loMl, hiMl] = dsp::extremes(ml);
+    const double rangeAp = hiAp - loAp, rangeMl = hiMl - loMl;
     const double diam = geometry::diameter(ap, ml);
     const double ranges[3] = {rangeAp, rangeMl, diam};
     const char* axes3[] = {"ap", "ml", nullptr};
@@ -277,8 +280,8 @@ void spectralMeasures(const Series& ap, const Series& ml, double fs, const Conve
     SpectralSummary sum[2];
     const Series* xs[2] = {&ap, &ml};
     for (int a = 0; a < 2; ++a) {
-        const auto [lo, up] = std::minmax_element(xs[a]->begin(), xs[a]->end());
-        if (!(*up - *lo > kConstantLimit)) {
+        const auto [lo, up] = dsp::extremes(*xs[a]);
+        if (!(up - lo > kConstantLimit)) {
             for (const auto& [m, u] : per)
                 out.null(id(signal, m, kAxes[a]), u, "constant signal: no spectrum");
             sum[a] = {0, 0, 0, 0, 0, 0};

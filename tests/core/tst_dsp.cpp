@@ -1,5 +1,6 @@
 #include <QtTest>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <cstring>
@@ -219,6 +220,24 @@ class TestDsp : public QObject {
         for (std::size_t i = 0; i < x.size(); ++i) x[i] = 2.0 + 0.5 * static_cast<double>(i);
         dsp::detrendInPlace(x, Detrend::Linear);
         for (double v : x) QVERIFY(std::abs(v) < 1e-9);
+    }
+    // extremes() (SSE2 lanes and a scalar tail) against std::minmax_element, every length 0–40,
+    // the extremes anywhere (first, last, in the tail).
+    void extremesMatchMinmaxElement() {
+        const auto empty = dsp::extremes({});
+        QVERIFY(empty.first == INFINITY && empty.second == -INFINITY);
+        std::mt19937 g(11);
+        for (std::size_t n = 1; n <= 40; ++n)
+            for (int rep = 0; rep < 30; ++rep) {
+                Series x(n);
+                for (auto& v : x) v = std::uniform_real_distribution<double>(-1.0, 1.0)(g);
+                if (rep % 3 == 0) x[g() % n] = 7.5;
+                if (rep % 5 == 0) x[n - 1] = -9.25;
+                const auto [lo, hi] = dsp::extremes(x);
+                const auto [a, b] = std::minmax_element(x.begin(), x.end());
+                QCOMPARE(lo, *a);
+                QCOMPARE(hi, *b);
+            }
     }
 };
 
