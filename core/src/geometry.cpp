@@ -44,23 +44,58 @@ double diameter(const Series& ap, const Series& ml) {
     if (n == 0) return 0.0;
     // Akl–Toussaint: points strictly inside the octagon of the extreme points (min/max of ap, ml,
     // ap+ml, ap−ml) cannot be on the hull; dropping them first leaves few points to sort.
-    // The first index of the largest ap, ap+ml, ml, ml−ap, −ap, −ap−ml, −ml, ap−ml: four maxima and
-    // four minima, kept in registers (an array indexed in the loop lived in memory: 100 instructions
-    // a point).
+    // A NaN coordinate has no place in a shape: NaN (the caller reports the measure null).
+    // The first index of the largest ap, ap+ml, ml, ml−ap, −ap, −ap−ml, −ml, ap−ml: the eight extreme
+    // values first (min and max are exact, so SSE2 lanes find the same values), then one scan for
+    // the first index of each, which ends as soon as all eight are found. (Tracking the indices in
+    // the same loop as the values took a conditional move or branch per extreme and point.)
     double hx = ap[0], hs = ap[0] + ml[0], hy = ml[0], hd = ml[0] - ap[0];
     double lx = hx, ls = hs, ly = hy, ld = hd;
-    std::size_t ihx = 0, ihs = 0, ihy = 0, ihd = 0, ilx = 0, ils = 0, ily = 0, ild = 0;
-    for (std::size_t i = 1; i < n; ++i) {
-        const double x = ap[i], y = ml[i], sum = x + y, dif = y - x;
-        if (x > hx) hx = x, ihx = i;
-        if (sum > hs) hs = sum, ihs = i;
-        if (y > hy) hy = y, ihy = i;
-        if (dif > hd) hd = dif, ihd = i;
-        if (x < lx) lx = x, ilx = i;
-        if (sum < ls) ls = sum, ils = i;
-        if (y < ly) ly = y, ily = i;
-        if (dif < ld) ld = dif, ild = i;
+    std::size_t i0 = 1;
+#if defined(__SSE2__)
+    if (n >= 9) {
+        __m128d Hx = _mm_set1_pd(hx), Hs = _mm_set1_pd(hs), Hy = _mm_set1_pd(hy), Hd = _mm_set1_pd(hd);
+        __m128d Lx = Hx, Ls = Hs, Ly = Hy, Ld = Hd, nan = _mm_setzero_pd();
+        for (; i0 + 2 <= n; i0 += 2) {
+            const __m128d x = _mm_loadu_pd(ap.data() + i0), y = _mm_loadu_pd(ml.data() + i0);
+            nan = _mm_or_pd(nan, _mm_cmpunord_pd(x, y));
+            const __m128d sum = _mm_add_pd(x, y), dif = _mm_sub_pd(y, x);
+            Hx = _mm_max_pd(Hx, x), Lx = _mm_min_pd(Lx, x);
+            Hs = _mm_max_pd(Hs, sum), Ls = _mm_min_pd(Ls, sum);
+            Hy = _mm_max_pd(Hy, y), Ly = _mm_min_pd(Ly, y);
+            Hd = _mm_max_pd(Hd, dif), Ld = _mm_min_pd(Ld, dif);
+        }
+        auto hmax = [](__m128d v) {
+            return std::max(_mm_cvtsd_f64(v), _mm_cvtsd_f64(_mm_unpackhi_pd(v, v)));
+        };
+        auto hmin = [](__m128d v) {
+            return std::min(_mm_cvtsd_f64(v), _mm_cvtsd_f64(_mm_unpackhi_pd(v, v)));
+        };
+        hx = hmax(Hx), hs = hmax(Hs), hy = hmax(Hy), hd = hmax(Hd);
+        lx = hmin(Lx), ls = hmin(Ls), ly = hmin(Ly), ld = hmin(Ld);
+        if (_mm_movemask_pd(nan)) return std::nan("");
     }
+#endif
+    if (std::isnan(ap[0]) || std::isnan(ml[0])) return std::nan("");
+    for (std::size_t i = i0; i < n; ++i) {
+        const double x = ap[i], y = ml[i], sum = x + y, dif = y - x;
+        if (std::isnan(x) || std::isnan(y)) return std::nan("");
+        hx = std::max(hx, x), hs = std::max(hs, sum), hy = std::max(hy, y), hd = std::max(hd, dif);
+        lx = std::min(lx, x), ls = std::min(ls, sum), ly = std::min(ly, y), ld = std::min(ld, dif);
+    }
+    constexpr std::size_t none = static_cast<std::size_t>(-1);
+    std::size_t ihx = none, ihs = none, ihy = none, ihd = none, ilx = none, ils = none, ily = none,
+                ild = none;
+    for (std::size_t i = 0, left = 8; i < n && left > 0; ++i) {
+        const double x = ap[i], y = ml[i], sum = x + y, dif = y - x;
+        auto take = [&](std::size_t& at, bool hit) {
+            if (hit && at == none) at = i, --left;
+        };
+        take(ihx, x == hx), take(ihs, sum == hs), take(ihy, y == hy), take(ihd, dif == hd);
+        take(ilx, x == lx), take(ils, sum == ls), take(ily, y == ly), take(ild, dif == ld);
+    }
+    for (std::size_t at : {ihx, ihs, ihy, ihd, ilx, ils, ily, ild})
+        if (at == none) return std::nan("");  // ±∞ − ±∞: no extreme point to be found
     const std::size_t ext[8] = {ihx, ihs, ihy, ihd, ilx, ils, ily, ild};
     std::vector<Point> poly;  // counter-clockwise by construction (directions turn CCW)
     for (int k = 0; k < 8; ++k) {

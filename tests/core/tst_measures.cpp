@@ -77,6 +77,23 @@ class TestMeasures : public QObject {
             for (std::size_t j = i + 1; j < ap.size(); ++j)
                 brute = std::max(brute, std::hypot(ap[i] - ap[j], ml[i] - ml[j]));
         QVERIFY(std::abs(geometry::diameter(ap, ml) - brute) < 1e-15);
+        // Every size from 1 to 60 (the SSE2 extremes and their scalar tail), quantised coordinates
+        // so that extremes tie, against the brute force; a NaN anywhere gives NaN.
+        for (std::size_t n = 1; n <= 60; ++n)
+            for (int rep = 0; rep < 5; ++rep) {
+                Series a(n), m(n);
+                for (std::size_t i = 0; i < n; ++i) {
+                    a[i] = static_cast<double>(g() % 9) * 0.25;
+                    m[i] = static_cast<double>(g() % 7) * 0.5;
+                }
+                double b = 0;
+                for (std::size_t i = 0; i < n; ++i)
+                    for (std::size_t j = i + 1; j < n; ++j)
+                        b = std::max(b, std::hypot(a[i] - a[j], m[i] - m[j]));
+                QVERIFY2(std::abs(geometry::diameter(a, m) - b) < 1e-12, qPrintable(QString::number(n)));
+                a[g() % n] = std::nan("");
+                QVERIFY(std::isnan(geometry::diameter(a, m)));
+            }
     }
     // Shapes whose octagon of extreme points has fewer than 8 corners (padded edges) or none.
     void diameterOfDegenerateShapes() {
