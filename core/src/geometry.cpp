@@ -86,14 +86,35 @@ double diameter(const Series& ap, const Series& ml) {
     constexpr std::size_t none = static_cast<std::size_t>(-1);
     std::size_t ihx = none, ihs = none, ihy = none, ihd = none, ilx = none, ils = none, ily = none,
                 ild = none;
-    for (std::size_t i = 0, left = 8; i < n && left > 0; ++i) {
+    std::size_t left = 8;
+    auto scan = [&](std::size_t i) {
         const double x = ap[i], y = ml[i], sum = x + y, dif = y - x;
         auto take = [&](std::size_t& at, bool hit) {
             if (hit && at == none) at = i, --left;
         };
         take(ihx, x == hx), take(ihs, sum == hs), take(ihy, y == hy), take(ihd, dif == hd);
         take(ilx, x == lx), take(ils, sum == ls), take(ily, y == ly), take(ild, dif == ld);
+    };
+    std::size_t i1 = 0;
+#if defined(__SSE2__)
+    {  // two points at a time: the scalar check only where one of them is at an extreme
+        const __m128d Hx = _mm_set1_pd(hx), Hs = _mm_set1_pd(hs), Hy = _mm_set1_pd(hy), Hd = _mm_set1_pd(hd);
+        const __m128d Lx = _mm_set1_pd(lx), Ls = _mm_set1_pd(ls), Ly = _mm_set1_pd(ly), Ld = _mm_set1_pd(ld);
+        for (; i1 + 2 <= n && left > 0; i1 += 2) {
+            const __m128d x = _mm_loadu_pd(ap.data() + i1), y = _mm_loadu_pd(ml.data() + i1);
+            const __m128d sum = _mm_add_pd(x, y), dif = _mm_sub_pd(y, x);
+            const __m128d hit = _mm_or_pd(_mm_or_pd(_mm_or_pd(_mm_cmpeq_pd(x, Hx), _mm_cmpeq_pd(x, Lx)),
+                                                    _mm_or_pd(_mm_cmpeq_pd(y, Hy), _mm_cmpeq_pd(y, Ly))),
+                                          _mm_or_pd(_mm_or_pd(_mm_cmpeq_pd(sum, Hs), _mm_cmpeq_pd(sum, Ls)),
+                                                    _mm_or_pd(_mm_cmpeq_pd(dif, Hd), _mm_cmpeq_pd(dif, Ld))));
+            if (_mm_movemask_pd(hit)) {
+                scan(i1);
+                scan(i1 + 1);
+            }
+        }
     }
+#endif
+    for (; i1 < n && left > 0; ++i1) scan(i1);
     for (std::size_t at : {ihx, ihs, ihy, ihd, ilx, ils, ily, ild})
         if (at == none) return std::nan("");  // ±∞ − ±∞: no extreme point to be found
     const std::size_t ext[8] = {ihx, ihs, ihy, ihd, ilx, ils, ily, ild};
@@ -130,6 +151,7 @@ double diameter(const Series& ap, const Series& ml) {
     for (std::size_t i = 0; i < n; ++i) {
         const __m128d x = _mm_set1_pd(ap[i]), y = _mm_set1_pd(ml[i]);
         __m128d in = _mm_cmpgt_pd(_mm_add_pd(_mm_mul_pd(A[0], x), _mm_mul_pd(B[0], y)), C[0]);
+#pragma GCC unroll 4
         for (int e = 1; e < 4; ++e)
             in = _mm_and_pd(in, _mm_cmpgt_pd(_mm_add_pd(_mm_mul_pd(A[e], x), _mm_mul_pd(B[e], y)), C[e]));
         if (!(ne > 0 && _mm_movemask_pd(in) == 3)) pts.push_back({ap[i], ml[i]});
