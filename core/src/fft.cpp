@@ -351,6 +351,47 @@ bool useAvx() {
     static const bool has = __builtin_cpu_supports("avx");
     return has && !g_forceScalar.load(std::memory_order_relaxed);
 }
+
+// The real-FFT split (realFft) and merge (inverseRealFft) steps for bins k, k+1 at a time, from
+// `from` while k + 1 < `to`: the scalar loops' operations in their order (a product a·w as
+// ar·wr − ai·wi, ai·wr + ar·wi; x − y as x + (−y) where addsub needs it, which is exact), so the
+// results are bit-identical. Return the first k left to the scalar loop.
+SWAYLAB_AVX inline __m256d reversed2(const cd* p) {  // p[1], p[0]
+    const __m256d v = load2(p);
+    return _mm256_permute2f128_pd(v, v, 1);
+}
+SWAYLAB_AVX inline Twiddle perLane(const cd* w) {  // w[0] for bin k, w[1] for bin k+1
+    const __m256d t = load2(w);
+    return {_mm256_movedup_pd(t), _mm256_permute_pd(t, 0b1111)};
+}
+SWAYLAB_AVX std::size_t realSplitAvx(const cd* Z, const cd* w, cd* out, std::size_t from, std::size_t N) {
+    const __m256d conj = _mm256_setr_pd(0.0, -0.0, 0.0, -0.0), half = _mm256_set1_pd(0.5);
+    std::size_t k = from;
+    for (; k + 1 < N; k += 2) {
+        const __m256d zk = load2(Z + k), zc = _mm256_xor_pd(reversed2(Z + N - k - 1), conj);
+        const __m256d e = _mm256_mul_pd(half, add(zk, zc)),
+                      o = timesMinusI2(_mm256_mul_pd(half, sub(zk, zc)));
+        store2(out + k, add(e, mul2(o, perLane(w + k))));
+    }
+    return k;
+}
+SWAYLAB_AVX std::size_t realMergeAvx(const cd* X, const cd* w, cd* out, std::size_t from, std::size_t N) {
+    const __m256d conj = _mm256_setr_pd(0.0, -0.0, 0.0, -0.0), half = _mm256_set1_pd(0.5);
+    std::size_t k = from;
+    for (; k + 1 < N; k += 2) {
+        const __m256d a = load2(X + k), b = _mm256_xor_pd(reversed2(X + N - k - 1), conj);
+        const __m256d d = _mm256_mul_pd(half, sub(a, b)), e = _mm256_mul_pd(half, add(a, b));
+        const Twiddle t = perLane(w + k);
+        // mulConj(d, w) = (dr·wr + di·wi, di·wr − dr·wi) = addsub(d·wr, −(swap(d)·wi))
+        const __m256d o = _mm256_addsub_pd(
+            _mm256_mul_pd(d, t.re),
+            _mm256_xor_pd(_mm256_mul_pd(_mm256_permute_pd(d, 0b0101), t.im), _mm256_set1_pd(-0.0)));
+        // z = e + i·o = (er − oi, ei + or); stored conjugated: (er − oi, −(ei + or))
+        const __m256d io = _mm256_xor_pd(_mm256_permute_pd(o, 0b0101), _mm256_setr_pd(-0.0, 0.0, -0.0, 0.0));
+        store2(out + k, _mm256_xor_pd(add(e, io), conj));
+    }
+    return k;
+}
 #endif
 
 // One Stockham pass: length-(radix·m) transforms at stride s, from x to y.
@@ -555,7 +596,11 @@ void realFft(const std::vector<double>& in, std::vector<std::complex<double>>& o
     // X[k] = E[k] + W^k O[k], E = (Z[k] + conj Z[N−k]) / 2, O = (Z[k] − conj Z[N−k]) / (2i).
     out[0] = {Z[0].real() + Z[0].imag(), 0.0};
     out[N] = {Z[0].real() - Z[0].imag(), 0.0};
-    for (std::size_t k = 1; k < N; ++k) {
+    std::size_t k0 = 1;
+#ifdef SWAYLAB_FFT_AVX
+    if (useAvx()) k0 = realSplitAvx(Z, rp.w.data(), out.data(), 1, N);
+#endif
+    for (std::size_t k = k0; k < N; ++k) {
         const cd zk = Z[k], zc = std::conj(Z[N - k]);
         const cd e = 0.5 * (zk + zc), o = timesMinusI(0.5 * (zk - zc));
         out[k] = e + mul(rp.w[k], o);
@@ -590,7 +635,16 @@ void inverseRealFft(const std::vector<std::complex<double>>& half, std::size_t n
     s.ensure(N);
     // The imaginary parts of the 0 and n/2 bins of a real signal's spectrum are zero: ignore them.
     const cd x0(bin(0).real(), 0.0), xN(bin(N).real(), 0.0);
-    for (std::size_t k = 0; k < N; ++k) {
+    std::size_t k0 = 0;
+#ifdef SWAYLAB_FFT_AVX
+    if (useAvx() && half.size() > N && N > 1) {
+        const cd a = x0, b = std::conj(xN);  // bin 0 as below, then bins 1.. two at a time
+        const cd e = 0.5 * (a + b), o = mulConj(0.5 * (a - b), rp.w[0]);
+        s.a[0] = std::conj(e + cd(-o.imag(), o.real()));
+        k0 = realMergeAvx(half.data(), rp.w.data(), s.a.data(), 1, N);
+    }
+#endif
+    for (std::size_t k = k0; k < N; ++k) {
         const cd a = k == 0 ? x0 : bin(k);
         const cd b = std::conj(k == 0 ? xN : bin(N - k));
         const cd e = 0.5 * (a + b), o = mulConj(0.5 * (a - b), rp.w[k]);

@@ -130,9 +130,16 @@ class TestDsp : public QObject {
             dsp::complexFft(x, slow);
             dsp::realFft(re, halfSlow);
             dsp::inverseRealFft(halfSlow, n, backSlow);
+            // Any half spectrum (not only a real signal's): the inverse of random bins.
+            std::vector<std::complex<double>> bins(n / 2 + 1);
+            for (std::size_t k = 0; k < bins.size(); ++k) bins[k] = {re[k], im[k]};
+            std::vector<double> anyFast, anySlow;
+            dsp::inverseRealFft(bins, n, anySlow);
             dsp::forceScalarFft(false);
-            QVERIFY2(same(fast, slow) && same(half, halfSlow) && same(back, backSlow),
-                     qPrintable(QString("n=%1").arg(n)));
+            dsp::inverseRealFft(bins, n, anyFast);
+            QVERIFY2(
+                same(fast, slow) && same(half, halfSlow) && same(back, backSlow) && same(anyFast, anySlow),
+                qPrintable(QString("n=%1").arg(n)));
         }
     }
     void fftIsThreadSafe() {
