@@ -22,20 +22,21 @@ add_dependencies(swaylab-cli swaylab-cli-full)
 add_executable(swaylab-cli-full cli_full_main.cpp cli_commands.cpp)
 target_link_libraries(swaylab-cli-full PRIVATE swaylab_cli_common swaylab_storage swaylab_devices swaylab_core Qt6::Core)
 # `swaylab-cli report` runs this program (next to swaylab-cli), so the analysis commands stay free
-# of GUI libraries and start fast.
-add_executable(swaylab-report report_main.cpp)
-target_link_libraries(swaylab-report PRIVATE swaylab_report)
+# of GUI libraries and start fast. It needs ui/ (the report library): without the GUI there is no
+# report program, and `report` says it cannot run it.
 target_compile_definitions(swaylab-cli-full PRIVATE SWAYLAB_REPORT_EXE="swaylab-report")
-add_dependencies(swaylab-cli-full swaylab-report)
 if(SWAYLAB_BUILD_GUI)
+  add_executable(swaylab-report report_main.cpp)
+  target_link_libraries(swaylab-report PRIVATE swaylab_report)
+  add_dependencies(swaylab-cli-full swaylab-report)
   add_executable(swaylab gui_main.cpp)
   target_link_libraries(swaylab PRIVATE swaylab_ui)
 endif()
 
 include(GNUInstallDirs)
-install(TARGETS swaylab-cli swaylab-cli-full swaylab-report RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS swaylab-cli swaylab-cli-full RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 if(SWAYLAB_BUILD_GUI)
-  install(TARGETS swaylab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(TARGETS swaylab swaylab-report RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   install(FILES ${CMAKE_SOURCE_DIR}/resources/swaylab.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
   install(FILES ${CMAKE_SOURCE_DIR}/resources/icons/swaylab.svg
           DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
