@@ -228,19 +228,22 @@ Series twoSidedExponential(const Series& xIn, double fs, double a) {
     const std::size_t n = x.size();
     const double T = 1.0 / fs;
     const double beta = T / (a * T + 2.0), gamma = (2.0 - a * T) / (2.0 + a * T);
-    Series fwd(n);
-    double y = x[0] / a;  // steady state for a constant past
-    fwd[0] = y;
+    // The causal and the anti-causal recursion in one loop: two independent chains of dependent
+    // multiply-adds, which the processor runs side by side (one after the other, each waited on its
+    // own previous value).
+    Series fwd(n), bwd(n);
+    double yf = x[0] / a, yb = x[n - 1] / a;  // steady state for a constant past (future)
+    fwd[0] = yf;
+    bwd[n - 1] = yb;
     for (std::size_t i = 1; i < n; ++i) {
-        y = beta * (x[i] + x[i - 1]) + gamma * y;
-        fwd[i] = y;
+        yf = beta * (x[i] + x[i - 1]) + gamma * yf;
+        fwd[i] = yf;
+        const std::size_t j = n - 1 - i;
+        yb = beta * (x[j] + x[j + 1]) + gamma * yb;
+        bwd[j] = yb;
     }
     Series out(n0);
-    y = x[n - 1] / a;
-    for (std::size_t i = n; i-- > 0;) {
-        if (i + 1 < n) y = beta * (x[i] + x[i + 1]) + gamma * y;
-        if (i >= pad && i < pad + n0) out[i - pad] = 0.5 * a * (fwd[i] + y);
-    }
+    for (std::size_t i = 0; i < n0; ++i) out[i] = 0.5 * a * (fwd[pad + i] + bwd[pad + i]);
     return out;
 }
 
