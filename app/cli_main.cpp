@@ -5,6 +5,8 @@
 // `analyze`, the command run over thousands of files, starts in about a millisecond instead of the
 // ~25 ms it takes to load Qt, HDF5 and their dependencies. Every other command (and `analyze` of an
 // HDF5 input) is handed, with the same arguments, to swaylab-cli-full beside this program.
+#include <sys/stat.h>
+
 #include <cerrno>
 #include <climits>
 #include <cstdio>
@@ -57,6 +59,12 @@ int main(int argc, char** argv) {
                              "HDF5 (read by swaylab-cli-full)",
                              [](const std::string&, const std::string& head) { return looksHdf5(head); },
                              [](const std::string& path, const swaylab::ReadOptions&) -> swaylab::Recording {
+                                 // The full program reads the file again: a pipe's first block is gone.
+                                 struct stat st {};
+                                 if (::stat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode))
+                                     throw swaylab::ReadError(
+                                         path, "offset 0",
+                                         "HDF5 from a pipe or device: expected an HDF5 file");
                                  throw swaylab::cli::NeedsFullCli{path};
                              },
                              {}});

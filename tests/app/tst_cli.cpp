@@ -93,6 +93,17 @@ class TestCli : public QObject {
         QCOMPARE(missing.code, 1);
         QVERIFY(missing.out.isEmpty());
         QVERIFY2(missing.err.contains("none.csv") && missing.err.count('\n') == 1, missing.err.constData());
+        // HDF5 through a pipe: the full program could not re-read it, so a clear error here.
+        QFile h5file(h5);
+        QVERIFY(h5file.open(QIODevice::ReadOnly));
+        QProcess piped;
+        piped.start(SWAYLAB_CLI, {"analyze", "/dev/stdin", "--json"});
+        QVERIFY(piped.waitForStarted());
+        piped.write(h5file.readAll());
+        piped.closeWriteChannel();
+        QVERIFY(piped.waitForFinished(60000));
+        QCOMPARE(piped.exitCode(), 1);
+        QVERIFY2(piped.readAllStandardError().contains("expected an HDF5 file"), "no pipe message");
     }
     void simulateAnalyzeJsonContract() {
         QTemporaryDir dir;
