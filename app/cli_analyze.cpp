@@ -2,6 +2,7 @@
 // the lean swaylab-cli process (no Qt, HDF5 or SQLite loaded) unless an input needs HDF5. Files are
 // read and analysed in parallel (one worker per core, at most one per file); the output keeps the
 // order of the inputs, and the first failing input (in that order) is the error, as before.
+#include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <exception>
@@ -21,7 +22,9 @@
 namespace swaylab::cli {
 namespace {
 
-// Runs `fn` on `count` threads, the calling one included, and returns when all have returned.
+// Runs `fn` on up to `most` threads, the calling one included, one per CPU of the process' affinity
+// set (`taskset`, a container's cpuset; hardware_concurrency() does not see it, and two workers on
+// one allowed CPU only take turns in 4-ms slices), and returns when all have returned.
 //
 // Linux places a new thread on its parent's CPU and moves it only at a later load balance; with the
 // parent busy too, the two share that CPU in 4-ms slices meanwhile (seen here: the second worker
@@ -30,11 +33,7 @@ namespace {
 // first runs) and then widens its own affinity back to the whole set, so the scheduler may still move
 // it later. Where that fails (another OS, a restricted set), plain threads. Each worker's malloc
 // arena gets huge pages (process_tuning.h).
-void runOnCores(std::size_t count, const std::function<void()>& fn) {
-    if (count <= 1) {
-        fn();
-        return;
-    }
+void runOnCores(std::size_t most, const std::function<void()>& fn) {
 #ifdef __linux__
     struct Start {
         const std::function<void()>* fn;
@@ -42,6 +41,7 @@ void runOnCores(std::size_t count, const std::function<void()>& fn) {
     };
     Start start{&fn, {}};
     if (sched_getaffinity(0, sizeof start.all, &start.all) == 0) {
+        const std::size_t count = std::min<std::size_t>(most, std::max(1, CPU_COUNT(&start.all)));
         const int here = sched_getcpu();
         std::vector<int> others;
         for (int c = 0; c < CPU_SETSIZE; ++c)
@@ -74,6 +74,7 @@ void runOnCores(std::size_t count, const std::function<void()>& fn) {
         return;
     }
 #endif
+    const std::size_t count = std::min<std::size_t>(most, std::max(1u, std::thread::hardware_concurrency()));
     std::vector<std::thread> pool;
     for (std::size_t w = 1; w < count; ++w)
         pool.emplace_back([&fn] {
@@ -82,16 +83,6 @@ void runOnCores(std::size_t count, const std::function<void()>& fn) {
         });
     fn();
     for (auto& t : pool) t.join();
-}
-
-// The CPUs this process may run on (its affinity set: `taskset`, a container's cpuset), which
-// hardware_concurrency() does not see: two workers on one allowed CPU only take turns in 4-ms slices.
-std::size_t usableCpus() {
-#ifdef __linux__
-    cpu_set_t set;
-    if (sched_getaffinity(0, sizeof set, &set) == 0) return std::max(1, CPU_COUNT(&set));
-#endif
-    return std::max(1u, std::thread::hardware_concurrency());
 }
 
 }  // namespace
@@ -119,6 +110,7 @@ int cmdAnalyze(const std::vector<std::string>& args) {
     struct Item {
         std::string text;  // JSON object or table
         std::exception_ptr error;
+        bool handOver = false;  // the input needs swaylab-cli-full (NeedsFullCli)
     };
     std::vector<Item> items(n);
     std::atomic<std::size_t> next{0};
@@ -136,20 +128,16 @@ int cmdAnalyze(const std::vector<std::string>& args) {
                 const TrialResult r = analyze(rec, ao);
                 const std::string sha = digested ? toHex(digest.finish()) : fileSha256Hex(in);
                 items[i].text = json ? trialResultJsonText(in, sha, r, 4) : tableText(in, r);
+            } catch (const NeedsFullCli&) {
+                items[i].handOver = true;
             } catch (...) {
                 items[i].error = std::current_exception();
             }
         }
     };
-    const std::size_t workers = std::min<std::size_t>(n, usableCpus());
-    runOnCores(workers, work);
-    for (const auto& it : items)  // a hand-over comes before any error: the full program reports those
-        if (it.error) try {
-                std::rethrow_exception(it.error);
-            } catch (const NeedsFullCli&) {
-                throw;
-            } catch (...) {
-            }
+    runOnCores(n, work);
+    for (std::size_t i = 0; i < n; ++i)  // before any error: the full program reports those
+        if (items[i].handOver) throw NeedsFullCli{p.positional[i]};
     for (const auto& it : items)
         if (it.error) std::rethrow_exception(it.error);
 

@@ -23,14 +23,6 @@
 
 namespace {
 
-// The HDF5 signature at offset 0, 512, 1024 or 2048 (after a user block) of the first bytes.
-bool looksHdf5(const std::string& head) {
-    for (std::size_t off : {0, 512, 1024, 2048})
-        if (head.size() >= off + 8 && std::memcmp(head.data() + off, "\x89HDF\r\n\x1a\n", 8) == 0)
-            return true;
-    return false;
-}
-
 // `analyze` stays here unless its options need the HDF5 readers (APDM IMU files, trial files); an
 // HDF5 input is recognised from the first block read for the analysis (no separate look at every
 // input before it), and then the command goes to swaylab-cli-full (NeedsFullCli).
@@ -55,19 +47,19 @@ int main(int argc, char** argv) {
     if (args[0] != "analyze" || !analyzeHere(rest))
         return swaylab::cli::execSibling(SWAYLAB_FULL_CLI_EXE, argc, argv);
     swaylab::tuneHeapForShortRun();
-    swaylab::registerReader({"h5",
-                             "HDF5 (read by swaylab-cli-full)",
-                             [](const std::string&, const std::string& head) { return looksHdf5(head); },
-                             [](const std::string& path, const swaylab::ReadOptions&) -> swaylab::Recording {
-                                 // The full program reads the file again: a pipe's first block is gone.
-                                 struct stat st {};
-                                 if (::stat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode))
-                                     throw swaylab::ReadError(
-                                         path, "offset 0",
-                                         "HDF5 from a pipe or device: expected an HDF5 file");
-                                 throw swaylab::cli::NeedsFullCli{path};
-                             },
-                             {}});
+    swaylab::registerReader(
+        {"h5",
+         "HDF5 (read by swaylab-cli-full)",
+         [](const std::string&, const std::string& head) { return swaylab::looksHdf5(head); },
+         [](const std::string& path, const swaylab::ReadOptions&) -> swaylab::Recording {
+             // The full program reads the file again: a pipe's first block is gone.
+             struct stat st {};
+             if (::stat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode))
+                 throw swaylab::ReadError(path, "offset 0",
+                                          "HDF5 from a pipe or device: expected an HDF5 file");
+             throw swaylab::cli::NeedsFullCli{path};
+         },
+         {}});
     try {
         return swaylab::cli::runReportingErrors([&] { return swaylab::cli::cmdAnalyze(rest); });
     } catch (const swaylab::cli::NeedsFullCli&) {

@@ -69,6 +69,13 @@ void registerReader(ReaderEntry e) {
         r.insert(r.begin(), std::move(e));  // specific (binary) formats are sniffed before text
 }
 
+bool looksHdf5(std::string_view head) {
+    for (std::size_t off : {0, 512, 1024, 2048})
+        if (head.size() >= off + 8 && head.compare(off, 8, std::string_view("\x89HDF\r\n\x1a\n", 8)) == 0)
+            return true;
+    return false;
+}
+
 std::vector<std::string> readerNames() {
     std::lock_guard lock(registryMutex());
     std::vector<std::string> n;

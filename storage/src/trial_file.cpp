@@ -822,9 +822,7 @@ Recording readImuHdf5(const std::string& path, const std::string& axesSpec, cons
 void registerStorageReaders() {
     registerReader({"h5",
                     "HDF5: SwayLab trial file, or an IMU recording in the APDM layout",
-                    [](const std::string&, const std::string& head) {
-                        return head.size() >= 8 && std::memcmp(head.data(), "\x89HDF\r\n\x1a\n", 8) == 0;
-                    },
+                    [](const std::string&, const std::string& head) { return looksHdf5(head); },
                     [](const std::string& path, const ReadOptions& opt) {
                         const std::lock_guard<std::recursive_mutex> lock(hdf5Lock());
                         quietHdf5();

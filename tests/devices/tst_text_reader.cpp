@@ -413,6 +413,21 @@ class TestTextReader : public QObject {
             QCOMPARE(r.fs, whole.fs);
         }
     }
+    // The HDF5 signature where files put it: at 0, or after a user block of 512, 1024 or 2048 bytes.
+    void hdf5SignatureAtItsOffsets() {
+        const std::string sig("\x89HDF\r\n\x1a\n", 8);
+        for (std::size_t off : {0, 512, 1024, 2048}) {
+            std::string head(4096, 'x');
+            head.replace(off, 8, sig);
+            QVERIFY(looksHdf5(head));
+            QVERIFY(!looksHdf5(head.substr(0, off + 7)));  // cut inside the signature
+        }
+        std::string elsewhere(4096, 'x');
+        elsewhere.replace(100, 8, sig);
+        QVERIFY(!looksHdf5(elsewhere));
+        QVERIFY(!looksHdf5(""));
+        QVERIFY(!looksHdf5("Time[s]\tFx[N]\n"));
+    }
     void imuCsvInGAndDegreesPerSecond() {
         const std::string text =
             "time[s],acc_ap[g],acc_ml[g],acc_v[g],gyro_ap[deg/s],gyro_ml[deg/s],gyro_v[deg/s]\n"

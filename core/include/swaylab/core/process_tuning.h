@@ -71,7 +71,8 @@ inline void adviseThreadHeapForShortRun() {
     const auto heap = at & ~(heapMax - 1);
     if (!mainArena && at - heap < huge / 2) {
         madvise(reinterpret_cast<void*>(heap + huge), heapMax - huge, MADV_HUGEPAGE);
-        // Parked for the thread's life (untouched beyond its header, so it costs no memory).
+        // Never freed: untouched beyond its header, it costs no memory (and the arena outlives the
+        // thread anyway).
         [[maybe_unused]] static thread_local void* volatile parked;
         parked = std::malloc(huge);
     }

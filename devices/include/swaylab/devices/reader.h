@@ -85,6 +85,10 @@ class FileBuffer {
 };
 
 void registerReader(ReaderEntry e);
+
+/// True when the first bytes of a file hold the HDF5 signature at offset 0, 512, 1024 or 2048 (where
+/// it sits after a user block); `head` is what sniffers get (the first 4 kB).
+bool looksHdf5(std::string_view head);
 std::vector<std::string> readerNames();
 /// Picks the reader (opt.format or auto-detection) and reads the file.
 Recording readRecording(const std::string& path, const ReadOptions& opt = {});
