@@ -405,15 +405,13 @@ bool fastDecimal(const char* b, const char* e, double& out) {
 
 // One data row of plain decimals, [+-]digits[.digits] separated by `delim` and ending at '\n' ("\r\n")
 // or the end of the text: the rows of every device export seen so far. Writes the ncol values to
-// `out` by `decimal` (readDecimal or readDecimalSse41: m / 10^k) and returns the position after the
+// `out` by readDecimal (m / 10^k) and returns the position after the
 // row, or nullptr for anything else (blanks, quotes, exponents, NaN, empty fields, a wrong field
 // count...), which the general path then reads or rejects with its message. One pass over the
 // characters, no copies.
-template <class Decimal>
-[[gnu::always_inline]] inline const char* plainRowWith(const char* p, const char* end, char delim,
-                                                       std::size_t ncol, double* out, Decimal decimal) {
+const char* plainRowScalar(const char* p, const char* end, char delim, std::size_t ncol, double* out) {
     for (std::size_t c = 0; c < ncol; ++c) {
-        if (!(p = decimal(p, end, out[c]))) return nullptr;
+        if (!(p = readDecimal(p, end, out[c]))) return nullptr;
         if (c + 1 < ncol) {
             if (p >= end || *p != delim) return nullptr;
             ++p;
@@ -427,9 +425,6 @@ template <class Decimal>
     return p;
 }
 
-const char* plainRowScalar(const char* p, const char* end, char delim, std::size_t ncol, double* out) {
-    return plainRowWith(p, end, delim, ncol, out, readDecimal);
-}
 #ifdef SWAYLAB_DECIMAL_SSE41
 // plainRowScalar's result for every input (see decimalFieldSse41); rows that come within 32 bytes
 // of `end` are plainRowScalar's.
@@ -498,10 +493,7 @@ void forceScalarDecimals(bool on) {
 }
 
 const char* decimalImplementation() {
-#ifdef SWAYLAB_DECIMAL_SSE41
-    if (decimalSse41() && !g_scalarDecimals.load(std::memory_order_relaxed)) return "sse4.1";
-#endif
-    return "scalar";
+    return plainRowFunction() == plainRowScalar ? "scalar" : "sse4.1";
 }
 
 // The parser's state between pieces of text: the header's meaning, the columns read so far, and the
