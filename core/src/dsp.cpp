@@ -30,22 +30,29 @@ std::pair<double, double> extremes(const Series& x) {
     const double* d = x.data();
 #if defined(__SSE2__)
     if (n >= 8) {
-        __m128d l0 = _mm_set1_pd(INFINITY), l1 = l0, h0 = _mm_set1_pd(-INFINITY), h1 = h0;
-        for (; i + 4 <= n; i += 4) {
-            const __m128d a = _mm_loadu_pd(d + i), b = _mm_loadu_pd(d + i + 2);
-            l0 = _mm_min_pd(l0, a);
-            l1 = _mm_min_pd(l1, b);
-            h0 = _mm_max_pd(h0, a);
-            h1 = _mm_max_pd(h1, b);
-        }
-        const __m128d l = _mm_min_pd(l0, l1), h = _mm_max_pd(h0, h1);
-        lo = std::min(_mm_cvtsd_f64(l), _mm_cvtsd_f64(_mm_unpackhi_pd(l, l)));
-        hi = std::max(_mm_cvtsd_f64(h), _mm_cvtsd_f64(_mm_unpackhi_pd(h, h)));
+        // Non-finite lanes (|v| < ∞ is false for NaN and ±∞) become +∞ for the minimum, −∞ for the
+        // maximum: four chains of two lanes.
+        const __m128d inf = _mm_set1_pd(INFINITY), ninf = _mm_set1_pd(-INFINITY);
+        const __m128d abs = _mm_castsi128_pd(_mm_set1_epi64x(0x7fffffffffffffffLL));
+        __m128d l[4] = {inf, inf, inf, inf}, h[4] = {ninf, ninf, ninf, ninf};
+        for (; i + 8 <= n; i += 8)
+            for (int k = 0; k < 4; ++k) {
+                const __m128d v = _mm_loadu_pd(d + i + 2 * k);
+                const __m128d fin = _mm_cmplt_pd(_mm_and_pd(v, abs), inf);
+                l[k] = _mm_min_pd(l[k], _mm_or_pd(_mm_and_pd(fin, v), _mm_andnot_pd(fin, inf)));
+                h[k] = _mm_max_pd(h[k], _mm_or_pd(_mm_and_pd(fin, v), _mm_andnot_pd(fin, ninf)));
+            }
+        const __m128d l2 = _mm_min_pd(_mm_min_pd(l[0], l[1]), _mm_min_pd(l[2], l[3]));
+        const __m128d h2 = _mm_max_pd(_mm_max_pd(h[0], h[1]), _mm_max_pd(h[2], h[3]));
+        lo = std::min(_mm_cvtsd_f64(l2), _mm_cvtsd_f64(_mm_unpackhi_pd(l2, l2)));
+        hi = std::max(_mm_cvtsd_f64(h2), _mm_cvtsd_f64(_mm_unpackhi_pd(h2, h2)));
     }
 #endif
     for (; i < n; ++i) {
-        lo = std::min(lo, d[i]);
-        hi = std::max(hi, d[i]);
+        const double v = d[i];
+        const bool finite = std::abs(v) < INFINITY;
+        lo = finite && v < lo ? v : lo;
+        hi = finite && v > hi ? v : hi;
     }
     return {lo, hi};
 }

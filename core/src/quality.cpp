@@ -1,5 +1,7 @@
 #include "swaylab/core/quality.h"
 
+#include "swaylab/core/dsp.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -78,40 +80,15 @@ std::vector<std::uint8_t> findNonFinite(const std::vector<const Series*>& ch) {
 
 std::size_t countSaturated(const Series& x, std::size_t minRun) {
     if (x.size() < minRun) return 0;
-    // Extremes of the finite values (|v| < ∞ is false for NaN and ±∞), then how many samples sit at
-    // each: runs need at least minRun of them (the common answer is no). Min, max and equality are
-    // exact, so the SSE2 loops (four chains of two lanes) give the scalar loops' answer.
-    double lo = INFINITY, hi = -INFINITY;
+    // The extremes of the finite values, then how many samples sit at each: runs need at least
+    // minRun of them (the common answer is no). Equality is exact, so the SSE2 count gives the
+    // scalar count.
+    const auto [lo, hi] = dsp::extremes(x);
+    if (!(hi > lo)) return 0;  // a constant channel is not saturation
     std::size_t atLo = 0, atHi = 0;
     std::size_t i = 0;
     const std::size_t n = x.size();
     const double* d = x.data();
-#if defined(__SSE2__)
-    if (n >= 8) {
-        const __m128d inf = _mm_set1_pd(INFINITY), ninf = _mm_set1_pd(-INFINITY);
-        const __m128d abs = _mm_castsi128_pd(_mm_set1_epi64x(0x7fffffffffffffffLL));
-        __m128d l[4] = {inf, inf, inf, inf}, h[4] = {ninf, ninf, ninf, ninf};
-        for (; i + 8 <= n; i += 8)
-            for (int k = 0; k < 4; ++k) {
-                const __m128d v = _mm_loadu_pd(d + i + 2 * k);
-                const __m128d fin = _mm_cmplt_pd(_mm_and_pd(v, abs), inf);
-                l[k] = _mm_min_pd(l[k], _mm_or_pd(_mm_and_pd(fin, v), _mm_andnot_pd(fin, inf)));
-                h[k] = _mm_max_pd(h[k], _mm_or_pd(_mm_and_pd(fin, v), _mm_andnot_pd(fin, ninf)));
-            }
-        const __m128d l2 = _mm_min_pd(_mm_min_pd(l[0], l[1]), _mm_min_pd(l[2], l[3]));
-        const __m128d h2 = _mm_max_pd(_mm_max_pd(h[0], h[1]), _mm_max_pd(h[2], h[3]));
-        lo = std::min(_mm_cvtsd_f64(l2), _mm_cvtsd_f64(_mm_unpackhi_pd(l2, l2)));
-        hi = std::max(_mm_cvtsd_f64(h2), _mm_cvtsd_f64(_mm_unpackhi_pd(h2, h2)));
-    }
-#endif
-    for (std::size_t j = i; j < n; ++j) {
-        const double v = d[j];
-        const bool finite = std::abs(v) < INFINITY;
-        lo = finite && v < lo ? v : lo;
-        hi = finite && v > hi ? v : hi;
-    }
-    if (!(hi > lo)) return 0;  // a constant channel is not saturation
-    i = 0;
 #if defined(__SSE2__)
     {
         const __m128d vl = _mm_set1_pd(lo), vh = _mm_set1_pd(hi);

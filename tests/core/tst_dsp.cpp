@@ -229,7 +229,7 @@ class TestDsp : public QObject {
         for (double v : x) QVERIFY(std::abs(v) < 1e-9);
     }
     // extremes() (SSE2 lanes and a scalar tail) against std::minmax_element, every length 0–40,
-    // the extremes anywhere (first, last, in the tail).
+    // the extremes anywhere (first, last, in the tail); with NaN and ±∞ mixed in, of the finite values.
     void extremesMatchMinmaxElement() {
         const auto empty = dsp::extremes({});
         QVERIFY(empty.first == INFINITY && empty.second == -INFINITY);
@@ -244,6 +244,20 @@ class TestDsp : public QObject {
                 const auto [a, b] = std::minmax_element(x.begin(), x.end());
                 QCOMPARE(lo, *a);
                 QCOMPARE(hi, *b);
+                // Non-finite values are skipped.
+                Series y = x;
+                y[g() % n] = std::nan("");
+                y[g() % n] = rep % 2 ? INFINITY : -INFINITY;
+                Series finite;
+                for (double v : y)
+                    if (std::isfinite(v)) finite.push_back(v);
+                const auto [ly, hy] = dsp::extremes(y);
+                if (finite.empty()) {
+                    QVERIFY(ly == INFINITY && hy == -INFINITY);
+                } else {
+                    QCOMPARE(ly, *std::min_element(finite.begin(), finite.end()));
+                    QCOMPARE(hy, *std::max_element(finite.begin(), finite.end()));
+                }
             }
     }
 };

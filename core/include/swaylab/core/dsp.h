@@ -10,8 +10,8 @@
 namespace swaylab::dsp {
 
 double mean(const Series& x);
-/// The smallest and the largest value of x, for finite x ({+∞, −∞} when x is empty). Min and max
-/// are exact, so the order of comparisons (SIMD lanes) does not matter.
+/// The smallest and the largest finite value of x (NaN and ±∞ are skipped; {+∞, −∞} when there is
+/// none). Min and max are exact, so the order of comparisons (SIMD lanes) does not matter.
 std::pair<double, double> extremes(const Series& x);
 Series demeaned(const Series& x);
 /// Removes a least-squares line (Detrend::Linear), the mean (Constant), or nothing.
