@@ -22,6 +22,7 @@
 #include <numbers>
 #include <vector>
 
+#include "swaylab/core/cpu_features.h"
 #include "swaylab/core/dsp.h"
 
 #if defined(__x86_64__) && defined(__GNUC__)
@@ -348,7 +349,7 @@ SWAYLAB_AVX std::size_t passAvx(const Stage& st, const cd* x, cd* y) {
 }
 
 bool useAvx() {
-    static const bool has = __builtin_cpu_supports("avx");
+    static const bool has = cpu::hasAvx();
     return has && !g_forceScalar.load(std::memory_order_relaxed);
 }
 

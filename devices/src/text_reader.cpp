@@ -16,6 +16,7 @@
 #include <sstream>
 #include <string_view>
 
+#include "swaylab/core/cpu_features.h"
 #include "swaylab/devices/reader.h"
 
 namespace swaylab {
@@ -388,7 +389,7 @@ constexpr DecimalShuffles kDecimalShuffles = makeDecimalShuffles();
 }
 
 bool decimalSse41() {
-    static const bool has = __builtin_cpu_supports("sse4.1");
+    static const bool has = cpu::hasSse41();
     return has;
 }
 #endif

@@ -3,11 +3,12 @@
 // (C,D,G,H), two rounds per SHA256RNDS2, the message schedule by SHA256MSG1/SHA256MSG2.
 #include "swaylab/storage/sha256.h"
 
+#include "swaylab/core/cpu_features.h"
+
 #include <atomic>
 #include <cstring>
 
 #if defined(__x86_64__) || defined(__i386__)
-#include <cpuid.h>
 #include <immintrin.h>
 #define SWAYLAB_SHA_NI 1
 #endif
@@ -26,7 +27,9 @@ constexpr std::uint32_t K[64] = {
     0x19a4c116, 0x1e376c08, 0x2748774c, 0x34b0bcb5, 0x391c0cb3, 0x4ed8aa4a, 0x5b9cca4f, 0x682e6ff3,
     0x748f82ee, 0x78a5636f, 0x84c87814, 0x8cc70208, 0x90befffa, 0xa4506ceb, 0xbef9a3f7, 0xc67178f2};
 
-inline std::uint32_t rotr(std::uint32_t x, int n) { return (x >> n) | (x << (32 - n)); }
+inline std::uint32_t rotr(std::uint32_t x, int n) {
+    return (x >> n) | (x << (32 - n));
+}
 
 void compressPortable(std::uint32_t s[8], const std::uint8_t* p, std::size_t blocks) {
     for (; blocks--; p += 64) {
@@ -54,12 +57,12 @@ void compressPortable(std::uint32_t s[8], const std::uint8_t* p, std::size_t blo
 __attribute__((target("sha,sse4.1,ssse3"))) void compressShaNi(std::uint32_t s[8], const std::uint8_t* p,
                                                                std::size_t blocks) {
     const __m128i bswap = _mm_set_epi64x(0x0c0d0e0f08090a0bULL, 0x0405060700010203ULL);
-    __m128i tmp = _mm_loadu_si128(reinterpret_cast<const __m128i*>(s));         // A B C D
-    __m128i st1 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(s + 4));     // E F G H
-    tmp = _mm_shuffle_epi32(tmp, 0xB1);                                          // C D A B
-    st1 = _mm_shuffle_epi32(st1, 0x1B);                                          // H G F E
-    __m128i st0 = _mm_alignr_epi8(tmp, st1, 8);                                  // A B E F
-    st1 = _mm_blend_epi16(st1, tmp, 0xF0);                                       // C D G H
+    __m128i tmp = _mm_loadu_si128(reinterpret_cast<const __m128i*>(s));      // A B C D
+    __m128i st1 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(s + 4));  // E F G H
+    tmp = _mm_shuffle_epi32(tmp, 0xB1);                                      // C D A B
+    st1 = _mm_shuffle_epi32(st1, 0x1B);                                      // H G F E
+    __m128i st0 = _mm_alignr_epi8(tmp, st1, 8);                              // A B E F
+    st1 = _mm_blend_epi16(st1, tmp, 0xF0);                                   // C D G H
     for (; blocks--; p += 64) {
         const __m128i save0 = st0, save1 = st1;
         __m128i m[4];
@@ -90,20 +93,13 @@ __attribute__((target("sha,sse4.1,ssse3"))) void compressShaNi(std::uint32_t s[8
     _mm_storeu_si128(reinterpret_cast<__m128i*>(s + 4), st1);
 }
 
-bool cpuHasShaNi() {
-    unsigned a, b, c, d;
-    if (!__get_cpuid(1, &a, &b, &c, &d)) return false;
-    const bool ssse3 = c & (1u << 9), sse41 = c & (1u << 19);
-    if (!__get_cpuid_count(7, 0, &a, &b, &c, &d)) return false;
-    return ssse3 && sse41 && (b & (1u << 29));
-}
 #endif
 
 std::atomic<bool> g_forcePortable{false};
 
 bool useShaNi() {
 #ifdef SWAYLAB_SHA_NI
-    static const bool has = cpuHasShaNi();
+    static const bool has = cpu::hasShaNi();
     return has && !g_forcePortable.load(std::memory_order_relaxed);
 #else
     return false;
@@ -120,7 +116,8 @@ void compress(std::uint32_t s[8], const std::uint8_t* p, std::size_t blocks) {
 }  // namespace
 
 Sha256::Sha256()
-    : state_{0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a, 0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19} {}
+    : state_{0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a, 0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19} {
+}
 
 void Sha256::update(const void* data, std::size_t size) {
     auto p = static_cast<const std::uint8_t*>(data);
@@ -154,8 +151,12 @@ std::array<std::uint8_t, 32> Sha256::finish() {
     return out;
 }
 
-const char* Sha256::implementation() { return useShaNi() ? "sha-ni" : "portable"; }
-void Sha256::forcePortable(bool on) { g_forcePortable.store(on); }
+const char* Sha256::implementation() {
+    return useShaNi() ? "sha-ni" : "portable";
+}
+void Sha256::forcePortable(bool on) {
+    g_forcePortable.store(on);
+}
 
 std::string toHex(const std::array<std::uint8_t, 32>& d) {
     static const char* hex = "0123456789abcdef";

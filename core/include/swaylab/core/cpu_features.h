@@ -1,0 +1,50 @@
+#pragma once
+// Run-time CPU feature checks for the vectorised code paths (FFT, text reader, SHA-256).
+//
+// On glibc the answer comes from the feature table the C library filled in at start-up
+// (<sys/platform/x86.h>, glibc 2.33+), without executing CPUID again. On a virtual machine CPUID is
+// intercepted by the hypervisor: here one costs ~7 µs, and GCC's __builtin_cpu_supports() pulls in a
+// start-up constructor that executes twelve of them (~85 µs of a ~1-ms process start, measured with
+// a single-stepping counter). "Active" means usable: the CPU has it and the OS saves its registers.
+#if defined(__x86_64__) && defined(__GLIBC__) && __has_include(<sys/platform/x86.h>)
+#include <sys/platform/x86.h>
+#define SWAYLAB_CPU_ACTIVE(name) CPU_FEATURE_ACTIVE(name)
+#endif
+
+namespace swaylab::cpu {
+
+#if defined(SWAYLAB_CPU_ACTIVE)
+inline bool hasAvx() {
+    return SWAYLAB_CPU_ACTIVE(AVX);
+}
+inline bool hasSse41() {
+    return SWAYLAB_CPU_ACTIVE(SSE4_1);
+}
+/// SHA extensions with the SSSE3/SSE4.1 shuffles the SHA-NI code uses.
+inline bool hasShaNi() {
+    return SWAYLAB_CPU_ACTIVE(SHA) && SWAYLAB_CPU_ACTIVE(SSSE3) && SWAYLAB_CPU_ACTIVE(SSE4_1);
+}
+#elif defined(__x86_64__) || defined(__i386__)
+inline bool hasAvx() {
+    return __builtin_cpu_supports("avx");
+}
+inline bool hasSse41() {
+    return __builtin_cpu_supports("sse4.1");
+}
+inline bool hasShaNi() {
+    return __builtin_cpu_supports("sha") && __builtin_cpu_supports("ssse3") &&
+           __builtin_cpu_supports("sse4.1");
+}
+#else
+inline bool hasAvx() {
+    return false;
+}
+inline bool hasSse41() {
+    return false;
+}
+inline bool hasShaNi() {
+    return false;
+}
+#endif
+
+}  // namespace swaylab::cpu
