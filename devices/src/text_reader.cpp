@@ -523,7 +523,8 @@ struct DelimitedTextParser::State {
     bool decided = false;
     std::string cell;
     std::vector<std::string_view> fields;
-    std::vector<double> row;
+    static constexpr std::size_t kChunkRows = 64;
+    std::vector<double> chunk;  // kChunkRows rows of the fast path, before they go to `cols`
 
     static bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '"' || c == '\''; }
     void header();
@@ -617,7 +618,7 @@ void DelimitedTextParser::State::header() {
     }
     cols.assign(ncol, Series());
     fields.reserve(ncol + 1);
-    row.assign(ncol, 0.0);
+    chunk.assign(kChunkRows * ncol, 0.0);
 }
 
 std::size_t DelimitedTextParser::State::feed(std::string_view text, bool last) {
@@ -664,11 +665,32 @@ std::size_t DelimitedTextParser::State::feed(std::string_view text, bool last) {
     const PlainRowFn plainRow = plainRowFunction();
     for (;;) {
         if (decided && !decimalComma && !ws && pos < text.size()) {
-            if (const char* next =
-                    plainRow(text.data() + pos, text.data() + text.size(), delim, ncol, row.data())) {
-                for (std::size_t c = 0; c < ncol; ++c) cols[c].push_back(row[c] * factor[c]);
-                pos = static_cast<std::size_t>(next - text.data());
-                ++lineNo;
+            // Plain rows, up to kChunkRows at a time into `chunk` (row-major, in L1), then appended to
+            // the columns with their unit factors: no per-value push_back and capacity check.
+            const char* p = text.data() + pos;
+            const char* const end = text.data() + text.size();
+            std::size_t k = 0;
+            for (; k < kChunkRows; ++k) {
+                const char* next = plainRow(p, end, delim, ncol, chunk.data() + k * ncol);
+                if (!next) break;
+                p = next;
+                if (p == end) {
+                    ++k;
+                    break;
+                }
+            }
+            if (k > 0) {
+                for (std::size_t c = 0; c < ncol; ++c) {
+                    Series& col = cols[c];
+                    const std::size_t at = col.size();
+                    col.resize(at + k);
+                    double* d = col.data() + at;
+                    const double f = factor[c];
+                    const double* src = chunk.data() + c;
+                    for (std::size_t r = 0; r < k; ++r) d[r] = src[r * ncol] * f;
+                }
+                pos = static_cast<std::size_t>(p - text.data());
+                lineNo += k;
                 continue;
             }
         }

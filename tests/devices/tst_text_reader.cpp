@@ -85,6 +85,9 @@ class TestTextReader : public QObject {
                                         .arg(i)
                                         .arg(c + 1)
                                         .arg(QString::fromStdString(t[static_cast<std::size_t>(c) + 1]))));
+            // COP in cm: the unit factor applied to the value as read (fast rows go through a chunk).
+            QVERIFY2(same(r.cop_ap[i], ref(t[7]) * 0.01) && same(r.cop_ml[i], ref(t[8]) * 0.01),
+                     qPrintable(QString("row %1 COP").arg(i)));
         }
         // A bad value is still named with its line, whichever path met it.
         try {
