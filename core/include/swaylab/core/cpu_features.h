@@ -7,7 +7,13 @@
 // start-up constructor that executes twelve of them (~85 µs of a ~1-ms process start, measured with
 // a single-stepping counter). "Active" means usable: the CPU has it and the OS saves its registers.
 #if defined(__x86_64__) && defined(__GLIBC__) && __has_include(<sys/platform/x86.h>)
+#if defined(__clang__)  // the header's inline functions return C's _Bool, which clang's C++ lacks
+#define _Bool bool
 #include <sys/platform/x86.h>
+#undef _Bool
+#else
+#include <sys/platform/x86.h>
+#endif
 #define SWAYLAB_CPU_ACTIVE(name) CPU_FEATURE_ACTIVE(name)
 #endif
 
