@@ -212,108 +212,62 @@ const RealPlan& realPlan(std::size_t n) {
 std::atomic<bool> g_forceScalar{false};
 
 #ifdef SWAYLAB_FFT_AVX
-// Passes of radix 2–5 with AVX, two butterflies (q, q+1) per step where the stride s is even (every
-// pass but the first of an even length). The same operations in the same order as pass() below
-// (products not fused, a·w as ar·wr − ai·wi and ai·wr + ar·wi), so the results are bit-identical
-// to the scalar passes (tested): only the speed depends on the CPU.
+// Passes of radix 2–5 with AVX (two butterflies a step) and AVX-512 (four), chosen at run time: the
+// same operations in the same order as pass() below (products not fused, a·w as ar·wr − ai·wi and
+// ai·wr + ar·wi), so the results are bit-identical to the scalar passes (tested): only the speed
+// depends on the CPU. The strided pass is written once (fft_passes.inc) and compiled for each width.
+// (fft.cpp is compiled with -ffp-contract=off: with AVX-512, FMA is there, and the compiler would
+// otherwise fuse products and sums.)
 #define SWAYLAB_AVX __attribute__((target("avx")))
-SWAYLAB_AVX inline __m256d load2(const cd* p) {
+#define SWAYLAB_AVX512 __attribute__((target("avx512f,avx512dq")))
+
+namespace v256 {
+#define SWAYLAB_VEC SWAYLAB_AVX
+using V = __m256d;
+constexpr std::size_t kLanes = 2;
+struct Twiddle {
+    V re, im;
+};
+SWAYLAB_VEC inline V load(const cd* p) {
     return _mm256_loadu_pd(reinterpret_cast<const double*>(p));
 }
-SWAYLAB_AVX inline void store2(cd* p, __m256d v) {
+SWAYLAB_VEC inline void store(cd* p, V v) {
     _mm256_storeu_pd(reinterpret_cast<double*>(p), v);
 }
-struct Twiddle {
-    __m256d re, im;
-};
-SWAYLAB_AVX inline Twiddle broadcast(cd w) {
+SWAYLAB_VEC inline Twiddle broadcast(cd w) {
     return {_mm256_set1_pd(w.real()), _mm256_set1_pd(w.imag())};
 }
-SWAYLAB_AVX inline __m256d mul2(__m256d a, const Twiddle& w) {
+SWAYLAB_VEC inline V mulTw(V a, const Twiddle& w) {
     return _mm256_addsub_pd(_mm256_mul_pd(a, w.re), _mm256_mul_pd(_mm256_permute_pd(a, 0b0101), w.im));
 }
-SWAYLAB_AVX inline __m256d timesMinusI2(__m256d a) {  // (re, im) → (im, −re)
+SWAYLAB_VEC inline V timesMinusI(V a) {  // (re, im) → (im, −re)
     return _mm256_xor_pd(_mm256_permute_pd(a, 0b0101), _mm256_setr_pd(0.0, -0.0, 0.0, -0.0));
 }
-SWAYLAB_AVX inline __m256d add(__m256d a, __m256d b) {
+SWAYLAB_VEC inline V add(V a, V b) {
     return _mm256_add_pd(a, b);
 }
-SWAYLAB_AVX inline __m256d sub(__m256d a, __m256d b) {
+SWAYLAB_VEC inline V sub(V a, V b) {
     return _mm256_sub_pd(a, b);
 }
-SWAYLAB_AVX inline __m256d scale(double c, __m256d a) {
+SWAYLAB_VEC inline V scale(double c, V a) {
     return _mm256_mul_pd(_mm256_set1_pd(c), a);
 }
-
-// One butterfly of radix R on a[0..R) (two at a time), twiddles w[0..R−1) for outputs 1..R−1.
-template <unsigned R>
-SWAYLAB_AVX inline void butterfly(const __m256d* a, const Twiddle* w, __m256d* out) {
-    if constexpr (R == 2) {
-        out[0] = add(a[0], a[1]);
-        out[1] = mul2(sub(a[0], a[1]), w[0]);
-    } else if constexpr (R == 4) {
-        const __m256d s02 = add(a[0], a[2]), d02 = sub(a[0], a[2]), s13 = add(a[1], a[3]),
-                      d13 = timesMinusI2(sub(a[1], a[3]));
-        out[0] = add(s02, s13);
-        out[1] = mul2(add(d02, d13), w[0]);
-        out[2] = mul2(sub(s02, s13), w[1]);
-        out[3] = mul2(sub(d02, d13), w[2]);
-    } else if constexpr (R == 3) {
-        constexpr double h = 0.86602540378443864676;  // sin(2π/3)
-        const __m256d t1 = add(a[1], a[2]), t2 = sub(a[0], scale(0.5, t1)),
-                      t3 = timesMinusI2(scale(h, sub(a[1], a[2])));
-        out[0] = add(a[0], t1);
-        out[1] = mul2(add(t2, t3), w[0]);
-        out[2] = mul2(sub(t2, t3), w[1]);
-    } else {
-        static_assert(R == 5);
-        constexpr double c1 = 0.30901699437494742410, c2 = -0.80901699437494742410;
-        constexpr double s1 = 0.95105651629515357212, s2 = 0.58778525229247312917;
-        const __m256d t1 = add(a[1], a[4]), t2 = add(a[2], a[3]), t3 = sub(a[1], a[4]), t4 = sub(a[2], a[3]);
-        const __m256d m1 = add(add(a[0], scale(c1, t1)), scale(c2, t2)),
-                      m2 = add(add(a[0], scale(c2, t1)), scale(c1, t2));
-        const __m256d n1 = timesMinusI2(add(scale(s1, t3), scale(s2, t4))),
-                      n2 = timesMinusI2(sub(scale(s2, t3), scale(s1, t4)));
-        out[0] = add(add(a[0], t1), t2);
-        out[1] = mul2(add(m1, n1), w[0]);
-        out[2] = mul2(add(m2, n2), w[1]);
-        out[3] = mul2(sub(m2, n2), w[2]);
-        out[4] = mul2(sub(m1, n1), w[3]);
-    }
-}
-
-// Stride s even: the pairs (q, q+1) share their twiddles.
-template <unsigned R>
-SWAYLAB_AVX void passAvxStrided(const Stage& st, const cd* x, cd* y) {
-    const std::size_t m = st.m, s = st.s, sm = s * m;
-    for (std::size_t p = 0; p < m; ++p) {
-        Twiddle w[R - 1];
-        for (unsigned k = 0; k + 1 < R; ++k) w[k] = broadcast(st.tw[(R - 1) * p + k]);
-        const cd* a = x + s * p;
-        cd* b = y + s * R * p;
-        for (std::size_t q = 0; q < s; q += 2) {
-            __m256d in[R], out[R];
-            for (unsigned j = 0; j < R; ++j) in[j] = load2(a + q + j * sm);
-            butterfly<R>(in, w, out);
-            for (unsigned k = 0; k < R; ++k) store2(b + q + k * s, out[k]);
-        }
-    }
-}
+#include "fft_passes.inc"
 
 // Stride 1 (the first pass): pairs (p, p+1), each with its own twiddles; returns how many p it did.
 template <unsigned R>
-SWAYLAB_AVX std::size_t passAvxFirst(const Stage& st, const cd* x, cd* y) {
+SWAYLAB_VEC std::size_t passFirst(const Stage& st, const cd* x, cd* y) {
     const std::size_t m = st.m, pairs = m / 2 * 2;
     for (std::size_t p = 0; p < pairs; p += 2) {
         Twiddle w[R - 1];
         for (unsigned k = 0; k + 1 < R; ++k) {
-            const __m256d t =
+            const V t =
                 _mm256_set_m128d(_mm_loadu_pd(reinterpret_cast<const double*>(&st.tw[(R - 1) * (p + 1) + k])),
                                  _mm_loadu_pd(reinterpret_cast<const double*>(&st.tw[(R - 1) * p + k])));
             w[k] = {_mm256_movedup_pd(t), _mm256_permute_pd(t, 0b1111)};
         }
-        __m256d in[R], out[R];
-        for (unsigned j = 0; j < R; ++j) in[j] = load2(x + p + j * m);
+        V in[R], out[R];
+        for (unsigned j = 0; j < R; ++j) in[j] = load(x + p + j * m);
         butterfly<R>(in, w, out);
         for (unsigned k = 0; k < R; ++k) {
             _mm_storeu_pd(reinterpret_cast<double*>(y + R * p + k), _mm256_castpd256_pd128(out[k]));
@@ -322,65 +276,48 @@ SWAYLAB_AVX std::size_t passAvxFirst(const Stage& st, const cd* x, cd* y) {
     }
     return pairs;
 }
-
-// The AVX part of a pass; returns the first p left to the scalar code (m when it did all).
-template <unsigned R>
-SWAYLAB_AVX std::size_t passAvxRadix(const Stage& st, const cd* x, cd* y) {
-    if (st.s % 2 == 0) {
-        passAvxStrided<R>(st, x, y);
-        return st.m;
-    }
-    return st.s == 1 ? passAvxFirst<R>(st, x, y) : 0;
-}
-
-SWAYLAB_AVX std::size_t passAvx(const Stage& st, const cd* x, cd* y) {
+SWAYLAB_VEC std::size_t passFirstAnyRadix(const Stage& st, const cd* x, cd* y) {
     switch (st.radix) {
         case 2:
-            return passAvxRadix<2>(st, x, y);
+            return passFirst<2>(st, x, y);
         case 3:
-            return passAvxRadix<3>(st, x, y);
+            return passFirst<3>(st, x, y);
         case 4:
-            return passAvxRadix<4>(st, x, y);
+            return passFirst<4>(st, x, y);
         case 5:
-            return passAvxRadix<5>(st, x, y);
+            return passFirst<5>(st, x, y);
         default:
             return 0;
     }
-}
-
-bool useAvx() {
-    static const bool has = cpu::hasAvx();
-    return has && !g_forceScalar.load(std::memory_order_relaxed);
 }
 
 // The real-FFT split (realFft) and merge (inverseRealFft) steps for bins k, k+1 at a time, from
 // `from` while k + 1 < `to`: the scalar loops' operations in their order (a product a·w as
 // ar·wr − ai·wi, ai·wr + ar·wi; x − y as x + (−y) where addsub needs it, which is exact), so the
 // results are bit-identical. Return the first k left to the scalar loop.
-SWAYLAB_AVX inline __m256d reversed2(const cd* p) {  // p[1], p[0]
-    const __m256d v = load2(p);
+SWAYLAB_VEC inline __m256d reversed2(const cd* p) {  // p[1], p[0]
+    const __m256d v = load(p);
     return _mm256_permute2f128_pd(v, v, 1);
 }
-SWAYLAB_AVX inline Twiddle perLane(const cd* w) {  // w[0] for bin k, w[1] for bin k+1
-    const __m256d t = load2(w);
+SWAYLAB_VEC inline Twiddle perLane(const cd* w) {  // w[0] for bin k, w[1] for bin k+1
+    const __m256d t = load(w);
     return {_mm256_movedup_pd(t), _mm256_permute_pd(t, 0b1111)};
 }
-SWAYLAB_AVX std::size_t realSplitAvx(const cd* Z, const cd* w, cd* out, std::size_t from, std::size_t N) {
+SWAYLAB_VEC std::size_t realSplitAvx(const cd* Z, const cd* w, cd* out, std::size_t from, std::size_t N) {
     const __m256d conj = _mm256_setr_pd(0.0, -0.0, 0.0, -0.0), half = _mm256_set1_pd(0.5);
     std::size_t k = from;
     for (; k + 1 < N; k += 2) {
-        const __m256d zk = load2(Z + k), zc = _mm256_xor_pd(reversed2(Z + N - k - 1), conj);
-        const __m256d e = _mm256_mul_pd(half, add(zk, zc)),
-                      o = timesMinusI2(_mm256_mul_pd(half, sub(zk, zc)));
-        store2(out + k, add(e, mul2(o, perLane(w + k))));
+        const __m256d zk = load(Z + k), zc = _mm256_xor_pd(reversed2(Z + N - k - 1), conj);
+        const __m256d e = _mm256_mul_pd(half, add(zk, zc)), o = timesMinusI(_mm256_mul_pd(half, sub(zk, zc)));
+        store(out + k, add(e, mulTw(o, perLane(w + k))));
     }
     return k;
 }
-SWAYLAB_AVX std::size_t realMergeAvx(const cd* X, const cd* w, cd* out, std::size_t from, std::size_t N) {
+SWAYLAB_VEC std::size_t realMergeAvx(const cd* X, const cd* w, cd* out, std::size_t from, std::size_t N) {
     const __m256d conj = _mm256_setr_pd(0.0, -0.0, 0.0, -0.0), half = _mm256_set1_pd(0.5);
     std::size_t k = from;
     for (; k + 1 < N; k += 2) {
-        const __m256d a = load2(X + k), b = _mm256_xor_pd(reversed2(X + N - k - 1), conj);
+        const __m256d a = load(X + k), b = _mm256_xor_pd(reversed2(X + N - k - 1), conj);
         const __m256d d = _mm256_mul_pd(half, sub(a, b)), e = _mm256_mul_pd(half, add(a, b));
         const Twiddle t = perLane(w + k);
         // mulConj(d, w) = (dr·wr + di·wi, di·wr − dr·wi) = addsub(d·wr, −(swap(d)·wi))
@@ -389,9 +326,69 @@ SWAYLAB_AVX std::size_t realMergeAvx(const cd* X, const cd* w, cd* out, std::siz
             _mm256_xor_pd(_mm256_mul_pd(_mm256_permute_pd(d, 0b0101), t.im), _mm256_set1_pd(-0.0)));
         // z = e + i·o = (er − oi, ei + or); stored conjugated: (er − oi, −(ei + or))
         const __m256d io = _mm256_xor_pd(_mm256_permute_pd(o, 0b0101), _mm256_setr_pd(-0.0, 0.0, -0.0, 0.0));
-        store2(out + k, _mm256_xor_pd(add(e, io), conj));
+        store(out + k, _mm256_xor_pd(add(e, io), conj));
     }
     return k;
+}
+#undef SWAYLAB_VEC
+}  // namespace v256
+
+namespace v512 {
+#define SWAYLAB_VEC SWAYLAB_AVX512
+using V = __m512d;
+constexpr std::size_t kLanes = 4;
+struct Twiddle {
+    V re, im;
+};
+SWAYLAB_VEC inline V load(const cd* p) {
+    return _mm512_loadu_pd(reinterpret_cast<const double*>(p));
+}
+SWAYLAB_VEC inline void store(cd* p, V v) {
+    _mm512_storeu_pd(reinterpret_cast<double*>(p), v);
+}
+SWAYLAB_VEC inline Twiddle broadcast(cd w) {
+    return {_mm512_set1_pd(w.real()), _mm512_set1_pd(w.imag())};
+}
+SWAYLAB_VEC inline V swapHalves(V a) {  // (re, im) → (im, re) in each complex number
+    return _mm512_shuffle_pd(a, a, 0b01010101);
+}
+// No addsub in AVX-512: the real parts add −(ai·wi), which is the subtraction exactly.
+SWAYLAB_VEC inline V mulTw(V a, const Twiddle& w) {
+    const V evenNeg = _mm512_setr_pd(-0.0, 0.0, -0.0, 0.0, -0.0, 0.0, -0.0, 0.0);
+    return _mm512_add_pd(_mm512_mul_pd(a, w.re), _mm512_xor_pd(_mm512_mul_pd(swapHalves(a), w.im), evenNeg));
+}
+SWAYLAB_VEC inline V timesMinusI(V a) {  // (re, im) → (im, −re)
+    return _mm512_xor_pd(swapHalves(a), _mm512_setr_pd(0.0, -0.0, 0.0, -0.0, 0.0, -0.0, 0.0, -0.0));
+}
+SWAYLAB_VEC inline V add(V a, V b) {
+    return _mm512_add_pd(a, b);
+}
+SWAYLAB_VEC inline V sub(V a, V b) {
+    return _mm512_sub_pd(a, b);
+}
+SWAYLAB_VEC inline V scale(double c, V a) {
+    return _mm512_mul_pd(_mm512_set1_pd(c), a);
+}
+#include "fft_passes.inc"
+#undef SWAYLAB_VEC
+}  // namespace v512
+
+std::atomic<bool> g_noAvx512{false};
+
+bool useAvx() {
+    static const bool has = cpu::hasAvx();
+    return has && !g_forceScalar.load(std::memory_order_relaxed);
+}
+bool useAvx512() {
+    static const bool has = cpu::hasAvx512();
+    return has && useAvx() && !g_noAvx512.load(std::memory_order_relaxed);
+}
+
+// The vector part of a pass; returns the first p left to the scalar code (m when it did all).
+std::size_t passVector(const Stage& st, const cd* x, cd* y) {
+    if (st.s % v512::kLanes == 0 && useAvx512() && v512::passStridedAnyRadix(st, x, y)) return st.m;
+    if (st.s % v256::kLanes == 0 && v256::passStridedAnyRadix(st, x, y)) return st.m;
+    return st.s == 1 ? v256::passFirstAnyRadix(st, x, y) : 0;
 }
 #endif
 
@@ -399,7 +396,7 @@ SWAYLAB_AVX std::size_t realMergeAvx(const cd* X, const cd* w, cd* out, std::siz
 void pass(const Stage& st, const cd* x, cd* y) {
     std::size_t p0 = 0;  // butterflies p < p0 are done
 #ifdef SWAYLAB_FFT_AVX
-    if (useAvx()) p0 = passAvx(st, x, y);
+    if (useAvx()) p0 = passVector(st, x, y);
     if (p0 == st.m) return;
 #endif
     const std::size_t m = st.m, s = st.s;
@@ -544,8 +541,17 @@ void forceScalarFft(bool on) {
     g_forceScalar.store(on);
 }
 
+void forceFftWithoutAvx512(bool on) {
+#ifdef SWAYLAB_FFT_AVX
+    g_noAvx512.store(on);
+#else
+    (void)on;
+#endif
+}
+
 const char* fftImplementation() {
 #ifdef SWAYLAB_FFT_AVX
+    if (useAvx512()) return "avx512";
     if (useAvx()) return "avx";
 #endif
     return "scalar";
@@ -599,7 +605,7 @@ void realFft(const std::vector<double>& in, std::vector<std::complex<double>>& o
     out[N] = {Z[0].real() - Z[0].imag(), 0.0};
     std::size_t k0 = 1;
 #ifdef SWAYLAB_FFT_AVX
-    if (useAvx()) k0 = realSplitAvx(Z, rp.w.data(), out.data(), 1, N);
+    if (useAvx()) k0 = v256::realSplitAvx(Z, rp.w.data(), out.data(), 1, N);
 #endif
     for (std::size_t k = k0; k < N; ++k) {
         const cd zk = Z[k], zc = std::conj(Z[N - k]);
@@ -642,7 +648,7 @@ void inverseRealFft(const std::vector<std::complex<double>>& half, std::size_t n
         const cd a = x0, b = std::conj(xN);  // bin 0 as below, then bins 1.. two at a time
         const cd e = 0.5 * (a + b), o = mulConj(0.5 * (a - b), rp.w[0]);
         s.a[0] = std::conj(e + cd(-o.imag(), o.real()));
-        k0 = realMergeAvx(half.data(), rp.w.data(), s.a.data(), 1, N);
+        k0 = v256::realMergeAvx(half.data(), rp.w.data(), s.a.data(), 1, N);
     }
 #endif
     for (std::size_t k = k0; k < N; ++k) {

@@ -47,10 +47,12 @@ BENCHMARK(BM_FullMeasureSet)
 
 // One real transform (forward) of the lengths the analysis uses: Welch segments of 60-s trials at
 // 100 Hz (3000) and 1000 Hz (30000), diffusion correlations (7200 and 72000), and a length with a
-// large prime factor (2·1009, Bluestein). Second argument 1: the scalar passes (no AVX).
+// large prime factor (2·1009, Bluestein). Second argument: 0 the best passes this CPU has, 1 the
+// scalar passes, 2 AVX without AVX-512.
 static void BM_RealFft(benchmark::State& st) {
     const auto n = static_cast<std::size_t>(st.range(0));
-    dsp::forceScalarFft(st.range(1) != 0);
+    dsp::forceScalarFft(st.range(1) == 1);
+    dsp::forceFftWithoutAvx512(st.range(1) == 2);
     std::vector<double> x(n);
     for (std::size_t i = 0; i < n; ++i) x[i] = std::sin(0.01 * static_cast<double>(i * i % 977));
     std::vector<std::complex<double>> X;
@@ -58,10 +60,13 @@ static void BM_RealFft(benchmark::State& st) {
         dsp::realFft(x, X);
         benchmark::DoNotOptimize(X.data());
     }
-    st.SetLabel(st.range(1) ? "scalar" : dsp::fftImplementation());
+    st.SetLabel(dsp::fftImplementation());
     dsp::forceScalarFft(false);
+    dsp::forceFftWithoutAvx512(false);
 }
-BENCHMARK(BM_RealFft)->ArgsProduct({{3000, 7200, 30000, 72000, 2018}, {0, 1}})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_RealFft)
+    ->ArgsProduct({{3000, 7200, 30000, 72000, 2018}, {0, 1, 2}})
+    ->Unit(benchmark::kMicrosecond);
 
 static void BM_Simulate(benchmark::State& st) {
     SimulationParams p;

@@ -6,6 +6,8 @@
 #include <cstring>
 #include <numbers>
 #include <random>
+#include <set>
+#include <string>
 #include <thread>
 
 #include "swaylab/core/dsp.h"
@@ -106,8 +108,9 @@ class TestDsp : public QObject {
             QVERIFY(std::abs(X[k] - std::complex<double>(std::cos(a), std::sin(a))) < 1e-14);
         }
     }
-    // The AVX passes (two butterflies at a time) give the scalar passes' results bit for bit: the same
-    // operations in the same order. On a CPU without AVX both runs are the scalar code.
+    // The vector passes (AVX: two butterflies at a time; AVX-512: four) give the scalar passes'
+    // results bit for bit: the same operations in the same order. Each implementation this CPU has
+    // is compared with the scalar one (on a CPU without AVX all runs are the scalar code).
     void simdAndScalarFftAreBitIdentical() {
         qInfo("FFT implementation: %s", dsp::fftImplementation());
         std::vector<std::size_t> sizes;
@@ -117,30 +120,48 @@ class TestDsp : public QObject {
         auto same = [](const auto& a, const auto& b) {
             return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(a[0])) == 0;
         };
-        for (std::size_t n : sizes) {
-            const auto re = noise(n, 5 + n), im = noise(n, 500 + n);
-            std::vector<std::complex<double>> x(n), fast, slow, half, halfSlow;
+        struct Outputs {
+            std::vector<std::complex<double>> full, half;
+            std::vector<double> back, any;
+        };
+        // mode 0: scalar, 1: AVX (no AVX-512), 2: the best this CPU has.
+        auto run = [](int mode, const std::vector<double>& re, const std::vector<double>& im) {
+            dsp::forceScalarFft(mode == 0);
+            dsp::forceFftWithoutAvx512(mode == 1);
+            const std::size_t n = re.size();
+            std::vector<std::complex<double>> x(n);
             for (std::size_t i = 0; i < n; ++i) x[i] = {re[i], im[i]};
-            std::vector<double> back, backSlow;
-            dsp::forceScalarFft(false);
-            dsp::complexFft(x, fast);
-            dsp::realFft(re, half);
-            dsp::inverseRealFft(half, n, back);
-            dsp::forceScalarFft(true);
-            dsp::complexFft(x, slow);
-            dsp::realFft(re, halfSlow);
-            dsp::inverseRealFft(halfSlow, n, backSlow);
+            Outputs o;
+            dsp::complexFft(x, o.full);
+            dsp::realFft(re, o.half);
+            dsp::inverseRealFft(o.half, n, o.back);
             // Any half spectrum (not only a real signal's): the inverse of random bins.
             std::vector<std::complex<double>> bins(n / 2 + 1);
             for (std::size_t k = 0; k < bins.size(); ++k) bins[k] = {re[k], im[k]};
-            std::vector<double> anyFast, anySlow;
-            dsp::inverseRealFft(bins, n, anySlow);
-            dsp::forceScalarFft(false);
-            dsp::inverseRealFft(bins, n, anyFast);
-            QVERIFY2(
-                same(fast, slow) && same(half, halfSlow) && same(back, backSlow) && same(anyFast, anySlow),
-                qPrintable(QString("n=%1").arg(n)));
+            dsp::inverseRealFft(bins, n, o.any);
+            return o;
+        };
+        struct Restore {
+            ~Restore() {
+                dsp::forceScalarFft(false);
+                dsp::forceFftWithoutAvx512(false);
+            }
+        } restore;
+        std::set<std::string> seen;
+        for (std::size_t n : sizes) {
+            const auto re = noise(n, 5 + n), im = noise(n, 500 + n);
+            const Outputs slow = run(0, re, im);
+            for (int mode : {1, 2}) {
+                const Outputs fast = run(mode, re, im);
+                seen.insert(dsp::fftImplementation());
+                QVERIFY2(same(fast.full, slow.full) && same(fast.half, slow.half) &&
+                             same(fast.back, slow.back) && same(fast.any, slow.any),
+                         qPrintable(QString("n=%1 %2").arg(n).arg(dsp::fftImplementation())));
+            }
         }
+        std::string all;
+        for (const auto& s : seen) all += s + " ";
+        qInfo("compared with the scalar passes: %s", all.c_str());
     }
     void fftIsThreadSafe() {
         // Plans are built by whichever thread asks first; all threads must get the same numbers.

@@ -23,6 +23,9 @@ namespace swaylab::cpu {
 inline bool hasAvx() {
     return SWAYLAB_CPU_ACTIVE(AVX);
 }
+inline bool hasAvx512() {  // F and DQ (the FFT passes' xor of doubles)
+    return SWAYLAB_CPU_ACTIVE(AVX512F) && SWAYLAB_CPU_ACTIVE(AVX512DQ);
+}
 inline bool hasSse41() {
     return SWAYLAB_CPU_ACTIVE(SSE4_1);
 }
@@ -34,6 +37,9 @@ inline bool hasShaNi() {
 inline bool hasAvx() {
     return __builtin_cpu_supports("avx");
 }
+inline bool hasAvx512() {
+    return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq");
+}
 inline bool hasSse41() {
     return __builtin_cpu_supports("sse4.1");
 }
@@ -43,6 +49,9 @@ inline bool hasShaNi() {
 }
 #else
 inline bool hasAvx() {
+    return false;
+}
+inline bool hasAvx512() {
     return false;
 }
 inline bool hasSse41() {

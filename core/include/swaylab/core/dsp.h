@@ -72,10 +72,12 @@ void realFft(const std::vector<double>& in, std::vector<std::complex<double>>& h
 void inverseRealFft(const std::vector<std::complex<double>>& halfSpectrum, std::size_t n,
                     std::vector<double>& out);
 void complexFft(const std::vector<std::complex<double>>& in, std::vector<std::complex<double>>& out);
-/// "avx" when the passes run two butterflies at a time (x86-64 with AVX), else "scalar"; the results
-/// are bit-identical either way. forceScalarFft(true) selects the scalar passes (for tests).
+/// "avx512" when the passes run four butterflies at a time where they can (x86-64 with AVX-512F/DQ),
+/// "avx" for two (AVX), else "scalar"; the results are bit-identical either way. For the tests:
+/// forceScalarFft(true) selects the scalar passes, forceFftWithoutAvx512(true) the AVX ones.
 const char* fftImplementation();
 void forceScalarFft(bool on);
+void forceFftWithoutAvx512(bool on);
 /// The smallest n' >= n whose only prime factors are 2, 3 and 5 (fast FFT sizes).
 std::size_t fastFftSize(std::size_t n);
 
