@@ -15,6 +15,7 @@
 
 #include "cli_analyze.h"
 #include "cli_common.h"
+#include "swaylab/core/cpu_features.h"
 #include "swaylab/core/process_tuning.h"
 #include "swaylab/storage/results_text.h"
 #include "swaylab/storage/sha256.h"
@@ -74,7 +75,7 @@ void runOnCores(std::size_t most, const std::function<void()>& fn) {
         return;
     }
 #endif
-    const std::size_t count = std::min<std::size_t>(most, std::max(1u, std::thread::hardware_concurrency()));
+    const std::size_t count = std::min<std::size_t>(most, cpu::usableCpuCount());
     std::vector<std::thread> pool;
     for (std::size_t w = 1; w < count; ++w)
         pool.emplace_back([&fn] {

@@ -1,6 +1,7 @@
 #include "swaylab/storage/study.h"
 #include <unistd.h>
 
+#include "swaylab/core/cpu_features.h"
 #include "swaylab/storage/journal.h"
 
 #include <fcntl.h>
@@ -545,7 +546,7 @@ std::size_t Study::reanalyze(const AnalysisOptions& opt,
         }
     };
     const std::size_t workers =
-        std::max<std::size_t>(1, std::min<std::size_t>(rows.size(), std::thread::hardware_concurrency()));
+        std::max<std::size_t>(1, std::min<std::size_t>(rows.size(), cpu::usableCpuCount()));
     std::vector<std::thread> pool;
     for (std::size_t w = 0; w < workers; ++w) pool.emplace_back(work);
     for (;;) {

@@ -17,6 +17,7 @@
 #include <optional>
 #include <thread>
 
+#include "swaylab/core/cpu_features.h"
 #include "swaylab/core/dsp.h"
 #include "swaylab/core/version.h"
 #include "swaylab/devices/reader.h"
@@ -143,8 +144,8 @@ class Writer {
                 job.out.resize(len);
             }
         };
-        const std::size_t threads = std::max<std::size_t>(
-            1, std::min<std::size_t>({jobs.size(), std::thread::hardware_concurrency(), 4}));
+        const std::size_t threads =
+            std::max<std::size_t>(1, std::min<std::size_t>({jobs.size(), cpu::usableCpuCount(), 4}));
         hdf5.unlock();
         std::vector<std::thread> pool;
         for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(work, t, threads);

@@ -10,6 +10,7 @@
 #include <string>
 #include <thread>
 
+#include "swaylab/core/cpu_features.h"
 #include "swaylab/core/dsp.h"
 
 using namespace swaylab;
@@ -162,6 +163,26 @@ class TestDsp : public QObject {
         std::string all;
         for (const auto& s : seen) all += s + " ";
         qInfo("compared with the scalar passes: %s", all.c_str());
+    }
+    // Worker pools are sized by the CPUs the process may use (taskset, a cpuset), not by the machine's.
+    void usableCpuCountFollowsAffinity() {
+        const unsigned all = cpu::usableCpuCount();
+        QVERIFY(all >= 1 && all <= std::max(1u, std::thread::hardware_concurrency()));
+#ifdef __linux__
+        cpu_set_t before, one;
+        QCOMPARE(sched_getaffinity(0, sizeof before, &before), 0);
+        CPU_ZERO(&one);
+        for (int c = 0; c < CPU_SETSIZE; ++c)
+            if (CPU_ISSET(c, &before)) {
+                CPU_SET(c, &one);
+                break;
+            }
+        QCOMPARE(sched_setaffinity(0, sizeof one, &one), 0);
+        const unsigned restricted = cpu::usableCpuCount();
+        QCOMPARE(sched_setaffinity(0, sizeof before, &before), 0);
+        QCOMPARE(restricted, 1u);
+        QCOMPARE(cpu::usableCpuCount(), all);
+#endif
     }
     void fftIsThreadSafe() {
         // Plans are built by whichever thread asks first; all threads must get the same numbers.

@@ -6,6 +6,12 @@
 // intercepted by the hypervisor: here one costs ~7 µs, and GCC's __builtin_cpu_supports() pulls in a
 // start-up constructor that executes twelve of them (~85 µs of a ~1-ms process start, measured with
 // a single-stepping counter). "Active" means usable: the CPU has it and the OS saves its registers.
+#include <algorithm>
+#include <thread>
+#ifdef __linux__
+#include <sched.h>
+#endif
+
 #if defined(__x86_64__) && defined(__GLIBC__) && __has_include(<sys/platform/x86.h>)
 #if defined(__clang__)  // the header's inline functions return C's _Bool, which clang's C++ lacks
 #define _Bool bool
@@ -61,5 +67,17 @@ inline bool hasShaNi() {
     return false;
 }
 #endif
+
+/// The CPUs this process may run on: its affinity set (taskset, a container's cpuset), which
+/// std::thread::hardware_concurrency() does not see (worker pools sized by it put two workers on one
+/// allowed CPU, where they take turns in 4-ms slices). At least 1.
+inline unsigned usableCpuCount() {
+#ifdef __linux__
+    cpu_set_t set;
+    if (sched_getaffinity(0, sizeof set, &set) == 0)
+        return static_cast<unsigned>(std::max(1, CPU_COUNT(&set)));
+#endif
+    return std::max(1u, std::thread::hardware_concurrency());
+}
 
 }  // namespace swaylab::cpu
