@@ -216,7 +216,7 @@ std::atomic<bool> g_forceScalar{false};
 // same operations in the same order as pass() below (products not fused, a·w as ar·wr − ai·wi and
 // ai·wr + ar·wi), so the results are bit-identical to the scalar passes (tested): only the speed
 // depends on the CPU. The strided pass is written once (fft_passes.inc) and compiled for each width.
-// (fft.cpp is compiled with -ffp-contract=off: with AVX-512, FMA is there, and the compiler would
+// (core is compiled with -ffp-contract=off: with AVX-512, FMA is there, and the compiler would
 // otherwise fuse products and sums.)
 #define SWAYLAB_AVX __attribute__((target("avx")))
 #define SWAYLAB_AVX512 __attribute__((target("avx512f,avx512dq")))
