@@ -14,3 +14,7 @@ files=$(for i in 01 02 03 04 05 06; do printf '%s ' "$data/BDS000$i.txt"; done)
 cli="$root/build/app/swaylab-cli analyze $files --json --height-cm 157.5 --mass-kg 54.2"
 py="/usr/bin/python3 $root/tests/bench/python/sway_measures.py $files"
 hyperfine -N --warmup 3 --runs 20 --export-markdown /dev/stdout "$cli --com-estimators default" "$cli" "$py"
+# The same two programs in alternation (the machine's speed drifts; hyperfine times one command's
+# runs after the other's): the ratio is the median over rounds of Python's time / SwayLab's.
+echo "Interleaved, 30 rounds (SwayLab --com-estimators default, then Python):"
+/usr/bin/python3 "$root/tests/bench/python/interleaved.py" 30 3 -- $cli --com-estimators default -- $py
