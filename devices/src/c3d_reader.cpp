@@ -366,9 +366,10 @@ C3dFile parseC3d(const std::string& bytes, const std::string& name, double fzThr
         if (o.z() > 0) o = -o;  // ORIGIN sign convention: normalised so that the transducer lies below
         Eigen::Matrix<double, 6, 6> calM = Eigen::Matrix<double, 6, 6>::Identity();
         if (pl.type == 4) {
-            if (!cal || cal->dims.size() < 3 || static_cast<std::size_t>(cal->dims[2]) <= p)
+            if (!cal || cal->dims.size() < 3 || cal->dims[0] != 6 || cal->dims[1] != 6 ||
+                static_cast<std::size_t>(cal->dims[2]) <= p || cal->numbers.size() < 36 * (p + 1))
                 throw ReadError(name, where, "type 4 needs FORCE_PLATFORM:CAL_MATRIX (6×6 per plate)");
-            const std::size_t skip = static_cast<std::size_t>(cal->dims[0] * cal->dims[1]);
+            const std::size_t skip = 36;
             for (int i = 0; i < 6; ++i)
                 for (int j = 0; j < 6; ++j)
                     calM(i, j) = cal->numbers[skip * p + static_cast<std::size_t>(j) * 6 +

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <cstring>
 #include <stdexcept>
+#include <string>
 
 namespace swaylab {
 namespace {
@@ -116,9 +117,10 @@ std::string writeC3d(const C3dWriteSpec& w) {
     const auto np = static_cast<int>(w.plates.size());
     p.ints(3, "USED", {}, {static_cast<std::int16_t>(np)});
     if (np > 0) {
-        std::vector<std::int16_t> type(static_cast<std::size_t>(np), 2), chan;
+        std::vector<std::int16_t> type, chan;
         std::vector<float> corners, origin;
         for (const auto& pl : w.plates) {
+            type.push_back(static_cast<std::int16_t>(pl.type));
             for (int c : pl.channel) chan.push_back(static_cast<std::int16_t>(c));
             for (const auto& c : pl.corners)
                 for (double v : c) corners.push_back(static_cast<float>(v));
@@ -129,6 +131,21 @@ std::string writeC3d(const C3dWriteSpec& w) {
         p.floats(3, "CORNERS", {3, 4, np}, corners);
         p.floats(3, "ORIGIN", {3, np}, origin);
         p.ints(3, "ZERO", {2}, {1, 0});
+    }
+    std::vector<std::string> groups = {"POINT", "ANALOG", "FORCE_PLATFORM"};  // ids 1, 2, 3
+    for (const auto& x : w.extra) {
+        std::size_t g = 0;
+        while (g < groups.size() && groups[g] != x.group) ++g;
+        if (g == groups.size()) {
+            groups.push_back(x.group);
+            p.group(static_cast<int>(g + 1), x.group);
+        }
+        std::size_t count = 1;
+        for (int d : x.dims) count *= static_cast<std::size_t>(d);
+        if (count != x.values.size())
+            throw std::invalid_argument("C3D writer: " + x.group + ":" + x.name + " has " +
+                                        std::to_string(x.values.size()) + " values for its dimensions");
+        p.floats(static_cast<int>(g + 1), x.name, x.dims, x.values);
     }
     const std::string params = p.finish();
     const std::size_t paramBlocks = (params.size() + 4 + 511) / 512;

@@ -1,8 +1,10 @@
 #include <QtTest>
+
 #include <array>
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <random>
 #include <sstream>
 
 #include "swaylab/core/simulation.h"
@@ -200,6 +202,50 @@ class TestC3dReader : public QObject {
         for (std::size_t i = 0; i < sim.samples(); i += 111) {
             QVERIFY(std::abs(f.plates[0].copx[i] - sim.truth_cop_ap[i]) < 1e-6);
             QVERIFY(std::abs(-f.plates[0].copy[i] - sim.truth_cop_ml[i]) < 1e-6);
+        }
+    }
+    // Type 4 with an identity CAL_MATRIX describes the same forces as type 2; a CAL_MATRIX that is
+    // not 6×6 per plate is a clear error (it was read past its values).
+    void type4CalibrationMatrixIsCheckedAndApplied() {
+        C3dWriteSpec w;
+        w.point_rate_hz = 100;
+        w.analog_per_frame = 2;
+        w.labels = {"FX1", "FY1", "FZ1", "MX1", "MY1", "MZ1"};
+        w.units = {"N", "N", "N", "Nmm", "Nmm", "Nmm"};
+        std::mt19937 g(7);
+        std::uniform_real_distribution<double> u(-1.0, 1.0);
+        w.analog.assign(6, Series(200));
+        for (std::size_t i = 0; i < 200; ++i) {
+            w.analog[0][i] = 5 * u(g), w.analog[1][i] = 5 * u(g), w.analog[2][i] = 600 + 20 * u(g);
+            for (int k = 3; k < 6; ++k) w.analog[static_cast<std::size_t>(k)][i] = 2e4 * u(g);
+        }
+        C3dWriteSpec::Plate pl{{1, 2, 3, 4, 5, 6},
+                               {{250, -250, 0}, {-250, -250, 0}, {-250, 250, 0}, {250, 250, 0}},
+                               {0, 0, -40}};
+        w.plates = {pl};
+        const C3dFile t2 = parseC3d(writeC3d(w), "t2.c3d");
+        w.plates[0].type = 4;
+        std::vector<float> identity(36, 0.0f);
+        for (int i = 0; i < 6; ++i) identity[static_cast<std::size_t>(i * 7)] = 1.0f;
+        w.extra = {{"FORCE_PLATFORM", "CAL_MATRIX", {6, 6, 1}, identity}};
+        const C3dFile t4 = parseC3d(writeC3d(w), "t4.c3d");
+        QCOMPARE(t4.plates.size(), std::size_t{1});
+        QCOMPARE(t4.plates[0].type, 4);
+        QCOMPARE(t4.plates[0].fz.size(), t2.plates[0].fz.size());
+        for (std::size_t i = 0; i < t2.plates[0].fz.size(); ++i) {
+            QCOMPARE(t4.plates[0].fx[i], t2.plates[0].fx[i]);
+            QCOMPARE(t4.plates[0].fz[i], t2.plates[0].fz[i]);
+            QCOMPARE(t4.plates[0].my[i], t2.plates[0].my[i]);
+            QCOMPARE(t4.plates[0].copx[i], t2.plates[0].copx[i]);
+        }
+        w.extra = {{"FORCE_PLATFORM", "CAL_MATRIX", {3, 3, 1}, std::vector<float>(9, 1.0f)}};
+        try {
+            parseC3d(writeC3d(w), "small_cal.c3d");
+            QFAIL("no error");
+        } catch (const ReadError& e) {
+            QVERIFY2(QString(e.what()).contains("small_cal.c3d") && QString(e.what()).contains("plate 1") &&
+                         QString(e.what()).contains("CAL_MATRIX (6×6 per plate)"),
+                     e.what());
         }
     }
     void corruptFilesGiveClearErrors() {

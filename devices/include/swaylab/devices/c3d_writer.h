@@ -1,5 +1,5 @@
 #pragma once
-// A small C3D writer (Intel processor, float data, analog channels and type-2 force platforms), used
+// A small C3D writer (Intel processor, float data, analog channels, type-2 or type-4 force platforms), used
 // for the project's own fixtures and benchmarks and for exports to tools that read C3D.
 #include <string>
 #include <vector>
@@ -17,8 +17,17 @@ struct C3dWriteSpec {
         int channel[6];        // 1-based analog channels Fx Fy Fz Mx My Mz
         double corners[4][3];  // [mm], lab frame
         double origin[3];      // [mm], plate frame
+        int type = 2;          // 2, or 4 with a FORCE_PLATFORM:CAL_MATRIX among `extra`
     };
-    std::vector<Plate> plates;  // type 2
+    std::vector<Plate> plates;
+    /// Further float parameters written as given (group created when new), e.g.
+    /// FORCE_PLATFORM:CAL_MATRIX with dims {6, 6, plates}, column-major.
+    struct Parameter {
+        std::string group, name;
+        std::vector<int> dims;
+        std::vector<float> values;
+    };
+    std::vector<Parameter> extra;
 };
 
 /// The bytes of a C3D file; throws std::invalid_argument for inconsistent input.
