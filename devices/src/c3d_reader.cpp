@@ -228,7 +228,9 @@ C3dFile parseC3d(const std::string& bytes, const std::string& name, double fzThr
         f.analogChannels = static_cast<std::size_t>(std::max(0.0, used->numbers[0]));
     else if (f.analogPerFrame)
         f.analogChannels = analogTotal / f.analogPerFrame;
-    if (f.analogPerFrame == 0 || f.analogChannels == 0) f.analogPerFrame = analogTotal ? f.analogPerFrame : 0;
+    // No analog values in the data section (header word 4), whatever ANALOG:USED says: reading
+    // ANALOG:USED channels there would go past each frame's points.
+    if (analogTotal == 0) f.analogChannels = 0, f.analogPerFrame = 0;
     const std::size_t word = f.floatData ? 4 : 2;
     const std::size_t perFrame = (f.points * 4 + analogTotal) * word;
     const std::size_t dataStart = (dataBlock ? dataBlock - 1 : 0) * 512;
@@ -245,7 +247,7 @@ C3dFile parseC3d(const std::string& bytes, const std::string& name, double fzThr
                                 " frames of " + std::to_string(perFrame) + " bytes");
         f.frames = fit;  // a truncated recording is read up to its last complete frame
     }
-    if (f.analogChannels * f.analogPerFrame != analogTotal && analogTotal != 0)
+    if (f.analogChannels * f.analogPerFrame != analogTotal)
         throw ReadError(name, "offset 4",
                         "analog layout inconsistent: " + std::to_string(analogTotal) + " values per frame, " +
                             std::to_string(f.analogChannels) + " channels × " +

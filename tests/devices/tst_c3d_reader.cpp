@@ -204,9 +204,10 @@ class TestC3dReader : public QObject {
             QVERIFY(std::abs(-f.plates[0].copy[i] - sim.truth_cop_ml[i]) < 1e-6);
         }
     }
-    // Type 4 with an identity CAL_MATRIX describes the same forces as type 2; a CAL_MATRIX that is
-    // not 6×6 per plate is a clear error (it was read past its values).
-    void type4CalibrationMatrixIsCheckedAndApplied() {
+    // Files from the project's writer: type 4 with an identity CAL_MATRIX describes the same forces as
+    // type 2; a CAL_MATRIX that is not 6×6 per plate, and analog channels the data section does not
+    // hold, are clear errors (both were read past the data: found by fuzz_c3d).
+    void type4AndInconsistentLayoutsFromOwnWriter() {
         C3dWriteSpec w;
         w.point_rate_hz = 100;
         w.analog_per_frame = 2;
@@ -237,6 +238,21 @@ class TestC3dReader : public QObject {
             QCOMPARE(t4.plates[0].fz[i], t2.plates[0].fz[i]);
             QCOMPARE(t4.plates[0].my[i], t2.plates[0].my[i]);
             QCOMPARE(t4.plates[0].copx[i], t2.plates[0].copx[i]);
+        }
+        // The header's analog values per frame 0 while ANALOG:USED still says 6: the data section
+        // holds no analog values, so the plate's channels do not exist (they were read past each frame).
+        {
+            std::string none = writeC3d(w);
+            none[4] = none[5] = 0;  // analog values per frame: header bytes 4–5
+            try {
+                parseC3d(none, "no_analog.c3d");
+                QFAIL("no error");
+            } catch (const ReadError& e) {
+                QVERIFY2(QString(e.what()).contains("no_analog.c3d") &&
+                             QString(e.what()).contains("does not exist") &&
+                             QString(e.what()).contains("0 analog channels"),
+                         e.what());
+            }
         }
         w.extra = {{"FORCE_PLATFORM", "CAL_MATRIX", {3, 3, 1}, std::vector<float>(9, 1.0f)}};
         try {
