@@ -228,7 +228,7 @@ C3dFile parseC3d(const std::string& bytes, const std::string& name, double fzThr
         f.analogChannels = static_cast<std::size_t>(std::max(0.0, used->numbers[0]));
     else if (f.analogPerFrame)
         f.analogChannels = analogTotal / f.analogPerFrame;
-    // No analog values in the data section (header word 4), whatever ANALOG:USED says: reading
+    // No analog values in the data section (header bytes 4–5), whatever ANALOG:USED says: reading
     // ANALOG:USED channels there would go past each frame's points.
     if (analogTotal == 0) f.analogChannels = 0, f.analogPerFrame = 0;
     const std::size_t word = f.floatData ? 4 : 2;

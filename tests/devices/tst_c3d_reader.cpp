@@ -228,8 +228,11 @@ class TestC3dReader : public QObject {
         w.plates[0].type = 4;
         std::vector<float> identity(36, 0.0f);
         for (int i = 0; i < 6; ++i) identity[static_cast<std::size_t>(i * 7)] = 1.0f;
-        w.extra = {{"FORCE_PLATFORM", "CAL_MATRIX", {6, 6, 1}, identity}};
+        w.extra = {{"FORCE_PLATFORM", "CAL_MATRIX", {6, 6, 1}, identity},
+                   {"SUBJECTS", "HEIGHT", {}, {1.75f}}};
         const C3dFile t4 = parseC3d(writeC3d(w), "t4.c3d");
+        const C3dParameter* height = t4.param("SUBJECTS:HEIGHT");  // a group of its own
+        QVERIFY(height && height->numbers.size() == 1 && height->numbers[0] == 1.75);
         QCOMPARE(t4.plates.size(), std::size_t{1});
         QCOMPARE(t4.plates[0].type, 4);
         QCOMPARE(t4.plates[0].fz.size(), t2.plates[0].fz.size());
