@@ -66,6 +66,9 @@ __attribute__((target("sha,sse4.1,ssse3"))) void compressShaNi(std::uint32_t s[8
     for (; blocks--; p += 64) {
         const __m128i save0 = st0, save1 = st1;
         __m128i m[4];
+        // Fully unrolled, so that m[] lives in registers: GCC's -O2 kept this loop, with m[] in
+        // memory and its indices computed per group, and hashed ~15 % slower (1.47 → 1.69 GB/s).
+#pragma GCC unroll 16
         for (int g = 0; g < 16; ++g) {
             __m128i& x = m[g & 3];
             if (g < 4) {
