@@ -4,6 +4,7 @@
 add_library(swaylab_cli_common STATIC cli_args.cpp cli_common.cpp cli_analyze.cpp)
 target_include_directories(swaylab_cli_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(swaylab_cli_common PUBLIC swaylab_readers swaylab_results swaylab_core)
+swaylab_optimize_hot(swaylab_cli_common)
 find_package(Threads REQUIRED)
 target_link_libraries(swaylab_cli_common PUBLIC Threads::Threads)
 

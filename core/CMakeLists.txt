@@ -21,6 +21,7 @@ target_include_directories(swaylab_core PUBLIC
 # transform size) cost more than a whole `swaylab-cli analyze` run.
 target_link_libraries(swaylab_core PUBLIC Eigen3::Eigen)
 target_compile_features(swaylab_core PUBLIC cxx_std_20)
+swaylab_optimize_hot(swaylab_core)
 # No fused multiply-adds the source does not write: the results must not depend on the compiler or
 # the -march (the vector FFT passes, where AVX-512 brings FMA, are bit-identical to the scalar ones).
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")

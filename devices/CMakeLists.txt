@@ -3,6 +3,7 @@
 add_library(swaylab_readers STATIC src/text_reader.cpp src/reader.cpp src/c3d_reader.cpp src/c3d_writer.cpp)
 target_include_directories(swaylab_readers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(swaylab_readers PUBLIC swaylab_core)
+swaylab_optimize_hot(swaylab_readers)
 
 # swaylab_devices: acquisition and import. Depends on core types, Qt Core and SerialPort; no widgets.
 add_library(swaylab_devices STATIC

@@ -3,6 +3,7 @@
 add_library(swaylab_results STATIC src/results_text.cpp src/sha256.cpp)
 target_include_directories(swaylab_results PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(swaylab_results PUBLIC swaylab_core)
+swaylab_optimize_hot(swaylab_results)
 
 # swaylab_storage: the study (SQLite registry through Qt Sql) and one HDF5 file per trial.
 add_library(swaylab_storage STATIC

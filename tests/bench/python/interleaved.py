@@ -47,7 +47,7 @@ def main(argv):
                 f"min {t[0]:8.2f}")
         if k:
             ratio = statistics.median(b / a for a, b in zip(times[0], times[k]))
-            line += f"  {ratio:6.1f}x the time of [1]"
+            line += f"  {ratio:7.3f}x the time of [1]"
         print(line + "  " + " ".join(os.path.basename(c[0]) if i == 0 else c[i] for i in range(min(len(c), 3))))
 
 
