@@ -6,12 +6,14 @@ SwayLab and its numbers are not used by any test.
 
 Per trial: the file's SHA-256, COP from the file, Prieto 1996 time-domain measures per axis and
 resultant (mean frequency and fractal dimension included), 95 % prediction ellipse, circle area, sway
-area rate, resultant range (convex hull), Welch spectral measures per axis (as the bds preset: half-
-length Hann segments, half overlapping, mean removed, whole band), stabilogram diffusion (MSD up to 10 s), the inverted-pendulum COM by FFT, the
-COM measures and the COM equilibrium score: the measure set of `swaylab-cli analyze --com-estimators
-default` (which also reports quality flags). Its values agree with SwayLab's to a few per cent (f50/f95
-at bin resolution, other COM edge padding), which is all a speed baseline needs. Prints one JSON
-document.
+area rate, resultant range (convex hull), Welch spectral measures per axis and the
+resultant mean power frequency (as the bds preset: half-length Hann segments, half overlapping, mean
+removed, whole band), stabilogram diffusion with the critical point (MSD up to 10 s), the
+inverted-pendulum COM by FFT, the COM measures and the COM equilibrium score: the same 95 measure ids
+as `swaylab-cli analyze --com-estimators default` (which also reports quality flags). Its values
+agree with SwayLab's to ~2 % (other COM edge padding), f50/f95 to one 0.033-Hz frequency bin (it takes
+the bin where the cumulative power crosses: up to 40 % for the COM's f50 near 0.08 Hz), which is all a
+speed baseline needs (tests/bench/python/same_measures.py checks the ids). Prints one JSON document.
 """
 import hashlib
 import json
@@ -36,6 +38,7 @@ def time_domain(ap, ml, fs):
         out[f"mean_velocity.{name}"] = out[f"path_length.{name}"] / (n / fs)
         out[f"mean_frequency.{name}"] = out[f"mean_velocity.{name}"] / (4 * np.sqrt(2) * out[f"mean_distance.{name}"])
     out["mean_distance"] = rd.mean()
+    out["rms"] = np.hypot(out["rms.ap"], out["rms.ml"])
     out["path_length"] = np.sum(np.sqrt(np.diff(ap) ** 2 + np.diff(ml) ** 2))
     out["mean_velocity"] = out["path_length"] / (n / fs)
     out["mean_frequency"] = out["mean_velocity"] / (2 * np.pi * out["mean_distance"])
@@ -55,6 +58,7 @@ def time_domain(ap, ml, fs):
 
 def spectral(ap, ml, fs):
     out = {}
+    weights = {}
     for name, x in (("ap", ap), ("ml", ml)):
         n = len(x)
         f, p = signal.welch(x, fs=fs, window="hann", nperseg=n // 2, noverlap=n // 4, nfft=n // 2,
@@ -69,6 +73,9 @@ def spectral(ap, ml, fs):
         out[f"mean_power_frequency.{name}"] = m1 / m0
         out[f"centroid_frequency.{name}"] = np.sqrt(m2 / m0)
         out[f"frequency_dispersion.{name}"] = np.sqrt(1 - m1 ** 2 / (m0 * m2))
+        weights[name] = np.sum(p)
+    out["mean_power_frequency"] = sum(out[f"mean_power_frequency.{a}"] * w for a, w in weights.items()) / sum(
+        weights.values())
     return out
 
 
@@ -85,6 +92,7 @@ def diffusion(ap, ml, fs):
         out[f"sda_short_diffusion.{name}"] = ps[0] / 2
         out[f"sda_long_diffusion.{name}"] = pl[0] / 2
         out[f"sda_critical_time.{name}"] = (pl[1] - ps[1]) / (ps[0] - pl[0])
+        out[f"sda_critical_msd.{name}"] = np.polyval(ps, out[f"sda_critical_time.{name}"])
         out[f"sda_short_scaling.{name}"] = np.polyfit(np.log(t[s]), np.log(msd[s]), 1)[0] / 2
         out[f"sda_long_scaling.{name}"] = np.polyfit(np.log(t[l]), np.log(msd[l]), 1)[0] / 2
     return out
