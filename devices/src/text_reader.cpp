@@ -13,7 +13,9 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <iterator>
 #include <sstream>
+#include <stdexcept>
 #include <string_view>
 
 #include "swaylab/core/cpu_features.h"
@@ -394,8 +396,6 @@ bool decimalSse41() {
 }
 #endif
 
-std::atomic<bool> g_scalarDecimals{false};
-
 // A whole field [b, e) as a plain decimal (see readDecimal); false for anything else.
 bool fastDecimal(const char* b, const char* e, double& out) {
     double v = 0;
@@ -459,12 +459,163 @@ __attribute__((target("sse4.1"))) const char* plainRowSse41(const char* p, const
 }
 #endif
 
-using PlainRowFn = const char* (*)(const char*, const char*, char, std::size_t, double*);
-PlainRowFn plainRowFunction() {
 #ifdef SWAYLAB_DECIMAL_SSE41
-    if (decimalSse41() && !g_scalarDecimals.load(std::memory_order_relaxed)) return plainRowSse41;
+// The AVX-512 row reader (chosen at run time): four numbers at a time, one per 128-bit lane, with the
+// checks and the bookkeeping done on the whole register and its 64-bit byte masks instead of per
+// number (the SSE4.1 reader spent most of its ~85 instructions a number on those).
+//
+// A lane holds the 16 bytes from a field's start; its first delimiter ends the field. Taken here:
+// [+-]digits.digits with exactly one point, at least one digit and at most 15 bytes in all. The
+// point is dropped by moving the bytes before it up one place (byte 0 becomes zero, and a sign byte
+// is zeroed too), so the digits stand left-aligned in bytes 1..15 and the usual multiply-adds give
+// M = m·10^(15−s) for s digit slots: exact, M < 10^15 < 2^53. Then M / 10^(15−q), q the point's byte
+// index, is the same rational as m / 10^frac (frac = s − q), both operands exact doubles, so the one
+// IEEE division gives the same correctly rounded double as decimalFieldSse41 (and from_chars).
+constexpr double kPow10x16[16] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                  1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
+#define SWAYLAB_AVX512_TEXT __attribute__((target("avx512f,avx512bw,avx512dq,avx512vl,avx512cd,bmi2")))
+
+// The fields starting at b[0..3], each ended by `delim` within its 16 bytes, into out[0..3]; false
+// (out untouched) unless all four are taken as above. Needs b[i] + 16 <= the end of the text.
+[[gnu::always_inline]] SWAYLAB_AVX512_TEXT inline bool decimalQuadAvx512(const char* const* b, char delim,
+                                                                         double* out) {
+    __m512i v = _mm512_castsi128_si512(_mm_loadu_si128(reinterpret_cast<const __m128i*>(b[0])));
+    v = _mm512_inserti32x4(v, _mm_loadu_si128(reinterpret_cast<const __m128i*>(b[1])), 1);
+    v = _mm512_inserti32x4(v, _mm_loadu_si128(reinterpret_cast<const __m128i*>(b[2])), 2);
+    v = _mm512_inserti32x4(v, _mm_loadu_si128(reinterpret_cast<const __m128i*>(b[3])), 3);
+    constexpr std::uint64_t lane0 = 0x0001000100010001ULL;  // byte 0 of each lane
+    const std::uint64_t T = _mm512_cmpeq_epi8_mask(v, _mm512_set1_epi8(delim));
+    const std::uint64_t D =
+        _mm512_cmple_epu8_mask(_mm512_sub_epi8(v, _mm512_set1_epi8('0')), _mm512_set1_epi8(9));
+    const std::uint64_t P = _mm512_cmpeq_epi8_mask(v, _mm512_set1_epi8('.'));
+    const std::uint64_t neg = _mm512_cmpeq_epi8_mask(v, _mm512_set1_epi8('-')) & lane0;
+    const std::uint64_t S = (_mm512_cmpeq_epi8_mask(v, _mm512_set1_epi8('+')) & lane0) | neg;
+    // Each lane's bytes before its first delimiter (no borrow between lanes once every lane has one).
+    const std::uint64_t F = (T - lane0) & ~T;
+    const std::uint64_t PF = P & F, DF = D & F;
+    // Per lane (16-bit parts of the masks): a delimiter, a digit, and exactly one point.
+    const __m128i zero = _mm_setzero_si128();
+    const __m128i td = _mm_set_epi64x(static_cast<long long>(DF), static_cast<long long>(T));
+    const __m128i pf = _mm_set1_epi64x(static_cast<long long>(PF));
+    const __m128i multi = _mm_and_si128(pf, _mm_sub_epi16(pf, _mm_set1_epi16(1)));
+    const __m128i bad = _mm_or_si128(_mm_or_si128(_mm_cmpeq_epi16(td, zero), _mm_cmpeq_epi16(pf, zero)),
+                                     _mm_andnot_si128(_mm_cmpeq_epi16(multi, zero), _mm_set1_epi8(-1)));
+    if (!_mm_testz_si128(bad, bad) || (F & ~(D | P | S)) != 0) return false;
+    const std::uint64_t upToPoint = (PF - lane0) | PF;
+    const __m512i moved = _mm512_mask_mov_epi8(_mm512_bslli_epi128(v, 1), ~upToPoint, v);
+    const std::uint64_t slots = F & ~lane0 & ~(S << 1);
+    __m512i x = _mm512_maskz_sub_epi8(slots, moved, _mm512_set1_epi8('0'));
+    x = _mm512_maddubs_epi16(x, _mm512_set1_epi16(0x010A));   // 10·d + d'
+    x = _mm512_madd_epi16(x, _mm512_set1_epi32(0x00010064));  // 100·p + p'
+    x = _mm512_packus_epi32(x, x);                            // four 4-digit groups per lane
+    x = _mm512_madd_epi16(x, _mm512_set1_epi32(0x00012710));  // 10^4·g + g': two 8-digit halves
+    // (The maskz forms with every lane selected: GCC 12's plain forms pass an "undefined" register that
+    // -Wmaybe-uninitialized reports.)
+    const __m512i M = _mm512_add_epi64(_mm512_maskz_mul_epu32(0xFF, x, _mm512_set1_epi64(100000000)),
+                                       _mm512_maskz_srli_epi64(0xFF, x, 32));  // each lane's low 64 bits
+    const __m256d m =
+        _mm256_cvtepu64_pd(_mm512_maskz_extracti64x4_epi64(0xF, _mm512_maskz_compress_epi64(0x55, M), 0));
+    // lzcnt of the one-hot point bit of each lane is 63 − q; its low four bits, 15 − q, pick 10^(15−q).
+    const __m256i k =
+        _mm256_lzcnt_epi64(_mm256_cvtepu16_epi64(_mm_cvtsi64_si128(static_cast<long long>(PF))));
+    const __m256d pow = _mm512_maskz_extractf64x4_pd(
+        0xF,
+        _mm512_permutex2var_pd(_mm512_loadu_pd(kPow10x16), _mm512_castsi256_si512(k),
+                               _mm512_loadu_pd(kPow10x16 + 8)),
+        0);
+    __m256d r = _mm256_div_pd(m, pow);
+    r = _mm256_mask_xor_pd(r, static_cast<__mmask8>(_pext_u64(neg, lane0)), r, _mm256_set1_pd(-0.0));
+    _mm256_storeu_pd(out, r);
+    return true;
+}
+
+// plainRowSse41's result for every input, which it is given wherever this reader is unsure: rows
+// within 192 bytes of `end`, rows of 128 bytes or more, any field the quads or decimalFieldSse41
+// refuse, a delimiter that can be part of a number.
+SWAYLAB_AVX512_TEXT const char* plainRowAvx512(const char* p, const char* end, char delim, std::size_t ncol,
+                                               double* out) {
+    if (end - p < 192 || static_cast<unsigned char>(delim - '0') < 10 || delim == '.' || delim == '-' ||
+        delim == '+')
+        return plainRowSse41(p, end, delim, ncol, out);
+    // The row's delimiters and its end, from 128 bytes.
+    const __m512i a = _mm512_loadu_si512(p), c = _mm512_loadu_si512(p + 64);
+    const __m512i vd = _mm512_set1_epi8(delim), vn = _mm512_set1_epi8('\n');
+    const std::uint64_t n0 = _mm512_cmpeq_epi8_mask(a, vn), n1 = _mm512_cmpeq_epi8_mask(c, vn);
+    if ((n0 | n1) == 0) return plainRowSse41(p, end, delim, ncol, out);
+    const unsigned nl =
+        n0 ? static_cast<unsigned>(std::countr_zero(n0)) : 64 + static_cast<unsigned>(std::countr_zero(n1));
+    std::uint64_t d0 = _mm512_cmpeq_epi8_mask(a, vd), d1 = _mm512_cmpeq_epi8_mask(c, vd);
+    if (nl < 64) {
+        d0 &= (std::uint64_t{1} << nl) - 1;
+        d1 = 0;
+    } else {
+        d1 &= (std::uint64_t{1} << (nl - 64)) - 1;
+    }
+    if (static_cast<std::size_t>(std::popcount(d0) + std::popcount(d1)) + 1 != ncol)
+        return plainRowSse41(p, end, delim, ncol, out);
+    // Fields 0..ncol−2 end at a delimiter: four at a time, the rest one by one; the last ends the row.
+    const char* starts[4];
+    std::size_t c0 = 0, pending = 0;
+    const char* b = p;
+    for (std::size_t f = 0; f + 1 < ncol; ++f) {
+        const unsigned at = d0 ? static_cast<unsigned>(std::countr_zero(d0))
+                               : 64 + static_cast<unsigned>(std::countr_zero(d1));
+        if (d0)
+            d0 &= d0 - 1;
+        else
+            d1 &= d1 - 1;
+        starts[pending++] = b;
+        b = p + at + 1;
+        if (pending == 4) {
+            if (!decimalQuadAvx512(starts, delim, out + c0)) return plainRowSse41(p, end, delim, ncol, out);
+            c0 += 4;
+            pending = 0;
+        }
+    }
+    for (std::size_t i = 0; i < pending; ++i) {
+        const char* e = i + 1 < pending ? starts[i + 1] - 1 : b - 1;
+        if (!decimalFieldSse41(starts[i], e, out[c0 + i])) return plainRowSse41(p, end, delim, ncol, out);
+    }
+    const char* e = p + nl;
+    const char* fe = e > b && e[-1] == '\r' ? e - 1 : e;
+    if (!decimalFieldSse41(b, fe, out[ncol - 1])) return plainRowSse41(p, end, delim, ncol, out);
+    return e + 1;
+}
+#undef SWAYLAB_AVX512_TEXT
+
+bool decimalAvx512() {
+    static const bool has = cpu::hasAvx512Text();
+    return has;
+}
 #endif
-    return plainRowScalar;
+
+// The decimal readers, best first; g_decimalChoice is an index into it (tests and benchmarks), −1 for
+// the best this CPU has.
+using PlainRowFn = const char* (*)(const char*, const char*, char, std::size_t, double*);
+struct DecimalReader {
+    const char* name;
+    PlainRowFn fn;
+    bool (*available)();
+};
+constexpr DecimalReader kDecimalReaders[] = {
+#ifdef SWAYLAB_DECIMAL_SSE41
+    {"avx512", plainRowAvx512, decimalAvx512},
+    {"sse4.1", plainRowSse41, decimalSse41},
+#endif
+    {"scalar", plainRowScalar, [] { return true; }},
+};
+std::atomic<int> g_decimalChoice{-1};
+
+const DecimalReader& decimalReader() {
+    const int chosen = g_decimalChoice.load(std::memory_order_relaxed);
+    if (chosen >= 0) return kDecimalReaders[chosen];
+    for (const DecimalReader& r : kDecimalReaders)
+        if (r.available()) return r;
+    return kDecimalReaders[std::size(kDecimalReaders) - 1];
+}
+
+PlainRowFn plainRowFunction() {
+    return decimalReader().fn;
 }
 
 // The number of '\n' in [p, end): 16 bytes per step where SSE2 is there (every x86-64), else bytewise.
@@ -489,12 +640,28 @@ std::size_t countNewlines(const char* p, const char* end) {
 
 }  // namespace
 
-void forceScalarDecimals(bool on) {
-    g_scalarDecimals.store(on);
+std::vector<std::string> decimalImplementations() {
+    std::vector<std::string> names;
+    for (const DecimalReader& r : kDecimalReaders)
+        if (r.available()) names.emplace_back(r.name);
+    return names;
+}
+
+void useDecimalImplementation(const std::string& name) {
+    if (name.empty()) {
+        g_decimalChoice.store(-1);
+        return;
+    }
+    for (std::size_t i = 0; i < std::size(kDecimalReaders); ++i)
+        if (name == kDecimalReaders[i].name && kDecimalReaders[i].available()) {
+            g_decimalChoice.store(static_cast<int>(i));
+            return;
+        }
+    throw std::invalid_argument("decimal reader '" + name + "' is not available on this CPU");
 }
 
 const char* decimalImplementation() {
-    return plainRowFunction() == plainRowScalar ? "scalar" : "sse4.1";
+    return decimalReader().name;
 }
 
 // The parser's state between pieces of text: the header's meaning, the columns read so far, and the

@@ -122,16 +122,21 @@ static const std::string& bdsText() {
     return text;
 }
 
-// Arg: 0 = the decimal reader the CPU gets (decimalImplementation(), SSE4.1 here), 1 = scalar.
+// Arg: the index into decimalImplementations(), best first (here 0 = AVX-512, 1 = SSE4.1, 2 = scalar).
 static void BM_BdsTextParse(benchmark::State& st) {
     const std::string& t = bdsText();
-    forceScalarDecimals(st.range(0) != 0);
+    const std::vector<std::string> readers = decimalImplementations();
+    if (static_cast<std::size_t>(st.range(0)) >= readers.size()) {
+        st.SkipWithError("no such decimal reader on this CPU");
+        return;
+    }
+    useDecimalImplementation(readers[static_cast<std::size_t>(st.range(0))]);
     st.SetLabel(decimalImplementation());
     for (auto _ : st) benchmark::DoNotOptimize(parseDelimitedTextView(t, "bench.txt", {}).samples());
-    forceScalarDecimals(false);
+    useDecimalImplementation("");
     st.SetBytesProcessed(static_cast<std::int64_t>(st.iterations()) * static_cast<std::int64_t>(t.size()));
 }
-BENCHMARK(BM_BdsTextParse)->ArgName("scalar")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_BdsTextParse)->ArgName("reader")->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
 
 static void BM_Sha256(benchmark::State& st) {
     const std::string& t = bdsText();

@@ -22,24 +22,41 @@ class TestTextReader : public QObject {
     // Rows of plain decimals take a one-pass fast path; every value must be the double from_chars
     // gives for its text, bit for bit, with rows the fast path refuses (blanks, '+', exponents, nan,
     // CRLF, 17–19 digits) mixed in and read by the general path. Both implementations of the fast
-    // path (SSE4.1, where the CPU has it, and scalar); one column has random digit strings of 1–23
-    // digits, so numbers of 15, 16 and 17 bytes (the SSE4.1 reader's limit) all occur.
+    // path this CPU can run (AVX-512, SSE4.1, scalar); one column has random digit strings of 1–23
+    // digits, so numbers of 15, 16 and 17 bytes (the SSE4.1 and AVX-512 readers' limits) all occur.
     void plainRowsParseBitIdenticalToFromChars_data() {
-        QTest::addColumn<bool>("scalar");
-        QTest::newRow(decimalImplementation()) << false;
-        QTest::newRow("scalar") << true;
+        QTest::addColumn<QString>("reader");
+        for (const std::string& r : decimalImplementations())
+            QTest::newRow(r.c_str()) << QString::fromStdString(r);
     }
     void plainRowsParseBitIdenticalToFromChars() {
-        QFETCH(bool, scalar);
-        forceScalarDecimals(scalar);
+        QFETCH(QString, reader);
+        useDecimalImplementation(reader.toStdString());
         struct Restore {
-            ~Restore() { forceScalarDecimals(false); }
+            ~Restore() { useDecimalImplementation(""); }
         } restore;
+        QCOMPARE(QString(decimalImplementation()), reader);
         std::mt19937_64 g(3);
         std::string text = "Time[s]\tFx[N]\tFy[N]\tFz[N]\tMx[Nm]\tMy[Nm]\tMz[Nm]\tCOPx[cm]\tCOPy[cm]\n";
         std::vector<std::vector<std::string>> tokens;
-        const char* odd[] = {" 1.5", "+2.25", "1e-3", "-4.5E2", "12345678901234567", "1234567890123456789",
-                             "-.5",  "7."};
+        // Odd but valid numbers: for the general path (blank, exponent, 17+ digits) or at the edges of
+        // the fast paths' forms (signs, leading zeros, bare points, 14–16 bytes, negative zero).
+        const char* odd[] = {" 1.5",
+                             "+2.25",
+                             "1e-3",
+                             "-4.5E2",
+                             "12345678901234567",
+                             "1234567890123456789",
+                             "-.5",
+                             "7.",
+                             "+.5",
+                             "-0.000",
+                             "00.10",
+                             "-007.5",
+                             "-1.23456789012",
+                             "12345678.901234",
+                             "-1234567.8901234",
+                             "+123456789012.3"};
         for (int i = 0; i < 3000; ++i) {
             std::vector<std::string> row;
             char b[64];
@@ -60,7 +77,7 @@ class TestTextReader : public QObject {
                 }
                 row.push_back(b);
             }
-            if (i % 97 == 5) row[1 + i % 8] = odd[(i / 97) % 8];
+            if (i % 97 == 5 || i % 89 == 7) row[1 + i % 8] = odd[(i / 89) % std::size(odd)];
             tokens.push_back(row);
             for (int c = 0; c < 9; ++c)
                 text += row[static_cast<std::size_t>(c)] + (c < 8 ? "\t" : (i % 89 == 1 ? "\r\n" : "\n"));

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <string>
+#include <vector>
 
 #include "swaylab/devices/reader.h"
 
@@ -47,9 +48,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::size_t piece = 1 + (size > 1 ? data[1] % 61 : 0);
     const std::string whole = outcome(text, o, 0);
     if (whole != outcome(text, o, piece)) std::abort();  // pieces must not change the result
-    swaylab::forceScalarDecimals(true);
-    const std::string scalar = outcome(text, o, 0);
-    swaylab::forceScalarDecimals(false);
-    if (whole != scalar) std::abort();  // nor the decimal reader
+    static const std::vector<std::string> readers = swaylab::decimalImplementations();
+    for (std::size_t i = 1; i < readers.size(); ++i) {  // [0] (the best) read `whole`
+        swaylab::useDecimalImplementation(readers[i]);
+        const std::string other = outcome(text, o, 0);
+        swaylab::useDecimalImplementation("");
+        if (whole != other) std::abort();  // nor the decimal reader
+    }
     return 0;
 }

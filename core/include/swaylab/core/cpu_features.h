@@ -35,6 +35,12 @@ inline bool hasAvx512() {  // F and DQ (the FFT passes' xor of doubles)
 inline bool hasSse41() {
     return SWAYLAB_CPU_ACTIVE(SSE4_1);
 }
+/// What the AVX-512 text reader uses: F, BW (byte masks), DQ and VL (64-bit integers to doubles,
+/// 256-bit masked operations), CD (lzcnt of 64-bit lanes) and BMI2 (pext).
+inline bool hasAvx512Text() {
+    return SWAYLAB_CPU_ACTIVE(AVX512F) && SWAYLAB_CPU_ACTIVE(AVX512BW) && SWAYLAB_CPU_ACTIVE(AVX512DQ) &&
+           SWAYLAB_CPU_ACTIVE(AVX512VL) && SWAYLAB_CPU_ACTIVE(AVX512CD) && SWAYLAB_CPU_ACTIVE(BMI2);
+}
 /// SHA extensions with the SSSE3/SSE4.1 shuffles the SHA-NI code uses.
 inline bool hasShaNi() {
     return SWAYLAB_CPU_ACTIVE(SHA) && SWAYLAB_CPU_ACTIVE(SSSE3) && SWAYLAB_CPU_ACTIVE(SSE4_1);
@@ -49,6 +55,11 @@ inline bool hasAvx512() {
 inline bool hasSse41() {
     return __builtin_cpu_supports("sse4.1");
 }
+inline bool hasAvx512Text() {
+    return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
+           __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl") &&
+           __builtin_cpu_supports("avx512cd") && __builtin_cpu_supports("bmi2");
+}
 inline bool hasShaNi() {
     return __builtin_cpu_supports("sha") && __builtin_cpu_supports("ssse3") &&
            __builtin_cpu_supports("sse4.1");
@@ -61,6 +72,9 @@ inline bool hasAvx512() {
     return false;
 }
 inline bool hasSse41() {
+    return false;
+}
+inline bool hasAvx512Text() {
     return false;
 }
 inline bool hasShaNi() {

@@ -117,10 +117,13 @@ class DelimitedTextParser : public BlockParser {
     std::unique_ptr<State> s_;
 };
 
-/// Rows of plain decimals are read with SSE4.1 where the CPU has it (decimalImplementation() says
-/// which: "sse4.1" or "scalar"); the values are bit-identical either way. forceScalarDecimals(true)
-/// selects the scalar reader (for tests and benchmarks).
-void forceScalarDecimals(bool on);
+/// Rows of plain decimals are read with AVX-512 or SSE4.1 where the CPU has them, else by a scalar
+/// reader; the values are bit-identical whichever reads them. decimalImplementation() names the one
+/// in use ("avx512", "sse4.1" or "scalar"), decimalImplementations() those this CPU can run, best
+/// first. useDecimalImplementation(name) selects one for tests and benchmarks ("" = the best again;
+/// std::invalid_argument for one this CPU cannot run).
+std::vector<std::string> decimalImplementations();
+void useDecimalImplementation(const std::string& name);
 const char* decimalImplementation();
 
 /// Parses text already in memory (`name` is used in error messages).
