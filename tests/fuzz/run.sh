@@ -15,7 +15,13 @@ cli="$root/build/app/swaylab-cli"
 if [ -x "$cli" ]; then
   "$cli" simulate --out "$corpus/trial_h5/sim.h5" --duration 1 >/dev/null
   "$cli" convert "$corpus/trial_h5/sim.h5" "$corpus/text/sim.csv" >/dev/null
-  head -c 4000 "$corpus/text/sim.csv" > "$corpus/text/short.csv"; rm "$corpus/text/sim.csv"
+  head -c 4000 "$corpus/text/sim.csv" > "$corpus/text/short.csv"
+  # The same trial as plain decimals in the BDS layout (tab, six decimals, rows < 128 bytes): the
+  # rows the SIMD decimal readers take, which the exponents above never reach.
+  awk -F, 'NR == 1 { print "Time[s]\tFx[N]\tFy[N]\tFz[N]\tMx[Nm]\tMy[Nm]\tMz[Nm]\tCOPx[cm]\tCOPy[cm]"; next }
+           NR <= 40 { printf "%.3f", $1; for (i = 2; i <= 9; ++i) printf "\t%.6f", (i >= 8 ? 100 * $i : $i); print "" }' \
+    "$corpus/text/sim.csv" > "$corpus/text/plain.txt"
+  rm "$corpus/text/sim.csv"
 fi
 printf '#SWAYLAB,1,RATE=80,CHANNELS=tl[N];tr[N];bl[N];br[N]\n' > "$corpus/serial_line/h"
 printf '0,171.2,168.9,175.0,169.3*5A\n' > "$corpus/serial_line/d"
