@@ -109,7 +109,7 @@ def com_ip_filter(x, fs, k):
 
 
 def main():
-    height, mass = 1.575, 54.2
+    height = 1.575  # m (the subject of the BDS comparison; ip_filter needs no mass)
     d = 0.521 * height
     k = 9.81 * d / (0.0533 * height ** 2 + d ** 2)
     trials = []
