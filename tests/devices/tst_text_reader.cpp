@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstring>
 #include <random>
+#include <stdexcept>
 #include <thread>
 #include <utility>
 
@@ -36,6 +37,8 @@ class TestTextReader : public QObject {
             ~Restore() { useDecimalImplementation(""); }
         } restore;
         QCOMPARE(QString(decimalImplementation()), reader);
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, useDecimalImplementation("mmx"));
+        QCOMPARE(QString(decimalImplementation()), reader);  // a refused name changes nothing
         std::mt19937_64 g(3);
         std::string text = "Time[s]\tFx[N]\tFy[N]\tFz[N]\tMx[Nm]\tMy[Nm]\tMz[Nm]\tCOPx[cm]\tCOPy[cm]\n";
         std::vector<std::vector<std::string>> tokens;
