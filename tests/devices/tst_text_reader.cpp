@@ -117,6 +117,50 @@ class TestTextReader : public QObject {
             QVERIFY2(std::string(e.what()).find("line 3002") != std::string::npos, e.what());
         }
     }
+    // The 12 real BDS trials, as published and rewritten with commas and CRLF line ends, read with
+    // every decimal reader the CPU has: the same columns, bit for bit (the unit test above covers
+    // the edge forms; this covers what the readers meet in practice).
+    void realBdsTrialsReadIdenticallyByEveryReader() {
+        const std::string dir = std::string(SWAYLAB_SHARED_DATA) + "/bds";
+        if (!QFileInfo::exists(QString::fromStdString(dir + "/BDS00001.txt")))
+            QSKIP("../shared/data/bds is absent: the real-trial cross-check needs the BDS files");
+        const std::vector<std::string> readers = decimalImplementations();
+        struct Restore {
+            ~Restore() { useDecimalImplementation(""); }
+        } restore;
+        auto columns = [](const Recording& r) {
+            std::string bytes;
+            for (const Series* c : {&r.time, &r.plates[0].fx, &r.plates[0].fy, &r.plates[0].fz,
+                                    &r.plates[0].mx, &r.plates[0].my, &r.plates[0].mz, &r.cop_ap, &r.cop_ml})
+                bytes.append(reinterpret_cast<const char*>(c->data()), c->size() * sizeof(double));
+            return bytes;
+        };
+        for (int i = 1; i <= 12; ++i) {
+            char name[32];
+            std::snprintf(name, sizeof name, "/BDS%05d.txt", i);
+            QFile f(QString::fromStdString(dir + name));
+            QVERIFY(f.open(QIODevice::ReadOnly));
+            const std::string text = f.readAll().toStdString();
+            std::string csv;  // commas and CRLF
+            for (char ch : text) {
+                if (ch == '\n' && (csv.empty() || csv.back() != '\r')) csv += '\r';
+                csv += ch == '\t' ? ',' : ch;
+            }
+            for (const std::string* t : {&text, static_cast<const std::string*>(&csv)}) {
+                useDecimalImplementation(readers[0]);
+                const std::string first = columns(parseDelimitedText(*t, name, {}));
+                QCOMPARE(first.size(), std::size_t{6000} * 9 * sizeof(double));
+                for (std::size_t k = 1; k < readers.size(); ++k) {
+                    useDecimalImplementation(readers[k]);
+                    QVERIFY2(columns(parseDelimitedText(*t, name, {})) == first,
+                             qPrintable(QString("%1 (%2): %3 differs from %4")
+                                            .arg(name)
+                                            .arg(t == &text ? "as published" : "commas, CRLF")
+                                            .arg(readers[k].c_str(), readers[0].c_str())));
+                }
+            }
+        }
+    }
     void bdsLayoutWithUnits() {
         const std::string text =
             "Time[s]\tFx[N]\tFy[N]\tFz[N]\tMx[Nm]\tMy[Nm]\tMz[Nm]\tCOPx[cm]\tCOPy[cm]\n"
