@@ -465,12 +465,13 @@ __attribute__((target("sse4.1"))) const char* plainRowSse41(const char* p, const
 // number (the SSE4.1 reader spent most of its ~85 instructions a number on those).
 //
 // A lane holds the 16 bytes from a field's start; its first delimiter ends the field. Taken here:
-// [+-]digits.digits with exactly one point, at least one digit and at most 15 bytes in all. The
+// [+-]digits[.digits] with at most one point, at least one digit and at most 15 bytes in all. The
 // point is dropped by moving the bytes before it up one place (byte 0 becomes zero, and a sign byte
 // is zeroed too), so the digits stand left-aligned in bytes 1..15 and the usual multiply-adds give
 // M = m·10^(15−s) for s digit slots: exact, M < 10^15 < 2^53. Then M / 10^(15−q), q the point's byte
 // index, is the same rational as m / 10^frac (frac = s − q), both operands exact doubles, so the one
-// IEEE division gives the same correctly rounded double as decimalFieldSse41 (and from_chars).
+// IEEE division gives the same correctly rounded double as decimalFieldSse41 (and from_chars). An
+// integer is taken as if its point stood at its delimiter (all its bytes move up, q = its length).
 constexpr double kPow10x16[16] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
                                   1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
 #define SWAYLAB_AVX512_TEXT __attribute__((target("avx512f,avx512bw,avx512dq,avx512vl,avx512cd,bmi2")))
@@ -493,17 +494,22 @@ constexpr double kPow10x16[16] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
     // Each lane's bytes before its first delimiter (no borrow between lanes once every lane has one).
     const std::uint64_t F = (T - lane0) & ~T;
     const std::uint64_t PF = P & F, DF = D & F;
-    // Per lane (16-bit parts of the masks): a delimiter, a digit, and exactly one point.
+    // Per lane (16-bit parts of the masks): a delimiter, a digit, and at most one point.
     const __m128i zero = _mm_setzero_si128();
     const __m128i td = _mm_set_epi64x(static_cast<long long>(DF), static_cast<long long>(T));
     const __m128i pf = _mm_set1_epi64x(static_cast<long long>(PF));
     const __m128i multi = _mm_and_si128(pf, _mm_sub_epi16(pf, _mm_set1_epi16(1)));
-    const __m128i bad = _mm_or_si128(_mm_or_si128(_mm_cmpeq_epi16(td, zero), _mm_cmpeq_epi16(pf, zero)),
+    const __m128i bad = _mm_or_si128(_mm_cmpeq_epi16(td, zero),
                                      _mm_andnot_si128(_mm_cmpeq_epi16(multi, zero), _mm_set1_epi8(-1)));
     if (!_mm_testz_si128(bad, bad) || (F & ~(D | P | S)) != 0) return false;
-    const std::uint64_t upToPoint = (PF - lane0) | PF;
+    // Q: one bit per lane, the point's byte, or for an integer its delimiter's (read as if its point
+    // stood there, q = its length): the lowest bit of each lane of PF | (each lane's first delimiter).
+    const std::uint64_t X = PF | (T & ~(T - lane0));
+    const std::uint64_t Q = X & ~(X - lane0);
+    const std::uint64_t upToPoint = (Q - lane0) | Q;
     const __m512i moved = _mm512_mask_mov_epi8(_mm512_bslli_epi128(v, 1), ~upToPoint, v);
-    const std::uint64_t slots = F & ~lane0 & ~(S << 1);
+    // The characters now in bytes 1..L−1 (point dropped) or 1..L (integer: Q is byte L), less a sign.
+    const std::uint64_t slots = (F | Q) & ~lane0 & ~(S << 1);
     __m512i x = _mm512_maskz_sub_epi8(slots, moved, _mm512_set1_epi8('0'));
     x = _mm512_maddubs_epi16(x, _mm512_set1_epi16(0x010A));   // 10·d + d'
     x = _mm512_madd_epi16(x, _mm512_set1_epi32(0x00010064));  // 100·p + p'
@@ -516,8 +522,7 @@ constexpr double kPow10x16[16] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
     const __m256d m =
         _mm256_cvtepu64_pd(_mm512_maskz_extracti64x4_epi64(0xF, _mm512_maskz_compress_epi64(0x55, M), 0));
     // lzcnt of the one-hot point bit of each lane is 63 − q; its low four bits, 15 − q, pick 10^(15−q).
-    const __m256i k =
-        _mm256_lzcnt_epi64(_mm256_cvtepu16_epi64(_mm_cvtsi64_si128(static_cast<long long>(PF))));
+    const __m256i k = _mm256_lzcnt_epi64(_mm256_cvtepu16_epi64(_mm_cvtsi64_si128(static_cast<long long>(Q))));
     const __m256d pow = _mm512_maskz_extractf64x4_pd(
         0xF,
         _mm512_permutex2var_pd(_mm512_loadu_pd(kPow10x16), _mm512_castsi256_si512(k),
