@@ -539,14 +539,15 @@ constexpr double kPow10x16[16] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
 // refuse, a delimiter that can be part of a number.
 SWAYLAB_AVX512_TEXT const char* plainRowAvx512(const char* p, const char* end, char delim, std::size_t ncol,
                                                double* out) {
+    auto bySse41 = [&] { return plainRowSse41(p, end, delim, ncol, out); };  // whenever unsure
     if (end - p < 192 || static_cast<unsigned char>(delim - '0') < 10 || delim == '.' || delim == '-' ||
         delim == '+')
-        return plainRowSse41(p, end, delim, ncol, out);
+        return bySse41();
     // The row's delimiters and its end, from 128 bytes.
     const __m512i a = _mm512_loadu_si512(p), c = _mm512_loadu_si512(p + 64);
     const __m512i vd = _mm512_set1_epi8(delim), vn = _mm512_set1_epi8('\n');
     const std::uint64_t n0 = _mm512_cmpeq_epi8_mask(a, vn), n1 = _mm512_cmpeq_epi8_mask(c, vn);
-    if ((n0 | n1) == 0) return plainRowSse41(p, end, delim, ncol, out);
+    if ((n0 | n1) == 0) return bySse41();
     const unsigned nl =
         n0 ? static_cast<unsigned>(std::countr_zero(n0)) : 64 + static_cast<unsigned>(std::countr_zero(n1));
     std::uint64_t d0 = _mm512_cmpeq_epi8_mask(a, vd), d1 = _mm512_cmpeq_epi8_mask(c, vd);
@@ -556,8 +557,7 @@ SWAYLAB_AVX512_TEXT const char* plainRowAvx512(const char* p, const char* end, c
     } else {
         d1 &= (std::uint64_t{1} << (nl - 64)) - 1;
     }
-    if (static_cast<std::size_t>(std::popcount(d0) + std::popcount(d1)) + 1 != ncol)
-        return plainRowSse41(p, end, delim, ncol, out);
+    if (static_cast<std::size_t>(std::popcount(d0) + std::popcount(d1)) + 1 != ncol) return bySse41();
     // Fields 0..ncol−2 end at a delimiter: four at a time, the rest one by one; the last ends the row.
     const char* starts[4];
     std::size_t c0 = 0, pending = 0;
@@ -572,18 +572,18 @@ SWAYLAB_AVX512_TEXT const char* plainRowAvx512(const char* p, const char* end, c
         starts[pending++] = b;
         b = p + at + 1;
         if (pending == 4) {
-            if (!decimalQuadAvx512(starts, delim, out + c0)) return plainRowSse41(p, end, delim, ncol, out);
+            if (!decimalQuadAvx512(starts, delim, out + c0)) return bySse41();
             c0 += 4;
             pending = 0;
         }
     }
     for (std::size_t i = 0; i < pending; ++i) {
         const char* e = i + 1 < pending ? starts[i + 1] - 1 : b - 1;
-        if (!decimalFieldSse41(starts[i], e, out[c0 + i])) return plainRowSse41(p, end, delim, ncol, out);
+        if (!decimalFieldSse41(starts[i], e, out[c0 + i])) return bySse41();
     }
     const char* e = p + nl;
     const char* fe = e > b && e[-1] == '\r' ? e - 1 : e;
-    if (!decimalFieldSse41(b, fe, out[ncol - 1])) return plainRowSse41(p, end, delim, ncol, out);
+    if (!decimalFieldSse41(b, fe, out[ncol - 1])) return bySse41();
     return e + 1;
 }
 #undef SWAYLAB_AVX512_TEXT
