@@ -17,12 +17,17 @@
 
 using namespace swaylab;
 
+// Selects the best decimal reader again when a test that chose another ends, however it ends.
+struct BestDecimalReaderAfter {
+    ~BestDecimalReaderAfter() { useDecimalImplementation(""); }
+};
+
 class TestTextReader : public QObject {
     Q_OBJECT
   private slots:
     // Rows of plain decimals take a one-pass fast path; every value must be the double from_chars
     // gives for its text, bit for bit, with rows the fast path refuses (blanks, '+', exponents, nan,
-    // CRLF, 17–19 digits) mixed in and read by the general path. Both implementations of the fast
+    // CRLF, 17–19 digits) mixed in and read by the general path. Every implementation of the fast
     // path this CPU can run (AVX-512, SSE4.1, scalar); one column has random digit strings of 1–23
     // digits, so numbers of 15, 16 and 17 bytes (the SSE4.1 and AVX-512 readers' limits) all occur.
     void plainRowsParseBitIdenticalToFromChars_data() {
@@ -33,9 +38,7 @@ class TestTextReader : public QObject {
     void plainRowsParseBitIdenticalToFromChars() {
         QFETCH(QString, reader);
         useDecimalImplementation(reader.toStdString());
-        struct Restore {
-            ~Restore() { useDecimalImplementation(""); }
-        } restore;
+        const BestDecimalReaderAfter restore;
         QCOMPARE(QString(decimalImplementation()), reader);
         QVERIFY_THROWS_EXCEPTION(std::invalid_argument, useDecimalImplementation("mmx"));
         QCOMPARE(QString(decimalImplementation()), reader);  // a refused name changes nothing
@@ -125,9 +128,7 @@ class TestTextReader : public QObject {
         if (!QFileInfo::exists(QString::fromStdString(dir + "/BDS00001.txt")))
             QSKIP("../shared/data/bds is absent: the real-trial cross-check needs the BDS files");
         const std::vector<std::string> readers = decimalImplementations();
-        struct Restore {
-            ~Restore() { useDecimalImplementation(""); }
-        } restore;
+        const BestDecimalReaderAfter restore;
         auto columns = [](const Recording& r) {
             std::string bytes;
             for (const Series* c : {&r.time, &r.plates[0].fx, &r.plates[0].fy, &r.plates[0].fz,
