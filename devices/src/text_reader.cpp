@@ -539,7 +539,13 @@ constexpr double kPow10x16[16] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
 // refuse, a delimiter that can be part of a number.
 SWAYLAB_AVX512_TEXT const char* plainRowAvx512(const char* p, const char* end, char delim, std::size_t ncol,
                                                double* out) {
-    auto bySse41 = [&] { return plainRowSse41(p, end, delim, ncol, out); };  // whenever unsure
+    // Whenever unsure. The upper halves of the vector registers are cleared first: GCC leaves them
+    // dirty on these paths, and then every legacy-SSE instruction after (plainRowSse41, libm's cos,
+    // all baseline x86-64 code) waits on them: cos took 150 ns instead of 8 ns here.
+    auto bySse41 = [&]() SWAYLAB_AVX512_TEXT {
+        _mm256_zeroupper();
+        return plainRowSse41(p, end, delim, ncol, out);
+    };
     if (end - p < 192 || static_cast<unsigned char>(delim - '0') < 10 || delim == '.' || delim == '-' ||
         delim == '+')
         return bySse41();

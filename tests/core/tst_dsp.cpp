@@ -153,8 +153,15 @@ class TestDsp : public QObject {
             const auto re = noise(n, 5 + n), im = noise(n, 500 + n);
             const Outputs slow = run(0, re, im);
             for (int mode : {1, 2}) {
+                cpu::clearVectorUpperState();
                 const Outputs fast = run(mode, re, im);
                 seen.insert(dsp::fftImplementation());
+                // And they leave the vector registers' upper halves clear (else all legacy-SSE code
+                // after them runs slowly; cpu_features.h).
+                QVERIFY2(
+                    !cpu::vectorUpperStateInUse().value_or(false),
+                    qPrintable(
+                        QString("n=%1 %2 left the upper state in use").arg(n).arg(dsp::fftImplementation())));
                 QVERIFY2(same(fast.full, slow.full) && same(fast.half, slow.half) &&
                              same(fast.back, slow.back) && same(fast.any, slow.any),
                          qPrintable(QString("n=%1 %2").arg(n).arg(dsp::fftImplementation())));

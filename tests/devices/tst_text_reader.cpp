@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "swaylab/core/analysis.h"
+#include "swaylab/core/cpu_features.h"
 #include "swaylab/core/simulation.h"
 #include "swaylab/devices/reader.h"
 
@@ -118,6 +119,57 @@ class TestTextReader : public QObject {
             QFAIL("no error");
         } catch (const ReadError& e) {
             QVERIFY2(std::string(e.what()).find("line 3002") != std::string::npos, e.what());
+        }
+    }
+    // Every decimal reader leaves the upper halves of the vector registers clear, on every way out
+    // of its fast path: the AVX-512 reader left them in use when it handed a row to the SSE4.1
+    // reader, and then all legacy-SSE code after it ran slowly (libm's cos ~150 ns a call instead of
+    // 8 ns: the Hann window and FFT twiddles of a trial's first analysis took 0.7 ms instead of 0.05).
+    void readersLeaveVectorUpperStateClear_data() {
+        QTest::addColumn<QString>("reader");
+        for (const std::string& r : decimalImplementations())
+            QTest::newRow(r.c_str()) << QString::fromStdString(r);
+    }
+    void readersLeaveVectorUpperStateClear() {
+        QFETCH(QString, reader);
+        if (!cpu::vectorUpperStateInUse()) QSKIP("this CPU does not report its vector register state");
+        useDecimalImplementation(reader.toStdString());
+        const BestDecimalReaderAfter restore;
+        std::string plain = "Time[s]\tFx[N]\tFy[N]\tFz[N]\tMx[Nm]\tMy[Nm]\tMz[Nm]\tCOPx[cm]\tCOPy[cm]\n";
+        for (int i = 0; i < 400; ++i) {
+            char b[160];
+            std::snprintf(b, sizeof b, "%.3f\t%.6f\t%.6f\t%.6f\t%.6f\t%.6f\t%.6f\t%.6f\t%.6f\n", 0.01 * i,
+                          0.1 * i, -0.2 * i, 500.0 + i, 1.5, -2.5, 0.25, 0.001 * i, -0.002 * i);
+            plain += b;
+        }
+        // Rows the fast path hands over, each followed by plain rows (so that a later row goes through
+        // the fast path's own way out again) and each also as the last row but three.
+        const std::string tail =
+            "4.000\t1\t2\t600\t4\t5\t6\t7\t8\n4.010\t1\t2\t600\t4\t5\t6\t7\t8\n"
+            "4.020\t1\t2\t600\t4\t5\t6\t7\t8\n";
+        const std::vector<std::pair<const char*, std::string>> handedOver = {
+            {"exponent", "3.990\t1e-3\t2\t600\t4\t5\t6\t7\t8\n"},
+            {"16-byte number", "3.990\t-1234567.89012345\t2\t600\t4\t5\t6\t7\t8\n"},
+            {"row of 128+ bytes", "3.990\t" + std::string(120, '1') + ".5\t2\t600\t4\t5\t6\t7\t8\n"},
+            {"missing field", "3.990\t1\t2\t600\t4\t5\t6\t7\n"},
+        };
+        std::vector<std::pair<std::string, std::string>> texts = {{"plain rows", plain}};
+        for (const auto& [what, row] : handedOver) {
+            std::string middle = plain;
+            middle.insert(middle.find("\n1.000\t") + 1, row);
+            texts.emplace_back(std::string(what) + " in the middle", middle);
+            texts.emplace_back(std::string(what) + " near the end", plain + row + tail);
+        }
+        for (const auto& [what, text] : texts) {
+            cpu::clearVectorUpperState();
+            try {
+                const Recording r = parseDelimitedText(text, "mem.txt", {});
+                QVERIFY(r.samples() >= 400);
+            } catch (const ReadError&) {  // the missing field: an error, which must leave them clear too
+                QVERIFY(what.find("missing") != std::string::npos);
+            }
+            QVERIFY2(!*cpu::vectorUpperStateInUse(),
+                     qPrintable(reader + ", " + QString::fromStdString(what)));
         }
     }
     // The 12 real BDS trials, as published and rewritten with commas and CRLF line ends, read with

@@ -7,7 +7,11 @@
 // start-up constructor that executes twelve of them (~85 µs of a ~1-ms process start, measured with
 // a single-stepping counter). "Active" means usable: the CPU has it and the OS saves its registers.
 #include <algorithm>
+#include <optional>
 #include <thread>
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#include <cpuid.h>
+#endif
 #ifdef __linux__
 #include <sched.h>
 #endif
@@ -81,6 +85,33 @@ inline bool hasShaNi() {
     return false;
 }
 #endif
+
+/// Whether the upper halves of vector registers 0–15 are in use (XINUSE bits 2 and 6, read by XGETBV
+/// with ECX = 1); empty where the CPU cannot tell. While they are, every legacy-SSE instruction (all
+/// baseline x86-64 code, libm) waits on them: here glibc's cos took ~150 ns a call instead of 8 ns.
+/// Every AVX or AVX-512 routine must leave them clear (vzeroupper); the tests check it. Executes
+/// CPUID (~7 µs on a virtual machine): for tests, not for hot paths.
+inline std::optional<bool> vectorUpperStateInUse() {
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+    unsigned a = 0, b = 0, c = 0, d = 0;
+    if (!__get_cpuid(1, &a, &b, &c, &d) || !(c & bit_OSXSAVE)) return std::nullopt;
+    if (!__get_cpuid_count(0xD, 1, &a, &b, &c, &d) || !(a & (1u << 2))) return std::nullopt;
+    unsigned lo = 0, hi = 0;
+    __asm__ volatile("xgetbv" : "=a"(lo), "=d"(hi) : "c"(1));
+    (void)hi;
+    return (lo & ((1u << 2) | (1u << 6))) != 0;
+#else
+    return std::nullopt;
+#endif
+}
+
+/// Clears the upper halves of the vector registers (vzeroupper) where the CPU has AVX; for tests that
+/// check a routine leaves them clear.
+inline void clearVectorUpperState() {
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+    if (hasAvx()) __asm__ volatile("vzeroupper" ::: "memory");
+#endif
+}
 
 /// The CPUs this process may run on: its affinity set (taskset, a container's cpuset), which
 /// std::thread::hardware_concurrency() does not see (worker pools sized by it put two workers on one
