@@ -46,7 +46,10 @@ const char* const kConventionHelp =
     "  --welch-segment S|half            --welch-overlap F   --welch-nfft N|segment|signal\n"
     "  --detrend none|constant|linear    --band FMIN:FMAX    --spectral-integration sum|trapezoid\n"
     "  --lowpass HZ   --resample HZ   --trim S   --fz-threshold N\n"
-    "  --com-method ip_filter|zero_point|instantaneous|lowpass|imu   --anthropometry breniere|winter\n";
+    "  --com-method ip_filter|zero_point|instantaneous|lowpass|imu   --anthropometry breniere|winter\n"
+    "  --force-offset mean|none           default mean: the horizontal forces' mean is removed before\n"
+    "                                     the zero_point and instantaneous COM (an offset integrated\n"
+    "                                     twice drifts as t^2)\n";
 
 const char* const kReaderHelp =
     "Input options:\n"

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <sstream>
 
@@ -382,6 +383,21 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
         const std::string want = toString(conv.com_method);
         // Every estimator when asked for (the default), else only the chosen one.
         auto needed = [&](const char* id) { return opt.all_com_methods || want == id; };
+        // The force-based estimators integrate F/m (zero_point, twice) or add F/(m·k): a mean
+        // horizontal force is an offset there (quiet stance has no mean horizontal acceleration),
+        // removed first unless --force-offset none (science.md §4; Zatsiorsky & King 1998).
+        const bool forceBased = !grfAp.empty() && mass && (needed("zero_point") || needed("instantaneous"));
+        if (forceBased && conv.force_offset == ForceOffset::Mean) {
+            const double oa = dsp::mean(grfAp), om = dsp::mean(grfMl);
+            for (std::size_t i = 0; i < grfAp.size(); ++i) {
+                grfAp[i] -= oa;
+                grfMl[i] -= om;
+            }
+            r.quality.add(
+                {"force_offset", Severity::Info, 0, 0,
+                 "horizontal force offset removed before the force-based COM estimates: " + fmt(oa, 3) +
+                     " N ap, " + fmt(om, 3) + " N ml (the mean reaction force over the analysed part)"});
+        }
         if (needed("ip_filter")) all.push_back(comIpFilter(r.cop.ap, r.cop.ml, fs, pp.k_ap(), pp.k_ml()));
         if (!grfAp.empty() && mass && needed("zero_point"))
             all.push_back(comZeroPoint(r.cop.ap, r.cop.ml, grfAp, grfMl, *mass, fs));
@@ -411,11 +427,45 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
         r.quality.add({"com_edges", Severity::Info, def.edgeCount(), 0,
                        std::to_string(def.edgeCount()) + " COM sample(s) at the edges are less reliable (" +
                            def.method + ")"});
-        allMeasures(def.ap, def.ml, fs, opt, "com", r.measures);
-        equilibriumScore(def.ap, *height, "com", r.measures);
+        // A force-based estimate whose range is more than twice the COP's has drifted (the COM of
+        // standing sways less than the COP): its measures are null with the reason, not numbers.
+        auto mm = [](double m) {
+            char b[32];
+            std::snprintf(b, sizeof b, "%.1f", m * 1e3);
+            return std::string(b);
+        };
+        auto implausible = [&](const ComEstimate& c) -> std::string {
+            if (c.method != "zero_point" && c.method != "instantaneous") return {};
+            const Series* cops[] = {&r.cop.ap, &r.cop.ml};
+            const Series* coms[] = {&c.ap, &c.ml};
+            for (int a = 0; a < 2; ++a) {
+                const auto [lo, hi] = dsp::extremes(*coms[a]);
+                const auto [clo, chi] = dsp::extremes(*cops[a]);
+                if (!(hi - lo <= 2.0 * (chi - clo) + 1e-3))
+                    return "COM " + c.method + " implausible: its " + (a == 0 ? "ap" : "ml") + " range " +
+                           mm(hi - lo) + " mm is more than twice the COP's (" + mm(chi - clo) +
+                           " mm); the integrated horizontal force drifted" +
+                           (conv.force_offset == ForceOffset::None
+                                ? " (--force-offset mean removes an offset)"
+                                : "");
+            }
+            return {};
+        };
+        auto measuresOf = [&](const ComEstimate& c, const std::string& signal) {
+            if (const std::string why = implausible(c); !why.empty()) {
+                r.quality.add({"com_implausible", Severity::Warning, 0, 0, why});
+                nullSignal(signal, fs, opt, r.measures, why);
+                return false;
+            }
+            allMeasures(c.ap, c.ml, fs, opt, signal, r.measures);
+            return true;
+        };
+        if (measuresOf(def, "com"))
+            equilibriumScore(def.ap, *height, "com", r.measures);
+        else
+            r.measures.null("com.equilibrium_score", "1", implausible(def));
         if (opt.all_com_methods)
-            for (std::size_t i = 1; i < r.com.size(); ++i)
-                allMeasures(r.com[i].ap, r.com[i].ml, fs, opt, "com_" + r.com[i].method, r.measures);
+            for (std::size_t i = 1; i < r.com.size(); ++i) measuresOf(r.com[i], "com_" + r.com[i].method);
     } else {
         nullSignal("com", fs, opt, r.measures, noCom);
         r.measures.null("com.equilibrium_score", "1", noCom);

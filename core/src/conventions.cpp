@@ -51,6 +51,9 @@ const char* toString(Detrend d) {
     }
     return "?";
 }
+const char* toString(ForceOffset f) {
+    return f == ForceOffset::Mean ? "mean" : "none";
+}
 const char* toString(SpectralIntegration s) {
     return s == SpectralIntegration::Sum ? "sum" : "trapezoid";
 }
@@ -130,6 +133,7 @@ std::vector<std::string> Conventions::optionNames() {
             "trim",
             "com-method",
             "anthropometry",
+            "force-offset",
             "fz-threshold"};
 }
 
@@ -230,6 +234,13 @@ void Conventions::set(const std::string& option, const std::string& value) {
             anthropometry = Anthropometry::Winter;
         else
             throw bad("breniere|winter");
+    } else if (option == "force-offset") {
+        if (value == "mean")
+            force_offset = ForceOffset::Mean;
+        else if (value == "none")
+            force_offset = ForceOffset::None;
+        else
+            throw bad("mean|none");
     } else if (option == "fz-threshold") {
         double n = parseNumber(option, value);
         if (n < 0) throw bad("newtons >= 0");
@@ -264,7 +275,8 @@ Conventions Conventions::fromDescription(const std::vector<std::pair<std::string
             for (char& ch : name)
                 if (ch == '_') ch = '-';
             std::string val = strip(strip(v, " Hz"), " s");
-            if (val == "none") val = "0";
+            if (val == "none" && (name == "lowpass" || name == "resample"))
+                val = "0";  // "none" is a value of others
             if (name == "band") {
                 const auto colon = val.find(':');
                 if (colon != std::string::npos && val.substr(colon + 1) == "nyquist")
@@ -298,6 +310,7 @@ std::vector<std::pair<std::string, std::string>> Conventions::describe() const {
         {"trim", fmt(trim_s) + " s"},
         {"com_method", toString(com_method)},
         {"anthropometry", toString(anthropometry)},
+        {"force_offset", toString(force_offset)},
         {"fz_threshold",
          fmt(fz_threshold_fraction * 100) + " % body weight, else " + fmt(fz_threshold_n) + " N"},
     };

@@ -1,5 +1,7 @@
 // The 12 real BDS trials reproduce the authors' published area, velocity and mean power frequency.
 #include <QtTest>
+#include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -49,6 +51,50 @@ class TestBds : public QObject {
         }
         QCOMPARE(trials, 12);
         qInfo("BDS: 12 trials, worst relative error %.3g", worst);
+    }
+    // On real quiet stance the zero-point (gravity-line) COM and the pendulum-filter COM agree within
+    // a fraction of a millimetre (Lafond, Duarte & Prince 2004), once the plate's horizontal force
+    // offset (0.1-8.6 N in these files) is removed: integrated twice, it made the zero-point COM
+    // wander by tens of metres. Without the removal the estimate is refused (null, with the reason).
+    void zeroPointComAgreesWithPendulumFilter() {
+        const std::string dir = std::string(SWAYLAB_SHARED_DATA) + "/bds";
+        std::ifstream probe(dir + "/BDS00001.txt");
+        if (!probe) QSKIP("../shared/data/bds is absent: this check needs the public BDS files");
+        double worst = 0;
+        for (int t = 1; t <= 12; ++t) {
+            char name[32];
+            std::snprintf(name, sizeof name, "/BDS%05d.txt", t);
+            const Recording rec = readRecording(dir + name);
+            AnalysisOptions o;
+            o.height_m = 1.6;
+            o.mass_kg = 60;
+            const TrialResult r = analyze(rec, o);
+            const ComEstimate* ip = r.comMethod("ip_filter");
+            const ComEstimate* zp = r.comMethod("zero_point");
+            QVERIFY(ip && zp && r.quality.has("force_offset"));
+            QVERIFY(!r.quality.has("com_implausible"));
+            for (int a = 0; a < 2; ++a) {
+                const Series& x = a ? ip->ml : ip->ap;
+                const Series& y = a ? zp->ml : zp->ap;
+                double s = 0;
+                for (std::size_t i = 0; i < x.size(); ++i) s += (x[i] - y[i]) * (x[i] - y[i]);
+                const double rms = std::sqrt(s / static_cast<double>(x.size()));
+                worst = std::max(worst, rms);
+                QVERIFY2(rms < 1e-3,
+                         qPrintable(QString("%1 %2: %3 mm").arg(name).arg(a ? "ml" : "ap").arg(rms * 1e3)));
+            }
+            QVERIFY(r.measures.value("com_zero_point.range").has_value());
+            if (t == 1) {
+                o.conventions.set("force-offset", "none");
+                const TrialResult raw = analyze(rec, o);
+                QVERIFY(raw.quality.has("com_implausible"));
+                const auto* m = raw.measures.find("com_zero_point.range");
+                QVERIFY(m && !m->value && m->reason.find("implausible") != std::string::npos);
+                QVERIFY(raw.measures.value("com.range").has_value());  // ip_filter: no forces involved
+            }
+        }
+        qInfo("BDS: zero_point vs ip_filter COM, largest RMS difference %.3f mm (12 trials, both axes)",
+              worst * 1e3);
     }
 };
 

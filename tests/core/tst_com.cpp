@@ -69,6 +69,50 @@ class TestCom : public QObject {
             QVERIFY2(rmsDiff(c->ap, rec.truth_com_ap, &c->edge) < 1e-3, m);
         }
     }
+    // A plate whose horizontal channels read an offset (not zeroed, or not level): the simulated
+    // pendulum with +3 N on F_ap and -2 N on F_ml. The offset is removed by default (recorded as a
+    // quality flag with its value) and the zero-point COM keeps its accuracy; with --force-offset none
+    // the double integral drifts as t², and its measures are null with the reason instead of metres.
+    void zeroPointComWithHorizontalForceOffset() {
+        SimulationParams p;
+        p.duration_s = 60;
+        p.fp_rate_hz = 100;
+        p.seed = 42;
+        p.imu = false;
+        Recording rec = simulate(p);
+        QVERIFY(!rec.plates.empty());
+        for (double& v : rec.plates[0].fx) v += 3.0;
+        for (double& v : rec.plates[0].fy) v -= 2.0;
+        AnalysisOptions o;
+        const TrialResult r = analyze(rec, o);
+        const QualityFlag* f = r.quality.find("force_offset");
+        QVERIFY(f);
+        QVERIFY2(f->message.find("-3 N ap, 2 N ml") != std::string::npos, f->message.c_str());
+        const ComEstimate* zp = r.comMethod("zero_point");
+        QVERIFY(zp);
+        const double e = rmsDiff(zp->ap, rec.truth_com_ap, &zp->edge);
+        qInfo("zero_point with a 3 N offset removed: RMS error vs truth %.4f mm", e * 1e3);
+        QVERIFY(e < 0.5e-3);
+        QVERIFY(r.measures.value("com_zero_point.rms.ap").has_value());
+
+        o.conventions.set("force-offset", "none");
+        const TrialResult raw = analyze(rec, o);
+        QVERIFY(!raw.quality.has("force_offset"));
+        QVERIFY(raw.quality.has("com_implausible"));
+        for (const char* id :
+             {"com_zero_point.rms.ap", "com_zero_point.range", "com_zero_point.sda_critical_time.ml"}) {
+            const Measure* m = raw.measures.find(id);
+            QVERIFY2(m && !m->value && m->reason.find("implausible") != std::string::npos, id);
+        }
+        // The estimators without forces are untouched, and the chosen method is refused the same way.
+        QCOMPARE(*raw.measures.value("com.rms.ap"), *r.measures.value("com.rms.ap"));
+        o.conventions.set("com-method", "zero_point");
+        const TrialResult chosen = analyze(rec, o);
+        QVERIFY(!chosen.measures.value("com.rms.ap").has_value());
+        QVERIFY(!chosen.measures.value("com.equilibrium_score").has_value());
+        QVERIFY(chosen.measures.find("com.equilibrium_score")->reason.find("implausible") !=
+                std::string::npos);
+    }
     void anthropometryModels() {
         const auto b = pendulumParams(Anthropometry::Breniere, 1.75, 70);
         QVERIFY(std::abs(b.k_ap() - 8.98) < 0.02);  // science.md §3

@@ -19,6 +19,7 @@ class TestConventions : public QObject {
         c.set("detrend", "linear");
         c.set("com-method", "zero_point");
         c.set("anthropometry", "winter");
+        c.set("force-offset", "none");
         const auto d = c.describe();
         auto get = [&](const char* k) {
             for (const auto& [n, v] : d)
@@ -31,6 +32,9 @@ class TestConventions : public QObject {
         QCOMPARE(get("com_method"), std::string("zero_point"));
         QCOMPARE(get("anthropometry"), std::string("winter"));
         QCOMPARE(get("welch_nfft"), std::string("4096"));
+        QCOMPARE(get("force_offset"), std::string("none"));
+        QCOMPARE(std::string(toString(Conventions().force_offset)), std::string("mean"));  // the default
+        QVERIFY_THROWS_EXCEPTION(AnalysisError, c.set("force-offset", "median"));
     }
     void badValuesNameTheOption() {
         Conventions c;
@@ -83,6 +87,11 @@ class TestConventions : public QObject {
         const auto back = Conventions::fromDescription(c.describe());
         QVERIFY(back.describe() == c.describe());
         QVERIFY(!back.sameMeasureConventions(Conventions::preset_bds()));
+        // Options whose value is the word "none" (not a number 0) come back as recorded.
+        Conventions n;
+        n.set("detrend", "none");
+        n.set("force-offset", "none");
+        QVERIFY(Conventions::fromDescription(n.describe()).describe() == n.describe());
     }
 };
 

@@ -17,6 +17,11 @@ enum class Detrend { None, Constant, Linear };
 enum class SpectralIntegration { Sum, Trapezoid };
 enum class ComMethod { IpFilter, ZeroPoint, Instantaneous, Lowpass, Imu };
 enum class Anthropometry { Breniere, Winter };
+/// What is done with the horizontal forces' offset before the force-based COM estimates
+/// (zero_point, instantaneous): in quiet stance the COM has no mean horizontal acceleration, so a
+/// mean horizontal force is an offset (a plate not zeroed, or not level), and integrated twice it
+/// grows as t²: the 12 BDS trials have 0.1–8.6 N, which made the zero-point COM drift by metres.
+enum class ForceOffset { Mean, None };
 
 struct Conventions {
     std::string preset = "bds";
@@ -37,8 +42,9 @@ struct Conventions {
     double trim_s = 0.0;       // seconds removed at both the start and the end
     ComMethod com_method = ComMethod::IpFilter;
     Anthropometry anthropometry = Anthropometry::Breniere;
-    double fz_threshold_fraction = 0.05;  // mask COP where Fz < fraction · body weight
-    double fz_threshold_n = 20.0;         // ... or below this when body mass is unknown [N]
+    ForceOffset force_offset = ForceOffset::Mean;  // removed from F_ap, F_ml over the analysed part
+    double fz_threshold_fraction = 0.05;           // mask COP where Fz < fraction · body weight
+    double fz_threshold_n = 20.0;                  // ... or below this when body mass is unknown [N]
 
     static Conventions preset_bds();
     static Conventions preset_prieto1996();
@@ -65,6 +71,7 @@ const char* toString(Detrend);
 const char* toString(SpectralIntegration);
 const char* toString(ComMethod);
 const char* toString(Anthropometry);
+const char* toString(ForceOffset);
 ComMethod comMethodFromString(const std::string&);
 
 }  // namespace swaylab
