@@ -19,6 +19,15 @@ double rmsDiff(const Series& a, const Series& b, const std::vector<std::uint8_t>
     }
     return std::sqrt(s / static_cast<double>(n));
 }
+// 60 s of quiet stance on the plate at 100 Hz, without an IMU, from a fixed seed.
+Recording sixtySecondPlateTrial() {
+    SimulationParams p;
+    p.duration_s = 60;
+    p.fp_rate_hz = 100;
+    p.seed = 42;
+    p.imu = false;
+    return simulate(p);
+}
 }  // namespace
 
 class TestCom : public QObject {
@@ -43,12 +52,7 @@ class TestCom : public QObject {
     }
     void simulatedPendulumGroundTruth() {
         // The simulator drives a pendulum with the known k of the Brenière model for this subject.
-        SimulationParams p;
-        p.duration_s = 60;
-        p.fp_rate_hz = 100;
-        p.seed = 42;
-        p.imu = false;
-        const Recording rec = simulate(p);
+        const Recording rec = sixtySecondPlateTrial();
         AnalysisOptions o;
         const TrialResult r = analyze(rec, o);
         const ComEstimate* ip = r.comMethod("ip_filter");
@@ -74,12 +78,7 @@ class TestCom : public QObject {
     // quality flag with its value) and the zero-point COM keeps its accuracy; with --force-offset none
     // the double integral drifts as t², and its measures are null with the reason instead of metres.
     void zeroPointComWithHorizontalForceOffset() {
-        SimulationParams p;
-        p.duration_s = 60;
-        p.fp_rate_hz = 100;
-        p.seed = 42;
-        p.imu = false;
-        Recording rec = simulate(p);
+        Recording rec = sixtySecondPlateTrial();
         QVERIFY(!rec.plates.empty());
         for (double& v : rec.plates[0].fx) v += 3.0;
         for (double& v : rec.plates[0].fy) v -= 2.0;

@@ -18,6 +18,13 @@
 
 using namespace swaylab;
 
+// One data row per decimal reader this CPU can run, in the column "reader".
+void everyDecimalReader() {
+    QTest::addColumn<QString>("reader");
+    for (const std::string& r : decimalImplementations())
+        QTest::newRow(r.c_str()) << QString::fromStdString(r);
+}
+
 // Selects the best decimal reader again when a test that chose another ends, however it ends.
 struct BestDecimalReaderAfter {
     ~BestDecimalReaderAfter() { useDecimalImplementation(""); }
@@ -31,11 +38,7 @@ class TestTextReader : public QObject {
     // CRLF, 17–19 digits) mixed in and read by the general path. Every implementation of the fast
     // path this CPU can run (AVX-512, SSE4.1, scalar); one column has random digit strings of 1–23
     // digits, so numbers of 15, 16 and 17 bytes (the SSE4.1 and AVX-512 readers' limits) all occur.
-    void plainRowsParseBitIdenticalToFromChars_data() {
-        QTest::addColumn<QString>("reader");
-        for (const std::string& r : decimalImplementations())
-            QTest::newRow(r.c_str()) << QString::fromStdString(r);
-    }
+    void plainRowsParseBitIdenticalToFromChars_data() { everyDecimalReader(); }
     void plainRowsParseBitIdenticalToFromChars() {
         QFETCH(QString, reader);
         useDecimalImplementation(reader.toStdString());
@@ -125,11 +128,7 @@ class TestTextReader : public QObject {
     // of its fast path: the AVX-512 reader left them in use when it handed a row to the SSE4.1
     // reader, and then all legacy-SSE code after it ran slowly (libm's cos ~150 ns a call instead of
     // 8 ns: the Hann window and FFT twiddles of a trial's first analysis took 0.7 ms instead of 0.05).
-    void readersLeaveVectorUpperStateClear_data() {
-        QTest::addColumn<QString>("reader");
-        for (const std::string& r : decimalImplementations())
-            QTest::newRow(r.c_str()) << QString::fromStdString(r);
-    }
+    void readersLeaveVectorUpperStateClear_data() { everyDecimalReader(); }
     void readersLeaveVectorUpperStateClear() {
         QFETCH(QString, reader);
         if (!cpu::vectorUpperStateInUse()) QSKIP("this CPU does not report its vector register state");
