@@ -384,12 +384,27 @@ bool useAvx512() {
     return has && useAvx() && !g_noAvx512.load(std::memory_order_relaxed);
 }
 
+// Clears the upper halves of the vector registers when a transform returns, on every way out and
+// however this file is compiled: GCC puts vzeroupper after its AVX code only when optimising (not in
+// the Debug + sanitizer build), and while they are in use every legacy-SSE instruction after the
+// transform (baseline code, libm) runs several times slower (cpu_features.h). One instruction.
+__attribute__((target("avx"))) void zeroUpperHalves() {
+    _mm256_zeroupper();
+}
+struct UpperHalvesClearedOnReturn {
+    ~UpperHalvesClearedOnReturn() {
+        if (useAvx()) zeroUpperHalves();
+    }
+};
+
 // The vector part of a pass; returns the first p left to the scalar code (m when it did all).
 std::size_t passVector(const Stage& st, const cd* x, cd* y) {
     if (st.s % v512::kLanes == 0 && useAvx512() && v512::passStridedAnyRadix(st, x, y)) return st.m;
     if (st.s % v256::kLanes == 0 && v256::passStridedAnyRadix(st, x, y)) return st.m;
     return st.s == 1 ? v256::passFirstAnyRadix(st, x, y) : 0;
 }
+#else
+struct UpperHalvesClearedOnReturn {};
 #endif
 
 // One Stockham pass: length-(radix·m) transforms at stride s, from x to y.
@@ -558,6 +573,7 @@ const char* fftImplementation() {
 }
 
 void complexFft(const std::vector<std::complex<double>>& in, std::vector<std::complex<double>>& out) {
+    const UpperHalvesClearedOnReturn clean;
     const std::size_t n = in.size();
     out.resize(n);
     if (n <= 1) {
@@ -574,6 +590,7 @@ void complexFft(const std::vector<std::complex<double>>& in, std::vector<std::co
 }
 
 void realFft(const std::vector<double>& in, std::vector<std::complex<double>>& out) {
+    const UpperHalvesClearedOnReturn clean;
     const std::size_t n = in.size();
     out.resize(n / 2 + 1);
     if (n == 0) return;
@@ -615,6 +632,7 @@ void realFft(const std::vector<double>& in, std::vector<std::complex<double>>& o
 }
 
 void inverseRealFft(const std::vector<std::complex<double>>& half, std::size_t n, std::vector<double>& out) {
+    const UpperHalvesClearedOnReturn clean;
     out.assign(n, 0.0);
     if (n == 0 || half.empty()) return;
     auto bin = [&](std::size_t k) { return k < half.size() ? half[k] : cd(0.0, 0.0); };

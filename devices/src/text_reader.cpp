@@ -590,6 +590,7 @@ SWAYLAB_AVX512_TEXT const char* plainRowAvx512(const char* p, const char* end, c
     const char* e = p + nl;
     const char* fe = e > b && e[-1] == '\r' ? e - 1 : e;
     if (!decimalFieldSse41(b, fe, out[ncol - 1])) return bySse41();
+    _mm256_zeroupper();  // as bySse41 (GCC adds its own only when optimising)
     return e + 1;
 }
 #undef SWAYLAB_AVX512_TEXT
