@@ -82,8 +82,8 @@ void diffusionMeasures(const Series& ap, const Series& ml, double fs, const Diff
             for (auto& nm : names) out.null(signal + "." + nm[0] + "." + axes[a], nm[1], why);
         };
         if (dur < std::max(kMinDiffusionSeconds, 2.0 * opt.long_max_s)) {
-            nul("trial too short for diffusion analysis: " + std::to_string(dur) + " s < " +
-                std::to_string(std::max(kMinDiffusionSeconds, 2.0 * opt.long_max_s)) + " s");
+            nul(tooShortReason("trial too short for diffusion analysis", dur,
+                               std::max(kMinDiffusionSeconds, 2.0 * opt.long_max_s)));
             continue;
         }
         const auto maxLag = static_cast<std::size_t>(std::llround(opt.long_max_s * fs));

@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "swaylab/core/geometry.h"
@@ -29,6 +30,15 @@ const Measure* MeasureSet::find(const std::string& id) const {
 std::optional<double> MeasureSet::value(const std::string& id) const {
     const Measure* m = find(id);
     return m ? m->value : std::nullopt;
+}
+
+std::string tooShortReason(const std::string& why, double seconds, double minimum) {
+    auto text = [](double v) {
+        char b[32];
+        std::snprintf(b, sizeof b, "%.4g", v);
+        return std::string(b);
+    };
+    return why + ": " + text(seconds) + " s < " + text(minimum) + " s";
 }
 
 double fQuantile2(double p, double m) {
@@ -129,8 +139,7 @@ void timeDomainMeasures(const Series& apIn, const Series& mlIn, double fs, const
     const std::size_t n = apIn.size();
     if (n < 3 || static_cast<double>(n) / fs < kMinTimeDomainSeconds) {
         nullAll(out, signal, per, twoD, true,
-                "trial too short: " + std::to_string(static_cast<double>(n) / fs) + " s < " +
-                    std::to_string(kMinTimeDomainSeconds) + " s");
+                tooShortReason("trial too short", static_cast<double>(n) / fs, kMinTimeDomainSeconds));
         return;
     }
     const Series ap = dsp::demeaned(apIn), ml = dsp::demeaned(mlIn);
@@ -269,8 +278,7 @@ void spectralMeasures(const Series& ap, const Series& ml, double fs, const Conve
                                                                   {"mean_power_frequency", "Hz"}};
     const double dur = static_cast<double>(ap.size()) / fs;
     if (dur < kMinSpectralSeconds) {
-        const std::string why = "trial too short for a spectrum: " + std::to_string(dur) + " s < " +
-                                std::to_string(kMinSpectralSeconds) + " s";
+        const std::string why = tooShortReason("trial too short for a spectrum", dur, kMinSpectralSeconds);
         for (const auto& [m, u] : per)
             for (const char* ax : kAxes) out.null(id(signal, m, ax), u, why);
         out.null(id(signal, "mean_power_frequency"), "Hz", why);

@@ -48,6 +48,10 @@ class TestQuality : public QObject {
         const Measure* m = r.measures.find("cop.ellipse_area_95");
         QVERIFY(m && !m->value);
         QVERIFY(QString::fromStdString(m->reason).contains("too short"));
+        // The reason gives the durations as a person writes them: "0.5 s < 2 s".
+        QVERIFY2(QString::fromStdString(m->reason).endsWith(": 0.5 s < 2 s"), m->reason.c_str());
+        const Measure* spec = r.measures.find("cop.mean_power_frequency.ap");
+        QVERIFY2(spec && spec->reason.find(": 0.5 s < 10 s") != std::string::npos, spec->reason.c_str());
     }
     void nanLadenAndDropouts() {
         SimulationParams p;
