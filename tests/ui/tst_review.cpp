@@ -219,6 +219,8 @@ class TestReview : public QObject {
         s.plate.surface_from_origin_down = -0.041;
         s.preset = "prieto1996";
         s.ellipse = "chi2";
+        s.anthropometry = "winter";
+        s.forceOffset = "none";
         s.cm = false;
         s.clinic = "Clinica\nRiga 2";
         s.language = "it";
@@ -234,6 +236,9 @@ class TestReview : public QObject {
         const Conventions c = back.conventions();
         QCOMPARE(c.ellipse, EllipseKind::Chi2);
         QCOMPARE(c.preset, std::string("prieto1996"));
+        QCOMPARE(c.anthropometry, Anthropometry::Winter);
+        QCOMPARE(c.force_offset, ForceOffset::None);
+        QCOMPARE(AppSettings{}.conventions().force_offset, ForceOffset::Mean);  // the default
         AppSettings{}.save();  // leave the defaults for the other tests
     }
 };

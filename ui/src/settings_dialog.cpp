@@ -28,6 +28,8 @@ AppSettings AppSettings::load() {
     s.preset = q.value("analysis/preset", s.preset).toString();
     s.ellipse = q.value("analysis/ellipse", s.ellipse).toString();
     s.comMethod = q.value("analysis/com_method", s.comMethod).toString();
+    s.anthropometry = q.value("analysis/anthropometry", s.anthropometry).toString();
+    s.forceOffset = q.value("analysis/force_offset", s.forceOffset).toString();
     s.cm = q.value("display/units", "cm").toString() == "cm";
     s.clinic = q.value("report/clinic", s.clinic).toString();
     s.examiner = q.value("examiner", s.examiner).toString();
@@ -49,6 +51,8 @@ void AppSettings::save() const {
     q.setValue("analysis/preset", preset);
     q.setValue("analysis/ellipse", ellipse);
     q.setValue("analysis/com_method", comMethod);
+    q.setValue("analysis/anthropometry", anthropometry);
+    q.setValue("analysis/force_offset", forceOffset);
     q.setValue("display/units", cm ? "cm" : "mm");
     q.setValue("report/clinic", clinic);
     q.setValue("examiner", examiner);
@@ -60,6 +64,8 @@ Conventions AppSettings::conventions() const {
     Conventions c = Conventions::fromPreset(preset.toStdString());
     c.set("ellipse", ellipse.toStdString());
     c.set("com-method", comMethod.toStdString());
+    c.set("anthropometry", anthropometry.toStdString());
+    c.set("force-offset", forceOffset.toStdString());
     return c;
 }
 
@@ -117,6 +123,21 @@ SettingsDialog::SettingsDialog(const AppSettings& s, QWidget* parent) : QDialog(
     com_->setAccessibleName(tr("COM method"));
     for (const char* m : {"ip_filter", "zero_point", "instantaneous", "lowpass", "imu"}) com_->addItem(m, m);
     com_->setCurrentIndex(std::max(0, com_->findData(s.comMethod)));
+    anthropometry_ = new QComboBox(this);
+    anthropometry_->setObjectName("anthropometry");
+    anthropometry_->setAccessibleName(tr("Body model"));
+    anthropometry_->addItem(tr("Brenière (COM height from body height)"), "breniere");
+    anthropometry_->addItem(tr("segment table (Winter 2009)"), "winter");
+    anthropometry_->setCurrentIndex(std::max(0, anthropometry_->findData(s.anthropometry)));
+    forceOffset_ = new QComboBox(this);
+    forceOffset_->setObjectName("forceOffset");
+    forceOffset_->setAccessibleName(tr("Horizontal force offset"));
+    forceOffset_->addItem(tr("removed (its mean over the trial)"), "mean");
+    forceOffset_->addItem(tr("kept as recorded"), "none");
+    forceOffset_->setToolTip(
+        tr("For the COM from the forces (zero point, instantaneous): a plate that is not zeroed reads a "
+           "constant horizontal force, which integrated twice drifts without bound."));
+    forceOffset_->setCurrentIndex(std::max(0, forceOffset_->findData(s.forceOffset)));
     units_ = new QComboBox(this);
     units_->setObjectName("units");
     units_->setAccessibleName(tr("Display units"));
@@ -128,6 +149,8 @@ SettingsDialog::SettingsDialog(const AppSettings& s, QWidget* parent) : QDialog(
     af->addRow(tr("Preset:"), preset_);
     af->addRow(tr("Ellipse:"), ellipse_);
     af->addRow(tr("COM method:"), com_);
+    af->addRow(tr("Body model:"), anthropometry_);
+    af->addRow(tr("Horizontal force offset:"), forceOffset_);
     af->addRow(tr("Display units:"), units_);
     auto* warn = new QLabel(
         tr("Norms are compared only with results analysed with the norms' conventions (preset bds)."), this);
@@ -181,6 +204,8 @@ AppSettings SettingsDialog::settings() const {
     s.preset = preset_->currentData().toString();
     s.ellipse = ellipse_->currentData().toString();
     s.comMethod = com_->currentData().toString();
+    s.anthropometry = anthropometry_->currentData().toString();
+    s.forceOffset = forceOffset_->currentData().toString();
     s.cm = units_->currentData().toString() == "cm";
     s.clinic = clinic_->toPlainText();
     s.examiner = examiner_->text().trimmed();

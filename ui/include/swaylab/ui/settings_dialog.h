@@ -22,6 +22,8 @@ struct AppSettings {
     QString preset = QStringLiteral("bds");
     QString ellipse = QStringLiteral("prediction");
     QString comMethod = QStringLiteral("ip_filter");
+    QString anthropometry = QStringLiteral("breniere");
+    QString forceOffset = QStringLiteral("mean");  // --force-offset
     bool cm = true;
     QString clinic = QStringLiteral("SwayLab posturography");
     QString examiner;
@@ -44,7 +46,7 @@ class SettingsDialog : public QDialog {
     QDoubleSpinBox *len_, *wid_, *oap_, *oml_, *odown_;
     QCheckBox *flipAp_, *flipMl_, *speak_;
     QLineEdit *port_, *examiner_;
-    QComboBox *preset_, *ellipse_, *com_, *units_, *language_;
+    QComboBox *preset_, *ellipse_, *com_, *anthropometry_, *forceOffset_, *units_, *language_;
     QPlainTextEdit* clinic_;
 };
 
