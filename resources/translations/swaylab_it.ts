@@ -1994,6 +1994,42 @@
         <source>Report and language</source>
         <translation>Referto e lingua</translation>
     </message>
+    <message>
+        <source>Body model</source>
+        <translation>Modello corporeo</translation>
+    </message>
+    <message>
+        <source>Brenière (COM height from body height)</source>
+        <translation>Brenière (altezza del COM dalla statura)</translation>
+    </message>
+    <message>
+        <source>segment table (Winter 2009)</source>
+        <translation>tabella dei segmenti (Winter 2009)</translation>
+    </message>
+    <message>
+        <source>Horizontal force offset</source>
+        <translation>Offset della forza orizzontale</translation>
+    </message>
+    <message>
+        <source>removed (its mean over the trial)</source>
+        <translation>rimosso (la sua media nella prova)</translation>
+    </message>
+    <message>
+        <source>kept as recorded</source>
+        <translation>mantenuto come registrato</translation>
+    </message>
+    <message>
+        <source>For the COM from the forces (zero point, instantaneous): a plate that is not zeroed reads a constant horizontal force, which integrated twice drifts without bound.</source>
+        <translation>Per il COM dalle forze (punto zero, istantaneo): una pedana non azzerata legge una forza orizzontale costante, che integrata due volte deriva senza limite.</translation>
+    </message>
+    <message>
+        <source>Body model:</source>
+        <translation>Modello corporeo:</translation>
+    </message>
+    <message>
+        <source>Horizontal force offset:</source>
+        <translation>Offset della forza orizzontale:</translation>
+    </message>
 </context>
 <context>
     <name>swaylab::TrendsView</name>
