@@ -451,19 +451,21 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
             }
             return {};
         };
+        // The measures of one estimate under `signal`; returns why they are null ("" when computed).
         auto measuresOf = [&](const ComEstimate& c, const std::string& signal) {
-            if (const std::string why = implausible(c); !why.empty()) {
+            const std::string why = implausible(c);
+            if (why.empty()) {
+                allMeasures(c.ap, c.ml, fs, opt, signal, r.measures);
+            } else {
                 r.quality.add({"com_implausible", Severity::Warning, 0, 0, why});
                 nullSignal(signal, fs, opt, r.measures, why);
-                return false;
             }
-            allMeasures(c.ap, c.ml, fs, opt, signal, r.measures);
-            return true;
+            return why;
         };
-        if (measuresOf(def, "com"))
+        if (const std::string why = measuresOf(def, "com"); why.empty())
             equilibriumScore(def.ap, *height, "com", r.measures);
         else
-            r.measures.null("com.equilibrium_score", "1", implausible(def));
+            r.measures.null("com.equilibrium_score", "1", why);
         if (opt.all_com_methods)
             for (std::size_t i = 1; i < r.com.size(); ++i) measuresOf(r.com[i], "com_" + r.com[i].method);
     } else {

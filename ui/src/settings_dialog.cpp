@@ -11,6 +11,8 @@
 #include <QSettings>
 #include <QTabWidget>
 #include <QVBoxLayout>
+#include <utility>
+#include <vector>
 
 namespace swaylab {
 
@@ -105,45 +107,41 @@ SettingsDialog::SettingsDialog(const AppSettings& s, QWidget* parent) : QDialog(
     df->addRow(flipMl_);
     df->addRow(tr("Serial port:"), port_);
 
-    preset_ = new QComboBox(this);
-    preset_->setObjectName("preset");
-    preset_->setAccessibleName(tr("Analysis preset"));
+    // A choice box: (label, value) items, the current one chosen by value (the first if unknown).
+    auto choice = [this](const char* name, const QString& accessible,
+                         const std::vector<std::pair<QString, QString>>& items, const QString& current) {
+        auto* b = new QComboBox(this);
+        b->setObjectName(QString::fromLatin1(name));
+        b->setAccessibleName(accessible);
+        for (const auto& [label, value] : items) b->addItem(label, value);
+        b->setCurrentIndex(std::max(0, b->findData(current)));
+        return b;
+    };
+    std::vector<std::pair<QString, QString>> presets, methods;
     for (const auto& p : Conventions::presetNames())
-        preset_->addItem(QString::fromStdString(p), QString::fromStdString(p));
-    preset_->setCurrentIndex(std::max(0, preset_->findData(s.preset)));
-    ellipse_ = new QComboBox(this);
-    ellipse_->setObjectName("ellipse");
-    ellipse_->setAccessibleName(tr("Ellipse"));
-    ellipse_->addItem(tr("prediction (BDS norms)"), "prediction");
-    ellipse_->addItem(tr("confidence (Prieto 1996)"), "confidence");
-    ellipse_->addItem(tr("χ²"), "chi2");
-    ellipse_->setCurrentIndex(std::max(0, ellipse_->findData(s.ellipse)));
-    com_ = new QComboBox(this);
-    com_->setObjectName("comMethod");
-    com_->setAccessibleName(tr("COM method"));
-    for (const char* m : {"ip_filter", "zero_point", "instantaneous", "lowpass", "imu"}) com_->addItem(m, m);
-    com_->setCurrentIndex(std::max(0, com_->findData(s.comMethod)));
-    anthropometry_ = new QComboBox(this);
-    anthropometry_->setObjectName("anthropometry");
-    anthropometry_->setAccessibleName(tr("Body model"));
-    anthropometry_->addItem(tr("Brenière (COM height from body height)"), "breniere");
-    anthropometry_->addItem(tr("segment table (Winter 2009)"), "winter");
-    anthropometry_->setCurrentIndex(std::max(0, anthropometry_->findData(s.anthropometry)));
-    forceOffset_ = new QComboBox(this);
-    forceOffset_->setObjectName("forceOffset");
-    forceOffset_->setAccessibleName(tr("Horizontal force offset"));
-    forceOffset_->addItem(tr("removed (its mean over the trial)"), "mean");
-    forceOffset_->addItem(tr("kept as recorded"), "none");
+        presets.emplace_back(QString::fromStdString(p), QString::fromStdString(p));
+    for (const char* m : {"ip_filter", "zero_point", "instantaneous", "lowpass", "imu"})
+        methods.emplace_back(QString::fromLatin1(m), QString::fromLatin1(m));
+    preset_ = choice("preset", tr("Analysis preset"), presets, s.preset);
+    ellipse_ = choice("ellipse", tr("Ellipse"),
+                      {{tr("prediction (BDS norms)"), "prediction"},
+                       {tr("confidence (Prieto 1996)"), "confidence"},
+                       {tr("χ²"), "chi2"}},
+                      s.ellipse);
+    com_ = choice("comMethod", tr("COM method"), methods, s.comMethod);
+    anthropometry_ = choice("anthropometry", tr("Body model"),
+                            {{tr("Brenière (COM height from body height)"), "breniere"},
+                             {tr("segment table (Winter 2009)"), "winter"}},
+                            s.anthropometry);
+    forceOffset_ = choice(
+        "forceOffset", tr("Horizontal force offset"),
+        {{tr("removed (its mean over the trial)"), "mean"}, {tr("kept as recorded"), "none"}}, s.forceOffset);
     forceOffset_->setToolTip(
         tr("For the COM from the forces (zero point, instantaneous): a plate that is not zeroed reads a "
            "constant horizontal force, which integrated twice drifts without bound."));
-    forceOffset_->setCurrentIndex(std::max(0, forceOffset_->findData(s.forceOffset)));
-    units_ = new QComboBox(this);
-    units_->setObjectName("units");
-    units_->setAccessibleName(tr("Display units"));
-    units_->addItem(tr("centimetres (cm, cm², cm/s)"), "cm");
-    units_->addItem(tr("millimetres (mm, mm², mm/s)"), "mm");
-    units_->setCurrentIndex(s.cm ? 0 : 1);
+    units_ = choice("units", tr("Display units"),
+                    {{tr("centimetres (cm, cm², cm/s)"), "cm"}, {tr("millimetres (mm, mm², mm/s)"), "mm"}},
+                    s.cm ? "cm" : "mm");
     auto* an = new QWidget(this);
     auto* af = new QFormLayout(an);
     af->addRow(tr("Preset:"), preset_);
