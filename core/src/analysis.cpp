@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <numbers>
 #include <sstream>
 
@@ -429,22 +428,19 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
                            def.method + ")"});
         // A force-based estimate whose range is more than twice the COP's has drifted (the COM of
         // standing sways less than the COP): its measures are null with the reason, not numbers.
-        auto mm = [](double m) {
-            char b[32];
-            std::snprintf(b, sizeof b, "%.1f", m * 1e3);
-            return std::string(b);
-        };
+        double copRange[2];  // [m], ap and ml
+        for (int a = 0; a < 2; ++a) {
+            const auto [lo, hi] = dsp::extremes(a == 0 ? r.cop.ap : r.cop.ml);
+            copRange[a] = hi - lo;
+        }
         auto implausible = [&](const ComEstimate& c) -> std::string {
             if (c.method != "zero_point" && c.method != "instantaneous") return {};
-            const Series* cops[] = {&r.cop.ap, &r.cop.ml};
-            const Series* coms[] = {&c.ap, &c.ml};
             for (int a = 0; a < 2; ++a) {
-                const auto [lo, hi] = dsp::extremes(*coms[a]);
-                const auto [clo, chi] = dsp::extremes(*cops[a]);
-                if (!(hi - lo <= 2.0 * (chi - clo) + 1e-3))
+                const auto [lo, hi] = dsp::extremes(a == 0 ? c.ap : c.ml);
+                if (!(hi - lo <= 2.0 * copRange[a] + 1e-3))
                     return "COM " + c.method + " implausible: its " + (a == 0 ? "ap" : "ml") + " range " +
-                           mm(hi - lo) + " mm is more than twice the COP's (" + mm(chi - clo) +
-                           " mm); the integrated horizontal force drifted" +
+                           fmt((hi - lo) * 1e3, 6) + " mm is more than twice the COP's (" +
+                           fmt(copRange[a] * 1e3, 6) + " mm); the integrated horizontal force drifted" +
                            (conv.force_offset == ForceOffset::None
                                 ? " (--force-offset mean removes an offset)"
                                 : "");
