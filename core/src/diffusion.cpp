@@ -16,21 +16,33 @@ Series meanSquareDisplacement(const Series& xIn, std::size_t maxLag) {
     // demeaned series is written straight into the padded buffer (x = buf[0..n)).
     const std::size_t len = dsp::fastFftSize(n + maxLag + 1);
     const double m = dsp::mean(xIn);
-    std::vector<double> buf;
-    buf.reserve(len);
-    for (std::size_t i = 0; i < n; ++i) buf.push_back(xIn[i] - m);
-    buf.resize(len, 0.0);
+    std::vector<double> buf(len, 0.0);
+    for (std::size_t i = 0; i < n; ++i) buf[i] = xIn[i] - m;
     const double* x = buf.data();
     std::vector<std::complex<double>> spec;
     dsp::realFft(buf, spec);
     for (auto& v : spec) v = std::norm(v);
     std::vector<double> r;
     dsp::inverseRealFft(spec, len, r);
-    Series prefix(n + 1, 0.0);
-    for (std::size_t i = 0; i < n; ++i) prefix[i + 1] = prefix[i] + x[i] * x[i];
+    // The two sums of squares for lag τ are the whole sum less its first τ (tail) or last τ (head)
+    // terms: only the ends are summed one by one (a running sum over all n terms was one chain of n
+    // dependent additions, ~40 % of this function).
+    double s0 = 0, s1 = 0, s2 = 0, s3 = 0;
+    std::size_t i = 0;
+    for (; i + 4 <= n; i += 4) {
+        s0 += x[i] * x[i];
+        s1 += x[i + 1] * x[i + 1];
+        s2 += x[i + 2] * x[i + 2];
+        s3 += x[i + 3] * x[i + 3];
+    }
+    for (; i < n; ++i) s0 += x[i] * x[i];
+    const double total = (s0 + s1) + (s2 + s3);
+    double first = 0, last = 0;  // Σ_{i<τ} x[i]², Σ_{i≥n−τ} x[i]²
     for (std::size_t tau = 1; tau <= maxLag; ++tau) {
-        const double head = prefix[n - tau];          // Σ_{i<n−τ} x[i]²
-        const double tail = prefix[n] - prefix[tau];  // Σ_{i≥τ} x[i]²
+        first += x[tau - 1] * x[tau - 1];
+        last += x[n - tau] * x[n - tau];
+        const double head = total - last;   // Σ_{i<n−τ} x[i]²
+        const double tail = total - first;  // Σ_{i≥τ} x[i]²
         msd[tau] = std::max(0.0, (head + tail - 2.0 * r[tau]) / static_cast<double>(n - tau));
     }
     return msd;
@@ -94,6 +106,7 @@ void diffusionMeasures(const Series& ap, const Series& ml, double fs, const Diff
                 logLag[tau] = std::log(static_cast<double>(tau) / fs);
         }
         Series ts, ys, lts, lys, tl, yl, ltl, lyl;
+        for (Series* v : {&ts, &ys, &lts, &lys, &tl, &yl, &ltl, &lyl}) v->reserve(maxLag);
         for (std::size_t tau = 1; tau <= maxLag; ++tau) {
             const double t = static_cast<double>(tau) / fs;
             if (t <= opt.short_max_s + 1e-12) {

@@ -40,38 +40,57 @@ double mean(const Series& x) {
     return sum4(x.data(), x.size()) / static_cast<double>(x.size());
 }
 
-std::pair<double, double> extremes(const Series& x) {
+namespace {
+// The exact scan: non-finite values skipped one by one.
+std::pair<double, double> extremesOfFinite(const double* d, std::size_t n) {
     double lo = INFINITY, hi = -INFINITY;
-    std::size_t i = 0;
-    const std::size_t n = x.size();
-    const double* d = x.data();
-#if defined(__SSE2__)
-    if (n >= 8) {
-        // Non-finite lanes (|v| < ∞ is false for NaN and ±∞) become +∞ for the minimum, −∞ for the
-        // maximum: four chains of two lanes.
-        const __m128d inf = _mm_set1_pd(INFINITY), ninf = _mm_set1_pd(-INFINITY);
-        const __m128d abs = _mm_castsi128_pd(_mm_set1_epi64x(0x7fffffffffffffffLL));
-        __m128d l[4] = {inf, inf, inf, inf}, h[4] = {ninf, ninf, ninf, ninf};
-        for (; i + 8 <= n; i += 8)
-            for (int k = 0; k < 4; ++k) {
-                const __m128d v = _mm_loadu_pd(d + i + 2 * k);
-                const __m128d fin = _mm_cmplt_pd(_mm_and_pd(v, abs), inf);
-                l[k] = _mm_min_pd(l[k], _mm_or_pd(_mm_and_pd(fin, v), _mm_andnot_pd(fin, inf)));
-                h[k] = _mm_max_pd(h[k], _mm_or_pd(_mm_and_pd(fin, v), _mm_andnot_pd(fin, ninf)));
-            }
-        const __m128d l2 = _mm_min_pd(_mm_min_pd(l[0], l[1]), _mm_min_pd(l[2], l[3]));
-        const __m128d h2 = _mm_max_pd(_mm_max_pd(h[0], h[1]), _mm_max_pd(h[2], h[3]));
-        lo = std::min(_mm_cvtsd_f64(l2), _mm_cvtsd_f64(_mm_unpackhi_pd(l2, l2)));
-        hi = std::max(_mm_cvtsd_f64(h2), _mm_cvtsd_f64(_mm_unpackhi_pd(h2, h2)));
-    }
-#endif
-    for (; i < n; ++i) {
+    for (std::size_t i = 0; i < n; ++i) {
         const double v = d[i];
         const bool finite = std::abs(v) < INFINITY;
         lo = finite && v < lo ? v : lo;
         hi = finite && v > hi ? v : hi;
     }
     return {lo, hi};
+}
+}  // namespace
+
+std::pair<double, double> extremes(const Series& x) {
+    const std::size_t n = x.size();
+    const double* d = x.data();
+#if defined(__SSE2__)
+    if (n >= 8) {
+        // MINPD/MAXPD return their second operand when either is NaN, so with the running value
+        // second a NaN sample is skipped for free: two instructions per two samples (masking every
+        // lane as non-finite took ten, and this was ~6 % of an analysis: 15 calls per trial). An
+        // infinite sample does win, and shows as an infinite result: then the exact scan decides.
+        // Four chains of two lanes.
+        const __m128d inf = _mm_set1_pd(INFINITY), ninf = _mm_set1_pd(-INFINITY);
+        __m128d l[4] = {inf, inf, inf, inf}, h[4] = {ninf, ninf, ninf, ninf};
+        std::size_t i = 0;
+        for (; i + 8 <= n; i += 8)
+            for (int k = 0; k < 4; ++k) {
+                const __m128d v = _mm_loadu_pd(d + i + 2 * k);
+                l[k] = _mm_min_pd(v, l[k]);
+                h[k] = _mm_max_pd(v, h[k]);
+            }
+        for (; i + 2 <= n; i += 2) {
+            const __m128d v = _mm_loadu_pd(d + i);
+            l[0] = _mm_min_pd(v, l[0]);
+            h[0] = _mm_max_pd(v, h[0]);
+        }
+        if (i < n) {  // the last sample, in both lanes
+            const __m128d v = _mm_set1_pd(d[i]);
+            l[1] = _mm_min_pd(v, l[1]);
+            h[1] = _mm_max_pd(v, h[1]);
+        }
+        const __m128d l2 = _mm_min_pd(_mm_min_pd(l[0], l[1]), _mm_min_pd(l[2], l[3]));
+        const __m128d h2 = _mm_max_pd(_mm_max_pd(h[0], h[1]), _mm_max_pd(h[2], h[3]));
+        const double lo = std::min(_mm_cvtsd_f64(l2), _mm_cvtsd_f64(_mm_unpackhi_pd(l2, l2)));
+        const double hi = std::max(_mm_cvtsd_f64(h2), _mm_cvtsd_f64(_mm_unpackhi_pd(h2, h2)));
+        if (lo != -INFINITY && hi != INFINITY) return {lo, hi};  // no infinite sample
+    }
+#endif
+    return extremesOfFinite(d, n);
 }
 
 Series demeaned(const Series& x) {

@@ -68,13 +68,38 @@ std::vector<std::uint8_t> findDropouts(const std::vector<const Series*>& ch) {
     return m;
 }
 
+namespace {
+// Whether every value is finite: v − v is +0 (no bit set) for a finite v and NaN for NaN and ±∞, so
+// the OR of all of them is zero exactly when all are finite (two instructions per two values; the
+// per-value test was ~3 % of an analysis).
+bool allFinite(const Series& x) {
+    const std::size_t n = x.size();
+    const double* d = x.data();
+    std::size_t i = 0;
+#if defined(__SSE2__)
+    __m128d a = _mm_setzero_pd(), b = _mm_setzero_pd();
+    for (; i + 4 <= n; i += 4) {
+        const __m128d u = _mm_loadu_pd(d + i), v = _mm_loadu_pd(d + i + 2);
+        a = _mm_or_pd(a, _mm_sub_pd(u, u));
+        b = _mm_or_pd(b, _mm_sub_pd(v, v));
+    }
+    if (_mm_movemask_epi8(_mm_cmpeq_epi8(_mm_castpd_si128(_mm_or_pd(a, b)), _mm_setzero_si128())) != 0xFFFF)
+        return false;
+#endif
+    for (; i < n; ++i)
+        if (!std::isfinite(d[i])) return false;
+    return true;
+}
+}  // namespace
+
 std::vector<std::uint8_t> findNonFinite(const std::vector<const Series*>& ch) {
     if (ch.empty()) return {};
     const std::size_t n = ch.front()->size();
     std::vector<std::uint8_t> m(n, 0);
     for (const Series* c : ch)
-        for (std::size_t i = 0; i < n; ++i)
-            if (!std::isfinite((*c)[i])) m[i] = 1;
+        if (!allFinite(*c))
+            for (std::size_t i = 0; i < n; ++i)
+                if (!std::isfinite((*c)[i])) m[i] = 1;
     return m;
 }
 

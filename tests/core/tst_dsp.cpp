@@ -293,19 +293,27 @@ class TestDsp : public QObject {
                 const auto [a, b] = std::minmax_element(x.begin(), x.end());
                 QCOMPARE(lo, *a);
                 QCOMPARE(hi, *b);
-                // Non-finite values are skipped.
-                Series y = x;
-                y[g() % n] = std::nan("");
-                y[g() % n] = rep % 2 ? INFINITY : -INFINITY;
-                Series finite;
-                for (double v : y)
-                    if (std::isfinite(v)) finite.push_back(v);
-                const auto [ly, hy] = dsp::extremes(y);
-                if (finite.empty()) {
-                    QVERIFY(ly == INFINITY && hy == -INFINITY);
-                } else {
-                    QCOMPARE(ly, *std::min_element(finite.begin(), finite.end()));
-                    QCOMPARE(hy, *std::max_element(finite.begin(), finite.end()));
+                // Non-finite values are skipped: NaN alone (the vector path skips those itself),
+                // ±∞ alone and both (an infinite sample sends it to the exact scan), and NaN
+                // everywhere.
+                for (int kind = 0; kind < 4; ++kind) {
+                    Series y = x;
+                    if (kind == 0 || kind == 2) {
+                        y[g() % n] = std::nan("");
+                        y[g() % n] = -std::nan("");
+                    }
+                    if (kind == 1 || kind == 2) y[g() % n] = rep % 2 ? INFINITY : -INFINITY;
+                    if (kind == 3) std::fill(y.begin(), y.end(), std::nan(""));
+                    Series finite;
+                    for (double v : y)
+                        if (std::isfinite(v)) finite.push_back(v);
+                    const auto [ly, hy] = dsp::extremes(y);
+                    if (finite.empty()) {
+                        QVERIFY(ly == INFINITY && hy == -INFINITY);
+                    } else {
+                        QCOMPARE(ly, *std::min_element(finite.begin(), finite.end()));
+                        QCOMPARE(hy, *std::max_element(finite.begin(), finite.end()));
+                    }
                 }
             }
     }

@@ -47,6 +47,52 @@ class TestMeasures : public QObject {
         // Sway area per second: the circle's area swept f0 times per second.
         QVERIFY(std::abs(val(m, "cop.sway_area_rate") - pi * R * R * f0) / (pi * R * R * f0) < 1e-3);
     }
+    void timeDomainSumsMatchPerSampleReference() {
+        // Every length from 3 to 41 (odd and even: the two-sample loops' tails), random sway, against
+        // the sums written out per sample (Prieto 1996 definitions, bds ddof conventions).
+        std::mt19937 g(3);
+        for (std::size_t n = 3; n <= 41; ++n) {
+            Series ap(n), ml(n);
+            for (std::size_t i = 0; i < n; ++i) {
+                ap[i] = std::normal_distribution<double>(0.01, 0.004)(g);
+                ml[i] = std::normal_distribution<double>(-0.02, 0.003)(g);
+            }
+            const double fs = static_cast<double>(n) / 4.0;  // 4 s: long enough for the measures
+            const Conventions c;
+            MeasureSet m;
+            timeDomainMeasures(ap, ml, fs, c, "cop", m);
+            const double N = static_cast<double>(n);
+            const double ma = std::accumulate(ap.begin(), ap.end(), 0.0) / N;
+            const double mm = std::accumulate(ml.begin(), ml.end(), 0.0) / N;
+            double mdA = 0, mdM = 0, mdR = 0, ssA = 0, ssM = 0, pA = 0, pM = 0, pR = 0, sw = 0;
+            for (std::size_t i = 0; i < n; ++i) {
+                const double a = ap[i] - ma, b = ml[i] - mm;
+                mdA += std::abs(a), mdM += std::abs(b), mdR += std::hypot(a, b);
+                ssA += a * a, ssM += b * b;
+                if (i + 1 < n) {
+                    const double a1 = ap[i + 1] - ma, b1 = ml[i + 1] - mm;
+                    pA += std::abs(a1 - a), pM += std::abs(b1 - b), pR += std::hypot(a1 - a, b1 - b);
+                    sw += std::abs(a1 * b - a * b1);
+                }
+            }
+            const double denom = N - c.moments_ddof;
+            auto near = [&](const char* id, double expected) {
+                const double v = val(m, id);
+                if (!(std::abs(v - expected) <= 1e-12 * std::abs(expected)))
+                    qFatal("n=%zu %s: %.17g, expected %.17g", n, id, v, expected);
+            };
+            near("cop.mean_distance.ap", mdA / N);
+            near("cop.mean_distance.ml", mdM / N);
+            near("cop.mean_distance", mdR / N);
+            near("cop.rms.ap", std::sqrt(ssA / denom));
+            near("cop.rms.ml", std::sqrt(ssM / denom));
+            near("cop.rms", std::sqrt((ssA + ssM) / denom));
+            near("cop.path_length.ap", pA);
+            near("cop.path_length.ml", pM);
+            near("cop.path_length", pR);
+            near("cop.sway_area_rate", sw / (2.0 * N / fs));
+        }
+    }
     void spectralMeasuresOfAPureSine() {
         const double fs = 100, f0 = 1.0;
         Series ap(6000), ml(6000);

@@ -144,6 +144,26 @@ class TestQuality : public QObject {
                     QCOMPARE(countSaturated(v, minRun), reference(v, minRun));
             }
     }
+    void nonFiniteMaskMatchesPerValueTest() {
+        // Every length from 1 to 40 (the vector loop's tail), three channels, NaN, −NaN, +∞ and −∞
+        // at random places of one or two channels (or none), against std::isfinite per value.
+        std::mt19937 g(5);
+        const double bad[] = {std::nan(""), -std::nan(""), INFINITY, -INFINITY};
+        for (std::size_t len = 1; len <= 40; ++len)
+            for (int rep = 0; rep < 24; ++rep) {
+                std::vector<Series> ch(3, Series(len));
+                for (auto& c : ch)
+                    for (auto& v : c) v = std::uniform_real_distribution<double>(-5.0, 5.0)(g);
+                for (int k = 0; k < rep % 3; ++k) ch[g() % 3][g() % len] = bad[g() % 4];
+                const auto m = findNonFinite({&ch[0], &ch[1], &ch[2]});
+                QCOMPARE(m.size(), len);
+                for (std::size_t i = 0; i < len; ++i) {
+                    const bool expected =
+                        !std::isfinite(ch[0][i]) || !std::isfinite(ch[1][i]) || !std::isfinite(ch[2][i]);
+                    QCOMPARE(m[i] != 0, expected);
+                }
+            }
+    }
     void hugeInputIsHandled() {
         // 2 hours at 100 Hz: analysed without trouble (no O(n²) step).
         const std::size_t n = 720000;
