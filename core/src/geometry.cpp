@@ -3,9 +3,18 @@
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#include <immintrin.h>
+#define SWAYLAB_GEOMETRY_AVX512 1
+#endif
 
 #include <algorithm>
+#include <atomic>
+#include <bit>
 #include <cmath>
+#include <cstdint>
+
+#include "swaylab/core/cpu_features.h"
 
 namespace swaylab::geometry {
 namespace {
@@ -16,7 +25,47 @@ double dist2(const Point& a, const Point& b) {
     const double dx = a.ap - b.ap, dy = a.ml - b.ml;
     return dx * dx + dy * dy;
 }
+
+std::atomic<bool> g_allowAvx512{true};
+
+#ifdef SWAYLAB_GEOMETRY_AVX512
+// The octagon test of diameter() for eight points per instruction: the points outside any of the
+// eight half-planes (a·ap + b·ml > c false, NaN included) are appended to `pts` in index order.
+// The products and sums are those of the SSE2 loop (no fused multiply-add: this library is built
+// with -ffp-contract=off), so both keep exactly the same points. Returns the first index left.
+// (The SSE2 loop, one point and two edges at a time, spilled its twelve edge vectors to the stack
+// and was ~7 % of an analysis.)
+__attribute__((target("avx512f"))) std::size_t outsideOctagonAvx512(const double* ap, const double* ml,
+                                                                    std::size_t n, const double* ea,
+                                                                    const double* eb, const double* ec,
+                                                                    std::vector<Point>& pts) {
+    __m512d A[8], B[8], C[8];
+    for (int e = 0; e < 8; ++e) {
+        A[e] = _mm512_set1_pd(ea[e]);
+        B[e] = _mm512_set1_pd(eb[e]);
+        C[e] = _mm512_set1_pd(ec[e]);
+    }
+    std::size_t i = 0;
+    for (; i + 8 <= n; i += 8) {
+        const __m512d x = _mm512_loadu_pd(ap + i), y = _mm512_loadu_pd(ml + i);
+        __mmask8 in = 0xFF;
+        for (int e = 0; e < 8; ++e)
+            in = _mm512_mask_cmp_pd_mask(in, _mm512_add_pd(_mm512_mul_pd(A[e], x), _mm512_mul_pd(B[e], y)),
+                                         C[e], _CMP_GT_OQ);
+        for (unsigned out = static_cast<unsigned>(static_cast<std::uint8_t>(~in)); out; out &= out - 1) {
+            const std::size_t k = i + static_cast<std::size_t>(std::countr_zero(out));
+            pts.push_back({ap[k], ml[k]});
+        }
+    }
+    _mm256_zeroupper();  // before the legacy-SSE code after it (cpu_features.h); GCC adds none at -O0
+    return i;
+}
+#endif
 }  // namespace
+
+void allowAvx512(bool on) {
+    g_allowAvx512.store(on);
+}
 
 std::vector<Point> convexHull(std::vector<Point> p) {
     std::sort(p.begin(), p.end(),
@@ -148,7 +197,13 @@ double diameter(const Series& ap, const Series& ml) {
         B[e] = _mm_loadu_pd(eb + 2 * e);
         C[e] = _mm_loadu_pd(ec + 2 * e);
     }
-    for (std::size_t i = 0; i < n; ++i) {
+    std::size_t i0v = 0;
+#ifdef SWAYLAB_GEOMETRY_AVX512
+    static const bool avx512 = cpu::hasAvx512();
+    if (ne > 0 && avx512 && g_allowAvx512.load(std::memory_order_relaxed))
+        i0v = outsideOctagonAvx512(ap.data(), ml.data(), n, ea, eb, ec, pts);
+#endif
+    for (std::size_t i = i0v; i < n; ++i) {
         const __m128d x = _mm_set1_pd(ap[i]), y = _mm_set1_pd(ml[i]);
         __m128d in = _mm_cmpgt_pd(_mm_add_pd(_mm_mul_pd(A[0], x), _mm_mul_pd(B[0], y)), C[0]);
 #pragma GCC unroll 4
