@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include "swaylab/core/dsp.h"
 #include "swaylab/core/errors.h"
@@ -38,8 +39,7 @@ ComEstimate comIpFilter(const Series& ap, const Series& ml, double fs, double kA
         c.ap = dsp::twoSidedExponentialFft(ap, fs, aAp, 2.0 * edgeS);
         c.ml = dsp::twoSidedExponentialFft(ml, fs, aMl, 2.0 * edgeS);
     } else {
-        c.ap = dsp::twoSidedExponential(ap, fs, aAp);
-        c.ml = dsp::twoSidedExponential(ml, fs, aMl);
+        std::tie(c.ap, c.ml) = dsp::twoSidedExponential(ap, aAp, ml, aMl, fs);
     }
     c.edge = edgeMask(ap.size(), fs, edgeS);
     return c;

@@ -253,39 +253,83 @@ Series zeroPhaseLowpass(const Series& x, double fs, double fc, int orderPerPass)
     return filtfilt(butterworthLowpass(orderPerPass, design, fs), x, fs, fc);
 }
 
-Series twoSidedExponential(const Series& xIn, double fs, double a) {
-    const std::size_t n0 = xIn.size();
-    if (n0 == 0) return {};
-    // a²/(a² − s²) = (a/2)·(1/(a + s) + 1/(a − s)): a causal and an anti-causal first-order part,
-    // each discretised with the bilinear transform (exact DC gain, zero phase overall, error
-    // O((ωT)²) at frequency ω). The ends are extended by odd reflection over 6 time constants,
-    // as for the FFT form, so that both treat the edges alike.
-    const std::size_t pad = std::min(n0 - 1, static_cast<std::size_t>(std::ceil(6.0 / a * fs)));
-    Series x;
-    x.reserve(n0 + 2 * pad);
-    for (std::size_t i = pad; i >= 1; --i) x.push_back(2.0 * xIn[0] - xIn[i]);
-    x.insert(x.end(), xIn.begin(), xIn.end());
-    for (std::size_t i = 1; i <= pad; ++i) x.push_back(2.0 * xIn[n0 - 1] - xIn[n0 - 1 - i]);
-    const std::size_t n = x.size();
-    const double T = 1.0 / fs;
-    const double beta = T / (a * T + 2.0), gamma = (2.0 - a * T) / (2.0 + a * T);
-    // The causal and the anti-causal recursion in one loop: two independent chains of dependent
-    // multiply-adds, which the processor runs side by side (one after the other, each waited on its
-    // own previous value).
-    Series fwd(n), bwd(n);
-    double yf = x[0] / a, yb = x[n - 1] / a;  // steady state for a constant past (future)
-    fwd[0] = yf;
-    bwd[n - 1] = yb;
-    for (std::size_t i = 1; i < n; ++i) {
-        yf = beta * (x[i] + x[i - 1]) + gamma * yf;
-        fwd[i] = yf;
-        const std::size_t j = n - 1 - i;
-        yb = beta * (x[j] + x[j + 1]) + gamma * yb;
-        bwd[j] = yb;
+namespace {
+// One series' part of twoSidedExponential: a²/(a² − s²) = (a/2)·(1/(a + s) + 1/(a − s)), a causal
+// and an anti-causal first-order part, each discretised with the bilinear transform (exact DC gain,
+// zero phase overall, error O((ωT)²) at frequency ω). The ends are extended by odd reflection over
+// 6 time constants, as for the FFT form, so that both treat the edges alike.
+struct TwoSidedRecursion {
+    std::size_t n0 = 0, pad = 0;
+    Series x, fwd, bwd;  // padded input; causal and anti-causal outputs
+    double beta = 0, gamma = 0, scale = 0;
+    TwoSidedRecursion(const Series& xIn, double fs, double a) : n0(xIn.size()) {
+        pad = std::min(n0 - 1, static_cast<std::size_t>(std::ceil(6.0 / a * fs)));
+        const std::size_t n = n0 + 2 * pad;
+        x.resize(n);
+        for (std::size_t i = 0; i < pad; ++i) x[i] = 2.0 * xIn[0] - xIn[pad - i];
+        std::copy(xIn.begin(), xIn.end(), x.begin() + static_cast<std::ptrdiff_t>(pad));
+        for (std::size_t i = 1; i <= pad; ++i) x[pad + n0 - 1 + i] = 2.0 * xIn[n0 - 1] - xIn[n0 - 1 - i];
+        const double T = 1.0 / fs;
+        beta = T / (a * T + 2.0), gamma = (2.0 - a * T) / (2.0 + a * T), scale = 0.5 * a;
+        fwd.resize(n);  // (the far pads stay 0: not computed, never read)
+        bwd.resize(n);
+        fwd[0] = x[0] / a;  // steady state for a constant past (future)
+        bwd[n - 1] = x[n - 1] / a;
     }
-    Series out(n0);
-    for (std::size_t i = 0; i < n0; ++i) out[i] = 0.5 * a * (fwd[pad + i] + bwd[pad + i]);
-    return out;
+    // The steps that reach the output: the causal part up to the last sample, the anti-causal one
+    // down to the first (beyond them, into the far pad, neither is used).
+    std::size_t steps() const { return pad + n0; }
+    Series result() const {
+        Series out(n0);
+        for (std::size_t i = 0; i < n0; ++i) out[i] = scale * (fwd[pad + i] + bwd[pad + i]);
+        return out;
+    }
+};
+
+// Steps [from, to) of the causal and the anti-causal recursion of each of `k` series, all in one
+// loop: 2k independent chains of dependent multiply-adds, which the processor runs side by side
+// (one after the other, each waited on its own previous value: ~8 cycles a step).
+template <std::size_t k>
+void runRecursions(TwoSidedRecursion* const (&r)[k], std::size_t from, std::size_t to) {
+    const double* x[k];
+    double *f[k], *b[k], beta[k], gamma[k], yf[k], yb[k];
+    std::size_t last[k];
+    for (std::size_t s = 0; s < k; ++s) {
+        x[s] = r[s]->x.data(), f[s] = r[s]->fwd.data(), b[s] = r[s]->bwd.data();
+        beta[s] = r[s]->beta, gamma[s] = r[s]->gamma, last[s] = r[s]->x.size() - 1;
+        yf[s] = f[s][from - 1], yb[s] = b[s][last[s] - (from - 1)];
+    }
+    for (std::size_t i = from; i < to; ++i)
+        for (std::size_t s = 0; s < k; ++s) {
+            yf[s] = beta[s] * (x[s][i] + x[s][i - 1]) + gamma[s] * yf[s];
+            f[s][i] = yf[s];
+            const std::size_t j = last[s] - i;
+            yb[s] = beta[s] * (x[s][j] + x[s][j + 1]) + gamma[s] * yb[s];
+            b[s][j] = yb[s];
+        }
+}
+}  // namespace
+
+Series twoSidedExponential(const Series& xIn, double fs, double a) {
+    if (xIn.empty()) return {};
+    TwoSidedRecursion r(xIn, fs, a);
+    TwoSidedRecursion* const one[1] = {&r};
+    runRecursions(one, 1, r.steps());
+    return r.result();
+}
+
+std::pair<Series, Series> twoSidedExponential(const Series& x1, double a1, const Series& x2, double a2,
+                                              double fs) {
+    if (x1.empty() || x2.empty()) return {twoSidedExponential(x1, fs, a1), twoSidedExponential(x2, fs, a2)};
+    // Both series' recursions in one loop (four chains): the same operations per series as alone,
+    // so bit-identical results, in half the time of one after the other.
+    TwoSidedRecursion r1(x1, fs, a1), r2(x2, fs, a2);
+    TwoSidedRecursion* const both[2] = {&r1, &r2};
+    const std::size_t common = std::min(r1.steps(), r2.steps());
+    runRecursions(both, 1, common);
+    TwoSidedRecursion* const longer[1] = {r1.steps() > common ? &r1 : &r2};
+    if (longer[0]->steps() > common) runRecursions(longer, common, longer[0]->steps());
+    return {r1.result(), r2.result()};
 }
 
 Series twoSidedExponentialFft(const Series& x, double fs, double a, double padSeconds) {

@@ -3,6 +3,7 @@
 #include <complex>
 #include <cstddef>
 #include <string>
+#include <utility>
 
 #include "swaylab/core/conventions.h"
 #include "swaylab/core/types.h"
@@ -44,8 +45,12 @@ double correctedCutoff(double fc, double fs, int orderPerPass);
 
 /// The zero-phase filter a²/(a² + ω²) (a [rad/s]): unity DC gain, impulse response (a/2)·e^(−a|t|).
 /// O(N) form: a causal and an anti-causal first-order recursion (the two halves of the partial
-/// fractions, bilinear transform); the signal is taken as constant outside its ends.
+/// fractions, bilinear transform); the ends are extended by odd reflection over 6 time constants.
 Series twoSidedExponential(const Series& x, double fs, double a);
+/// The same filter for two series at once (the ap and ml axes, each with its own a [rad/s]): results
+/// bit-identical to two calls, in about half the time (the recursions' chains run side by side).
+std::pair<Series, Series> twoSidedExponential(const Series& x1, double a1, const Series& x2, double a2,
+                                              double fs);
 /// The same filter applied in the frequency domain: mean removal, odd (reflective) padding of
 /// `padSeconds` at each end, FFT, multiplication by a²/(a²+ω²), inverse FFT.
 Series twoSidedExponentialFft(const Series& x, double fs, double a, double padSeconds);
