@@ -299,6 +299,9 @@ int cmdImport(const std::vector<std::string>& args) {
         info.protocol = "import";
         info.condition = done[i].first.condition;
         info.device = "import:" + QFileInfo(QString::fromStdString(p.positional[i])).fileName().toStdString();
+        const QString now = QDateTime::currentDateTimeUtc().toString(Qt::ISODate);
+        info.recorded_utc = now.toStdString();
+        info.repetition = study.nextRepetition(pt->id, info.condition, now.left(10));
         const QString uuid = study.storeTrial(done[i].first, info, &done[i].second);
         std::printf("%s\n", uuid.toUtf8().constData());
     }
@@ -325,6 +328,7 @@ int cmdTrials(const std::vector<std::string>& args) {
             o["patient"] = t.patient_id;
             o["protocol"] = t.protocol;
             o["condition"] = t.condition;
+            o["repetition"] = t.repetition;
             o["status"] = t.status;
             o["duration"] = t.duration_s;
             o["samples"] = t.samples;

@@ -578,6 +578,14 @@ std::size_t Study::reanalyze(const AnalysisOptions& opt,
     return done;
 }
 
+int Study::nextRepetition(qint64 patientId, const std::string& condition, const QString& day) const {
+    auto q = exec(connection_,
+                  QStringLiteral("SELECT MAX(repetition) FROM trials WHERE deleted = 0 AND patient_id = ? AND"
+                                 " condition = ? AND substr(recorded_utc, 1, 10) = ?"),
+                  {patientId, QString::fromStdString(condition), day});
+    return q.next() && !q.value(0).isNull() ? q.value(0).toInt() + 1 : 1;
+}
+
 std::vector<TrialRow> Study::listTrials(std::optional<qint64> patientId) const {
     QString sql = QStringLiteral(
         "SELECT uuid, patient_id, protocol, condition, status, device, recorded_utc, repetition,"

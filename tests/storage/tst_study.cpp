@@ -140,6 +140,17 @@ class TestStudy : public QObject {
             QCOMPARE(trials[0].samples, qint64{500});
             QVERIFY(trials[0].summary_json.contains("cop.ellipse_area_95"));
             QVERIFY(!s.listPatients("Mar").front().last_visit.isEmpty());
+            // Repetitions: the next per patient, condition and day.
+            const QString day = trials[0].recorded_utc.left(10);
+            QCOMPARE(s.nextRepetition(id, "eo-firm", day), 2);
+            QCOMPARE(s.nextRepetition(id, "ec-firm", day), 1);
+            QCOMPARE(s.nextRepetition(id, "eo-firm", "1999-01-01"), 1);
+            QCOMPARE(s.nextRepetition(id + 1, "eo-firm", day), 1);
+            info.uuid.clear();
+            info.recorded_utc = (day + "T23:59:59Z").toStdString();
+            info.repetition = s.nextRepetition(id, "eo-firm", day);
+            s.storeTrial(rec, info, &r);
+            QCOMPARE(s.nextRepetition(id, "eo-firm", day), 3);
         }
         // Reopen: persisted; audit rows for each change; private permissions.
         Study s(path);
@@ -154,7 +165,7 @@ class TestStudy : public QObject {
             QCOMPARE(q.value(0).toString(), QString("tester"));
             ++rows;
         }
-        QCOMPARE(rows, 3);  // two patients, one trial
+        QCOMPARE(rows, 4);  // two patients, two trials
         db.close();
         struct stat st;
         QCOMPARE(::stat((path + "/study.sqlite").toLocal8Bit().constData(), &st), 0);

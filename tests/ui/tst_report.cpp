@@ -2,6 +2,9 @@
 // eyes closed, firm), checked through the text pdftotext extracts: the patient, the conditions,
 // the measure names with values and units, the Romberg quotient, the norms; the anonymised variant;
 // and the normative comparison itself (z-score by hand, refusal on other conventions).
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QProcess>
 #include <QStandardPaths>
 #include <QTemporaryDir>
@@ -87,6 +90,40 @@ class TestReport : public QObject {
         QCOMPARE(code, 0);
         run(ec, &code);
         QCOMPARE(code, 0);
+        // The imported trials are numbered per condition and day, as a guided protocol numbers them.
+        {
+            const QJsonArray a =
+                QJsonDocument::fromJson(run({"trials", "--study", study, "--json"}).toUtf8()).array();
+            QStringList reps;
+            for (const auto& v : a) {
+                const QJsonObject o = v.toObject();
+                reps << o["condition"].toString() + QString::number(o["repetition"].toInt());
+            }
+            reps.sort();
+            QCOMPARE(reps,
+                     (QStringList{"ec-firm1", "ec-firm2", "ec-firm3", "eo-firm1", "eo-firm2", "eo-firm3"}));
+        }
+        // An eyes-open trial on foam in which the subject half stepped off for a second (Fz 5 N from
+        // 20 to 21 s): its warnings are in the report's quality section, in their own words.
+        {
+            QFile in(kData + "/BDS00001.txt"), out(dir.filePath("stepped.txt"));
+            QVERIFY(in.open(QIODevice::ReadOnly) && out.open(QIODevice::WriteOnly));
+            int row = 0;
+            while (!in.atEnd()) {
+                QByteArray line = in.readLine();
+                if (row >= 2001 && row <= 2100) {  // rows 2001–2100: 20.01–21.00 s
+                    QList<QByteArray> f = line.split('\t');
+                    f[3] = "5.000000";
+                    line = f.join('\t');
+                }
+                out.write(line);
+                ++row;
+            }
+        }
+        run({"import", "--study", study, "--patient", "1", "--condition", "eo-foam",
+             dir.filePath("stepped.txt")},
+            &code);
+        QCOMPARE(code, 0);
         const QString pdf = dir.filePath("report.pdf");
         const QString out = run({"report", "--study", study, "--patient", "1", "--out", pdf, "--clinic",
                                  "Ambulatorio di Posturografia", "--examiner", "Dr. L. Ferri"},
@@ -99,6 +136,9 @@ class TestReport : public QObject {
                               "mean velocity", "mean power frequency", "cm²", "cm/s", "Hz",
                               "Romberg quotient", "Santos", "Page 1 of", "preset bds"})
             QVERIFY2(text.contains(QString::fromUtf8(s)), s);
+        QVERIFY2(text.contains(QRegularExpression(
+                     "foam surface, trial 1:\\s+100 sample\\(s\\) with vertical force below")),
+                 qPrintable(text.mid(text.indexOf("Quality"), 600)));
         // The values are the medians of the authors' published values for these trials.
         QFile ref(kData + "/reference_values.csv");
         QVERIFY(ref.open(QIODevice::ReadOnly));

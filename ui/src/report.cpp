@@ -283,12 +283,14 @@ ReportData buildReport(const Study& study, qint64 patientId, const QString& dayI
         if (!c.info.examiner.empty() && !examiners.contains(QString::fromStdString(c.info.examiner)))
             examiners << QString::fromStdString(c.info.examiner);
         for (const auto& q : c.quality) {
+            // As the trial file stores them: id|severity|count|first_time|message (the message
+            // may itself hold '|').
             const QStringList parts = QString::fromStdString(q).split('|');
-            if (parts.size() >= 4 && parts[1] != QLatin1String("info"))
+            if (parts.size() >= 5 && parts[1] != QLatin1String("info"))
                 d.quality << QObject::tr("%1, trial %2: %3")
                                  .arg(conditionLabel(t.condition))
                                  .arg(t.repetition)
-                                 .arg(parts[3]);
+                                 .arg(parts.mid(4).join('|'));
         }
         if (t.status != QLatin1String("complete")) {
             d.quality << QObject::tr("%1, trial %2: %3 (%4 s recorded); not used in the medians.")

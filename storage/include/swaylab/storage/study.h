@@ -71,6 +71,10 @@ class Study {
     QString registerTrial(const TrialInfo& info, double duration_s, qint64 samples,
                           const TrialResult* result);
     std::vector<TrialRow> listTrials(std::optional<qint64> patientId = std::nullopt) const;
+    /// The repetition number for a new trial of this patient and condition recorded on `day`
+    /// (YYYY-MM-DD, UTC, as recorded_utc begins): one more than the highest stored that day, 1 for
+    /// the first. Imports number their trials with it, as a guided protocol does.
+    int nextRepetition(qint64 patientId, const std::string& condition, const QString& day) const;
     std::optional<TrialRow> trial(const QString& uuid) const;
     /// The clinician's review: accepted or rejected (a reason is required to reject), and notes.
     /// Audited; throws StorageError for an unknown trial or status.
