@@ -183,14 +183,15 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
             r.fs = rec.imu->fs;
             imuMeasures(*r.imu, io, conv, r.measures);
         } catch (const AnalysisError& ex) {
-            r.quality.add(
-                {"imu_invalid", Severity::Error, 0, 0, std::string("IMU not analysed: ") + ex.what()});
+            r.quality.add({"imu_invalid", Severity::Error, 0, 0,
+                           qualityMessage(quality_text::kImuInvalid, {ex.what()})});
         }
         return r;
     }
     if (!(fs > 0) || n == 0) {
-        r.quality.add({"too_short", Severity::Error, n, 0, n == 0 ? "no samples" : "no sample rate"});
-        nullSignal("cop", fs, opt, r.measures, n == 0 ? "no samples" : "no sample rate");
+        const char* why = n == 0 ? quality_text::kNoSamples : quality_text::kNoSampleRate;
+        r.quality.add({"too_short", Severity::Error, n, 0, why});
+        nullSignal("cop", fs, opt, r.measures, why);
         return r;
     }
 
@@ -210,8 +211,8 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
     }
     for (const Series* s : raw)
         if (s->size() != n) {
-            r.quality.add({"inconsistent_channels", Severity::Error, n, 0, "channels differ in length"});
-            nullSignal("cop", fs, opt, r.measures, "channels differ in length");
+            r.quality.add({"inconsistent_channels", Severity::Error, n, 0, quality_text::kChannelsDiffer});
+            nullSignal("cop", fs, opt, r.measures, quality_text::kChannelsDiffer);
             return r;
         }
     const auto nonFinite = findNonFinite(raw);
@@ -226,17 +227,15 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
     };
     if (auto c = countOf(nonFinite))
         r.quality.add({"non_finite", Severity::Warning, c, firstTime(nonFinite),
-                       std::to_string(c) + " sample(s) with NaN or infinite values (masked)"});
+                       qualityMessage(quality_text::kNonFinite, {std::to_string(c)})});
     if (auto c = countOf(dropouts))
-        r.quality.add(
-            {"dropout", Severity::Warning, c, firstTime(dropouts),
-             std::to_string(c) + " row(s) where every channel is exactly zero (dropped packets, masked)"});
+        r.quality.add({"dropout", Severity::Warning, c, firstTime(dropouts),
+                       qualityMessage(quality_text::kDropout, {std::to_string(c)})});
     std::size_t sat = 0;
     for (const Series* s : raw) sat += countSaturated(*s);
     if (sat)
-        r.quality.add(
-            {"saturation", Severity::Warning, sat, 0,
-             std::to_string(sat) + " sample(s) pinned at a channel's extreme value (amplifier saturation?)"});
+        r.quality.add({"saturation", Severity::Warning, sat, 0,
+                       qualityMessage(quality_text::kSaturation, {std::to_string(sat)})});
 
     // ---- COP
     const double fzThreshold = mass ? conv.fz_threshold_fraction * *mass * kGravity : conv.fz_threshold_n;
@@ -275,16 +274,16 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
     for (std::size_t i = 0; i < n; ++i)
         if (nonFinite[i] || dropouts[i] || !std::isfinite(cop.ap[i]) || !std::isfinite(cop.ml[i]))
             cop.valid[i] = 0;
+    std::size_t firstLowFz = 0;
     const std::size_t lowFz = cop.fz.empty() ? 0 : [&] {
         std::size_t c = 0;
         for (std::size_t i = 0; i < n; ++i)
-            if (!nonFinite[i] && !dropouts[i] && std::abs(cop.fz[i]) < fzThreshold) ++c;
+            if (!nonFinite[i] && !dropouts[i] && std::abs(cop.fz[i]) < fzThreshold && !c++) firstLowFz = i;
         return c;
     }();
     if (lowFz)
-        r.quality.add({"low_fz", Severity::Warning, lowFz, 0,
-                       std::to_string(lowFz) + " sample(s) with vertical force below " + fmt(fzThreshold) +
-                           " N (off the plate or stepping; COP masked)"});
+        r.quality.add({"low_fz", Severity::Warning, lowFz, static_cast<double>(firstLowFz) / fs,
+                       qualityMessage(quality_text::kLowFz, {std::to_string(lowFz), fmt(fzThreshold)})});
 
     // ---- gaps: interpolate short ones, otherwise keep the longest valid stretch
     std::vector<Series*> chans = {&cop.ap, &cop.ml};
@@ -296,25 +295,25 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
     const auto maxGap = static_cast<std::size_t>(std::floor(opt.max_interpolated_gap_s * fs));
     if (auto filled = interpolateGaps(chans, cop.valid, maxGap))
         r.quality.add({"gap_interpolated", Severity::Info, filled, 0,
-                       std::to_string(filled) + " masked sample(s) in gaps <= " +
-                           fmt(opt.max_interpolated_gap_s) + " s linearly interpolated"});
+                       qualityMessage(quality_text::kGapInterpolated,
+                                      {std::to_string(filled), fmt(opt.max_interpolated_gap_s)})});
     auto [b, e] = longestValidRun(cop.valid);
     if (e - b < n) {
         if (e == b) {
-            r.quality.add({"too_short", Severity::Error, n, 0, "no valid sample"});
+            r.quality.add({"too_short", Severity::Error, n, 0, quality_text::kNoValidSample});
             nullSignal("cop", fs, opt, r.measures,
                        "no valid sample (no load on the plate, or all values invalid)");
             return r;
         }
         r.quality.add({"segment_analysed", Severity::Warning, n - (e - b), static_cast<double>(b) / fs,
-                       "analysis restricted to the longest valid stretch " +
-                           fmt(static_cast<double>(b) / fs) + "–" + fmt(static_cast<double>(e) / fs) + " s"});
+                       qualityMessage(quality_text::kSegment,
+                                      {fmt(static_cast<double>(b) / fs), fmt(static_cast<double>(e) / fs)})});
     }
     // ---- trim
     const auto trim = static_cast<std::size_t>(std::llround(conv.trim_s * fs));
     if (trim > 0) {
         if (e - b <= 2 * trim + 2) {
-            r.quality.add({"too_short", Severity::Error, n, 0, "nothing left after trimming"});
+            r.quality.add({"too_short", Severity::Error, n, 0, quality_text::kNothingAfterTrim});
             nullSignal("cop", fs, opt, r.measures, "trial too short for --trim " + fmt(conv.trim_s) + " s");
             return r;
         }
@@ -344,9 +343,8 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
     r.cop = std::move(cop);  // analysed from here on in the result (no copy)
     const std::size_t m = r.cop.ap.size();
     if (static_cast<double>(m) / fs < kMinTimeDomainSeconds)
-        r.quality.add(
-            {"too_short", Severity::Warning, m, 0,
-             "analysed part lasts " + fmt(static_cast<double>(m) / fs) + " s: some measures are null"});
+        r.quality.add({"too_short", Severity::Warning, m, 0,
+                       qualityMessage(quality_text::kShortAnalysed, {fmt(static_cast<double>(m) / fs)})});
 
     // ---- COP measures
     allMeasures(r.cop.ap, r.cop.ml, fs, opt, "cop", r.measures);
@@ -368,12 +366,13 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
         imuOpt.sensor_height_m = opt.imu_height_m.value_or(height ? 0.53 * *height : 0.9);
         try {
             r.imu = computeImuSway(*rec.imu, imuOpt);
-            r.quality.add({"imu_tilt", Severity::Info, 0, 0,
-                           "IMU mounting tilt corrected: " + fmt(r.imu->tilt_ap * 180 / std::numbers::pi, 3) +
-                               "° forward, " + fmt(r.imu->tilt_ml * 180 / std::numbers::pi, 3) + "° right"});
-        } catch (const AnalysisError& ex) {
             r.quality.add(
-                {"imu_invalid", Severity::Warning, 0, 0, std::string("IMU not analysed: ") + ex.what()});
+                {"imu_tilt", Severity::Info, 0, 0,
+                 qualityMessage(quality_text::kImuTilt, {fmt(r.imu->tilt_ap * 180 / std::numbers::pi, 3),
+                                                         fmt(r.imu->tilt_ml * 180 / std::numbers::pi, 3)})});
+        } catch (const AnalysisError& ex) {
+            r.quality.add({"imu_invalid", Severity::Warning, 0, 0,
+                           qualityMessage(quality_text::kImuInvalid, {ex.what()})});
         }
     }
     if (r.pendulum && m >= 3) {
@@ -392,10 +391,8 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
                 grfAp[i] -= oa;
                 grfMl[i] -= om;
             }
-            r.quality.add(
-                {"force_offset", Severity::Info, 0, 0,
-                 "horizontal force offset removed before the force-based COM estimates: " + fmt(oa, 3) +
-                     " N ap, " + fmt(om, 3) + " N ml (the mean reaction force over the analysed part)"});
+            r.quality.add({"force_offset", Severity::Info, 0, 0,
+                           qualityMessage(quality_text::kForceOffset, {fmt(oa, 3), fmt(om, 3)})});
         }
         if (needed("ip_filter")) all.push_back(comIpFilter(r.cop.ap, r.cop.ml, fs, pp.k_ap(), pp.k_ml()));
         if (!grfAp.empty() && mass && needed("zero_point"))
@@ -423,9 +420,9 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
     }
     if (!r.com.empty()) {
         const auto& def = r.com.front();
-        r.quality.add({"com_edges", Severity::Info, def.edgeCount(), 0,
-                       std::to_string(def.edgeCount()) + " COM sample(s) at the edges are less reliable (" +
-                           def.method + ")"});
+        r.quality.add(
+            {"com_edges", Severity::Info, def.edgeCount(), 0,
+             qualityMessage(quality_text::kComEdges, {std::to_string(def.edgeCount()), def.method})});
         // A force-based estimate whose range is more than twice the COP's has drifted (the COM of
         // standing sways less than the COP): its measures are null with the reason, not numbers.
         double copRange[2];  // [m], ap and ml
@@ -438,12 +435,10 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
             for (int a = 0; a < 2; ++a) {
                 const auto [lo, hi] = dsp::extremes(a == 0 ? c.ap : c.ml);
                 if (!(hi - lo <= 2.0 * copRange[a] + 1e-3))
-                    return "COM " + c.method + " implausible: its " + (a == 0 ? "ap" : "ml") + " range " +
-                           fmt((hi - lo) * 1e3, 6) + " mm is more than twice the COP's (" +
-                           fmt(copRange[a] * 1e3, 6) + " mm); the integrated horizontal force drifted" +
-                           (conv.force_offset == ForceOffset::None
-                                ? " (--force-offset mean removes an offset)"
-                                : "");
+                    return qualityMessage(
+                        conv.force_offset == ForceOffset::None ? quality_text::kComImplausibleNoOffset
+                                                               : quality_text::kComImplausible,
+                        {c.method, a == 0 ? "ap" : "ml", fmt((hi - lo) * 1e3, 6), fmt(copRange[a] * 1e3, 6)});
             }
             return {};
         };

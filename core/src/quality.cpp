@@ -12,6 +12,34 @@
 
 namespace swaylab {
 
+const std::vector<const char*>& qualityMessageTexts() {
+    using namespace quality_text;
+    static const std::vector<const char*> all = {kNoSamples,     kNoSampleRate,     kChannelsDiffer,
+                                                 kNonFinite,     kDropout,          kSaturation,
+                                                 kLowFz,         kGapInterpolated,  kNoValidSample,
+                                                 kSegment,       kNothingAfterTrim, kShortAnalysed,
+                                                 kImuTilt,       kImuInvalid,       kForceOffset,
+                                                 kComEdges,      kComImplausible,   kComImplausibleNoOffset,
+                                                 kTimeDuplicate, kTimeNonuniform};
+    return all;
+}
+
+std::string qualityMessage(std::string_view text, std::initializer_list<std::string> args) {
+    std::string out;
+    out.reserve(text.size() + 16);
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (c == '%' && i + 1 < text.size() && text[i + 1] >= '1' && text[i + 1] <= '9') {
+            const auto k = static_cast<std::size_t>(text[i + 1] - '1');
+            if (k < args.size()) out += args.begin()[k];
+            ++i;
+        } else {
+            out += c;
+        }
+    }
+    return out;
+}
+
 const char* toString(Severity s) {
     switch (s) {
         case Severity::Info:
@@ -45,11 +73,10 @@ void checkTimestamps(const Series& t, double fs, QualityReport& q) {
     }
     if (dup)
         q.add({"time_duplicate", Severity::Warning, dup, firstDup,
-               std::to_string(dup) +
-                   " duplicate or backward time stamp(s); samples taken as uniform at the nominal rate"});
+               qualityMessage(quality_text::kTimeDuplicate, {std::to_string(dup)})});
     if (bad)
         q.add({"time_nonuniform", Severity::Warning, bad, firstBad,
-               std::to_string(bad) + " sampling interval(s) off the nominal 1/fs by more than 10 %"});
+               qualityMessage(quality_text::kTimeNonuniform, {std::to_string(bad)})});
 }
 
 std::vector<std::uint8_t> findDropouts(const std::vector<const Series*>& ch) {

@@ -164,9 +164,9 @@ IT = {
 '&Copy table': '&Copia la tabella', 'Ellipse:': 'Ellisse:', 'COM:': 'COM:', 'Norms:': 'Norme:', 'Notes:': 'Note:',
 '<b>Cannot open the trial:</b> %1': '<b>Impossibile aprire la prova:</b> %1',
 '<b>%1</b> · %2 · %3, repetition %4 · %5 · status <b>%6</b> · review <b>%7</b>': '<b>%1</b> · %2 · %3, ripetizione %4 · %5 · stato <b>%6</b> · revisione <b>%7</b>',
-'unknown patient': 'paziente sconosciuto', 'No quality flags.': 'Nessuna segnalazione di qualità.', '95 % ellipse: %1 %2²': 'ellisse al 95 %: %1 %2²',
-'AP [%1]': 'AP [%1]', 'ML [%1]': 'ML [%1]', 'COM (%1)': 'COM (%1)', 'frequency [Hz]': 'frequenza [Hz]', 'PSD [%1²/Hz]': 'DSP [%1²/Hz]', 'Δt [s]': 'Δt [s]',
-'⟨Δr²⟩ [%1²]': '⟨Δr²⟩ [%1²]', 'trunk sway angle [°]': 'angolo di oscillazione del tronco [°]', 'No IMU was used in this trial.': 'In questa prova non è stata usata una IMU.',
+'unknown patient': 'paziente sconosciuto', 'No quality flags.': 'Nessuna segnalazione di qualità.', '95 % ellipse: %1 %2': 'ellisse al 95 %: %1 %2',
+'AP [%1]': 'AP [%1]', 'ML [%1]': 'ML [%1]', 'COM (%1)': 'COM (%1)', 'frequency [Hz]': 'frequenza [Hz]', 'PSD [%1/Hz]': 'DSP [%1/Hz]', 'Δt [s]': 'Δt [s]',
+'⟨Δr²⟩ [%1]': '⟨Δr²⟩ [%1]', 'trunk sway angle [°]': 'angolo di oscillazione del tronco [°]', 'No IMU was used in this trial.': 'In questa prova non è stata usata una IMU.',
 'null': 'nullo', 'not compared': 'non confrontato', 'Norms: %1.': 'Valori normativi: %1.', 'Conventions of these results: %1': 'Convenzioni di questi risultati: %1',
 'SwayLab plot': 'Grafico SwayLab', 'Review': 'Revisione', 'Settings': 'Impostazioni', 'Plate length (AP)': 'Lunghezza della pedana (AP)', 'Plate width (ML)': 'Larghezza della pedana (ML)',
 'Origin offset AP': 'Scostamento dell\'origine AP', 'Origin offset ML': 'Scostamento dell\'origine ML', 'Origin offset down': 'Scostamento dell\'origine verso il basso',
@@ -198,3 +198,44 @@ IT = {
 '%n trial(s) could not be re-analysed:': 'Non è stato possibile rianalizzare %n prova/e:',
 'The acquisition journal cannot be written (%1). The trial goes on and is stored at its end, but a crash before then would lose it.': 'Il giornale di acquisizione non può essere scritto (%1). La prova continua e viene salvata alla fine, ma un arresto anomalo prima di allora la perderebbe.',
 }
+# Quality messages (core/quality.h, quality_text) and their frame on the review screen.
+IT.update({
+'no samples': 'nessun campione', 'no sample rate': 'frequenza di campionamento assente',
+'channels differ in length': 'i canali hanno lunghezze diverse',
+'%1 sample(s) with NaN or infinite values (masked)': '%1 campione/i con valori NaN o infiniti (mascherati)',
+'%1 row(s) where every channel is exactly zero (dropped packets, masked)': '%1 riga/e con tutti i canali esattamente a zero (pacchetti persi, mascherate)',
+"%1 sample(s) pinned at a channel's extreme value (amplifier saturation?)": "%1 campione/i bloccati al valore estremo di un canale (saturazione dell'amplificatore?)",
+'%1 sample(s) with vertical force below %2 N (off the plate or stepping; COP masked)': '%1 campione/i con forza verticale sotto %2 N (fuori dalla pedana o passo; COP mascherato)',
+'%1 masked sample(s) in gaps <= %2 s linearly interpolated': '%1 campione/i mascherati in lacune ≤ %2 s interpolati linearmente',
+'no valid sample': 'nessun campione valido',
+'analysis restricted to the longest valid stretch %1–%2 s': 'analisi limitata al tratto valido più lungo, %1–%2 s',
+'nothing left after trimming': 'non resta nulla dopo il taglio degli estremi',
+'analysed part lasts %1 s: some measures are null': 'la parte analizzata dura %1 s: alcune misure sono nulle',
+'IMU mounting tilt corrected: %1° forward, %2° right': "inclinazione di montaggio dell'IMU corretta: %1° in avanti, %2° a destra",
+'IMU not analysed: %1': 'IMU non analizzata: %1',
+'horizontal force offset removed before the force-based COM estimates: %1 N ap, %2 N ml (the mean reaction force over the analysed part)': 'offset della forza orizzontale rimosso prima delle stime del COM basate sulle forze: %1 N AP, %2 N ML (la forza di reazione media sulla parte analizzata)',
+'%1 COM sample(s) at the edges are less reliable (%2)': '%1 campione/i del COM ai bordi sono meno affidabili (%2)',
+"COM %1 implausible: its %2 range %3 mm is more than twice the COP's (%4 mm); the integrated horizontal force drifted": "COM %1 non plausibile: la sua escursione %2 di %3 mm supera il doppio di quella del COP (%4 mm); la forza orizzontale integrata è andata alla deriva",
+"COM %1 implausible: its %2 range %3 mm is more than twice the COP's (%4 mm); the integrated horizontal force drifted (--force-offset mean removes an offset)": "COM %1 non plausibile: la sua escursione %2 di %3 mm supera il doppio di quella del COP (%4 mm); la forza orizzontale integrata è andata alla deriva (--force-offset mean rimuove un offset)",
+'%1 duplicate or backward time stamp(s); samples taken as uniform at the nominal rate': "%1 marca/e temporali duplicate o all'indietro; campioni considerati uniformi alla frequenza nominale",
+'%1 sampling interval(s) off the nominal 1/fs by more than 10 %': '%1 intervallo/i di campionamento discosti di oltre il 10 % da 1/fs nominale',
+'⚠ %1 (%2 samples from %3 s)': '⚠ %1 (%2 campione/i da %3 s)', '⚠ %1 (%2 samples)': '⚠ %1 (%2 campione/i)', '⚠ %1': '⚠ %1',
+})
+# The settings dialog's body model and horizontal force offset (session 10 put them in the .ts only).
+IT.update({
+'Body model': 'Modello corporeo',
+'Brenière (COM height from body height)': 'Brenière (altezza del COM dalla statura)',
+'segment table (Winter 2009)': 'tabella dei segmenti (Winter 2009)',
+'Horizontal force offset': 'Offset della forza orizzontale',
+'removed (its mean over the trial)': 'rimosso (la sua media nella prova)',
+'kept as recorded': 'mantenuto come registrato',
+'For the COM from the forces (zero point, instantaneous): a plate that is not zeroed reads a constant horizontal force, which integrated twice drifts without bound.': 'Per il COM dalle forze (punto zero, istantaneo): una pedana non azzerata legge una forza orizzontale costante, che integrata due volte deriva senza limite.',
+'Body model:': 'Modello corporeo:',
+'Horizontal force offset:': 'Offset della forza orizzontale:',
+})
+# Trial status, review state and protocol words on the review screen.
+IT.update({
+'complete': 'completa', 'aborted': 'interrotta', 'recovered after a crash': 'recuperata dopo un arresto anomalo',
+'flagged': 'segnalata', 'pending': 'da rivedere', 'accepted': 'accettata', 'rejected': 'scartata', 'imported': 'importata',
+'no protocol': 'nessun protocollo',
+})

@@ -360,6 +360,89 @@
     </message>
 </context>
 <context>
+    <name>Quality</name>
+    <message>
+        <source>no samples</source>
+        <translation>nessun campione</translation>
+    </message>
+    <message>
+        <source>no sample rate</source>
+        <translation>frequenza di campionamento assente</translation>
+    </message>
+    <message>
+        <source>channels differ in length</source>
+        <translation>i canali hanno lunghezze diverse</translation>
+    </message>
+    <message>
+        <source>%1 sample(s) with NaN or infinite values (masked)</source>
+        <translation>%1 campione/i con valori NaN o infiniti (mascherati)</translation>
+    </message>
+    <message>
+        <source>%1 row(s) where every channel is exactly zero (dropped packets, masked)</source>
+        <translation>%1 riga/e con tutti i canali esattamente a zero (pacchetti persi, mascherate)</translation>
+    </message>
+    <message>
+        <source>%1 sample(s) pinned at a channel's extreme value (amplifier saturation?)</source>
+        <translation>%1 campione/i bloccati al valore estremo di un canale (saturazione dell'amplificatore?)</translation>
+    </message>
+    <message>
+        <source>%1 sample(s) with vertical force below %2 N (off the plate or stepping; COP masked)</source>
+        <translation>%1 campione/i con forza verticale sotto %2 N (fuori dalla pedana o passo; COP mascherato)</translation>
+    </message>
+    <message>
+        <source>%1 masked sample(s) in gaps &lt;= %2 s linearly interpolated</source>
+        <translation>%1 campione/i mascherati in lacune ≤ %2 s interpolati linearmente</translation>
+    </message>
+    <message>
+        <source>no valid sample</source>
+        <translation>nessun campione valido</translation>
+    </message>
+    <message>
+        <source>analysis restricted to the longest valid stretch %1–%2 s</source>
+        <translation>analisi limitata al tratto valido più lungo, %1–%2 s</translation>
+    </message>
+    <message>
+        <source>nothing left after trimming</source>
+        <translation>non resta nulla dopo il taglio degli estremi</translation>
+    </message>
+    <message>
+        <source>analysed part lasts %1 s: some measures are null</source>
+        <translation>la parte analizzata dura %1 s: alcune misure sono nulle</translation>
+    </message>
+    <message>
+        <source>IMU mounting tilt corrected: %1° forward, %2° right</source>
+        <translation>inclinazione di montaggio dell'IMU corretta: %1° in avanti, %2° a destra</translation>
+    </message>
+    <message>
+        <source>IMU not analysed: %1</source>
+        <translation>IMU non analizzata: %1</translation>
+    </message>
+    <message>
+        <source>horizontal force offset removed before the force-based COM estimates: %1 N ap, %2 N ml (the mean reaction force over the analysed part)</source>
+        <translation>offset della forza orizzontale rimosso prima delle stime del COM basate sulle forze: %1 N AP, %2 N ML (la forza di reazione media sulla parte analizzata)</translation>
+    </message>
+    <message>
+        <source>%1 COM sample(s) at the edges are less reliable (%2)</source>
+        <translation>%1 campione/i del COM ai bordi sono meno affidabili (%2)</translation>
+    </message>
+    <message>
+        <source>COM %1 implausible: its %2 range %3 mm is more than twice the COP's (%4 mm); the integrated horizontal force drifted</source>
+        <translation>COM %1 non plausibile: la sua escursione %2 di %3 mm supera il doppio di quella del COP (%4 mm); la forza orizzontale integrata è andata alla deriva</translation>
+    </message>
+    <message>
+        <source>COM %1 implausible: its %2 range %3 mm is more than twice the COP's (%4 mm); the integrated horizontal force drifted (--force-offset mean removes an offset)</source>
+        <translation>COM %1 non plausibile: la sua escursione %2 di %3 mm supera il doppio di quella del COP (%4 mm); la forza orizzontale integrata è andata alla deriva (--force-offset mean rimuove un offset)</translation>
+    </message>
+    <message>
+        <source>%1 duplicate or backward time stamp(s); samples taken as uniform at the nominal rate</source>
+        <translation>%1 marca/e temporali duplicate o all'indietro; campioni considerati uniformi alla frequenza nominale</translation>
+    </message>
+    <message>
+        <source>%1 sampling interval(s) off the nominal 1/fs by more than 10 %</source>
+        <translation>%1 intervallo/i di campionamento discosti di oltre il 10 % da 1/fs nominale</translation>
+    </message>
+</context>
+<context>
     <name>Report</name>
     <message>
         <source>Eyes open, firm surface</source>
@@ -392,6 +475,41 @@
     <message>
         <source>Limits of stability</source>
         <translation>Limiti di stabilità</translation>
+    </message>
+</context>
+<context>
+    <name>Review</name>
+    <message>
+        <source>complete</source>
+        <translation>completa</translation>
+    </message>
+    <message>
+        <source>aborted</source>
+        <translation>interrotta</translation>
+    </message>
+    <message>
+        <source>recovered after a crash</source>
+        <translation>recuperata dopo un arresto anomalo</translation>
+    </message>
+    <message>
+        <source>flagged</source>
+        <translation>segnalata</translation>
+    </message>
+    <message>
+        <source>pending</source>
+        <translation>da rivedere</translation>
+    </message>
+    <message>
+        <source>accepted</source>
+        <translation>accettata</translation>
+    </message>
+    <message>
+        <source>rejected</source>
+        <translation>scartata</translation>
+    </message>
+    <message>
+        <source>imported</source>
+        <translation>importata</translation>
     </message>
 </context>
 <context>
@@ -1780,10 +1898,6 @@
         <translation>frequenza [Hz]</translation>
     </message>
     <message>
-        <source>PSD [%1²/Hz]</source>
-        <translation>DSP [%1²/Hz]</translation>
-    </message>
-    <message>
         <source>AP</source>
         <translation>AP</translation>
     </message>
@@ -1794,10 +1908,6 @@
     <message>
         <source>Δt [s]</source>
         <translation>Δt [s]</translation>
-    </message>
-    <message>
-        <source>⟨Δr²⟩ [%1²]</source>
-        <translation>⟨Δr²⟩ [%1²]</translation>
     </message>
     <message>
         <source>trunk sway angle [°]</source>
@@ -1832,8 +1942,32 @@
         <translation>Revisione</translation>
     </message>
     <message>
-        <source>95 % ellipse: %1 %2²</source>
-        <translation>ellisse al 95 %: %1 %2²</translation>
+        <source>⚠ %1 (%2 samples from %3 s)</source>
+        <translation>⚠ %1 (%2 campione/i da %3 s)</translation>
+    </message>
+    <message>
+        <source>95 % ellipse: %1 %2</source>
+        <translation>ellisse al 95 %: %1 %2</translation>
+    </message>
+    <message>
+        <source>PSD [%1/Hz]</source>
+        <translation>DSP [%1/Hz]</translation>
+    </message>
+    <message>
+        <source>⟨Δr²⟩ [%1]</source>
+        <translation>⟨Δr²⟩ [%1]</translation>
+    </message>
+    <message>
+        <source>no protocol</source>
+        <translation>nessun protocollo</translation>
+    </message>
+    <message>
+        <source>⚠ %1</source>
+        <translation>⚠ %1</translation>
+    </message>
+    <message>
+        <source>⚠ %1 (%2 samples)</source>
+        <translation>⚠ %1 (%2 campione/i)</translation>
     </message>
 </context>
 <context>

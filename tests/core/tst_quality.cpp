@@ -82,6 +82,10 @@ class TestQuality : public QObject {
         p.imu = false;
         const TrialResult r = analyze(simulate(p), AnalysisOptions{});
         QVERIFY(r.quality.has("low_fz"));
+        // Where it starts: the step off at 30 s (the load falls below 5 % of body weight within
+        // a few tenths of a second).
+        const double t = r.quality.find("low_fz")->first_time;
+        QVERIFY2(t >= 30.0 && t < 31.0, qPrintable(QString::number(t)));
         QVERIFY(r.quality.has("segment_analysed"));
         QVERIFY(r.cop.ap.size() <= 3000);
         QVERIFY(r.measures.value("cop.ellipse_area_95"));

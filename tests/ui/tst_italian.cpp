@@ -16,9 +16,11 @@
 #include <QtTest>
 
 #include "swaylab/core/analysis.h"
+#include "swaylab/core/quality.h"
 #include "swaylab/core/simulation.h"
 #include "swaylab/storage/study.h"
 #include "swaylab/ui/main_window.h"
+#include "swaylab/ui/measure_text.h"
 #include "swaylab/ui/patients_panel.h"
 #include "swaylab/ui/protocol_panel.h"
 #include "swaylab/ui/review_view.h"
@@ -153,6 +155,57 @@ class TestItalian : public QObject {
         QVERIFY(w.protocolPanel()->instructions()->text().contains("pedana"));
         g->abort();
         QVERIFY(seen.size() > 60);
+    }
+    // Every quality message core can make comes out in Italian, its numbers with decimal commas;
+    // a message made from no known text (an older file's, a reader's) is shown as it is.
+    void qualityMessagesAreTranslated() {
+        QCOMPARE(qualityMessageTexts().size(), std::size_t{20});
+        for (const char* t : qualityMessageTexts()) {
+            const std::string msg = qualityMessage(t, {"1234", "2.5", "ip_filter", "0.125"});
+            const QString it = qualityText(msg);
+            QVERIFY2(it != QString::fromStdString(msg), t);
+            QVERIFY2(!it.contains(QRegularExpression("%[1-9]")), qPrintable(it));  // every argument put in
+            if (std::string_view(t).find("%2") != std::string_view::npos)
+                QVERIFY2(it.contains("2,5"), qPrintable(it));
+        }
+        QCOMPARE(qualityText(qualityMessage(quality_text::kLowFz, {"100", "26.58"})),
+                 QString("100 campione/i con forza verticale sotto 26,58 N (fuori dalla pedana o passo; COP "
+                         "mascherato)"));
+        QCOMPARE(qualityText(qualityMessage(quality_text::kSegment, {"21", "60"})),
+                 QString("analisi limitata al tratto valido più lungo, 21–60 s"));
+        QCOMPARE(qualityText("a message of another version"), QString("a message of another version"));
+        // On the review screen: a trial with a second off the plate.
+        QTemporaryDir dir;
+        QString uuid;
+        {
+            Study s(dir.path());
+            Patient p;
+            p.name = "Marco Neri";
+            p.mrn = "MN-1";
+            p.birth_date = "1960-01-01";
+            p.height_cm = 175;
+            p.mass_kg = 70;
+            const qint64 id = s.addPatient(p);
+            SimulationParams sp;
+            sp.duration_s = 30;
+            Recording rec = simulate(sp);
+            for (std::size_t i = 1000; i < 1100; ++i)
+                rec.plates[0].fz[i] = 3.0 + 0.01 * static_cast<double>(i % 7);
+            const TrialResult r = analyze(rec, AnalysisOptions{});
+            QVERIFY(r.quality.has("low_fz"));
+            TrialInfo info;
+            info.patient_id = std::to_string(id);
+            info.condition = "eo-firm";
+            uuid = s.storeTrial(rec, info, &r);
+        }
+        MainWindow w(dir.path());
+        QVERIFY(w.review()->showTrial(w.study(), uuid));
+        const auto* flags = w.review()->findChild<QLabel*>("qualityFlags");
+        QVERIFY(flags);
+        QVERIFY2(flags->text().contains("con forza verticale sotto") &&
+                     flags->text().contains("campione/i da 10,0 s"),
+                 qPrintable(flags->text()));
+        QVERIFY2(!flags->text().contains("vertical force"), qPrintable(flags->text()));
     }
 };
 

@@ -109,6 +109,19 @@ class TestReview : public QObject {
         QVERIFY2(std::abs(rv->shownEllipseArea() - stored) < 1e-9 * stored,
                  qPrintable(QString("%1 vs %2").arg(rv->shownEllipseArea()).arg(stored)));
         QVERIFY(rv->plot("stabilogram")->plottableCount() >= 2);
+        // Areas and power in squared units (QString::arg once read "%2²" as placeholder 22 and
+        // dropped the ²: the legend gave the ellipse area in cm).
+        {
+            QString legend;
+            for (int i = 0; i < rv->plot("stabilogram")->plottableCount(); ++i)
+                legend += rv->plot("stabilogram")->plottable(i)->name() + '\n';
+            QVERIFY2(legend.contains(QRegularExpression("95 % ellipse: [0-9.]+ (mm|cm)²")),
+                     qPrintable(legend));
+            QVERIFY2(rv->plot("spectrum")->yAxis->label().contains(QRegularExpression("(mm|cm)²/Hz")),
+                     qPrintable(rv->plot("spectrum")->yAxis->label()));
+            QVERIFY2(rv->plot("diffusion")->yAxis->label().contains(QRegularExpression("\\[(mm|cm)²\\]")),
+                     qPrintable(rv->plot("diffusion")->yAxis->label()));
+        }
         rv->ellipseChooser()->setCurrentIndex(rv->ellipseChooser()->findData("confidence"));
         {
             // The same COP, the confidence ellipse of Prieto et al. 1996 computed here directly.

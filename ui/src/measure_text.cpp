@@ -1,9 +1,141 @@
 #include "swaylab/ui/measure_text.h"
 
 #include <QCoreApplication>
+#include <QLocale>
+#include <QRegularExpression>
 #include <map>
+#include <vector>
+
+#include "swaylab/core/quality.h"
 
 namespace swaylab {
+
+namespace {
+// The texts of quality_text (core/quality.h), marked for translation; the tests check that every
+// one of core's texts is here and translated.
+constexpr const char* kQualityTexts[] = {
+    QT_TRANSLATE_NOOP("Quality", "no samples"),
+    QT_TRANSLATE_NOOP("Quality", "no sample rate"),
+    QT_TRANSLATE_NOOP("Quality", "channels differ in length"),
+    QT_TRANSLATE_NOOP("Quality", "%1 sample(s) with NaN or infinite values (masked)"),
+    QT_TRANSLATE_NOOP("Quality", "%1 row(s) where every channel is exactly zero (dropped packets, masked)"),
+    QT_TRANSLATE_NOOP("Quality", "%1 sample(s) pinned at a channel's extreme value (amplifier saturation?)"),
+    QT_TRANSLATE_NOOP("Quality",
+                      "%1 sample(s) with vertical force below %2 N (off the plate or stepping; COP masked)"),
+    QT_TRANSLATE_NOOP("Quality", "%1 masked sample(s) in gaps <= %2 s linearly interpolated"),
+    QT_TRANSLATE_NOOP("Quality", "no valid sample"),
+    QT_TRANSLATE_NOOP("Quality", "analysis restricted to the longest valid stretch %1–%2 s"),
+    QT_TRANSLATE_NOOP("Quality", "nothing left after trimming"),
+    QT_TRANSLATE_NOOP("Quality", "analysed part lasts %1 s: some measures are null"),
+    QT_TRANSLATE_NOOP("Quality", "IMU mounting tilt corrected: %1° forward, %2° right"),
+    QT_TRANSLATE_NOOP("Quality", "IMU not analysed: %1"),
+    QT_TRANSLATE_NOOP(
+        "Quality",
+        "horizontal force offset removed before the force-based COM estimates: %1 N ap, %2 N ml "
+        "(the mean reaction force over the analysed part)"),
+    QT_TRANSLATE_NOOP("Quality", "%1 COM sample(s) at the edges are less reliable (%2)"),
+    QT_TRANSLATE_NOOP("Quality",
+                      "COM %1 implausible: its %2 range %3 mm is more than twice the COP's (%4 mm); the "
+                      "integrated horizontal force drifted"),
+    QT_TRANSLATE_NOOP("Quality",
+                      "COM %1 implausible: its %2 range %3 mm is more than twice the COP's (%4 mm); the "
+                      "integrated horizontal force drifted (--force-offset mean removes an offset)"),
+    QT_TRANSLATE_NOOP("Quality",
+                      "%1 duplicate or backward time stamp(s); samples taken as uniform at the nominal rate"),
+    QT_TRANSLATE_NOOP("Quality", "%1 sampling interval(s) off the nominal 1/fs by more than 10 %"),
+};
+
+// One text as a pattern: its literal parts escaped, each %n a lazy group; which n each group is.
+struct QualityPattern {
+    const char* text;
+    QRegularExpression re;
+    std::vector<int> arg;  // group g holds %arg[g]
+};
+const std::vector<QualityPattern>& qualityPatterns() {
+    static const std::vector<QualityPattern> all = [] {
+        std::vector<QualityPattern> v;
+        for (const char* t : kQualityTexts) {
+            const QString s = QString::fromUtf8(t);
+            QString re = QStringLiteral("^");
+            std::vector<int> arg;
+            qsizetype lit = 0;
+            for (qsizetype i = 0; i + 1 < s.size(); ++i)
+                if (s[i] == '%' && s[i + 1] >= '1' && s[i + 1] <= '9') {
+                    re += QRegularExpression::escape(s.mid(lit, i - lit)) + QStringLiteral("(.*?)");
+                    arg.push_back(s[i + 1].unicode() - '0');
+                    lit = i + 2;
+                    ++i;
+                }
+            re += QRegularExpression::escape(s.mid(lit)) + QStringLiteral("$");
+            v.push_back({t, QRegularExpression(re, QRegularExpression::DotMatchesEverythingOption), arg});
+        }
+        return v;
+    }();
+    return all;
+}
+
+// A number as core wrote it ("26.58", "100", "-0.125") in the locale's format, with as many
+// decimals; anything else (a word, an exponent) unchanged.
+QString localNumber(const QString& a) {
+    static const QRegularExpression num(QStringLiteral("^-?[0-9]+(\\.[0-9]+)?$"));
+    const auto m = num.match(a);
+    if (!m.hasMatch()) return a;
+    const qsizetype dot = a.indexOf('.');
+    if (dot < 0) return QLocale().toString(a.toLongLong());
+    return QLocale().toString(a.toDouble(), 'f', static_cast<int>(a.size() - dot - 1));
+}
+}  // namespace
+
+QString qualityText(const std::string& message) {
+    const QString msg = QString::fromStdString(message);
+    for (const auto& p : qualityPatterns()) {
+        const auto m = p.re.match(msg);
+        if (!m.hasMatch()) continue;
+        QString out = QCoreApplication::translate("Quality", p.text);
+        // Substitute all at once (an argument may itself contain "%2").
+        QString result;
+        for (qsizetype i = 0; i < out.size(); ++i) {
+            if (out[i] == '%' && i + 1 < out.size() && out[i + 1] >= '1' && out[i + 1] <= '9') {
+                const int n = out[i + 1].unicode() - '0';
+                for (std::size_t g = 0; g < p.arg.size(); ++g)
+                    if (p.arg[g] == n) result += localNumber(m.captured(static_cast<int>(g) + 1));
+                ++i;
+            } else {
+                result += out[i];
+            }
+        }
+        return result;
+    }
+    return msg;
+}
+
+QString conditionLabel(const QString& c) {
+    static const std::map<QString, const char*> labels = {
+        {"eo-firm", QT_TRANSLATE_NOOP("Report", "Eyes open, firm surface")},
+        {"ec-firm", QT_TRANSLATE_NOOP("Report", "Eyes closed, firm surface")},
+        {"eo-foam", QT_TRANSLATE_NOOP("Report", "Eyes open, foam surface")},
+        {"ec-foam", QT_TRANSLATE_NOOP("Report", "Eyes closed, foam surface")},
+        {"tandem-eo", QT_TRANSLATE_NOOP("Report", "Tandem stance, eyes open")},
+        {"single-leg-left", QT_TRANSLATE_NOOP("Report", "Single-leg stance, left")},
+        {"single-leg-right", QT_TRANSLATE_NOOP("Report", "Single-leg stance, right")},
+        {"los", QT_TRANSLATE_NOOP("Report", "Limits of stability")}};
+    const auto it = labels.find(c);
+    return it == labels.end() ? c : QCoreApplication::translate("Report", it->second);
+}
+
+QString trialStatusLabel(const QString& status) {
+    static const std::map<QString, const char*> labels = {
+        {"complete", QT_TRANSLATE_NOOP("Review", "complete")},
+        {"aborted", QT_TRANSLATE_NOOP("Review", "aborted")},
+        {"recovered", QT_TRANSLATE_NOOP("Review", "recovered after a crash")},
+        {"flagged", QT_TRANSLATE_NOOP("Review", "flagged")},
+        {"pending", QT_TRANSLATE_NOOP("Review", "pending")},
+        {"accepted", QT_TRANSLATE_NOOP("Review", "accepted")},
+        {"rejected", QT_TRANSLATE_NOOP("Review", "rejected")},
+        {"import", QT_TRANSLATE_NOOP("Review", "imported")}};
+    const auto it = labels.find(status);
+    return it == labels.end() ? status : QCoreApplication::translate("Review", it->second);
+}
 
 QString measureName(const std::string& id) {
     static const std::map<std::string, const char*> names = {

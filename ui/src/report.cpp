@@ -41,20 +41,6 @@ double median(std::vector<double> v) {
     return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-QString conditionLabel(const QString& c) {
-    static const std::map<QString, const char*> labels = {
-        {"eo-firm", QT_TRANSLATE_NOOP("Report", "Eyes open, firm surface")},
-        {"ec-firm", QT_TRANSLATE_NOOP("Report", "Eyes closed, firm surface")},
-        {"eo-foam", QT_TRANSLATE_NOOP("Report", "Eyes open, foam surface")},
-        {"ec-foam", QT_TRANSLATE_NOOP("Report", "Eyes closed, foam surface")},
-        {"tandem-eo", QT_TRANSLATE_NOOP("Report", "Tandem stance, eyes open")},
-        {"single-leg-left", QT_TRANSLATE_NOOP("Report", "Single-leg stance, left")},
-        {"single-leg-right", QT_TRANSLATE_NOOP("Report", "Single-leg stance, right")},
-        {"los", QT_TRANSLATE_NOOP("Report", "Limits of stability")}};
-    const auto it = labels.find(c);
-    return it == labels.end() ? c : QCoreApplication::translate("Report", it->second);
-}
-
 Conventions conventionsFrom(const std::vector<std::pair<std::string, std::string>>& d) {
     try {
         return Conventions::fromDescription(d);
@@ -290,7 +276,7 @@ ReportData buildReport(const Study& study, qint64 patientId, const QString& dayI
                 d.quality << QObject::tr("%1, trial %2: %3")
                                  .arg(conditionLabel(t.condition))
                                  .arg(t.repetition)
-                                 .arg(parts.mid(4).join('|'));
+                                 .arg(qualityText(parts.mid(4).join('|').toStdString()));
         }
         if (t.status != QLatin1String("complete")) {
             d.quality << QObject::tr("%1, trial %2: %3 (%4 s recorded); not used in the medians.")
@@ -494,9 +480,8 @@ int renderReport(const ReportData& d, const ReportOptions& opt, QPagedPaintDevic
                      "align='right'>%2</td><td>%3</td><td>%4</td><td align='right' "
                      "style='background:%7'>%5</td><td style='background:%7'>%6</td></tr>")
                      .arg(m.name.toHtmlEscaped(),
-                          m.value
-                              ? QString::number(*m.value, 'f', std::abs(*m.value) < 10 ? 3 : 1)
-                              : QObject::tr("n/a: %1").arg(QString::fromStdString(m.reason).toHtmlEscaped()),
+                          m.value ? QString::number(*m.value, 'f', std::abs(*m.value) < 10 ? 3 : 1)
+                                  : QObject::tr("n/a: %1").arg(qualityText(m.reason).toHtmlEscaped()),
                           m.unit.toHtmlEscaped(), norm, z, band, colour);
         }
         h += QStringLiteral("</table>");

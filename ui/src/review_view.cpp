@@ -12,10 +12,12 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
+#include <QLocale>
 #include <QMenu>
 #include <QMessageBox>
 #include <QPlainTextEdit>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSplitter>
 #include <QSvgGenerator>
 #include <QTabWidget>
@@ -166,10 +168,23 @@ ReviewView::ReviewView(QWidget* parent) : QWidget(parent) {
     choosers->addWidget(new QLabel(tr("Norms:"), this));
     choosers->addWidget(norms_);
     choosers->addStretch(1);
+    // The quality warnings first, then the norms and the conventions, scrolled when they do not fit
+    // (they were cut off mid-sentence at the panel's foot).
+    auto* info = new QWidget(this);
+    auto* il = new QVBoxLayout(info);
+    il->setContentsMargins(0, 0, 0, 0);
+    il->addWidget(flags_);
+    il->addWidget(normStatus_);
+    il->addWidget(footnote_);
+    il->addStretch(1);
+    auto* infoScroll = new QScrollArea(this);
+    infoScroll->setObjectName("reviewInfo");
+    infoScroll->setWidgetResizable(true);
+    infoScroll->setFrameShape(QFrame::NoFrame);
+    infoScroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    infoScroll->setWidget(info);
     auto* right = new QVBoxLayout;
-    right->addWidget(normStatus_);
-    right->addWidget(footnote_);
-    right->addWidget(flags_);
+    right->addWidget(infoScroll, 1);
     right->addWidget(new QLabel(tr("Notes:"), this));
     right->addWidget(notes_);
     right->addWidget(reason_);
@@ -232,13 +247,15 @@ bool ReviewView::showTrial(Study* study, const QString& uuid) {
     const QString day = QString::fromStdString(file_.info.recorded_utc).left(10);
     age_ = pt ? ageYears(pt->birth_date, QDate::fromString(day, Qt::ISODate)) : -1;
     const auto row = study->trial(uuid);
-    header_->setText(tr("<b>%1</b> · %2 · %3, repetition %4 · %5 · status <b>%6</b> · review <b>%7</b>")
-                         .arg(pt ? pt->name.toHtmlEscaped() : tr("unknown patient"), day,
-                              QString::fromStdString(file_.info.condition))
-                         .arg(file_.info.repetition)
-                         .arg(QString::fromStdString(file_.info.protocol),
-                              QString::fromStdString(file_.info.status),
-                              row ? row->review_status : QStringLiteral("?")));
+    const QString protocol = QString::fromStdString(file_.info.protocol);
+    header_->setText(
+        tr("<b>%1</b> · %2 · %3, repetition %4 · %5 · status <b>%6</b> · review <b>%7</b>")
+            .arg(pt ? pt->name.toHtmlEscaped() : tr("unknown patient"), day,
+                 conditionLabel(QString::fromStdString(file_.info.condition)).toHtmlEscaped())
+            .arg(file_.info.repetition)
+            .arg(protocol.isEmpty() ? tr("no protocol") : trialStatusLabel(protocol).toHtmlEscaped(),
+                 trialStatusLabel(QString::fromStdString(file_.info.status)).toHtmlEscaped(),
+                 row ? trialStatusLabel(row->review_status).toHtmlEscaped() : QStringLiteral("?")));
     notes_->setPlainText(row ? row->notes : QString());
     reason_->setText(row ? row->review_reason : QString());
     {
@@ -255,10 +272,15 @@ bool ReviewView::showTrial(Study* study, const QString& uuid) {
     QStringList flags;
     for (const auto& f : result_.quality.flags)
         if (f.severity != Severity::Info)
-            flags << QStringLiteral("⚠ %1 (%2 samples from %3 s)")
-                         .arg(QString::fromStdString(f.message))
-                         .arg(f.count)
-                         .arg(f.first_time, 0, 'f', 1);
+            // Where the flag says where it starts (first_time > 0), from when; how many samples.
+            flags << (f.count == 0       ? tr("⚠ %1").arg(qualityText(f.message))
+                      : f.first_time > 0 ? tr("⚠ %1 (%2 samples from %3 s)")
+                                               .arg(qualityText(f.message))
+                                               .arg(QLocale().toString(static_cast<qlonglong>(f.count)))
+                                               .arg(QLocale().toString(f.first_time, 'f', 1))
+                                         : tr("⚠ %1 (%2 samples)")
+                                               .arg(qualityText(f.message))
+                                               .arg(QLocale().toString(static_cast<qlonglong>(f.count))));
     flags_->setText(flags.isEmpty() ? tr("No quality flags.") : flags.join("\n"));
     flags_->setStyleSheet(flags.isEmpty() ? QString() : QStringLiteral("color:#a05000;"));
     redraw();
@@ -301,7 +323,8 @@ void ReviewView::redraw() {
         }
         el->setData(ex, ey);
         el->setPen(pen(QColor(200, 40, 40), 2));
-        el->setName(tr("95 % ellipse: %1 %2²").arg(shownArea_ * k * k, 0, 'f', 2).arg(u));
+        // (The unit's ² goes in with the unit: QString::arg reads "%2²" as placeholder 22.)
+        el->setName(tr("95 % ellipse: %1 %2").arg(QLocale().toString(shownArea_ * k * k, 'f', 2), u + u'²'));
     }
     stab_->xAxis->setLabel(tr("ML [%1] (right +)").arg(u));
     stab_->yAxis->setLabel(tr("AP [%1] (anterior +)").arg(u));
@@ -358,7 +381,7 @@ void ReviewView::redraw() {
     }
     // Spectrum (Welch, the trial's conventions), ap and ml.
     spectrum_->xAxis->setLabel(tr("frequency [Hz]"));
-    spectrum_->yAxis->setLabel(tr("PSD [%1²/Hz]").arg(u));
+    spectrum_->yAxis->setLabel(tr("PSD [%1/Hz]").arg(u + u'²'));
     spectrum_->yAxis->setScaleType(QCPAxis::stLogarithmic);
     spectrum_->yAxis->setTicker(QSharedPointer<QCPAxisTickerLog>(new QCPAxisTickerLog));
     for (int a = 0; a < 2; ++a) {
@@ -375,7 +398,7 @@ void ReviewView::redraw() {
     spectrum_->legend->setVisible(true);
     // Stabilogram diffusion: MSD against the lag, log–log.
     diffusion_->xAxis->setLabel(tr("Δt [s]"));
-    diffusion_->yAxis->setLabel(tr("⟨Δr²⟩ [%1²]").arg(u));
+    diffusion_->yAxis->setLabel(tr("⟨Δr²⟩ [%1]").arg(u + u'²'));
     for (QCPAxis* ax : {diffusion_->xAxis, diffusion_->yAxis}) {
         ax->setScaleType(QCPAxis::stLogarithmic);
         ax->setTicker(QSharedPointer<QCPAxisTickerLog>(new QCPAxisTickerLog));
@@ -440,8 +463,8 @@ void ReviewView::fillTable() {
             table_->setItem(row, 2, new QTableWidgetItem(dv.unit));
         } else {
             table_->setItem(row, 1, new QTableWidgetItem(tr("null")));
-            table_->item(row, 1)->setToolTip(QString::fromStdString(m.reason));
-            table_->setItem(row, 2, new QTableWidgetItem(QString::fromStdString(m.reason)));
+            table_->item(row, 1)->setToolTip(qualityText(m.reason));
+            table_->setItem(row, 2, new QTableWidgetItem(qualityText(m.reason)));
         }
         const bool normed = t && t->hasNorms(QString::fromStdString(m.id));
         if (t && normed && m.value && age_ >= 0) {

@@ -2,7 +2,9 @@
 // Data-quality checks. A flag never silently changes a number: it says what was found and what the
 // analysis did about it (mask, interpolate, shorten), and is stored with the result.
 #include <cstdint>
+#include <initializer_list>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "swaylab/core/types.h"
@@ -27,6 +29,49 @@ struct QualityReport {
     const QualityFlag* find(const std::string& id) const;
     bool has(const std::string& id) const { return find(id) != nullptr; }
 };
+
+/// The English texts of the quality messages (and of the null reasons made from them), with %1, %2,
+/// … where numbers or words go, in order. Every message is made from one of them by
+/// qualityMessage(), so that the GUI can give it in the user's language (it finds the text a
+/// message was made from and translates that).
+namespace quality_text {
+inline constexpr const char* kNoSamples = "no samples";
+inline constexpr const char* kNoSampleRate = "no sample rate";
+inline constexpr const char* kChannelsDiffer = "channels differ in length";
+inline constexpr const char* kNonFinite = "%1 sample(s) with NaN or infinite values (masked)";
+inline constexpr const char* kDropout =
+    "%1 row(s) where every channel is exactly zero (dropped packets, masked)";
+inline constexpr const char* kSaturation =
+    "%1 sample(s) pinned at a channel's extreme value (amplifier saturation?)";
+inline constexpr const char* kLowFz =
+    "%1 sample(s) with vertical force below %2 N (off the plate or stepping; COP masked)";
+inline constexpr const char* kGapInterpolated = "%1 masked sample(s) in gaps <= %2 s linearly interpolated";
+inline constexpr const char* kNoValidSample = "no valid sample";
+inline constexpr const char* kSegment = "analysis restricted to the longest valid stretch %1–%2 s";
+inline constexpr const char* kNothingAfterTrim = "nothing left after trimming";
+inline constexpr const char* kShortAnalysed = "analysed part lasts %1 s: some measures are null";
+inline constexpr const char* kImuTilt = "IMU mounting tilt corrected: %1° forward, %2° right";
+inline constexpr const char* kImuInvalid = "IMU not analysed: %1";
+inline constexpr const char* kForceOffset =
+    "horizontal force offset removed before the force-based COM estimates: %1 N ap, %2 N ml (the mean "
+    "reaction force over the analysed part)";
+inline constexpr const char* kComEdges = "%1 COM sample(s) at the edges are less reliable (%2)";
+inline constexpr const char* kComImplausible =
+    "COM %1 implausible: its %2 range %3 mm is more than twice the COP's (%4 mm); the integrated "
+    "horizontal force drifted";
+inline constexpr const char* kComImplausibleNoOffset =
+    "COM %1 implausible: its %2 range %3 mm is more than twice the COP's (%4 mm); the integrated "
+    "horizontal force drifted (--force-offset mean removes an offset)";
+inline constexpr const char* kTimeDuplicate =
+    "%1 duplicate or backward time stamp(s); samples taken as uniform at the nominal rate";
+inline constexpr const char* kTimeNonuniform =
+    "%1 sampling interval(s) off the nominal 1/fs by more than 10 %";
+}  // namespace quality_text
+
+/// Every text of quality_text, for the GUI's tests (each must have a translation).
+const std::vector<const char*>& qualityMessageTexts();
+/// `text` with %1, %2, … replaced by args[0], args[1], … (a '%' not followed by a digit stays).
+std::string qualityMessage(std::string_view text, std::initializer_list<std::string> args = {});
 
 /// Time stamps: duplicates and intervals deviating more than 10 % from 1/fs.
 void checkTimestamps(const Series& time, double fs, QualityReport& q);

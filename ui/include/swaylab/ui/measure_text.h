@@ -10,8 +10,17 @@ struct DisplayValue {
     QString unit;
 };
 
+/// "eo-firm" → "Eyes open, firm surface" (translated); an unknown condition as it is.
+QString conditionLabel(const QString& condition);
+/// A trial's status (complete, aborted, recovered, flagged), review state (pending, accepted,
+/// rejected) or the import protocol, in words (translated); anything else as it is.
+QString trialStatusLabel(const QString& status);
 /// "cop.mean_velocity.ap" → "COP mean velocity (AP)".
 QString measureName(const std::string& id);
+/// A quality message (or a null reason made from one) in the user's language: the English text of
+/// quality_text it was made from, translated, with its numbers in the locale's format; the message
+/// as it is when it was made from none (a message stored by another version, a reader's error).
+QString qualityText(const std::string& message);
 /// SI value and unit → display value and unit: lengths in mm or cm (`cm`), areas in mm² or cm²,
 /// velocities in mm/s or cm/s; angles in degrees; others unchanged.
 DisplayValue displayValue(double si, const std::string& unit, bool cm);
