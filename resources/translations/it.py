@@ -219,7 +219,7 @@ IT.update({
 "COM %1 implausible: its %2 range %3 mm is more than twice the COP's (%4 mm); the integrated horizontal force drifted (--force-offset mean removes an offset)": "COM %1 non plausibile: la sua escursione %2 di %3 mm supera il doppio di quella del COP (%4 mm); la forza orizzontale integrata è andata alla deriva (--force-offset mean rimuove un offset)",
 '%1 duplicate or backward time stamp(s); samples taken as uniform at the nominal rate': "%1 marca/e temporali duplicate o all'indietro; campioni considerati uniformi alla frequenza nominale",
 '%1 sampling interval(s) off the nominal 1/fs by more than 10 %': '%1 intervallo/i di campionamento discosti di oltre il 10 % da 1/fs nominale',
-'⚠ %1 (%2 samples from %3 s)': '⚠ %1 (%2 campione/i da %3 s)', '⚠ %1 (%2 samples)': '⚠ %1 (%2 campione/i)', '⚠ %1': '⚠ %1',
+'⚠ %1 (%2 sample(s) from %3 s)': '⚠ %1 (%2 campione/i da %3 s)', '⚠ %1 (%2 sample(s))': '⚠ %1 (%2 campione/i)', '⚠ %1': '⚠ %1',
 })
 # The settings dialog's body model and horizontal force offset (session 10 put them in the .ts only).
 IT.update({

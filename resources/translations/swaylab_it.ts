@@ -1942,10 +1942,6 @@
         <translation>Revisione</translation>
     </message>
     <message>
-        <source>⚠ %1 (%2 samples from %3 s)</source>
-        <translation>⚠ %1 (%2 campione/i da %3 s)</translation>
-    </message>
-    <message>
         <source>95 % ellipse: %1 %2</source>
         <translation>ellisse al 95 %: %1 %2</translation>
     </message>
@@ -1966,7 +1962,11 @@
         <translation>⚠ %1</translation>
     </message>
     <message>
-        <source>⚠ %1 (%2 samples)</source>
+        <source>⚠ %1 (%2 sample(s) from %3 s)</source>
+        <translation>⚠ %1 (%2 campione/i da %3 s)</translation>
+    </message>
+    <message>
+        <source>⚠ %1 (%2 sample(s))</source>
         <translation>⚠ %1 (%2 campione/i)</translation>
     </message>
 </context>

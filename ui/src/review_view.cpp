@@ -274,11 +274,11 @@ bool ReviewView::showTrial(Study* study, const QString& uuid) {
         if (f.severity != Severity::Info)
             // Where the flag says where it starts (first_time > 0), from when; how many samples.
             flags << (f.count == 0       ? tr("⚠ %1").arg(qualityText(f.message))
-                      : f.first_time > 0 ? tr("⚠ %1 (%2 samples from %3 s)")
+                      : f.first_time > 0 ? tr("⚠ %1 (%2 sample(s) from %3 s)")
                                                .arg(qualityText(f.message))
                                                .arg(QLocale().toString(static_cast<qlonglong>(f.count)))
                                                .arg(QLocale().toString(f.first_time, 'f', 1))
-                                         : tr("⚠ %1 (%2 samples)")
+                                         : tr("⚠ %1 (%2 sample(s))")
                                                .arg(qualityText(f.message))
                                                .arg(QLocale().toString(static_cast<qlonglong>(f.count))));
     flags_->setText(flags.isEmpty() ? tr("No quality flags.") : flags.join("\n"));
