@@ -50,6 +50,22 @@ QSet<QString> translatableSources() {
     }
     return out;
 }
+// A study at `dir` with one patient and `rec` analysed and stored as her eyes-open trial.
+QString studyWithOneTrial(const QString& dir, const Recording& rec, const std::string& protocol) {
+    Study s(dir);
+    Patient p;
+    p.name = "Giulia Ricci";
+    p.mrn = "GR-1";
+    p.birth_date = "1950-03-03";
+    p.height_cm = 163;
+    p.mass_kg = 60;
+    TrialInfo info;
+    info.patient_id = std::to_string(s.addPatient(p));
+    info.protocol = protocol;
+    info.condition = "eo-firm";
+    const TrialResult r = analyze(rec, AnalysisOptions{});
+    return s.storeTrial(rec, info, &r);
+}
 QStringList visibleTexts(QWidget* root) {
     QStringList t;
     for (QWidget* w : root->findChildren<QWidget*>()) {
@@ -84,26 +100,9 @@ class TestItalian : public QObject {
         const QSet<QString> english = translatableSources();
         QVERIFY2(english.size() > 300, qPrintable(QString::number(english.size())));
         QTemporaryDir dir;
-        QString uuid;
-        {
-            Study s(dir.path());
-            Patient p;
-            p.name = "Giulia Ricci";
-            p.mrn = "GR-1";
-            p.birth_date = "1950-03-03";
-            p.height_cm = 163;
-            p.mass_kg = 60;
-            const qint64 id = s.addPatient(p);
-            SimulationParams sp;
-            sp.duration_s = 30;
-            const Recording rec = simulate(sp);
-            const TrialResult r = analyze(rec, AnalysisOptions{});
-            TrialInfo info;
-            info.patient_id = std::to_string(id);
-            info.protocol = "romberg";
-            info.condition = "eo-firm";
-            uuid = s.storeTrial(rec, info, &r);
-        }
+        SimulationParams sp;
+        sp.duration_s = 30;
+        const QString uuid = studyWithOneTrial(dir.path(), simulate(sp), "romberg");
         MainWindow w(dir.path());
         w.resize(1400, 900);
         w.show();
@@ -176,28 +175,12 @@ class TestItalian : public QObject {
         QCOMPARE(qualityText("a message of another version"), QString("a message of another version"));
         // On the review screen: a trial with a second off the plate.
         QTemporaryDir dir;
-        QString uuid;
-        {
-            Study s(dir.path());
-            Patient p;
-            p.name = "Marco Neri";
-            p.mrn = "MN-1";
-            p.birth_date = "1960-01-01";
-            p.height_cm = 175;
-            p.mass_kg = 70;
-            const qint64 id = s.addPatient(p);
-            SimulationParams sp;
-            sp.duration_s = 30;
-            Recording rec = simulate(sp);
-            for (std::size_t i = 1000; i < 1100; ++i)
-                rec.plates[0].fz[i] = 3.0 + 0.01 * static_cast<double>(i % 7);
-            const TrialResult r = analyze(rec, AnalysisOptions{});
-            QVERIFY(r.quality.has("low_fz"));
-            TrialInfo info;
-            info.patient_id = std::to_string(id);
-            info.condition = "eo-firm";
-            uuid = s.storeTrial(rec, info, &r);
-        }
+        SimulationParams sp;
+        sp.duration_s = 30;
+        Recording rec = simulate(sp);
+        for (std::size_t i = 1000; i < 1100; ++i)
+            rec.plates[0].fz[i] = 3.0 + 0.01 * static_cast<double>(i % 7);
+        const QString uuid = studyWithOneTrial(dir.path(), rec, "");
         MainWindow w(dir.path());
         QVERIFY(w.review()->showTrial(w.study(), uuid));
         const auto* flags = w.review()->findChild<QLabel*>("qualityFlags");

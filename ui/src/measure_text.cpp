@@ -109,6 +109,14 @@ QString qualityText(const std::string& message) {
     return msg;
 }
 
+namespace {
+// The translated label of `key` in `labels` (texts marked in `context`), else the key itself.
+QString labelOf(const std::map<QString, const char*>& labels, const QString& key, const char* context) {
+    const auto it = labels.find(key);
+    return it == labels.end() ? key : QCoreApplication::translate(context, it->second);
+}
+}  // namespace
+
 QString conditionLabel(const QString& c) {
     static const std::map<QString, const char*> labels = {
         {"eo-firm", QT_TRANSLATE_NOOP("Report", "Eyes open, firm surface")},
@@ -119,8 +127,7 @@ QString conditionLabel(const QString& c) {
         {"single-leg-left", QT_TRANSLATE_NOOP("Report", "Single-leg stance, left")},
         {"single-leg-right", QT_TRANSLATE_NOOP("Report", "Single-leg stance, right")},
         {"los", QT_TRANSLATE_NOOP("Report", "Limits of stability")}};
-    const auto it = labels.find(c);
-    return it == labels.end() ? c : QCoreApplication::translate("Report", it->second);
+    return labelOf(labels, c, "Report");
 }
 
 QString trialStatusLabel(const QString& status) {
@@ -133,8 +140,7 @@ QString trialStatusLabel(const QString& status) {
         {"accepted", QT_TRANSLATE_NOOP("Review", "accepted")},
         {"rejected", QT_TRANSLATE_NOOP("Review", "rejected")},
         {"import", QT_TRANSLATE_NOOP("Review", "imported")}};
-    const auto it = labels.find(status);
-    return it == labels.end() ? status : QCoreApplication::translate("Review", it->second);
+    return labelOf(labels, status, "Review");
 }
 
 QString measureName(const std::string& id) {
