@@ -334,9 +334,13 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
         fs = conv.resample_hz;
     }
     if (conv.lowpass_hz > 0) {
-        if (conv.lowpass_hz >= 0.45 * fs)
-            throw AnalysisError("--lowpass " + fmt(conv.lowpass_hz) +
-                                " Hz must be below 0.45·fs = " + fmt(0.45 * fs) + " Hz");
+        if (conv.lowpass_hz >= 0.45 * fs) {  // the trial's rate does not allow it: null, not a throw
+            const std::string why =
+                qualityMessage(quality_text::kLowpassAboveRate, {fmt(conv.lowpass_hz), fmt(0.45 * fs)});
+            r.quality.add({"lowpass_above_rate", Severity::Error, n, 0, why});
+            nullSignal("cop", fs, opt, r.measures, why);
+            return r;
+        }
         for (Series* s : chans) *s = dsp::zeroPhaseLowpass(*s, fs, conv.lowpass_hz);
     }
     r.fs = fs;

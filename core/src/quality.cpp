@@ -14,13 +14,27 @@ namespace swaylab {
 
 const std::vector<const char*>& qualityMessageTexts() {
     using namespace quality_text;
-    static const std::vector<const char*> all = {kNoSamples,     kNoSampleRate,     kChannelsDiffer,
-                                                 kNonFinite,     kDropout,          kSaturation,
-                                                 kLowFz,         kGapInterpolated,  kNoValidSample,
-                                                 kSegment,       kNothingAfterTrim, kShortAnalysed,
-                                                 kImuTilt,       kImuInvalid,       kForceOffset,
-                                                 kComEdges,      kComImplausible,   kComImplausibleNoOffset,
-                                                 kTimeDuplicate, kTimeNonuniform};
+    static const std::vector<const char*> all = {kNoSamples,
+                                                 kNoSampleRate,
+                                                 kChannelsDiffer,
+                                                 kNonFinite,
+                                                 kDropout,
+                                                 kSaturation,
+                                                 kLowFz,
+                                                 kGapInterpolated,
+                                                 kNoValidSample,
+                                                 kSegment,
+                                                 kNothingAfterTrim,
+                                                 kShortAnalysed,
+                                                 kLowpassAboveRate,
+                                                 kImuTilt,
+                                                 kImuInvalid,
+                                                 kForceOffset,
+                                                 kComEdges,
+                                                 kComImplausible,
+                                                 kComImplausibleNoOffset,
+                                                 kTimeDuplicate,
+                                                 kTimeNonuniform};
     return all;
 }
 

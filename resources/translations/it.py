@@ -211,6 +211,7 @@ IT.update({
 'analysis restricted to the longest valid stretch %1–%2 s': 'analisi limitata al tratto valido più lungo, %1–%2 s',
 'nothing left after trimming': 'non resta nulla dopo il taglio degli estremi',
 'analysed part lasts %1 s: some measures are null': 'la parte analizzata dura %1 s: alcune misure sono nulle',
+'--lowpass %1 Hz must be below 0.45·fs = %2 Hz': 'il filtro --lowpass a %1 Hz deve stare sotto 0,45·fs = %2 Hz',
 'IMU mounting tilt corrected: %1° forward, %2° right': "inclinazione di montaggio dell'IMU corretta: %1° in avanti, %2° a destra",
 'IMU not analysed: %1': 'IMU non analizzata: %1',
 'horizontal force offset removed before the force-based COM estimates: %1 N ap, %2 N ml (the mean reaction force over the analysed part)': 'offset della forza orizzontale rimosso prima delle stime del COM basate sulle forze: %1 N AP, %2 N ML (la forza di reazione media sulla parte analizzata)',

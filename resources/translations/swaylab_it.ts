@@ -441,6 +441,10 @@
         <source>%1 sampling interval(s) off the nominal 1/fs by more than 10 %</source>
         <translation>%1 intervallo/i di campionamento discosti di oltre il 10 % da 1/fs nominale</translation>
     </message>
+    <message>
+        <source>--lowpass %1 Hz must be below 0.45·fs = %2 Hz</source>
+        <translation>il filtro --lowpass a %1 Hz deve stare sotto 0,45·fs = %2 Hz</translation>
+    </message>
 </context>
 <context>
     <name>Report</name>

@@ -75,6 +75,30 @@ class TestQuality : public QObject {
         QVERIFY(res.quality.has("too_short"));
         QVERIFY(!res.measures.value("cop.rms"));
     }
+    // A low-pass the trial's rate cannot carry (prieto1996's 5 Hz on a 10-Hz recording): null
+    // measures with the reason and an error flag, not an exception (found by fuzz_analysis).
+    void lowpassAboveTheRateIsNullNotAThrow() {
+        Recording r = copOnly(600, 10, 0.0);
+        for (std::size_t i = 0; i < r.cop_ap.size(); ++i)
+            r.cop_ap[i] = 0.01 * std::sin(0.3 * static_cast<double>(i)),
+            r.cop_ml[i] = 0.005 * std::cos(0.2 * static_cast<double>(i));
+        AnalysisOptions o;
+        o.conventions = Conventions::preset_prieto1996();
+        QVERIFY(o.conventions.lowpass_hz > 0.45 * 10);
+        TrialResult res;
+        try {
+            res = analyze(r, o);
+        } catch (const std::exception& e) {
+            QFAIL(e.what());
+        }
+        QVERIFY(res.quality.has("lowpass_above_rate"));
+        QCOMPARE(res.quality.find("lowpass_above_rate")->severity, Severity::Error);
+        const Measure* m = res.measures.find("cop.mean_velocity");
+        QVERIFY(m && !m->value);
+        QVERIFY2(QString::fromStdString(m->reason).contains("must be below 0.45·fs = 4.5 Hz"),
+                 m->reason.c_str());
+        QVERIFY(nulls(res) > 20);
+    }
     void stepOffIsFlaggedAndExcluded() {
         SimulationParams p;
         p.duration_s = 40;

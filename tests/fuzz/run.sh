@@ -7,9 +7,9 @@ secs="${1:-300}"
 build="$root/build-fuzz"
 CC=clang CXX=clang++ cmake -S "$root" -B "$build" -G Ninja -DSWAYLAB_FUZZ=ON -DSWAYLAB_SANITIZE=ON \
   -DSWAYLAB_BUILD_GUI=OFF -DSWAYLAB_BUILD_BENCH=OFF -DSWAYLAB_BUILD_TESTS=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
-cmake --build "$build" -j2 --target fuzz_text fuzz_c3d fuzz_serial_line fuzz_trial_h5
+cmake --build "$build" -j2 --target fuzz_text fuzz_c3d fuzz_serial_line fuzz_trial_h5 fuzz_analysis
 corpus="$build/corpus"
-mkdir -p "$corpus"/{text,c3d,serial_line,trial_h5}
+mkdir -p "$corpus"/{text,c3d,serial_line,trial_h5,analysis}
 # Seeds: a simulated trial as CSV and HDF5, a C3D from the project's writer, protocol lines.
 cli="$root/build/app/swaylab-cli"
 if [ -x "$cli" ]; then
@@ -33,6 +33,11 @@ export ASAN_OPTIONS="detect_leaks=0:allocator_may_return_null=1"
 run() { "$build/tests/fuzz/fuzz_$1" -max_total_time="$secs" -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 "$corpus/$1" 2>&1 | tail -12 > "$build/fuzz_$1.log"; }
 run text & run c3d & wait
 run serial_line & run trial_h5 & wait
-for t in text c3d serial_line trial_h5; do
+# The analysis: seeds of every layout at 100 Hz, 30 s (the rest of each input damages the trial).
+for layout in 0 1 2 3 4 5 6 7 248 249 250 251; do
+  printf "\\x$(printf %02x $layout)\\x00\\xb8\\x0b\\x01\\x02\\x03\\x04" > "$corpus/analysis/seed$layout"
+done
+run analysis
+for t in text c3d serial_line trial_h5 analysis; do
   echo "== fuzz_$t"; grep -E 'stat::number_of_executed_units|stat::peak_rss_mb|ERROR|crash' "$build/fuzz_$t.log" || true
 done

@@ -27,6 +27,7 @@ constexpr const char* kQualityTexts[] = {
     QT_TRANSLATE_NOOP("Quality", "analysis restricted to the longest valid stretch %1–%2 s"),
     QT_TRANSLATE_NOOP("Quality", "nothing left after trimming"),
     QT_TRANSLATE_NOOP("Quality", "analysed part lasts %1 s: some measures are null"),
+    QT_TRANSLATE_NOOP("Quality", "--lowpass %1 Hz must be below 0.45·fs = %2 Hz"),
     QT_TRANSLATE_NOOP("Quality", "IMU mounting tilt corrected: %1° forward, %2° right"),
     QT_TRANSLATE_NOOP("Quality", "IMU not analysed: %1"),
     QT_TRANSLATE_NOOP(

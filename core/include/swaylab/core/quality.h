@@ -50,6 +50,7 @@ inline constexpr const char* kNoValidSample = "no valid sample";
 inline constexpr const char* kSegment = "analysis restricted to the longest valid stretch %1–%2 s";
 inline constexpr const char* kNothingAfterTrim = "nothing left after trimming";
 inline constexpr const char* kShortAnalysed = "analysed part lasts %1 s: some measures are null";
+inline constexpr const char* kLowpassAboveRate = "--lowpass %1 Hz must be below 0.45·fs = %2 Hz";
 inline constexpr const char* kImuTilt = "IMU mounting tilt corrected: %1° forward, %2° right";
 inline constexpr const char* kImuInvalid = "IMU not analysed: %1";
 inline constexpr const char* kForceOffset =
