@@ -110,7 +110,7 @@ void imuMeasures(const ImuSway& s, const ImuSwayOptions& opt, const Conventions&
     const double T = static_cast<double>(n) / fs;
     const char* axes[] = {"ap", "ml"};
     if (T < kMinSpectralSeconds) {
-        const std::string why = "IMU trial too short: " + fmt(T) + " s";
+        const std::string why = qualityMessage(quality_text::kTooShortImu, {fmt(T)});
         for (const char* ax : axes)
             for (const char* m : {"acc_rms", "jerk", "path_length", "mean_velocity", "centroid_frequency",
                                   "f95", "sway_angle_rms", "sway_angle_range"})
@@ -146,7 +146,8 @@ void imuMeasures(const ImuSway& s, const ImuSwayOptions& opt, const Conventions&
             if (mm && mm->value)
                 out.set(std::string("imu.") + m + "." + ax, *mm->value, "Hz");
             else
-                out.null(std::string("imu.") + m + "." + ax, "Hz", mm ? mm->reason : "no spectrum");
+                out.null(std::string("imu.") + m + "." + ax, "Hz",
+                         mm ? mm->reason : quality_text::kNoSpectrum);
         }
         const Series& th = *thetas[a];
         double tss = 0;
@@ -174,7 +175,7 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
     r.fs = fs;
     if ((!(fs > 0) || n == 0) && rec.imu && rec.imu->size() > 0) {
         // IMU-only recording: trunk sway without a plate.
-        const std::string why = "no force-plate or COP data in this recording";
+        const std::string why = quality_text::kNoPlateData;
         nullSignal("cop", 100.0, opt, r.measures, why);
         ImuSwayOptions io;
         io.sensor_height_m = opt.imu_height_m.value_or(height ? 0.53 * *height : 0.9);
@@ -301,8 +302,7 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
     if (e - b < n) {
         if (e == b) {
             r.quality.add({"too_short", Severity::Error, n, 0, quality_text::kNoValidSample});
-            nullSignal("cop", fs, opt, r.measures,
-                       "no valid sample (no load on the plate, or all values invalid)");
+            nullSignal("cop", fs, opt, r.measures, quality_text::kNoValidSampleLong);
             return r;
         }
         r.quality.add({"segment_analysed", Severity::Warning, n - (e - b), static_cast<double>(b) / fs,
@@ -314,7 +314,8 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
     if (trim > 0) {
         if (e - b <= 2 * trim + 2) {
             r.quality.add({"too_short", Severity::Error, n, 0, quality_text::kNothingAfterTrim});
-            nullSignal("cop", fs, opt, r.measures, "trial too short for --trim " + fmt(conv.trim_s) + " s");
+            nullSignal("cop", fs, opt, r.measures,
+                       qualityMessage(quality_text::kTooShortForTrim, {fmt(conv.trim_s)}));
             return r;
         }
         b += trim;
@@ -356,7 +357,7 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
     // ---- COM
     std::string noCom;
     if (!height)
-        noCom = "body height unknown: give --height-cm";
+        noCom = quality_text::kNoHeight;
     else {
         try {
             r.pendulum = pendulumParams(conv.anthropometry, *height, mass.value_or(70.0));
@@ -413,14 +414,14 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
         auto it =
             std::find_if(all.begin(), all.end(), [&](const ComEstimate& c) { return c.method == want; });
         if (it == all.end()) {
-            noCom = "COM method " + want + " needs " +
-                    (want == "imu" ? std::string("an IMU") : std::string("horizontal forces and body mass"));
+            noCom = qualityMessage(want == "imu" ? quality_text::kComNeedsImu : quality_text::kComNeedsForces,
+                                   {want});
         } else {
             std::rotate(all.begin(), it, it + 1);
             r.com = std::move(all);
         }
     } else if (noCom.empty()) {
-        noCom = "trial too short";
+        noCom = quality_text::kTooShort;
     }
     if (!r.com.empty()) {
         const auto& def = r.com.front();

@@ -1,4 +1,5 @@
 #include "swaylab/core/diffusion.h"
+#include "swaylab/core/quality.h"
 
 #include <algorithm>
 #include <cmath>
@@ -94,7 +95,7 @@ void diffusionMeasures(const Series& ap, const Series& ml, double fs, const Diff
             for (auto& nm : names) out.null(signal + "." + nm[0] + "." + axes[a], nm[1], why);
         };
         if (dur < std::max(kMinDiffusionSeconds, 2.0 * opt.long_max_s)) {
-            nul(tooShortReason("trial too short for diffusion analysis", dur,
+            nul(tooShortReason(quality_text::kTooShortDiffusion, dur,
                                std::max(kMinDiffusionSeconds, 2.0 * opt.long_max_s)));
             continue;
         }
@@ -127,7 +128,7 @@ void diffusionMeasures(const Series& ap, const Series& ml, double fs, const Diff
         }
         const Line s = fit(ts, ys), l = fit(tl, yl), ls = fit(lts, lys), ll = fit(ltl, lyl);
         if (!s.ok || !l.ok || !ls.ok || !ll.ok) {
-            nul("degenerate diffusion plot (constant signal or too few lags)");
+            nul(quality_text::kDegenerateDiffusion);
             continue;
         }
         put(0, s.slope / 2.0);

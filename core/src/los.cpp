@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "swaylab/core/dsp.h"
+#include "swaylab/core/quality.h"
 
 namespace swaylab {
 
@@ -71,19 +72,19 @@ std::vector<LosDirectionResult> losMeasures(const Series& apIn, const Series& ml
         LosDirectionResult r;
         r.target = targets[d];
         if (d >= cues.size()) {
-            r.reason = "no cue for this direction";
+            r.reason = quality_text::kLosNoCue;
             out.push_back(r);
             continue;
         }
         r.cue_time = cues[d];
         if (!usable) {
-            r.reason = "recording too short or without a sample rate";
+            r.reason = quality_text::kLosTooShort;
             out.push_back(r);
             continue;
         }
         const double c0d = std::round(cues[d] * fs);
         if (c0d < 0 || c0d >= static_cast<double>(n) - 2) {
-            r.reason = "cue outside the recording";
+            r.reason = quality_text::kLosCueOutside;
             out.push_back(r);
             continue;
         }
@@ -110,7 +111,7 @@ std::vector<LosDirectionResult> losMeasures(const Series& apIn, const Series& ml
         for (std::size_t i = c0; i < c1; ++i) maxP = std::max(maxP, proj(i));
         r.maximum_excursion_pct = 100.0 * maxP / r.target.limit_deg;
         if (onset >= c1) {
-            r.reason = "no movement toward the target within the window";
+            r.reason = quality_text::kLosNoMovement;
             out.push_back(r);
             continue;
         }
@@ -129,7 +130,7 @@ std::vector<LosDirectionResult> losMeasures(const Series& apIn, const Series& ml
         r.endpoint_excursion_pct = 100.0 * pe / r.target.limit_deg;
         const double dist = pe - p0;
         if (dist <= 0) {
-            r.reason = "the first movement did not approach the target";
+            r.reason = quality_text::kLosNotApproaching;
             out.push_back(r);
             continue;
         }

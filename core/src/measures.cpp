@@ -10,6 +10,7 @@
 #endif
 
 #include "swaylab/core/geometry.h"
+#include "swaylab/core/quality.h"
 
 namespace swaylab {
 
@@ -17,7 +18,7 @@ using std::numbers::pi;
 
 void MeasureSet::set(const std::string& id, double value, const std::string& unit) {
     if (!std::isfinite(value)) {
-        null(id, unit, "not finite");
+        null(id, unit, quality_text::kNotFinite);
         return;
     }
     items_.emplace_back(id, Measure{value, unit, {}});
@@ -35,13 +36,13 @@ std::optional<double> MeasureSet::value(const std::string& id) const {
     return m ? m->value : std::nullopt;
 }
 
-std::string tooShortReason(const std::string& why, double seconds, double minimum) {
-    auto text = [](double v) {
+std::string tooShortReason(const char* text, double seconds, double minimum) {
+    auto number = [](double v) {
         char b[32];
         std::snprintf(b, sizeof b, "%.4g", v);
         return std::string(b);
     };
-    return why + ": " + text(seconds) + " s < " + text(minimum) + " s";
+    return qualityMessage(text, {number(seconds), number(minimum)});
 }
 
 double fQuantile2(double p, double m) {
@@ -142,7 +143,8 @@ void timeDomainMeasures(const Series& apIn, const Series& mlIn, double fs, const
     const std::size_t n = apIn.size();
     if (n < 3 || static_cast<double>(n) / fs < kMinTimeDomainSeconds) {
         nullAll(out, signal, per, twoD, true,
-                tooShortReason("trial too short", static_cast<double>(n) / fs, kMinTimeDomainSeconds));
+                tooShortReason(quality_text::kTooShortTimeDomain, static_cast<double>(n) / fs,
+                               kMinTimeDomainSeconds));
         return;
     }
     const Series ap = dsp::demeaned(apIn), ml = dsp::demeaned(mlIn);
@@ -231,7 +233,7 @@ void timeDomainMeasures(const Series& apIn, const Series& mlIn, double fs, const
         if (ranges[k] > kConstantLimit)
             out.set(id(signal, "mean_frequency", axes3[k]), f, "Hz");
         else
-            out.null(id(signal, "mean_frequency", axes3[k]), "Hz", "zero mean distance (constant signal)");
+            out.null(id(signal, "mean_frequency", axes3[k]), "Hz", quality_text::kZeroMeanDistance);
     }
     out.set(id(signal, "ellipse_area_95"), ellipseAreaFromMoments(ss[0], ss[1], sapml, N, c), "m^2");
     // 95 % confidence circle (Prieto 1996): π·(MDIST + z.05·sRD)², sRD = √(RDIST² − MDIST²).
@@ -245,7 +247,7 @@ void timeDomainMeasures(const Series& apIn, const Series& mlIn, double fs, const
     if (diam > kConstantLimit && path[2] > diam)
         out.set(id(signal, "fractal_dimension"), std::log(steps) / std::log(steps * diam / path[2]), "1");
     else
-        out.null(id(signal, "fractal_dimension"), "1", "degenerate path (constant signal)");
+        out.null(id(signal, "fractal_dimension"), "1", quality_text::kDegeneratePath);
 }
 
 dsp::Spectrum swaySpectrum(const Series& x, double fs, const Conventions& c) {
@@ -321,7 +323,7 @@ void spectralMeasures(const Series& ap, const Series& ml, double fs, const Conve
                                                                   {"mean_power_frequency", "Hz"}};
     const double dur = static_cast<double>(ap.size()) / fs;
     if (dur < kMinSpectralSeconds) {
-        const std::string why = tooShortReason("trial too short for a spectrum", dur, kMinSpectralSeconds);
+        const std::string why = tooShortReason(quality_text::kTooShortSpectrum, dur, kMinSpectralSeconds);
         for (const auto& [m, u] : per)
             for (const char* ax : kAxes) out.null(id(signal, m, ax), u, why);
         out.null(id(signal, "mean_power_frequency"), "Hz", why);
@@ -334,7 +336,7 @@ void spectralMeasures(const Series& ap, const Series& ml, double fs, const Conve
         const auto [lo, up] = dsp::extremes(*xs[a]);
         if (!(up - lo > kConstantLimit)) {
             for (const auto& [m, u] : per)
-                out.null(id(signal, m, kAxes[a]), u, "constant signal: no spectrum");
+                out.null(id(signal, m, kAxes[a]), u, quality_text::kConstantNoSpectrum);
             sum[a] = {0, 0, 0, 0, 0, 0};
             continue;
         }
@@ -343,8 +345,7 @@ void spectralMeasures(const Series& ap, const Series& ml, double fs, const Conve
         const auto& s = sum[a];
         const std::string ax = kAxes[a];
         if (!(s.mu0 > 0)) {
-            for (const auto& [m, u] : per)
-                out.null(id(signal, m, kAxes[a]), u, "no power in the band (constant signal)");
+            for (const auto& [m, u] : per) out.null(id(signal, m, kAxes[a]), u, quality_text::kNoPowerInBand);
             continue;
         }
         out.set(id(signal, "total_power", kAxes[a]), s.mu0, "m^2");
@@ -361,7 +362,7 @@ void spectralMeasures(const Series& ap, const Series& ml, double fs, const Conve
                 (sum[0].mu1 / sum[0].mu0 * sum[0].plainSum + sum[1].mu1 / sum[1].mu0 * sum[1].plainSum) / w,
                 "Hz");
     else
-        out.null(id(signal, "mean_power_frequency"), "Hz", "no power in the band (constant signal)");
+        out.null(id(signal, "mean_power_frequency"), "Hz", quality_text::kNoPowerInBand);
 }
 
 void equilibriumScore(const Series& comAp, double height_m, const std::string& signal, MeasureSet& out) {
@@ -382,7 +383,7 @@ void equilibriumScore(const Series& comAp, double height_m, const std::string& s
     const double thHi = std::atan2(hi - m, h) * 180.0 / pi, thLo = std::atan2(lo - m, h) * 180.0 / pi;
     const double range = thHi - thLo;
     if (!std::isfinite(range)) {
-        out.null(mid, "1", "non-finite COM");
+        out.null(mid, "1", quality_text::kNonFiniteCom);
         return;
     }
     out.set(mid, 100.0 * (12.5 - range) / 12.5, "1");

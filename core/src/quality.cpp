@@ -34,7 +34,31 @@ const std::vector<const char*>& qualityMessageTexts() {
                                                  kComImplausible,
                                                  kComImplausibleNoOffset,
                                                  kTimeDuplicate,
-                                                 kTimeNonuniform};
+                                                 kTimeNonuniform,
+                                                 kNoPlateData,
+                                                 kNoValidSampleLong,
+                                                 kTooShortForTrim,
+                                                 kTooShort,
+                                                 kTooShortTimeDomain,
+                                                 kTooShortSpectrum,
+                                                 kTooShortDiffusion,
+                                                 kTooShortImu,
+                                                 kNoHeight,
+                                                 kComNeedsImu,
+                                                 kComNeedsForces,
+                                                 kNotFinite,
+                                                 kZeroMeanDistance,
+                                                 kDegeneratePath,
+                                                 kConstantNoSpectrum,
+                                                 kNoPowerInBand,
+                                                 kNoSpectrum,
+                                                 kNonFiniteCom,
+                                                 kDegenerateDiffusion,
+                                                 kLosNoCue,
+                                                 kLosTooShort,
+                                                 kLosCueOutside,
+                                                 kLosNoMovement,
+                                                 kLosNotApproaching};
     return all;
 }
 

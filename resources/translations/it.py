@@ -240,3 +240,43 @@ IT.update({
 'flagged': 'segnalata', 'pending': 'da rivedere', 'accepted': 'accettata', 'rejected': 'scartata', 'imported': 'importata',
 'no protocol': 'nessun protocollo',
 })
+# Reasons of null measures (core/quality.h, quality_text).
+IT.update({
+'no force-plate or COP data in this recording': 'nessun dato di pedana o di COP in questa registrazione',
+'no valid sample (no load on the plate, or all values invalid)': 'nessun campione valido (nessun carico sulla pedana, o tutti i valori non validi)',
+'trial too short for --trim %1 s': 'prova troppo breve per --trim %1 s',
+'trial too short': 'prova troppo breve',
+'trial too short: %1 s < %2 s': 'prova troppo breve: %1 s < %2 s',
+'trial too short for a spectrum: %1 s < %2 s': 'prova troppo breve per uno spettro: %1 s < %2 s',
+'trial too short for diffusion analysis: %1 s < %2 s': "prova troppo breve per l'analisi di diffusione: %1 s < %2 s",
+'IMU trial too short: %1 s': 'prova IMU troppo breve: %1 s',
+'body height unknown: give --height-cm': 'statura sconosciuta: indicare --height-cm',
+'COM method %1 needs an IMU': 'il metodo COM %1 richiede una IMU',
+'COM method %1 needs horizontal forces and body mass': 'il metodo COM %1 richiede le forze orizzontali e la massa corporea',
+'not finite': 'non finito',
+'zero mean distance (constant signal)': 'distanza media nulla (segnale costante)',
+'degenerate path (constant signal)': 'percorso degenere (segnale costante)',
+'constant signal: no spectrum': 'segnale costante: nessuno spettro',
+'no power in the band (constant signal)': 'nessuna potenza nella banda (segnale costante)',
+'no spectrum': 'nessuno spettro',
+'non-finite COM': 'COM non finito',
+'degenerate diffusion plot (constant signal or too few lags)': 'diagramma di diffusione degenere (segnale costante o troppo pochi ritardi)',
+'no cue for this direction': 'nessuno stimolo per questa direzione',
+'recording too short or without a sample rate': 'registrazione troppo breve o senza frequenza di campionamento',
+'cue outside the recording': 'stimolo fuori dalla registrazione',
+'no movement toward the target within the window': 'nessun movimento verso il bersaglio entro la finestra',
+'the first movement did not approach the target': 'il primo movimento non si è avvicinato al bersaglio',
+})
+# Stabilogram-diffusion and trunk-IMU measure names.
+IT.update({
+'short-term diffusion coefficient': 'coefficiente di diffusione a breve termine',
+'long-term diffusion coefficient': 'coefficiente di diffusione a lungo termine',
+'critical time (diffusion)': 'tempo critico (diffusione)',
+'critical mean square displacement': 'spostamento quadratico medio critico',
+'short-term scaling exponent': 'esponente di scala a breve termine',
+'long-term scaling exponent': 'esponente di scala a lungo termine',
+'RMS acceleration': 'accelerazione RMS',
+'jerk': 'jerk',
+'RMS sway angle': 'angolo di oscillazione RMS',
+'sway angle range': "escursione dell'angolo di oscillazione",
+})

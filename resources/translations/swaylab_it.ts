@@ -125,6 +125,46 @@
         <source>directional control</source>
         <translation>controllo direzionale</translation>
     </message>
+    <message>
+        <source>short-term diffusion coefficient</source>
+        <translation>coefficiente di diffusione a breve termine</translation>
+    </message>
+    <message>
+        <source>long-term diffusion coefficient</source>
+        <translation>coefficiente di diffusione a lungo termine</translation>
+    </message>
+    <message>
+        <source>critical time (diffusion)</source>
+        <translation>tempo critico (diffusione)</translation>
+    </message>
+    <message>
+        <source>critical mean square displacement</source>
+        <translation>spostamento quadratico medio critico</translation>
+    </message>
+    <message>
+        <source>short-term scaling exponent</source>
+        <translation>esponente di scala a breve termine</translation>
+    </message>
+    <message>
+        <source>long-term scaling exponent</source>
+        <translation>esponente di scala a lungo termine</translation>
+    </message>
+    <message>
+        <source>RMS acceleration</source>
+        <translation>accelerazione RMS</translation>
+    </message>
+    <message>
+        <source>jerk</source>
+        <translation>jerk</translation>
+    </message>
+    <message>
+        <source>RMS sway angle</source>
+        <translation>angolo di oscillazione RMS</translation>
+    </message>
+    <message>
+        <source>sway angle range</source>
+        <translation>escursione dell'angolo di oscillazione</translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>
@@ -444,6 +484,102 @@
     <message>
         <source>--lowpass %1 Hz must be below 0.45·fs = %2 Hz</source>
         <translation>il filtro --lowpass a %1 Hz deve stare sotto 0,45·fs = %2 Hz</translation>
+    </message>
+    <message>
+        <source>no force-plate or COP data in this recording</source>
+        <translation>nessun dato di pedana o di COP in questa registrazione</translation>
+    </message>
+    <message>
+        <source>no valid sample (no load on the plate, or all values invalid)</source>
+        <translation>nessun campione valido (nessun carico sulla pedana, o tutti i valori non validi)</translation>
+    </message>
+    <message>
+        <source>trial too short for --trim %1 s</source>
+        <translation>prova troppo breve per --trim %1 s</translation>
+    </message>
+    <message>
+        <source>trial too short</source>
+        <translation>prova troppo breve</translation>
+    </message>
+    <message>
+        <source>trial too short: %1 s &lt; %2 s</source>
+        <translation>prova troppo breve: %1 s &lt; %2 s</translation>
+    </message>
+    <message>
+        <source>trial too short for a spectrum: %1 s &lt; %2 s</source>
+        <translation>prova troppo breve per uno spettro: %1 s &lt; %2 s</translation>
+    </message>
+    <message>
+        <source>trial too short for diffusion analysis: %1 s &lt; %2 s</source>
+        <translation>prova troppo breve per l'analisi di diffusione: %1 s &lt; %2 s</translation>
+    </message>
+    <message>
+        <source>IMU trial too short: %1 s</source>
+        <translation>prova IMU troppo breve: %1 s</translation>
+    </message>
+    <message>
+        <source>body height unknown: give --height-cm</source>
+        <translation>statura sconosciuta: indicare --height-cm</translation>
+    </message>
+    <message>
+        <source>COM method %1 needs an IMU</source>
+        <translation>il metodo COM %1 richiede una IMU</translation>
+    </message>
+    <message>
+        <source>COM method %1 needs horizontal forces and body mass</source>
+        <translation>il metodo COM %1 richiede le forze orizzontali e la massa corporea</translation>
+    </message>
+    <message>
+        <source>not finite</source>
+        <translation>non finito</translation>
+    </message>
+    <message>
+        <source>zero mean distance (constant signal)</source>
+        <translation>distanza media nulla (segnale costante)</translation>
+    </message>
+    <message>
+        <source>degenerate path (constant signal)</source>
+        <translation>percorso degenere (segnale costante)</translation>
+    </message>
+    <message>
+        <source>constant signal: no spectrum</source>
+        <translation>segnale costante: nessuno spettro</translation>
+    </message>
+    <message>
+        <source>no power in the band (constant signal)</source>
+        <translation>nessuna potenza nella banda (segnale costante)</translation>
+    </message>
+    <message>
+        <source>no spectrum</source>
+        <translation>nessuno spettro</translation>
+    </message>
+    <message>
+        <source>non-finite COM</source>
+        <translation>COM non finito</translation>
+    </message>
+    <message>
+        <source>degenerate diffusion plot (constant signal or too few lags)</source>
+        <translation>diagramma di diffusione degenere (segnale costante o troppo pochi ritardi)</translation>
+    </message>
+    <message>
+        <source>no cue for this direction</source>
+        <translation>nessuno stimolo per questa direzione</translation>
+    </message>
+    <message>
+        <source>recording too short or without a sample rate</source>
+        <translation>registrazione troppo breve o senza frequenza di campionamento</translation>
+    </message>
+    <message>
+        <source>cue outside the recording</source>
+        <translation>stimolo fuori dalla registrazione</translation>
+    </message>
+    <message>
+        <source>no movement toward the target within the window</source>
+        <translation>nessun movimento verso il bersaglio entro la finestra</translation>
+    </message>
+    <message>
+        <source>the first movement did not approach the target</source>
+        <translation>il primo movimento non si è avvicinato al bersaglio</translation>
     </message>
 </context>
 <context>

@@ -158,7 +158,7 @@ class TestItalian : public QObject {
     // Every quality message core can make comes out in Italian, its numbers with decimal commas;
     // a message made from no known text (an older file's, a reader's) is shown as it is.
     void qualityMessagesAreTranslated() {
-        QCOMPARE(qualityMessageTexts().size(), std::size_t{21});
+        QCOMPARE(qualityMessageTexts().size(), std::size_t{45});
         for (const char* t : qualityMessageTexts()) {
             const std::string msg = qualityMessage(t, {"1234", "2.5", "ip_filter", "0.125"});
             const QString it = qualityText(msg);

@@ -44,8 +44,9 @@ Ellipse ellipse95(const Series& ap, const Series& ml, const Conventions& c);
 inline constexpr double kMinTimeDomainSeconds = 2.0;
 inline constexpr double kMinSpectralSeconds = 10.0;
 inline constexpr double kMinDiffusionSeconds = 20.0;
-/// "<why>: 9.5 s < 10 s": the reason text of a measure null because the trial is too short.
-std::string tooShortReason(const std::string& why, double seconds, double minimum);
+/// The reason of a measure null because the trial is too short: `text` (a quality_text with %1 for
+/// the trial's duration and %2 for the minimum, both [s]), e.g. "trial too short: 0.5 s < 2 s".
+std::string tooShortReason(const char* text, double seconds, double minimum);
 
 /// Prieto et al. (1996) time-domain measures of a planar sway path ap/ml [m] sampled at fs.
 /// The mean is removed first. Adds `<signal>.mean_distance[.ap|.ml]`, rms, range, path_length,

@@ -67,6 +67,33 @@ inline constexpr const char* kTimeDuplicate =
     "%1 duplicate or backward time stamp(s); samples taken as uniform at the nominal rate";
 inline constexpr const char* kTimeNonuniform =
     "%1 sampling interval(s) off the nominal 1/fs by more than 10 %";
+// Reasons of null measures.
+inline constexpr const char* kNoPlateData = "no force-plate or COP data in this recording";
+inline constexpr const char* kNoValidSampleLong =
+    "no valid sample (no load on the plate, or all values invalid)";
+inline constexpr const char* kTooShortForTrim = "trial too short for --trim %1 s";
+inline constexpr const char* kTooShort = "trial too short";
+inline constexpr const char* kTooShortTimeDomain = "trial too short: %1 s < %2 s";
+inline constexpr const char* kTooShortSpectrum = "trial too short for a spectrum: %1 s < %2 s";
+inline constexpr const char* kTooShortDiffusion = "trial too short for diffusion analysis: %1 s < %2 s";
+inline constexpr const char* kTooShortImu = "IMU trial too short: %1 s";
+inline constexpr const char* kNoHeight = "body height unknown: give --height-cm";
+inline constexpr const char* kComNeedsImu = "COM method %1 needs an IMU";
+inline constexpr const char* kComNeedsForces = "COM method %1 needs horizontal forces and body mass";
+inline constexpr const char* kNotFinite = "not finite";
+inline constexpr const char* kZeroMeanDistance = "zero mean distance (constant signal)";
+inline constexpr const char* kDegeneratePath = "degenerate path (constant signal)";
+inline constexpr const char* kConstantNoSpectrum = "constant signal: no spectrum";
+inline constexpr const char* kNoPowerInBand = "no power in the band (constant signal)";
+inline constexpr const char* kNoSpectrum = "no spectrum";
+inline constexpr const char* kNonFiniteCom = "non-finite COM";
+inline constexpr const char* kDegenerateDiffusion =
+    "degenerate diffusion plot (constant signal or too few lags)";
+inline constexpr const char* kLosNoCue = "no cue for this direction";
+inline constexpr const char* kLosTooShort = "recording too short or without a sample rate";
+inline constexpr const char* kLosCueOutside = "cue outside the recording";
+inline constexpr const char* kLosNoMovement = "no movement toward the target within the window";
+inline constexpr const char* kLosNotApproaching = "the first movement did not approach the target";
 }  // namespace quality_text
 
 /// Every text of quality_text, for the GUI's tests (each must have a translation).
