@@ -10,6 +10,7 @@
 #include <QMenuBar>
 #include <QRegularExpression>
 #include <QTabWidget>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTreeWidget>
 #include <QXmlStreamReader>
@@ -189,6 +190,18 @@ class TestItalian : public QObject {
                      flags->text().contains("campione/i da 10,0 s"),
                  qPrintable(flags->text()));
         QVERIFY2(!flags->text().contains("vertical force"), qPrintable(flags->text()));
+        // The measure table's numbers with decimal commas too (copied, they paste into an Italian
+        // spreadsheet as numbers); the value behind them unchanged.
+        const QTableWidget* t = w.review()->table();
+        int commas = 0, points = 0;
+        for (int r = 0; r < t->rowCount(); ++r)
+            if (const QTableWidgetItem* v = t->item(r, 1); v && v->data(Qt::UserRole).isValid()) {
+                commas += v->text().contains(',');
+                points += v->text().contains('.');
+                QCOMPARE(QLocale().toDouble(v->text()),
+                         QLocale().toDouble(localNumber(v->data(Qt::UserRole).toDouble(), 'g', 5)));
+            }
+        QVERIFY2(commas > 50 && points == 0, qPrintable(QString("%1 %2").arg(commas).arg(points)));
     }
 };
 

@@ -10,6 +10,12 @@
 
 namespace swaylab {
 
+QString localNumber(double v, char format, int precision) {
+    QLocale l;
+    l.setNumberOptions(QLocale::OmitGroupSeparator);
+    return l.toString(v, format, precision);
+}
+
 namespace {
 // The texts of quality_text (core/quality.h), marked for translation; the tests check that every
 // one of core's texts is here and translated.
@@ -101,13 +107,13 @@ const std::vector<QualityPattern>& qualityPatterns() {
 
 // A number as core wrote it ("26.58", "100", "-0.125") in the locale's format, with as many
 // decimals; anything else (a word, an exponent) unchanged.
-QString localNumber(const QString& a) {
+QString localisedArgument(const QString& a) {
     static const QRegularExpression num(QStringLiteral("^-?[0-9]+(\\.[0-9]+)?$"));
     const auto m = num.match(a);
     if (!m.hasMatch()) return a;
     const qsizetype dot = a.indexOf('.');
     if (dot < 0) return QLocale().toString(a.toLongLong());
-    return QLocale().toString(a.toDouble(), 'f', static_cast<int>(a.size() - dot - 1));
+    return localNumber(a.toDouble(), 'f', static_cast<int>(a.size() - dot - 1));
 }
 }  // namespace
 
@@ -123,7 +129,7 @@ QString qualityText(const std::string& message) {
             if (out[i] == '%' && i + 1 < out.size() && out[i + 1] >= '1' && out[i + 1] <= '9') {
                 const int n = out[i + 1].unicode() - '0';
                 for (std::size_t g = 0; g < p.arg.size(); ++g)
-                    if (p.arg[g] == n) result += localNumber(m.captured(static_cast<int>(g) + 1));
+                    if (p.arg[g] == n) result += localisedArgument(m.captured(static_cast<int>(g) + 1));
                 ++i;
             } else {
                 result += out[i];

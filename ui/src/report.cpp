@@ -462,12 +462,11 @@ int renderReport(const ReportData& d, const ReportOptions& opt, QPagedPaintDevic
                     band = m.norm->reason.toHtmlEscaped();
                 } else {
                     norm = QStringLiteral("%1 ± %2 %3 (%4)")
-                               .arg(m.norm->norm->mean)
-                               .arg(m.norm->norm->sd)
+                               .arg(localNumber(m.norm->norm->mean), localNumber(m.norm->norm->sd))
                                .arg(QString(m.norm->norm->unit)
                                         .replace(QStringLiteral("^2"), QStringLiteral("²")))
                                .arg(m.norm->group);
-                    z = QString::number(*m.norm->z, 'f', 2);
+                    z = localNumber(*m.norm->z, 'f', 2);
                     band =
                         bandText(m.norm->band) + QStringLiteral(" · P%1").arg(*m.norm->percentile, 0, 'f', 0);
                     colour = m.norm->band == NormBand::Outside      ? QStringLiteral("#f4c0c0")
@@ -480,7 +479,7 @@ int renderReport(const ReportData& d, const ReportOptions& opt, QPagedPaintDevic
                      "align='right'>%2</td><td>%3</td><td>%4</td><td align='right' "
                      "style='background:%7'>%5</td><td style='background:%7'>%6</td></tr>")
                      .arg(m.name.toHtmlEscaped(),
-                          m.value ? QString::number(*m.value, 'f', std::abs(*m.value) < 10 ? 3 : 1)
+                          m.value ? localNumber(*m.value, 'f', std::abs(*m.value) < 10 ? 3 : 1)
                                   : QObject::tr("n/a: %1").arg(qualityText(m.reason).toHtmlEscaped()),
                           m.unit.toHtmlEscaped(), norm, z, band, colour);
         }

@@ -456,7 +456,7 @@ void ReviewView::fillTable() {
         table_->setItem(row, 0, new QTableWidgetItem(measureName(m.id)));
         if (m.value) {
             const DisplayValue dv = displayValue(*m.value, m.unit, cm_);
-            auto* v = new QTableWidgetItem(QString::number(dv.value, 'g', 5));
+            auto* v = new QTableWidgetItem(localNumber(dv.value, 'g', 5));
             v->setData(Qt::UserRole, dv.value);
             v->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
             table_->setItem(row, 1, v);
@@ -480,7 +480,7 @@ void ReviewView::fillTable() {
                                                          .arg(c.norm->sd)
                                                          .arg(QString(c.norm->unit).replace("^2", "²"))
                                                          .arg(c.group)));
-                auto* z = new QTableWidgetItem(QString::number(*c.z, 'f', 2));
+                auto* z = new QTableWidgetItem(localNumber(*c.z, 'f', 2));
                 z->setData(Qt::UserRole, *c.z);
                 table_->setItem(row, 4, z);
                 auto* b = new QTableWidgetItem(bandText(c.band) +

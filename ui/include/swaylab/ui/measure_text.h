@@ -21,6 +21,9 @@ QString measureName(const std::string& id);
 /// quality_text it was made from, translated, with its numbers in the locale's format; the message
 /// as it is when it was made from none (a message stored by another version, a reader's error).
 QString qualityText(const std::string& message);
+/// A number in the user's locale (decimal comma in Italian), without group separators (so that a
+/// copied table pastes into that locale's spreadsheet as numbers).
+QString localNumber(double v, char format = 'g', int precision = 6);
 /// SI value and unit → display value and unit: lengths in mm or cm (`cm`), areas in mm² or cm²,
 /// velocities in mm/s or cm/s; angles in degrees; others unchanged.
 DisplayValue displayValue(double si, const std::string& unit, bool cm);
