@@ -70,14 +70,14 @@ void drawAxes(QPainter& p, const QRectF& r, double x0, double x1, double y0, dou
         p.drawLine(QPointF(X(x), r.top()), QPointF(X(x), r.bottom()));
         p.setPen(Qt::black);
         p.drawText(QRectF(X(x) - 3 * fh, r.bottom() + 2, 6 * fh, fh), Qt::AlignHCenter | Qt::AlignTop,
-                   QString::number(x, 'g', 4));
+                   localNumber(x, 'g', 4));
     }
     for (double y = std::ceil(y0 / sy) * sy; y <= y1 + 1e-9; y += sy) {
         p.setPen(QPen(QColor(225, 225, 225), 0));
         p.drawLine(QPointF(r.left(), Y(y)), QPointF(r.right(), Y(y)));
         p.setPen(Qt::black);
         p.drawText(QRectF(r.left() - 2.8 * fh, Y(y) - fh / 2, 2.6 * fh, fh),
-                   Qt::AlignRight | Qt::AlignVCenter, QString::number(y, 'g', 4));
+                   Qt::AlignRight | Qt::AlignVCenter, localNumber(y, 'g', 4));
     }
     p.setPen(QPen(Qt::black, 0));
     p.setBrush(Qt::NoBrush);
@@ -355,7 +355,7 @@ ReportData buildReport(const Study& study, qint64 patientId, const QString& dayI
     auto ratio = [&](const QString& label, const char* num, const char* den, const char* id) {
         const auto a = med(num, id), b = med(den, id);
         if (a && b && *b > 0)
-            d.ratios << QObject::tr("%1, %2: %3").arg(label, measureName(id)).arg(*a / *b, 0, 'f', 2);
+            d.ratios << QObject::tr("%1, %2: %3").arg(label, measureName(id), localNumber(*a / *b, 'f', 2));
     };
     for (const char* id : {"cop.ellipse_area_95", "cop.mean_velocity"})
         ratio(QObject::tr("Romberg quotient (eyes closed / eyes open, firm)"), "ec-firm", "eo-firm", id);
@@ -371,7 +371,8 @@ ReportData buildReport(const Study& study, qint64 patientId, const QString& dayI
     for (const auto& rc : d.conditions)
         for (const auto& m : rc.measures)
             if (m.id == "com.equilibrium_score" && m.value)
-                d.ratios << QObject::tr("Equilibrium score, %1: %2").arg(rc.label).arg(*m.value, 0, 'f', 1);
+                d.ratios
+                    << QObject::tr("Equilibrium score, %1: %2").arg(rc.label, localNumber(*m.value, 'f', 1));
     d.examiner = !opt.examiner.isEmpty() ? opt.examiner : examiners.join(", ");
     d.protocols = protocols.join(", ");
     if (!d.conditions.empty()) {
