@@ -280,3 +280,5 @@ IT.update({
 'RMS sway angle': 'angolo di oscillazione RMS',
 'sway angle range': "escursione dell'angolo di oscillazione",
 })
+# Ellipse conventions in the report's plot label.
+IT.update({'prediction': 'predizione', 'confidence': 'confidenza', 'χ²': 'χ²'})

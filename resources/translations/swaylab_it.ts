@@ -651,6 +651,18 @@
         <source>imported</source>
         <translation>importata</translation>
     </message>
+    <message>
+        <source>prediction</source>
+        <translation>predizione</translation>
+    </message>
+    <message>
+        <source>confidence</source>
+        <translation>confidenza</translation>
+    </message>
+    <message>
+        <source>χ²</source>
+        <translation>χ²</translation>
+    </message>
 </context>
 <context>
     <name>swaylab::AcquisitionSession</name>

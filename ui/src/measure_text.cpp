@@ -170,7 +170,10 @@ QString trialStatusLabel(const QString& status) {
         {"pending", QT_TRANSLATE_NOOP("Review", "pending")},
         {"accepted", QT_TRANSLATE_NOOP("Review", "accepted")},
         {"rejected", QT_TRANSLATE_NOOP("Review", "rejected")},
-        {"import", QT_TRANSLATE_NOOP("Review", "imported")}};
+        {"import", QT_TRANSLATE_NOOP("Review", "imported")},
+        {"prediction", QT_TRANSLATE_NOOP("Review", "prediction")},  // the ellipse conventions
+        {"confidence", QT_TRANSLATE_NOOP("Review", "confidence")},
+        {"chi2", QT_TRANSLATE_NOOP("Review", "χ²")}};
     return labelOf(labels, status, "Review");
 }
 

@@ -13,7 +13,8 @@ struct DisplayValue {
 /// "eo-firm" → "Eyes open, firm surface" (translated); an unknown condition as it is.
 QString conditionLabel(const QString& condition);
 /// A trial's status (complete, aborted, recovered, flagged), review state (pending, accepted,
-/// rejected) or the import protocol, in words (translated); anything else as it is.
+/// rejected), the import protocol or an ellipse convention, in words (translated); anything else as
+/// it is.
 QString trialStatusLabel(const QString& status);
 /// "cop.mean_velocity.ap" → "COP mean velocity (AP)".
 QString measureName(const std::string& id);
