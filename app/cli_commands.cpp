@@ -299,9 +299,7 @@ int cmdImport(const std::vector<std::string>& args) {
         info.protocol = "import";
         info.condition = done[i].first.condition;
         info.device = "import:" + QFileInfo(QString::fromStdString(p.positional[i])).fileName().toStdString();
-        const QString now = QDateTime::currentDateTimeUtc().toString(Qt::ISODate);
-        info.recorded_utc = now.toStdString();
-        info.repetition = study.nextRepetition(pt->id, info.condition, now.left(10));
+        study.numberAsNextRepetition(info);
         const QString uuid = study.storeTrial(done[i].first, info, &done[i].second);
         std::printf("%s\n", uuid.toUtf8().constData());
     }

@@ -586,6 +586,13 @@ int Study::nextRepetition(qint64 patientId, const std::string& condition, const 
     return q.next() && !q.value(0).isNull() ? q.value(0).toInt() + 1 : 1;
 }
 
+void Study::numberAsNextRepetition(TrialInfo& info) const {
+    if (info.recorded_utc.empty())
+        info.recorded_utc = QDateTime::currentDateTimeUtc().toString(Qt::ISODate).toStdString();
+    info.repetition = nextRepetition(QString::fromStdString(info.patient_id).toLongLong(), info.condition,
+                                     QString::fromStdString(info.recorded_utc).left(10));
+}
+
 std::vector<TrialRow> Study::listTrials(std::optional<qint64> patientId) const {
     QString sql = QStringLiteral(
         "SELECT uuid, patient_id, protocol, condition, status, device, recorded_utc, repetition,"

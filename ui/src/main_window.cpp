@@ -638,9 +638,7 @@ int MainWindow::importFiles(qint64 patientId, const QStringList& files, QStringL
             info.protocol = "import";
             info.condition = rec.condition;
             info.device = "import:" + QFileInfo(files[i]).fileName().toStdString();
-            const QString now = QDateTime::currentDateTimeUtc().toString(Qt::ISODate);
-            info.recorded_utc = now.toStdString();
-            info.repetition = study_->nextRepetition(pt->id, info.condition, now.left(10));
+            study_->numberAsNextRepetition(info);
             study_->storeTrial(rec, info, &result);
             ++stored;
         } catch (const std::exception& e) {

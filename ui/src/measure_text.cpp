@@ -161,7 +161,7 @@ QString conditionLabel(const QString& c) {
     return labelOf(labels, c, "Report");
 }
 
-QString trialStatusLabel(const QString& status) {
+QString termLabel(const QString& term) {
     static const std::map<QString, const char*> labels = {
         {"complete", QT_TRANSLATE_NOOP("Review", "complete")},
         {"aborted", QT_TRANSLATE_NOOP("Review", "aborted")},
@@ -174,7 +174,7 @@ QString trialStatusLabel(const QString& status) {
         {"prediction", QT_TRANSLATE_NOOP("Review", "prediction")},  // the ellipse conventions
         {"confidence", QT_TRANSLATE_NOOP("Review", "confidence")},
         {"chi2", QT_TRANSLATE_NOOP("Review", "χ²")}};
-    return labelOf(labels, status, "Review");
+    return labelOf(labels, term, "Review");
 }
 
 QString measureName(const std::string& id) {

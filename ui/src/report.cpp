@@ -157,9 +157,8 @@ QImage stabilogramImage(const TrialResult& r, const Conventions& c, QSize size, 
     }
     p.setClipping(false);
     p.setPen(QColor(200, 40, 40));
-    p.drawText(
-        QRectF(plot.left() + 6, plot.top() + 4, plot.width() - 12, fh), Qt::AlignLeft,
-        QObject::tr("95 % ellipse (%1)").arg(trialStatusLabel(QString::fromLatin1(toString(c.ellipse)))));
+    p.drawText(QRectF(plot.left() + 6, plot.top() + 4, plot.width() - 12, fh), Qt::AlignLeft,
+               QObject::tr("95 % ellipse (%1)").arg(termLabel(QString::fromLatin1(toString(c.ellipse)))));
     return img;
 }
 

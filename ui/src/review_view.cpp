@@ -248,14 +248,13 @@ bool ReviewView::showTrial(Study* study, const QString& uuid) {
     age_ = pt ? ageYears(pt->birth_date, QDate::fromString(day, Qt::ISODate)) : -1;
     const auto row = study->trial(uuid);
     const QString protocol = QString::fromStdString(file_.info.protocol);
-    header_->setText(
-        tr("<b>%1</b> · %2 · %3, repetition %4 · %5 · status <b>%6</b> · review <b>%7</b>")
-            .arg(pt ? pt->name.toHtmlEscaped() : tr("unknown patient"), day,
-                 conditionLabel(QString::fromStdString(file_.info.condition)).toHtmlEscaped())
-            .arg(file_.info.repetition)
-            .arg(protocol.isEmpty() ? tr("no protocol") : trialStatusLabel(protocol).toHtmlEscaped(),
-                 trialStatusLabel(QString::fromStdString(file_.info.status)).toHtmlEscaped(),
-                 row ? trialStatusLabel(row->review_status).toHtmlEscaped() : QStringLiteral("?")));
+    header_->setText(tr("<b>%1</b> · %2 · %3, repetition %4 · %5 · status <b>%6</b> · review <b>%7</b>")
+                         .arg(pt ? pt->name.toHtmlEscaped() : tr("unknown patient"), day,
+                              conditionLabel(QString::fromStdString(file_.info.condition)).toHtmlEscaped())
+                         .arg(file_.info.repetition)
+                         .arg(protocol.isEmpty() ? tr("no protocol") : termLabel(protocol).toHtmlEscaped(),
+                              termLabel(QString::fromStdString(file_.info.status)).toHtmlEscaped(),
+                              row ? termLabel(row->review_status).toHtmlEscaped() : QStringLiteral("?")));
     notes_->setPlainText(row ? row->notes : QString());
     reason_->setText(row ? row->review_reason : QString());
     {

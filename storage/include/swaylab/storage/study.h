@@ -75,6 +75,9 @@ class Study {
     /// (YYYY-MM-DD, UTC, as recorded_utc begins): one more than the highest stored that day, 1 for
     /// the first. Imports number their trials with it, as a guided protocol does.
     int nextRepetition(qint64 patientId, const std::string& condition, const QString& day) const;
+    /// For a trial about to be stored: recorded now (UTC) unless it has a time, and numbered with
+    /// nextRepetition() for its patient, condition and day.
+    void numberAsNextRepetition(TrialInfo& info) const;
     std::optional<TrialRow> trial(const QString& uuid) const;
     /// The clinician's review: accepted or rejected (a reason is required to reject), and notes.
     /// Audited; throws StorageError for an unknown trial or status.

@@ -15,7 +15,7 @@ QString conditionLabel(const QString& condition);
 /// A trial's status (complete, aborted, recovered, flagged), review state (pending, accepted,
 /// rejected), the import protocol or an ellipse convention, in words (translated); anything else as
 /// it is.
-QString trialStatusLabel(const QString& status);
+QString termLabel(const QString& term);
 /// "cop.mean_velocity.ap" → "COP mean velocity (AP)".
 QString measureName(const std::string& id);
 /// A quality message (or a null reason made from one) in the user's language: the English text of
