@@ -2106,10 +2106,6 @@
         <translation>In questa prova non è stata usata una IMU.</translation>
     </message>
     <message>
-        <source>null</source>
-        <translation>nullo</translation>
-    </message>
-    <message>
         <source>not compared</source>
         <translation>non confrontato</translation>
     </message>
@@ -2156,6 +2152,14 @@
     <message>
         <source>⚠ %1 (%2 sample(s))</source>
         <translation>⚠ %1 (%2 campione/i)</translation>
+    </message>
+    <message>
+        <source>Note</source>
+        <translation>Nota</translation>
+    </message>
+    <message>
+        <source>not computed</source>
+        <translation>non calcolata</translation>
     </message>
 </context>
 <context>

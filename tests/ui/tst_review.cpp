@@ -28,9 +28,9 @@ using namespace swaylab;
 
 namespace {
 QString store(Study& s, qint64 pid, const QString& day, int rep, std::uint64_t seed, const Conventions& c,
-              const char* condition = "eo-firm") {
+              const char* condition = "eo-firm", double duration_s = 30) {
     SimulationParams sp;
-    sp.duration_s = 30;
+    sp.duration_s = duration_s;
     sp.height_m = 1.70;
     sp.mass_kg = 68;
     sp.condition = condition;
@@ -156,8 +156,8 @@ class TestReview : public QObject {
         // 3. Copy as tab-separated text.
         rv->copyTable();
         const QString tsv = QApplication::clipboard()->text();
-        QVERIFY(tsv.startsWith("Measure\tValue\tUnit\tNorm\tz\tBand\tId"));
-        QVERIFY(tsv.contains("\tcop.ellipse_area_95\n"));
+        QVERIFY(tsv.startsWith("Measure\tValue\tUnit\tNorm\tz\tBand\tId\tNote\n"));
+        QVERIFY(tsv.contains("\tcop.ellipse_area_95\t\n"));  // computed: no note
         // 4. Exports in each format.
         for (const char* ext : {"png", "svg", "pdf"}) {
             const QString f = dir.filePath(QString("stab.%1").arg(ext));
@@ -225,6 +225,65 @@ class TestReview : public QObject {
             QVERIFY(pages >= 1);
         }
         QVERIFY(QFileInfo(dir.filePath("printed.pdf")).size() > 1000);
+    }
+    // A measure that could not be computed: its unit in the Unit column, "not computed" as the value
+    // and the reason in the last column (and both tooltips). The reason was in the Unit column, sized
+    // to its contents: on a short trial the Norm, z and Band columns were pushed out of view.
+    void nullMeasuresLeaveTheNormColumnsInView() {
+        QTemporaryDir dir;
+        QString uuid;
+        {
+            Study s(dir.path());
+            Patient p;
+            p.name = "Rita Gallo";
+            p.mrn = "RG-7";
+            p.birth_date = "1950-06-01";
+            p.height_cm = 162;
+            p.mass_kg = 60;
+            const qint64 pid = s.addPatient(p);
+            // 12 s: too short for the stabilogram diffusion analysis (20 s), long enough for the rest.
+            uuid = store(s, pid, "2026-03-02", 1, 5, Conventions::preset_bds(), "eo-firm", 12);
+        }
+        MainWindow w(dir.path());
+        w.resize(1400, 900);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        ReviewView* rv = w.review();
+        QVERIFY(rv->showTrial(w.study(), uuid));
+        w.tabs()->setCurrentWidget(rv);
+        QCoreApplication::processEvents();
+        QTableWidget* t = rv->table();
+        QCOMPARE(t->columnCount(), 8);
+        QCOMPARE(t->horizontalHeaderItem(7)->text(), QString("Note"));
+        int nullRow = -1, normedRow = -1;
+        for (int r = 0; r < t->rowCount(); ++r) {
+            if (t->item(r, 6)->text() == "cop.sda_short_diffusion.ap") nullRow = r;
+            if (t->item(r, 6)->text() == "cop.ellipse_area_95") normedRow = r;
+        }
+        QVERIFY(nullRow >= 0 && normedRow >= 0);
+        QCOMPARE(t->item(nullRow, 1)->text(), QString("not computed"));
+        QVERIFY(!t->item(nullRow, 1)->data(Qt::UserRole).isValid());  // no number to sort or copy
+        QCOMPARE(t->item(nullRow, 2)->text(), QString("cm²/s"));
+        const QString why = t->item(nullRow, 7)->text();
+        QVERIFY2(why.startsWith("trial too short for diffusion analysis: 12") && why.endsWith("< 20 s"),
+                 qPrintable(why));
+        QCOMPARE(t->item(nullRow, 1)->toolTip(), why);
+        QCOMPARE(t->item(nullRow, 7)->toolTip(), why);
+        // The Unit column as narrow as its units, and the norm of a computed measure in view.
+        QVERIFY2(t->columnWidth(2) < t->fontMetrics().horizontalAdvance(why) / 3,
+                 qPrintable(QString::number(t->columnWidth(2))));
+        QVERIFY(t->item(normedRow, 3) && t->item(normedRow, 3)->text().contains(QStringLiteral(" ± ")));
+        t->scrollToItem(t->item(normedRow, 0));
+        QCoreApplication::processEvents();
+        QVERIFY2(t->horizontalHeader()->sectionViewportPosition(3) + 40 < t->viewport()->width(),
+                 qPrintable(QString("Norm column at %1 of %2 px")
+                                .arg(t->horizontalHeader()->sectionViewportPosition(3))
+                                .arg(t->viewport()->width())));
+        // Long names: the name column at most half of the table, the whole name in the tooltip.
+        QVERIFY(t->columnWidth(0) <= std::max(160, t->viewport()->width() / 2));
+        for (int r = 0; r < t->rowCount(); ++r) QCOMPARE(t->item(r, 0)->toolTip(), t->item(r, 0)->text());
+        // Copied, the row keeps its reason.
+        QVERIFY(rv->tableText().contains("\tcop.sda_short_diffusion.ap\t" + why + "\n"));
     }
     void settingsRoundTrip() {
         AppSettings s;

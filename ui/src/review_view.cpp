@@ -6,6 +6,7 @@
 #include <QClipboard>
 #include <QComboBox>
 #include <QDate>
+#include <QEvent>
 #include <QFileDialog>
 #include <QFormLayout>
 #include <QGridLayout>
@@ -23,6 +24,7 @@
 #include <QTabWidget>
 #include <QTableWidget>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <cmath>
 
 #include "swaylab/core/diffusion.h"
@@ -34,6 +36,8 @@
 namespace swaylab {
 
 namespace {
+constexpr int kNoteColumn = 7;  // the measure table's last column (why a measure is null)
+
 QCustomPlot* makePlot(QWidget* parent, const char* name, const QString& accessible) {
     auto* p = new QCustomPlot(parent);
     p->setObjectName(QString::fromLatin1(name));
@@ -106,14 +110,26 @@ ReviewView::ReviewView(QWidget* parent) : QWidget(parent) {
     plots->addTab(second, tr("Spectrum and diffusion"));
     plots->addTab(imu_, tr("Trunk (IMU)"));
 
-    table_ = new QTableWidget(0, 7, this);
+    table_ = new QTableWidget(0, 8, this);
     table_->setObjectName("measureTable");
     table_->setAccessibleName(tr("Measures"));
     table_->setHorizontalHeaderLabels(
-        {tr("Measure"), tr("Value"), tr("Unit"), tr("Norm"), tr("z"), tr("Band"), tr("Id")});
+        {tr("Measure"), tr("Value"), tr("Unit"), tr("Norm"), tr("z"), tr("Band"), tr("Id"), tr("Note")});
     table_->verticalHeader()->hide();
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    // Why a measure was not computed is the last column, filling what is left and elided there (full
+    // text in its tooltip and the value's): in the Unit column, sized to its contents, one reason
+    // pushed the Norm, z and Band columns out of view.
+    table_->horizontalHeader()->setSectionResizeMode(kNoteColumn, QHeaderView::Stretch);
+    // Measure names are long ("COM (instantaneous) critical mean square displacement (ML)"): the
+    // name column takes at most half of the table, elided in the middle so that the axis stays,
+    // with the full name in the tooltip; the value, unit and norm then stay in view (it was 70 % of
+    // the table at 1400 × 900 in Italian, the norm column just off its edge). It can be widened.
+    table_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Interactive);
+    table_->setWordWrap(false);
+    table_->setTextElideMode(Qt::ElideMiddle);
+    table_->viewport()->installEventFilter(this);
     table_->setSelectionMode(QAbstractItemView::ExtendedSelection);
     auto* copy = new QAction(tr("Copy as tab-separated text"), table_);
     copy->setShortcut(QKeySequence::Copy);
@@ -452,7 +468,9 @@ void ReviewView::fillTable() {
         const int row = table_->rowCount();
         table_->insertRow(row);
         table_->setItem(row, 6, new QTableWidgetItem(QString::fromStdString(m.id)));
-        table_->setItem(row, 0, new QTableWidgetItem(measureName(m.id)));
+        auto* name = new QTableWidgetItem(measureName(m.id));
+        name->setToolTip(name->text());
+        table_->setItem(row, 0, name);
         if (m.value) {
             const DisplayValue dv = displayValue(*m.value, m.unit, cm_);
             auto* v = new QTableWidgetItem(localNumber(dv.value, 'g', 5));
@@ -461,9 +479,16 @@ void ReviewView::fillTable() {
             table_->setItem(row, 1, v);
             table_->setItem(row, 2, new QTableWidgetItem(dv.unit));
         } else {
-            table_->setItem(row, 1, new QTableWidgetItem(tr("null")));
-            table_->item(row, 1)->setToolTip(qualityText(m.reason));
-            table_->setItem(row, 2, new QTableWidgetItem(qualityText(m.reason)));
+            const QString why = qualityText(m.reason);
+            auto* v = new QTableWidgetItem(tr("not computed"));
+            v->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+            v->setToolTip(why);
+            v->setForeground(QColor(120, 120, 120));
+            table_->setItem(row, 1, v);
+            table_->setItem(row, 2, new QTableWidgetItem(displayValue(0.0, m.unit, cm_).unit));
+            auto* note = new QTableWidgetItem(why);
+            note->setToolTip(why);
+            table_->setItem(row, kNoteColumn, note);
         }
         const bool normed = t && t->hasNorms(QString::fromStdString(m.id));
         if (t && normed && m.value && age_ >= 0) {
@@ -495,6 +520,7 @@ void ReviewView::fillTable() {
             }
         }
     }
+    fitNameColumn(false);
     refused.removeDuplicates();
     normStatus_->setText(refused.isEmpty() ? (t ? tr("Norms: %1.").arg(t->citation) : QString())
                                            : refused.join("\n"));
@@ -503,6 +529,20 @@ void ReviewView::fillTable() {
     for (const auto& [k, v] : file_.conventions)
         conv << QStringLiteral("%1 = %2").arg(QString::fromStdString(k), QString::fromStdString(v));
     footnote_->setText(tr("Conventions of these results: %1").arg(conv.join("; ")));
+}
+
+void ReviewView::fitNameColumn(bool onResize) {
+    if (onResize && table_->columnWidth(0) != autoNameWidth_) return;  // the user's width
+    const int cap = std::max(160, table_->viewport()->width() / 2);
+    table_->resizeColumnToContents(0);
+    autoNameWidth_ = std::min(table_->columnWidth(0), cap);
+    table_->setColumnWidth(0, autoNameWidth_);
+}
+
+bool ReviewView::eventFilter(QObject* watched, QEvent* event) {
+    if (watched == table_->viewport() && event->type() == QEvent::Resize && table_->rowCount() > 0)
+        fitNameColumn(true);
+    return QWidget::eventFilter(watched, event);
 }
 
 QString ReviewView::tableText() const {

@@ -53,6 +53,11 @@ class ReviewView : public QWidget {
   private:
     void redraw();
     void fillTable();
+    int autoNameWidth_ = -1;  // the name column's width as fitNameColumn set it [px]
+    /// The measure-name column at most half of the table's width (see the constructor); on a resize
+    /// (`onResize`), not after the user has set its width.
+    void fitNameColumn(bool onResize);
+    bool eventFilter(QObject* watched, QEvent* event) override;
     Study* study_ = nullptr;
     QString uuid_;
     TrialFileContents file_;
