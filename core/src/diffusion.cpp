@@ -92,7 +92,10 @@ void diffusionMeasures(const Series& ap, const Series& ml, double fs, const Diff
     const char* axes[] = {"ap", "ml"};
     const double dur = static_cast<double>(ap.size()) / fs;
     const Series* xs[] = {&ap, &ml};
-    Series logLag;
+    // log(τ/fs) for τ = 1..maxLag, the same for both axes and for every analysis at this rate and
+    // lag range (COP and COM of each trial): kept per thread (~2000 logarithms less per trial).
+    thread_local Series logLag;
+    thread_local double logLagFs = 0;
     for (int a = 0; a < 2; ++a) {
         auto put = [&](int k, double v) {
             out.set(signal + "." + names[k][0] + "." + axes[a], v, names[k][1]);
@@ -107,7 +110,8 @@ void diffusionMeasures(const Series& ap, const Series& ml, double fs, const Diff
         }
         const auto maxLag = static_cast<std::size_t>(std::llround(opt.long_max_s * fs));
         const Series msd = meanSquareDisplacement(*xs[a], maxLag);
-        if (logLag.size() != maxLag + 1) {  // log(τ/fs), the same for both axes
+        if (logLag.size() != maxLag + 1 || logLagFs != fs) {
+            logLagFs = fs;
             logLag.assign(maxLag + 1, 0.0);
             for (std::size_t tau = 1; tau <= maxLag; ++tau)
                 logLag[tau] = std::log(static_cast<double>(tau) / fs);

@@ -388,9 +388,19 @@ Spectrum welch(const Series& x, double fs, std::size_t nperseg, std::size_t nove
     const double wss = it->second;
     const double scale = 1.0 / (fs * wss);
     const std::size_t bins = nfft / 2 + 1;
-    out.f.resize(bins);
+    // The bin frequencies k·fs/nfft, one division each (~20 % of this function with the scaling
+    // below): kept per thread for the last rate and length, which every Welch call of a trial and
+    // of the trials after it at that rate share.
+    thread_local Series lastF;
+    thread_local double lastFs = 0;
+    if (lastF.size() != bins || lastFs != fs) {
+        lastF.resize(bins);
+        lastFs = fs;
+        for (std::size_t k = 0; k < bins; ++k)
+            lastF[k] = static_cast<double>(k) * fs / static_cast<double>(nfft);
+    }
+    out.f = lastF;
     out.p.assign(bins, 0.0);
-    for (std::size_t k = 0; k < bins; ++k) out.f[k] = static_cast<double>(k) * fs / static_cast<double>(nfft);
     // The thread's buffers, kept between calls (releaseIfLarge); [nperseg, nfft) is the zero padding.
     thread_local std::vector<double> seg;
     thread_local std::vector<std::complex<double>> spec;
@@ -412,12 +422,12 @@ Spectrum welch(const Series& x, double fs, std::size_t nperseg, std::size_t nove
     }
     releaseIfLarge(seg);
     releaseIfLarge(spec);
-    for (std::size_t k = 0; k < bins; ++k) {
-        double v = out.p[k] * scale / static_cast<double>(segments);
-        const bool nyquist = (nfft % 2 == 0) && k == nfft / 2;
-        if (k != 0 && !nyquist) v *= 2.0;
-        out.p[k] = v;
-    }
+    // One-sided: every bin but 0 and (for even nfft) Nyquist twice. Two branch-free loops (the
+    // compiler divides two bins per instruction), the same operations per bin.
+    const double segs = static_cast<double>(segments);
+    for (std::size_t k = 0; k < bins; ++k) out.p[k] = out.p[k] * scale / segs;
+    const std::size_t doubledEnd = nfft % 2 == 0 ? bins - 1 : bins;
+    for (std::size_t k = 1; k < doubledEnd; ++k) out.p[k] *= 2.0;
     return out;
 }
 

@@ -277,23 +277,32 @@ SpectralSummary summarise(const dsp::Spectrum& s, double lo, double hi, Spectral
     if (idx.size() < 2) return r;
     const double df = s.f[1] - s.f[0];
     Series cum(idx.size(), 0.0);
-    for (std::size_t j = 0; j < idx.size(); ++j) {
-        const double f = s.f[idx[j]], p = s.p[idx[j]];
-        r.plainSum += p;
-        if (rule == SpectralIntegration::Sum) {
-            r.mu0 += p * df;
-            r.mu1 += f * p * df;
-            r.mu2 += f * f * p * df;
-            cum[j] = r.mu0;
-        } else if (j > 0) {
+    // The sums in local variables: as members of `r` they were stored and reloaded every bin (the
+    // stores to `cum` might have changed them), which lengthened each sum's chain of additions.
+    double mu0 = 0, mu1 = 0, mu2 = 0, plainSum = 0;
+    if (rule == SpectralIntegration::Sum) {
+        for (std::size_t j = 0; j < idx.size(); ++j) {
+            const double f = s.f[idx[j]], p = s.p[idx[j]];
+            plainSum += p;
+            mu0 += p * df;
+            mu1 += f * p * df;
+            mu2 += f * f * p * df;
+            cum[j] = mu0;
+        }
+    } else {
+        plainSum += s.p[idx[0]];
+        for (std::size_t j = 1; j < idx.size(); ++j) {
+            const double f = s.f[idx[j]], p = s.p[idx[j]];
             const double f0 = s.f[idx[j - 1]], p0 = s.p[idx[j - 1]];
             const double h = f - f0;
-            r.mu0 += 0.5 * h * (p + p0);
-            r.mu1 += 0.5 * h * (f * p + f0 * p0);
-            r.mu2 += 0.5 * h * (f * f * p + f0 * f0 * p0);
-            cum[j] = r.mu0;
+            plainSum += p;
+            mu0 += 0.5 * h * (p + p0);
+            mu1 += 0.5 * h * (f * p + f0 * p0);
+            mu2 += 0.5 * h * (f * f * p + f0 * f0 * p0);
+            cum[j] = mu0;
         }
     }
+    r.mu0 = mu0, r.mu1 = mu1, r.mu2 = mu2, r.plainSum = plainSum;
     auto quantile = [&](double q) {
         const double target = q * r.mu0;
         for (std::size_t j = 0; j < idx.size(); ++j) {
