@@ -393,9 +393,11 @@ Spectrum welch(const Series& x, double fs, std::size_t nperseg, std::size_t nove
     // of the trials after it at that rate share.
     thread_local Series lastF;
     thread_local double lastFs = 0;
-    if (lastF.size() != bins || lastFs != fs) {
+    thread_local std::size_t lastNfft = 0;  // (an odd and the next even length have as many bins)
+    if (lastNfft != nfft || lastFs != fs) {
         lastF.resize(bins);
         lastFs = fs;
+        lastNfft = nfft;
         for (std::size_t k = 0; k < bins; ++k)
             lastF[k] = static_cast<double>(k) * fs / static_cast<double>(nfft);
     }

@@ -247,6 +247,19 @@ class TestDsp : public QObject {
         // Parseval: total power equals the variance amp²/2 (Hann leakage stays inside the sum).
         QVERIFY(std::abs(total - amp * amp / 2) / (amp * amp / 2) < 1e-3);
     }
+    // The bin frequencies are k·fs/nfft for each call, whatever the calls before it (the thread keeps
+    // the last ones): an even length and the odd one after it have as many bins, a new rate the same.
+    void welchFrequenciesFollowEachCallsLengthAndRate() {
+        Series x(6001);
+        for (std::size_t i = 0; i < x.size(); ++i) x[i] = std::sin(0.1 * static_cast<double>(i));
+        const std::pair<std::size_t, double> calls[] = {{3000, 100}, {3001, 100}, {3001, 1000}, {3000, 100}};
+        for (const auto& [nfft, fs] : calls) {
+            const auto s = dsp::welch(x, fs, 3000, 1500, nfft, Detrend::Constant);
+            QCOMPARE(s.f.size(), nfft / 2 + 1);
+            for (std::size_t k = 0; k < s.f.size(); ++k)
+                QCOMPARE(s.f[k], static_cast<double>(k) * fs / static_cast<double>(nfft));
+        }
+    }
     void recursionAgreesWithFftPendulumFilterAwayFromEdges() {
         const double fs = 100, k = 8.98, a = std::sqrt(k);
         Series x(6000);
