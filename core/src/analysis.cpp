@@ -227,16 +227,25 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
         return 0.0;
     };
     if (auto c = countOf(nonFinite))
-        r.quality.add({"non_finite", Severity::Warning, c, firstTime(nonFinite),
-                       qualityMessage(quality_text::kNonFinite, {std::to_string(c)})});
+        r.quality
+            .add({"non_finite", Severity::Warning, c, firstTime(nonFinite),
+                  qualityMessage(quality_text::kNonFinite, {std::to_string(c)})})
+            .spans = spansOf(nonFinite, fs);
     if (auto c = countOf(dropouts))
-        r.quality.add({"dropout", Severity::Warning, c, firstTime(dropouts),
-                       qualityMessage(quality_text::kDropout, {std::to_string(c)})});
+        r.quality
+            .add({"dropout", Severity::Warning, c, firstTime(dropouts),
+                  qualityMessage(quality_text::kDropout, {std::to_string(c)})})
+            .spans = spansOf(dropouts, fs);
     std::size_t sat = 0;
     for (const Series* s : raw) sat += countSaturated(*s);
-    if (sat)
-        r.quality.add({"saturation", Severity::Warning, sat, 0,
-                       qualityMessage(quality_text::kSaturation, {std::to_string(sat)})});
+    if (sat) {  // (rare) where: the samples of any channel's runs
+        std::vector<std::uint8_t> at(n, 0);
+        for (const Series* s : raw) countSaturated(*s, 5, &at);
+        r.quality
+            .add({"saturation", Severity::Warning, sat, firstTime(at),
+                  qualityMessage(quality_text::kSaturation, {std::to_string(sat)})})
+            .spans = spansOf(at, fs);
+    }
 
     // ---- COP
     const double fzThreshold = mass ? conv.fz_threshold_fraction * *mass * kGravity : conv.fz_threshold_n;
@@ -282,9 +291,15 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
             if (!nonFinite[i] && !dropouts[i] && std::abs(cop.fz[i]) < fzThreshold && !c++) firstLowFz = i;
         return c;
     }();
-    if (lowFz)
-        r.quality.add({"low_fz", Severity::Warning, lowFz, static_cast<double>(firstLowFz) / fs,
-                       qualityMessage(quality_text::kLowFz, {std::to_string(lowFz), fmt(fzThreshold)})});
+    if (lowFz) {
+        std::vector<std::uint8_t> at(n, 0);
+        for (std::size_t i = 0; i < n; ++i)
+            at[i] = !nonFinite[i] && !dropouts[i] && std::abs(cop.fz[i]) < fzThreshold;
+        r.quality
+            .add({"low_fz", Severity::Warning, lowFz, static_cast<double>(firstLowFz) / fs,
+                  qualityMessage(quality_text::kLowFz, {std::to_string(lowFz), fmt(fzThreshold)})})
+            .spans = spansOf(at, fs);
+    }
 
     // ---- gaps: interpolate short ones, otherwise keep the longest valid stretch
     std::vector<Series*> chans = {&cop.ap, &cop.ml};
@@ -305,9 +320,13 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
             nullSignal("cop", fs, opt, r.measures, quality_text::kNoValidSampleLong);
             return r;
         }
-        r.quality.add({"segment_analysed", Severity::Warning, n - (e - b), static_cast<double>(b) / fs,
-                       qualityMessage(quality_text::kSegment,
-                                      {fmt(static_cast<double>(b) / fs), fmt(static_cast<double>(e) / fs)})});
+        // The samples left out: before and after the stretch.
+        auto& f =
+            r.quality.add({"segment_analysed", Severity::Warning, n - (e - b), static_cast<double>(b) / fs,
+                           qualityMessage(quality_text::kSegment, {fmt(static_cast<double>(b) / fs),
+                                                                   fmt(static_cast<double>(e) / fs)})});
+        if (b > 0) f.spans.push_back({0.0, static_cast<double>(b) / fs});
+        if (e < n) f.spans.push_back({static_cast<double>(e) / fs, static_cast<double>(n) / fs});
     }
     // ---- trim
     const auto trim = static_cast<std::size_t>(std::llround(conv.trim_s * fs));
@@ -425,9 +444,13 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
     }
     if (!r.com.empty()) {
         const auto& def = r.com.front();
-        r.quality.add(
-            {"com_edges", Severity::Info, def.edgeCount(), 0,
+        // On the recording's time axis: the analysed part starts at start_time (before resampling,
+        // the COM has the analysed samples' rate; after it, fs is the new rate from start_time).
+        auto& f = r.quality.add(
+            {"com_edges", Severity::Info, def.edgeCount(), r.start_time,
              qualityMessage(quality_text::kComEdges, {std::to_string(def.edgeCount()), def.method})});
+        f.spans = spansOf(def.edge, fs);
+        for (auto& sp : f.spans) sp.start_s += r.start_time, sp.end_s += r.start_time;
         // A force-based estimate whose range is more than twice the COP's has drifted (the COM of
         // standing sways less than the COP): its measures are null with the reason, not numbers.
         double copRange[2];  // [m], ap and ml

@@ -116,12 +116,24 @@ void checkTimestamps(const Series& t, double fs, QualityReport& q) {
             if (!bad++) firstBad = t[i];
         }
     }
+    if (!dup && !bad) return;
+    // Where (the rare case): the samples whose stamp follows the previous one badly.
+    std::vector<std::uint8_t> dupAt(t.size(), 0), badAt(t.size(), 0);
+    for (std::size_t i = 1; i < t.size(); ++i) {
+        const double d = t[i] - t[i - 1];
+        if (!(d > 0))
+            dupAt[i] = 1;
+        else if (std::abs(d - dt) > 0.1 * dt)
+            badAt[i] = 1;
+    }
     if (dup)
         q.add({"time_duplicate", Severity::Warning, dup, firstDup,
-               qualityMessage(quality_text::kTimeDuplicate, {std::to_string(dup)})});
+               qualityMessage(quality_text::kTimeDuplicate, {std::to_string(dup)})})
+            .spans = spansOf(dupAt, fs);
     if (bad)
         q.add({"time_nonuniform", Severity::Warning, bad, firstBad,
-               qualityMessage(quality_text::kTimeNonuniform, {std::to_string(bad)})});
+               qualityMessage(quality_text::kTimeNonuniform, {std::to_string(bad)})})
+            .spans = spansOf(badAt, fs);
 }
 
 std::vector<std::uint8_t> findDropouts(const std::vector<const Series*>& ch) {
@@ -175,7 +187,7 @@ std::vector<std::uint8_t> findNonFinite(const std::vector<const Series*>& ch) {
     return m;
 }
 
-std::size_t countSaturated(const Series& x, std::size_t minRun) {
+std::size_t countSaturated(const Series& x, std::size_t minRun, std::vector<std::uint8_t>* mask) {
     if (x.size() < minRun) return 0;
     // The extremes of the finite values, then how many samples sit at each: runs need at least
     // minRun of them (the common answer is no). Equality is exact, so the SSE2 count gives the
@@ -214,12 +226,34 @@ std::size_t countSaturated(const Series& x, std::size_t minRun) {
             if (i < x.size() && x[i] == extreme) {
                 ++run;
             } else {
-                if (run >= minRun) total += run;
+                if (run >= minRun) {
+                    total += run;
+                    if (mask)
+                        std::fill(mask->begin() + static_cast<std::ptrdiff_t>(i - run),
+                                  mask->begin() + static_cast<std::ptrdiff_t>(i), std::uint8_t{1});
+                }
                 run = 0;
             }
         }
     }
     return total;
+}
+
+std::vector<TimeSpan> spansOf(const std::vector<std::uint8_t>& mask, double fs, std::size_t offset) {
+    std::vector<TimeSpan> out;
+    if (!(fs > 0)) return out;
+    const std::size_t n = mask.size();
+    for (std::size_t i = 0; i < n && out.size() < kMaxFlagSpans;) {
+        if (!mask[i]) {
+            ++i;
+            continue;
+        }
+        std::size_t j = i;
+        while (j < n && mask[j]) ++j;
+        out.push_back({static_cast<double>(offset + i) / fs, static_cast<double>(offset + j) / fs});
+        i = j;
+    }
+    return out;
 }
 
 }  // namespace swaylab

@@ -138,6 +138,15 @@ std::string trialResultJsonText(const std::string& input, const std::string& sha
         j.member("severity", jsonString(toString(f.severity)));
         j.member("count", std::to_string(f.count));
         j.member("first_time_s", number(f.first_time));
+        // Where its samples are: [start, end) stretches in s on the recording's time axis (first
+        // sample at 0), at most kMaxFlagSpans; [] for a flag about the whole trial.
+        std::string spans = "[";
+        for (const TimeSpan& sp : f.spans) {
+            if (spans.size() > 1) spans.append(", ");
+            spans.append("[").append(number(sp.start_s)).append(", ").append(number(sp.end_s)).append("]");
+        }
+        spans.push_back(']');
+        j.member("spans_s", spans);
         j.member("message", jsonString(f.message));
         j.close('}');
     }

@@ -119,6 +119,24 @@ class TestCli : public QObject {
             QVERIFY2(trial.contains(k), k);
         QCOMPARE(trial["sha256"].toString().size(), 64);
         QCOMPARE(trial["conventions"].toObject()["ellipse"].toString(), QString("prediction"));
+        // Every flag says where its samples are; the COM's edges at both ends of the 30 s.
+        bool edges = false;
+        for (const QJsonValue& fv : trial["quality"].toArray()) {
+            const QJsonObject f = fv.toObject();
+            for (const char* k : {"id", "severity", "count", "first_time_s", "spans_s", "message"})
+                QVERIFY2(f.contains(k), k);
+            QVERIFY(f["spans_s"].isArray());
+            if (f["id"].toString() != "com_edges") continue;
+            edges = true;
+            const QJsonArray s = f["spans_s"].toArray();
+            QCOMPARE(s.size(), 2);
+            QCOMPARE(s.at(0).toArray().at(0).toDouble(), 0.0);
+            QCOMPARE(s.at(1).toArray().at(1).toDouble(), 30.0);
+            const double seconds =
+                s.at(0).toArray().at(1).toDouble() + 30.0 - s.at(1).toArray().at(0).toDouble();
+            QVERIFY(std::abs(seconds * 100 - f["count"].toDouble()) < 1e-6);  // 100 Hz
+        }
+        QVERIFY(edges);
         const QJsonObject m = trial["measures"].toObject();
         for (const char* id : {"cop.mean_distance.ap",
                                "cop.rms",

@@ -114,6 +114,64 @@ class TestQuality : public QObject {
         QVERIFY(r.cop.ap.size() <= 3000);
         QVERIFY(r.measures.value("cop.ellipse_area_95"));
     }
+    // Each flag says where its samples are, so that the review shades those and nothing else: a
+    // stretch per run of consecutive samples, sample i at i/fs on the recording's time axis.
+    void flagsSayWhereTheirSamplesAre() {
+        SimulationParams p;
+        p.duration_s = 40;
+        p.imu = false;
+        Recording rec = simulate(p);
+        const double fs = rec.fs;
+        QCOMPARE(fs, 100.0);
+        for (std::size_t i = 1000; i < 1003; ++i) rec.plates[0].fz[i] = std::nan("");
+        for (std::size_t i : {2000, 2500})
+            for (auto* s : {&rec.plates[0].fx, &rec.plates[0].fy, &rec.plates[0].fz, &rec.plates[0].mx,
+                            &rec.plates[0].my, &rec.plates[0].mz})
+                (*s)[i] = 0.0;
+        for (std::size_t i = 3000; i < 3100; ++i) rec.plates[0].fz[i] = 3.0;  // off the plate, 1 s
+        const TrialResult r = analyze(rec, AnalysisOptions{});
+        auto spans = [&](const char* id) {
+            const QualityFlag* f = r.quality.find(id);
+            if (!f) qFatal("no %s flag", id);
+            QString out;
+            for (const TimeSpan& sp : f->spans) out += QString("[%1, %2) ").arg(sp.start_s).arg(sp.end_s);
+            return out.trimmed();
+        };
+        QCOMPARE(spans("non_finite"), QString("[10, 10.03)"));
+        QCOMPARE(spans("dropout"), QString("[20, 20.01) [25, 25.01)"));
+        QCOMPARE(spans("low_fz"), QString("[30, 31)"));
+        // The longest valid stretch is 0–30 s (the short gaps bridged): left out, 30–40 s.
+        QCOMPARE(r.start_time, 0.0);
+        QCOMPARE(spans("segment_analysed"), QString("[30, 40)"));
+        QCOMPARE(r.quality.find("segment_analysed")->count, std::size_t{1000});
+        // The COM's unreliable edges, at both ends of the analysed part; as many samples as counted.
+        const QualityFlag* e = r.quality.find("com_edges");
+        QVERIFY(e);
+        QCOMPARE(e->spans.size(), std::size_t{2});
+        QCOMPARE(e->spans[0].start_s, 0.0);
+        QCOMPARE(e->spans[1].end_s, 30.0);
+        double covered = 0;
+        for (const TimeSpan& sp : e->spans) covered += sp.end_s - sp.start_s;
+        QVERIFY(std::abs(covered * fs - static_cast<double>(e->count)) < 1e-6);
+        // A trial analysed from 11 s: its COM edges from 11 s on (the recording's time, as plotted).
+        Recording late = simulate(p);
+        for (std::size_t i = 1000; i < 1100; ++i) late.plates[0].fz[i] = 3.0;
+        const TrialResult rl = analyze(late, AnalysisOptions{});
+        QCOMPARE(rl.start_time, 11.0);
+        QCOMPARE(rl.quality.find("com_edges")->spans.front().start_s, 11.0);
+        QCOMPARE(rl.quality.find("com_edges")->spans.back().end_s, 40.0);
+        QCOMPARE(rl.quality.find("segment_analysed")->spans.size(), std::size_t{1});
+        QCOMPARE(rl.quality.find("segment_analysed")->spans.front().end_s, 11.0);
+        // Flags about the whole trial have none.
+        QVERIFY(r.quality.find("force_offset") == nullptr || r.quality.find("force_offset")->spans.empty());
+        // At most kMaxFlagSpans stretches, the first ones; the count counts every sample.
+        Recording many = simulate(p);
+        for (std::size_t i = 10; i < 4000; i += 10) many.plates[0].mx[i] = std::nan("");
+        const TrialResult rm = analyze(many, AnalysisOptions{});
+        QCOMPARE(rm.quality.find("non_finite")->count, std::size_t{399});
+        QCOMPARE(rm.quality.find("non_finite")->spans.size(), kMaxFlagSpans);
+        QCOMPARE(rm.quality.find("non_finite")->spans.back().start_s, 2560 / fs);
+    }
     void duplicateTimestampsAndSaturation() {
         Recording r = copOnly(3000, 100, 0.0);
         r.time.resize(3000);
@@ -126,6 +184,15 @@ class TestQuality : public QObject {
         const TrialResult res = analyze(r, AnalysisOptions{});
         QVERIFY(res.quality.has("time_duplicate"));
         QVERIFY(res.quality.has("saturation"));
+        // Where: the duplicated stamp's sample, the pinned run.
+        QCOMPARE(res.quality.find("time_duplicate")->spans.size(), std::size_t{1});
+        QCOMPARE(res.quality.find("time_duplicate")->spans[0].start_s, 5.0);
+        QCOMPARE(res.quality.find("time_duplicate")->spans[0].end_s, 501 / 100.0);
+        QCOMPARE(res.quality.find("saturation")->count, std::size_t{20});
+        QCOMPARE(res.quality.find("saturation")->first_time, 10.0);
+        QCOMPARE(res.quality.find("saturation")->spans.size(), std::size_t{1});
+        QCOMPARE(res.quality.find("saturation")->spans[0].start_s, 10.0);
+        QCOMPARE(res.quality.find("saturation")->spans[0].end_s, 10.2);
     }
     // The saturation count: samples in runs of >= minRun at the channel's finite minimum or maximum;
     // shorter runs, other values, NaN/∞ and constant channels count nothing.

@@ -285,6 +285,53 @@ class TestReview : public QObject {
         // Copied, the row keeps its reason.
         QVERIFY(rv->tableText().contains("\tcop.sda_short_diffusion.ap\t" + why + "\n"));
     }
+    // The time series shade where the flagged samples are: a trial off the plate at 10–11 s is
+    // analysed from 11 s, and a NaN at 20 s is masked: 20 s is shaded, 11–22 s is not (the flag of
+    // the 11 s left out was shaded from 11 s on for its 1100 samples).
+    void flaggedSamplesAreShadedWhereTheyAre() {
+        QTemporaryDir dir;
+        QString uuid;
+        {
+            Study s(dir.path());
+            Patient p;
+            p.name = "Rita Gallo";
+            p.mrn = "RG-7";
+            p.birth_date = "1950-06-01";
+            p.height_cm = 162;
+            p.mass_kg = 60;
+            const qint64 pid = s.addPatient(p);
+            SimulationParams sp;
+            sp.duration_s = 40;
+            Recording rec = simulate(sp);
+            for (std::size_t i = 1000; i < 1100; ++i) rec.plates[0].fz[i] = 3.0;
+            rec.plates[0].mx[2000] = std::nan("");
+            const TrialResult r = analyze(rec, AnalysisOptions{});
+            QCOMPARE(r.start_time, 11.0);
+            TrialInfo info;
+            info.patient_id = std::to_string(pid);
+            info.condition = "eo-firm";
+            uuid = s.storeTrial(rec, info, &r);
+        }
+        MainWindow w(dir.path());
+        w.resize(1400, 900);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        ReviewView* rv = w.review();
+        QVERIFY(rv->showTrial(w.study(), uuid));
+        QCustomPlot* series = rv->plot("timeseries");
+        QVector<QPair<double, double>> shaded;
+        for (int i = 0; i < series->itemCount(); ++i)
+            if (auto* r = qobject_cast<QCPItemRect*>(series->item(i)))
+                shaded << qMakePair(r->topLeft->coords().x(), r->bottomRight->coords().x());
+        auto covers = [&](double t) {
+            int k = 0;
+            for (const auto& [a, b] : shaded) k += a <= t && t < b;
+            return k;
+        };
+        QVERIFY2(covers(20.02) == 2, qPrintable(QString::number(covers(20.02))));  // ap and ml
+        for (double t : {11.5, 15.0, 21.0, 30.0, 39.0})
+            QVERIFY2(covers(t) == 0, qPrintable(QString::number(t)));
+    }
     void settingsRoundTrip() {
         AppSettings s;
         s.plate.length_ap = 0.6;

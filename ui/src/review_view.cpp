@@ -381,17 +381,22 @@ void ReviewView::redraw() {
         }
         rect->axis(QCPAxis::atBottom)->setRange(t.front(), t.back());
         g->rescaleValueAxis(false, true);
-        // Quality flags: shade where they start, for the samples they concern.
+        // Quality warnings shaded where their samples are (each stretch at least 0.05 s wide, to be
+        // seen). This shaded the flag's sample count from its first sample on: a trial analysed
+        // from 11 s had 11–22 s shaded although the 11 s left out came before it.
         for (const auto& f : result_.quality.flags) {
-            if (f.severity == Severity::Info || f.count == 0) continue;
-            auto* r = new QCPItemRect(series_);
-            r->setClipAxisRect(rect);
-            r->topLeft->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
-            r->bottomRight->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
-            r->topLeft->setCoords(f.first_time, 1e6);
-            r->bottomRight->setCoords(f.first_time + std::max(0.05, static_cast<double>(f.count) / fs), -1e6);
-            r->setBrush(QColor(255, 160, 0, 60));
-            r->setPen(Qt::NoPen);
+            if (f.severity == Severity::Info) continue;
+            for (const TimeSpan& sp : f.spans) {
+                if (sp.end_s <= t.front() || sp.start_s >= t.back() + 1.0 / fs) continue;  // not shown
+                auto* r = new QCPItemRect(series_);
+                r->setClipAxisRect(rect);
+                r->topLeft->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+                r->bottomRight->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+                r->topLeft->setCoords(sp.start_s, 1e6);
+                r->bottomRight->setCoords(std::max(sp.end_s, sp.start_s + 0.05), -1e6);
+                r->setBrush(QColor(255, 160, 0, 60));
+                r->setPen(Qt::NoPen);
+            }
         }
     }
     // Spectrum (Welch, the trial's conventions), ap and ml.

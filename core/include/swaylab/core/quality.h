@@ -14,6 +14,15 @@ namespace swaylab {
 enum class Severity { Info, Warning, Error };
 const char* toString(Severity);
 
+/// A stretch of a recording [s]: from start_s to end_s on the time axis of its samples, sample i
+/// covering i/fs to (i + 1)/fs (the first sample at 0).
+struct TimeSpan {
+    double start_s = 0, end_s = 0;
+};
+
+/// At most this many stretches are kept per flag (the first ones; `count` still counts them all).
+inline constexpr std::size_t kMaxFlagSpans = 256;
+
 struct QualityFlag {
     std::string id;  // low_fz, dropout, non_finite, time_nonuniform, time_duplicate, saturation,
                      // too_short, gap_interpolated, segment_analysed, com_edges, imu_tilt, ...
@@ -21,11 +30,17 @@ struct QualityFlag {
     std::size_t count = 0;  // samples concerned
     double first_time = 0;  // [s] where it first occurs
     std::string message;    // one line for a clinician
+    /// Where the samples concerned are, consecutive ones as one stretch, in time order (at most
+    /// kMaxFlagSpans); empty for a flag about the whole trial or the analysis (too short, IMU tilt).
+    std::vector<TimeSpan> spans{};
 };
+
+/// The stretches of the samples where mask[i] is non-zero, sample i at (offset + i)/fs.
+std::vector<TimeSpan> spansOf(const std::vector<std::uint8_t>& mask, double fs, std::size_t offset = 0);
 
 struct QualityReport {
     std::vector<QualityFlag> flags;
-    void add(QualityFlag f) { flags.push_back(std::move(f)); }
+    QualityFlag& add(QualityFlag f) { return flags.emplace_back(std::move(f)); }
     const QualityFlag* find(const std::string& id) const;
     bool has(const std::string& id) const { return find(id) != nullptr; }
 };
@@ -116,7 +131,9 @@ void checkTimestamps(const Series& time, double fs, QualityReport& q);
 std::vector<std::uint8_t> findDropouts(const std::vector<const Series*>& channels);
 /// Non-finite samples in any channel.
 std::vector<std::uint8_t> findNonFinite(const std::vector<const Series*>& channels);
-/// Saturation: runs of >= minRun samples pinned at a channel's extreme value.
-std::size_t countSaturated(const Series& x, std::size_t minRun = 5);
+/// Saturation: runs of >= minRun samples pinned at a channel's extreme value. With `mask` (x.size()
+/// long), sets mask[i] = 1 for the samples of those runs.
+std::size_t countSaturated(const Series& x, std::size_t minRun = 5,
+                           std::vector<std::uint8_t>* mask = nullptr);
 
 }  // namespace swaylab
