@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <utility>
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -239,19 +240,22 @@ std::size_t countSaturated(const Series& x, std::size_t minRun, std::vector<std:
     return total;
 }
 
-std::vector<TimeSpan> spansOf(const std::vector<std::uint8_t>& mask, double fs, std::size_t offset) {
+std::vector<TimeSpan> spansOf(const std::vector<std::uint8_t>& mask, double fs) {
     std::vector<TimeSpan> out;
-    if (!(fs > 0)) return out;
+    if (!(fs > 0) || mask.empty()) return out;
+    // Each run's start and end with memchr (the masks are 0/1 bytes: the COM edge mask of every
+    // trial is scanned, ~6000 bytes at 100 Hz, a byte-by-byte loop was a few µs of it).
+    const std::uint8_t* const d = mask.data();
     const std::size_t n = mask.size();
-    for (std::size_t i = 0; i < n && out.size() < kMaxFlagSpans;) {
-        if (!mask[i]) {
-            ++i;
-            continue;
-        }
-        std::size_t j = i;
-        while (j < n && mask[j]) ++j;
-        out.push_back({static_cast<double>(offset + i) / fs, static_cast<double>(offset + j) / fs});
-        i = j;
+    std::size_t i = 0;
+    while (i < n && out.size() < kMaxFlagSpans) {
+        const void* one = std::memchr(d + i, 1, n - i);
+        if (!one) break;
+        const std::size_t b = static_cast<std::size_t>(static_cast<const std::uint8_t*>(one) - d);
+        const void* zero = std::memchr(d + b, 0, n - b);
+        const std::size_t e = zero ? static_cast<std::size_t>(static_cast<const std::uint8_t*>(zero) - d) : n;
+        out.push_back({static_cast<double>(b) / fs, static_cast<double>(e) / fs});
+        i = e;
     }
     return out;
 }

@@ -35,8 +35,8 @@ struct QualityFlag {
     std::vector<TimeSpan> spans{};
 };
 
-/// The stretches of the samples where mask[i] is non-zero, sample i at (offset + i)/fs.
-std::vector<TimeSpan> spansOf(const std::vector<std::uint8_t>& mask, double fs, std::size_t offset = 0);
+/// The stretches of the samples where mask[i] is 1 (a mask of 0s and 1s), sample i at i/fs.
+std::vector<TimeSpan> spansOf(const std::vector<std::uint8_t>& mask, double fs);
 
 struct QualityReport {
     std::vector<QualityFlag> flags;
