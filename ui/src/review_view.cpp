@@ -381,9 +381,11 @@ void ReviewView::redraw() {
         }
         rect->axis(QCPAxis::atBottom)->setRange(t.front(), t.back());
         g->rescaleValueAxis(false, true);
-        // Quality warnings shaded where their samples are (each stretch at least 0.05 s wide, to be
-        // seen). This shaded the flag's sample count from its first sample on: a trial analysed
-        // from 11 s had 11–22 s shaded although the 11 s left out came before it.
+        // Quality warnings shaded where their samples are (each stretch at least 0.4 % of the axis
+        // wide, to be seen: one masked sample of a 60-s trial is 0.01 s). This shaded the flag's sample count
+        // from its first sample on: a trial analysed from 11 s had 11–22 s shaded although the 11 s left out
+        // came before it.
+        const double minWidth = 0.004 * (t.back() - t.front());
         for (const auto& f : result_.quality.flags) {
             if (f.severity == Severity::Info) continue;
             for (const TimeSpan& sp : f.spans) {
@@ -393,7 +395,7 @@ void ReviewView::redraw() {
                 r->topLeft->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
                 r->bottomRight->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
                 r->topLeft->setCoords(sp.start_s, 1e6);
-                r->bottomRight->setCoords(std::max(sp.end_s, sp.start_s + 0.05), -1e6);
+                r->bottomRight->setCoords(std::max(sp.end_s, sp.start_s + minWidth), -1e6);
                 r->setBrush(QColor(255, 160, 0, 60));
                 r->setPen(Qt::NoPen);
             }
