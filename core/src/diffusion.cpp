@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <optional>
 
 namespace swaylab {
 
@@ -56,13 +57,9 @@ Series meanSquareDisplacement(const Series& xIn, std::size_t maxLag) {
 }
 
 namespace {
-struct Line {
-    double slope = 0, intercept = 0;
-    bool ok = false;
-};
-Line fit(const Series& x, const Series& y) {
+LineFit fit(const Series& x, const Series& y) {
     const std::size_t n = x.size();
-    Line l;
+    LineFit l;
     if (n < 2) return l;
     double mx = 0, my = 0;
     for (std::size_t i = 0; i < n; ++i) {
@@ -84,6 +81,58 @@ Line fit(const Series& x, const Series& y) {
 }
 }  // namespace
 
+DiffusionFit diffusionFit(const Series& x, double fs, const DiffusionOptions& opt) {
+    DiffusionFit d;
+    const double dur = static_cast<double>(x.size()) / fs;
+    if (!(fs > 0) || dur < std::max(kMinDiffusionSeconds, 2.0 * opt.long_max_s)) return d;
+    const auto maxLag = static_cast<std::size_t>(std::llround(opt.long_max_s * fs));
+    d.msd = meanSquareDisplacement(x, maxLag);
+    // log(τ/fs) for τ = 1..maxLag, the same for every call at this rate and lag range (both axes,
+    // COP and COM of each trial): kept per thread (~2000 logarithms less per trial).
+    thread_local Series logLag;
+    thread_local double logLagFs = 0;
+    if (logLag.size() != maxLag + 1 || logLagFs != fs) {
+        logLagFs = fs;
+        logLag.assign(maxLag + 1, 0.0);
+        for (std::size_t tau = 1; tau <= maxLag; ++tau) logLag[tau] = std::log(static_cast<double>(tau) / fs);
+    }
+    const Series& msd = d.msd;
+    Series ts, ys, lts, lys, tl, yl, ltl, lyl;
+    for (Series* v : {&ts, &ys, &lts, &lys, &tl, &yl, &ltl, &lyl}) v->reserve(maxLag);
+    for (std::size_t tau = 1; tau <= maxLag; ++tau) {
+        const double t = static_cast<double>(tau) / fs;
+        if (t <= opt.short_max_s + 1e-12) {
+            ts.push_back(t);
+            ys.push_back(msd[tau]);
+            if (msd[tau] > 0) {
+                lts.push_back(logLag[tau]);
+                lys.push_back(std::log(msd[tau]));
+            }
+        } else if (t >= opt.long_min_s - 1e-12) {
+            tl.push_back(t);
+            yl.push_back(msd[tau]);
+            if (msd[tau] > 0) {
+                ltl.push_back(logLag[tau]);
+                lyl.push_back(std::log(msd[tau]));
+            }
+        }
+    }
+    d.short_linear = fit(ts, ys);
+    d.long_linear = fit(tl, yl);
+    d.short_log = fit(lts, lys);
+    d.long_log = fit(ltl, lyl);
+    d.ok = d.short_linear.ok && d.long_linear.ok && d.short_log.ok && d.long_log.ok;
+    if (d.ok) {
+        const LineFit &s = d.short_linear, &l = d.long_linear;
+        const double tc = s.slope != l.slope ? (l.intercept - s.intercept) / (s.slope - l.slope) : -1.0;
+        if (tc > 0 && tc < opt.long_max_s) {
+            d.critical_time_s = tc;
+            d.critical_msd = s.intercept + s.slope * tc;
+        }
+    }
+    return d;
+}
+
 void diffusionMeasures(const Series& ap, const Series& ml, double fs, const DiffusionOptions& opt,
                        const std::string& signal, MeasureSet& out) {
     const char* names[][2] = {{"sda_short_diffusion", "m^2/s"}, {"sda_long_diffusion", "m^2/s"},
@@ -92,10 +141,6 @@ void diffusionMeasures(const Series& ap, const Series& ml, double fs, const Diff
     const char* axes[] = {"ap", "ml"};
     const double dur = static_cast<double>(ap.size()) / fs;
     const Series* xs[] = {&ap, &ml};
-    // log(τ/fs) for τ = 1..maxLag, the same for both axes and for every analysis at this rate and
-    // lag range (COP and COM of each trial): kept per thread (~2000 logarithms less per trial).
-    thread_local Series logLag;
-    thread_local double logLagFs = 0;
     for (int a = 0; a < 2; ++a) {
         auto put = [&](int k, double v) {
             out.set(signal + "." + names[k][0] + "." + axes[a], v, names[k][1]);
@@ -108,55 +153,24 @@ void diffusionMeasures(const Series& ap, const Series& ml, double fs, const Diff
                                std::max(kMinDiffusionSeconds, 2.0 * opt.long_max_s)));
             continue;
         }
-        const auto maxLag = static_cast<std::size_t>(std::llround(opt.long_max_s * fs));
-        const Series msd = meanSquareDisplacement(*xs[a], maxLag);
-        if (logLag.size() != maxLag + 1 || logLagFs != fs) {
-            logLagFs = fs;
-            logLag.assign(maxLag + 1, 0.0);
-            for (std::size_t tau = 1; tau <= maxLag; ++tau)
-                logLag[tau] = std::log(static_cast<double>(tau) / fs);
-        }
-        Series ts, ys, lts, lys, tl, yl, ltl, lyl;
-        for (Series* v : {&ts, &ys, &lts, &lys, &tl, &yl, &ltl, &lyl}) v->reserve(maxLag);
-        for (std::size_t tau = 1; tau <= maxLag; ++tau) {
-            const double t = static_cast<double>(tau) / fs;
-            if (t <= opt.short_max_s + 1e-12) {
-                ts.push_back(t);
-                ys.push_back(msd[tau]);
-                if (msd[tau] > 0) {
-                    lts.push_back(logLag[tau]);
-                    lys.push_back(std::log(msd[tau]));
-                }
-            } else if (t >= opt.long_min_s - 1e-12) {
-                tl.push_back(t);
-                yl.push_back(msd[tau]);
-                if (msd[tau] > 0) {
-                    ltl.push_back(logLag[tau]);
-                    lyl.push_back(std::log(msd[tau]));
-                }
-            }
-        }
-        const Line s = fit(ts, ys), l = fit(tl, yl), ls = fit(lts, lys), ll = fit(ltl, lyl);
-        if (!s.ok || !l.ok || !ls.ok || !ll.ok) {
+        const DiffusionFit d = diffusionFit(*xs[a], fs, opt);
+        if (!d.ok) {
             nul(quality_text::kDegenerateDiffusion);
             continue;
         }
-        put(0, s.slope / 2.0);
-        put(1, l.slope / 2.0);
-        const double tc = s.slope != l.slope ? (l.intercept - s.intercept) / (s.slope - l.slope) : -1.0;
-        {
-            if (tc > 0 && tc < opt.long_max_s) {
-                put(2, tc);
-                put(3, s.intercept + s.slope * tc);
-            } else {
-                out.null(signal + "." + names[2][0] + "." + axes[a], names[2][1],
-                         "fits do not intersect within the lag range");
-                out.null(signal + "." + names[3][0] + "." + axes[a], names[3][1],
-                         "fits do not intersect within the lag range");
-            }
+        put(0, d.short_linear.slope / 2.0);
+        put(1, d.long_linear.slope / 2.0);
+        if (d.critical_time_s) {
+            put(2, *d.critical_time_s);
+            put(3, *d.critical_msd);
+        } else {
+            out.null(signal + "." + names[2][0] + "." + axes[a], names[2][1],
+                     "fits do not intersect within the lag range");
+            out.null(signal + "." + names[3][0] + "." + axes[a], names[3][1],
+                     "fits do not intersect within the lag range");
         }
-        put(4, ls.slope / 2.0);
-        put(5, ll.slope / 2.0);
+        put(4, d.short_log.slope / 2.0);
+        put(5, d.long_log.slope / 2.0);
     }
 }
 

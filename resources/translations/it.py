@@ -157,7 +157,7 @@ IT = {
 'Normative data': 'Dati normativi', 'Stabilogram with the 95 % ellipse': 'Stabilogramma con l\'ellisse al 95 %', 'Power spectrum': 'Spettro di potenza',
 'Stabilogram-diffusion plot': 'Grafico di diffusione dello stabilogramma', 'Export as %1…': 'Esporta come %1…', 'Export plot': 'Esporta il grafico', 'Export': 'Esportazione',
 'Cannot write %1.': 'Impossibile scrivere %1.', 'Stabilogram and time series': 'Stabilogramma e serie temporali', 'Spectrum and diffusion': 'Spettro e diffusione',
-'Trunk (IMU)': 'Tronco (IMU)', 'Measures': 'Misure', 'Id': 'Id', 'Measure': 'Misura', 'Value': 'Valore', 'Unit': 'Unità', 'Norm': 'Norma', 'z': 'z', 'Band': 'Fascia', 'Note': 'Nota', 'not computed': 'non calcolata',
+'Trunk (IMU)': 'Tronco (IMU)', 'Measures': 'Misure', 'Id': 'Id', 'Measure': 'Misura', 'Value': 'Valore', 'Unit': 'Unità', 'Norm': 'Norma', 'z': 'z', 'Band': 'Fascia', 'Note': 'Nota', 'not computed': 'non calcolata', 'log–log fits (scaling exponents)': 'rette log–log (esponenti di scala)', 'critical point (linear fits)': 'punto critico (rette lineari)',
 'Copy as tab-separated text': 'Copia come testo separato da tabulazioni', 'Notes on the trial': 'Note sulla prova', 'Reason for rejecting': 'Motivo dello scarto',
 'Reason (required to reject), e.g. patient talked, arm movement': 'Motivo (obbligatorio per scartare), ad es. il paziente ha parlato, movimento del braccio',
 'Acc&ept trial': 'Acc&etta la prova', 'Re&ject trial': '&Scarta la prova', 'Reject trial': 'Scarta la prova', 'Give the reason for rejecting the trial.': 'Indicare il motivo dello scarto della prova.',

@@ -2161,6 +2161,14 @@
         <source>not computed</source>
         <translation>non calcolata</translation>
     </message>
+    <message>
+        <source>log–log fits (scaling exponents)</source>
+        <translation>rette log–log (esponenti di scala)</translation>
+    </message>
+    <message>
+        <source>critical point (linear fits)</source>
+        <translation>punto critico (rette lineari)</translation>
+    </message>
 </context>
 <context>
     <name>swaylab::SettingsDialog</name>

@@ -2,6 +2,7 @@
 // acquisition screen (live view and protocol panel), the limits-of-stability screen, the review
 // and the trends, and every menu, is checked against the English sources of the translation file:
 // no text that has an Italian translation may appear in English.
+#include <qcustomplot.h>
 #include <QAbstractButton>
 #include <QDockWidget>
 #include <QHeaderView>
@@ -14,6 +15,7 @@
 #include <QTemporaryDir>
 #include <QTreeWidget>
 #include <QXmlStreamReader>
+
 #include <QtTest>
 
 #include "swaylab/core/analysis.h"
@@ -225,6 +227,17 @@ class TestItalian : public QObject {
                          qPrintable(n->text()));
             }
         QCOMPARE(normed, 3);  // area, velocity, mean power frequency
+        // The logarithmic axes label powers of ten as such in Italian too: QCustomPlot typesets an
+        // "e" label as 10ⁿ, and the Italian locale's "E" made the PSD axis read "1E-03".
+        for (const char* name : {"spectrum", "diffusion"}) {
+            QCustomPlot* p = w.review()->plot(name);
+            p->replot();
+            const QVector<QString> labels = p->yAxis->tickVectorLabels();
+            QVERIFY2(labels.size() >= 2, name);
+            for (const QString& l : labels)
+                QVERIFY2(QRegularExpression("^1e[-+]\\d+$").match(l).hasMatch(),
+                         qPrintable(name + (": " + l)));
+        }
     }
 };
 

@@ -138,7 +138,29 @@ class TestReview : public QObject {
         QVERIFY(rv->comChooser()->count() >= 4);
         rv->comChooser()->setCurrentIndex(rv->comChooser()->findData("zero_point"));
         QVERIFY(rv->plot("timeseries")->graphCount() == 4);
-        QVERIFY(rv->plot("spectrum")->graphCount() == 2 && rv->plot("diffusion")->graphCount() == 2);
+        QCOMPARE(rv->plot("spectrum")->graphCount(), 2);
+        // Diffusion: the MSD of each axis, its two log–log fits, and the critical points.
+        QCOMPARE(rv->plot("diffusion")->graphCount(), 2 + 4 + 1);
+        {
+            QCustomPlot* d = rv->plot("diffusion");
+            const QCPGraph* cp = d->graph(d->graphCount() - 1);
+            QCOMPARE(cp->dataCount(), 2);
+            // At the stored critical points of the COP, ap and ml (the plot keeps them by Δt).
+            const auto stored = readTrialFile(w.study()->trialPath(uuids.front()).toStdString());
+            for (const char* id : {"cop.sda_critical_time.ap", "cop.sda_critical_time.ml"}) {
+                double tc = 0;
+                for (const auto& m : stored.measures)
+                    if (m.id == id && m.value) tc = *m.value;
+                QVERIFY2(tc > 0, id);
+                const bool shown = std::abs(cp->data()->at(0)->key - tc) < 1e-9 * tc ||
+                                   std::abs(cp->data()->at(1)->key - tc) < 1e-9 * tc;
+                QVERIFY2(shown, qPrintable(QString("%1: %2 not among %3, %4")
+                                               .arg(id)
+                                               .arg(tc)
+                                               .arg(cp->data()->at(0)->key)
+                                               .arg(cp->data()->at(1)->key)));
+            }
+        }
         // 2. The table: id, name, value, unit; and the z-score by hand from the BDS table
         //    (young, eyes open, firm: 2.492 ± 2.149 cm²).
         QTableWidget* t = rv->table();

@@ -46,6 +46,21 @@ QCustomPlot* makePlot(QWidget* parent, const char* name, const QString& accessib
     p->setContextMenuPolicy(Qt::CustomContextMenu);
     return p;
 }
+// Powers of ten as 10⁻³ in every language: QCustomPlot typesets an "e" label as a power, and the
+// Italian locale writes "E" (the PSD axis read "1E-03").
+class PowerOfTenTicker : public QCPAxisTickerLog {
+  protected:
+    QString getTickLabel(double tick, const QLocale&, QChar formatChar, int precision) override {
+        return QCPAxisTickerLog::getTickLabel(tick, QLocale::c(), formatChar, precision);
+    }
+};
+void powersOfTen(QCPAxis* axis) {
+    axis->setScaleType(QCPAxis::stLogarithmic);
+    axis->setTicker(QSharedPointer<QCPAxisTickerLog>(new PowerOfTenTicker));
+    axis->setNumberFormat("eb");  // 10⁻⁴ … 10⁰ alike, not 0.001 beside 10⁻⁵
+    axis->setNumberPrecision(0);
+}
+
 QPen pen(const QColor& c, double w = 1.0, Qt::PenStyle s = Qt::SolidLine) {
     QPen p(c, w, s);
     return p;
@@ -404,8 +419,7 @@ void ReviewView::redraw() {
     // Spectrum (Welch, the trial's conventions), ap and ml.
     spectrum_->xAxis->setLabel(tr("frequency [Hz]"));
     spectrum_->yAxis->setLabel(tr("PSD [%1/Hz]").arg(u + u'²'));
-    spectrum_->yAxis->setScaleType(QCPAxis::stLogarithmic);
-    spectrum_->yAxis->setTicker(QSharedPointer<QCPAxisTickerLog>(new QCPAxisTickerLog));
+    powersOfTen(spectrum_->yAxis);
     for (int a = 0; a < 2; ++a) {
         const auto sp = swaySpectrum(a == 0 ? ap : ml, fs, conventions_);
         QVector<double> f, p;
@@ -418,27 +432,62 @@ void ReviewView::redraw() {
     }
     spectrum_->rescaleAxes();
     spectrum_->legend->setVisible(true);
-    // Stabilogram diffusion: MSD against the lag, log–log.
+    // Stabilogram diffusion (Collins & De Luca 1993): MSD against the lag, log–log, with the fits
+    // the scaling exponents come from (straight lines here, dashed, each over its region) and the
+    // critical point where the two linear fits meet: what a reader checks, as the critical point
+    // is easily misplaced. (The linear fits themselves bend into the origin on these axes.)
     diffusion_->xAxis->setLabel(tr("Δt [s]"));
     diffusion_->yAxis->setLabel(tr("⟨Δr²⟩ [%1]").arg(u + u'²'));
-    for (QCPAxis* ax : {diffusion_->xAxis, diffusion_->yAxis}) {
-        ax->setScaleType(QCPAxis::stLogarithmic);
-        ax->setTicker(QSharedPointer<QCPAxisTickerLog>(new QCPAxisTickerLog));
+    diffusion_->xAxis->setScaleType(QCPAxis::stLogarithmic);  // Δt: 0.01, 0.1, 1, 10 s
+    diffusion_->xAxis->setTicker(QSharedPointer<QCPAxisTickerLog>(new QCPAxisTickerLog));
+    powersOfTen(diffusion_->yAxis);
+    const DiffusionOptions dopt = AnalysisOptions{}.diffusion;  // as showTrial() analysed it
+    QVector<double> criticalT, criticalM;
+    for (int a = 0; a < 2; ++a) {
+        const Series& x = a == 0 ? ap : ml;
+        const QColor colour = a == 0 ? QColor(200, 60, 40) : QColor(40, 140, 60);
+        const DiffusionFit d = diffusionFit(x, fs, dopt);
+        // Too short for the fits: the MSD alone, up to half the trial.
+        const Series msd =
+            !d.msd.empty() ? d.msd
+                           : meanSquareDisplacement(
+                                 x, std::min<std::size_t>(x.size() / 2, static_cast<std::size_t>(10.0 * fs)));
+        if (msd.size() < 3) continue;
+        QVector<double> lag, m;
+        for (std::size_t i = 1; i < msd.size(); ++i)
+            lag << static_cast<double>(i) / fs, m << std::max(1e-12, msd[i] * k * k);
+        auto* g = diffusion_->addGraph();
+        g->setData(lag, m, true);
+        g->setPen(pen(colour));
+        g->setName(a == 0 ? tr("AP") : tr("ML"));
+        if (!d.ok) continue;
+        auto line = [&](const LineFit& f, double from, double to, bool inLegend) {
+            QVector<double> lt, lm;
+            for (double t : {from, to}) lt << t, lm << std::exp(f.intercept) * std::pow(t, f.slope) * k * k;
+            auto* fg = diffusion_->addGraph();
+            fg->setData(lt, lm, true);
+            fg->setPen(pen(colour.darker(140), 1.5, Qt::DashLine));
+            fg->setName(tr("log–log fits (scaling exponents)"));
+            if (!inLegend) fg->removeFromLegend();
+        };
+        line(d.short_log, 1.0 / fs, dopt.short_max_s, a == 0);
+        line(d.long_log, dopt.long_min_s, dopt.long_max_s, false);
+        if (d.critical_time_s && *d.critical_msd > 0)
+            criticalT << *d.critical_time_s, criticalM << *d.critical_msd * k * k;
     }
-    const std::size_t maxLag = std::min<std::size_t>(ap.size() / 2, static_cast<std::size_t>(10.0 * fs));
-    if (maxLag > 2) {
-        for (int a = 0; a < 2; ++a) {
-            const Series msd = meanSquareDisplacement(a == 0 ? ap : ml, maxLag);
-            QVector<double> lag, m;
-            for (std::size_t i = 1; i < msd.size(); ++i)
-                lag << static_cast<double>(i) / fs, m << std::max(1e-12, msd[i] * k * k);
-            auto* g = diffusion_->addGraph();
-            g->setData(lag, m, true);
-            g->setPen(pen(a == 0 ? QColor(200, 60, 40) : QColor(40, 140, 60)));
-            g->setName(a == 0 ? tr("AP") : tr("ML"));
-        }
+    if (!criticalT.isEmpty()) {
+        auto* cp = diffusion_->addGraph();
+        cp->setData(criticalT, criticalM);
+        cp->setLineStyle(QCPGraph::lsNone);
+        cp->setScatterStyle(
+            QCPScatterStyle(QCPScatterStyle::ssCircle, QPen(Qt::black, 1.5), QBrush(Qt::white), 8));
+        cp->setName(tr("critical point (linear fits)"));
+    }
+    if (diffusion_->graphCount() > 0) {
         diffusion_->rescaleAxes();
         diffusion_->legend->setVisible(true);
+        // The curves rise to the right: the legend where they are not.
+        diffusion_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignBottom | Qt::AlignRight);
     }
     // IMU sway angle.
     imu_->xAxis->setLabel(tr("time [s]"));

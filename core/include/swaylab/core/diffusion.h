@@ -1,5 +1,7 @@
 #pragma once
 // Stabilogram-diffusion analysis (Collins JJ, De Luca CJ 1993, Exp Brain Res 95:308–318).
+#include <optional>
+
 #include "swaylab/core/measures.h"
 
 namespace swaylab {
@@ -12,6 +14,26 @@ struct DiffusionOptions {
 
 /// Mean square displacement <Δx²>(Δt) for lags 0..maxLag samples [m²], in O(N log N) via the FFT.
 Series meanSquareDisplacement(const Series& x, std::size_t maxLag);
+
+/// A least-squares line y = intercept + slope·x.
+struct LineFit {
+    double slope = 0, intercept = 0;
+    bool ok = false;  // false with fewer than two points or all x equal
+};
+
+/// One axis' stabilogram diffusion: the MSD and the four fits the measures come from.
+struct DiffusionFit {
+    Series msd;  // <Δx²> at lags 0..long_max_s·fs samples [m²] (empty when too short)
+    LineFit short_linear, long_linear;  // MSD [m²] against Δt [s] in each region (slope: m²/s)
+    LineFit short_log, long_log;        // log MSD against log Δt (slope 2H) [1]
+    bool ok = false;                    // all four fits defined
+    /// Where the two linear fits intersect, when within (0, long_max_s): Δt [s] and MSD [m²].
+    std::optional<double> critical_time_s, critical_msd;
+};
+
+/// The MSD and fits of one axis; empty (ok false, no msd) when x lasts less than
+/// max(kMinDiffusionSeconds, 2·long_max_s).
+DiffusionFit diffusionFit(const Series& x, double fs, const DiffusionOptions& opt);
 
 /// Per axis: D_s and D_l = slope/2 of linear fits of MSD against Δt in each region [m²/s];
 /// H_s, H_l = slope/2 of log–log fits (scaling exponents) [1]; the critical point is the
