@@ -77,6 +77,24 @@ Series slice(const Series& s, std::size_t b, std::size_t e) {
     return Series(s.begin() + static_cast<std::ptrdiff_t>(b), s.begin() + static_cast<std::ptrdiff_t>(e));
 }
 
+// The IMU samples recorded from `from` to `to` [s] (sample j at j/fs, as the plate's samples).
+ImuData sliceImu(const ImuData& imu, double from, double to) {
+    const std::size_t n = imu.size();
+    const auto at = [&](double t) {
+        return std::min(n, static_cast<std::size_t>(std::max(0.0, std::round(t * imu.fs))));
+    };
+    const std::size_t b = at(from), e = std::max(b, at(to));
+    ImuData out;
+    out.fs = imu.fs;
+    out.time = slice(imu.time, b, e);
+    out.acc_ap = slice(imu.acc_ap, b, e), out.acc_ml = slice(imu.acc_ml, b, e),
+    out.acc_v = slice(imu.acc_v, b, e);
+    if (imu.hasGyro())
+        out.gyro_ap = slice(imu.gyro_ap, b, e), out.gyro_ml = slice(imu.gyro_ml, b, e),
+        out.gyro_v = slice(imu.gyro_v, b, e);
+    return out;
+}
+
 template <class V>
 V sliceV(const V& s, std::size_t b, std::size_t e) {
     if (s.empty()) return {};
@@ -341,6 +359,8 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
         e -= trim;
     }
     r.start_time = static_cast<double>(b) / fs;
+    const double analysedEnd = static_cast<double>(e) / fs;  // [s], on the recording's time axis
+    const bool wholeRecording = b == 0 && e == n;
     if (b != 0 || e != n) {  // else the whole trial: nothing to copy
         for (Series* s : chans) *s = slice(*s, b, e);
         cop.fz = slice(cop.fz, b, e);
@@ -389,7 +409,11 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
     if (rec.imu && rec.imu->size() > 0) {
         imuOpt.sensor_height_m = opt.imu_height_m.value_or(height ? 0.53 * *height : 0.9);
         try {
-            r.imu = computeImuSway(*rec.imu, imuOpt);
+            // The part of the trial the plate's analysis kept (longest valid stretch, trim): the
+            // IMU's sway measures and the IMU COM from the same seconds, so that the COM lines up
+            // with the COP and the trunk's stepping off is not in the ISway measures.
+            r.imu = wholeRecording ? computeImuSway(*rec.imu, imuOpt)
+                                   : computeImuSway(sliceImu(*rec.imu, r.start_time, analysedEnd), imuOpt);
             r.quality.add(
                 {"imu_tilt", Severity::Info, 0, 0,
                  qualityMessage(quality_text::kImuTilt, {fmt(r.imu->tilt_ap * 180 / std::numbers::pi, 3),

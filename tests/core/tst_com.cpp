@@ -3,6 +3,7 @@
 #include <numbers>
 
 #include "swaylab/core/analysis.h"
+#include "swaylab/core/dsp.h"
 #include "swaylab/core/simulation.h"
 
 using namespace swaylab;
@@ -71,6 +72,56 @@ class TestCom : public QObject {
             const ComEstimate* c = r.comMethod(m);
             QVERIFY(c);
             QVERIFY2(rmsDiff(c->ap, rec.truth_com_ap, &c->edge) < 1e-3, m);
+        }
+    }
+    // The IMU COM on a trimmed trial (or one restricted to its longest valid stretch) starts where
+    // the COP analysis starts: against the simulated truth from that sample on, as close as on the
+    // whole trial (it was taken from the IMU's first sample: 5 s off, several millimetres wrong).
+    // The IMU's sway measures come from the same seconds.
+    void imuComLinesUpWithTheAnalysedPart() {
+        SimulationParams p;
+        p.duration_s = 60;
+        p.seed = 7;
+        p.imu_rate_hz = 100;
+        const Recording rec = simulate(p);
+        auto error = [&](const TrialResult& r) {
+            const ComEstimate* c = r.comMethod("imu");
+            if (!c) qFatal("no IMU COM");
+            const auto b = static_cast<std::size_t>(std::llround(r.start_time * rec.fs));
+            const Series truth(rec.truth_com_ap.begin() + static_cast<std::ptrdiff_t>(b),
+                               rec.truth_com_ap.begin() + static_cast<std::ptrdiff_t>(b + c->ap.size()));
+            // Both about their means (the IMU COM is placed on the mean COP).
+            Series a = c->ap, t = truth;
+            const double ma = dsp::mean(a), mt = dsp::mean(t);
+            for (double& v : a) v -= ma;
+            for (double& v : t) v -= mt;
+            return rmsDiff(a, t, &c->edge);
+        };
+        AnalysisOptions o;
+        const TrialResult whole = analyze(rec, o);
+        o.conventions.trim_s = 5;
+        const TrialResult trimmed = analyze(rec, o);
+        QCOMPARE(trimmed.start_time, 5.0);
+        const double eWhole = error(whole), eTrimmed = error(trimmed);
+        qInfo("IMU COM RMS error vs truth (ap): whole %.3f mm, trimmed by 5 s %.3f mm", eWhole * 1e3,
+              eTrimmed * 1e3);
+        QVERIFY(eWhole < 1e-3);
+        QVERIFY(eTrimmed < 1.5 * eWhole + 0.1e-3);
+        // The ISway measures of the trimmed trial are those of the IMU recording's 5–55 s.
+        Recording cut = rec;
+        cut.plates.clear();  // IMU alone: analysed whole
+        cut.cop_ap.clear(), cut.cop_ml.clear();
+        ImuData& imu = *cut.imu;
+        for (Series* ch : {&imu.acc_ap, &imu.acc_ml, &imu.acc_v, &imu.gyro_ap, &imu.gyro_ml, &imu.gyro_v})
+            *ch = Series(ch->begin() + 500, ch->begin() + 5500);
+        imu.time.clear();
+        AnalysisOptions io;
+        io.imu_height_m = 0.53 * p.height_m;
+        o.imu_height_m = io.imu_height_m;
+        const TrialResult alone = analyze(cut, io), withPlate = analyze(rec, o);
+        for (const char* id : {"imu.path_length.ap", "imu.sway_angle_rms.ml", "imu.acc_rms.ap"}) {
+            QVERIFY2(alone.measures.value(id) && withPlate.measures.value(id), id);
+            QCOMPARE(*withPlate.measures.value(id), *alone.measures.value(id));
         }
     }
     // A plate whose horizontal channels read an offset (not zeroed, or not level): the simulated

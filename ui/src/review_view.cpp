@@ -489,7 +489,8 @@ void ReviewView::redraw() {
         // The curves rise to the right: the legend where they are not.
         diffusion_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignBottom | Qt::AlignRight);
     }
-    // IMU sway angle.
+    // IMU sway angle, on the recording's time axis (the IMU is analysed over the same seconds as
+    // the plate: from start_time).
     imu_->xAxis->setLabel(tr("time [s]"));
     imu_->yAxis->setLabel(tr("trunk sway angle [°]"));
     if (result_.imu && !result_.imu->theta_ap.empty()) {
@@ -497,7 +498,8 @@ void ReviewView::redraw() {
             const Series& th = a == 0 ? result_.imu->theta_ap : result_.imu->theta_ml;
             QVector<double> t, v;
             for (std::size_t i = 0; i < th.size(); ++i)
-                t << static_cast<double>(i) / result_.imu->fs, v << th[i] * 180 / 3.14159265358979323846;
+                t << result_.start_time + static_cast<double>(i) / result_.imu->fs,
+                    v << th[i] * 180 / 3.14159265358979323846;
             auto* g = imu_->addGraph();
             g->setData(t, v, true);
             g->setPen(pen(a == 0 ? QColor(200, 60, 40) : QColor(40, 140, 60)));
