@@ -48,6 +48,22 @@ QString store(Study& s, qint64 pid, const QString& day, int rep, std::uint64_t s
     info.examiner = "Dr. Test";
     return s.storeTrial(rec, info, &r);
 }
+// A patient of the older norm group (76 at the trials).
+qint64 addOlderPatient(Study& s) {
+    Patient p;
+    p.name = "Rita Gallo";
+    p.mrn = "RG-7";
+    p.birth_date = "1950-06-01";
+    p.height_cm = 162;
+    p.mass_kg = 60;
+    return s.addPatient(p);
+}
+// The main window at 1400 × 900 on screen with the trial in its review.
+bool shownInReview(MainWindow& w, const QString& uuid) {
+    w.resize(1400, 900);
+    w.show();
+    return QTest::qWaitForWindowExposed(&w) && w.review()->showTrial(w.study(), uuid);
+}
 }  // namespace
 
 class TestReview : public QObject {
@@ -256,22 +272,13 @@ class TestReview : public QObject {
         QString uuid;
         {
             Study s(dir.path());
-            Patient p;
-            p.name = "Rita Gallo";
-            p.mrn = "RG-7";
-            p.birth_date = "1950-06-01";
-            p.height_cm = 162;
-            p.mass_kg = 60;
-            const qint64 pid = s.addPatient(p);
+            const qint64 pid = addOlderPatient(s);
             // 12 s: too short for the stabilogram diffusion analysis (20 s), long enough for the rest.
             uuid = store(s, pid, "2026-03-02", 1, 5, Conventions::preset_bds(), "eo-firm", 12);
         }
         MainWindow w(dir.path());
-        w.resize(1400, 900);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(shownInReview(w, uuid));
         ReviewView* rv = w.review();
-        QVERIFY(rv->showTrial(w.study(), uuid));
         w.tabs()->setCurrentWidget(rv);
         QCoreApplication::processEvents();
         QTableWidget* t = rv->table();
@@ -315,13 +322,7 @@ class TestReview : public QObject {
         QString uuid;
         {
             Study s(dir.path());
-            Patient p;
-            p.name = "Rita Gallo";
-            p.mrn = "RG-7";
-            p.birth_date = "1950-06-01";
-            p.height_cm = 162;
-            p.mass_kg = 60;
-            const qint64 pid = s.addPatient(p);
+            const qint64 pid = addOlderPatient(s);
             SimulationParams sp;
             sp.duration_s = 40;
             Recording rec = simulate(sp);
@@ -335,11 +336,8 @@ class TestReview : public QObject {
             uuid = s.storeTrial(rec, info, &r);
         }
         MainWindow w(dir.path());
-        w.resize(1400, 900);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(shownInReview(w, uuid));
         ReviewView* rv = w.review();
-        QVERIFY(rv->showTrial(w.study(), uuid));
         QCustomPlot* series = rv->plot("timeseries");
         QVector<QPair<double, double>> shaded;
         for (int i = 0; i < series->itemCount(); ++i)
