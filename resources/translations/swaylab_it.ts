@@ -2169,6 +2169,22 @@
         <source>critical point (linear fits)</source>
         <translation>punto critico (rette lineari)</translation>
     </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <source>%1–%2 s</source>
+        <translation>%1–%2 s</translation>
+    </message>
+    <message>
+        <source>⚠ %1 (left out: %2)</source>
+        <translation>⚠ %1 (esclusi: %2)</translation>
+    </message>
+    <message>
+        <source>⚠ %1 (at %2)</source>
+        <translation>⚠ %1 (a %2)</translation>
+    </message>
 </context>
 <context>
     <name>swaylab::SettingsDialog</name>

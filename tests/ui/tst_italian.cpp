@@ -201,7 +201,8 @@ class TestItalian : public QObject {
         const auto* flags = w.review()->findChild<QLabel*>("qualityFlags");
         QVERIFY(flags);
         QVERIFY2(flags->text().contains("con forza verticale sotto") &&
-                     flags->text().contains("campione/i da 10,0 s"),
+                     flags->text().contains("(a 10,0–11,0 s)") &&
+                     flags->text().contains("(esclusi: 0,0–11,0 s)"),
                  qPrintable(flags->text()));
         QVERIFY2(!flags->text().contains("vertical force"), qPrintable(flags->text()));
         // The measure table's numbers with decimal commas too (copied, they paste into an Italian

@@ -351,6 +351,11 @@ class TestReview : public QObject {
         QVERIFY2(covers(20.02) == 2, qPrintable(QString::number(covers(20.02))));  // ap and ml
         for (double t : {11.5, 15.0, 21.0, 30.0, 39.0})
             QVERIFY2(covers(t) == 0, qPrintable(QString::number(t)));
+        // The warnings say the same places.
+        const QString flags = rv->findChild<QLabel*>("qualityFlags")->text();
+        for (const char* where : {"below 34.32 N (off the plate or stepping; COP masked) (at 10.0–11.0 s)",
+                                  "(masked) (at 20.0 s)", "stretch 11–40 s (left out: 0.0–11.0 s)"})
+            QVERIFY2(flags.contains(QString::fromUtf8(where)), qPrintable(flags));
     }
     void settingsRoundTrip() {
         AppSettings s;
