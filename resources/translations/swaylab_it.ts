@@ -406,6 +406,14 @@
         <source>older adults</source>
         <translation>adulti anziani</translation>
     </message>
+    <message>
+        <source>%1, trial %2: %3 (left out: %4)</source>
+        <translation>%1, prova %2: %3 (esclusi: %4)</translation>
+    </message>
+    <message>
+        <source>%1, trial %2: %3 (at %4)</source>
+        <translation>%1, prova %2: %3 (a %4)</translation>
+    </message>
 </context>
 <context>
     <name>Quality</name>
@@ -616,6 +624,26 @@
     <message>
         <source>mass %1 kg is outside 10–300 kg</source>
         <translation>massa %1 kg fuori da 10–300 kg</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <source>%1–%2 s</source>
+        <translation>%1–%2 s</translation>
+    </message>
+    <message>
+        <source>⚠ %1</source>
+        <translation>⚠ %1</translation>
+    </message>
+    <message>
+        <source>⚠ %1 (left out: %2)</source>
+        <translation>⚠ %1 (esclusi: %2)</translation>
+    </message>
+    <message>
+        <source>⚠ %1 (at %2)</source>
+        <translation>⚠ %1 (a %2)</translation>
     </message>
 </context>
 <context>
@@ -2142,10 +2170,6 @@
         <translation>nessun protocollo</translation>
     </message>
     <message>
-        <source>⚠ %1</source>
-        <translation>⚠ %1</translation>
-    </message>
-    <message>
         <source>⚠ %1 (%2 sample(s) from %3 s)</source>
         <translation>⚠ %1 (%2 campione/i da %3 s)</translation>
     </message>
@@ -2168,22 +2192,6 @@
     <message>
         <source>critical point (linear fits)</source>
         <translation>punto critico (rette lineari)</translation>
-    </message>
-    <message>
-        <source>%1 s</source>
-        <translation>%1 s</translation>
-    </message>
-    <message>
-        <source>%1–%2 s</source>
-        <translation>%1–%2 s</translation>
-    </message>
-    <message>
-        <source>⚠ %1 (left out: %2)</source>
-        <translation>⚠ %1 (esclusi: %2)</translation>
-    </message>
-    <message>
-        <source>⚠ %1 (at %2)</source>
-        <translation>⚠ %1 (a %2)</translation>
     </message>
 </context>
 <context>

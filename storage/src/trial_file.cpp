@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -410,6 +411,15 @@ void writeResults(Writer& w, const TrialResult& res) {
         q.push_back(f.id + "|" + toString(f.severity) + "|" + std::to_string(f.count) + "|" +
                     num(f.first_time) + "|" + f.message);
     w.strings("/results/quality", q);
+    // Where each flag's samples are, one string per flag: "start end" pairs [s] joined by ';'.
+    std::vector<std::string> spans;
+    for (const auto& f : result->quality.flags) {
+        std::string sp;
+        for (const TimeSpan& t : f.spans)
+            sp.append(sp.empty() ? "" : ";").append(num(t.start_s)).append(" ").append(num(t.end_s));
+        spans.push_back(std::move(sp));
+    }
+    w.strings("/results/quality_spans", spans);
     w.group("/derived");
     w.series("/derived/cop_ap", atResolution(result->cop.ap), "m", 1);
     w.series("/derived/cop_ml", atResolution(result->cop.ml), "m", 1);
@@ -683,6 +693,29 @@ TrialFileContents readTrialFile(const std::string& path, bool withTruth) {
             c.measures.push_back({ids[i], units[i], reasons[i],
                                   std::isnan(values[i]) ? std::nullopt : std::optional<double>(values[i])});
         c.quality = r.strings("/results/quality");
+        c.quality_spans.assign(c.quality.size(), {});
+        if (r.exists("/results/quality_spans")) {  // (files from before they were stored: none)
+            const auto spans = r.strings("/results/quality_spans");
+            if (spans.size() != c.quality.size())
+                throw ReadError(path, "/results/quality_spans", "one entry per quality flag");
+            for (std::size_t i = 0; i < spans.size(); ++i) {
+                const std::string& text = spans[i];
+                for (std::size_t at = 0; at < text.size();) {
+                    const std::size_t end = std::min(text.find(';', at), text.size());
+                    TimeSpan t;
+                    const char* b = text.data() + at;
+                    const char* e = text.data() + end;
+                    const auto r1 = std::from_chars(b, e, t.start_s);
+                    const bool first = r1.ec == std::errc() && r1.ptr != e && *r1.ptr == ' ';
+                    const auto r2 = first ? std::from_chars(r1.ptr + 1, e, t.end_s) : r1;
+                    if (!first || r2.ec != std::errc() || r2.ptr != e)
+                        throw ReadError(path, "/results/quality_spans",
+                                        "\"start end\" pairs of seconds joined by ';', not \"" + text + "\"");
+                    c.quality_spans[i].push_back(t);
+                    at = end + 1;
+                }
+            }
+        }
     }
     return c;
 }

@@ -1,4 +1,6 @@
 swaylab_test(tst_storage_trial_file tst_trial_file.cpp swaylab_storage)
+target_include_directories(tst_storage_trial_file PRIVATE ${HDF5_INCLUDE_DIRS})
+target_link_libraries(tst_storage_trial_file PRIVATE ${HDF5_C_LIBRARIES})
 swaylab_test(tst_storage_study tst_study.cpp swaylab_storage)
 swaylab_test(tst_storage_imu_hdf5 tst_imu_hdf5.cpp swaylab_storage)
 target_include_directories(tst_storage_imu_hdf5 PRIVATE ${HDF5_INCLUDE_DIRS})

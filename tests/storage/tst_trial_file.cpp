@@ -1,3 +1,4 @@
+#include <hdf5.h>
 #include <sys/stat.h>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -5,13 +6,13 @@
 #include <filesystem>
 #include <fstream>
 
+#include <QCryptographicHash>
+#include <random>
 #include "swaylab/core/simulation.h"
 #include "swaylab/devices/reader.h"
 #include "swaylab/storage/results_text.h"
 #include "swaylab/storage/sha256.h"
 #include "swaylab/storage/trial_file.h"
-#include <QCryptographicHash>
-#include <random>
 
 using namespace swaylab;
 
@@ -22,8 +23,10 @@ class TestTrialFile : public QObject {
     // boundaries and fed in uneven pieces, against Qt's SHA-256, with the SHA-NI path and the
     // portable path (both must agree; the CI machine has SHA-NI).
     void sha256MatchesFipsExamplesAndQt() {
-        QCOMPARE(sha256Hex(""), std::string("e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855"));
-        QCOMPARE(sha256Hex("abc"), std::string("ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad"));
+        QCOMPARE(sha256Hex(""),
+                 std::string("e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855"));
+        QCOMPARE(sha256Hex("abc"),
+                 std::string("ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad"));
         QCOMPARE(sha256Hex("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq"),
                  std::string("248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1"));
         std::mt19937 g(11);
@@ -37,7 +40,8 @@ class TestTrialFile : public QObject {
                 std::string b(n, '\0');
                 for (char& c : b) c = static_cast<char>(g());
                 const std::string want =
-                    QCryptographicHash::hash(QByteArray(b.data(), static_cast<qsizetype>(n)), QCryptographicHash::Sha256)
+                    QCryptographicHash::hash(QByteArray(b.data(), static_cast<qsizetype>(n)),
+                                             QCryptographicHash::Sha256)
                         .toHex()
                         .toStdString();
                 QCOMPARE(sha256Hex(b), want);
@@ -97,6 +101,42 @@ class TestTrialFile : public QObject {
         // Re-analysis from the file alone gives the same numbers.
         const TrialResult again = analyze(c.recording, AnalysisOptions{});
         QCOMPARE(*again.measures.value("cop.mean_velocity"), *res.measures.value("cop.mean_velocity"));
+    }
+    // Where each quality flag's samples are is stored with the flags and read back exactly; a file
+    // written before that (no /results/quality_spans) reads with no places.
+    void qualityPlacesRoundTrip() {
+        QTemporaryDir dir;
+        SimulationParams p;
+        p.duration_s = 40;
+        Recording rec = simulate(p);
+        for (std::size_t i = 1000; i < 1100; ++i) rec.plates[0].fz[i] = 3.0;
+        for (std::size_t i : {2000, 2500, 3000}) rec.plates[0].mx[i] = std::nan("");
+        const TrialResult res = analyze(rec, AnalysisOptions{});
+        const std::string path = dir.filePath("t.h5").toStdString();
+        writeTrialFile(path, rec, TrialInfo{}, &res);
+        const TrialFileContents c = readTrialFile(path);
+        QCOMPARE(c.quality.size(), res.quality.flags.size());
+        QCOMPARE(c.quality_spans.size(), res.quality.flags.size());
+        std::size_t placed = 0;
+        for (std::size_t i = 0; i < c.quality.size(); ++i) {
+            const auto& want = res.quality.flags[i].spans;
+            QCOMPARE(c.quality_spans[i].size(), want.size());
+            for (std::size_t k = 0; k < want.size(); ++k) {
+                QCOMPARE(c.quality_spans[i][k].start_s, want[k].start_s);  // bit for bit
+                QCOMPARE(c.quality_spans[i][k].end_s, want[k].end_s);
+            }
+            placed += !want.empty();
+        }
+        QVERIFY(placed >= 3);  // low Fz, non-finite, the part left out, the COM's edges
+        // The same file without the places, as an earlier version wrote it.
+        const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+        QVERIFY(f >= 0);
+        QVERIFY(H5Ldelete(f, "/results/quality_spans", H5P_DEFAULT) >= 0);
+        H5Fclose(f);
+        const TrialFileContents old = readTrialFile(path);
+        QCOMPARE(old.quality, c.quality);
+        QCOMPARE(old.quality_spans.size(), old.quality.size());
+        for (const auto& s : old.quality_spans) QVERIFY(s.empty());
     }
     // Channels at a device's resolution are stored as integers (schema 2), anything else as float64;
     // both read back bit for bit, and a minute of 6 plate + 6 IMU channels fits in 1.5 MB.

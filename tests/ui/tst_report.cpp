@@ -205,6 +205,10 @@ class TestReport : public QObject {
         QVERIFY2(text.contains(QRegularExpression(
                      "foam surface, trial 1:\\s+100 sample\\(s\\) with vertical force below")),
                  qPrintable(text.mid(text.indexOf("Quality"), 600)));
+        // ... and where: as stored in the trial file with the flags.
+        QVERIFY2(text.contains(QRegularExpression(
+                     "with vertical force below[^()]*\\([^()]*\\)\\s+\\(at\\s+20\\.0–21\\.0\\s+s\\)")),
+                 qPrintable(text.mid(text.indexOf("Quality"), 600)));
         // The values are the medians of the authors' published values for these trials.
         QFile ref(kData + "/reference_values.csv");
         QVERIFY(ref.open(QIODevice::ReadOnly));

@@ -3,6 +3,7 @@
 #include <QCoreApplication>
 #include <QLocale>
 #include <QRegularExpression>
+#include <QStringList>
 #include <map>
 #include <vector>
 
@@ -254,6 +255,27 @@ QString measureName(const std::string& id) {
     QString out = sig.isEmpty() ? name : sig + ' ' + name;
     if (!axis.empty()) out += QStringLiteral(" (%1)").arg(QString::fromStdString(axis).toUpper());
     return out;
+}
+
+QString flagPlaces(const std::vector<TimeSpan>& spans) {
+    QStringList at;
+    const QLocale loc;
+    for (std::size_t i = 0; i < spans.size() && i < 3; ++i) {
+        const TimeSpan& sp = spans[i];
+        at << (sp.end_s - sp.start_s < 0.1
+                   ? QCoreApplication::translate("Quality", "%1 s").arg(loc.toString(sp.start_s, 'f', 1))
+                   : QCoreApplication::translate("Quality", "%1–%2 s")
+                         .arg(loc.toString(sp.start_s, 'f', 1), loc.toString(sp.end_s, 'f', 1)));
+    }
+    if (spans.size() > 3) at << QStringLiteral("…");
+    return at.join(QStringLiteral(", "));
+}
+
+QString flagWithPlaces(const std::string& id, const QString& message, const std::vector<TimeSpan>& spans) {
+    if (spans.empty()) return QCoreApplication::translate("Quality", "⚠ %1").arg(message);
+    return (id == "segment_analysed" ? QCoreApplication::translate("Quality", "⚠ %1 (left out: %2)")
+                                     : QCoreApplication::translate("Quality", "⚠ %1 (at %2)"))
+        .arg(message, flagPlaces(spans));
 }
 
 DisplayValue displayValue(double si, const std::string& unit, bool cm) {

@@ -273,15 +273,23 @@ ReportData buildReport(const Study& study, qint64 patientId, const QString& dayI
         }
         if (!c.info.examiner.empty() && !examiners.contains(QString::fromStdString(c.info.examiner)))
             examiners << QString::fromStdString(c.info.examiner);
-        for (const auto& q : c.quality) {
+        for (std::size_t qi = 0; qi < c.quality.size(); ++qi) {
             // As the trial file stores them: id|severity|count|first_time|message (the message
-            // may itself hold '|').
-            const QStringList parts = QString::fromStdString(q).split('|');
-            if (parts.size() >= 5 && parts[1] != QLatin1String("info"))
-                d.quality << QObject::tr("%1, trial %2: %3")
-                                 .arg(conditionLabel(t.condition))
-                                 .arg(t.repetition)
-                                 .arg(qualityText(parts.mid(4).join('|').toStdString()));
+            // may itself hold '|'), and where (files from before that have no places).
+            const QStringList parts = QString::fromStdString(c.quality[qi]).split('|');
+            if (parts.size() < 5 || parts[1] == QLatin1String("info")) continue;
+            const QString message = qualityText(parts.mid(4).join('|').toStdString());
+            const auto& spans = c.quality_spans[qi];
+            const QString places = spans.empty() ? QString() : flagPlaces(spans);
+            d.quality << (places.isEmpty() ? QObject::tr("%1, trial %2: %3")
+                                                 .arg(conditionLabel(t.condition))
+                                                 .arg(t.repetition)
+                                                 .arg(message)
+                                           : (parts[0] == QLatin1String("segment_analysed")
+                                                  ? QObject::tr("%1, trial %2: %3 (left out: %4)")
+                                                  : QObject::tr("%1, trial %2: %3 (at %4)"))
+                                                 .arg(conditionLabel(t.condition),
+                                                      QString::number(t.repetition), message, places));
         }
         if (t.status != QLatin1String("complete")) {
             d.quality << QObject::tr("%1, trial %2: %3 (%4 s recorded); not used in the medians.")

@@ -299,29 +299,15 @@ bool ReviewView::showTrial(Study* study, const QString& uuid) {
         for (const auto& c : result_.com)
             com_->addItem(QString::fromStdString(c.method), QString::fromStdString(c.method));
     }
-    // Each warning with where its samples are (the first three stretches; the excluded part for the
-    // longest valid stretch), as shaded on the series; else how many samples, from when.
-    auto where = [](const QualityFlag& f) {
-        QStringList at;
-        for (std::size_t i = 0; i < f.spans.size() && i < 3; ++i) {
-            const TimeSpan& sp = f.spans[i];
-            at << (sp.end_s - sp.start_s < 0.1 ? tr("%1 s").arg(QLocale().toString(sp.start_s, 'f', 1))
-                                               : tr("%1–%2 s").arg(QLocale().toString(sp.start_s, 'f', 1),
-                                                                   QLocale().toString(sp.end_s, 'f', 1)));
-        }
-        if (f.spans.size() > 3) at << QStringLiteral("…");
-        return at.join(QStringLiteral(", "));
-    };
+    // Each warning with where its samples are, as shaded (the first three stretches; for the longest
+    // valid stretch the part left out); else how many samples, from when.
     QStringList flags;
     for (const auto& f : result_.quality.flags) {
         if (f.severity == Severity::Info) continue;
         const QString text = qualityText(f.message);
         const QString count = QLocale().toString(static_cast<qlonglong>(f.count));
-        if (!f.spans.empty())
-            flags << (f.id == "segment_analysed" ? tr("⚠ %1 (left out: %2)") : tr("⚠ %1 (at %2)"))
-                         .arg(text, where(f));
-        else if (f.count == 0)
-            flags << tr("⚠ %1").arg(text);
+        if (!f.spans.empty() || f.count == 0)
+            flags << flagWithPlaces(f.id, text, f.spans);
         else if (f.first_time > 0)
             flags << tr("⚠ %1 (%2 sample(s) from %3 s)")
                          .arg(text, count, QLocale().toString(f.first_time, 'f', 1));

@@ -43,7 +43,10 @@ struct TrialFileContents {
     std::string software_version;
     std::vector<std::pair<std::string, std::string>> conventions;  // as recorded with the results
     std::vector<StoredMeasure> measures;
-    std::vector<std::string> quality;  // "id|severity|count|message"
+    std::vector<std::string> quality;  // "id|severity|count|first_time_s|message"
+    /// Per flag of `quality`, where its samples are (QualityFlag::spans); empty lists for a file
+    /// written before they were stored.
+    std::vector<std::vector<TimeSpan>> quality_spans;
 };
 
 /// Reads a trial file; throws ReadError (file and HDF5 object path) for missing or malformed parts.

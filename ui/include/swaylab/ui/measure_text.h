@@ -2,6 +2,9 @@
 // Human names of measure ids and their display units (SI inside; mm or cm on screen and in reports).
 #include <QString>
 #include <string>
+#include <vector>
+
+#include "swaylab/core/quality.h"
 
 namespace swaylab {
 
@@ -16,6 +19,12 @@ QString conditionLabel(const QString& condition);
 /// rejected), the import protocol or an ellipse convention, in words (translated); anything else as
 /// it is.
 QString termLabel(const QString& term);
+/// Where a quality flag's samples are, for a clinician: "10.0–11.0 s, 20.0 s, …" (the first three
+/// stretches, a stretch under 0.1 s by its start; the locale's numbers).
+QString flagPlaces(const std::vector<TimeSpan>& spans);
+/// A quality warning with where its samples are: "⚠ <message> (at <places>)", for the longest
+/// valid stretch "(left out: <places>)"; without places, as the message says.
+QString flagWithPlaces(const std::string& id, const QString& message, const std::vector<TimeSpan>& spans);
 /// "cop.mean_velocity.ap" → "COP mean velocity (AP)".
 QString measureName(const std::string& id);
 /// A quality message (or a null reason made from one) in the user's language: the English text of
