@@ -78,20 +78,20 @@ Series slice(const Series& s, std::size_t b, std::size_t e) {
 }
 
 // The IMU samples recorded from `from` to `to` [s] (sample j at j/fs, as the plate's samples).
+// Each channel is cut within its own length: channels of unequal length stay unequal (or empty) for
+// computeImuSway to refuse, and none is read beyond its end.
 ImuData sliceImu(const ImuData& imu, double from, double to) {
-    const std::size_t n = imu.size();
     const auto at = [&](double t) {
-        return std::min(n, static_cast<std::size_t>(std::max(0.0, std::round(t * imu.fs))));
+        const double j = std::round(t * imu.fs);
+        return j > 0 && std::isfinite(j) ? static_cast<std::size_t>(std::min(j, 1e18)) : std::size_t{0};
     };
     const std::size_t b = at(from), e = std::max(b, at(to));
+    const auto cut = [&](const Series& s) { return slice(s, std::min(b, s.size()), std::min(e, s.size())); };
     ImuData out;
     out.fs = imu.fs;
-    out.time = slice(imu.time, b, e);
-    out.acc_ap = slice(imu.acc_ap, b, e), out.acc_ml = slice(imu.acc_ml, b, e),
-    out.acc_v = slice(imu.acc_v, b, e);
-    if (imu.hasGyro())
-        out.gyro_ap = slice(imu.gyro_ap, b, e), out.gyro_ml = slice(imu.gyro_ml, b, e),
-        out.gyro_v = slice(imu.gyro_v, b, e);
+    out.time = cut(imu.time);
+    out.acc_ap = cut(imu.acc_ap), out.acc_ml = cut(imu.acc_ml), out.acc_v = cut(imu.acc_v);
+    out.gyro_ap = cut(imu.gyro_ap), out.gyro_ml = cut(imu.gyro_ml), out.gyro_v = cut(imu.gyro_v);
     return out;
 }
 

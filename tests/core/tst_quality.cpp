@@ -172,6 +172,28 @@ class TestQuality : public QObject {
         QCOMPARE(rm.quality.find("non_finite")->spans.size(), kMaxFlagSpans);
         QCOMPARE(rm.quality.find("non_finite")->spans.back().start_s, 2560 / fs);
     }
+    // An IMU that does not cover the plate's analysed part, or whose channels differ in length, on a
+    // trial analysed from 5 s: the IMU is refused with its reason, the plate's measures stand.
+    void imuOutsideOrUnequalOnATrimmedTrial() {
+        SimulationParams p;
+        p.duration_s = 30;
+        const Recording rec = simulate(p);
+        AnalysisOptions o;
+        o.conventions.trim_s = 5;
+        Recording shortImu = rec, unequal = rec;
+        for (Series* ch : {&shortImu.imu->acc_ap, &shortImu.imu->acc_ml, &shortImu.imu->acc_v,
+                           &shortImu.imu->gyro_ap, &shortImu.imu->gyro_ml, &shortImu.imu->gyro_v})
+            ch->resize(300);  // 3 s: ends before the analysed part starts
+        shortImu.imu->time.clear();
+        unequal.imu->gyro_ml.resize(unequal.imu->gyro_ml.size() / 3);
+        for (const Recording* r : {&shortImu, &unequal}) {
+            const TrialResult res = analyze(*r, o);
+            QCOMPARE(res.start_time, 5.0);
+            QVERIFY(res.quality.has("imu_invalid"));
+            QVERIFY(!res.measures.value("imu.acc_rms.ap"));
+            QVERIFY(res.measures.value("cop.mean_velocity"));
+        }
+    }
     void duplicateTimestampsAndSaturation() {
         Recording r = copOnly(3000, 100, 0.0);
         r.time.resize(3000);
