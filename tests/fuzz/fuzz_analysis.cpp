@@ -2,8 +2,8 @@
 // four load cells, two plates; with or without an IMU and time stamps), the rate, the length and the
 // subject come from the first bytes; a plausible sway trial is generated from a seed in the next
 // ones; every further 6 bytes damage it: NaN, ±∞, zero rows, huge or tiny values, constant runs,
-// steps, repeated time stamps. analyze() must neither crash nor throw, and every measure must be a
-// finite number or null with its reason (never a silent NaN).
+// steps, repeated time stamps, IMU channels cut short; the trim too. analyze() must neither crash nor throw,
+// and every measure must be a finite number or null with its reason (never a silent NaN).
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -45,7 +45,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     Bytes b{data, size};
     const std::uint8_t shape = b.u8();
     const double rates[] = {100, 1000, 50, 10, 1, 0, 200, 33.3};
-    const double fs = rates[b.u8() % 8];
+    const std::uint8_t rate = b.u8();
+    const double fs = rates[rate % 8];
+    const double trims[] = {0, 0, 0, 0.5, 1, 2, 5, 20};  // [s] from the rate byte's upper bits
+    const double trim = trims[(rate >> 3) % 8];
     const std::size_t n = b.u16() % 4001;
     std::mt19937 g(b.u32());
     std::normal_distribution<double> noise(0.0, 1.0);
@@ -101,7 +104,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         b.u8();
         if (!s || i >= s->size()) continue;
         double& d = (*s)[i];
-        switch (kind % 9) {
+        switch (kind % 10) {
             case 0:
                 d = std::nan("");
                 break;
@@ -126,6 +129,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             case 7:  // a step
                 for (std::size_t j = i; j < s->size(); ++j) (*s)[j] += 0.01 * (v - 128);
                 break;
+            case 8:  // an IMU channel ending early (a file's column cut short)
+                if (r.imu && (s == &r.imu->acc_ap || s == &r.imu->acc_ml || s == &r.imu->acc_v ||
+                              s == &r.imu->gyro_ap || s == &r.imu->gyro_ml))
+                    s->resize(i);
+                break;
             default:  // every channel of the row zero (a dropped packet)
                 for (unsigned k = 0; k < 32; ++k)
                     if (Series* c = channel(r, k); c && c != &r.time && i < c->size()) (*c)[i] = 0.0;
@@ -135,6 +143,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     AnalysisOptions opt;
     opt.all_com_methods = (shape & 16) != 0;
     if (shape & 32) opt.conventions = Conventions::preset_prieto1996();
+    opt.conventions.trim_s = trim;
     if (shape & 64) opt.height_m = 1.2 + 0.01 * (b.u8() % 100);
     if (shape & 128) opt.mass_kg = 30 + b.u8() % 120;
     const TrialResult res = analyze(r, opt);
