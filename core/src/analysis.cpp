@@ -302,22 +302,15 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
     for (std::size_t i = 0; i < n; ++i)
         if (nonFinite[i] || dropouts[i] || !std::isfinite(cop.ap[i]) || !std::isfinite(cop.ml[i]))
             cop.valid[i] = 0;
-    std::size_t firstLowFz = 0;
-    const std::size_t lowFz = cop.fz.empty() ? 0 : [&] {
-        std::size_t c = 0;
-        for (std::size_t i = 0; i < n; ++i)
-            if (!nonFinite[i] && !dropouts[i] && std::abs(cop.fz[i]) < fzThreshold && !c++) firstLowFz = i;
-        return c;
-    }();
-    if (lowFz) {
-        std::vector<std::uint8_t> at(n, 0);
-        for (std::size_t i = 0; i < n; ++i)
-            at[i] = !nonFinite[i] && !dropouts[i] && std::abs(cop.fz[i]) < fzThreshold;
+    // Too little vertical force (off the plate, stepping), where the sample is otherwise sound.
+    std::vector<std::uint8_t> lowFzAt(cop.fz.empty() ? 0 : n, 0);
+    for (std::size_t i = 0; i < lowFzAt.size(); ++i)
+        lowFzAt[i] = !nonFinite[i] && !dropouts[i] && std::abs(cop.fz[i]) < fzThreshold;
+    if (const auto lowFz = countOf(lowFzAt))
         r.quality
-            .add({"low_fz", Severity::Warning, lowFz, static_cast<double>(firstLowFz) / fs,
+            .add({"low_fz", Severity::Warning, lowFz, firstTime(lowFzAt),
                   qualityMessage(quality_text::kLowFz, {std::to_string(lowFz), fmt(fzThreshold)})})
-            .spans = spansOf(at, fs);
-    }
+            .spans = spansOf(lowFzAt, fs);
 
     // ---- gaps: interpolate short ones, otherwise keep the longest valid stretch
     std::vector<Series*> chans = {&cop.ap, &cop.ml};
