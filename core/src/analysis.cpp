@@ -254,17 +254,6 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
             .add({"dropout", Severity::Warning, c, firstTime(dropouts),
                   qualityMessage(quality_text::kDropout, {std::to_string(c)})})
             .spans = spansOf(dropouts, fs);
-    std::size_t sat = 0;
-    for (const Series* s : raw) sat += countSaturated(*s);
-    if (sat) {  // (rare) where: the samples of any channel's runs
-        std::vector<std::uint8_t> at(n, 0);
-        for (const Series* s : raw) countSaturated(*s, 5, &at);
-        r.quality
-            .add({"saturation", Severity::Warning, sat, firstTime(at),
-                  qualityMessage(quality_text::kSaturation, {std::to_string(sat)})})
-            .spans = spansOf(at, fs);
-    }
-
     // ---- COP
     const double fzThreshold = mass ? conv.fz_threshold_fraction * *mass * kGravity : conv.fz_threshold_n;
     CopSeries cop;
@@ -306,11 +295,32 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
     std::vector<std::uint8_t> lowFzAt(cop.fz.empty() ? 0 : n, 0);
     for (std::size_t i = 0; i < lowFzAt.size(); ++i)
         lowFzAt[i] = !nonFinite[i] && !dropouts[i] && std::abs(cop.fz[i]) < fzThreshold;
-    if (const auto lowFz = countOf(lowFzAt))
+    const std::size_t lowFz = countOf(lowFzAt);
+    if (lowFz)
         r.quality
             .add({"low_fz", Severity::Warning, lowFz, firstTime(lowFzAt),
                   qualityMessage(quality_text::kLowFz, {std::to_string(lowFz), fmt(fzThreshold)})})
             .spans = spansOf(lowFzAt, fs);
+    // Saturation: runs pinned at a channel's extreme while the subject is on the plate. A constant
+    // reading off it (an unloaded load cell of a coarsely quantised device, a synthetic 3 N) is no
+    // amplifier saturation: those samples are left out (NaN in a copy: they break runs, never count).
+    const bool someOffPlate = lowFz > 0;
+    const auto onPlate = [&](const Series& x) {
+        Series c = x;
+        for (std::size_t j = 0; j < c.size() && j < lowFzAt.size(); ++j)
+            if (lowFzAt[j]) c[j] = std::nan("");
+        return c;
+    };
+    std::size_t sat = 0;
+    for (const Series* s : raw) sat += someOffPlate ? countSaturated(onPlate(*s)) : countSaturated(*s);
+    if (sat) {  // (rare) where: the samples of any channel's runs
+        std::vector<std::uint8_t> at(n, 0);
+        for (const Series* s : raw) countSaturated(someOffPlate ? onPlate(*s) : *s, 5, &at);
+        r.quality
+            .add({"saturation", Severity::Warning, sat, firstTime(at),
+                  qualityMessage(quality_text::kSaturation, {std::to_string(sat)})})
+            .spans = spansOf(at, fs);
+    }
 
     // ---- gaps: interpolate short ones, otherwise keep the longest valid stretch
     std::vector<Series*> chans = {&cop.ap, &cop.ml};

@@ -1,5 +1,6 @@
 // Bad input never crashes or hangs; it gives a clear null with a reason and a quality flag.
 #include <QtTest>
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -193,6 +194,30 @@ class TestQuality : public QObject {
             QVERIFY(!res.measures.value("imu.acc_rms.ap"));
             QVERIFY(res.measures.value("cop.mean_velocity"));
         }
+    }
+    // A constant reading while the subject is off the plate (an unloaded sensor of a quantised
+    // device; here Fz held at 3 N for a second) is not amplifier saturation; a channel pinned at its
+    // extreme while the subject stands on the plate still is.
+    void offPlateConstantIsNotSaturation() {
+        SimulationParams p;
+        p.duration_s = 30;
+        p.imu = false;
+        Recording rec = simulate(p);
+        for (std::size_t i = 1000; i < 1100; ++i) rec.plates[0].fz[i] = 3.0;
+        const TrialResult off = analyze(rec, AnalysisOptions{});
+        QVERIFY(off.quality.has("low_fz"));
+        QVERIFY2(!off.quality.has("saturation"),
+                 off.quality.has("saturation") ? off.quality.find("saturation")->message.c_str() : "");
+        auto& my = rec.plates[0].my;
+        const double top = *std::max_element(my.begin(), my.end()) + 1.0;
+        for (std::size_t i = 1500; i < 1520; ++i) my[i] = top;
+        const TrialResult pinned = analyze(rec, AnalysisOptions{});
+        const QualityFlag* f = pinned.quality.find("saturation");
+        QVERIFY(f);
+        QCOMPARE(f->count, std::size_t{20});
+        QCOMPARE(f->spans.size(), std::size_t{1});
+        QCOMPARE(f->spans[0].start_s, 15.0);
+        QCOMPARE(f->spans[0].end_s, 15.2);
     }
     void duplicateTimestampsAndSaturation() {
         Recording r = copOnly(3000, 100, 0.0);
