@@ -407,12 +407,8 @@
         <translation>adulti anziani</translation>
     </message>
     <message>
-        <source>%1, trial %2: %3 (left out: %4)</source>
-        <translation>%1, prova %2: %3 (esclusi: %4)</translation>
-    </message>
-    <message>
-        <source>%1, trial %2: %3 (at %4)</source>
-        <translation>%1, prova %2: %3 (a %4)</translation>
+        <source>%1, trial %2: %3 (%4)</source>
+        <translation>%1, prova %2: %3 (%4)</translation>
     </message>
 </context>
 <context>
@@ -638,12 +634,16 @@
         <translation>⚠ %1</translation>
     </message>
     <message>
-        <source>⚠ %1 (left out: %2)</source>
-        <translation>⚠ %1 (esclusi: %2)</translation>
+        <source>left out: %1</source>
+        <translation>esclusi: %1</translation>
     </message>
     <message>
-        <source>⚠ %1 (at %2)</source>
-        <translation>⚠ %1 (a %2)</translation>
+        <source>at %1</source>
+        <translation>a %1</translation>
+    </message>
+    <message>
+        <source>⚠ %1 (%2)</source>
+        <translation>⚠ %1 (%2)</translation>
     </message>
 </context>
 <context>

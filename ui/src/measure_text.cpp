@@ -271,11 +271,16 @@ QString flagPlaces(const std::vector<TimeSpan>& spans) {
     return at.join(QStringLiteral(", "));
 }
 
+QString flagWhere(const std::string& id, const std::vector<TimeSpan>& spans) {
+    if (spans.empty()) return {};
+    return (id == "segment_analysed" ? QCoreApplication::translate("Quality", "left out: %1")
+                                     : QCoreApplication::translate("Quality", "at %1"))
+        .arg(flagPlaces(spans));
+}
+
 QString flagWithPlaces(const std::string& id, const QString& message, const std::vector<TimeSpan>& spans) {
     if (spans.empty()) return QCoreApplication::translate("Quality", "⚠ %1").arg(message);
-    return (id == "segment_analysed" ? QCoreApplication::translate("Quality", "⚠ %1 (left out: %2)")
-                                     : QCoreApplication::translate("Quality", "⚠ %1 (at %2)"))
-        .arg(message, flagPlaces(spans));
+    return QCoreApplication::translate("Quality", "⚠ %1 (%2)").arg(message, flagWhere(id, spans));
 }
 
 DisplayValue displayValue(double si, const std::string& unit, bool cm) {

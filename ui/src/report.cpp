@@ -279,17 +279,14 @@ ReportData buildReport(const Study& study, qint64 patientId, const QString& dayI
             const QStringList parts = QString::fromStdString(c.quality[qi]).split('|');
             if (parts.size() < 5 || parts[1] == QLatin1String("info")) continue;
             const QString message = qualityText(parts.mid(4).join('|').toStdString());
-            const auto& spans = c.quality_spans[qi];
-            const QString places = spans.empty() ? QString() : flagPlaces(spans);
-            d.quality << (places.isEmpty() ? QObject::tr("%1, trial %2: %3")
-                                                 .arg(conditionLabel(t.condition))
-                                                 .arg(t.repetition)
-                                                 .arg(message)
-                                           : (parts[0] == QLatin1String("segment_analysed")
-                                                  ? QObject::tr("%1, trial %2: %3 (left out: %4)")
-                                                  : QObject::tr("%1, trial %2: %3 (at %4)"))
-                                                 .arg(conditionLabel(t.condition),
-                                                      QString::number(t.repetition), message, places));
+            const QString where = flagWhere(parts[0].toStdString(), c.quality_spans[qi]);
+            d.quality << (where.isEmpty() ? QObject::tr("%1, trial %2: %3")
+                                                .arg(conditionLabel(t.condition))
+                                                .arg(t.repetition)
+                                                .arg(message)
+                                          : QObject::tr("%1, trial %2: %3 (%4)")
+                                                .arg(conditionLabel(t.condition),
+                                                     QString::number(t.repetition), message, where));
         }
         if (t.status != QLatin1String("complete")) {
             d.quality << QObject::tr("%1, trial %2: %3 (%4 s recorded); not used in the medians.")

@@ -22,6 +22,8 @@ QString termLabel(const QString& term);
 /// Where a quality flag's samples are, for a clinician: "10.0–11.0 s, 20.0 s, …" (the first three
 /// stretches, a stretch under 0.1 s by its start; the locale's numbers).
 QString flagPlaces(const std::vector<TimeSpan>& spans);
+/// "at <places>", for the longest valid stretch "left out: <places>"; empty without places.
+QString flagWhere(const std::string& id, const std::vector<TimeSpan>& spans);
 /// A quality warning with where its samples are: "⚠ <message> (at <places>)", for the longest
 /// valid stretch "(left out: <places>)"; without places, as the message says.
 QString flagWithPlaces(const std::string& id, const QString& message, const std::vector<TimeSpan>& spans);
