@@ -21,17 +21,6 @@ if(SWAYLAB_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# The libraries on the analysis path (core, the file readers, the digest, the CLI's analyze) are
-# built with -O3 in the optimised configurations: GCC 12's -O2 leaves small fixed-count loops
-# rolled and vectorises less. Measured on six 60-s BDS trials, whole process: −6 % (README, "Measured
-# figures"). The results are unchanged: no option of -O3 changes floating-point semantics (and core
-# has -ffp-contract=off).
-function(swaylab_optimize_hot target)
-  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-    target_compile_options(${target} PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-O3>)
-  endif()
-endfunction()
-
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets PrintSupport Sql Test SerialPort Concurrent Svg LinguistTools)
 find_package(QCustomPlotQt6 REQUIRED)
@@ -45,9 +34,7 @@ configure_file(core/version.h.in ${CMAKE_BINARY_DIR}/generated/swaylab/core/vers
 add_subdirectory(core)
 add_subdirectory(devices)
 add_subdirectory(storage)
-if(SWAYLAB_BUILD_GUI)
-  add_subdirectory(ui)
-endif()
+add_subdirectory(ui)  # the report library always; the widgets with SWAYLAB_BUILD_GUI
 add_subdirectory(app)
 if(SWAYLAB_FUZZ)
   add_subdirectory(tests/fuzz)

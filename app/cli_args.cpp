@@ -33,6 +33,11 @@ Parsed parse(const std::string& command, const std::vector<std::string>& args,
     Parsed p;
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string& a = args[i];
+        if (a == "--") {  // the end of the options: every argument after it is positional
+            p.positional.insert(p.positional.end(), args.begin() + static_cast<std::ptrdiff_t>(i) + 1,
+                                args.end());
+            break;
+        }
         if (a.size() > 2 && a.rfind("--", 0) == 0) {
             std::string name = a.substr(2), value;
             bool inlineValue = false;

@@ -73,6 +73,25 @@ bool stopRequested() {
 
 }  // namespace
 
+Patient findPatient(const Study& study, const std::string& command, const std::string& value) {
+    const QString v = QString::fromStdString(value);
+    std::optional<Patient> found;
+    for (const Patient& pt : study.listPatients())
+        if (!pt.mrn.isEmpty() && pt.mrn == v) {
+            if (found)
+                throw std::runtime_error(command + ": MRN " + value + " belongs to patients " +
+                                         std::to_string(found->id) + " and " + std::to_string(pt.id) +
+                                         ": give the id");
+            found = pt;
+        }
+    if (found) return *found;
+    bool ok = false;
+    const qint64 id = v.toLongLong(&ok);
+    if (ok)
+        if (auto pt = study.patient(id)) return *pt;
+    throw std::runtime_error(command + ": no patient with MRN or id '" + value + "'");
+}
+
 int cmdSimulate(const std::vector<std::string>& args) {
     if (wantsHelp(args)) {
         std::puts(
@@ -221,16 +240,12 @@ int cmdPatients(const std::vector<std::string>& args) {
         return 0;
     }
     auto idArg = [&]() -> qint64 {
-        if (p.positional.size() < 2) throw UsageError("patients " + verb + ": expected a patient ID");
-        bool ok = false;
-        const qint64 id = QString::fromStdString(p.positional[1]).toLongLong(&ok);
-        if (!ok) throw UsageError("patients " + verb + ": '" + p.positional[1] + "' is not a patient ID");
-        return id;
+        if (p.positional.size() < 2) throw UsageError("patients " + verb + ": expected a patient MRN or ID");
+        return findPatient(study, "patients " + verb, p.positional[1]).id;
     };
     if (verb == "show" || verb == "edit") {
         const qint64 id = idArg();
         auto pt = study.patient(id);
-        if (!pt) throw std::runtime_error("patients " + verb + ": no patient with id " + std::to_string(id));
         if (verb == "edit") {
             if (auto v = p.get("name")) pt->name = QString::fromStdString(*v);
             if (auto v = p.number("height-cm")) pt->height_cm = *v;
@@ -274,14 +289,11 @@ int cmdImport(const std::vector<std::string>& args) {
                          join(readerOptions(), std::vector<OptionSpec>{
                                                    {"study", true}, {"patient", true}, {"condition", true}}));
     const auto dir = p.get("study");
-    const auto pid = p.number("patient");
-    if (!dir || !pid) throw UsageError("import: --study DIR and --patient ID are required");
+    const auto pid = p.get("patient");
+    if (!dir || !pid) throw UsageError("import: --study DIR and --patient MRN|ID are required");
     if (p.positional.empty()) throw UsageError("import: give at least one file");
     Study study(QString::fromStdString(*dir));
-    const auto pt = study.patient(static_cast<qint64>(*pid));
-    if (!pt)
-        throw std::runtime_error("import: no patient with id " +
-                                 std::to_string(static_cast<long long>(*pid)));
+    const std::optional<Patient> pt = findPatient(study, "import", *pid);
     const ReadOptions ro = readOptionsFrom(p);
     // Read and analyse everything first: a bad file stops the import before anything is stored.
     std::vector<std::pair<Recording, TrialResult>> done;
@@ -316,7 +328,7 @@ int cmdTrials(const std::vector<std::string>& args) {
     if (!dir) throw UsageError("trials: --study DIR is required");
     Study study(QString::fromStdString(*dir));
     std::optional<qint64> pid;
-    if (auto v = p.number("patient")) pid = static_cast<qint64>(*v);
+    if (auto v = p.get("patient")) pid = findPatient(study, "trials", *v).id;
     const auto rows = study.listTrials(pid);
     if (p.has("json")) {
         QJsonArray a;
@@ -426,17 +438,14 @@ int cmdRecord(const std::vector<std::string>& args) {
                           {"duration", true},
                           {"seed", true}});
     const auto dir = p.get("study");
-    const auto pid = p.number("patient");
+    const auto pid = p.get("patient");
     const auto protocol = p.get("protocol");
     if (!dir || !pid || !protocol)
-        throw UsageError("record: --study DIR, --patient ID and --protocol NAME are required");
+        throw UsageError("record: --study DIR, --patient MRN|ID and --protocol NAME are required");
     const double duration = p.number("duration").value_or(30.0);
     if (!(duration > 0 && duration <= 3600)) throw UsageError("record: --duration must be in (0, 3600] s");
     Study study(QString::fromStdString(*dir));
-    const auto pt = study.patient(static_cast<qint64>(*pid));
-    if (!pt)
-        throw std::runtime_error("record: no patient with id " +
-                                 std::to_string(static_cast<long long>(*pid)));
+    const std::optional<Patient> pt = findPatient(study, "record", *pid);
     const std::string dev = p.get("device").value_or("sim");
     const std::string condition = p.get("condition").value_or("eo-firm");
     std::unique_ptr<Device> device;

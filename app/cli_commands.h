@@ -2,6 +2,8 @@
 #include <string>
 #include <vector>
 
+#include "swaylab/storage/study.h"
+
 namespace swaylab::cli {
 int cmdSimulate(const std::vector<std::string>& args);
 int cmdConvert(const std::vector<std::string>& args);
@@ -11,4 +13,7 @@ int cmdImport(const std::vector<std::string>& args);
 int cmdTrials(const std::vector<std::string>& args);
 int cmdRecord(const std::vector<std::string>& args);
 int cmdBatch(const std::vector<std::string>& args);
+/// The patient a --patient value names: an MRN, else a numeric id; a UsageError-free runtime_error
+/// naming `command` and the value when there is none.
+Patient findPatient(const Study& study, const std::string& command, const std::string& value);
 }  // namespace swaylab::cli

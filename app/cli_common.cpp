@@ -128,24 +128,6 @@ int helpOrVersion(const std::vector<std::string>& args) {
     return -1;
 }
 
-int execSibling(const char* program, int argc, char** argv) {
-    char self[PATH_MAX];
-    const ssize_t len = ::readlink("/proc/self/exe", self, sizeof self - 1);
-    if (len <= 0) {
-        std::fprintf(stderr, "swaylab-cli: cannot locate this program: %s\n", std::strerror(errno));
-        return 1;
-    }
-    std::string path(self, static_cast<std::size_t>(len));
-    path = path.substr(0, path.rfind('/') + 1) + program;
-    std::vector<char*> av;
-    av.push_back(path.data());
-    for (int i = 1; i < argc; ++i) av.push_back(argv[i]);
-    av.push_back(nullptr);
-    ::execv(path.c_str(), av.data());
-    std::fprintf(stderr, "swaylab-cli: cannot run %s: %s\n", path.c_str(), std::strerror(errno));
-    return 1;
-}
-
 int runReportingErrors(const std::function<int()>& command) {
     try {
         return command();

@@ -1,6 +1,5 @@
 #pragma once
-// What the swaylab-cli commands share: option tables, help texts, option → settings. No Qt, so that
-// the lean analyze path (cli_analyze.cpp) and the full CLI use the very same code.
+// What the swaylab-cli commands share: option tables, help texts, option → settings.
 #include <functional>
 #include <string>
 #include <vector>
@@ -29,9 +28,6 @@ extern const char* const kMainHelp;
 /// No command, help or --version: prints what is asked and returns the exit status; otherwise
 /// returns -1 (a command to run).
 int helpOrVersion(const std::vector<std::string>& args);
-/// Replaces this process by `program` from this program's folder, with the same arguments; returns
-/// (exit status 1, after a one-line message) only when it cannot be run.
-int execSibling(const char* program, int argc, char** argv);
 /// Runs a command: a UsageError is reported as exit 2, any other exception as exit 1, each as one
 /// line on stderr.
 int runReportingErrors(const std::function<int()>& command);

@@ -6,13 +6,11 @@
 #include <QIcon>
 #include <QSettings>
 
-#include "swaylab/core/process_tuning.h"
 #include "swaylab/core/version.h"
 #include "swaylab/ui/first_run_dialog.h"
 #include "swaylab/ui/main_window.h"
 
 int main(int argc, char** argv) {
-    swaylab::tuneAllocatorForAnalysis();
     QApplication app(argc, argv);
     QApplication::setApplicationName("SwayLab");
     QApplication::setOrganizationName("SwayLab");

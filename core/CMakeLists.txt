@@ -1,4 +1,7 @@
-# swaylab_core: pure C++20 + Eigen analysis. No Qt, no I/O, no threads.
+# swaylab_core: pure C++20 analysis on Eigen, with FFTW 3 for the Fourier transforms. No Qt, no I/O,
+# no threads.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 add_library(swaylab_core STATIC
   src/conventions.cpp
   src/dsp.cpp
@@ -17,13 +20,10 @@ add_library(swaylab_core STATIC
 )
 target_include_directories(swaylab_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_BINARY_DIR}/generated)
-# Fourier transforms are SwayLab's own (src/fft.cpp): FFTW's planner set-up (~2 ms, plus 1–8 ms per
-# transform size) cost more than a whole `swaylab-cli analyze` run.
-target_link_libraries(swaylab_core PUBLIC Eigen3::Eigen)
+target_link_libraries(swaylab_core PUBLIC Eigen3::Eigen PRIVATE PkgConfig::FFTW3)
 target_compile_features(swaylab_core PUBLIC cxx_std_20)
-swaylab_optimize_hot(swaylab_core)
-# No fused multiply-adds the source does not write: the results must not depend on the compiler or
-# the -march (the vector FFT passes, where AVX-512 brings FMA, are bit-identical to the scalar ones).
+# No fused multiply-adds the source does not write, so that a result does not depend on the CPU
+# (GCC contracts a*b + c into one FMA wherever the target has it, as arm64 always does).
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(swaylab_core PRIVATE -ffp-contract=off)
 endif()

@@ -1,12 +1,11 @@
-# swaylab_readers: the file readers (text, C3D) and the reader registry: core types only, no Qt, so
-# that the lean `swaylab-cli analyze` starts in a millisecond.
-add_library(swaylab_readers STATIC src/text_reader.cpp src/reader.cpp src/c3d_reader.cpp src/c3d_writer.cpp)
-target_include_directories(swaylab_readers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(swaylab_readers PUBLIC swaylab_core)
-swaylab_optimize_hot(swaylab_readers)
-
-# swaylab_devices: acquisition and import. Depends on core types, Qt Core and SerialPort; no widgets.
+# swaylab_devices: acquisition and import: the device interface and drivers, the file readers and
+# their registry. Depends on core types, Qt Core and SerialPort; no widgets.
 add_library(swaylab_devices STATIC
+  src/reader.cpp
+  src/text_layouts.cpp
+  src/text_reader.cpp
+  src/c3d_reader.cpp
+  src/c3d_writer.cpp
   src/ring_buffer.cpp
   src/device.cpp
   src/simulator_device.cpp
@@ -20,5 +19,5 @@ add_library(swaylab_devices STATIC
   include/swaylab/devices/simulator_device.h
 )
 target_include_directories(swaylab_devices PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(swaylab_devices PUBLIC swaylab_readers swaylab_core Qt6::Core Qt6::SerialPort)
+target_link_libraries(swaylab_devices PUBLIC swaylab_core Qt6::Core Qt6::SerialPort)
 set_target_properties(swaylab_devices PROPERTIES AUTOMOC ON)

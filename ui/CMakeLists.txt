@@ -1,5 +1,5 @@
-# swaylab_report: normative comparison and the clinical PDF report. Qt Gui only (no widgets), so
-# that `swaylab-report` (run by `swaylab-cli report`) stays a small headless program.
+# swaylab_report: normative comparison and the clinical PDF report. Qt Gui only (no widgets): used by
+# `swaylab-cli report` as well as by the workstation.
 add_library(swaylab_report STATIC
   src/measure_text.cpp
   src/norms.cpp
@@ -16,6 +16,10 @@ qt_add_resources(swaylab_report swaylab_norms
   FILES
     "${CMAKE_SOURCE_DIR}/resources/norms/bds2016.json"
     "${CMAKE_SOURCE_DIR}/resources/norms/pds2017.json")
+
+if(NOT SWAYLAB_BUILD_GUI)
+  return()
+endif()
 
 # swaylab_ui: Qt Widgets + QCustomPlot. Depends on every module above; nothing depends on it.
 add_library(swaylab_ui STATIC

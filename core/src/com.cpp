@@ -39,7 +39,8 @@ ComEstimate comIpFilter(const Series& ap, const Series& ml, double fs, double kA
         c.ap = dsp::twoSidedExponentialFft(ap, fs, aAp, 2.0 * edgeS);
         c.ml = dsp::twoSidedExponentialFft(ml, fs, aMl, 2.0 * edgeS);
     } else {
-        std::tie(c.ap, c.ml) = dsp::twoSidedExponential(ap, aAp, ml, aMl, fs);
+        c.ap = dsp::twoSidedExponential(ap, fs, aAp);
+        c.ml = dsp::twoSidedExponential(ml, fs, aMl);
     }
     c.edge = edgeMask(ap.size(), fs, edgeS);
     return c;

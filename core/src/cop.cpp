@@ -1,9 +1,6 @@
 #include "swaylab/core/cop.h"
 
 #include <cmath>
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
 
 #include "swaylab/core/errors.h"
 
@@ -50,64 +47,24 @@ CopSeries copFromSixAxis(const SixAxis& s, const PlateGeometry& g, double fzThre
     c.valid.assign(n, 0);
     const double rx = g.surface_from_origin_ap, ry = g.surface_from_origin_ml,
                  rz = g.surface_from_origin_down;
-    // One sample: M' = M + F × r (the moment about the surface centre), COP = (−M'y, M'x)/Fz, free
+    // Per sample: M' = M + F × r (the moment about the surface centre), COP = (−M'y, M'x)/Fz, free
     // moment Tz = M'z − (ap·Fy − ml·Fx). Masked (left 0, then held) where a value is not finite or
     // |Fz| is below the threshold.
-    auto one = [&](std::size_t i) {
+    for (std::size_t i = 0; i < n; ++i) {
         const double fx = s.fx[i], fy = s.fy[i], fz = s.fz[i];
         const double mx = s.mx[i] + (fy * rz - fz * ry);
         const double my = s.my[i] + (fz * rx - fx * rz);
         const double mz = s.mz[i] + (fx * ry - fy * rx);
         const bool finite = std::isfinite(fx) && std::isfinite(fy) && std::isfinite(fz) &&
                             std::isfinite(mx) && std::isfinite(my) && std::isfinite(mz);
-        if (!finite || std::abs(fz) < fzThreshold || fz == 0.0) return;
+        if (!finite || std::abs(fz) < fzThreshold || fz == 0.0) continue;
         const double ap = -my / fz;
         const double ml = mx / fz;
         c.ap[i] = ap + g.centre_ap;
         c.ml[i] = ml + g.centre_ml;
         c.tz[i] = mz - (ap * fy - ml * fx);
         c.valid[i] = 1;
-    };
-    std::size_t i = 0;
-#if defined(__SSE2__)
-    // Two samples per instruction, the same operations in the same order (bit-identical; the two
-    // divisions per sample bound the scalar loop): all lanes computed, the masked ones zeroed.
-    {
-        const __m128d Rx = _mm_set1_pd(rx), Ry = _mm_set1_pd(ry), Rz = _mm_set1_pd(rz);
-        const __m128d Cap = _mm_set1_pd(g.centre_ap), Cml = _mm_set1_pd(g.centre_ml);
-        const __m128d thr = _mm_set1_pd(fzThreshold), zero = _mm_setzero_pd();
-        const __m128d sign = _mm_set1_pd(-0.0),
-                      absMask = _mm_castsi128_pd(_mm_set1_epi64x(0x7fffffffffffffffLL));
-        for (; i + 2 <= n; i += 2) {
-            const __m128d fx = _mm_loadu_pd(s.fx.data() + i), fy = _mm_loadu_pd(s.fy.data() + i),
-                          fz = _mm_loadu_pd(s.fz.data() + i);
-            const __m128d mx =
-                _mm_add_pd(_mm_loadu_pd(s.mx.data() + i), _mm_sub_pd(_mm_mul_pd(fy, Rz), _mm_mul_pd(fz, Ry)));
-            const __m128d my =
-                _mm_add_pd(_mm_loadu_pd(s.my.data() + i), _mm_sub_pd(_mm_mul_pd(fz, Rx), _mm_mul_pd(fx, Rz)));
-            const __m128d mz =
-                _mm_add_pd(_mm_loadu_pd(s.mz.data() + i), _mm_sub_pd(_mm_mul_pd(fx, Ry), _mm_mul_pd(fy, Rx)));
-            // v − v is +0 for a finite v and NaN otherwise: the sum of the six is 0 exactly when all
-            // are finite.
-            const __m128d nf = _mm_add_pd(
-                _mm_add_pd(_mm_add_pd(_mm_sub_pd(fx, fx), _mm_sub_pd(fy, fy)), _mm_sub_pd(fz, fz)),
-                _mm_add_pd(_mm_add_pd(_mm_sub_pd(mx, mx), _mm_sub_pd(my, my)), _mm_sub_pd(mz, mz)));
-            const __m128d ok =
-                _mm_and_pd(_mm_and_pd(_mm_cmpeq_pd(nf, zero), _mm_cmpnlt_pd(_mm_and_pd(fz, absMask), thr)),
-                           _mm_cmpneq_pd(fz, zero));
-            const int bits = _mm_movemask_pd(ok);
-            if (!bits) continue;  // both masked: the zeros stay
-            const __m128d ap = _mm_div_pd(_mm_xor_pd(my, sign), fz), ml = _mm_div_pd(mx, fz);
-            const __m128d tz = _mm_sub_pd(mz, _mm_sub_pd(_mm_mul_pd(ap, fy), _mm_mul_pd(ml, fx)));
-            _mm_storeu_pd(c.ap.data() + i, _mm_and_pd(ok, _mm_add_pd(ap, Cap)));
-            _mm_storeu_pd(c.ml.data() + i, _mm_and_pd(ok, _mm_add_pd(ml, Cml)));
-            _mm_storeu_pd(c.tz.data() + i, _mm_and_pd(ok, tz));
-            c.valid[i] = bits & 1;
-            c.valid[i + 1] = (bits >> 1) & 1;
-        }
     }
-#endif
-    for (; i < n; ++i) one(i);
     holdInvalid(c);
     return c;
 }

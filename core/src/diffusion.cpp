@@ -14,34 +14,18 @@ Series meanSquareDisplacement(const Series& xIn, std::size_t maxLag) {
     Series msd(maxLag + 1, 0.0);
     if (n < 2) return msd;
     // Σ_{i<n−τ} (x[i+τ] − x[i])² = S2(τ..n) + S2(0..n−τ) − 2·R(τ), R by FFT autocorrelation.
-    // Linear (not circular) correlation up to maxLag needs n + maxLag points of zero padding. The
-    // demeaned series is written straight into the padded buffer (x = buf[0..n)).
-    // The buffers are the thread's, kept between calls (an analysis makes four of these: no
-    // allocation and zeroing of ~60-kB vectors each time), up to dsp::kKeptWorkBuffer elements each.
+    // Linear (not circular) correlation up to maxLag needs n + maxLag points of zero padding.
     const std::size_t len = dsp::fastFftSize(n + maxLag + 1);
     const double m = dsp::mean(xIn);
-    thread_local std::vector<double> buf, r;
-    thread_local std::vector<std::complex<double>> spec;
-    buf.resize(len);
-    for (std::size_t i = 0; i < n; ++i) buf[i] = xIn[i] - m;
-    std::fill(buf.begin() + static_cast<std::ptrdiff_t>(n), buf.end(), 0.0);
-    const double* x = buf.data();
-    dsp::realFft(buf, spec);
+    std::vector<double> x(len, 0.0), r;
+    for (std::size_t i = 0; i < n; ++i) x[i] = xIn[i] - m;
+    std::vector<std::complex<double>> spec;
+    dsp::realFft(x, spec);
     for (auto& v : spec) v = std::norm(v);
     dsp::inverseRealFft(spec, len, r);
     // The two sums of squares for lag τ are the whole sum less its first τ (tail) or last τ (head)
-    // terms: only the ends are summed one by one (a running sum over all n terms was one chain of n
-    // dependent additions, ~40 % of this function).
-    double s0 = 0, s1 = 0, s2 = 0, s3 = 0;
-    std::size_t i = 0;
-    for (; i + 4 <= n; i += 4) {
-        s0 += x[i] * x[i];
-        s1 += x[i + 1] * x[i + 1];
-        s2 += x[i + 2] * x[i + 2];
-        s3 += x[i + 3] * x[i + 3];
-    }
-    for (; i < n; ++i) s0 += x[i] * x[i];
-    const double total = (s0 + s1) + (s2 + s3);
+    // terms.
+    const double total = r[0];
     double first = 0, last = 0;  // Σ_{i<τ} x[i]², Σ_{i≥n−τ} x[i]²
     for (std::size_t tau = 1; tau <= maxLag; ++tau) {
         first += x[tau - 1] * x[tau - 1];
@@ -50,9 +34,6 @@ Series meanSquareDisplacement(const Series& xIn, std::size_t maxLag) {
         const double tail = total - first;  // Σ_{i≥τ} x[i]²
         msd[tau] = std::max(0.0, (head + tail - 2.0 * r[tau]) / static_cast<double>(n - tau));
     }
-    dsp::releaseIfLarge(buf);
-    dsp::releaseIfLarge(r);
-    dsp::releaseIfLarge(spec);
     return msd;
 }
 
@@ -87,15 +68,6 @@ DiffusionFit diffusionFit(const Series& x, double fs, const DiffusionOptions& op
     if (!(fs > 0) || dur < std::max(kMinDiffusionSeconds, 2.0 * opt.long_max_s)) return d;
     const auto maxLag = static_cast<std::size_t>(std::llround(opt.long_max_s * fs));
     d.msd = meanSquareDisplacement(x, maxLag);
-    // log(τ/fs) for τ = 1..maxLag, the same for every call at this rate and lag range (both axes,
-    // COP and COM of each trial): kept per thread (~2000 logarithms less per trial).
-    thread_local Series logLag;
-    thread_local double logLagFs = 0;
-    if (logLag.size() != maxLag + 1 || logLagFs != fs) {
-        logLagFs = fs;
-        logLag.assign(maxLag + 1, 0.0);
-        for (std::size_t tau = 1; tau <= maxLag; ++tau) logLag[tau] = std::log(static_cast<double>(tau) / fs);
-    }
     const Series& msd = d.msd;
     Series ts, ys, lts, lys, tl, yl, ltl, lyl;
     for (Series* v : {&ts, &ys, &lts, &lys, &tl, &yl, &ltl, &lyl}) v->reserve(maxLag);
@@ -105,14 +77,14 @@ DiffusionFit diffusionFit(const Series& x, double fs, const DiffusionOptions& op
             ts.push_back(t);
             ys.push_back(msd[tau]);
             if (msd[tau] > 0) {
-                lts.push_back(logLag[tau]);
+                lts.push_back(std::log(t));
                 lys.push_back(std::log(msd[tau]));
             }
         } else if (t >= opt.long_min_s - 1e-12) {
             tl.push_back(t);
             yl.push_back(msd[tau]);
             if (msd[tau] > 0) {
-                ltl.push_back(logLag[tau]);
+                ltl.push_back(std::log(t));
                 lyl.push_back(std::log(msd[tau]));
             }
         }

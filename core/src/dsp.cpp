@@ -1,9 +1,5 @@
 #include "swaylab/core/dsp.h"
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
-
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
@@ -16,81 +12,21 @@ namespace swaylab::dsp {
 
 using std::numbers::pi;
 
-namespace {
-// Σ x[i] in four interleaved partial sums, added pairwise at the end: four independent chains of
-// additions instead of one, whose latency (4 cycles an add) bound the plain loop (the means and the
-// Welch segments' means were ~7 % of an analysis; now ~2 %). Results move in the last bits only (and
-// are, if anything, more accurate: each partial sum holds a quarter of the terms).
-double sum4(const double* x, std::size_t n) {
-    double a = 0.0, b = 0.0, c = 0.0, d = 0.0;
-    std::size_t i = 0;
-    for (; i + 4 <= n; i += 4) {
-        a += x[i];
-        b += x[i + 1];
-        c += x[i + 2];
-        d += x[i + 3];
-    }
-    for (; i < n; ++i) a += x[i];
-    return (a + b) + (c + d);
-}
-}  // namespace
-
 double mean(const Series& x) {
     if (x.empty()) return 0.0;
-    return sum4(x.data(), x.size()) / static_cast<double>(x.size());
+    double sum = 0.0;
+    for (double v : x) sum += v;
+    return sum / static_cast<double>(x.size());
 }
-
-namespace {
-// The exact scan: non-finite values skipped one by one.
-std::pair<double, double> extremesOfFinite(const double* d, std::size_t n) {
-    double lo = INFINITY, hi = -INFINITY;
-    for (std::size_t i = 0; i < n; ++i) {
-        const double v = d[i];
-        const bool finite = std::abs(v) < INFINITY;
-        lo = finite && v < lo ? v : lo;
-        hi = finite && v > hi ? v : hi;
-    }
-    return {lo, hi};
-}
-}  // namespace
 
 std::pair<double, double> extremes(const Series& x) {
-    const std::size_t n = x.size();
-    const double* d = x.data();
-#if defined(__SSE2__)
-    if (n >= 8) {
-        // MINPD/MAXPD return their second operand when either is NaN, so with the running value
-        // second a NaN sample is skipped for free: two instructions per two samples (masking every
-        // lane as non-finite took ten, and this was ~6 % of an analysis: 15 calls per trial). An
-        // infinite sample does win, and shows as an infinite result: then the exact scan decides.
-        // Four chains of two lanes.
-        const __m128d inf = _mm_set1_pd(INFINITY), ninf = _mm_set1_pd(-INFINITY);
-        __m128d l[4] = {inf, inf, inf, inf}, h[4] = {ninf, ninf, ninf, ninf};
-        std::size_t i = 0;
-        for (; i + 8 <= n; i += 8)
-            for (int k = 0; k < 4; ++k) {
-                const __m128d v = _mm_loadu_pd(d + i + 2 * k);
-                l[k] = _mm_min_pd(v, l[k]);
-                h[k] = _mm_max_pd(v, h[k]);
-            }
-        for (; i + 2 <= n; i += 2) {
-            const __m128d v = _mm_loadu_pd(d + i);
-            l[0] = _mm_min_pd(v, l[0]);
-            h[0] = _mm_max_pd(v, h[0]);
-        }
-        if (i < n) {  // the last sample, in both lanes
-            const __m128d v = _mm_set1_pd(d[i]);
-            l[1] = _mm_min_pd(v, l[1]);
-            h[1] = _mm_max_pd(v, h[1]);
-        }
-        const __m128d l2 = _mm_min_pd(_mm_min_pd(l[0], l[1]), _mm_min_pd(l[2], l[3]));
-        const __m128d h2 = _mm_max_pd(_mm_max_pd(h[0], h[1]), _mm_max_pd(h[2], h[3]));
-        const double lo = std::min(_mm_cvtsd_f64(l2), _mm_cvtsd_f64(_mm_unpackhi_pd(l2, l2)));
-        const double hi = std::max(_mm_cvtsd_f64(h2), _mm_cvtsd_f64(_mm_unpackhi_pd(h2, h2)));
-        if (lo != -INFINITY && hi != INFINITY) return {lo, hi};  // no infinite sample
+    double lo = INFINITY, hi = -INFINITY;
+    for (double v : x) {
+        if (!std::isfinite(v)) continue;
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
     }
-#endif
-    return extremesOfFinite(d, n);
+    return {lo, hi};
 }
 
 Series demeaned(const Series& x) {
@@ -108,7 +44,9 @@ Trend trendOf(const double* x, std::size_t n, Detrend how) {
     Trend t;
     if (n == 0 || how == Detrend::None) return t;
     if (how == Detrend::Constant || n < 2) {
-        t.a = sum4(x, n) / static_cast<double>(n);
+        double sum = 0.0;
+        for (std::size_t i = 0; i < n; ++i) sum += x[i];
+        t.a = sum / static_cast<double>(n);
         return t;
     }
     // Least squares line over index i.
@@ -253,83 +191,29 @@ Series zeroPhaseLowpass(const Series& x, double fs, double fc, int orderPerPass)
     return filtfilt(butterworthLowpass(orderPerPass, design, fs), x, fs, fc);
 }
 
-namespace {
-// One series' part of twoSidedExponential: a²/(a² − s²) = (a/2)·(1/(a + s) + 1/(a − s)), a causal
-// and an anti-causal first-order part, each discretised with the bilinear transform (exact DC gain,
-// zero phase overall, error O((ωT)²) at frequency ω). The ends are extended by odd reflection over
-// 6 time constants, as for the FFT form, so that both treat the edges alike.
-struct TwoSidedRecursion {
-    std::size_t n0 = 0, pad = 0;
-    Series x, fwd, bwd;  // padded input; causal and anti-causal outputs
-    double beta = 0, gamma = 0, scale = 0;
-    TwoSidedRecursion(const Series& xIn, double fs, double a) : n0(xIn.size()) {
-        pad = std::min(n0 - 1, static_cast<std::size_t>(std::ceil(6.0 / a * fs)));
-        const std::size_t n = n0 + 2 * pad;
-        x.resize(n);
-        for (std::size_t i = 0; i < pad; ++i) x[i] = 2.0 * xIn[0] - xIn[pad - i];
-        std::copy(xIn.begin(), xIn.end(), x.begin() + static_cast<std::ptrdiff_t>(pad));
-        for (std::size_t i = 1; i <= pad; ++i) x[pad + n0 - 1 + i] = 2.0 * xIn[n0 - 1] - xIn[n0 - 1 - i];
-        const double T = 1.0 / fs;
-        beta = T / (a * T + 2.0), gamma = (2.0 - a * T) / (2.0 + a * T), scale = 0.5 * a;
-        fwd.resize(n);  // (the far pads stay 0: not computed, never read)
-        bwd.resize(n);
-        fwd[0] = x[0] / a;  // steady state for a constant past (future)
-        bwd[n - 1] = x[n - 1] / a;
-    }
-    // The steps that reach the output: the causal part up to the last sample, the anti-causal one
-    // down to the first (beyond them, into the far pad, neither is used).
-    std::size_t steps() const { return pad + n0; }
-    Series result() const {
-        Series out(n0);
-        for (std::size_t i = 0; i < n0; ++i) out[i] = scale * (fwd[pad + i] + bwd[pad + i]);
-        return out;
-    }
-};
-
-// Steps [from, to) of the causal and the anti-causal recursion of each of `k` series, all in one
-// loop: 2k independent chains of dependent multiply-adds, which the processor runs side by side
-// (one after the other, each waited on its own previous value: ~8 cycles a step).
-template <std::size_t k>
-void runRecursions(TwoSidedRecursion* const (&r)[k], std::size_t from, std::size_t to) {
-    const double* x[k];
-    double *f[k], *b[k], beta[k], gamma[k], yf[k], yb[k];
-    std::size_t last[k];
-    for (std::size_t s = 0; s < k; ++s) {
-        x[s] = r[s]->x.data(), f[s] = r[s]->fwd.data(), b[s] = r[s]->bwd.data();
-        beta[s] = r[s]->beta, gamma[s] = r[s]->gamma, last[s] = r[s]->x.size() - 1;
-        yf[s] = f[s][from - 1], yb[s] = b[s][last[s] - (from - 1)];
-    }
-    for (std::size_t i = from; i < to; ++i)
-        for (std::size_t s = 0; s < k; ++s) {
-            yf[s] = beta[s] * (x[s][i] + x[s][i - 1]) + gamma[s] * yf[s];
-            f[s][i] = yf[s];
-            const std::size_t j = last[s] - i;
-            yb[s] = beta[s] * (x[s][j] + x[s][j + 1]) + gamma[s] * yb[s];
-            b[s][j] = yb[s];
-        }
-}
-}  // namespace
-
 Series twoSidedExponential(const Series& xIn, double fs, double a) {
-    if (xIn.empty()) return {};
-    TwoSidedRecursion r(xIn, fs, a);
-    TwoSidedRecursion* const one[1] = {&r};
-    runRecursions(one, 1, r.steps());
-    return r.result();
-}
-
-std::pair<Series, Series> twoSidedExponential(const Series& x1, double a1, const Series& x2, double a2,
-                                              double fs) {
-    if (x1.empty() || x2.empty()) return {twoSidedExponential(x1, fs, a1), twoSidedExponential(x2, fs, a2)};
-    // Both series' recursions in one loop (four chains): the same operations per series as alone,
-    // so bit-identical results, in half the time of one after the other.
-    TwoSidedRecursion r1(x1, fs, a1), r2(x2, fs, a2);
-    TwoSidedRecursion* const both[2] = {&r1, &r2};
-    const std::size_t common = std::min(r1.steps(), r2.steps());
-    runRecursions(both, 1, common);
-    TwoSidedRecursion* const longer[1] = {r1.steps() > common ? &r1 : &r2};
-    if (longer[0]->steps() > common) runRecursions(longer, common, longer[0]->steps());
-    return {r1.result(), r2.result()};
+    // a²/(a² − s²) = (a/2)·(1/(a + s) + 1/(a − s)): a causal and an anti-causal first-order part,
+    // each discretised with the bilinear transform (exact DC gain, zero phase overall, error
+    // O((ωT)²) at frequency ω). The ends are extended by odd reflection over 6 time constants, as
+    // for the FFT form, so that both treat the edges alike.
+    const std::size_t n0 = xIn.size();
+    if (n0 == 0) return {};
+    const std::size_t pad = std::min(n0 - 1, static_cast<std::size_t>(std::ceil(6.0 / a * fs)));
+    const std::size_t n = n0 + 2 * pad;
+    Series x(n);
+    for (std::size_t i = 0; i < pad; ++i) x[i] = 2.0 * xIn[0] - xIn[pad - i];
+    std::copy(xIn.begin(), xIn.end(), x.begin() + static_cast<std::ptrdiff_t>(pad));
+    for (std::size_t i = 1; i <= pad; ++i) x[pad + n0 - 1 + i] = 2.0 * xIn[n0 - 1] - xIn[n0 - 1 - i];
+    const double T = 1.0 / fs;
+    const double beta = T / (a * T + 2.0), gamma = (2.0 - a * T) / (2.0 + a * T);
+    Series fwd(n), bwd(n);
+    fwd[0] = x[0] / a;  // steady state for a constant past (future)
+    bwd[n - 1] = x[n - 1] / a;
+    for (std::size_t i = 1; i < n; ++i) fwd[i] = beta * (x[i] + x[i - 1]) + gamma * fwd[i - 1];
+    for (std::size_t j = n - 1; j-- > 0;) bwd[j] = beta * (x[j] + x[j + 1]) + gamma * bwd[j + 1];
+    Series out(n0);
+    for (std::size_t i = 0; i < n0; ++i) out[i] = 0.5 * a * (fwd[pad + i] + bwd[pad + i]);
+    return out;
 }
 
 Series twoSidedExponentialFft(const Series& x, double fs, double a, double padSeconds) {
@@ -369,67 +253,34 @@ Spectrum welch(const Series& x, double fs, std::size_t nperseg, std::size_t nove
     nfft = std::max(nfft, nperseg);
     const std::size_t step = nperseg - noverlap;
     const std::size_t segments = (n - noverlap) / step;
-    // Periodic Hann windows, cached per thread by length (a trial uses two or three lengths).
-    thread_local std::vector<std::pair<Series, double>> cache;
-    auto it =
-        std::find_if(cache.begin(), cache.end(), [&](const auto& e) { return e.first.size() == nperseg; });
-    if (it == cache.end()) {
-        Series win(nperseg);
-        double sum = 0.0;
-        for (std::size_t i = 0; i < nperseg; ++i) {
-            win[i] = 0.5 - 0.5 * std::cos(2.0 * pi * static_cast<double>(i) / static_cast<double>(nperseg));
-            sum += win[i] * win[i];
-        }
-        if (cache.size() >= 8) cache.erase(cache.begin());
-        cache.emplace_back(std::move(win), sum);
-        it = cache.end() - 1;
+    // Periodic Hann window.
+    Series w(nperseg);
+    double wss = 0.0;
+    for (std::size_t i = 0; i < nperseg; ++i) {
+        w[i] = 0.5 - 0.5 * std::cos(2.0 * pi * static_cast<double>(i) / static_cast<double>(nperseg));
+        wss += w[i] * w[i];
     }
-    const Series& w = it->first;
-    const double wss = it->second;
     const double scale = 1.0 / (fs * wss);
     const std::size_t bins = nfft / 2 + 1;
-    // The bin frequencies k·fs/nfft, one division each (~20 % of this function with the scaling
-    // below): kept per thread for the last rate and length, which every Welch call of a trial and
-    // of the trials after it at that rate share.
-    thread_local Series lastF;
-    thread_local double lastFs = 0;
-    thread_local std::size_t lastNfft = 0;  // (an odd and the next even length have as many bins)
-    if (lastNfft != nfft || lastFs != fs) {
-        lastF.resize(bins);
-        lastFs = fs;
-        lastNfft = nfft;
-        for (std::size_t k = 0; k < bins; ++k)
-            lastF[k] = static_cast<double>(k) * fs / static_cast<double>(nfft);
-    }
-    out.f = lastF;
+    out.f.resize(bins);
+    for (std::size_t k = 0; k < bins; ++k) out.f[k] = static_cast<double>(k) * fs / static_cast<double>(nfft);
     out.p.assign(bins, 0.0);
-    // The thread's buffers, kept between calls (releaseIfLarge); [nperseg, nfft) is the zero padding.
-    thread_local std::vector<double> seg;
-    thread_local std::vector<std::complex<double>> spec;
-    seg.resize(nfft);
-    std::fill(seg.begin() + static_cast<std::ptrdiff_t>(nperseg), seg.end(), 0.0);
+    Series seg(nperseg);
+    std::vector<double> padded(nfft, 0.0);  // [nperseg, nfft) stays the zero padding
+    std::vector<std::complex<double>> spec;
     for (std::size_t s = 0; s < segments; ++s) {
-        // Detrended and windowed in one pass, straight from x (detrendInPlace's arithmetic).
-        const double* xs = x.data() + s * step;
-        const Trend t = trendOf(xs, nperseg, detrend);
-        if (detrend == Detrend::Linear && nperseg >= 2) {
-            for (std::size_t i = 0; i < nperseg; ++i)
-                seg[i] = (xs[i] - (t.a + t.b * (static_cast<double>(i) - t.ic))) * w[i];
-        } else {  // b = 0, ic = 0: the trend is a + 0·i = a + 0.0 at every i
-            const double a0 = t.a + 0.0;
-            for (std::size_t i = 0; i < nperseg; ++i) seg[i] = (xs[i] - a0) * w[i];
-        }
-        realFft(seg, spec);
+        std::copy_n(x.begin() + static_cast<std::ptrdiff_t>(s * step), nperseg, seg.begin());
+        detrendInPlace(seg, detrend);
+        for (std::size_t i = 0; i < nperseg; ++i) padded[i] = seg[i] * w[i];
+        realFft(padded, spec);
         for (std::size_t k = 0; k < bins; ++k) out.p[k] += std::norm(spec[k]);
     }
-    releaseIfLarge(seg);
-    releaseIfLarge(spec);
-    // One-sided: every bin but 0 and (for even nfft) Nyquist twice. Two branch-free loops (the
-    // compiler divides two bins per instruction), the same operations per bin.
+    // One-sided: every bin but 0 and (for even nfft) Nyquist counts twice.
     const double segs = static_cast<double>(segments);
-    for (std::size_t k = 0; k < bins; ++k) out.p[k] = out.p[k] * scale / segs;
-    const std::size_t doubledEnd = nfft % 2 == 0 ? bins - 1 : bins;
-    for (std::size_t k = 1; k < doubledEnd; ++k) out.p[k] *= 2.0;
+    for (std::size_t k = 0; k < bins; ++k) {
+        const bool doubled = k > 0 && !(nfft % 2 == 0 && k == bins - 1);
+        out.p[k] = out.p[k] * scale / segs * (doubled ? 2.0 : 1.0);
+    }
     return out;
 }
 

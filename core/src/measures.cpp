@@ -5,9 +5,6 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
 
 #include "swaylab/core/geometry.h"
 #include "swaylab/core/quality.h"
@@ -153,34 +150,8 @@ void timeDomainMeasures(const Series& apIn, const Series& mlIn, double fs, const
     const double T = (N - c.velocity_divisor_ddof) / fs;  // duration for velocities [s]
     const double Tarea = N / fs;
 
-    // Two passes with few accumulators each (one pass with twelve spilled some to the stack, a chain
-    // through memory per sample). With SSE2 (every x86-64 CPU), two samples at a time: each sum in
-    // two partial sums (even and odd samples, added at the end) and two square roots per SQRTPD;
-    // the scalar loop was bound by its square roots (two per sample) and its chains of additions.
     double md[3] = {0, 0, 0}, ss[3] = {0, 0, 0}, path[3] = {0, 0, 0}, sapml = 0.0, swayArea = 0.0;
-    std::size_t i = 0;
-#if defined(__SSE2__)
-    auto hsum = [](__m128d v) { return _mm_cvtsd_f64(v) + _mm_cvtsd_f64(_mm_unpackhi_pd(v, v)); };
-    const __m128d absMask = _mm_castsi128_pd(_mm_set1_epi64x(0x7fffffffffffffffLL));
-    {
-        __m128d mdA = _mm_setzero_pd(), mdM = mdA, mdR = mdA, ssA = mdA, ssM = mdA, ssR = mdA, sAM = mdA;
-        for (; i + 2 <= n; i += 2) {
-            const __m128d a = _mm_loadu_pd(ap.data() + i), m = _mm_loadu_pd(ml.data() + i);
-            const __m128d r2 = _mm_add_pd(_mm_mul_pd(a, a), _mm_mul_pd(m, m));
-            const __m128d rd = _mm_sqrt_pd(r2);
-            mdA = _mm_add_pd(mdA, _mm_and_pd(a, absMask));
-            mdM = _mm_add_pd(mdM, _mm_and_pd(m, absMask));
-            mdR = _mm_add_pd(mdR, rd);
-            ssA = _mm_add_pd(ssA, _mm_mul_pd(a, a));
-            ssM = _mm_add_pd(ssM, _mm_mul_pd(m, m));
-            ssR = _mm_add_pd(ssR, _mm_mul_pd(rd, rd));
-            sAM = _mm_add_pd(sAM, _mm_mul_pd(a, m));
-        }
-        md[0] = hsum(mdA), md[1] = hsum(mdM), md[2] = hsum(mdR);
-        ss[0] = hsum(ssA), ss[1] = hsum(ssM), ss[2] = hsum(ssR), sapml = hsum(sAM);
-    }
-#endif
-    for (; i < n; ++i) {
+    for (std::size_t i = 0; i < n; ++i) {
         const double rd = std::sqrt(ap[i] * ap[i] + ml[i] * ml[i]);
         md[0] += std::abs(ap[i]);
         md[1] += std::abs(ml[i]);
@@ -190,23 +161,7 @@ void timeDomainMeasures(const Series& apIn, const Series& mlIn, double fs, const
         ss[2] += rd * rd;
         sapml += ap[i] * ml[i];
     }
-    i = 0;
-#if defined(__SSE2__)
-    {
-        __m128d pA = _mm_setzero_pd(), pM = pA, pR = pA, sw = pA;
-        for (; i + 3 <= n; i += 2) {  // steps i→i+1 and i+1→i+2
-            const __m128d a0 = _mm_loadu_pd(ap.data() + i), a1 = _mm_loadu_pd(ap.data() + i + 1);
-            const __m128d m0 = _mm_loadu_pd(ml.data() + i), m1 = _mm_loadu_pd(ml.data() + i + 1);
-            const __m128d da = _mm_sub_pd(a1, a0), dm = _mm_sub_pd(m1, m0);
-            pA = _mm_add_pd(pA, _mm_and_pd(da, absMask));
-            pM = _mm_add_pd(pM, _mm_and_pd(dm, absMask));
-            pR = _mm_add_pd(pR, _mm_sqrt_pd(_mm_add_pd(_mm_mul_pd(da, da), _mm_mul_pd(dm, dm))));
-            sw = _mm_add_pd(sw, _mm_and_pd(_mm_sub_pd(_mm_mul_pd(a1, m0), _mm_mul_pd(a0, m1)), absMask));
-        }
-        path[0] = hsum(pA), path[1] = hsum(pM), path[2] = hsum(pR), swayArea = hsum(sw);
-    }
-#endif
-    for (; i + 1 < n; ++i) {
+    for (std::size_t i = 0; i + 1 < n; ++i) {
         const double da = ap[i + 1] - ap[i], dm = ml[i + 1] - ml[i];
         path[0] += std::abs(da);
         path[1] += std::abs(dm);

@@ -448,13 +448,7 @@ C3dFile parseC3d(const std::string& bytes, const std::string& name, double fzThr
 }
 
 Recording readC3d(const std::string& path, const ReadOptions& opt) {
-    std::ifstream in(path, std::ios::binary | std::ios::ate);
-    if (!in) throw ReadError(path, "", "cannot open the file (missing or not readable)");
-    const auto size = static_cast<std::size_t>(in.tellg());
-    if (size > opt.max_bytes) throw ReadError(path, "", "file too large");
-    in.seekg(0);
-    std::string bytes(size, '\0');
-    in.read(bytes.data(), static_cast<std::streamsize>(size));
+    const std::string bytes = readFileBytes(path, opt.max_bytes);
     const C3dFile f = parseC3d(bytes, path, 20.0);
     if (f.plates.empty()) throw ReadError(path, "FORCE_PLATFORM:USED", "no force platform in this C3D file");
     Recording r;

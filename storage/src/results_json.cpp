@@ -1,5 +1,7 @@
 #include "swaylab/storage/results_json.h"
 
+#include <QCryptographicHash>
+#include <QFile>
 #include <QJsonDocument>
 
 #include "swaylab/storage/results_text.h"
@@ -13,7 +15,11 @@ QJsonObject trialResultJson(const QString& input, const QString& sha256, const T
 }
 
 QString fileSha256(const QString& path) {
-    return QString::fromStdString(fileSha256Hex(path.toStdString()));
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly)) return {};
+    QCryptographicHash h(QCryptographicHash::Sha256);
+    if (!h.addData(&f)) return {};
+    return QString::fromLatin1(h.result().toHex());
 }
 
 }  // namespace swaylab

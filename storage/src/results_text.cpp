@@ -1,14 +1,7 @@
 #include "swaylab/storage/results_text.h"
 
-#include "swaylab/storage/sha256.h"
-
-#include <fcntl.h>
-#include <unistd.h>
-
-#include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <memory>
 
 #include "swaylab/core/version.h"
 
@@ -164,23 +157,6 @@ std::string trialResultJsonText(const std::string& input, const std::string& sha
     j.close('}');
     j.close('}');
     return std::move(j.str());
-}
-
-std::string fileSha256Hex(const std::string& path) {
-    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0) return {};
-    Sha256 h;
-    bool ok = true;
-    std::unique_ptr<unsigned char[]> buf(new unsigned char[1 << 18]);
-    for (;;) {
-        const ssize_t n = ::read(fd, buf.get(), 1 << 18);
-        if (n < 0 && errno == EINTR) continue;
-        if (n < 0) ok = false;
-        if (n <= 0) break;
-        h.update(buf.get(), static_cast<std::size_t>(n));
-    }
-    ::close(fd);
-    return ok ? toHex(h.finish()) : std::string();
 }
 
 }  // namespace swaylab

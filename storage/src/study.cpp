@@ -1,7 +1,6 @@
 #include "swaylab/storage/study.h"
 #include <unistd.h>
 
-#include "swaylab/core/cpu_features.h"
 #include "swaylab/storage/journal.h"
 
 #include <fcntl.h>
@@ -18,12 +17,11 @@
 #include <QSqlQuery>
 #include <QUuid>
 #include <QVariant>
-#include <atomic>
+#include <QtConcurrent/QtConcurrentMap>
 #include <chrono>
 #include <condition_variable>
 #include <mutex>
 #include <optional>
-#include <thread>
 
 namespace swaylab {
 namespace {
@@ -512,43 +510,38 @@ std::size_t Study::reanalyze(const AnalysisOptions& opt,
         }
         pending.clear();
     };
-    // Trials are re-analysed by one worker per core: reading and rewriting the files take the HDF5
-    // lock (compression runs outside it), the analysis runs in parallel. Only this thread touches the
-    // registry (its SQLite connection belongs to it) and calls `progress`.
+    // Trials are re-analysed on the process' thread pool (QThreadPool::globalInstance()): reading
+    // and rewriting a file take the HDF5 lock, the analysis runs in parallel. Only this thread
+    // touches the registry (its SQLite connection belongs to it) and calls `progress`; it must not
+    // be a thread of that pool itself.
     std::mutex m;
     std::condition_variable cv;
     std::vector<std::pair<QString, QString>> ready;  // finished, not yet in `pending`
-    std::atomic<std::size_t> next{0};
-    std::atomic<bool> stop{false};
-    std::size_t finished = 0;  // under m
-    auto work = [&] {
-        for (std::size_t i = next++; i < rows.size() && !stop.load(); i = next++) {
-            const QString path = trialPath(rows[i].uuid);
-            std::optional<std::pair<QString, QString>> row;
-            std::string error;
-            try {
-                TrialFileContents c = readTrialFile(path.toStdString(), false);
-                const TrialResult r = analyze(c.recording, opt);
-                rewriteTrialResults(path.toStdString(), c.recording, c.info, r);
-                std::vector<std::pair<std::string, std::optional<double>>> sum;
-                for (const char* id : kSummaryIds) sum.emplace_back(id, r.measures.value(id));
-                row.emplace(rows[i].uuid, summaryJson(sum));
-            } catch (const std::exception& e) {
-                error = e.what();
-            }
-            {
-                std::lock_guard g(m);
-                if (row) ready.push_back(std::move(*row));
-                if (!error.empty() && errors) errors->push_back(error);
-                ++finished;
-            }
-            cv.notify_one();
+    std::size_t finished = 0;                        // under m
+    std::vector<std::size_t> order(rows.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    QFuture<void> work = QtConcurrent::map(order, [&](std::size_t i) {
+        const QString path = trialPath(rows[i].uuid);
+        std::optional<std::pair<QString, QString>> row;
+        std::string error;
+        try {
+            TrialFileContents c = readTrialFile(path.toStdString(), false);
+            const TrialResult r = analyze(c.recording, opt);
+            rewriteTrialResults(path.toStdString(), c.recording, c.info, r);
+            std::vector<std::pair<std::string, std::optional<double>>> sum;
+            for (const char* id : kSummaryIds) sum.emplace_back(id, r.measures.value(id));
+            row.emplace(rows[i].uuid, summaryJson(sum));
+        } catch (const std::exception& e) {
+            error = e.what();
         }
-    };
-    const std::size_t workers =
-        std::max<std::size_t>(1, std::min<std::size_t>(rows.size(), cpu::usableCpuCount()));
-    std::vector<std::thread> pool;
-    for (std::size_t w = 0; w < workers; ++w) pool.emplace_back(work);
+        {
+            std::lock_guard g(m);
+            if (row) ready.push_back(std::move(*row));
+            if (!error.empty() && errors) errors->push_back(error);
+            ++finished;
+        }
+        cv.notify_one();
+    });
     for (;;) {
         std::unique_lock g(m);
         cv.wait_for(g, std::chrono::milliseconds(100),
@@ -559,13 +552,13 @@ std::size_t Study::reanalyze(const AnalysisOptions& opt,
         const std::size_t f = finished;
         g.unlock();
         if (pending.size() >= 64) commit();
-        if (f == rows.size()) break;
+        if (f == rows.size() || work.isFinished()) break;
         if (progress && !progress(f, rows.size())) {
-            stop = true;  // the workers finish the trial in hand and take no new one
+            work.cancel();  // the trials in hand are finished, no new one is taken
             break;
         }
     }
-    for (auto& t : pool) t.join();
+    work.waitForFinished();
     {
         std::lock_guard g(m);
         for (auto& r : ready) pending.push_back(std::move(r));

@@ -41,69 +41,50 @@ class TestCli : public QObject {
         for (const char* c : {"simulate", "analyze", "convert", "import", "patients", "trials", "demo"})
             QCOMPARE(cli({c, "--help"}).code, 0);
     }
-    // `analyze` of text runs in the lean swaylab-cli (no Qt loaded); swaylab-cli-full gives the same
-    // document. Several inputs are analysed in parallel: each trial equals its single-input run, in
-    // input order. The lean program hashes the bytes it parsed: the same SHA-256 as Qt's.
-    void leanAnalyzeMatchesFullCli() {
+    // Several inputs are analysed in parallel: each trial equals its single-input run, in input
+    // order, text and HDF5 alike. The recorded SHA-256 is the one coreutils' sha256sum gives.
+    void parallelAnalyzeKeepsInputOrder() {
         QTemporaryDir dir;
         const QString h5 = dir.filePath("t.h5"), csv = dir.filePath("t.csv"), csv2 = dir.filePath("u.csv");
         QCOMPARE(cli({"simulate", "--out", h5, "--duration", "30", "--seed", "5", "--no-imu"}).code, 0);
         QCOMPARE(cli({"convert", h5, csv}).code, 0);
         QCOMPARE(cli({"simulate", "--out", h5, "--duration", "20", "--seed", "6", "--no-imu"}).code, 0);
         QCOMPARE(cli({"convert", h5, csv2}).code, 0);
-        const QString full = QFileInfo(SWAYLAB_CLI).absolutePath() + "/swaylab-cli-full";
-        auto run = [&](const QString& exe, const QStringList& inputs) {
-            QProcess p;
-            p.start(exe, QStringList{"analyze"} + inputs +
-                             QStringList{"--json", "--height-cm", "170", "--mass-kg", "70"});
-            p.waitForFinished(60000);
-            return Run{p.exitCode(), p.readAllStandardOutput(), p.readAllStandardError()};
+        auto run = [&](const QStringList& inputs) {
+            return cli(QStringList{"analyze"} + inputs +
+                       QStringList{"--json", "--height-cm", "170", "--mass-kg", "70"});
         };
-        const Run lean = run(SWAYLAB_CLI, {csv}), viaFull = run(full, {csv});
-        QCOMPARE(lean.code, 0);
-        QCOMPARE(viaFull.code, 0);
-        const QJsonObject a = QJsonDocument::fromJson(lean.out).object(),
-                          c = QJsonDocument::fromJson(viaFull.out).object();
-        QVERIFY(!a.isEmpty());
-        QCOMPARE(a, c);
-        const QJsonObject t = a["trials"].toArray().at(0).toObject();
+        const Run one = run({csv});
+        QCOMPARE(one.code, 0);
+        const QJsonObject t = QJsonDocument::fromJson(one.out).object()["trials"].toArray().at(0).toObject();
         QVERIFY(t["measures"].toObject().size() > 100);
-        QFile f(csv);
-        QVERIFY(f.open(QIODevice::ReadOnly));
-        QCOMPARE(t["sha256"].toString(),
-                 QString(QCryptographicHash::hash(f.readAll(), QCryptographicHash::Sha256).toHex()));
-        const Run both = run(SWAYLAB_CLI, {csv2, csv, csv2}), second = run(SWAYLAB_CLI, {csv2});
-        QCOMPARE(both.code, 0);
-        const QJsonArray trials = QJsonDocument::fromJson(both.out).object()["trials"].toArray();
-        QCOMPARE(trials.size(), 3);
-        const QJsonObject u =
-            QJsonDocument::fromJson(second.out).object()["trials"].toArray().at(0).toObject();
-        QCOMPARE(trials.at(0).toObject(), u);
+        QProcess sum;
+        sum.start("sha256sum", {csv});
+        QVERIFY(sum.waitForFinished(10000));
+        QCOMPARE(t["sha256"].toString(), QString::fromLatin1(sum.readAllStandardOutput().left(64)));
+        const Run all = run({csv2, csv, h5, csv2}), second = run({csv2}), third = run({h5});
+        QCOMPARE(all.code, 0);
+        const QJsonArray trials = QJsonDocument::fromJson(all.out).object()["trials"].toArray();
+        QCOMPARE(trials.size(), 4);
+        auto first = [](const Run& r) {
+            return QJsonDocument::fromJson(r.out).object()["trials"].toArray().at(0).toObject();
+        };
+        QCOMPARE(trials.at(0).toObject(), first(second));
         QCOMPARE(trials.at(1).toObject(), t);
-        QCOMPARE(trials.at(2).toObject(), u);
-        // An HDF5 input among text ones: the lean program hands the whole command over (found in
-        // the first block it reads) and prints nothing itself; an error in another input is then
-        // reported once, by swaylab-cli-full.
-        const Run mixed = run(SWAYLAB_CLI, {csv, h5}), mixedFull = run(full, {csv, h5});
-        QCOMPARE(mixed.code, 0);
-        QCOMPARE(QJsonDocument::fromJson(mixed.out).object(),
-                 QJsonDocument::fromJson(mixedFull.out).object());
-        QCOMPARE(QJsonDocument::fromJson(mixed.out).object()["trials"].toArray().size(), 2);
-        const Run missing = run(SWAYLAB_CLI, {dir.filePath("none.csv"), h5});
+        QCOMPARE(trials.at(2).toObject(), first(third));
+        QCOMPARE(trials.at(3).toObject(), first(second));
+        // A missing input: exit 1, nothing on stdout, one line naming it.
+        const Run missing = run({dir.filePath("none.csv"), h5});
         QCOMPARE(missing.code, 1);
         QVERIFY(missing.out.isEmpty());
         QVERIFY2(missing.err.contains("none.csv") && missing.err.count('\n') == 1, missing.err.constData());
-        // HDF5 through a pipe: the full program could not re-read it, so a clear error here.
-        QFile h5file(h5);
-        QVERIFY(h5file.open(QIODevice::ReadOnly));
+        // A pipe is not a recording file: refused at once, never waited on.
         QProcess piped;
         piped.start(SWAYLAB_CLI, {"analyze", "/dev/stdin", "--json"});
         QVERIFY(piped.waitForStarted());
-        piped.write(h5file.readAll());
-        piped.closeWriteChannel();
         QVERIFY(piped.waitForFinished(60000));
         QCOMPARE(piped.exitCode(), 1);
-        QVERIFY2(piped.readAllStandardError().contains("expected an HDF5 file"), "no pipe message");
+        QVERIFY2(piped.readAllStandardError().contains("not a regular file"), "no pipe message");
     }
     void simulateAnalyzeJsonContract() {
         QTemporaryDir dir;

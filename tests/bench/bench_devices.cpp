@@ -12,7 +12,6 @@
 #include "swaylab/devices/c3d_writer.h"
 #include "swaylab/devices/reader.h"
 #include "swaylab/devices/ring_buffer.h"
-#include "swaylab/storage/sha256.h"
 
 using namespace swaylab;
 
@@ -122,51 +121,11 @@ static const std::string& bdsText() {
     return text;
 }
 
-// Arg: the index into decimalImplementations(), best first (here 0 = AVX-512 with VBMI2, 1 = AVX-512,
-// 2 = SSE4.1, 3 = scalar; an index this CPU lacks reports an error).
 static void BM_BdsTextParse(benchmark::State& st) {
     const std::string& t = bdsText();
-    const std::vector<std::string> readers = decimalImplementations();
-    if (static_cast<std::size_t>(st.range(0)) >= readers.size()) {
-        st.SkipWithError("no such decimal reader on this CPU");
-        return;
-    }
-    useDecimalImplementation(readers[static_cast<std::size_t>(st.range(0))]);
-    st.SetLabel(decimalImplementation());
-    for (auto _ : st) benchmark::DoNotOptimize(parseDelimitedTextView(t, "bench.txt", {}).samples());
-    useDecimalImplementation("");
+    for (auto _ : st) benchmark::DoNotOptimize(parseDelimitedText(t, "bench.txt", {}).samples());
     st.SetBytesProcessed(static_cast<std::int64_t>(st.iterations()) * static_cast<std::int64_t>(t.size()));
 }
-BENCHMARK(BM_BdsTextParse)->ArgName("reader")->DenseRange(0, 3)->Unit(benchmark::kMicrosecond);
-
-static void BM_Sha256(benchmark::State& st) {
-    const std::string& t = bdsText();
-    for (auto _ : st) benchmark::DoNotOptimize(sha256Hex(t));
-    st.SetBytesProcessed(static_cast<std::int64_t>(st.iterations()) * static_cast<std::int64_t>(t.size()));
-}
-BENCHMARK(BM_Sha256)->Unit(benchmark::kMicrosecond);
-
-// What `swaylab-cli analyze` does before the analysis: the file read in 64-kB blocks (page cache),
-// each block parsed and hashed while in cache, the buffer reused from file to file.
-static void BM_BdsReadParseDigest(benchmark::State& st) {
-    const std::string& t = bdsText();
-    const std::string path = "/tmp/swaylab_bench_bds.txt";
-    {
-        std::ofstream out(path, std::ios::binary);
-        out << t;
-    }
-    FileBuffer buffer;
-    for (auto _ : st) {
-        Sha256 h;
-        bool all = false;
-        const Recording r = readRecording(
-            path, {}, buffer, [&](std::string_view b) { h.update(b.data(), b.size()); }, all);
-        benchmark::DoNotOptimize(h.finish());
-        benchmark::DoNotOptimize(r.samples());
-    }
-    st.SetBytesProcessed(static_cast<std::int64_t>(st.iterations()) * static_cast<std::int64_t>(t.size()));
-    std::remove(path.c_str());
-}
-BENCHMARK(BM_BdsReadParseDigest)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_BdsTextParse)->Unit(benchmark::kMicrosecond);
 
 BENCHMARK_MAIN();

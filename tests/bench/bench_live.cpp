@@ -9,7 +9,6 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "swaylab/core/process_tuning.h"
 #include "swaylab/devices/simulator_device.h"
 #include "swaylab/ui/acquisition_session.h"
 #include "swaylab/ui/live_view.h"
@@ -24,7 +23,6 @@ double threadCpuSeconds() {
 
 int main(int argc, char** argv) {
     if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
-    swaylab::tuneAllocatorForAnalysis();
     QApplication app(argc, argv);
     const double seconds = argc > 1 ? std::atof(argv[1]) : 600.0;
     swaylab::SimulationParams p;

@@ -7,7 +7,6 @@
 
 #include "swaylab/core/analysis.h"
 #include "swaylab/core/dsp.h"
-#include "swaylab/core/process_tuning.h"
 #include "swaylab/core/simulation.h"
 
 using namespace swaylab;
@@ -47,12 +46,9 @@ BENCHMARK(BM_FullMeasureSet)
 
 // One real transform (forward) of the lengths the analysis uses: Welch segments of 60-s trials at
 // 100 Hz (3000) and 1000 Hz (30000), diffusion correlations (7200 and 72000), and a length with a
-// large prime factor (2·1009, Bluestein). Second argument: 0 the best passes this CPU has, 1 the
-// scalar passes, 2 AVX without AVX-512.
+// large prime factor (2·1009).
 static void BM_RealFft(benchmark::State& st) {
     const auto n = static_cast<std::size_t>(st.range(0));
-    dsp::forceScalarFft(st.range(1) == 1);
-    dsp::forceFftWithoutAvx512(st.range(1) == 2);
     std::vector<double> x(n);
     for (std::size_t i = 0; i < n; ++i) x[i] = std::sin(0.01 * static_cast<double>(i * i % 977));
     std::vector<std::complex<double>> X;
@@ -60,13 +56,8 @@ static void BM_RealFft(benchmark::State& st) {
         dsp::realFft(x, X);
         benchmark::DoNotOptimize(X.data());
     }
-    st.SetLabel(dsp::fftImplementation());
-    dsp::forceScalarFft(false);
-    dsp::forceFftWithoutAvx512(false);
 }
-BENCHMARK(BM_RealFft)
-    ->ArgsProduct({{3000, 7200, 30000, 72000, 2018}, {0, 1, 2}})
-    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_RealFft)->Arg(3000)->Arg(7200)->Arg(30000)->Arg(72000)->Arg(2018)->Unit(benchmark::kMicrosecond);
 
 static void BM_Simulate(benchmark::State& st) {
     SimulationParams p;
@@ -78,7 +69,6 @@ static void BM_Simulate(benchmark::State& st) {
 BENCHMARK(BM_Simulate)->Unit(benchmark::kMillisecond);
 
 int main(int argc, char** argv) {
-    swaylab::tuneAllocatorForAnalysis();  // as in swaylab and swaylab-cli
     benchmark::Initialize(&argc, argv);
     if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
     benchmark::RunSpecifiedBenchmarks();

@@ -10,7 +10,6 @@
 #include <QVariant>
 #include <filesystem>
 
-#include "swaylab/core/process_tuning.h"
 #include "swaylab/core/simulation.h"
 #include "swaylab/storage/study.h"
 
@@ -130,7 +129,6 @@ static void BM_BatchReanalysis(benchmark::State& st) {
 BENCHMARK(BM_BatchReanalysis)->Args({100, 0})->Args({1000, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 int main(int argc, char** argv) {
-    swaylab::tuneAllocatorForAnalysis();
     QCoreApplication app(argc, argv);
     benchmark::Initialize(&argc, argv);
     benchmark::RunSpecifiedBenchmarks();

@@ -1,4 +1,5 @@
-// The 12 real BDS trials reproduce the authors' published area, velocity and mean power frequency.
+// The 12 real BDS trials and the two PDS trials reproduce the authors' published area, velocity and
+// mean power frequency, read as published with the default conventions.
 #include <QtTest>
 #include <cmath>
 #include <cstdio>
@@ -51,6 +52,42 @@ class TestBds : public QObject {
         }
         QCOMPARE(trials, 12);
         qInfo("BDS: 12 trials, worst relative error %.3g", worst);
+    }
+    // The PDS files as published (two plates, the net COP, Y-up lab frame): with no option but height
+    // and mass, the authors' values (dos Santos et al. 2017) to 1e-9.
+    void reproducesPdsPublishedValues() {
+        const std::string dir = std::string(SWAYLAB_SHARED_DATA) + "/pds";
+        std::ifstream ref(dir + "/reference_values.csv");
+        if (!ref) QSKIP("../shared/data/pds is absent: the PDS reference check needs its files");
+        std::string line;
+        std::getline(ref, line);
+        int trials = 0;
+        while (std::getline(ref, line)) {
+            std::vector<std::string> f;
+            std::stringstream ss(line);
+            std::string cell;
+            while (std::getline(ss, cell, ',')) f.push_back(cell);
+            QCOMPARE(f.size(), std::size_t{10});
+            const Recording rec = readRecording(dir + "/" + f[0] + "grf.txt");
+            AnalysisOptions o;
+            o.height_m = std::stod(f[5]);
+            o.mass_kg = std::stod(f[6]);
+            const TrialResult r = analyze(rec, o);
+            const double got[3] = {*r.measures.value("cop.ellipse_area_95") * 1e4,
+                                   *r.measures.value("cop.mean_velocity") * 100,
+                                   *r.measures.value("cop.mean_power_frequency")};
+            for (int k = 0; k < 3; ++k) {
+                const double want = std::stod(f[7 + static_cast<std::size_t>(k)]);
+                QVERIFY2(std::abs(got[k] - want) < 1e-9 * std::abs(want),
+                         qPrintable(QString("%1 measure %2: %3 vs %4")
+                                        .arg(QString::fromStdString(f[0]))
+                                        .arg(k)
+                                        .arg(got[k], 0, 'g', 17)
+                                        .arg(want, 0, 'g', 17)));
+            }
+            ++trials;
+        }
+        QCOMPARE(trials, 2);
     }
     // On real quiet stance the zero-point (gravity-line) COM and the pendulum-filter COM agree within
     // a fraction of a millimetre (Lafond, Duarte & Prince 2004), once the plate's horizontal force

@@ -11,7 +11,6 @@
 #include <string>
 #include <thread>
 
-#include "swaylab/core/cpu_features.h"
 #include "swaylab/core/dsp.h"
 
 using namespace swaylab;
@@ -110,88 +109,6 @@ class TestDsp : public QObject {
             QVERIFY(std::abs(X[k] - std::complex<double>(std::cos(a), std::sin(a))) < 1e-14);
         }
     }
-    // The vector passes (AVX: two butterflies at a time; AVX-512: four) give the scalar passes'
-    // results bit for bit: the same operations in the same order. Each implementation this CPU has
-    // is compared with the scalar one (on a CPU without AVX all runs are the scalar code).
-    void simdAndScalarFftAreBitIdentical() {
-        qInfo("FFT implementation: %s", dsp::fftImplementation());
-        std::vector<std::size_t> sizes;
-        for (std::size_t n = 1; n <= 130; ++n) sizes.push_back(n);
-        for (std::size_t n : {1000, 2018, 3000, 3600, 6400, 7200, 8192, 30000, 61440, 72000})
-            sizes.push_back(n);
-        auto same = [](const auto& a, const auto& b) {
-            return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(a[0])) == 0;
-        };
-        struct Outputs {
-            std::vector<std::complex<double>> full, half;
-            std::vector<double> back, any;
-        };
-        // mode 0: scalar, 1: AVX (no AVX-512), 2: the best this CPU has.
-        auto run = [](int mode, const std::vector<double>& re, const std::vector<double>& im) {
-            dsp::forceScalarFft(mode == 0);
-            dsp::forceFftWithoutAvx512(mode == 1);
-            const std::size_t n = re.size();
-            std::vector<std::complex<double>> x(n);
-            for (std::size_t i = 0; i < n; ++i) x[i] = {re[i], im[i]};
-            Outputs o;
-            dsp::complexFft(x, o.full);
-            dsp::realFft(re, o.half);
-            dsp::inverseRealFft(o.half, n, o.back);
-            // Any half spectrum (not only a real signal's): the inverse of random bins.
-            std::vector<std::complex<double>> bins(n / 2 + 1);
-            for (std::size_t k = 0; k < bins.size(); ++k) bins[k] = {re[k], im[k]};
-            dsp::inverseRealFft(bins, n, o.any);
-            return o;
-        };
-        struct Restore {
-            ~Restore() {
-                dsp::forceScalarFft(false);
-                dsp::forceFftWithoutAvx512(false);
-            }
-        } restore;
-        std::set<std::string> seen;
-        for (std::size_t n : sizes) {
-            const auto re = noise(n, 5 + n), im = noise(n, 500 + n);
-            const Outputs slow = run(0, re, im);
-            for (int mode : {1, 2}) {
-                cpu::clearVectorUpperState();
-                const Outputs fast = run(mode, re, im);
-                seen.insert(dsp::fftImplementation());
-                // And they leave the vector registers' upper halves clear (else all legacy-SSE code
-                // after them runs slowly; cpu_features.h).
-                QVERIFY2(
-                    !cpu::vectorUpperStateInUse().value_or(false),
-                    qPrintable(
-                        QString("n=%1 %2 left the upper state in use").arg(n).arg(dsp::fftImplementation())));
-                QVERIFY2(same(fast.full, slow.full) && same(fast.half, slow.half) &&
-                             same(fast.back, slow.back) && same(fast.any, slow.any),
-                         qPrintable(QString("n=%1 %2").arg(n).arg(dsp::fftImplementation())));
-            }
-        }
-        std::string all;
-        for (const auto& s : seen) all += s + " ";
-        qInfo("compared with the scalar passes: %s", all.c_str());
-    }
-    // Worker pools are sized by the CPUs the process may use (taskset, a cpuset), not by the machine's.
-    void usableCpuCountFollowsAffinity() {
-        const unsigned all = cpu::usableCpuCount();
-        QVERIFY(all >= 1 && all <= std::max(1u, std::thread::hardware_concurrency()));
-#ifdef __linux__
-        cpu_set_t before, one;
-        QCOMPARE(sched_getaffinity(0, sizeof before, &before), 0);
-        CPU_ZERO(&one);
-        for (int c = 0; c < CPU_SETSIZE; ++c)
-            if (CPU_ISSET(c, &before)) {
-                CPU_SET(c, &one);
-                break;
-            }
-        QCOMPARE(sched_setaffinity(0, sizeof one, &one), 0);
-        const unsigned restricted = cpu::usableCpuCount();
-        QCOMPARE(sched_setaffinity(0, sizeof before, &before), 0);
-        QCOMPARE(restricted, 1u);
-        QCOMPARE(cpu::usableCpuCount(), all);
-#endif
-    }
     void fftIsThreadSafe() {
         // Plans are built by whichever thread asks first; all threads must get the same numbers.
         const auto x = noise(4420, 5);
@@ -279,28 +196,6 @@ class TestDsp : public QObject {
             ref += (r[i] - dsp::mean(r)) * (r[i] - dsp::mean(r));
         }
         QVERIFY2(std::sqrt(err / ref) < 2e-3, qPrintable(QString::number(std::sqrt(err / ref))));
-    }
-    // The two-series form (ap and ml with their own a, so their edge pads differ in length) gives
-    // the one-series results to the last bit, on every length up to 40 and on a 60-s trial.
-    void pendulumFilterPairEqualsTwoCalls() {
-        std::mt19937 g(21);
-        for (std::size_t n : {1, 2, 3, 5, 17, 40, 6000})
-            for (auto [a1, a2] : {std::pair{2.9, 3.4}, std::pair{3.4, 2.9}, std::pair{3.0, 3.0}}) {
-                Series x1(n), x2(n);
-                for (std::size_t i = 0; i < n; ++i) {
-                    x1[i] = std::normal_distribution<double>(0.0, 0.01)(g);
-                    x2[i] = std::normal_distribution<double>(0.02, 0.005)(g);
-                }
-                const auto [y1, y2] = dsp::twoSidedExponential(x1, a1, x2, a2, 100.0);
-                const Series r1 = dsp::twoSidedExponential(x1, 100.0, a1),
-                             r2 = dsp::twoSidedExponential(x2, 100.0, a2);
-                QCOMPARE(y1.size(), n);
-                QCOMPARE(y2.size(), n);
-                for (std::size_t i = 0; i < n; ++i) {
-                    QCOMPARE(std::bit_cast<std::uint64_t>(y1[i]), std::bit_cast<std::uint64_t>(r1[i]));
-                    QCOMPARE(std::bit_cast<std::uint64_t>(y2[i]), std::bit_cast<std::uint64_t>(r2[i]));
-                }
-            }
     }
     void pendulumFilterHasUnityDcGain() {
         const Series x(500, 0.042);

@@ -6,7 +6,6 @@
 #include <numeric>
 #include <random>
 
-#include "swaylab/core/cpu_features.h"
 #include "swaylab/core/diffusion.h"
 #include "swaylab/core/geometry.h"
 #include "swaylab/core/measures.h"
@@ -113,18 +112,7 @@ class TestMeasures : public QObject {
         QVERIFY(val(m, "cop.frequency_dispersion.ap") < 0.1);
         QVERIFY(std::abs(val(m, "cop.total_power.ap") - 0.005 * 0.005 / 2) / (0.005 * 0.005 / 2) < 0.01);
     }
-    // Both octagon filters of diameter() (AVX-512 where the CPU has it, and SSE2).
-    void convexHullDiameterMatchesBruteForce_data() {
-        QTest::addColumn<bool>("avx512");
-        QTest::newRow("avx512 where available") << true;
-        QTest::newRow("sse2") << false;
-    }
     void convexHullDiameterMatchesBruteForce() {
-        QFETCH(bool, avx512);
-        geometry::allowAvx512(avx512);
-        struct Restore {
-            ~Restore() { geometry::allowAvx512(true); }
-        } restore;
         std::mt19937 g(7);
         std::normal_distribution<double> d(0, 0.01);
         Series ap(700), ml(700);
@@ -137,8 +125,8 @@ class TestMeasures : public QObject {
             for (std::size_t j = i + 1; j < ap.size(); ++j)
                 brute = std::max(brute, std::hypot(ap[i] - ap[j], ml[i] - ml[j]));
         QVERIFY(std::abs(geometry::diameter(ap, ml) - brute) < 1e-15);
-        // Every size from 1 to 60 (the SSE2 extremes and their scalar tail), quantised coordinates
-        // so that extremes tie, against the brute force; a NaN anywhere gives NaN.
+        // Every size from 1 to 60, quantised coordinates so that extremes tie, against the brute
+        // force; a NaN anywhere gives NaN.
         for (std::size_t n = 1; n <= 60; ++n)
             for (int rep = 0; rep < 5; ++rep) {
                 Series a(n), m(n);
@@ -153,24 +141,6 @@ class TestMeasures : public QObject {
                 QVERIFY2(std::abs(geometry::diameter(a, m) - b) < 1e-12, qPrintable(QString::number(n)));
                 a[g() % n] = std::nan("");
                 QVERIFY(std::isnan(geometry::diameter(a, m)));
-            }
-    }
-    // The two octagon filters keep the same points: the same diameter to the last bit, on sway-like
-    // paths of every length up to 200 and on a 60-s trial.
-    void diameterFiltersAgreeExactly() {
-        std::mt19937 g(13);
-        std::normal_distribution<double> d(0, 0.005);
-        for (std::size_t n : {1, 2, 7, 8, 9, 15, 16, 17, 31, 64, 65, 199, 200, 6000})
-            for (int rep = 0; rep < 4; ++rep) {
-                Series a(n), m(n);
-                double x = 0, y = 0;
-                for (std::size_t i = 0; i < n; ++i) a[i] = x += d(g), m[i] = y += 0.5 * d(g);
-                geometry::allowAvx512(false);
-                const double sse2 = geometry::diameter(a, m);
-                geometry::allowAvx512(true);
-                const double best = geometry::diameter(a, m);
-                QVERIFY(!cpu::vectorUpperStateInUse().value_or(false));  // cleared for the SSE code after
-                QCOMPARE(std::bit_cast<std::uint64_t>(best), std::bit_cast<std::uint64_t>(sse2));
             }
     }
     // Shapes whose octagon of extreme points has fewer than 8 corners (padded edges) or none.

@@ -11,7 +11,6 @@
 #include "swaylab/core/simulation.h"
 #include "swaylab/devices/reader.h"
 #include "swaylab/storage/results_text.h"
-#include "swaylab/storage/sha256.h"
 #include "swaylab/storage/trial_file.h"
 
 using namespace swaylab;
@@ -19,46 +18,6 @@ using namespace swaylab;
 class TestTrialFile : public QObject {
     Q_OBJECT
   private slots:
-    // The recorded digest: FIPS 180-4 examples, then random inputs of every length around the block
-    // boundaries and fed in uneven pieces, against Qt's SHA-256, with the SHA-NI path and the
-    // portable path (both must agree; the CI machine has SHA-NI).
-    void sha256MatchesFipsExamplesAndQt() {
-        QCOMPARE(sha256Hex(""),
-                 std::string("e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855"));
-        QCOMPARE(sha256Hex("abc"),
-                 std::string("ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad"));
-        QCOMPARE(sha256Hex("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq"),
-                 std::string("248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1"));
-        std::mt19937 g(11);
-        for (bool portable : {false, true}) {
-            Sha256::forcePortable(portable);
-            if (portable) QCOMPARE(std::string(Sha256::implementation()), std::string("portable"));
-            qInfo("SHA-256 implementation: %s", Sha256::implementation());
-            QCOMPARE(sha256Hex(std::string(1000000, 'a')),
-                     std::string("cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0"));
-            for (std::size_t n = 0; n < 300; n += (n < 140 ? 1 : 37)) {
-                std::string b(n, '\0');
-                for (char& c : b) c = static_cast<char>(g());
-                const std::string want =
-                    QCryptographicHash::hash(QByteArray(b.data(), static_cast<qsizetype>(n)),
-                                             QCryptographicHash::Sha256)
-                        .toHex()
-                        .toStdString();
-                QCOMPARE(sha256Hex(b), want);
-                Sha256 h;  // the same bytes in pieces of 1, 2, 3, ... bytes
-                for (std::size_t i = 0, k = 1; i < n; i += k, ++k) h.update(b.data() + i, std::min(k, n - i));
-                QCOMPARE(toHex(h.finish()), want);
-            }
-        }
-        Sha256::forcePortable(false);
-        QTemporaryDir dir;
-        const std::string path = dir.filePath("f.bin").toStdString();
-        std::string big(3 * (1 << 18) + 123, '\0');
-        for (char& c : big) c = static_cast<char>(g());
-        std::ofstream(path, std::ios::binary).write(big.data(), static_cast<std::streamsize>(big.size()));
-        QCOMPARE(fileSha256Hex(path), sha256Hex(big));
-        QCOMPARE(fileSha256Hex(dir.filePath("missing").toStdString()), std::string());
-    }
     void roundTripIsBitExactAndSelfDescribing() {
         QTemporaryDir dir;
         SimulationParams p;

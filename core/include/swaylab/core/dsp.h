@@ -12,7 +12,7 @@ namespace swaylab::dsp {
 
 double mean(const Series& x);
 /// The smallest and the largest finite value of x (NaN and ±∞ are skipped; {+∞, −∞} when there is
-/// none). Min and max are exact, so the order of comparisons (SIMD lanes) does not matter.
+/// none).
 std::pair<double, double> extremes(const Series& x);
 Series demeaned(const Series& x);
 /// Removes a least-squares line (Detrend::Linear), the mean (Constant), or nothing.
@@ -47,10 +47,6 @@ double correctedCutoff(double fc, double fs, int orderPerPass);
 /// O(N) form: a causal and an anti-causal first-order recursion (the two halves of the partial
 /// fractions, bilinear transform); the ends are extended by odd reflection over 6 time constants.
 Series twoSidedExponential(const Series& x, double fs, double a);
-/// The same filter for two series at once (the ap and ml axes, each with its own a [rad/s]): results
-/// bit-identical to two calls, in about half the time (the recursions' chains run side by side).
-std::pair<Series, Series> twoSidedExponential(const Series& x1, double a1, const Series& x2, double a2,
-                                              double fs);
 /// The same filter applied in the frequency domain: mean removal, odd (reflective) padding of
 /// `padSeconds` at each end, FFT, multiplication by a²/(a²+ω²), inverse FFT.
 Series twoSidedExponentialFft(const Series& x, double fs, double a, double padSeconds);
@@ -67,33 +63,16 @@ Spectrum welch(const Series& x, double fs, std::size_t nperseg, std::size_t nove
 /// Linear resampling after an anti-alias zero-phase low-pass at 0.45·min(fs, fsOut) when down-sampling.
 Series resample(const Series& x, double fs, double fsOut);
 
-/// Discrete Fourier transforms (core/src/fft.cpp: mixed-radix Stockham FFT, Bluestein for lengths with
-/// a prime factor above 31). Forward: X[k] = Σ x[t]·e^{-2πi kt/n}; the inverse includes the 1/n.
-/// Plans (factorisation and unit roots) are built once per length, shared by all threads, and cost
-/// microseconds, so short processes pay no planning. realFft gives the half spectrum (n/2 + 1 bins) of
-/// any length; inverseRealFft takes it back to n real samples (imaginary parts of the 0 and n/2 bins
-/// are ignored, as for a real signal).
+/// Discrete Fourier transforms (core/src/fft.cpp, FFTW 3). Forward: X[k] = Σ x[t]·e^{-2πi kt/n}; the
+/// inverse includes the 1/n. realFft gives the half spectrum (n/2 + 1 bins) of any length;
+/// inverseRealFft takes it back to n real samples (imaginary parts of the 0 and n/2 bins are ignored,
+/// as for a real signal). Safe to call from several threads at once.
 void realFft(const std::vector<double>& in, std::vector<std::complex<double>>& halfSpectrum);
 void inverseRealFft(const std::vector<std::complex<double>>& halfSpectrum, std::size_t n,
                     std::vector<double>& out);
 void complexFft(const std::vector<std::complex<double>>& in, std::vector<std::complex<double>>& out);
-/// "avx512" when the passes run four butterflies at a time where they can (x86-64 with AVX-512F/DQ),
-/// "avx" for two (AVX), else "scalar"; the results are bit-identical either way. For the tests:
-/// forceScalarFft(true) selects the scalar passes, forceFftWithoutAvx512(true) the AVX ones.
-const char* fftImplementation();
-void forceScalarFft(bool on);
-void forceFftWithoutAvx512(bool on);
-/// The smallest n' >= n whose only prime factors are 2, 3 and 5 (fast FFT sizes).
+/// The smallest even n' >= max(n, 8) whose only prime factors are 2, 3 and 5 (fast FFT sizes).
 std::size_t fastFftSize(std::size_t n);
-
-/// Per-thread work buffers (Welch segments, the diffusion correlation) are kept between calls up to
-/// this many elements each (~2 MB of doubles: a 10-min trial at 100 Hz); releaseIfLarge(v) frees a
-/// larger one after use, so that a long recording does not leave a worker thread holding its memory.
-inline constexpr std::size_t kKeptWorkBuffer = std::size_t{1} << 18;
-template <class T>
-void releaseIfLarge(std::vector<T>& v) {
-    if (v.capacity() > kKeptWorkBuffer) std::vector<T>().swap(v);
-}
 
 /// v rounded to 10^-decimals (0..9), as a device's resolution gives it: nearbyint(v·10^k) / 10^k,
 /// the same double a decimal text such as "123.45" parses to, and +0 rather than -0. Non-finite

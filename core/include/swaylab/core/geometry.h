@@ -15,8 +15,5 @@ struct Point {
 std::vector<Point> convexHull(std::vector<Point> pts);
 /// The largest distance between any two points (resultant range), by rotating calipers on the hull.
 double diameter(const Series& ap, const Series& ml);
-/// Whether diameter() may use AVX-512 where the CPU has it (default true; for the tests, which
-/// compare it with the SSE2 path).
-void allowAvx512(bool on);
 
 }  // namespace swaylab::geometry

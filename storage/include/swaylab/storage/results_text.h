@@ -1,6 +1,6 @@
 #pragma once
-// The JSON form of a result (the `analyze --json` contract) without Qt: used by the lean
-// `swaylab-cli analyze` path and, through results_json.h, by every Qt caller. One source of truth.
+// The JSON form of a result (the `analyze --json` contract): the one writer, used by `analyze` and,
+// through results_json.h, by every Qt caller.
 #include <string>
 
 #include "swaylab/core/analysis.h"
@@ -13,8 +13,6 @@ namespace swaylab {
 /// double; non-finite numbers are null.
 std::string trialResultJsonText(const std::string& input, const std::string& sha256, const TrialResult& r,
                                 int indent = 4);
-/// SHA-256 of a file's bytes as lower-case hex (sha256.h), empty if the file cannot be read.
-std::string fileSha256Hex(const std::string& path);
 /// `s` as a JSON string literal, quotes included.
 std::string jsonString(const std::string& s);
 

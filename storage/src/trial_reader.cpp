@@ -1,0 +1,258 @@
+// The trial-file reader (schema: docs/trial-file.md).
+#include "swaylab/storage/trial_file.h"
+
+#include <charconv>
+#include <cmath>
+#include <optional>
+
+#include "hdf5_common.h"
+#include "swaylab/devices/reader.h"
+
+namespace swaylab {
+
+namespace {
+
+class Reader {
+  public:
+    explicit Reader(const std::string& path) : path_(path) {
+        file_ = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+        if (file_ < 0) throw ReadError(path, "offset 0", "not a readable HDF5 file");
+    }
+    ~Reader() {
+        if (file_ >= 0) H5Fclose(file_);
+    }
+    bool exists(const std::string& obj) const {
+        // Check each path component so that a missing parent is not an error.
+        std::size_t pos = 1;
+        while (true) {
+            pos = obj.find('/', pos);
+            const std::string part = obj.substr(0, pos);
+            if (H5Lexists(file_, part.c_str(), H5P_DEFAULT) <= 0) return false;
+            if (pos == std::string::npos) return true;
+            ++pos;
+        }
+    }
+    Series series(const std::string& name, bool required = true) const {
+        if (!exists(name)) {
+            if (required) throw ReadError(path_, name, "missing dataset: expected a 1-D float64 series");
+            return {};
+        }
+        h5::Handle ds(H5Dopen2(file_, name.c_str(), H5P_DEFAULT), H5Dclose);
+        if (ds < 0) throw ReadError(path_, name, "not a dataset");
+        h5::Handle space(H5Dget_space(ds), H5Sclose);
+        if (H5Sget_simple_extent_ndims(space) != 1) throw ReadError(path_, name, "expected a 1-D dataset");
+        hsize_t n = 0;
+        H5Sget_simple_extent_dims(space, &n, nullptr);
+        if (n > (hsize_t{1} << 32)) throw ReadError(path_, name, "absurd length " + std::to_string(n));
+        Series v(n);
+        if (n > 0 && H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
+            throw ReadError(path_, name, "cannot read the data (corrupt or not numeric)");
+        // Integer storage (schema 2): value = stored / 10^decimal_scale, exactly as written.
+        if (const auto k = attrNumber(name, "decimal_scale")) {
+            if (!(*k >= 0 && *k <= 9 && *k == std::floor(*k)))
+                throw ReadError(path_, name + "@decimal_scale",
+                                "expected an integer 0..9, found " + std::to_string(*k));
+            const double scale = h5::kPow10[static_cast<int>(*k)];
+            for (double& x : v) x /= scale;
+        }
+        return v;
+    }
+    std::vector<std::string> strings(const std::string& name) const {
+        if (!exists(name)) return {};
+        h5::Handle ds(H5Dopen2(file_, name.c_str(), H5P_DEFAULT), H5Dclose);
+        h5::Handle space(H5Dget_space(ds), H5Sclose);
+        hsize_t n = 0;
+        H5Sget_simple_extent_dims(space, &n, nullptr);
+        h5::Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
+        H5Tset_size(type, H5T_VARIABLE);
+        H5Tset_cset(type, H5T_CSET_UTF8);
+        std::vector<char*> ptrs(n, nullptr);
+        if (n > 0 && H5Dread(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, ptrs.data()) < 0)
+            throw ReadError(path_, name, "cannot read strings");
+        std::vector<std::string> out;
+        for (char* p : ptrs) out.emplace_back(p ? p : "");
+        if (n > 0) H5Dvlen_reclaim(type, space, H5P_DEFAULT, ptrs.data());
+        return out;
+    }
+    std::optional<std::string> attrString(const std::string& obj, const std::string& key) const {
+        if (obj != "/" && !exists(obj)) return std::nullopt;
+        if (H5Aexists_by_name(file_, obj.c_str(), key.c_str(), H5P_DEFAULT) <= 0) return std::nullopt;
+        h5::Handle a(H5Aopen_by_name(file_, obj.c_str(), key.c_str(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+        h5::Handle ftype(H5Aget_type(a), H5Tclose);
+        if (H5Tget_class(ftype) != H5T_STRING) return std::nullopt;
+        h5::Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
+        H5Tset_size(type, H5T_VARIABLE);
+        H5Tset_cset(type, H5T_CSET_UTF8);
+        char* p = nullptr;
+        if (H5Aread(a, type, &p) < 0) return std::nullopt;
+        std::string s = p ? p : "";
+        H5free_memory(p);
+        return s;
+    }
+    std::optional<double> attrNumber(const std::string& obj, const std::string& key) const {
+        if (obj != "/" && !exists(obj)) return std::nullopt;
+        if (H5Aexists_by_name(file_, obj.c_str(), key.c_str(), H5P_DEFAULT) <= 0) return std::nullopt;
+        h5::Handle a(H5Aopen_by_name(file_, obj.c_str(), key.c_str(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+        double v = 0;
+        if (H5Aread(a, H5T_NATIVE_DOUBLE, &v) < 0) return std::nullopt;
+        return v;
+    }
+    std::vector<std::pair<std::string, std::string>> stringAttrs(const std::string& obj) const {
+        std::vector<std::pair<std::string, std::string>> out;
+        if (!exists(obj)) return out;
+        h5::Handle o(H5Oopen(file_, obj.c_str(), H5P_DEFAULT), H5Oclose);
+        H5O_info_t info;
+        H5Oget_info2(o, &info, H5O_INFO_NUM_ATTRS);
+        for (hsize_t i = 0; i < info.num_attrs; ++i) {
+            char name[512];
+            if (H5Aget_name_by_idx(o, ".", H5_INDEX_CRT_ORDER, H5_ITER_INC, i, name, sizeof name,
+                                   H5P_DEFAULT) < 0 &&
+                H5Aget_name_by_idx(o, ".", H5_INDEX_NAME, H5_ITER_INC, i, name, sizeof name, H5P_DEFAULT) < 0)
+                continue;
+            if (auto v = attrString(obj, name)) out.emplace_back(name, *v);
+        }
+        return out;
+    }
+
+  private:
+    std::string path_;
+    hid_t file_ = -1;
+};
+
+}  // namespace
+
+TrialFileContents readTrialFile(const std::string& path, bool withTruth) {
+    const std::lock_guard<std::recursive_mutex> lock(h5::lock());
+    h5::quiet();
+    Reader r(path);
+    TrialFileContents c;
+    const auto schema = r.attrString("/", "schema");
+    if (!schema || *schema != "swaylab-trial")
+        throw ReadError(path, "/@schema", "not a SwayLab trial file (expected schema 'swaylab-trial')");
+    c.schema_version = static_cast<int>(r.attrNumber("/", "schema_version").value_or(0));
+    if (c.schema_version < 1 || c.schema_version > kTrialSchemaVersion)
+        throw ReadError(path, "/@schema_version",
+                        "unsupported schema version " + std::to_string(c.schema_version) +
+                            " (this build reads 1.." + std::to_string(kTrialSchemaVersion) + ")");
+    c.software_version = r.attrString("/", "software_version").value_or("");
+    auto& info = c.info;
+    info.uuid = r.attrString("/", "uuid").value_or("");
+    info.patient_id = r.attrString("/", "patient_id").value_or("");
+    info.protocol = r.attrString("/", "protocol").value_or("");
+    info.condition = r.attrString("/", "condition").value_or("");
+    info.repetition = static_cast<int>(r.attrNumber("/", "repetition").value_or(1));
+    info.status = r.attrString("/", "status").value_or("complete");
+    info.device = r.attrString("/", "device").value_or("");
+    info.recorded_utc = r.attrString("/", "recorded_utc").value_or("");
+    info.examiner = r.attrString("/", "examiner").value_or("");
+    info.notes = r.attrString("/", "notes").value_or("");
+    Recording& rec = c.recording;
+    rec.condition = info.condition;
+    rec.subject.height_m = r.attrNumber("/subject", "height_m");
+    rec.subject.mass_kg = r.attrNumber("/subject", "mass_kg");
+    rec.subject.age_years = r.attrNumber("/subject", "age_years");
+    rec.subject.sex = r.attrString("/subject", "sex").value_or("");
+    for (auto& [k, v] : r.stringAttrs("/metadata")) rec.metadata[k] = v;
+    if (!r.exists("/raw")) throw ReadError(path, "/raw", "missing group: expected the raw channels");
+    rec.fs = r.attrNumber("/raw", "plate_rate_hz").value_or(0.0);
+    rec.time = r.series("/raw/time", false);
+    for (int p = 0; r.exists("/raw/plate" + std::to_string(p)); ++p) {
+        const std::string g = "/raw/plate" + std::to_string(p);
+        SixAxis s;
+        s.fx = r.series(g + "/fx");
+        s.fy = r.series(g + "/fy");
+        s.fz = r.series(g + "/fz");
+        s.mx = r.series(g + "/mx");
+        s.my = r.series(g + "/my");
+        s.mz = r.series(g + "/mz");
+        const std::size_t n = s.fz.size();
+        for (const Series* x : {&s.fx, &s.fy, &s.mx, &s.my, &s.mz})
+            if (x->size() != n) throw ReadError(path, g, "plate channels differ in length");
+        PlateGeometry geo;
+        geo.surface_from_origin_ap = r.attrNumber(g, "surface_from_origin_ap_m").value_or(0);
+        geo.surface_from_origin_ml = r.attrNumber(g, "surface_from_origin_ml_m").value_or(0);
+        geo.surface_from_origin_down = r.attrNumber(g, "surface_from_origin_down_m").value_or(0);
+        geo.length_ap = r.attrNumber(g, "length_ap_m").value_or(0.5);
+        geo.width_ml = r.attrNumber(g, "width_ml_m").value_or(0.5);
+        geo.centre_ap = r.attrNumber(g, "centre_ap_m").value_or(0);
+        geo.centre_ml = r.attrNumber(g, "centre_ml_m").value_or(0);
+        rec.plates.push_back(std::move(s));
+        rec.geometry.push_back(geo);
+    }
+    rec.cop_ap = r.series("/raw/cop_ap", false);
+    rec.cop_ml = r.series("/raw/cop_ml", false);
+    if (r.exists("/raw/load_cells")) {
+        LoadCells lc;
+        lc.tl = r.series("/raw/load_cells/tl");
+        lc.tr = r.series("/raw/load_cells/tr");
+        lc.bl = r.series("/raw/load_cells/bl");
+        lc.br = r.series("/raw/load_cells/br");
+        lc.width_ml = r.attrNumber("/raw/load_cells", "width_ml_m").value_or(lc.width_ml);
+        lc.length_ap = r.attrNumber("/raw/load_cells", "length_ap_m").value_or(lc.length_ap);
+        rec.load_cells = std::move(lc);
+    }
+    if (r.exists("/raw/imu")) {
+        ImuData m;
+        m.fs = r.attrNumber("/raw/imu", "rate_hz").value_or(0);
+        m.time = r.series("/raw/imu/time", false);
+        m.acc_ap = r.series("/raw/imu/acc_ap");
+        m.acc_ml = r.series("/raw/imu/acc_ml");
+        m.acc_v = r.series("/raw/imu/acc_v");
+        m.gyro_ap = r.series("/raw/imu/gyro_ap", false);
+        m.gyro_ml = r.series("/raw/imu/gyro_ml", false);
+        m.gyro_v = r.series("/raw/imu/gyro_v", false);
+        rec.imu = std::move(m);
+    }
+    for (int i = 0; r.exists("/raw/extra/" + std::to_string(i)); ++i) {
+        const std::string d = "/raw/extra/" + std::to_string(i);
+        rec.extra.push_back(
+            {r.attrString(d, "name").value_or(""), r.attrString(d, "unit").value_or(""), r.series(d)});
+    }
+    if (withTruth) {
+        rec.truth_com_ap = r.series("/truth/com_ap", false);
+        rec.truth_com_ml = r.series("/truth/com_ml", false);
+        rec.truth_cop_ap = r.series("/truth/cop_ap", false);
+        rec.truth_cop_ml = r.series("/truth/cop_ml", false);
+        rec.truth_theta_ap = r.series("/truth/theta_ap", false);
+        rec.truth_theta_ml = r.series("/truth/theta_ml", false);
+    }
+    if (r.exists("/results")) {
+        c.conventions = r.stringAttrs("/results/conventions");
+        const auto ids = r.strings("/results/measure_id");
+        const auto units = r.strings("/results/measure_unit");
+        const auto reasons = r.strings("/results/measure_reason");
+        const auto values = r.series("/results/measure_value");
+        if (units.size() != ids.size() || reasons.size() != ids.size() || values.size() != ids.size())
+            throw ReadError(path, "/results", "measure tables differ in length");
+        for (std::size_t i = 0; i < ids.size(); ++i)
+            c.measures.push_back({ids[i], units[i], reasons[i],
+                                  std::isnan(values[i]) ? std::nullopt : std::optional<double>(values[i])});
+        c.quality = r.strings("/results/quality");
+        c.quality_spans.assign(c.quality.size(), {});
+        if (r.exists("/results/quality_spans")) {  // (files from before they were stored: none)
+            const auto spans = r.strings("/results/quality_spans");
+            if (spans.size() != c.quality.size())
+                throw ReadError(path, "/results/quality_spans", "one entry per quality flag");
+            for (std::size_t i = 0; i < spans.size(); ++i) {
+                const std::string& text = spans[i];
+                for (std::size_t at = 0; at < text.size();) {
+                    const std::size_t end = std::min(text.find(';', at), text.size());
+                    TimeSpan t;
+                    const char* b = text.data() + at;
+                    const char* e = text.data() + end;
+                    const auto r1 = std::from_chars(b, e, t.start_s);
+                    const bool first = r1.ec == std::errc() && r1.ptr != e && *r1.ptr == ' ';
+                    const auto r2 = first ? std::from_chars(r1.ptr + 1, e, t.end_s) : r1;
+                    if (!first || r2.ec != std::errc() || r2.ptr != e)
+                        throw ReadError(path, "/results/quality_spans",
+                                        "\"start end\" pairs of seconds joined by ';', not \"" + text + "\"");
+                    c.quality_spans[i].push_back(t);
+                    at = end + 1;
+                }
+            }
+        }
+    }
+    return c;
+}
+
+}  // namespace swaylab
