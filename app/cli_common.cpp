@@ -110,7 +110,7 @@ AnalysisOptions analysisOptionsFrom(const Parsed& p) {
 }
 
 std::string fmtValue(const Measure& m) {
-    if (!m.value) return "null (" + m.reason + ")";
+    if (!m.value) return "null (" + m.reason.english() + ")";
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.6g %s", *m.value, m.unit.c_str());
     return buf;
@@ -145,7 +145,7 @@ std::string tableText(const std::string& input, const TrialResult& r) {
     char buf[512];
     for (const auto& f : r.quality.flags) {
         std::snprintf(buf, sizeof buf, "  [%s] %s: ", toString(f.severity), f.id.c_str());
-        o += buf + f.message + "\n";
+        o += buf + f.message() + "\n";
     }
     for (const auto& [id, m] : r.measures.items()) {
         if (id.rfind("com_", 0) == 0) continue;  // the other COM methods: see --json

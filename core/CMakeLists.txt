@@ -14,6 +14,7 @@ add_library(swaylab_core STATIC
   src/measures.cpp
   src/diffusion.cpp
   src/quality.cpp
+  src/text.cpp
   src/analysis.cpp
   src/simulation.cpp
   src/los.cpp

@@ -109,7 +109,7 @@ void allMeasures(const Series& ap, const Series& ml, double fs, const AnalysisOp
 }
 
 void nullSignal(const std::string& signal, double fs, const AnalysisOptions& opt, MeasureSet& out,
-                const std::string& reason) {
+                const Text& reason) {
     // Compute on an empty series to get the full list of ids, then replace the reasons.
     MeasureSet tmp;
     allMeasures({}, {}, fs > 0 ? fs : 100.0, opt, signal, tmp);
@@ -128,7 +128,7 @@ void imuMeasures(const ImuSway& s, const ImuSwayOptions& opt, const Conventions&
     const double T = static_cast<double>(n) / fs;
     const char* axes[] = {"ap", "ml"};
     if (T < kMinSpectralSeconds) {
-        const std::string why = qualityMessage(quality_text::kTooShortImu, {fmt(T)});
+        const Text why = coded(quality_text::kTooShortImu, {fmt(T)});
         for (const char* ax : axes)
             for (const char* m : {"acc_rms", "jerk", "path_length", "mean_velocity", "centroid_frequency",
                                   "f95", "sway_angle_rms", "sway_angle_range"})
@@ -165,7 +165,7 @@ void imuMeasures(const ImuSway& s, const ImuSwayOptions& opt, const Conventions&
                 out.set(std::string("imu.") + m + "." + ax, *mm->value, "Hz");
             else
                 out.null(std::string("imu.") + m + "." + ax, "Hz",
-                         mm ? mm->reason : quality_text::kNoSpectrum);
+                         mm ? mm->reason : coded(quality_text::kNoSpectrum));
         }
         const Series& th = *thetas[a];
         double tss = 0;
@@ -193,7 +193,7 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
     r.fs = fs;
     if ((!(fs > 0) || n == 0) && rec.imu && rec.imu->size() > 0) {
         // IMU-only recording: trunk sway without a plate.
-        const std::string why = quality_text::kNoPlateData;
+        const Text why = coded(quality_text::kNoPlateData);
         nullSignal("cop", 100.0, opt, r.measures, why);
         ImuSwayOptions io;
         io.sensor_height_m = opt.imu_height_m.value_or(height ? 0.53 * *height : 0.9);
@@ -202,13 +202,13 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
             r.fs = rec.imu->fs;
             imuMeasures(*r.imu, io, conv, r.measures);
         } catch (const AnalysisError& ex) {
-            r.quality.add({"imu_invalid", Severity::Error, 0, 0,
-                           qualityMessage(quality_text::kImuInvalid, {ex.what()})});
+            r.quality.add(
+                {"imu_invalid", Severity::Error, 0, 0, coded(quality_text::kImuInvalid, {ex.text()})});
         }
         return r;
     }
     if (!(fs > 0) || n == 0) {
-        const char* why = n == 0 ? quality_text::kNoSamples : quality_text::kNoSampleRate;
+        const Text why = n == 0 ? coded(quality_text::kNoSamples) : coded(quality_text::kNoSampleRate);
         r.quality.add({"too_short", Severity::Error, n, 0, why});
         nullSignal("cop", fs, opt, r.measures, why);
         return r;
@@ -230,8 +230,9 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
     }
     for (const Series* s : raw)
         if (s->size() != n) {
-            r.quality.add({"inconsistent_channels", Severity::Error, n, 0, quality_text::kChannelsDiffer});
-            nullSignal("cop", fs, opt, r.measures, quality_text::kChannelsDiffer);
+            r.quality.add(
+                {"inconsistent_channels", Severity::Error, n, 0, coded(quality_text::kChannelsDiffer)});
+            nullSignal("cop", fs, opt, r.measures, coded(quality_text::kChannelsDiffer));
             return r;
         }
     const auto nonFinite = findNonFinite(raw);
@@ -247,12 +248,12 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
     if (auto c = countOf(nonFinite))
         r.quality
             .add({"non_finite", Severity::Warning, c, firstTime(nonFinite),
-                  qualityMessage(quality_text::kNonFinite, {std::to_string(c)})})
+                  coded(quality_text::kNonFinite, {std::to_string(c)})})
             .spans = spansOf(nonFinite, fs);
     if (auto c = countOf(dropouts))
         r.quality
             .add({"dropout", Severity::Warning, c, firstTime(dropouts),
-                  qualityMessage(quality_text::kDropout, {std::to_string(c)})})
+                  coded(quality_text::kDropout, {std::to_string(c)})})
             .spans = spansOf(dropouts, fs);
     // ---- COP
     const double fzThreshold = mass ? conv.fz_threshold_fraction * *mass * kGravity : conv.fz_threshold_n;
@@ -299,7 +300,7 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
     if (lowFz)
         r.quality
             .add({"low_fz", Severity::Warning, lowFz, firstTime(lowFzAt),
-                  qualityMessage(quality_text::kLowFz, {std::to_string(lowFz), fmt(fzThreshold)})})
+                  coded(quality_text::kLowFz, {std::to_string(lowFz), fmt(fzThreshold)})})
             .spans = spansOf(lowFzAt, fs);
     // Saturation: runs pinned at a channel's extreme while the subject is on the plate. A constant
     // reading off it (an unloaded load cell of a coarsely quantised device, a synthetic 3 N) is no
@@ -318,7 +319,7 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
         for (const Series* s : raw) countSaturated(someOffPlate ? onPlate(*s) : *s, 5, &at);
         r.quality
             .add({"saturation", Severity::Warning, sat, firstTime(at),
-                  qualityMessage(quality_text::kSaturation, {std::to_string(sat)})})
+                  coded(quality_text::kSaturation, {std::to_string(sat)})})
             .spans = spansOf(at, fs);
     }
 
@@ -332,20 +333,20 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
     const auto maxGap = static_cast<std::size_t>(std::floor(opt.max_interpolated_gap_s * fs));
     if (auto filled = interpolateGaps(chans, cop.valid, maxGap))
         r.quality.add({"gap_interpolated", Severity::Info, filled, 0,
-                       qualityMessage(quality_text::kGapInterpolated,
-                                      {std::to_string(filled), fmt(opt.max_interpolated_gap_s)})});
+                       coded(quality_text::kGapInterpolated,
+                             {std::to_string(filled), fmt(opt.max_interpolated_gap_s)})});
     auto [b, e] = longestValidRun(cop.valid);
     if (e - b < n) {
         if (e == b) {
-            r.quality.add({"too_short", Severity::Error, n, 0, quality_text::kNoValidSample});
-            nullSignal("cop", fs, opt, r.measures, quality_text::kNoValidSampleLong);
+            r.quality.add({"too_short", Severity::Error, n, 0, coded(quality_text::kNoValidSample)});
+            nullSignal("cop", fs, opt, r.measures, coded(quality_text::kNoValidSampleLong));
             return r;
         }
         // The samples left out: before and after the stretch.
         auto& f =
             r.quality.add({"segment_analysed", Severity::Warning, n - (e - b), static_cast<double>(b) / fs,
-                           qualityMessage(quality_text::kSegment, {fmt(static_cast<double>(b) / fs),
-                                                                   fmt(static_cast<double>(e) / fs)})});
+                           coded(quality_text::kSegment,
+                                 {fmt(static_cast<double>(b) / fs), fmt(static_cast<double>(e) / fs)})});
         if (b > 0) f.spans.push_back({0.0, static_cast<double>(b) / fs});
         if (e < n) f.spans.push_back({static_cast<double>(e) / fs, static_cast<double>(n) / fs});
     }
@@ -353,9 +354,8 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
     const auto trim = static_cast<std::size_t>(std::llround(conv.trim_s * fs));
     if (trim > 0) {
         if (e - b <= 2 * trim + 2) {
-            r.quality.add({"too_short", Severity::Error, n, 0, quality_text::kNothingAfterTrim});
-            nullSignal("cop", fs, opt, r.measures,
-                       qualityMessage(quality_text::kTooShortForTrim, {fmt(conv.trim_s)}));
+            r.quality.add({"too_short", Severity::Error, n, 0, coded(quality_text::kNothingAfterTrim)});
+            nullSignal("cop", fs, opt, r.measures, coded(quality_text::kTooShortForTrim, {fmt(conv.trim_s)}));
             return r;
         }
         b += trim;
@@ -378,8 +378,7 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
     }
     if (conv.lowpass_hz > 0) {
         if (conv.lowpass_hz >= 0.45 * fs) {  // the trial's rate does not allow it: null, not a throw
-            const std::string why =
-                qualityMessage(quality_text::kLowpassAboveRate, {fmt(conv.lowpass_hz), fmt(0.45 * fs)});
+            const Text why = coded(quality_text::kLowpassAboveRate, {fmt(conv.lowpass_hz), fmt(0.45 * fs)});
             r.quality.add({"lowpass_above_rate", Severity::Error, n, 0, why});
             nullSignal("cop", fs, opt, r.measures, why);
             return r;
@@ -391,20 +390,20 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
     const std::size_t m = r.cop.ap.size();
     if (static_cast<double>(m) / fs < kMinTimeDomainSeconds)
         r.quality.add({"too_short", Severity::Warning, m, 0,
-                       qualityMessage(quality_text::kShortAnalysed, {fmt(static_cast<double>(m) / fs)})});
+                       coded(quality_text::kShortAnalysed, {fmt(static_cast<double>(m) / fs)})});
 
     // ---- COP measures
     allMeasures(r.cop.ap, r.cop.ml, fs, opt, "cop", r.measures);
 
     // ---- COM
-    std::string noCom;
+    Text noCom;
     if (!height)
-        noCom = quality_text::kNoHeight;
+        noCom = coded(quality_text::kNoHeight);
     else {
         try {
             r.pendulum = pendulumParams(conv.anthropometry, *height, mass.value_or(70.0));
         } catch (const AnalysisError& ex) {
-            noCom = ex.what();
+            noCom = ex.text();
         }
     }
     // IMU sway
@@ -417,13 +416,12 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
             // with the COP and the trunk's stepping off is not in the ISway measures.
             r.imu = wholeRecording ? computeImuSway(*rec.imu, imuOpt)
                                    : computeImuSway(sliceImu(*rec.imu, r.start_time, analysedEnd), imuOpt);
-            r.quality.add(
-                {"imu_tilt", Severity::Info, 0, 0,
-                 qualityMessage(quality_text::kImuTilt, {fmt(r.imu->tilt_ap * 180 / std::numbers::pi, 3),
-                                                         fmt(r.imu->tilt_ml * 180 / std::numbers::pi, 3)})});
+            r.quality.add({"imu_tilt", Severity::Info, 0, 0,
+                           coded(quality_text::kImuTilt, {fmt(r.imu->tilt_ap * 180 / std::numbers::pi, 3),
+                                                          fmt(r.imu->tilt_ml * 180 / std::numbers::pi, 3)})});
         } catch (const AnalysisError& ex) {
-            r.quality.add({"imu_invalid", Severity::Warning, 0, 0,
-                           qualityMessage(quality_text::kImuInvalid, {ex.what()})});
+            r.quality.add(
+                {"imu_invalid", Severity::Warning, 0, 0, coded(quality_text::kImuInvalid, {ex.text()})});
         }
     }
     if (r.pendulum && m >= 3) {
@@ -443,7 +441,7 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
                 grfMl[i] -= om;
             }
             r.quality.add({"force_offset", Severity::Info, 0, 0,
-                           qualityMessage(quality_text::kForceOffset, {fmt(oa, 3), fmt(om, 3)})});
+                           coded(quality_text::kForceOffset, {fmt(oa, 3), fmt(om, 3)})});
         }
         if (needed("ip_filter")) all.push_back(comIpFilter(r.cop.ap, r.cop.ml, fs, pp.k_ap(), pp.k_ml()));
         if (!grfAp.empty() && mass && needed("zero_point"))
@@ -460,22 +458,21 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
         auto it =
             std::find_if(all.begin(), all.end(), [&](const ComEstimate& c) { return c.method == want; });
         if (it == all.end()) {
-            noCom = qualityMessage(want == "imu" ? quality_text::kComNeedsImu : quality_text::kComNeedsForces,
-                                   {want});
+            noCom = coded(want == "imu" ? quality_text::kComNeedsImu : quality_text::kComNeedsForces, {want});
         } else {
             std::rotate(all.begin(), it, it + 1);
             r.com = std::move(all);
         }
     } else if (noCom.empty()) {
-        noCom = quality_text::kTooShort;
+        noCom = coded(quality_text::kTooShort);
     }
     if (!r.com.empty()) {
         const auto& def = r.com.front();
         // On the recording's time axis: the analysed part starts at start_time (before resampling,
         // the COM has the analysed samples' rate; after it, fs is the new rate from start_time).
-        auto& f = r.quality.add(
-            {"com_edges", Severity::Info, def.edgeCount(), r.start_time,
-             qualityMessage(quality_text::kComEdges, {std::to_string(def.edgeCount()), def.method})});
+        auto& f =
+            r.quality.add({"com_edges", Severity::Info, def.edgeCount(), r.start_time,
+                           coded(quality_text::kComEdges, {std::to_string(def.edgeCount()), def.method})});
         f.spans = spansOf(def.edge, fs);
         for (auto& sp : f.spans) sp.start_s += r.start_time, sp.end_s += r.start_time;
         // A force-based estimate whose range is more than twice the COP's has drifted (the COM of
@@ -485,21 +482,22 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
             const auto [lo, hi] = dsp::extremes(a == 0 ? r.cop.ap : r.cop.ml);
             copRange[a] = hi - lo;
         }
-        auto implausible = [&](const ComEstimate& c) -> std::string {
+        auto implausible = [&](const ComEstimate& c) -> Text {
             if (c.method != "zero_point" && c.method != "instantaneous") return {};
             for (int a = 0; a < 2; ++a) {
                 const auto [lo, hi] = dsp::extremes(a == 0 ? c.ap : c.ml);
                 if (!(hi - lo <= 2.0 * copRange[a] + 1e-3))
-                    return qualityMessage(
-                        conv.force_offset == ForceOffset::None ? quality_text::kComImplausibleNoOffset
-                                                               : quality_text::kComImplausible,
-                        {c.method, a == 0 ? "ap" : "ml", fmt((hi - lo) * 1e3, 6), fmt(copRange[a] * 1e3, 6)});
+                    return coded(conv.force_offset == ForceOffset::None
+                                     ? quality_text::kComImplausibleNoOffset
+                                     : quality_text::kComImplausible,
+                                 {c.method, std::string(a == 0 ? "ap" : "ml"), fmt((hi - lo) * 1e3, 6),
+                                  fmt(copRange[a] * 1e3, 6)});
             }
             return {};
         };
         // The measures of one estimate under `signal`; returns why they are null ("" when computed).
         auto measuresOf = [&](const ComEstimate& c, const std::string& signal) {
-            const std::string why = implausible(c);
+            const Text why = implausible(c);
             if (why.empty()) {
                 allMeasures(c.ap, c.ml, fs, opt, signal, r.measures);
             } else {
@@ -508,7 +506,7 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
             }
             return why;
         };
-        if (const std::string why = measuresOf(def, "com"); why.empty())
+        if (const Text why = measuresOf(def, "com"); why.empty())
             equilibriumScore(def.ap, *height, "com", r.measures);
         else
             r.measures.null("com.equilibrium_score", "1", why);

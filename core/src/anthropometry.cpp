@@ -10,9 +10,9 @@ namespace swaylab {
 
 PendulumParams pendulumParams(Anthropometry model, double H, double m) {
     if (!(H >= 0.5 && H <= 2.5))
-        throw AnalysisError(qualityMessage(quality_text::kHeightOutOfRange, {std::to_string(H)}));
+        throw AnalysisError(coded(quality_text::kHeightOutOfRange, {std::to_string(H)}));
     if (!(m >= 10 && m <= 300))
-        throw AnalysisError(qualityMessage(quality_text::kMassOutOfRange, {std::to_string(m)}));
+        throw AnalysisError(coded(quality_text::kMassOutOfRange, {std::to_string(m)}));
     PendulumParams p{model, H, m, 0, 0, 0};
     if (model == Anthropometry::Breniere) {
         p.d_m = 0.521 * H;

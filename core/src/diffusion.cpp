@@ -117,7 +117,7 @@ void diffusionMeasures(const Series& ap, const Series& ml, double fs, const Diff
         auto put = [&](int k, double v) {
             out.set(signal + "." + names[k][0] + "." + axes[a], v, names[k][1]);
         };
-        auto nul = [&](const std::string& why) {
+        auto nul = [&](const Text& why) {
             for (auto& nm : names) out.null(signal + "." + nm[0] + "." + axes[a], nm[1], why);
         };
         if (dur < std::max(kMinDiffusionSeconds, 2.0 * opt.long_max_s)) {
@@ -127,7 +127,7 @@ void diffusionMeasures(const Series& ap, const Series& ml, double fs, const Diff
         }
         const DiffusionFit d = diffusionFit(*xs[a], fs, opt);
         if (!d.ok) {
-            nul(quality_text::kDegenerateDiffusion);
+            nul(coded(quality_text::kDegenerateDiffusion));
             continue;
         }
         put(0, d.short_linear.slope / 2.0);
@@ -137,9 +137,9 @@ void diffusionMeasures(const Series& ap, const Series& ml, double fs, const Diff
             put(3, *d.critical_msd);
         } else {
             out.null(signal + "." + names[2][0] + "." + axes[a], names[2][1],
-                     "fits do not intersect within the lag range");
+                     coded(quality_text::kNoCrossing));
             out.null(signal + "." + names[3][0] + "." + axes[a], names[3][1],
-                     "fits do not intersect within the lag range");
+                     coded(quality_text::kNoCrossing));
         }
         put(4, d.short_log.slope / 2.0);
         put(5, d.long_log.slope / 2.0);

@@ -53,11 +53,12 @@ void applyMountingTilt(ImuData& imu, double tiltAp, double tiltMl) {
 
 ImuSway computeImuSway(const ImuData& in, const ImuSwayOptions& opt) {
     const std::size_t n = in.size();
-    if (n < 8 || !(in.fs > 0)) throw AnalysisError(quality_text::kImuTooFew);
-    if (in.acc_ml.size() != n || in.acc_v.size() != n) throw AnalysisError(quality_text::kImuAccLengths);
+    if (n < 8 || !(in.fs > 0)) throw AnalysisError(coded(quality_text::kImuTooFew));
+    if (in.acc_ml.size() != n || in.acc_v.size() != n)
+        throw AnalysisError(coded(quality_text::kImuAccLengths));
     if (in.hasGyro() && (in.gyro_ap.size() != n || in.gyro_ml.size() != n || in.gyro_v.size() != n))
-        throw AnalysisError(quality_text::kImuGyroLengths);
-    if (!(opt.sensor_height_m > 0.1)) throw AnalysisError(quality_text::kImuSensorHeight);
+        throw AnalysisError(coded(quality_text::kImuGyroLengths));
+    if (!(opt.sensor_height_m > 0.1)) throw AnalysisError(coded(quality_text::kImuSensorHeight));
     ImuData d = in;
     if (!d.hasGyro()) {
         d.gyro_ap.clear();
@@ -69,7 +70,7 @@ ImuSway computeImuSway(const ImuData& in, const ImuSwayOptions& opt) {
     for (std::size_t i = 0; i < n; ++i) g += accVec(d, i);
     g /= static_cast<double>(n);
     if (g.norm() < 0.5 * kGravity)
-        throw AnalysisError(qualityMessage(quality_text::kImuNotGravity, {std::to_string(g.norm())}));
+        throw AnalysisError(coded(quality_text::kImuNotGravity, {std::to_string(g.norm())}));
     const Eigen::Matrix3d r =
         Eigen::Quaterniond::FromTwoVectors(g, Eigen::Vector3d::UnitY()).toRotationMatrix();
     ImuSway s;

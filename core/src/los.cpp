@@ -72,19 +72,19 @@ std::vector<LosDirectionResult> losMeasures(const Series& apIn, const Series& ml
         LosDirectionResult r;
         r.target = targets[d];
         if (d >= cues.size()) {
-            r.reason = quality_text::kLosNoCue;
+            r.reason = coded(quality_text::kLosNoCue);
             out.push_back(r);
             continue;
         }
         r.cue_time = cues[d];
         if (!usable) {
-            r.reason = quality_text::kLosTooShort;
+            r.reason = coded(quality_text::kLosTooShort);
             out.push_back(r);
             continue;
         }
         const double c0d = std::round(cues[d] * fs);
         if (c0d < 0 || c0d >= static_cast<double>(n) - 2) {
-            r.reason = quality_text::kLosCueOutside;
+            r.reason = coded(quality_text::kLosCueOutside);
             out.push_back(r);
             continue;
         }
@@ -111,7 +111,7 @@ std::vector<LosDirectionResult> losMeasures(const Series& apIn, const Series& ml
         for (std::size_t i = c0; i < c1; ++i) maxP = std::max(maxP, proj(i));
         r.maximum_excursion_pct = 100.0 * maxP / r.target.limit_deg;
         if (onset >= c1) {
-            r.reason = quality_text::kLosNoMovement;
+            r.reason = coded(quality_text::kLosNoMovement);
             out.push_back(r);
             continue;
         }
@@ -130,7 +130,7 @@ std::vector<LosDirectionResult> losMeasures(const Series& apIn, const Series& ml
         r.endpoint_excursion_pct = 100.0 * pe / r.target.limit_deg;
         const double dist = pe - p0;
         if (dist <= 0) {
-            r.reason = quality_text::kLosNotApproaching;
+            r.reason = coded(quality_text::kLosNotApproaching);
             out.push_back(r);
             continue;
         }

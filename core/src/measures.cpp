@@ -15,12 +15,12 @@ using std::numbers::pi;
 
 void MeasureSet::set(const std::string& id, double value, const std::string& unit) {
     if (!std::isfinite(value)) {
-        null(id, unit, quality_text::kNotFinite);
+        null(id, unit, coded(quality_text::kNotFinite));
         return;
     }
     items_.emplace_back(id, Measure{value, unit, {}});
 }
-void MeasureSet::null(const std::string& id, const std::string& unit, const std::string& reason) {
+void MeasureSet::null(const std::string& id, const std::string& unit, const Text& reason) {
     items_.emplace_back(id, Measure{std::nullopt, unit, reason});
 }
 const Measure* MeasureSet::find(const std::string& id) const {
@@ -33,13 +33,8 @@ std::optional<double> MeasureSet::value(const std::string& id) const {
     return m ? m->value : std::nullopt;
 }
 
-std::string tooShortReason(const char* text, double seconds, double minimum) {
-    auto number = [](double v) {
-        char b[32];
-        std::snprintf(b, sizeof b, "%.4g", v);
-        return std::string(b);
-    };
-    return qualityMessage(text, {number(seconds), number(minimum)});
+Text tooShortReason(const char* code, double seconds, double minimum) {
+    return coded(code, {numberText(seconds, 4), numberText(minimum, 4)});
 }
 
 double fQuantile2(double p, double m) {
@@ -61,7 +56,7 @@ std::string id(const std::string& signal, const char* measure, const char* axis 
 void nullAll(MeasureSet& out, const std::string& signal,
              const std::vector<std::pair<const char*, const char*>>& per,
              const std::vector<std::pair<const char*, const char*>>& twoD, bool resultantToo,
-             const std::string& reason) {
+             const Text& reason) {
     for (const auto& [m, unit] : per) {
         for (const char* ax : kAxes) out.null(id(signal, m, ax), unit, reason);
         if (resultantToo) out.null(id(signal, m), unit, reason);
@@ -188,7 +183,7 @@ void timeDomainMeasures(const Series& apIn, const Series& mlIn, double fs, const
         if (ranges[k] > kConstantLimit)
             out.set(id(signal, "mean_frequency", axes3[k]), f, "Hz");
         else
-            out.null(id(signal, "mean_frequency", axes3[k]), "Hz", quality_text::kZeroMeanDistance);
+            out.null(id(signal, "mean_frequency", axes3[k]), "Hz", coded(quality_text::kZeroMeanDistance));
     }
     out.set(id(signal, "ellipse_area_95"), ellipseAreaFromMoments(ss[0], ss[1], sapml, N, c), "m^2");
     // 95 % confidence circle (Prieto 1996): π·(MDIST + z.05·sRD)², sRD = √(RDIST² − MDIST²).
@@ -202,7 +197,7 @@ void timeDomainMeasures(const Series& apIn, const Series& mlIn, double fs, const
     if (diam > kConstantLimit && path[2] > diam)
         out.set(id(signal, "fractal_dimension"), std::log(steps) / std::log(steps * diam / path[2]), "1");
     else
-        out.null(id(signal, "fractal_dimension"), "1", quality_text::kDegeneratePath);
+        out.null(id(signal, "fractal_dimension"), "1", coded(quality_text::kDegeneratePath));
 }
 
 dsp::Spectrum swaySpectrum(const Series& x, double fs, const Conventions& c) {
@@ -287,7 +282,7 @@ void spectralMeasures(const Series& ap, const Series& ml, double fs, const Conve
                                                                   {"mean_power_frequency", "Hz"}};
     const double dur = static_cast<double>(ap.size()) / fs;
     if (dur < kMinSpectralSeconds) {
-        const std::string why = tooShortReason(quality_text::kTooShortSpectrum, dur, kMinSpectralSeconds);
+        const Text why = tooShortReason(quality_text::kTooShortSpectrum, dur, kMinSpectralSeconds);
         for (const auto& [m, u] : per)
             for (const char* ax : kAxes) out.null(id(signal, m, ax), u, why);
         out.null(id(signal, "mean_power_frequency"), "Hz", why);
@@ -300,7 +295,7 @@ void spectralMeasures(const Series& ap, const Series& ml, double fs, const Conve
         const auto [lo, up] = dsp::extremes(*xs[a]);
         if (!(up - lo > kConstantLimit)) {
             for (const auto& [m, u] : per)
-                out.null(id(signal, m, kAxes[a]), u, quality_text::kConstantNoSpectrum);
+                out.null(id(signal, m, kAxes[a]), u, coded(quality_text::kConstantNoSpectrum));
             sum[a] = {0, 0, 0, 0, 0, 0};
             continue;
         }
@@ -309,7 +304,8 @@ void spectralMeasures(const Series& ap, const Series& ml, double fs, const Conve
         const auto& s = sum[a];
         const std::string ax = kAxes[a];
         if (!(s.mu0 > 0)) {
-            for (const auto& [m, u] : per) out.null(id(signal, m, kAxes[a]), u, quality_text::kNoPowerInBand);
+            for (const auto& [m, u] : per)
+                out.null(id(signal, m, kAxes[a]), u, coded(quality_text::kNoPowerInBand));
             continue;
         }
         out.set(id(signal, "total_power", kAxes[a]), s.mu0, "m^2");
@@ -326,13 +322,13 @@ void spectralMeasures(const Series& ap, const Series& ml, double fs, const Conve
                 (sum[0].mu1 / sum[0].mu0 * sum[0].plainSum + sum[1].mu1 / sum[1].mu0 * sum[1].plainSum) / w,
                 "Hz");
     else
-        out.null(id(signal, "mean_power_frequency"), "Hz", quality_text::kNoPowerInBand);
+        out.null(id(signal, "mean_power_frequency"), "Hz", coded(quality_text::kNoPowerInBand));
 }
 
 void equilibriumScore(const Series& comAp, double height_m, const std::string& signal, MeasureSet& out) {
     const std::string mid = signal + ".equilibrium_score";
     if (comAp.size() < 3) {
-        out.null(mid, "1", "trial too short");
+        out.null(mid, "1", coded(quality_text::kTooShort));
         return;
     }
     // θ = atan2(x − x̄, h) is increasing in x, and so is the rounded x − x̄: the extreme angles are
@@ -347,7 +343,7 @@ void equilibriumScore(const Series& comAp, double height_m, const std::string& s
     const double thHi = std::atan2(hi - m, h) * 180.0 / pi, thLo = std::atan2(lo - m, h) * 180.0 / pi;
     const double range = thHi - thLo;
     if (!std::isfinite(range)) {
-        out.null(mid, "1", quality_text::kNonFiniteCom);
+        out.null(mid, "1", coded(quality_text::kNonFiniteCom));
         return;
     }
     out.set(mid, 100.0 * (12.5 - range) / 12.5, "1");

@@ -9,79 +9,6 @@
 
 namespace swaylab {
 
-const std::vector<const char*>& qualityMessageTexts() {
-    using namespace quality_text;
-    static const std::vector<const char*> all = {kNoSamples,
-                                                 kNoSampleRate,
-                                                 kChannelsDiffer,
-                                                 kNonFinite,
-                                                 kDropout,
-                                                 kSaturation,
-                                                 kLowFz,
-                                                 kGapInterpolated,
-                                                 kNoValidSample,
-                                                 kSegment,
-                                                 kNothingAfterTrim,
-                                                 kShortAnalysed,
-                                                 kLowpassAboveRate,
-                                                 kImuTilt,
-                                                 kImuInvalid,
-                                                 kForceOffset,
-                                                 kComEdges,
-                                                 kComImplausible,
-                                                 kComImplausibleNoOffset,
-                                                 kTimeDuplicate,
-                                                 kTimeNonuniform,
-                                                 kNoPlateData,
-                                                 kNoValidSampleLong,
-                                                 kTooShortForTrim,
-                                                 kTooShort,
-                                                 kTooShortTimeDomain,
-                                                 kTooShortSpectrum,
-                                                 kTooShortDiffusion,
-                                                 kTooShortImu,
-                                                 kNoHeight,
-                                                 kComNeedsImu,
-                                                 kComNeedsForces,
-                                                 kNotFinite,
-                                                 kZeroMeanDistance,
-                                                 kDegeneratePath,
-                                                 kConstantNoSpectrum,
-                                                 kNoPowerInBand,
-                                                 kNoSpectrum,
-                                                 kNonFiniteCom,
-                                                 kDegenerateDiffusion,
-                                                 kLosNoCue,
-                                                 kLosTooShort,
-                                                 kLosCueOutside,
-                                                 kLosNoMovement,
-                                                 kLosNotApproaching,
-                                                 kImuTooFew,
-                                                 kImuAccLengths,
-                                                 kImuGyroLengths,
-                                                 kImuSensorHeight,
-                                                 kImuNotGravity,
-                                                 kHeightOutOfRange,
-                                                 kMassOutOfRange};
-    return all;
-}
-
-std::string qualityMessage(std::string_view text, std::initializer_list<std::string> args) {
-    std::string out;
-    out.reserve(text.size() + 16);
-    for (std::size_t i = 0; i < text.size(); ++i) {
-        const char c = text[i];
-        if (c == '%' && i + 1 < text.size() && text[i + 1] >= '1' && text[i + 1] <= '9') {
-            const auto k = static_cast<std::size_t>(text[i + 1] - '1');
-            if (k < args.size()) out += args.begin()[k];
-            ++i;
-        } else {
-            out += c;
-        }
-    }
-    return out;
-}
-
 const char* toString(Severity s) {
     switch (s) {
         case Severity::Info:
@@ -125,11 +52,11 @@ void checkTimestamps(const Series& t, double fs, QualityReport& q) {
     }
     if (dup)
         q.add({"time_duplicate", Severity::Warning, dup, firstDup,
-               qualityMessage(quality_text::kTimeDuplicate, {std::to_string(dup)})})
+               coded(quality_text::kTimeDuplicate, {std::to_string(dup)})})
             .spans = spansOf(dupAt, fs);
     if (bad)
         q.add({"time_nonuniform", Severity::Warning, bad, firstBad,
-               qualityMessage(quality_text::kTimeNonuniform, {std::to_string(bad)})})
+               coded(quality_text::kTimeNonuniform, {std::to_string(bad)})})
             .spans = spansOf(badAt, fs);
 }
 

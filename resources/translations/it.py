@@ -249,6 +249,7 @@ IT.update({
 'trial too short: %1 s < %2 s': 'prova troppo breve: %1 s < %2 s',
 'trial too short for a spectrum: %1 s < %2 s': 'prova troppo breve per uno spettro: %1 s < %2 s',
 'trial too short for diffusion analysis: %1 s < %2 s': "prova troppo breve per l'analisi di diffusione: %1 s < %2 s",
+'fits do not intersect within the lag range': "le rette non si incrociano entro l'intervallo dei ritardi",
 'IMU trial too short: %1 s': 'prova IMU troppo breve: %1 s',
 'body height unknown: give --height-cm': 'statura sconosciuta: indicare --height-cm',
 'COM method %1 needs an IMU': 'il metodo COM %1 richiede una IMU',

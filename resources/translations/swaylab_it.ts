@@ -645,6 +645,10 @@
         <source>⚠ %1 (%2)</source>
         <translation>⚠ %1 (%2)</translation>
     </message>
+    <message>
+        <source>fits do not intersect within the lag range</source>
+        <translation>le rette non si incrociano entro l'intervallo dei ritardi</translation>
+    </message>
 </context>
 <context>
     <name>Report</name>

@@ -195,7 +195,7 @@ ExportSummary exportStudy(const Study& study, const QString& out, const ExportOp
                 mo["value"] = *m.value;
             } else {
                 mo["value"] = QJsonValue();
-                mo["reason"] = QString::fromStdString(m.reason);
+                mo["reason"] = QString::fromStdString(m.reason.english());
             }
             measures[QString::fromStdString(m.id)] = mo;
             key[m.id] = m.value;

@@ -3,7 +3,9 @@
 // serial, not thread-safe build), quiet HDF5 errors, and a closing handle.
 #include <hdf5.h>
 
+#include <functional>
 #include <mutex>
+#include <string>
 
 namespace swaylab::h5 {
 
@@ -24,6 +26,33 @@ struct Handle {
         if (id >= 0 && close) close(id);
     }
     operator hid_t() const { return id; }
+};
+
+/// Every trial file SwayLab writes ends with a seal after the HDF5 image (HDF5 ignores bytes past its
+/// end of file): a magic word and the SHA-256 of the bytes before it, so that any damage is found
+/// before HDF5 parses the file (HDF5 itself crashes or hangs on some damaged files).
+/// Appends the seal to a file image.
+void seal(std::string& image);
+
+/// An HDF5 file opened read-only from its bytes in memory, after they were checked: a sealed file by
+/// its digest (ReadError "damaged" when it does not match), any other (an older trial file, a
+/// foreign HDF5 file) by parsing it first in a child process with a time and memory limit, running
+/// `check` there (ReadError when it fails, crashes, hangs or runs out of memory). Call under lock().
+class SafeFile {
+  public:
+    SafeFile(const std::string& path, std::size_t maxBytes, const std::function<void(hid_t)>& check);
+    ~SafeFile();
+    SafeFile(const SafeFile&) = delete;
+    SafeFile& operator=(const SafeFile&) = delete;
+    hid_t id() const { return file_; }
+    /// The file's size in bytes (for checks of declared sizes).
+    std::size_t size() const { return size_; }
+    bool sealed() const { return sealed_; }
+
+  private:
+    hid_t file_ = -1;
+    std::size_t size_ = 0;
+    bool sealed_ = false;
 };
 
 /// 10^k for the integer storage of series (value = stored / 10^decimal_scale, schema 2).

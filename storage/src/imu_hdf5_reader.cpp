@@ -58,12 +58,10 @@ std::array<std::pair<int, double>, 3> parseAxes(const std::string& path, const s
 
 }  // namespace
 
-Recording readImuHdf5(const std::string& path, const std::string& axesSpec, const std::string& sensorWanted) {
-    const std::lock_guard<std::recursive_mutex> lock(h5::lock());
-    h5::quiet();
+namespace {
+Recording readImu(hid_t file, const std::string& path, const std::string& axesSpec,
+                  const std::string& sensorWanted) {
     const auto axes = parseAxes(path, axesSpec);
-    h5::Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
-    if (file < 0) throw ReadError(path, "offset 0", "not a readable HDF5 file");
     if (H5Lexists(file, "/Sensors", H5P_DEFAULT) <= 0)
         throw ReadError(path, "/Sensors",
                         "missing group: expected /Sensors/<id>/{Accelerometer,Gyroscope,Time}");
@@ -143,22 +141,34 @@ Recording readImuHdf5(const std::string& path, const std::string& axesSpec, cons
     r.metadata["imu.axes"] = axesSpec;
     return r;
 }
+}  // namespace
+
+Recording readImuHdf5(const std::string& path, const std::string& axesSpec, const std::string& sensorWanted) {
+    const std::lock_guard<std::recursive_mutex> lock(h5::lock());
+    h5::quiet();
+    // A foreign file: parsed in a child process first (h5::SafeFile).
+    const h5::SafeFile file(path, kMaxTrialFileBytes,
+                            [&](hid_t f) { (void)readImu(f, path, axesSpec, sensorWanted); });
+    return readImu(file.id(), path, axesSpec, sensorWanted);
+}
 
 void registerStorageReaders() {
-    registerReader({"h5", "HDF5: SwayLab trial file, or an IMU recording in the APDM layout",
-                    [](const std::string&, const std::string& head) { return looksHdf5(head); },
-                    [](const std::string& path, const ReadOptions& opt) {
-                        const std::lock_guard<std::recursive_mutex> lock(h5::lock());
-                        h5::quiet();
-                        bool apdm = false;
-                        {
-                            h5::Handle f(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
-                            if (f < 0) throw ReadError(path, "offset 0", "not a readable HDF5 file");
-                            apdm = H5Lexists(f, "/Sensors", H5P_DEFAULT) > 0 && H5Aexists(f, "schema") <= 0;
-                        }
-                        return apdm ? readImuHdf5(path, opt.imu_axes, opt.imu_sensor)
-                                    : readTrialFile(path).recording;
-                    }});
+    registerReader(
+        {"h5", "HDF5: SwayLab trial file, or an IMU recording in the APDM layout",
+         [](const std::string&, const std::string& head) { return looksHdf5(head); },
+         [](const std::string& path, const ReadOptions& opt) {
+             const std::lock_guard<std::recursive_mutex> lock(h5::lock());
+             h5::quiet();
+             auto isApdm = [](hid_t f) {
+                 return H5Lexists(f, "/Sensors", H5P_DEFAULT) > 0 && H5Aexists(f, "schema") <= 0;
+             };
+             bool apdm = false;
+             {
+                 const h5::SafeFile f(path, kMaxTrialFileBytes, [&](hid_t id) { (void)isApdm(id); });
+                 apdm = isApdm(f.id());
+             }
+             return apdm ? readImuHdf5(path, opt.imu_axes, opt.imu_sensor) : readTrialFile(path).recording;
+         }});
 }
 
 }  // namespace swaylab

@@ -94,6 +94,25 @@ class Json {
     bool first_ = true;
 };
 
+// A text's arguments as a JSON array (a plain text's value as its one element).
+std::string argsJson(const Text& t);
+
+}  // namespace
+
+std::string textJson(const Text& t) {
+    if (t.code.empty()) return jsonString(t.value);
+    std::string o = "{\"code\": " + jsonString(t.code) + ", \"args\": [";
+    for (std::size_t i = 0; i < t.args.size(); ++i) o += (i ? ", " : "") + textJson(t.args[i]);
+    return o + "]}";
+}
+
+namespace {
+std::string argsJson(const Text& t) {
+    if (t.code.empty()) return "[" + jsonString(t.value) + "]";
+    std::string o = "[";
+    for (std::size_t i = 0; i < t.args.size(); ++i) o += (i ? ", " : "") + textJson(t.args[i]);
+    return o + "]";
+}
 }  // namespace
 
 std::string trialResultJsonText(const std::string& input, const std::string& sha256, const TrialResult& r,
@@ -140,7 +159,10 @@ std::string trialResultJsonText(const std::string& input, const std::string& sha
         }
         spans.push_back(']');
         j.member("spans_s", spans);
-        j.member("message", jsonString(f.message));
+        j.member("message", jsonString(f.message()));
+        // The message as its code and arguments (core/text.h), for a translation or a program.
+        j.member("code", jsonString(f.text.code));
+        j.member("args", argsJson(f.text));
         j.close('}');
     }
     j.close(']');
@@ -151,7 +173,11 @@ std::string trialResultJsonText(const std::string& input, const std::string& sha
         j.open('{');
         j.member("value", m.value ? number(*m.value) : "null");
         j.member("unit", jsonString(m.unit));
-        if (!m.value) j.member("reason", jsonString(m.reason));
+        if (!m.value) {
+            j.member("reason", jsonString(m.reason.english()));
+            j.member("reason_code", jsonString(m.reason.code));
+            j.member("reason_args", argsJson(m.reason));
+        }
         j.close('}');
     }
     j.close('}');

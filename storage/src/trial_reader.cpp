@@ -7,20 +7,18 @@
 
 #include "hdf5_common.h"
 #include "swaylab/devices/reader.h"
+#include "swaylab/storage/results_json.h"
 
 namespace swaylab {
 
 namespace {
 
+// Reads the objects of an open trial file, checking every declared size against the file's before
+// allocating for it.
 class Reader {
   public:
-    explicit Reader(const std::string& path) : path_(path) {
-        file_ = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-        if (file_ < 0) throw ReadError(path, "offset 0", "not a readable HDF5 file");
-    }
-    ~Reader() {
-        if (file_ >= 0) H5Fclose(file_);
-    }
+    Reader(hid_t file, const std::string& path, std::size_t fileBytes)
+        : path_(path), file_(file), fileBytes_(fileBytes) {}
     bool exists(const std::string& obj) const {
         // Check each path component so that a missing parent is not an error.
         std::size_t pos = 1;
@@ -43,7 +41,17 @@ class Reader {
         if (H5Sget_simple_extent_ndims(space) != 1) throw ReadError(path_, name, "expected a 1-D dataset");
         hsize_t n = 0;
         H5Sget_simple_extent_dims(space, &n, nullptr);
-        if (n > (hsize_t{1} << 32)) throw ReadError(path_, name, "absurd length " + std::to_string(n));
+        // A compressed dataset expands at most ~1032:1 (deflate's limit); an uncompressed one is
+        // as large as its elements. Anything beyond is a damaged or hostile file.
+        const hsize_t stored = H5Dget_storage_size(ds);
+        h5::Handle type(H5Dget_type(ds), H5Tclose);
+        const std::size_t elem = std::max<std::size_t>(1, H5Tget_size(type));
+        if (n > kMaxSamples ||
+            static_cast<double>(n) * static_cast<double>(elem) >
+                1100.0 * static_cast<double>(std::min<hsize_t>(stored, fileBytes_)) + 65536.0)
+            throw ReadError(path_, name,
+                            "declares " + std::to_string(n) + " samples but the file holds " +
+                                std::to_string(stored) + " bytes for them: damaged or not a trial file");
         Series v(n);
         if (n > 0 && H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
             throw ReadError(path_, name, "cannot read the data (corrupt or not numeric)");
@@ -60,9 +68,12 @@ class Reader {
     std::vector<std::string> strings(const std::string& name) const {
         if (!exists(name)) return {};
         h5::Handle ds(H5Dopen2(file_, name.c_str(), H5P_DEFAULT), H5Dclose);
+        if (ds < 0) throw ReadError(path_, name, "not a dataset");
         h5::Handle space(H5Dget_space(ds), H5Sclose);
         hsize_t n = 0;
-        H5Sget_simple_extent_dims(space, &n, nullptr);
+        if (H5Sget_simple_extent_ndims(space) != 1 || H5Sget_simple_extent_dims(space, &n, nullptr) < 0 ||
+            n > fileBytes_ / 8)
+            throw ReadError(path_, name, "expected a list of strings as long as the file can hold");
         h5::Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
         H5Tset_size(type, H5T_VARIABLE);
         H5Tset_cset(type, H5T_CSET_UTF8);
@@ -115,16 +126,57 @@ class Reader {
     }
 
   private:
+    static constexpr hsize_t kMaxSamples = hsize_t{1} << 28;  // 3 days at 1 kHz, 2 GiB as doubles
     std::string path_;
-    hid_t file_ = -1;
+    hid_t file_;
+    std::size_t fileBytes_;
 };
 
 }  // namespace
 
-TrialFileContents readTrialFile(const std::string& path, bool withTruth) {
-    const std::lock_guard<std::recursive_mutex> lock(h5::lock());
-    h5::quiet();
-    Reader r(path);
+namespace {
+// One stored flag: "id|severity|count|first_time_s|message", its coded text (JSON, may be empty)
+// and its spans ("start end" pairs of seconds joined by ';', may be empty).
+QualityFlag parseFlag(const std::string& path, const std::string& row, const std::string& text,
+                      const std::string& spans) {
+    QualityFlag f;
+    std::vector<std::string> parts;
+    std::size_t at = 0;
+    for (int k = 0; k < 4; ++k) {
+        const std::size_t bar = row.find('|', at);
+        if (bar == std::string::npos)
+            throw ReadError(path, "/results/quality",
+                            "\"id|severity|count|first_time_s|message\", not \"" + row + "\"");
+        parts.push_back(row.substr(at, bar - at));
+        at = bar + 1;
+    }
+    f.id = parts[0];
+    f.severity = parts[1] == "error"  ? Severity::Error
+                 : parts[1] == "info" ? Severity::Info
+                                      : Severity::Warning;
+    std::from_chars(parts[2].data(), parts[2].data() + parts[2].size(), f.count);
+    std::from_chars(parts[3].data(), parts[3].data() + parts[3].size(), f.first_time);
+    f.text = text.empty() ? Text(row.substr(at)) : textFromJson(text);
+    for (std::size_t p = 0; p < spans.size();) {
+        const std::size_t end = std::min(spans.find(';', p), spans.size());
+        TimeSpan t;
+        const char* b = spans.data() + p;
+        const char* e = spans.data() + end;
+        const auto r1 = std::from_chars(b, e, t.start_s);
+        const bool first = r1.ec == std::errc() && r1.ptr != e && *r1.ptr == ' ';
+        const auto r2 = first ? std::from_chars(r1.ptr + 1, e, t.end_s) : r1;
+        if (!first || r2.ec != std::errc() || r2.ptr != e)
+            throw ReadError(path, "/results/quality_spans",
+                            "\"start end\" pairs of seconds joined by ';', not \"" + spans + "\"");
+        f.spans.push_back(t);
+        p = end + 1;
+    }
+    return f;
+}
+}  // namespace
+
+namespace {
+TrialFileContents readContents(const Reader& r, const std::string& path, bool withTruth) {
     TrialFileContents c;
     const auto schema = r.attrString("/", "schema");
     if (!schema || *schema != "swaylab-trial")
@@ -224,35 +276,42 @@ TrialFileContents readTrialFile(const std::string& path, bool withTruth) {
         const auto values = r.series("/results/measure_value");
         if (units.size() != ids.size() || reasons.size() != ids.size() || values.size() != ids.size())
             throw ReadError(path, "/results", "measure tables differ in length");
-        for (std::size_t i = 0; i < ids.size(); ++i)
-            c.measures.push_back({ids[i], units[i], reasons[i],
+        // Coded reasons (written since texts were coded); an older file's English as plain text.
+        const auto reasonTexts = r.strings("/results/measure_reason_text");
+        if (!reasonTexts.empty() && reasonTexts.size() != ids.size())
+            throw ReadError(path, "/results/measure_reason_text", "one entry per measure");
+        for (std::size_t i = 0; i < ids.size(); ++i) {
+            Text why = reasonTexts.empty() || reasonTexts[i].empty() ? Text(reasons[i])
+                                                                     : textFromJson(reasonTexts[i]);
+            c.measures.push_back({ids[i], units[i], std::move(why),
                                   std::isnan(values[i]) ? std::nullopt : std::optional<double>(values[i])});
-        c.quality = r.strings("/results/quality");
-        c.quality_spans.assign(c.quality.size(), {});
-        if (r.exists("/results/quality_spans")) {  // (files from before they were stored: none)
-            const auto spans = r.strings("/results/quality_spans");
-            if (spans.size() != c.quality.size())
-                throw ReadError(path, "/results/quality_spans", "one entry per quality flag");
-            for (std::size_t i = 0; i < spans.size(); ++i) {
-                const std::string& text = spans[i];
-                for (std::size_t at = 0; at < text.size();) {
-                    const std::size_t end = std::min(text.find(';', at), text.size());
-                    TimeSpan t;
-                    const char* b = text.data() + at;
-                    const char* e = text.data() + end;
-                    const auto r1 = std::from_chars(b, e, t.start_s);
-                    const bool first = r1.ec == std::errc() && r1.ptr != e && *r1.ptr == ' ';
-                    const auto r2 = first ? std::from_chars(r1.ptr + 1, e, t.end_s) : r1;
-                    if (!first || r2.ec != std::errc() || r2.ptr != e)
-                        throw ReadError(path, "/results/quality_spans",
-                                        "\"start end\" pairs of seconds joined by ';', not \"" + text + "\"");
-                    c.quality_spans[i].push_back(t);
-                    at = end + 1;
-                }
-            }
         }
+        const auto flags = r.strings("/results/quality");
+        const auto texts = r.strings("/results/quality_text");
+        const auto spans = r.strings("/results/quality_spans");
+        if (!texts.empty() && texts.size() != flags.size())
+            throw ReadError(path, "/results/quality_text", "one entry per quality flag");
+        if (!spans.empty() && spans.size() != flags.size())
+            throw ReadError(path, "/results/quality_spans", "one entry per quality flag");
+        for (std::size_t i = 0; i < flags.size(); ++i)
+            c.quality.push_back(parseFlag(path, flags[i], texts.empty() ? std::string() : texts[i],
+                                          spans.empty() ? std::string() : spans[i]));
     }
     return c;
+}
+}  // namespace
+
+TrialFileContents readTrialFile(const std::string& path, bool withTruth) {
+    const std::lock_guard<std::recursive_mutex> lock(h5::lock());
+    h5::quiet();
+    try {
+        const h5::SafeFile file(path, kMaxTrialFileBytes, [&](hid_t f) {
+            (void)readContents(Reader(f, path, kMaxTrialFileBytes), path, withTruth);
+        });
+        return readContents(Reader(file.id(), path, file.size()), path, withTruth);
+    } catch (const std::bad_alloc&) {
+        throw ReadError(path, "", "out of memory reading it (damaged, or larger than this machine can hold)");
+    }
 }
 
 }  // namespace swaylab

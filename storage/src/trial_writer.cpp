@@ -13,6 +13,7 @@
 #include "swaylab/core/dsp.h"
 #include "swaylab/core/version.h"
 #include "swaylab/devices/reader.h"
+#include "swaylab/storage/results_text.h"
 
 namespace swaylab {
 namespace {
@@ -61,6 +62,7 @@ class Writer {
             throw StorageError(path_ + ": cannot take the HDF5 file image");
         H5Fclose(file_);
         file_ = -1;
+        h5::seal(bytes);  // the SHA-256 of the image after it (hdf5_common.h)
         return bytes;
     }
     hid_t root() const { return file_; }
@@ -292,23 +294,28 @@ void writeResults(Writer& w, const TrialResult& res) {
     w.attr("/results", "analysis_rate_hz", result->fs);
     w.group("/results/conventions");
     for (const auto& [k, v] : result->conventions.describe()) w.attr("/results/conventions", k, v);
-    std::vector<std::string> ids, units, reasons;
+    std::vector<std::string> ids, units, reasons, reasonTexts;
     Series values;
     for (const auto& [id, m] : result->measures.items()) {
         ids.push_back(id);
         units.push_back(m.unit);
-        reasons.push_back(m.reason);
+        reasons.push_back(m.reason.english());
+        reasonTexts.push_back(m.value ? std::string() : textJson(m.reason));
         values.push_back(m.value.value_or(std::nan("")));
     }
     w.strings("/results/measure_id", ids);
     w.strings("/results/measure_unit", units);
-    w.strings("/results/measure_reason", reasons);
+    w.strings("/results/measure_reason", reasons);  // English, for any HDF5 viewer
+    w.strings("/results/measure_reason_text", reasonTexts);
     w.series("/results/measure_value", values, "");
-    std::vector<std::string> q;
-    for (const auto& f : result->quality.flags)
+    std::vector<std::string> q, qt;
+    for (const auto& f : result->quality.flags) {
         q.push_back(f.id + "|" + toString(f.severity) + "|" + std::to_string(f.count) + "|" +
-                    num(f.first_time) + "|" + f.message);
+                    num(f.first_time) + "|" + f.message());
+        qt.push_back(textJson(f.text));
+    }
     w.strings("/results/quality", q);
+    w.strings("/results/quality_text", qt);
     // Where each flag's samples are, one string per flag: "start end" pairs [s] joined by ';'.
     std::vector<std::string> spans;
     for (const auto& f : result->quality.flags) {
@@ -355,8 +362,9 @@ void rewriteTrialResults(const std::string& path, const Recording& rec, const Tr
     h5::quiet();
     std::string bytes;
     {
-        h5::Handle src(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
-        if (src < 0) throw ReadError(path, "offset 0", "not a readable HDF5 file");
+        // The file as it is now (checked: it was read just before, but may have changed since).
+        const h5::SafeFile safe(path, kMaxTrialFileBytes, [&](hid_t) { (void)readTrialFile(path, false); });
+        const hid_t src = safe.id();
         Writer w(path);
         writeHeader(w, rec, info);
         // The recording's groups are copied as stored: their compressed chunks are not decoded and

@@ -126,7 +126,7 @@ class TestBds : public QObject {
                 const TrialResult raw = analyze(rec, o);
                 QVERIFY(raw.quality.has("com_implausible"));
                 const auto* m = raw.measures.find("com_zero_point.range");
-                QVERIFY(m && !m->value && m->reason.find("implausible") != std::string::npos);
+                QVERIFY(m && !m->value && m->reason.english().find("implausible") != std::string::npos);
                 QVERIFY(raw.measures.value("com.range").has_value());  // ip_filter: no forces involved
             }
         }

@@ -137,7 +137,7 @@ class TestCom : public QObject {
         const TrialResult r = analyze(rec, o);
         const QualityFlag* f = r.quality.find("force_offset");
         QVERIFY(f);
-        QVERIFY2(f->message.find("-3 N ap, 2 N ml") != std::string::npos, f->message.c_str());
+        QVERIFY2(f->message().find("-3 N ap, 2 N ml") != std::string::npos, f->message().c_str());
         const ComEstimate* zp = r.comMethod("zero_point");
         QVERIFY(zp);
         const double e = rmsDiff(zp->ap, rec.truth_com_ap, &zp->edge);
@@ -152,7 +152,7 @@ class TestCom : public QObject {
         for (const char* id :
              {"com_zero_point.rms.ap", "com_zero_point.range", "com_zero_point.sda_critical_time.ml"}) {
             const Measure* m = raw.measures.find(id);
-            QVERIFY2(m && !m->value && m->reason.find("implausible") != std::string::npos, id);
+            QVERIFY2(m && !m->value && m->reason.english().find("implausible") != std::string::npos, id);
         }
         // The estimators without forces are untouched, and the chosen method is refused the same way.
         QCOMPARE(*raw.measures.value("com.rms.ap"), *r.measures.value("com.rms.ap"));
@@ -160,7 +160,7 @@ class TestCom : public QObject {
         const TrialResult chosen = analyze(rec, o);
         QVERIFY(!chosen.measures.value("com.rms.ap").has_value());
         QVERIFY(!chosen.measures.value("com.equilibrium_score").has_value());
-        QVERIFY(chosen.measures.find("com.equilibrium_score")->reason.find("implausible") !=
+        QVERIFY(chosen.measures.find("com.equilibrium_score")->reason.english().find("implausible") !=
                 std::string::npos);
     }
     void anthropometryModels() {

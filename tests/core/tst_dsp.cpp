@@ -208,7 +208,7 @@ class TestDsp : public QObject {
         dsp::detrendInPlace(x, Detrend::Linear);
         for (double v : x) QVERIFY(std::abs(v) < 1e-9);
     }
-    // extremes() (SSE2 lanes and a scalar tail) against std::minmax_element, every length 0–40,
+    // extremes() against std::minmax_element, every length 0–40,
     // the extremes anywhere (first, last, in the tail); with NaN and ±∞ mixed in, of the finite values.
     void extremesMatchMinmaxElement() {
         const auto empty = dsp::extremes({});

@@ -50,7 +50,8 @@ class TestLos : public QObject {
         QCOMPARE(res.size(), std::size_t{8});
         for (const auto& d : res) {
             const QString id = QString::fromStdString(d.target.id);
-            QVERIFY2(d.reason.empty(), qPrintable(id + ": " + QString::fromStdString(d.reason)));
+            QVERIFY2(d.reason.english().empty(),
+                     qPrintable(id + ": " + QString::fromStdString(d.reason.english())));
             QVERIFY(d.reaction_time_s && d.endpoint_excursion_pct && d.maximum_excursion_pct &&
                     d.movement_velocity_deg_s && d.directional_control_pct);
             // The subject leaned to 80 % of each limit, starting 0.45 s after the cue.
@@ -84,11 +85,11 @@ class TestLos : public QObject {
         const auto res = losMeasures(ap, ml, r.fs, losTargets(LosLimits{}, 100), {2, 10, 18}, lo);
         QCOMPARE(res.size(), std::size_t{8});
         QVERIFY(!res[0].reaction_time_s);
-        QVERIFY(!res[0].reason.empty());
-        QCOMPARE(QString::fromStdString(res[5].reason), QString("no cue for this direction"));
+        QVERIFY(!res[0].reason.english().empty());
+        QCOMPARE(QString::fromStdString(res[5].reason.english()), QString("no cue for this direction"));
         // Bad input: empty series never crash.
         const auto empty = losMeasures({}, {}, 100, losTargets(LosLimits{}, 100), {1.0}, lo);
-        QVERIFY(!empty[0].reason.empty());
+        QVERIFY(!empty[0].reason.english().empty());
     }
 };
 

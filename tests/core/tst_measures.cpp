@@ -239,7 +239,7 @@ class TestMeasures : public QObject {
         MeasureSet bad;
         swaylab::equilibriumScore(x, H, "com", bad);
         QVERIFY(!bad.value("com.equilibrium_score"));
-        QCOMPARE(bad.find("com.equilibrium_score")->reason, std::string("non-finite COM"));
+        QCOMPARE(bad.find("com.equilibrium_score")->reason.english(), std::string("non-finite COM"));
         swaylab::equilibriumScore(Series(2, 0.0), H, "short", bad);
         QVERIFY(!bad.value("short.equilibrium_score"));
     }

@@ -21,7 +21,7 @@ std::size_t nulls(const TrialResult& r) {
     std::size_t k = 0;
     for (const auto& [id, m] : r.measures.items())
         if (!m.value) {
-            if (m.reason.empty()) qFatal("null without a reason: %s", id.c_str());
+            if (m.reason.english().empty()) qFatal("null without a reason: %s", id.c_str());
             ++k;
         }
     return k;
@@ -41,18 +41,20 @@ class TestQuality : public QObject {
         const TrialResult r = analyze(copOnly(3000, 100, 0.01), AnalysisOptions{});
         QCOMPARE(*r.measures.value("cop.path_length"), 0.0);
         const Measure* mf = r.measures.find("cop.mean_frequency");
-        QVERIFY(mf && !mf->value && !mf->reason.empty());
+        QVERIFY(mf && !mf->value && !mf->reason.english().empty());
         QVERIFY(!r.measures.value("cop.mean_power_frequency.ap"));
     }
     void veryShort() {
         const TrialResult r = analyze(copOnly(50, 100, 0.003), AnalysisOptions{});
         const Measure* m = r.measures.find("cop.ellipse_area_95");
         QVERIFY(m && !m->value);
-        QVERIFY(QString::fromStdString(m->reason).contains("too short"));
+        QVERIFY(QString::fromStdString(m->reason.english()).contains("too short"));
         // The reason gives the durations as a person writes them: "0.5 s < 2 s".
-        QVERIFY2(QString::fromStdString(m->reason).endsWith(": 0.5 s < 2 s"), m->reason.c_str());
+        QVERIFY2(QString::fromStdString(m->reason.english()).endsWith(": 0.5 s < 2 s"),
+                 m->reason.english().c_str());
         const Measure* spec = r.measures.find("cop.mean_power_frequency.ap");
-        QVERIFY2(spec && spec->reason.find(": 0.5 s < 10 s") != std::string::npos, spec->reason.c_str());
+        QVERIFY2(spec && spec->reason.english().find(": 0.5 s < 10 s") != std::string::npos,
+                 spec->reason.english().c_str());
     }
     void nanLadenAndDropouts() {
         SimulationParams p;
@@ -96,8 +98,8 @@ class TestQuality : public QObject {
         QCOMPARE(res.quality.find("lowpass_above_rate")->severity, Severity::Error);
         const Measure* m = res.measures.find("cop.mean_velocity");
         QVERIFY(m && !m->value);
-        QVERIFY2(QString::fromStdString(m->reason).contains("must be below 0.45·fs = 4.5 Hz"),
-                 m->reason.c_str());
+        QVERIFY2(QString::fromStdString(m->reason.english()).contains("must be below 0.45·fs = 4.5 Hz"),
+                 m->reason.english().c_str());
         QVERIFY(nulls(res) > 20);
     }
     void stepOffIsFlaggedAndExcluded() {
@@ -207,7 +209,7 @@ class TestQuality : public QObject {
         const TrialResult off = analyze(rec, AnalysisOptions{});
         QVERIFY(off.quality.has("low_fz"));
         QVERIFY2(!off.quality.has("saturation"),
-                 off.quality.has("saturation") ? off.quality.find("saturation")->message.c_str() : "");
+                 off.quality.has("saturation") ? off.quality.find("saturation")->message().c_str() : "");
         auto& my = rec.plates[0].my;
         const double top = *std::max_element(my.begin(), my.end()) + 1.0;
         for (std::size_t i = 1500; i < 1520; ++i) my[i] = top;

@@ -148,8 +148,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (shape & 128) opt.mass_kg = 30 + b.u8() % 120;
     const TrialResult res = analyze(r, opt);
     for (const auto& [id, m] : res.measures.items()) {
-        if (m.value && !std::isfinite(*m.value)) std::abort();  // a silent non-finite number
-        if (!m.value && m.reason.empty()) std::abort();         // null without its reason
+        if (m.value && !std::isfinite(*m.value)) std::abort();     // a silent non-finite number
+        if (!m.value && m.reason.english().empty()) std::abort();  // null without its reason
     }
     return 0;
 }

@@ -61,41 +61,58 @@ class TestTrialFile : public QObject {
         const TrialResult again = analyze(c.recording, AnalysisOptions{});
         QCOMPARE(*again.measures.value("cop.mean_velocity"), *res.measures.value("cop.mean_velocity"));
     }
-    // Where each quality flag's samples are is stored with the flags and read back exactly; a file
-    // written before that (no /results/quality_spans) reads with no places.
-    void qualityPlacesRoundTrip() {
+    // Each quality flag is stored with where its samples are and its coded text (code and
+    // arguments), and read back exactly; a file written before either (no /results/quality_spans,
+    // no /results/quality_text) reads with no places and its English messages as plain text.
+    void qualityFlagsRoundTrip() {
         QTemporaryDir dir;
         SimulationParams p;
         p.duration_s = 40;
         Recording rec = simulate(p);
         for (std::size_t i = 1000; i < 1100; ++i) rec.plates[0].fz[i] = 3.0;
         for (std::size_t i : {2000, 2500, 3000}) rec.plates[0].mx[i] = std::nan("");
+        rec.subject.height_m.reset();  // no COM: its measures null with a coded reason
         const TrialResult res = analyze(rec, AnalysisOptions{});
         const std::string path = dir.filePath("t.h5").toStdString();
         writeTrialFile(path, rec, TrialInfo{}, &res);
         const TrialFileContents c = readTrialFile(path);
         QCOMPARE(c.quality.size(), res.quality.flags.size());
-        QCOMPARE(c.quality_spans.size(), res.quality.flags.size());
         std::size_t placed = 0;
         for (std::size_t i = 0; i < c.quality.size(); ++i) {
-            const auto& want = res.quality.flags[i].spans;
-            QCOMPARE(c.quality_spans[i].size(), want.size());
-            for (std::size_t k = 0; k < want.size(); ++k) {
-                QCOMPARE(c.quality_spans[i][k].start_s, want[k].start_s);  // bit for bit
-                QCOMPARE(c.quality_spans[i][k].end_s, want[k].end_s);
+            const QualityFlag& got = c.quality[i];
+            const QualityFlag& want = res.quality.flags[i];
+            QCOMPARE(got.id, want.id);
+            QCOMPARE(got.count, want.count);
+            QVERIFY(got.text == want.text);  // code and arguments, nested ones too
+            QVERIFY(!got.text.code.empty());
+            QCOMPARE(got.spans.size(), want.spans.size());
+            for (std::size_t k = 0; k < want.spans.size(); ++k) {
+                QCOMPARE(got.spans[k].start_s, want.spans[k].start_s);  // bit for bit
+                QCOMPARE(got.spans[k].end_s, want.spans[k].end_s);
             }
-            placed += !want.empty();
+            placed += !want.spans.empty();
         }
-        QVERIFY(placed >= 3);  // low Fz, non-finite, the part left out, the COM's edges
-        // The same file without the places, as an earlier version wrote it.
+        QVERIFY(placed >= 2);  // low Fz, non-finite, the part left out
+        // Null reasons keep their code too.
+        bool codedReason = false;
+        for (const auto& m : c.measures) codedReason |= !m.value && !m.reason.code.empty();
+        QVERIFY(codedReason);
+        // The same file as an earlier version wrote it.
         const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
         QVERIFY(f >= 0);
-        QVERIFY(H5Ldelete(f, "/results/quality_spans", H5P_DEFAULT) >= 0);
+        for (const char* d :
+             {"/results/quality_spans", "/results/quality_text", "/results/measure_reason_text"})
+            QVERIFY(H5Ldelete(f, d, H5P_DEFAULT) >= 0);
         H5Fclose(f);
         const TrialFileContents old = readTrialFile(path);
-        QCOMPARE(old.quality, c.quality);
-        QCOMPARE(old.quality_spans.size(), old.quality.size());
-        for (const auto& s : old.quality_spans) QVERIFY(s.empty());
+        QCOMPARE(old.quality.size(), c.quality.size());
+        for (std::size_t i = 0; i < old.quality.size(); ++i) {
+            QVERIFY(old.quality[i].spans.empty());
+            QVERIFY(old.quality[i].text.code.empty());
+            QCOMPARE(old.quality[i].message(), res.quality.flags[i].message());
+        }
+        for (const auto& m : old.measures)
+            if (!m.value) QVERIFY(m.reason.code.empty() && !m.reason.value.empty());
     }
     // Channels at a device's resolution are stored as integers (schema 2), anything else as float64;
     // both read back bit for bit, and a minute of 6 plate + 6 IMU channels fits in 1.5 MB.

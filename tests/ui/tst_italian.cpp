@@ -162,27 +162,30 @@ class TestItalian : public QObject {
     // Every quality message core can make comes out in Italian, its numbers with decimal commas;
     // a message made from no known text (an older file's, a reader's) is shown as it is.
     void qualityMessagesAreTranslated() {
-        QCOMPARE(qualityMessageTexts().size(), std::size_t{52});
-        for (const char* t : qualityMessageTexts()) {
-            const std::string msg = qualityMessage(t, {"1234", "2.5", "ip_filter", "0.125"});
+        QCOMPARE(textTemplates().size(), std::size_t{53});
+        for (const TextTemplate& t : textTemplates()) {
+            const Text msg = coded(t.code, {std::string("1234"), std::string("2.5"), std::string("ip_filter"),
+                                            std::string("0.125")});
             const QString it = qualityText(msg);
-            QVERIFY2(it != QString::fromStdString(msg), t);
+            QVERIFY2(it != QString::fromStdString(msg.english()), t.code);
             QVERIFY2(!it.contains(QRegularExpression("%[1-9]")), qPrintable(it));  // every argument put in
-            if (std::string_view(t).find("%2") != std::string_view::npos)
+            if (std::string_view(t.english).find("%2") != std::string_view::npos)
                 QVERIFY2(it.contains("2,5"), qPrintable(it));
         }
-        QCOMPARE(qualityText(qualityMessage(quality_text::kLowFz, {"100", "26.58"})),
+        QCOMPARE(qualityText(coded(quality_text::kLowFz, {std::string("100"), std::string("26.58")})),
                  QString("100 campione/i con forza verticale sotto 26,58 N (fuori dalla pedana o passo; COP "
                          "mascherato)"));
-        QCOMPARE(qualityText(qualityMessage(quality_text::kSegment, {"21", "60"})),
+        QCOMPARE(qualityText(coded(quality_text::kSegment, {std::string("21"), std::string("60")})),
                  QString("analisi limitata al tratto valido più lungo, 21–60 s"));
-        QCOMPARE(qualityText("a message of another version"), QString("a message of another version"));
-        // A model's refusal inside a flag's text is translated too (it stayed English in the frame).
-        QCOMPARE(qualityText(qualityMessage(quality_text::kImuInvalid,
-                                            {qualityMessage(quality_text::kImuNotGravity, {"3.25"})})),
+        // A text without a code (an older file's, a reader's) is shown as it is.
+        QCOMPARE(qualityText(Text(std::string("a message of another version"))),
+                 QString("a message of another version"));
+        // A model's refusal inside a flag's text is translated too.
+        QCOMPARE(qualityText(coded(quality_text::kImuInvalid,
+                                   {coded(quality_text::kImuNotGravity, {std::string("3.25")})})),
                  QString("IMU non analizzata: IMU: accelerazione media 3,25 m/s² lontana dalla gravità "
                          "(sensore non fermo, o non in m/s²)"));
-        QCOMPARE(qualityText(qualityMessage(quality_text::kHeightOutOfRange, {"3.5"})),
+        QCOMPARE(qualityText(coded(quality_text::kHeightOutOfRange, {std::string("3.5")})),
                  QString("altezza 3,5 m fuori da 0,5–2,5 m"));
         // The norm groups of the built-in tables (the report's and the review's norm column).
         QCOMPARE(normGroupName("young"), QString("giovani adulti"));

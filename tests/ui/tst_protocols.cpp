@@ -278,7 +278,8 @@ class TestProtocols : public QObject {
         QCOMPARE(r.size(), std::size_t{8});
         for (const auto& d : r) {
             const QString id = QString::fromStdString(d.target.id);
-            QVERIFY2(d.reason.empty(), qPrintable(id + ": " + QString::fromStdString(d.reason)));
+            QVERIFY2(d.reason.english().empty(),
+                     qPrintable(id + ": " + QString::fromStdString(d.reason.english())));
             QVERIFY(d.reaction_time_s && d.movement_velocity_deg_s && d.endpoint_excursion_pct &&
                     d.maximum_excursion_pct && d.directional_control_pct);
             // The simulated subject leans to 85 % of each target 0.45 s after seeing it, plus the

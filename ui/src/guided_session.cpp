@@ -448,8 +448,9 @@ void GuidedSession::finishTrial(const QString& status, const QString& reason, st
                     if (v)
                         p->result.measures.set(base + name, *v * scale, unit);
                     else
-                        p->result.measures.null(base + name, unit,
-                                                d.reason.empty() ? "not computed" : d.reason);
+                        p->result.measures.null(
+                            base + name, unit,
+                            d.reason.empty() ? Text(std::string("not computed")) : d.reason);
                 };
                 put("reaction_time", d.reaction_time_s, 1.0, "s");
                 put("movement_velocity", d.movement_velocity_deg_s, kDeg, "rad/s");

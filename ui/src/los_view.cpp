@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "swaylab/ui/acquisition_session.h"
+#include "swaylab/ui/measure_text.h"
 #include "swaylab/ui/square_box.h"
 
 namespace swaylab {
@@ -179,7 +180,7 @@ void LosView::showResults(const std::vector<LosDirectionResult>& r) {
         const int row = table_->rowCount();
         table_->insertRow(row);
         auto* name = new QTableWidgetItem(directionName(d.target.id));
-        if (!d.reason.empty()) name->setToolTip(QString::fromStdString(d.reason));
+        if (!d.reason.empty()) name->setToolTip(qualityText(d.reason));
         table_->setItem(row, 0, name);
         const std::array<std::optional<double>, 5> v = {d.reaction_time_s, d.movement_velocity_deg_s,
                                                         d.endpoint_excursion_pct, d.maximum_excursion_pct,

@@ -2,7 +2,6 @@
 
 #include <QCoreApplication>
 #include <QLocale>
-#include <QRegularExpression>
 #include <QStringList>
 #include <map>
 #include <vector>
@@ -18,141 +17,39 @@ QString localNumber(double v, char format, int precision) {
 }
 
 namespace {
-// The texts of quality_text (core/quality.h), marked for translation; the tests check that every
-// one of core's texts is here and translated.
-constexpr const char* kQualityTexts[] = {
-    QT_TRANSLATE_NOOP("Quality", "no samples"),
-    QT_TRANSLATE_NOOP("Quality", "no sample rate"),
-    QT_TRANSLATE_NOOP("Quality", "channels differ in length"),
-    QT_TRANSLATE_NOOP("Quality", "%1 sample(s) with NaN or infinite values (masked)"),
-    QT_TRANSLATE_NOOP("Quality", "%1 row(s) where every channel is exactly zero (dropped packets, masked)"),
-    QT_TRANSLATE_NOOP("Quality", "%1 sample(s) pinned at a channel's extreme value (amplifier saturation?)"),
-    QT_TRANSLATE_NOOP("Quality",
-                      "%1 sample(s) with vertical force below %2 N (off the plate or stepping; COP masked)"),
-    QT_TRANSLATE_NOOP("Quality", "%1 masked sample(s) in gaps <= %2 s linearly interpolated"),
-    QT_TRANSLATE_NOOP("Quality", "no valid sample"),
-    QT_TRANSLATE_NOOP("Quality", "analysis restricted to the longest valid stretch %1–%2 s"),
-    QT_TRANSLATE_NOOP("Quality", "nothing left after trimming"),
-    QT_TRANSLATE_NOOP("Quality", "analysed part lasts %1 s: some measures are null"),
-    QT_TRANSLATE_NOOP("Quality", "--lowpass %1 Hz must be below 0.45·fs = %2 Hz"),
-    QT_TRANSLATE_NOOP("Quality", "IMU mounting tilt corrected: %1° forward, %2° right"),
-    QT_TRANSLATE_NOOP("Quality", "IMU not analysed: %1"),
-    QT_TRANSLATE_NOOP(
-        "Quality",
-        "horizontal force offset removed before the force-based COM estimates: %1 N ap, %2 N ml "
-        "(the mean reaction force over the analysed part)"),
-    QT_TRANSLATE_NOOP("Quality", "%1 COM sample(s) at the edges are less reliable (%2)"),
-    QT_TRANSLATE_NOOP("Quality",
-                      "COM %1 implausible: its %2 range %3 mm is more than twice the COP's (%4 mm); the "
-                      "integrated horizontal force drifted"),
-    QT_TRANSLATE_NOOP("Quality",
-                      "COM %1 implausible: its %2 range %3 mm is more than twice the COP's (%4 mm); the "
-                      "integrated horizontal force drifted (--force-offset mean removes an offset)"),
-    QT_TRANSLATE_NOOP("Quality",
-                      "%1 duplicate or backward time stamp(s); samples taken as uniform at the nominal rate"),
-    QT_TRANSLATE_NOOP("Quality", "%1 sampling interval(s) off the nominal 1/fs by more than 10 %"),
-    QT_TRANSLATE_NOOP("Quality", "no force-plate or COP data in this recording"),
-    QT_TRANSLATE_NOOP("Quality", "no valid sample (no load on the plate, or all values invalid)"),
-    QT_TRANSLATE_NOOP("Quality", "trial too short for --trim %1 s"),
-    QT_TRANSLATE_NOOP("Quality", "trial too short"),
-    QT_TRANSLATE_NOOP("Quality", "trial too short: %1 s < %2 s"),
-    QT_TRANSLATE_NOOP("Quality", "trial too short for a spectrum: %1 s < %2 s"),
-    QT_TRANSLATE_NOOP("Quality", "trial too short for diffusion analysis: %1 s < %2 s"),
-    QT_TRANSLATE_NOOP("Quality", "IMU trial too short: %1 s"),
-    QT_TRANSLATE_NOOP("Quality", "body height unknown: give --height-cm"),
-    QT_TRANSLATE_NOOP("Quality", "COM method %1 needs an IMU"),
-    QT_TRANSLATE_NOOP("Quality", "COM method %1 needs horizontal forces and body mass"),
-    QT_TRANSLATE_NOOP("Quality", "not finite"),
-    QT_TRANSLATE_NOOP("Quality", "zero mean distance (constant signal)"),
-    QT_TRANSLATE_NOOP("Quality", "degenerate path (constant signal)"),
-    QT_TRANSLATE_NOOP("Quality", "constant signal: no spectrum"),
-    QT_TRANSLATE_NOOP("Quality", "no power in the band (constant signal)"),
-    QT_TRANSLATE_NOOP("Quality", "no spectrum"),
-    QT_TRANSLATE_NOOP("Quality", "non-finite COM"),
-    QT_TRANSLATE_NOOP("Quality", "degenerate diffusion plot (constant signal or too few lags)"),
-    QT_TRANSLATE_NOOP("Quality", "no cue for this direction"),
-    QT_TRANSLATE_NOOP("Quality", "recording too short or without a sample rate"),
-    QT_TRANSLATE_NOOP("Quality", "cue outside the recording"),
-    QT_TRANSLATE_NOOP("Quality", "no movement toward the target within the window"),
-    QT_TRANSLATE_NOOP("Quality", "the first movement did not approach the target"),
-    QT_TRANSLATE_NOOP("Quality", "IMU: too few samples or no sample rate"),
-    QT_TRANSLATE_NOOP("Quality", "IMU: accelerometer channels differ in length"),
-    QT_TRANSLATE_NOOP("Quality", "IMU: gyroscope channels differ in length"),
-    QT_TRANSLATE_NOOP("Quality", "IMU: sensor height must be > 0.1 m"),
-    QT_TRANSLATE_NOOP(
-        "Quality", "IMU: mean acceleration %1 m/s² is far from gravity (sensor not static, or not in m/s²)"),
-    QT_TRANSLATE_NOOP("Quality", "height %1 m is outside 0.5–2.5 m"),
-    QT_TRANSLATE_NOOP("Quality", "mass %1 kg is outside 10–300 kg"),
-};
-
-// One text as a pattern: its literal parts escaped, each %n a lazy group; which n each group is.
-struct QualityPattern {
-    const char* text;
-    QRegularExpression re;
-    std::vector<int> arg;  // group g holds %arg[g]
-};
-const std::vector<QualityPattern>& qualityPatterns() {
-    static const std::vector<QualityPattern> all = [] {
-        std::vector<QualityPattern> v;
-        for (const char* t : kQualityTexts) {
-            const QString s = QString::fromUtf8(t);
-            QString re = QStringLiteral("^");
-            std::vector<int> arg;
-            qsizetype lit = 0;
-            for (qsizetype i = 0; i + 1 < s.size(); ++i)
-                if (s[i] == '%' && s[i + 1] >= '1' && s[i + 1] <= '9') {
-                    re += QRegularExpression::escape(s.mid(lit, i - lit)) + QStringLiteral("(.*?)");
-                    arg.push_back(s[i + 1].unicode() - '0');
-                    lit = i + 2;
-                    ++i;
-                }
-            re += QRegularExpression::escape(s.mid(lit)) + QStringLiteral("$");
-            v.push_back({t, QRegularExpression(re, QRegularExpression::DotMatchesEverythingOption), arg});
-        }
-        return v;
-    }();
-    return all;
-}
-
 // A number as core wrote it ("26.58", "100", "-0.125") in the locale's format, with as many
 // decimals; anything else (a word, an exponent) unchanged.
 QString localisedArgument(const QString& a) {
-    static const QRegularExpression num(QStringLiteral("^-?[0-9]+(\\.[0-9]+)?$"));
-    const auto m = num.match(a);
-    if (!m.hasMatch()) return a;
+    bool isNumber = !a.isEmpty();
+    for (qsizetype i = 0; i < a.size() && isNumber; ++i)
+        isNumber = a[i].isDigit() || (a[i] == '-' && i == 0) || (a[i] == '.' && i > 0 && a.count('.') == 1);
+    if (!isNumber || a.endsWith('.')) return a;
     const qsizetype dot = a.indexOf('.');
     if (dot < 0) return QLocale().toString(a.toLongLong());
     return localNumber(a.toDouble(), 'f', static_cast<int>(a.size() - dot - 1));
 }
 }  // namespace
 
-QString qualityText(const std::string& message) {
-    const QString msg = QString::fromStdString(message);
-    for (const auto& p : qualityPatterns()) {
-        const auto m = p.re.match(msg);
-        if (!m.hasMatch()) continue;
-        QString out = QCoreApplication::translate("Quality", p.text);
-        // Substitute all at once (an argument may itself contain "%2").
-        QString result;
-        for (qsizetype i = 0; i < out.size(); ++i) {
-            if (out[i] == '%' && i + 1 < out.size() && out[i + 1] >= '1' && out[i + 1] <= '9') {
-                const int n = out[i + 1].unicode() - '0';
-                for (std::size_t g = 0; g < p.arg.size(); ++g)
-                    if (p.arg[g] == n) {
-                        // An argument that is itself one of the texts (the reason in "IMU not
-                        // analysed: %1") is translated too; a number goes into the locale's format.
-                        const QString a = m.captured(static_cast<int>(g) + 1);
-                        const QString inner = qualityText(a.toStdString());
-                        result += inner != a ? inner : localisedArgument(a);
-                    }
-                ++i;
-            } else {
-                result += out[i];
-            }
+QString qualityText(const Text& t) {
+    if (t.code.empty()) return QString::fromStdString(t.value);  // no code: as stored
+    const char* english = englishTemplate(t.code);
+    if (!english) return QString::fromStdString(t.english());  // another version's code
+    const QString tpl = QCoreApplication::translate("Quality", english);
+    // Substitute all at once (an argument may itself contain "%2"): a coded argument translated, a
+    // number in the locale's format.
+    QString out;
+    for (qsizetype i = 0; i < tpl.size(); ++i) {
+        if (tpl[i] == '%' && i + 1 < tpl.size() && tpl[i + 1] >= '1' && tpl[i + 1] <= '9') {
+            const auto k = static_cast<std::size_t>(tpl[i + 1].unicode() - '1');
+            if (k < t.args.size())
+                out += t.args[k].code.empty() ? localisedArgument(QString::fromStdString(t.args[k].value))
+                                              : qualityText(t.args[k]);
+            ++i;
+        } else {
+            out += tpl[i];
         }
-        return result;
     }
-    return msg;
+    return out;
 }
 
 namespace {

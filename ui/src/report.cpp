@@ -273,13 +273,10 @@ ReportData buildReport(const Study& study, qint64 patientId, const QString& dayI
         }
         if (!c.info.examiner.empty() && !examiners.contains(QString::fromStdString(c.info.examiner)))
             examiners << QString::fromStdString(c.info.examiner);
-        for (std::size_t qi = 0; qi < c.quality.size(); ++qi) {
-            // As the trial file stores them: id|severity|count|first_time|message (the message
-            // may itself hold '|'), and where (files from before that have no places).
-            const QStringList parts = QString::fromStdString(c.quality[qi]).split('|');
-            if (parts.size() < 5 || parts[1] == QLatin1String("info")) continue;
-            const QString message = qualityText(parts.mid(4).join('|').toStdString());
-            const QString where = flagWhere(parts[0].toStdString(), c.quality_spans[qi]);
+        for (const QualityFlag& f : c.quality) {
+            if (f.severity == Severity::Info) continue;
+            const QString message = qualityText(f.text);
+            const QString where = flagWhere(f.id, f.spans);
             d.quality << (where.isEmpty() ? QObject::tr("%1, trial %2: %3")
                                                 .arg(conditionLabel(t.condition))
                                                 .arg(t.repetition)
@@ -328,7 +325,7 @@ ReportData buildReport(const Study& study, qint64 patientId, const QString& dayI
                 rc.measures.push_back(m);
                 it = rc.measures.end() - 1;
             }
-            if (!sm->value && it->reason.empty()) it->reason = sm->reason;  // values: medians below
+            if (!sm->value && it->reason.english().empty()) it->reason = sm->reason;  // values: medians below
         }
     }
     if (d.conditions.empty() && d.quality.isEmpty())

@@ -304,7 +304,7 @@ bool ReviewView::showTrial(Study* study, const QString& uuid) {
     QStringList flags;
     for (const auto& f : result_.quality.flags) {
         if (f.severity == Severity::Info) continue;
-        const QString text = qualityText(f.message);
+        const QString text = qualityText(f.text);
         const QString count = QLocale().toString(static_cast<qlonglong>(f.count));
         if (!f.spans.empty() || f.count == 0)
             flags << flagWithPlaces(f.id, text, f.spans);

@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "swaylab/core/text.h"
 #include "swaylab/core/types.h"
 
 namespace swaylab {
@@ -62,7 +63,7 @@ struct LosDirectionResult {
     double cue_time = 0;  // [s] from the start of the recording
     std::optional<double> reaction_time_s, movement_velocity_deg_s, endpoint_excursion_pct,
         maximum_excursion_pct, directional_control_pct;
-    std::string reason;  // why measures are missing (no movement, window outside the data)
+    Text reason;  // why measures are missing (no movement, window outside the data)
 };
 
 /// Per-direction measures. `cues` holds one cue time [s] per target in `targets` order

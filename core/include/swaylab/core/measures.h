@@ -8,6 +8,7 @@
 
 #include "swaylab/core/conventions.h"
 #include "swaylab/core/dsp.h"
+#include "swaylab/core/text.h"
 #include "swaylab/core/types.h"
 
 namespace swaylab {
@@ -15,14 +16,14 @@ namespace swaylab {
 struct Measure {
     std::optional<double> value;  // SI
     std::string unit;             // SI unit text, e.g. "m", "m^2", "m/s", "Hz", "1"
-    std::string reason;           // why value is empty
+    Text reason;                  // why value is empty
 };
 
 /// Ordered map of measure id → Measure (insertion order is the display order).
 class MeasureSet {
   public:
     void set(const std::string& id, double value, const std::string& unit);
-    void null(const std::string& id, const std::string& unit, const std::string& reason);
+    void null(const std::string& id, const std::string& unit, const Text& reason);
     const Measure* find(const std::string& id) const;
     std::optional<double> value(const std::string& id) const;
     const std::vector<std::pair<std::string, Measure>>& items() const { return items_; }
@@ -46,7 +47,7 @@ inline constexpr double kMinSpectralSeconds = 10.0;
 inline constexpr double kMinDiffusionSeconds = 20.0;
 /// The reason of a measure null because the trial is too short: `text` (a quality_text with %1 for
 /// the trial's duration and %2 for the minimum, both [s]), e.g. "trial too short: 0.5 s < 2 s".
-std::string tooShortReason(const char* text, double seconds, double minimum);
+Text tooShortReason(const char* code, double seconds, double minimum);
 
 /// Prieto et al. (1996) time-domain measures of a planar sway path ap/ml [m] sampled at fs.
 /// The mean is removed first. Adds `<signal>.mean_distance[.ap|.ml]`, rms, range, path_length,

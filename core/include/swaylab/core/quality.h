@@ -2,11 +2,11 @@
 // Data-quality checks. A flag never silently changes a number: it says what was found and what the
 // analysis did about it (mask, interpolate, shorten), and is stored with the result.
 #include <cstdint>
-#include <initializer_list>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "swaylab/core/text.h"
 #include "swaylab/core/types.h"
 
 namespace swaylab {
@@ -29,10 +29,12 @@ struct QualityFlag {
     Severity severity = Severity::Warning;
     std::size_t count = 0;  // samples concerned
     double first_time = 0;  // [s] where it first occurs
-    std::string message;    // one line for a clinician
+    Text text;              // one line for a clinician (coded: core/text.h)
     /// Where the samples concerned are, consecutive ones as one stretch, in time order (at most
     /// kMaxFlagSpans); empty for a flag about the whole trial or the analysis (too short, IMU tilt).
     std::vector<TimeSpan> spans{};
+    /// The English line.
+    std::string message() const { return text.english(); }
 };
 
 /// The stretches of the samples where mask[i] is 1 (a mask of 0s and 1s), sample i at i/fs.
@@ -45,85 +47,8 @@ struct QualityReport {
     bool has(const std::string& id) const { return find(id) != nullptr; }
 };
 
-/// The English texts of the quality messages (and of the null reasons made from them), with %1, %2,
-/// … where numbers or words go, in order. Every message is made from one of them by
-/// qualityMessage(), so that the GUI can give it in the user's language (it finds the text a
-/// message was made from and translates that).
-namespace quality_text {
-inline constexpr const char* kNoSamples = "no samples";
-inline constexpr const char* kNoSampleRate = "no sample rate";
-inline constexpr const char* kChannelsDiffer = "channels differ in length";
-inline constexpr const char* kNonFinite = "%1 sample(s) with NaN or infinite values (masked)";
-inline constexpr const char* kDropout =
-    "%1 row(s) where every channel is exactly zero (dropped packets, masked)";
-inline constexpr const char* kSaturation =
-    "%1 sample(s) pinned at a channel's extreme value (amplifier saturation?)";
-inline constexpr const char* kLowFz =
-    "%1 sample(s) with vertical force below %2 N (off the plate or stepping; COP masked)";
-inline constexpr const char* kGapInterpolated = "%1 masked sample(s) in gaps <= %2 s linearly interpolated";
-inline constexpr const char* kNoValidSample = "no valid sample";
-inline constexpr const char* kSegment = "analysis restricted to the longest valid stretch %1–%2 s";
-inline constexpr const char* kNothingAfterTrim = "nothing left after trimming";
-inline constexpr const char* kShortAnalysed = "analysed part lasts %1 s: some measures are null";
-inline constexpr const char* kLowpassAboveRate = "--lowpass %1 Hz must be below 0.45·fs = %2 Hz";
-inline constexpr const char* kImuTilt = "IMU mounting tilt corrected: %1° forward, %2° right";
-inline constexpr const char* kImuInvalid = "IMU not analysed: %1";
-inline constexpr const char* kForceOffset =
-    "horizontal force offset removed before the force-based COM estimates: %1 N ap, %2 N ml (the mean "
-    "reaction force over the analysed part)";
-inline constexpr const char* kComEdges = "%1 COM sample(s) at the edges are less reliable (%2)";
-inline constexpr const char* kComImplausible =
-    "COM %1 implausible: its %2 range %3 mm is more than twice the COP's (%4 mm); the integrated "
-    "horizontal force drifted";
-inline constexpr const char* kComImplausibleNoOffset =
-    "COM %1 implausible: its %2 range %3 mm is more than twice the COP's (%4 mm); the integrated "
-    "horizontal force drifted (--force-offset mean removes an offset)";
-inline constexpr const char* kTimeDuplicate =
-    "%1 duplicate or backward time stamp(s); samples taken as uniform at the nominal rate";
-inline constexpr const char* kTimeNonuniform =
-    "%1 sampling interval(s) off the nominal 1/fs by more than 10 %";
-// Reasons of null measures.
-inline constexpr const char* kNoPlateData = "no force-plate or COP data in this recording";
-inline constexpr const char* kNoValidSampleLong =
-    "no valid sample (no load on the plate, or all values invalid)";
-inline constexpr const char* kTooShortForTrim = "trial too short for --trim %1 s";
-inline constexpr const char* kTooShort = "trial too short";
-inline constexpr const char* kTooShortTimeDomain = "trial too short: %1 s < %2 s";
-inline constexpr const char* kTooShortSpectrum = "trial too short for a spectrum: %1 s < %2 s";
-inline constexpr const char* kTooShortDiffusion = "trial too short for diffusion analysis: %1 s < %2 s";
-inline constexpr const char* kTooShortImu = "IMU trial too short: %1 s";
-inline constexpr const char* kNoHeight = "body height unknown: give --height-cm";
-inline constexpr const char* kComNeedsImu = "COM method %1 needs an IMU";
-inline constexpr const char* kComNeedsForces = "COM method %1 needs horizontal forces and body mass";
-inline constexpr const char* kNotFinite = "not finite";
-inline constexpr const char* kZeroMeanDistance = "zero mean distance (constant signal)";
-inline constexpr const char* kDegeneratePath = "degenerate path (constant signal)";
-inline constexpr const char* kConstantNoSpectrum = "constant signal: no spectrum";
-inline constexpr const char* kNoPowerInBand = "no power in the band (constant signal)";
-inline constexpr const char* kNoSpectrum = "no spectrum";
-inline constexpr const char* kNonFiniteCom = "non-finite COM";
-inline constexpr const char* kDegenerateDiffusion =
-    "degenerate diffusion plot (constant signal or too few lags)";
-inline constexpr const char* kLosNoCue = "no cue for this direction";
-inline constexpr const char* kLosTooShort = "recording too short or without a sample rate";
-inline constexpr const char* kLosCueOutside = "cue outside the recording";
-inline constexpr const char* kLosNoMovement = "no movement toward the target within the window";
-inline constexpr const char* kLosNotApproaching = "the first movement did not approach the target";
-// The anthropometry and IMU models' refusals (their exceptions' texts, in null reasons and flags).
-inline constexpr const char* kImuTooFew = "IMU: too few samples or no sample rate";
-inline constexpr const char* kImuAccLengths = "IMU: accelerometer channels differ in length";
-inline constexpr const char* kImuGyroLengths = "IMU: gyroscope channels differ in length";
-inline constexpr const char* kImuSensorHeight = "IMU: sensor height must be > 0.1 m";
-inline constexpr const char* kImuNotGravity =
-    "IMU: mean acceleration %1 m/s² is far from gravity (sensor not static, or not in m/s²)";
-inline constexpr const char* kHeightOutOfRange = "height %1 m is outside 0.5–2.5 m";
-inline constexpr const char* kMassOutOfRange = "mass %1 kg is outside 10–300 kg";
-}  // namespace quality_text
-
-/// Every text of quality_text, for the GUI's tests (each must have a translation).
-const std::vector<const char*>& qualityMessageTexts();
-/// `text` with %1, %2, … replaced by args[0], args[1], … (a '%' not followed by a digit stays).
-std::string qualityMessage(std::string_view text, std::initializer_list<std::string> args = {});
+/// The codes of quality messages and null reasons (core/text.h).
+namespace quality_text = text_code;
 
 /// Time stamps: duplicates and intervals deviating more than 10 % from 1/fs.
 void checkTimestamps(const Series& time, double fs, QualityReport& q);

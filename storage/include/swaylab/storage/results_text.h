@@ -13,6 +13,9 @@ namespace swaylab {
 /// double; non-finite numbers are null.
 std::string trialResultJsonText(const std::string& input, const std::string& sha256, const TrialResult& r,
                                 int indent = 4);
+/// A coded text as compact JSON: {"code": "low_fz", "args": ["12", "20"]} (an argument may be such
+/// an object itself); a plain value as a JSON string.
+std::string textJson(const Text& t);
 /// `s` as a JSON string literal, quotes included.
 std::string jsonString(const std::string& s);
 

@@ -12,6 +12,8 @@
 namespace swaylab {
 
 inline constexpr int kTrialSchemaVersion = 2;  // 2: integer storage with decimal_scale
+/// Trial files larger than this are refused (a 10-min 1-kHz trial with an IMU is ~20 MB).
+inline constexpr std::size_t kMaxTrialFileBytes = std::size_t{1} << 30;
 
 struct TrialInfo {
     std::string uuid;
@@ -32,7 +34,8 @@ void writeTrialFile(const std::string& path, const Recording& rec, const TrialIn
                     const TrialResult* result = nullptr);
 
 struct StoredMeasure {
-    std::string id, unit, reason;
+    std::string id, unit;
+    Text reason;  // why value is empty
     std::optional<double> value;
 };
 
@@ -43,10 +46,9 @@ struct TrialFileContents {
     std::string software_version;
     std::vector<std::pair<std::string, std::string>> conventions;  // as recorded with the results
     std::vector<StoredMeasure> measures;
-    std::vector<std::string> quality;  // "id|severity|count|first_time_s|message"
-    /// Per flag of `quality`, where its samples are (QualityFlag::spans); empty lists for a file
-    /// written before they were stored.
-    std::vector<std::vector<TimeSpan>> quality_spans;
+    /// The quality flags as stored: their spans are empty in a file written before they were
+    /// stored, and their texts plain English in one written before texts were coded.
+    std::vector<QualityFlag> quality;
 };
 
 /// Reads a trial file; throws ReadError (file and HDF5 object path) for missing or malformed parts.

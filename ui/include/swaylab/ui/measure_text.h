@@ -29,10 +29,10 @@ QString flagWhere(const std::string& id, const std::vector<TimeSpan>& spans);
 QString flagWithPlaces(const std::string& id, const QString& message, const std::vector<TimeSpan>& spans);
 /// "cop.mean_velocity.ap" → "COP mean velocity (AP)".
 QString measureName(const std::string& id);
-/// A quality message (or a null reason made from one) in the user's language: the English text of
-/// quality_text it was made from, translated, with its numbers in the locale's format; the message
-/// as it is when it was made from none (a message stored by another version, a reader's error).
-QString qualityText(const std::string& message);
+/// A quality message or a null reason in the user's language: its template translated by its code
+/// (core/text.h), coded arguments translated too, numbers in the locale's format; a plain text (an
+/// older file's English, a reader's error) as it is.
+QString qualityText(const Text& text);
 /// A number in the user's locale (decimal comma in Italian), without group separators (so that a
 /// copied table pastes into that locale's spreadsheet as numbers).
 QString localNumber(double v, char format = 'g', int precision = 6);

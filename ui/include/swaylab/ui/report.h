@@ -30,7 +30,8 @@ struct ReportMeasure {
     QString name, unit;
     std::optional<double> value;  // display units; median over the condition's trials
     double valueSi = 0;
-    std::string unitSi, reason;
+    std::string unitSi;
+    Text reason;  // why the value is missing
     std::optional<NormComparison> norm;
 };
 
