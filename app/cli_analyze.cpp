@@ -9,6 +9,7 @@
 
 #include "cli_analyze.h"
 #include "cli_common.h"
+#include "swaylab/core/measure_catalog.h"
 #include "swaylab/storage/results_json.h"
 #include "swaylab/storage/results_text.h"
 
@@ -68,6 +69,42 @@ int cmdAnalyze(const std::vector<std::string>& args) {
     } else {
         for (const auto& it : items) out += it.text;
     }
+    std::fwrite(out.data(), 1, out.size(), stdout);
+    return 0;
+}
+
+int cmdMeasures(const std::vector<std::string>& args) {
+    if (wantsHelp(args)) {
+        std::puts(
+            "Usage: swaylab-cli measures [--json]\n"
+            "Lists every measure analyze computes: its id pattern, SI unit, label, domain and source.");
+        return 0;
+    }
+    const auto p = parse("measures", args, {{"json", false}});
+    if (!p.positional.empty()) throw UsageError("measures: no arguments expected");
+    std::string out = p.has("json") ? "{\n    \"measures\": [" : "";
+    bool first = true;
+    for (const MeasureInfo& m : measureCatalog()) {
+        const char* signal = m.family == MeasureFamily::Imu   ? "imu"
+                             : m.family == MeasureFamily::Los ? "los.<direction>"
+                                                              : "cop|com|com_<method>";
+        std::string axes = (m.axes & kPerAxis) ? ".ap|.ml" : "";
+        if ((m.axes & kPerAxis) && (m.axes & kNoAxis)) axes = "[.ap|.ml]";
+        const std::string id = std::string(signal) + "." + m.name + axes;
+        if (p.has("json")) {
+            out += std::string(first ? "" : ",") + "\n        {\"id\": " + jsonString(id) +
+                   ", \"name\": " + jsonString(m.name) + ", \"unit\": " + jsonString(m.unit) +
+                   ", \"label\": " + jsonString(m.label) + ", \"domain\": " + jsonString(m.domain) +
+                   ", \"citation\": " + jsonString(m.citation) + "}";
+        } else {
+            char line[512];
+            std::snprintf(line, sizeof line, "%-48s %-8s %-10s %s — %s\n", id.c_str(), m.unit, m.domain,
+                          m.label, m.citation);
+            out += line;
+        }
+        first = false;
+    }
+    if (p.has("json")) out += "\n    ]\n}\n";
     std::fwrite(out.data(), 1, out.size(), stdout);
     return 0;
 }

@@ -170,6 +170,7 @@ Commands:
   batch      re-analyse a study, rebuild its registry from the trial files, or export it (CSV, JSON, anonymised)
   demo       headless end-to-end demo: simulated subject, recorded trial, analysis, stored result
   report     the A4 PDF report of a visit (swaylab-cli report --help)
+  measures   list every measure: id, SI unit, label, domain and the paper it comes from
 
 Options:
   --help       this text

@@ -26,6 +26,7 @@ constexpr Entry kCommands[] = {
     {"patients", swaylab::cli::cmdPatients}, {"import", swaylab::cli::cmdImport},
     {"trials", swaylab::cli::cmdTrials},     {"record", swaylab::cli::cmdRecord},
     {"batch", swaylab::cli::cmdBatch},       {"report", swaylab::cli::cmdReport},
+    {"measures", swaylab::cli::cmdMeasures},
 };
 
 }  // namespace

@@ -15,6 +15,7 @@ add_library(swaylab_core STATIC
   src/diffusion.cpp
   src/quality.cpp
   src/text.cpp
+  src/measure_catalog.cpp
   src/analysis.cpp
   src/simulation.cpp
   src/los.cpp

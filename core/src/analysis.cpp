@@ -113,10 +113,10 @@ void nullSignal(const std::string& signal, double fs, const AnalysisOptions& opt
     // Compute on an empty series to get the full list of ids, then replace the reasons.
     MeasureSet tmp;
     allMeasures({}, {}, fs > 0 ? fs : 100.0, opt, signal, tmp);
-    for (const auto& [k, m] : tmp.items()) out.null(k, m.unit, reason);
+    for (const auto& [k, m] : tmp.items()) out.null(k, reason);
     if (signal == "cop") {  // no COP means no COM either
         nullSignal("com", fs, opt, out, reason);
-        out.null("com.equilibrium_score", "1", reason);
+        out.null("com.equilibrium_score", reason);
     }
 }
 
@@ -132,8 +132,8 @@ void imuMeasures(const ImuSway& s, const ImuSwayOptions& opt, const Conventions&
         for (const char* ax : axes)
             for (const char* m : {"acc_rms", "jerk", "path_length", "mean_velocity", "centroid_frequency",
                                   "f95", "sway_angle_rms", "sway_angle_range"})
-                out.null(std::string("imu.") + m + "." + ax, "", why);
-        out.null("imu.ellipse_area_95", "m^2/s^4", why);
+                out.null(std::string("imu.") + m + "." + ax, why);
+        out.null("imu.ellipse_area_95", why);
         return;
     }
     const double fc = std::min(opt.isway_lowpass_hz, 0.4 * fs);
@@ -155,26 +155,26 @@ void imuMeasures(const ImuSway& s, const ImuSwayOptions& opt, const Conventions&
                 jerk += j * j / fs;
             }
         }
-        out.set("imu.acc_rms." + ax, std::sqrt(ss / denom), "m/s^2");
-        out.set("imu.jerk." + ax, 0.5 * jerk / T, "m^2/s^6");
-        out.set("imu.path_length." + ax, path, "m/s^2");
-        out.set("imu.mean_velocity." + ax, path / T, "m/s^3");
+        out.set("imu.acc_rms." + ax, std::sqrt(ss / denom));
+        out.set("imu.jerk." + ax, 0.5 * jerk / T);
+        out.set("imu.path_length." + ax, path);
+        out.set("imu.mean_velocity." + ax, path / T);
         for (const char* m : {"centroid_frequency", "f95"}) {
             const Measure* mm = spec.find(std::string("acc.") + m + "." + ax);
             if (mm && mm->value)
-                out.set(std::string("imu.") + m + "." + ax, *mm->value, "Hz");
+                out.set(std::string("imu.") + m + "." + ax, *mm->value);
             else
-                out.null(std::string("imu.") + m + "." + ax, "Hz",
+                out.null(std::string("imu.") + m + "." + ax,
                          mm ? mm->reason : coded(quality_text::kNoSpectrum));
         }
         const Series& th = *thetas[a];
         double tss = 0;
         for (double v : th) tss += v * v;
-        out.set("imu.sway_angle_rms." + ax, std::sqrt(tss / denom), "rad");
+        out.set("imu.sway_angle_rms." + ax, std::sqrt(tss / denom));
         out.set("imu.sway_angle_range." + ax,
-                *std::max_element(th.begin(), th.end()) - *std::min_element(th.begin(), th.end()), "rad");
+                *std::max_element(th.begin(), th.end()) - *std::min_element(th.begin(), th.end()));
     }
-    out.set("imu.ellipse_area_95", ellipseArea95(accs[0], accs[1], c), "m^2/s^4");
+    out.set("imu.ellipse_area_95", ellipseArea95(accs[0], accs[1], c));
 }
 
 TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
@@ -509,12 +509,12 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
         if (const Text why = measuresOf(def, "com"); why.empty())
             equilibriumScore(def.ap, *height, "com", r.measures);
         else
-            r.measures.null("com.equilibrium_score", "1", why);
+            r.measures.null("com.equilibrium_score", why);
         if (opt.all_com_methods)
             for (std::size_t i = 1; i < r.com.size(); ++i) measuresOf(r.com[i], "com_" + r.com[i].method);
     } else {
         nullSignal("com", fs, opt, r.measures, noCom);
-        r.measures.null("com.equilibrium_score", "1", noCom);
+        r.measures.null("com.equilibrium_score", noCom);
     }
     if (r.imu) imuMeasures(*r.imu, imuOpt, conv, r.measures);
     return r;

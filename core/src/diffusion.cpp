@@ -107,18 +107,15 @@ DiffusionFit diffusionFit(const Series& x, double fs, const DiffusionOptions& op
 
 void diffusionMeasures(const Series& ap, const Series& ml, double fs, const DiffusionOptions& opt,
                        const std::string& signal, MeasureSet& out) {
-    const char* names[][2] = {{"sda_short_diffusion", "m^2/s"}, {"sda_long_diffusion", "m^2/s"},
-                              {"sda_critical_time", "s"},       {"sda_critical_msd", "m^2"},
-                              {"sda_short_scaling", "1"},       {"sda_long_scaling", "1"}};
+    const char* names[] = {"sda_short_diffusion", "sda_long_diffusion", "sda_critical_time",
+                           "sda_critical_msd",    "sda_short_scaling",  "sda_long_scaling"};
     const char* axes[] = {"ap", "ml"};
     const double dur = static_cast<double>(ap.size()) / fs;
     const Series* xs[] = {&ap, &ml};
     for (int a = 0; a < 2; ++a) {
-        auto put = [&](int k, double v) {
-            out.set(signal + "." + names[k][0] + "." + axes[a], v, names[k][1]);
-        };
+        auto put = [&](int k, double v) { out.set(signal + "." + names[k] + "." + axes[a], v); };
         auto nul = [&](const Text& why) {
-            for (auto& nm : names) out.null(signal + "." + nm[0] + "." + axes[a], nm[1], why);
+            for (const char* nm : names) out.null(signal + "." + nm + "." + axes[a], why);
         };
         if (dur < std::max(kMinDiffusionSeconds, 2.0 * opt.long_max_s)) {
             nul(tooShortReason(quality_text::kTooShortDiffusion, dur,
@@ -136,10 +133,8 @@ void diffusionMeasures(const Series& ap, const Series& ml, double fs, const Diff
             put(2, *d.critical_time_s);
             put(3, *d.critical_msd);
         } else {
-            out.null(signal + "." + names[2][0] + "." + axes[a], names[2][1],
-                     coded(quality_text::kNoCrossing));
-            out.null(signal + "." + names[3][0] + "." + axes[a], names[3][1],
-                     coded(quality_text::kNoCrossing));
+            out.null(signal + "." + names[2] + "." + axes[a], coded(quality_text::kNoCrossing));
+            out.null(signal + "." + names[3] + "." + axes[a], coded(quality_text::kNoCrossing));
         }
         put(4, d.short_log.slope / 2.0);
         put(5, d.long_log.slope / 2.0);

@@ -150,4 +150,22 @@ std::vector<LosDirectionResult> losMeasures(const Series& apIn, const Series& ml
     return out;
 }
 
+void losMeasureSet(const std::vector<LosDirectionResult>& results, MeasureSet& out) {
+    constexpr double kRadPerDeg = 3.14159265358979323846 / 180.0;
+    for (const auto& d : results) {
+        const std::string base = "los." + d.target.id + ".";
+        auto put = [&](const char* name, const std::optional<double>& v, double scale) {
+            if (v)
+                out.set(base + name, *v * scale);
+            else
+                out.null(base + name, d.reason.empty() ? coded(quality_text::kLosNoMovement) : d.reason);
+        };
+        put("reaction_time", d.reaction_time_s, 1.0);
+        put("movement_velocity", d.movement_velocity_deg_s, kRadPerDeg);
+        put("endpoint_excursion", d.endpoint_excursion_pct, 1.0);
+        put("maximum_excursion", d.maximum_excursion_pct, 1.0);
+        put("directional_control", d.directional_control_pct, 1.0);
+    }
+}
+
 }  // namespace swaylab

@@ -7,21 +7,22 @@
 #include <numbers>
 
 #include "swaylab/core/geometry.h"
+#include "swaylab/core/measure_catalog.h"
 #include "swaylab/core/quality.h"
 
 namespace swaylab {
 
 using std::numbers::pi;
 
-void MeasureSet::set(const std::string& id, double value, const std::string& unit) {
+void MeasureSet::set(const std::string& id, double value) {
     if (!std::isfinite(value)) {
-        null(id, unit, coded(quality_text::kNotFinite));
+        null(id, coded(quality_text::kNotFinite));
         return;
     }
-    items_.emplace_back(id, Measure{value, unit, {}});
+    items_.emplace_back(id, Measure{value, measureUnit(id), {}});
 }
-void MeasureSet::null(const std::string& id, const std::string& unit, const Text& reason) {
-    items_.emplace_back(id, Measure{std::nullopt, unit, reason});
+void MeasureSet::null(const std::string& id, const Text& reason) {
+    items_.emplace_back(id, Measure{std::nullopt, measureUnit(id), reason});
 }
 const Measure* MeasureSet::find(const std::string& id) const {
     for (const auto& [k, m] : items_)
@@ -53,15 +54,13 @@ std::string id(const std::string& signal, const char* measure, const char* axis 
     return s;
 }
 
-void nullAll(MeasureSet& out, const std::string& signal,
-             const std::vector<std::pair<const char*, const char*>>& per,
-             const std::vector<std::pair<const char*, const char*>>& twoD, bool resultantToo,
-             const Text& reason) {
-    for (const auto& [m, unit] : per) {
-        for (const char* ax : kAxes) out.null(id(signal, m, ax), unit, reason);
-        if (resultantToo) out.null(id(signal, m), unit, reason);
+// Every measure of a domain of the catalog null, with the reason.
+void nullDomain(MeasureSet& out, const std::string& signal, std::string_view domain, const Text& reason) {
+    for (const MeasureInfo* m : measuresOf(MeasureFamily::Sway, domain)) {
+        if (m->axes & kPerAxis)
+            for (const char* ax : kAxes) out.null(id(signal, m->name, ax), reason);
+        if (m->axes & kNoAxis) out.null(id(signal, m->name), reason);
     }
-    for (const auto& [m, unit] : twoD) out.null(id(signal, m), unit, reason);
 }
 
 }  // namespace
@@ -125,18 +124,12 @@ Ellipse ellipse95(const Series& ap, const Series& ml, const Conventions& c) {
 
 void timeDomainMeasures(const Series& apIn, const Series& mlIn, double fs, const Conventions& c,
                         const std::string& signal, MeasureSet& out) {
-    const std::vector<std::pair<const char*, const char*>> per = {
-        {"mean_distance", "m"},  {"rms", "m"}, {"range", "m"}, {"path_length", "m"}, {"mean_velocity", "m/s"},
-        {"mean_frequency", "Hz"}};
-    const std::vector<std::pair<const char*, const char*>> twoD = {{"ellipse_area_95", "m^2"},
-                                                                   {"circle_area_95", "m^2"},
-                                                                   {"sway_area_rate", "m^2/s"},
-                                                                   {"fractal_dimension", "1"}};
     const std::size_t n = apIn.size();
     if (n < 3 || static_cast<double>(n) / fs < kMinTimeDomainSeconds) {
-        nullAll(out, signal, per, twoD, true,
-                tooShortReason(quality_text::kTooShortTimeDomain, static_cast<double>(n) / fs,
-                               kMinTimeDomainSeconds));
+        const Text why = tooShortReason(quality_text::kTooShortTimeDomain, static_cast<double>(n) / fs,
+                                        kMinTimeDomainSeconds);
+        nullDomain(out, signal, "time", why);
+        nullDomain(out, signal, "area", why);
         return;
     }
     const Series ap = dsp::demeaned(apIn), ml = dsp::demeaned(mlIn);
@@ -173,31 +166,31 @@ void timeDomainMeasures(const Series& apIn, const Series& mlIn, double fs, const
     for (int k = 0; k < 3; ++k) {
         const double rms = std::sqrt(ss[k] / denom);
         const double vel = path[k] / T;
-        out.set(id(signal, "mean_distance", axes3[k]), md[k], "m");
-        out.set(id(signal, "rms", axes3[k]), rms, "m");
-        out.set(id(signal, "range", axes3[k]), ranges[k], "m");
-        out.set(id(signal, "path_length", axes3[k]), path[k], "m");
-        out.set(id(signal, "mean_velocity", axes3[k]), vel, "m/s");
+        out.set(id(signal, "mean_distance", axes3[k]), md[k]);
+        out.set(id(signal, "rms", axes3[k]), rms);
+        out.set(id(signal, "range", axes3[k]), ranges[k]);
+        out.set(id(signal, "path_length", axes3[k]), path[k]);
+        out.set(id(signal, "mean_velocity", axes3[k]), vel);
         // Prieto 1996: MFREQ = MVELO/(2π·MDIST) resultant, MVELO/(4√2·MDIST) per axis.
         const double f = k == 2 ? vel / (2.0 * pi * md[k]) : vel / (4.0 * std::sqrt(2.0) * md[k]);
         if (ranges[k] > kConstantLimit)
-            out.set(id(signal, "mean_frequency", axes3[k]), f, "Hz");
+            out.set(id(signal, "mean_frequency", axes3[k]), f);
         else
-            out.null(id(signal, "mean_frequency", axes3[k]), "Hz", coded(quality_text::kZeroMeanDistance));
+            out.null(id(signal, "mean_frequency", axes3[k]), coded(quality_text::kZeroMeanDistance));
     }
-    out.set(id(signal, "ellipse_area_95"), ellipseAreaFromMoments(ss[0], ss[1], sapml, N, c), "m^2");
+    out.set(id(signal, "ellipse_area_95"), ellipseAreaFromMoments(ss[0], ss[1], sapml, N, c));
     // 95 % confidence circle (Prieto 1996): π·(MDIST + z.05·sRD)², sRD = √(RDIST² − MDIST²).
     const double rdist2 = ss[2] / denom;
     const double srd = std::sqrt(std::max(0.0, rdist2 - md[2] * md[2]));
-    out.set(id(signal, "circle_area_95"), pi * std::pow(md[2] + 1.6448536269514722 * srd, 2), "m^2");
+    out.set(id(signal, "circle_area_95"), pi * std::pow(md[2] + 1.6448536269514722 * srd, 2));
     // Sway area per second (Hufschmidt et al. 1980): Σ|ap(i+1)·ml(i) − ap(i)·ml(i+1)| / (2T).
-    out.set(id(signal, "sway_area_rate"), swayArea / (2.0 * Tarea), "m^2/s");
+    out.set(id(signal, "sway_area_rate"), swayArea / (2.0 * Tarea));
     // Fractal dimension, curve length method (Prieto 1996): log N / log(N·d/path), N = steps.
     const double steps = N - 1.0;
     if (diam > kConstantLimit && path[2] > diam)
-        out.set(id(signal, "fractal_dimension"), std::log(steps) / std::log(steps * diam / path[2]), "1");
+        out.set(id(signal, "fractal_dimension"), std::log(steps) / std::log(steps * diam / path[2]));
     else
-        out.null(id(signal, "fractal_dimension"), "1", coded(quality_text::kDegeneratePath));
+        out.null(id(signal, "fractal_dimension"), coded(quality_text::kDegeneratePath));
 }
 
 dsp::Spectrum swaySpectrum(const Series& x, double fs, const Conventions& c) {
@@ -274,18 +267,10 @@ SpectralSummary summarise(const dsp::Spectrum& s, double lo, double hi, Spectral
 
 void spectralMeasures(const Series& ap, const Series& ml, double fs, const Conventions& c,
                       const std::string& signal, MeasureSet& out) {
-    const std::vector<std::pair<const char*, const char*>> per = {{"total_power", "m^2"},
-                                                                  {"f50", "Hz"},
-                                                                  {"f95", "Hz"},
-                                                                  {"centroid_frequency", "Hz"},
-                                                                  {"frequency_dispersion", "1"},
-                                                                  {"mean_power_frequency", "Hz"}};
     const double dur = static_cast<double>(ap.size()) / fs;
     if (dur < kMinSpectralSeconds) {
-        const Text why = tooShortReason(quality_text::kTooShortSpectrum, dur, kMinSpectralSeconds);
-        for (const auto& [m, u] : per)
-            for (const char* ax : kAxes) out.null(id(signal, m, ax), u, why);
-        out.null(id(signal, "mean_power_frequency"), "Hz", why);
+        nullDomain(out, signal, "frequency",
+                   tooShortReason(quality_text::kTooShortSpectrum, dur, kMinSpectralSeconds));
         return;
     }
     const double hi = c.band_max_hz > 0 ? std::min(c.band_max_hz, 0.5 * fs) : 0.5 * fs;
@@ -294,8 +279,8 @@ void spectralMeasures(const Series& ap, const Series& ml, double fs, const Conve
     for (int a = 0; a < 2; ++a) {
         const auto [lo, up] = dsp::extremes(*xs[a]);
         if (!(up - lo > kConstantLimit)) {
-            for (const auto& [m, u] : per)
-                out.null(id(signal, m, kAxes[a]), u, coded(quality_text::kConstantNoSpectrum));
+            for (const MeasureInfo* m : measuresOf(MeasureFamily::Sway, "frequency"))
+                out.null(id(signal, m->name, kAxes[a]), coded(quality_text::kConstantNoSpectrum));
             sum[a] = {0, 0, 0, 0, 0, 0};
             continue;
         }
@@ -304,31 +289,30 @@ void spectralMeasures(const Series& ap, const Series& ml, double fs, const Conve
         const auto& s = sum[a];
         const std::string ax = kAxes[a];
         if (!(s.mu0 > 0)) {
-            for (const auto& [m, u] : per)
-                out.null(id(signal, m, kAxes[a]), u, coded(quality_text::kNoPowerInBand));
+            for (const MeasureInfo* m : measuresOf(MeasureFamily::Sway, "frequency"))
+                out.null(id(signal, m->name, kAxes[a]), coded(quality_text::kNoPowerInBand));
             continue;
         }
-        out.set(id(signal, "total_power", kAxes[a]), s.mu0, "m^2");
-        out.set(id(signal, "f50", kAxes[a]), s.f50, "Hz");
-        out.set(id(signal, "f95", kAxes[a]), s.f95, "Hz");
-        out.set(id(signal, "centroid_frequency", kAxes[a]), std::sqrt(s.mu2 / s.mu0), "Hz");
+        out.set(id(signal, "total_power", kAxes[a]), s.mu0);
+        out.set(id(signal, "f50", kAxes[a]), s.f50);
+        out.set(id(signal, "f95", kAxes[a]), s.f95);
+        out.set(id(signal, "centroid_frequency", kAxes[a]), std::sqrt(s.mu2 / s.mu0));
         out.set(id(signal, "frequency_dispersion", kAxes[a]),
-                std::sqrt(std::max(0.0, 1.0 - s.mu1 * s.mu1 / (s.mu0 * s.mu2))), "1");
-        out.set(id(signal, "mean_power_frequency", kAxes[a]), s.mu1 / s.mu0, "Hz");
+                std::sqrt(std::max(0.0, 1.0 - s.mu1 * s.mu1 / (s.mu0 * s.mu2))));
+        out.set(id(signal, "mean_power_frequency", kAxes[a]), s.mu1 / s.mu0);
     }
     const double w = sum[0].plainSum + sum[1].plainSum;
     if (sum[0].mu0 > 0 && sum[1].mu0 > 0 && w > 0)
         out.set(id(signal, "mean_power_frequency"),
-                (sum[0].mu1 / sum[0].mu0 * sum[0].plainSum + sum[1].mu1 / sum[1].mu0 * sum[1].plainSum) / w,
-                "Hz");
+                (sum[0].mu1 / sum[0].mu0 * sum[0].plainSum + sum[1].mu1 / sum[1].mu0 * sum[1].plainSum) / w);
     else
-        out.null(id(signal, "mean_power_frequency"), "Hz", coded(quality_text::kNoPowerInBand));
+        out.null(id(signal, "mean_power_frequency"), coded(quality_text::kNoPowerInBand));
 }
 
 void equilibriumScore(const Series& comAp, double height_m, const std::string& signal, MeasureSet& out) {
     const std::string mid = signal + ".equilibrium_score";
     if (comAp.size() < 3) {
-        out.null(mid, "1", coded(quality_text::kTooShort));
+        out.null(mid, coded(quality_text::kTooShort));
         return;
     }
     // θ = atan2(x − x̄, h) is increasing in x, and so is the rounded x − x̄: the extreme angles are
@@ -343,10 +327,10 @@ void equilibriumScore(const Series& comAp, double height_m, const std::string& s
     const double thHi = std::atan2(hi - m, h) * 180.0 / pi, thLo = std::atan2(lo - m, h) * 180.0 / pi;
     const double range = thHi - thLo;
     if (!std::isfinite(range)) {
-        out.null(mid, "1", coded(quality_text::kNonFiniteCom));
+        out.null(mid, coded(quality_text::kNonFiniteCom));
         return;
     }
-    out.set(mid, 100.0 * (12.5 - range) / 12.5, "1");
+    out.set(mid, 100.0 * (12.5 - range) / 12.5);
 }
 
 std::optional<double> rombergQuotient(const MeasureSet& eo, const MeasureSet& ec, const std::string& mid) {

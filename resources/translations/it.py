@@ -1,6 +1,8 @@
 # Italian translations of SwayLab's user interface: source (English) → Italian.
 # scripts/update-translations applies them to swaylab_it.ts after lupdate; keep them in step.
 IT = {
+'pendulum filter': 'filtro del pendolo', 'zero-point integration': 'integrazione ai punti zero',
+'instantaneous': 'istantaneo', 'low-pass COP': 'COP filtrato passa-basso', 'trunk IMU': 'IMU al tronco',
 'Forward': 'Avanti', 'Forward right': 'Avanti a destra', 'Right': 'Destra', 'Backward right': 'Indietro a destra',
 'Backward': 'Indietro', 'Backward left': 'Indietro a sinistra', 'Left': 'Sinistra', 'Forward left': 'Avanti a sinistra',
 'mean distance': 'distanza media', 'RMS distance': 'distanza RMS', 'range': 'escursione', 'path length': 'lunghezza del percorso',

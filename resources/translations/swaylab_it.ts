@@ -165,6 +165,58 @@
         <source>sway angle range</source>
         <translation>escursione dell'angolo di oscillazione</translation>
     </message>
+    <message>
+        <source>pendulum filter</source>
+        <translation>filtro del pendolo</translation>
+    </message>
+    <message>
+        <source>zero-point integration</source>
+        <translation>integrazione ai punti zero</translation>
+    </message>
+    <message>
+        <source>instantaneous</source>
+        <translation>istantaneo</translation>
+    </message>
+    <message>
+        <source>low-pass COP</source>
+        <translation>COP filtrato passa-basso</translation>
+    </message>
+    <message>
+        <source>trunk IMU</source>
+        <translation>IMU al tronco</translation>
+    </message>
+    <message>
+        <source>Forward</source>
+        <translation>Avanti</translation>
+    </message>
+    <message>
+        <source>Forward right</source>
+        <translation>Avanti a destra</translation>
+    </message>
+    <message>
+        <source>Right</source>
+        <translation>Destra</translation>
+    </message>
+    <message>
+        <source>Backward right</source>
+        <translation>Indietro a destra</translation>
+    </message>
+    <message>
+        <source>Backward</source>
+        <translation>Indietro</translation>
+    </message>
+    <message>
+        <source>Backward left</source>
+        <translation>Indietro a sinistra</translation>
+    </message>
+    <message>
+        <source>Left</source>
+        <translation>Sinistra</translation>
+    </message>
+    <message>
+        <source>Forward left</source>
+        <translation>Avanti a sinistra</translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>

@@ -5,10 +5,14 @@
 #include <numbers>
 #include <numeric>
 #include <random>
+#include <set>
 
+#include "swaylab/core/analysis.h"
 #include "swaylab/core/diffusion.h"
 #include "swaylab/core/geometry.h"
+#include "swaylab/core/measure_catalog.h"
 #include "swaylab/core/measures.h"
+#include "swaylab/core/simulation.h"
 
 using namespace swaylab;
 using std::numbers::pi;
@@ -243,10 +247,38 @@ class TestMeasures : public QObject {
         swaylab::equilibriumScore(Series(2, 0.0), H, "short", bad);
         QVERIFY(!bad.value("short.equilibrium_score"));
     }
+    // Every measure analyze gives is in the catalog, with the catalog's unit; every catalogued
+    // measure of the sway and IMU families is given.
+    void everyMeasureIsCatalogued() {
+        SimulationParams p;
+        p.duration_s = 30;
+        const Recording rec = simulate(p);
+        AnalysisOptions o;
+        o.height_m = p.height_m;
+        o.mass_kg = p.mass_kg;
+        const TrialResult r = analyze(rec, o);
+        std::set<std::string> names;
+        for (const auto& [id, m] : r.measures.items()) {
+            const MeasureInfo* info = measureInfo(id);
+            QVERIFY2(info, id.c_str());
+            QCOMPARE(m.unit, std::string(info->unit));
+            names.insert(std::string(info->family == MeasureFamily::Imu ? "imu." : "") + info->name);
+        }
+        for (const MeasureInfo& m : measureCatalog())
+            if (m.family != MeasureFamily::Los)
+                QVERIFY2(names.count(std::string(m.family == MeasureFamily::Imu ? "imu." : "") + m.name),
+                         m.name);
+        const MeasureId los = parseMeasureId("los.forward_right.reaction_time");
+        QCOMPARE(los.direction, std::string("forward_right"));
+        QCOMPARE(los.name, std::string("reaction_time"));
+        QCOMPARE(measureUnit("los.left.movement_velocity"), std::string("rad/s"));
+        QCOMPARE(measureUnit("com_zero_point.sda_critical_time.ml"), std::string("s"));
+        QVERIFY(!measureInfo("cop.no_such_measure"));
+    }
     void rombergQuotient() {
         MeasureSet eo, ec;
-        eo.set("cop.ellipse_area_95", 2.0e-4, "m^2");
-        ec.set("cop.ellipse_area_95", 3.0e-4, "m^2");
+        eo.set("cop.ellipse_area_95", 2.0e-4);
+        ec.set("cop.ellipse_area_95", 3.0e-4);
         QCOMPARE(*swaylab::rombergQuotient(eo, ec, "cop.ellipse_area_95"), 1.5);
         QVERIFY(!swaylab::rombergQuotient(eo, ec, "cop.mean_velocity"));
     }

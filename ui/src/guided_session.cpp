@@ -441,23 +441,7 @@ void GuidedSession::finishTrial(const QString& status, const QString& reason, st
             std::vector<double> rel;
             for (double c : cues) rel.push_back(c - p->result.start_time);
             p->los = losMeasures(ap, ml, p->result.fs, targets, rel, lo);
-            for (const auto& d : p->los) {
-                const std::string base = "los." + d.target.id + ".";
-                auto put = [&](const char* name, const std::optional<double>& v, double scale,
-                               const char* unit) {
-                    if (v)
-                        p->result.measures.set(base + name, *v * scale, unit);
-                    else
-                        p->result.measures.null(
-                            base + name, unit,
-                            d.reason.empty() ? Text(std::string("not computed")) : d.reason);
-                };
-                put("reaction_time", d.reaction_time_s, 1.0, "s");
-                put("movement_velocity", d.movement_velocity_deg_s, kDeg, "rad/s");
-                put("endpoint_excursion", d.endpoint_excursion_pct, 1.0, "%");
-                put("maximum_excursion", d.maximum_excursion_pct, 1.0, "%");
-                put("directional_control", d.directional_control_pct, 1.0, "%");
-            }
+            losMeasureSet(p->los, p->result.measures);
         }
         try {
             writeTrialFile(filePath, p->rec, p->info, &p->result);

@@ -6,6 +6,7 @@
 #include <map>
 #include <vector>
 
+#include "swaylab/core/measure_catalog.h"
 #include "swaylab/core/quality.h"
 
 namespace swaylab {
@@ -90,68 +91,45 @@ QString termLabel(const QString& term) {
 }
 
 QString measureName(const std::string& id) {
-    static const std::map<std::string, const char*> names = {
-        {"mean_distance", QT_TRANSLATE_NOOP("Measures", "mean distance")},
-        {"rms", QT_TRANSLATE_NOOP("Measures", "RMS distance")},
-        {"range", QT_TRANSLATE_NOOP("Measures", "range")},
-        {"path_length", QT_TRANSLATE_NOOP("Measures", "path length")},
-        {"mean_velocity", QT_TRANSLATE_NOOP("Measures", "mean velocity")},
-        {"mean_frequency", QT_TRANSLATE_NOOP("Measures", "mean frequency")},
-        {"ellipse_area_95", QT_TRANSLATE_NOOP("Measures", "95 % ellipse area")},
-        {"circle_area_95", QT_TRANSLATE_NOOP("Measures", "95 % circle area")},
-        {"sway_area_rate", QT_TRANSLATE_NOOP("Measures", "sway area per second")},
-        {"fractal_dimension", QT_TRANSLATE_NOOP("Measures", "fractal dimension")},
-        {"total_power", QT_TRANSLATE_NOOP("Measures", "total power")},
-        {"f50", QT_TRANSLATE_NOOP("Measures", "median frequency (F50)")},
-        {"f95", QT_TRANSLATE_NOOP("Measures", "95 % power frequency (F95)")},
-        {"centroid_frequency", QT_TRANSLATE_NOOP("Measures", "centroidal frequency")},
-        {"frequency_dispersion", QT_TRANSLATE_NOOP("Measures", "frequency dispersion")},
-        {"mean_power_frequency", QT_TRANSLATE_NOOP("Measures", "mean power frequency")},
-        {"equilibrium_score", QT_TRANSLATE_NOOP("Measures", "equilibrium score")},
-        {"reaction_time", QT_TRANSLATE_NOOP("Measures", "reaction time")},
-        {"movement_velocity", QT_TRANSLATE_NOOP("Measures", "movement velocity")},
-        {"endpoint_excursion", QT_TRANSLATE_NOOP("Measures", "endpoint excursion")},
-        {"maximum_excursion", QT_TRANSLATE_NOOP("Measures", "maximum excursion")},
-        {"directional_control", QT_TRANSLATE_NOOP("Measures", "directional control")},
-        {"sda_short_diffusion", QT_TRANSLATE_NOOP("Measures", "short-term diffusion coefficient")},
-        {"sda_long_diffusion", QT_TRANSLATE_NOOP("Measures", "long-term diffusion coefficient")},
-        {"sda_critical_time", QT_TRANSLATE_NOOP("Measures", "critical time (diffusion)")},
-        {"sda_critical_msd", QT_TRANSLATE_NOOP("Measures", "critical mean square displacement")},
-        {"sda_short_scaling", QT_TRANSLATE_NOOP("Measures", "short-term scaling exponent")},
-        {"sda_long_scaling", QT_TRANSLATE_NOOP("Measures", "long-term scaling exponent")},
-        {"acc_rms", QT_TRANSLATE_NOOP("Measures", "RMS acceleration")},
-        {"jerk", QT_TRANSLATE_NOOP("Measures", "jerk")},
-        {"sway_angle_rms", QT_TRANSLATE_NOOP("Measures", "RMS sway angle")},
-        {"sway_angle_range", QT_TRANSLATE_NOOP("Measures", "sway angle range")},
-    };
-    // signal . name [. axis]
-    std::string rest = id, signal, axis;
-    const auto dot = rest.find('.');
-    if (dot != std::string::npos) signal = rest.substr(0, dot), rest = rest.substr(dot + 1);
-    for (const char* ax : {".ap", ".ml"}) {
-        const std::string a = ax;
-        if (rest.size() > a.size() && rest.compare(rest.size() - a.size(), a.size(), a) == 0) {
-            axis = a.substr(1);
-            rest = rest.substr(0, rest.size() - a.size());
-        }
-    }
-    std::string last = rest;
-    const auto d2 = rest.rfind('.');
-    if (d2 != std::string::npos) last = rest.substr(d2 + 1);
-    const auto it = names.find(last);
-    QString name = it != names.end() ? QCoreApplication::translate("Measures", it->second)
-                                     : QString::fromStdString(last).replace('_', ' ');
-    QString sig = QString::fromStdString(signal).toUpper();
-    if (signal.rfind("com_", 0) == 0)
-        sig = QStringLiteral("COM (%1)").arg(QString::fromStdString(signal.substr(4)));
-    if (signal == "isway") sig = QStringLiteral("ISway");
-    if (signal == "imu") sig = QStringLiteral("IMU");
-    if (signal == "los")
-        sig = QStringLiteral("LOS %1").arg(
-            QString::fromStdString(rest.substr(0, rest.find('.'))).replace('_', ' '));
+    const MeasureId m = parseMeasureId(id);
+    const MeasureInfo* info = measureInfo(id);
+    const QString name = info ? QCoreApplication::translate("Measures", info->label)
+                              : QString::fromStdString(m.name).replace('_', ' ');
+    QString sig = QString::fromStdString(m.signal).toUpper();
+    if (m.signal.rfind("com_", 0) == 0)
+        sig = QStringLiteral("COM (%1)").arg(comMethodLabel(m.signal.substr(4)));
+    if (m.signal == "imu") sig = QStringLiteral("IMU");
+    if (m.signal == "los") sig = QStringLiteral("LOS %1:").arg(losDirectionLabel(m.direction));
     QString out = sig.isEmpty() ? name : sig + ' ' + name;
-    if (!axis.empty()) out += QStringLiteral(" (%1)").arg(QString::fromStdString(axis).toUpper());
+    if (!m.axis.empty()) out += QStringLiteral(" (%1)").arg(QString::fromStdString(m.axis).toUpper());
     return out;
+}
+
+QString comMethodLabel(const std::string& method) {
+    static const std::map<std::string, const char*> labels = {
+        {"ip_filter", QT_TRANSLATE_NOOP("Measures", "pendulum filter")},
+        {"zero_point", QT_TRANSLATE_NOOP("Measures", "zero-point integration")},
+        {"instantaneous", QT_TRANSLATE_NOOP("Measures", "instantaneous")},
+        {"lowpass", QT_TRANSLATE_NOOP("Measures", "low-pass COP")},
+        {"imu", QT_TRANSLATE_NOOP("Measures", "trunk IMU")}};
+    const auto it = labels.find(method);
+    return it == labels.end() ? QString::fromStdString(method)
+                              : QCoreApplication::translate("Measures", it->second);
+}
+
+QString losDirectionLabel(const std::string& direction) {
+    static const std::map<std::string, const char*> labels = {
+        {"forward", QT_TRANSLATE_NOOP("Measures", "Forward")},
+        {"forward_right", QT_TRANSLATE_NOOP("Measures", "Forward right")},
+        {"right", QT_TRANSLATE_NOOP("Measures", "Right")},
+        {"backward_right", QT_TRANSLATE_NOOP("Measures", "Backward right")},
+        {"backward", QT_TRANSLATE_NOOP("Measures", "Backward")},
+        {"backward_left", QT_TRANSLATE_NOOP("Measures", "Backward left")},
+        {"left", QT_TRANSLATE_NOOP("Measures", "Left")},
+        {"forward_left", QT_TRANSLATE_NOOP("Measures", "Forward left")}};
+    const auto it = labels.find(direction);
+    return it == labels.end() ? QString::fromStdString(direction).replace('_', ' ')
+                              : QCoreApplication::translate("Measures", it->second);
 }
 
 QString flagPlaces(const std::vector<TimeSpan>& spans) {

@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "swaylab/core/measures.h"
 #include "swaylab/core/text.h"
 #include "swaylab/core/types.h"
 
@@ -71,5 +72,10 @@ struct LosDirectionResult {
 std::vector<LosDirectionResult> losMeasures(const Series& ap_deg, const Series& ml_deg, double fs,
                                             const std::array<LosTarget, 8>& targets,
                                             const std::vector<double>& cues, const LosOptions& opt);
+
+/// The per-direction results as measures los.<direction>.<name> (measure_catalog.h; SI: the
+/// movement velocity in rad/s, excursions and directional control in %); a missing value is null
+/// with the direction's reason.
+void losMeasureSet(const std::vector<LosDirectionResult>& results, MeasureSet& out);
 
 }  // namespace swaylab

@@ -22,8 +22,9 @@ struct Measure {
 /// Ordered map of measure id → Measure (insertion order is the display order).
 class MeasureSet {
   public:
-    void set(const std::string& id, double value, const std::string& unit);
-    void null(const std::string& id, const std::string& unit, const Text& reason);
+    /// The unit of every measure comes from the catalog (measure_catalog.h).
+    void set(const std::string& id, double value);
+    void null(const std::string& id, const Text& reason);
     const Measure* find(const std::string& id) const;
     std::optional<double> value(const std::string& id) const;
     const std::vector<std::pair<std::string, Measure>>& items() const { return items_; }

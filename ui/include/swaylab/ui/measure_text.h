@@ -27,8 +27,13 @@ QString flagWhere(const std::string& id, const std::vector<TimeSpan>& spans);
 /// A quality warning with where its samples are: "⚠ <message> (at <places>)", for the longest
 /// valid stretch "(left out: <places>)"; without places, as the message says.
 QString flagWithPlaces(const std::string& id, const QString& message, const std::vector<TimeSpan>& spans);
-/// "cop.mean_velocity.ap" → "COP mean velocity (AP)".
+/// "cop.mean_velocity.ap" → "COP mean velocity (AP)": the catalog's label (measure_catalog.h),
+/// translated, with the signal and the axis.
 QString measureName(const std::string& id);
+/// A COM method id in words: "ip_filter" → "pendulum filter" (translated).
+QString comMethodLabel(const std::string& method);
+/// A limits-of-stability direction id in words: "forward_right" → "forward right" (translated).
+QString losDirectionLabel(const std::string& direction);
 /// A quality message or a null reason in the user's language: its template translated by its code
 /// (core/text.h), coded arguments translated too, numbers in the locale's format; a plain text (an
 /// older file's English, a reader's error) as it is.
