@@ -15,6 +15,7 @@
 #include "swaylab/core/errors.h"
 #include "swaylab/core/simulation.h"
 #include "swaylab/core/version.h"
+#include "swaylab/devices/device_registry.h"
 #include "swaylab/devices/reader.h"
 #include "swaylab/devices/serial_device.h"
 #include "swaylab/devices/simulator_device.h"
@@ -422,7 +423,8 @@ int cmdRecord(const std::vector<std::string>& args) {
     if (wantsHelp(args)) {
         std::puts(
             "Usage: swaylab-cli record --study DIR --patient ID --protocol NAME [--condition C]\n"
-            "                          [--device sim|serial:PATH|wbb:PATH] [--duration S] [--seed N]\n"
+            "                          [--device sim|serial:PATH|wbb:PATH|replay:FILE] [--duration S] "
+            "[--seed N]\n"
             "Records one trial headless. Samples go to an append-only journal (flushed 4× per second) and,\n"
             "when the trial ends, into an analysed trial file. SIGINT/SIGTERM stop early and store the\n"
             "trial as 'aborted'; after a crash the next command on the study recovers the journal.\n"
@@ -448,23 +450,18 @@ int cmdRecord(const std::vector<std::string>& args) {
     const std::optional<Patient> pt = findPatient(study, "record", *pid);
     const std::string dev = p.get("device").value_or("sim");
     const std::string condition = p.get("condition").value_or("eo-firm");
+    DeviceContext ctx;
+    ctx.duration_s = duration;
+    ctx.height_m = pt->height_cm / 100.0;
+    ctx.mass_kg = pt->mass_kg;
+    ctx.condition = condition;
+    ctx.seed = static_cast<std::uint64_t>(p.number("seed").value_or(1));
+    if (!deviceKindOf(dev)) throw UsageError("record: --device expects " + deviceSpecForms());
     std::unique_ptr<Device> device;
-    if (dev == "sim") {
-        SimulationParams sp;
-        sp.duration_s = duration;
-        sp.height_m = pt->height_cm / 100.0;
-        sp.mass_kg = pt->mass_kg;
-        if (condition == "eo-firm" || condition == "ec-firm" || condition == "eo-foam" ||
-            condition == "ec-foam")
-            sp.condition = condition;
-        sp.seed = static_cast<std::uint64_t>(p.number("seed").value_or(1));
-        device = std::make_unique<SimulatorDevice>(sp, SimulatorDevice::Pacing::RealTime);
-    } else if (dev.rfind("serial:", 0) == 0) {
-        device = std::make_unique<SerialDevice>(QString::fromStdString(dev.substr(7)));
-    } else if (dev.rfind("wbb:", 0) == 0) {
-        device = std::make_unique<WbbDevice>(QString::fromStdString(dev.substr(4)));
-    } else {
-        throw UsageError("record: --device expects sim, serial:PATH or wbb:PATH");
+    try {
+        device = makeDevice(dev, ctx);
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(std::string("record: ") + e.what());
     }
     TrialInfo info;
     info.uuid = newUuid().toStdString();

@@ -8,6 +8,7 @@ add_library(swaylab_devices STATIC
   src/c3d_writer.cpp
   src/ring_buffer.cpp
   src/device.cpp
+  src/device_registry.cpp
   src/simulator_device.cpp
   src/serial_device.cpp
   src/wbb_device.cpp

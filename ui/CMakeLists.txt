@@ -24,6 +24,7 @@ endif()
 # swaylab_ui: Qt Widgets + QCustomPlot. Depends on every module above; nothing depends on it.
 add_library(swaylab_ui STATIC
   src/acquisition_session.cpp
+  src/device_chooser.cpp
   src/first_run_dialog.cpp
   src/guided_session.cpp
   src/live_view.cpp
@@ -37,6 +38,7 @@ add_library(swaylab_ui STATIC
   src/settings_dialog.cpp
   src/trends_view.cpp
   include/swaylab/ui/acquisition_session.h
+  include/swaylab/ui/device_chooser.h
   include/swaylab/ui/first_run_dialog.h
   include/swaylab/ui/guided_session.h
   include/swaylab/ui/live_view.h

@@ -1,6 +1,10 @@
 # Italian translations of SwayLab's user interface: source (English) → Italian.
 # scripts/update-translations applies them to swaylab_it.ts after lupdate; keep them in step.
 IT = {
+'Serial device (SwayLab line protocol)': 'Dispositivo seriale (protocollo SwayLab)', 'serial port': 'porta seriale',
+'event device': 'dispositivo di eventi', 'recording file': 'file di registrazione', '%1:': '%1:',
+'None found on this computer. %1:': 'Nessuno trovato su questo computer. %1:',
+'The device cannot be started: %1': 'Il dispositivo non può essere avviato: %1',
 'pendulum filter': 'filtro del pendolo', 'zero-point integration': 'integrazione ai punti zero',
 'instantaneous': 'istantaneo', 'low-pass COP': 'COP filtrato passa-basso', 'trunk IMU': 'IMU al tronco',
 'Forward': 'Avanti', 'Forward right': 'Avanti a destra', 'Right': 'Destra', 'Backward right': 'Indietro a destra',

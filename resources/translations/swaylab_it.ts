@@ -1,6 +1,37 @@
 <?xml version='1.0' encoding='utf-8'?>
 <TS version="2.1" language="it_IT">
 <context>
+    <name>Devices</name>
+    <message>
+        <source>Simulator</source>
+        <translation>Simulatore</translation>
+    </message>
+    <message>
+        <source>Serial device (SwayLab line protocol)</source>
+        <translation>Dispositivo seriale (protocollo SwayLab)</translation>
+    </message>
+    <message>
+        <source>serial port</source>
+        <translation>porta seriale</translation>
+    </message>
+    <message>
+        <source>Wii Balance Board</source>
+        <translation>Wii Balance Board</translation>
+    </message>
+    <message>
+        <source>event device</source>
+        <translation>dispositivo di eventi</translation>
+    </message>
+    <message>
+        <source>Replay a recording</source>
+        <translation>Riproduci una registrazione</translation>
+    </message>
+    <message>
+        <source>recording file</source>
+        <translation>file di registrazione</translation>
+    </message>
+</context>
+<context>
     <name>LosView</name>
     <message>
         <source>Forward</source>
@@ -792,6 +823,25 @@
     </message>
 </context>
 <context>
+    <name>swaylab::DeviceChooser</name>
+    <message>
+        <source>Device</source>
+        <translation>Dispositivo</translation>
+    </message>
+    <message>
+        <source>Recordings (*.h5 *.c3d *.C3D *.csv *.tsv *.txt);;All files (*)</source>
+        <translation>Registrazioni (*.h5 *.c3d *.C3D *.csv *.tsv *.txt);;Tutti i file (*)</translation>
+    </message>
+    <message>
+        <source>%1:</source>
+        <translation>%1:</translation>
+    </message>
+    <message>
+        <source>None found on this computer. %1:</source>
+        <translation>Nessuno trovato su questo computer. %1:</translation>
+    </message>
+</context>
+<context>
     <name>swaylab::FirstRunDialog</name>
     <message>
         <source>Welcome to SwayLab</source>
@@ -963,6 +1013,10 @@
     <message>
         <source>The acquisition journal cannot be written (%1). The trial goes on and is stored at its end, but a crash before then would lose it.</source>
         <translation>Il giornale di acquisizione non può essere scritto (%1). La prova continua e viene salvata alla fine, ma un arresto anomalo prima di allora la perderebbe.</translation>
+    </message>
+    <message>
+        <source>The device cannot be started: %1</source>
+        <translation>Il dispositivo non può essere avviato: %1</translation>
     </message>
 </context>
 <context>
@@ -1210,26 +1264,6 @@
         <translation>Acquisizione</translation>
     </message>
     <message>
-        <source>Device</source>
-        <translation>Dispositivo</translation>
-    </message>
-    <message>
-        <source>Simulator</source>
-        <translation>Simulatore</translation>
-    </message>
-    <message>
-        <source>Serial device…</source>
-        <translation>Dispositivo seriale…</translation>
-    </message>
-    <message>
-        <source>Wii Balance Board…</source>
-        <translation>Wii Balance Board…</translation>
-    </message>
-    <message>
-        <source>Replay a file…</source>
-        <translation>Riproduci un file…</translation>
-    </message>
-    <message>
         <source> Device: </source>
         <translation> Dispositivo: </translation>
     </message>
@@ -1413,34 +1447,6 @@
     <message>
         <source>Stop</source>
         <translation>Ferma</translation>
-    </message>
-    <message>
-        <source>Serial device</source>
-        <translation>Dispositivo seriale</translation>
-    </message>
-    <message>
-        <source>Port (SwayLab line protocol):</source>
-        <translation>Porta (protocollo di linea SwayLab):</translation>
-    </message>
-    <message>
-        <source>Wii Balance Board</source>
-        <translation>Wii Balance Board</translation>
-    </message>
-    <message>
-        <source>No board found (pair it and load hid-wiimote). Event device:</source>
-        <translation>Nessuna pedana trovata (associarla e caricare hid-wiimote). Dispositivo di eventi:</translation>
-    </message>
-    <message>
-        <source>Board:</source>
-        <translation>Pedana:</translation>
-    </message>
-    <message>
-        <source>Replay a recording</source>
-        <translation>Riproduci una registrazione</translation>
-    </message>
-    <message>
-        <source>Recordings (*.h5 *.c3d *.C3D *.csv *.tsv *.txt);;All files (*)</source>
-        <translation>Registrazioni (*.h5 *.c3d *.C3D *.csv *.tsv *.txt);;Tutti i file (*)</translation>
     </message>
     <message>
         <source>Replay</source>

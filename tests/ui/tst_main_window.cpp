@@ -18,6 +18,7 @@
 #include "swaylab/storage/study.h"
 #include "swaylab/storage/trial_file.h"
 #include "swaylab/ui/acquisition_session.h"
+#include "swaylab/ui/device_chooser.h"
 #include "swaylab/ui/first_run_dialog.h"
 #include "swaylab/ui/live_view.h"
 #include "swaylab/ui/main_window.h"

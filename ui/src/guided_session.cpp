@@ -135,9 +135,15 @@ void GuidedSession::startStepDevice() {
     losTarget_ = -1;
     cues_.clear();
     lowRun_ = liftRun_ = 0;
-    std::unique_ptr<Device> dev = factory_(s, protocol_);
+    std::unique_ptr<Device> dev;
+    QString why = tr("No device to record with.");
+    try {
+        dev = factory_(s, protocol_);
+    } catch (const std::exception& e) {  // a device that cannot be made (a bad port, an unreadable file)
+        why = tr("The device cannot be started: %1").arg(QString::fromStdString(e.what()));
+    }
     if (!dev) {
-        setPhase(Phase::Aborted, tr("No device to record with."));
+        setPhase(Phase::Aborted, why);
         emit runFinished(static_cast<int>(stored_.size()), true);
         return;
     }

@@ -30,12 +30,10 @@
 #include <QPrinter>
 #include "swaylab/core/version.h"
 #include "swaylab/devices/reader.h"
-#include "swaylab/devices/replay_device.h"
-#include "swaylab/devices/serial_device.h"
 #include "swaylab/devices/simulator_device.h"
-#include "swaylab/devices/wbb_device.h"
 #include "swaylab/storage/study.h"
 #include "swaylab/ui/acquisition_session.h"
+#include "swaylab/ui/device_chooser.h"
 #include "swaylab/ui/live_view.h"
 #include "swaylab/ui/los_view.h"
 #include "swaylab/ui/patient_page.h"
@@ -153,13 +151,7 @@ MainWindow::MainWindow(const QString& studyDir, QWidget* parent) : QMainWindow(p
 
     auto* tb = addToolBar(tr("Acquisition"));
     tb->setObjectName("acquisitionToolbar");
-    deviceChooser_ = new QComboBox(this);
-    deviceChooser_->setObjectName("deviceChooser");
-    deviceChooser_->setAccessibleName(tr("Device"));
-    deviceChooser_->addItem(tr("Simulator"), QStringLiteral("sim"));
-    deviceChooser_->addItem(tr("Serial device…"), QStringLiteral("serial"));
-    deviceChooser_->addItem(tr("Wii Balance Board…"), QStringLiteral("wbb"));
-    deviceChooser_->addItem(tr("Replay a file…"), QStringLiteral("replay"));
+    deviceChooser_ = new DeviceChooser(this);
     tb->addWidget(new QLabel(tr(" Device: "), this));
     tb->addWidget(deviceChooser_);
     startAction_ = tb->addAction(tr("Start"));
@@ -373,58 +365,18 @@ void MainWindow::startSelectedDevice() {
 }
 
 GuidedSession::DeviceFactory MainWindow::deviceFactory(const Patient& pt, bool* ok) {
-    *ok = true;
-    const QString kind = deviceChooser_->currentData().toString();
-    QSettings settings;
-    if (kind == "sim") {
-        const double h = pt.height_cm > 0 ? pt.height_cm / 100.0 : 1.70,
-                     m = pt.mass_kg > 0 ? pt.mass_kg : 70.0;
-        return [h, m](const ProtocolStep& s, const Protocol& p) -> std::unique_ptr<Device> {
-            SimulationParams sp;
-            sp.height_m = h;
-            sp.mass_kg = m;
-            sp.condition = s.condition.simModel.toStdString();
-            sp.duration_s = std::min(7200.0, p.trialSeconds() + 600.0);  // the examiner may take a while
-            sp.step_on_at_s = 1.0;                                       // empty plate first: tare
-            sp.seed = static_cast<std::uint64_t>(QDateTime::currentMSecsSinceEpoch());
-            return std::make_unique<SimulatorDevice>(sp, SimulatorDevice::Pacing::RealTime);
-        };
+    const std::optional<std::string> spec = deviceChooser_->askSpec();
+    *ok = spec.has_value();
+    if (!spec) return {};
+    if (deviceChooser_->kindId() == "replay") {  // a file that cannot be read is said now, not per trial
+        try {
+            (void)readRecording(spec->substr(spec->find(':') + 1));
+        } catch (const std::exception& e) {
+            QMessageBox::warning(this, tr("Replay"), QString::fromStdString(e.what()));
+            return *ok = false, GuidedSession::DeviceFactory{};
+        }
     }
-    if (kind == "serial") {
-        const QString port = QInputDialog::getText(
-            this, tr("Serial device"), tr("Port (SwayLab line protocol):"), QLineEdit::Normal,
-            settings.value("devices/serialPort", "/dev/ttyUSB0").toString(), ok);
-        if (!*ok || port.isEmpty()) return *ok = false, GuidedSession::DeviceFactory{};
-        settings.setValue("devices/serialPort", port);
-        return [port](const ProtocolStep&, const Protocol&) { return std::make_unique<SerialDevice>(port); };
-    }
-    if (kind == "wbb") {
-        QStringList found;
-        for (const auto& b : discoverBalanceBoards()) found << QString::fromStdString(b.path);
-        const QString path =
-            found.isEmpty()
-                ? QInputDialog::getText(this, tr("Wii Balance Board"),
-                                        tr("No board found (pair it and load hid-wiimote). Event device:"),
-                                        QLineEdit::Normal, QStringLiteral("/dev/input/event0"), ok)
-                : QInputDialog::getItem(this, tr("Wii Balance Board"), tr("Board:"), found, 0, false, ok);
-        if (!*ok || path.isEmpty()) return *ok = false, GuidedSession::DeviceFactory{};
-        return [path](const ProtocolStep&, const Protocol&) { return std::make_unique<WbbDevice>(path); };
-    }
-    const QString file =
-        QFileDialog::getOpenFileName(this, tr("Replay a recording"), QString(),
-                                     tr("Recordings (*.h5 *.c3d *.C3D *.csv *.tsv *.txt);;All files (*)"));
-    if (file.isEmpty()) return *ok = false, GuidedSession::DeviceFactory{};
-    std::shared_ptr<Recording> rec;
-    try {
-        rec = std::make_shared<Recording>(readRecording(file.toStdString()));
-    } catch (const std::exception& e) {
-        QMessageBox::warning(this, tr("Replay"), QString::fromStdString(e.what()));
-        return *ok = false, GuidedSession::DeviceFactory{};
-    }
-    return [rec, file](const ProtocolStep&, const Protocol&) {
-        return std::make_unique<ReplayDevice>(*rec, ReplayDevice::Pacing::RealTime, 1.0,
-                                              "replay:" + file.toStdString());
-    };
+    return deviceFactoryFor(*spec, pt);
 }
 
 GuidedSession* MainWindow::startProtocol(const QString& protocolId, GuidedOptions opt,
@@ -444,8 +396,7 @@ GuidedSession* MainWindow::startProtocol(const QString& protocolId, GuidedOption
         bool ok = false;
         factory = deviceFactory(*pt, &ok);
         if (!ok) return nullptr;
-        if (deviceChooser_->currentData().toString() == "sim")
-            opt.auto_tare = true;  // its plate starts empty
+        if (deviceChooser_->kindId() == "sim") opt.auto_tare = true;  // its plate starts empty
     }
     if (opt.examiner.isEmpty())
         opt.examiner = QSettings().value("examiner", qEnvironmentVariable("USER")).toString();
@@ -463,6 +414,7 @@ GuidedSession* MainWindow::startProtocol(const QString& protocolId, GuidedOption
         }
     }
     if (QSettings().value("speakInstructions", false).toBool()) opt.speak = true;
+    protocolPanel_->attach(nullptr);
     delete run_;
     session_->stop();
     auto* g = new GuidedSession(session_, study_.get(), *pt, *it, std::move(factory), opt, this);

@@ -17,6 +17,7 @@ class QLabel;
 namespace swaylab {
 
 class AcquisitionSession;
+class DeviceChooser;
 class LiveView;
 class LosView;
 class PatientPage;
@@ -56,7 +57,7 @@ class MainWindow : public QMainWindow {
     bool reviewTrial(const QString& uuid);
     void openSettings();
     GuidedSession* run() const { return run_; }
-    QComboBox* deviceChooser() const { return deviceChooser_; }
+    DeviceChooser* deviceChooser() const { return deviceChooser_; }
     QLabel* deviceStatus() const { return deviceStatus_; }
     /// Starts the simulator (real-time pacing) as a free-running live device (no protocol).
     void startSimulator(const SimulationParams& p = {});
@@ -95,7 +96,7 @@ class MainWindow : public QMainWindow {
     QTabWidget* tabs_;
     QStackedWidget* liveStack_;
     QAction* startAction_;
-    QComboBox* deviceChooser_;
+    DeviceChooser* deviceChooser_;
     QLabel* deviceStatus_;
     std::unique_ptr<Study> study_;
     QPointer<GuidedSession> run_;

@@ -2,6 +2,7 @@
 // The guided-acquisition panel: the protocol chooser and, during a run, the phase, the patient's
 // instructions in large type, the countdown, the elapsed and remaining time, and the examiner's
 // buttons (Tare, Skip weight check, Start, Redo, Keep and continue, Abort).
+#include <QPointer>
 #include <QWidget>
 #include <vector>
 
@@ -38,7 +39,7 @@ class ProtocolPanel : public QWidget {
   private:
     void update(GuidedSession::Phase p, const QString& msg);
     std::vector<Protocol> protocols_;
-    GuidedSession* run_ = nullptr;
+    QPointer<GuidedSession> run_;  // cleared when the run is deleted (a new protocol starts)
     QComboBox* chooser_;
     QLabel *patient_, *description_, *phase_, *instructions_, *countdown_, *time_;
     QProgressBar* progress_;
