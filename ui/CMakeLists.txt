@@ -36,6 +36,7 @@ add_library(swaylab_ui STATIC
   src/protocol_panel.cpp
   src/review_view.cpp
   src/settings_dialog.cpp
+  src/study_jobs.cpp
   src/trends_view.cpp
   include/swaylab/ui/acquisition_session.h
   include/swaylab/ui/device_chooser.h
@@ -50,6 +51,7 @@ add_library(swaylab_ui STATIC
   include/swaylab/ui/protocol_panel.h
   include/swaylab/ui/review_view.h
   include/swaylab/ui/settings_dialog.h
+  include/swaylab/ui/study_jobs.h
   include/swaylab/ui/trends_view.h
   include/swaylab/ui/square_box.h
 )

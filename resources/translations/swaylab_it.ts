@@ -493,6 +493,32 @@
         <source>%1, trial %2: %3 (%4)</source>
         <translation>%1, prova %2: %3 (%4)</translation>
     </message>
+    <message numerus="yes">
+        <source>Importing %n recording(s)…</source>
+        <translation>
+            <numerusform>Importazione di %n registrazione/i…</numerusform><numerusform>Importazione di %n registrazione/i…</numerusform></translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Annulla</translation>
+    </message>
+    <message numerus="yes">
+        <source>Import cancelled: %n file(s) not imported.</source>
+        <translation>
+            <numerusform>Importazione annullata: %n file non importato/i.</numerusform><numerusform>Importazione annullata: %n file non importato/i.</numerusform></translation>
+    </message>
+    <message>
+        <source>Reading %1…</source>
+        <translation>Lettura di %1…</translation>
+    </message>
+    <message>
+        <source>Re-analysing the study…</source>
+        <translation>Rianalisi dello studio…</translation>
+    </message>
+    <message>
+        <source>Re-analysing trial %1 of %2…</source>
+        <translation>Rianalisi della prova %1 di %2…</translation>
+    </message>
 </context>
 <context>
     <name>Quality</name>
@@ -1468,24 +1494,6 @@
         <source>%1 · MRN %2 · %3 cm · %4 kg</source>
         <translation>%1 · MRN %2 · %3 cm · %4 kg</translation>
     </message>
-    <message numerus="yes">
-        <source>Importing %n recording(s)…</source>
-        <translation>
-            <numerusform>Importazione di %n registrazione/i…</numerusform><numerusform>Importazione di %n registrazione/i…</numerusform></translation>
-    </message>
-    <message>
-        <source>Cancel</source>
-        <translation>Annulla</translation>
-    </message>
-    <message numerus="yes">
-        <source>Import cancelled: %n file(s) not imported.</source>
-        <translation>
-            <numerusform>Importazione annullata: %n file non importato/i.</numerusform><numerusform>Importazione annullata: %n file non importato/i.</numerusform></translation>
-    </message>
-    <message>
-        <source>Reading %1…</source>
-        <translation>Lettura di %1…</translation>
-    </message>
     <message>
         <source>Imported %1 of %2 recording(s) into %3.</source>
         <translation>Importate %1 di %2 registrazioni per %3.</translation>
@@ -1555,14 +1563,6 @@
     <message>
         <source>Finish or abort the running protocol first.</source>
         <translation>Terminare o interrompere prima il protocollo in corso.</translation>
-    </message>
-    <message>
-        <source>Re-analysing the study…</source>
-        <translation>Rianalisi dello studio…</translation>
-    </message>
-    <message>
-        <source>Re-analysing trial %1 of %2…</source>
-        <translation>Rianalisi della prova %1 di %2…</translation>
     </message>
     <message>
         <source>Re-analysis cancelled: %1 trial(s) re-analysed.</source>

@@ -42,6 +42,7 @@
 #include "swaylab/ui/report.h"
 #include "swaylab/ui/review_view.h"
 #include "swaylab/ui/settings_dialog.h"
+#include "swaylab/ui/study_jobs.h"
 #include "swaylab/ui/trends_view.h"
 
 namespace swaylab {
@@ -474,63 +475,20 @@ int MainWindow::reanalyzeStudy(QStringList* problems) {
     } catch (const std::exception& e) {
         showMessage(tr("Analysis settings ignored: %1").arg(QString::fromStdString(e.what())));
     }
-    const QString dir = study_->dir();
-    QProgressDialog progress(tr("Re-analysing the study…"), tr("Cancel"), 0, 0, this);
-    progress.setObjectName("reanalyzeProgress");
-    progress.setWindowModality(Qt::WindowModal);
-    progress.setMinimumDuration(300);
-    std::atomic<std::size_t> done{0}, total{0};
-    std::atomic<bool> cancel{false};
+    QStringList errs;
+    bool cancelled = false;
     QElapsedTimer clock;
     clock.start();
-    // The study is opened again in the worker: its registry connection belongs to that thread.
-    using Outcome = std::pair<std::size_t, std::vector<std::string>>;
-    QFutureWatcher<Outcome> w;
-    QEventLoop loop;
-    connect(&w, &QFutureWatcherBase::finished, &loop, &QEventLoop::quit);
-    w.setFuture(QtConcurrent::run([dir, ao, &done, &total, &cancel]() -> Outcome {
-        std::vector<std::string> errors;
-        try {
-            Study s(dir);
-            const std::size_t n = s.reanalyze(
-                ao,
-                [&](std::size_t d, std::size_t t) {
-                    done = d;
-                    total = t;
-                    return !cancel.load();
-                },
-                &errors);
-            return {n, errors};
-        } catch (const std::exception& e) {
-            errors.push_back(e.what());
-            return {0, errors};
-        }
-    }));
-    QTimer tick;
-    connect(&tick, &QTimer::timeout, this, [&] {
-        if (total > 0) {
-            progress.setMaximum(static_cast<int>(total.load()));
-            progress.setValue(static_cast<int>(done.load()));
-            progress.setLabelText(tr("Re-analysing trial %1 of %2…").arg(done.load()).arg(total.load()));
-        }
-        if (progress.wasCanceled()) cancel = true;
-    });
-    tick.start(100);
-    loop.exec();
-    tick.stop();
-    const Outcome out = w.result();
-    progress.setValue(progress.maximum());
-    QStringList errs;
-    for (const auto& e : out.second) errs << QString::fromStdString(e);
+    const int n = reanalyseStudy(study_->dir(), ao.conventions, this, errs, cancelled);
     if (problems) *problems = errs;
     page_->refresh();
     patients_->reload();
     const QString conv = QString::fromStdString(ao.conventions.preset);
-    showMessage(cancel.load() ? tr("Re-analysis cancelled: %1 trial(s) re-analysed.").arg(out.first)
-                              : tr("Re-analysed %1 trial(s) in %2 s (preset %3).")
-                                    .arg(out.first)
-                                    .arg(static_cast<double>(clock.elapsed()) / 1000.0, 0, 'f', 1)
-                                    .arg(conv));
+    showMessage(cancelled ? tr("Re-analysis cancelled: %1 trial(s) re-analysed.").arg(n)
+                          : tr("Re-analysed %1 trial(s) in %2 s (preset %3).")
+                                .arg(n)
+                                .arg(static_cast<double>(clock.elapsed()) / 1000.0, 0, 'f', 1)
+                                .arg(conv));
     if (!errs.isEmpty()) {
         auto* box = new QMessageBox(
             QMessageBox::Warning, tr("Re-analysis"),
@@ -541,64 +499,21 @@ int MainWindow::reanalyzeStudy(QStringList* problems) {
         box->setAttribute(Qt::WA_DeleteOnClose);
         box->show();
     }
-    return static_cast<int>(out.first);
+    return n;
 }
 
 int MainWindow::importFiles(qint64 patientId, const QStringList& files, QStringList* problems) {
     const auto pt = study_ ? study_->patient(patientId) : std::nullopt;
     if (!pt) return 0;
-    QProgressDialog progress(tr("Importing %n recording(s)…", nullptr, static_cast<int>(files.size())),
-                             tr("Cancel"), 0, static_cast<int>(files.size()), this);
-    progress.setObjectName("importProgress");
-    progress.setWindowModality(Qt::WindowModal);
-    progress.setMinimumDuration(300);
-    QStringList errs;
-    int stored = 0;
-    for (int i = 0; i < files.size(); ++i) {
-        if (progress.wasCanceled()) {
-            errs << tr("Import cancelled: %n file(s) not imported.", nullptr,
-                       static_cast<int>(files.size() - i));
-            break;
-        }
-        progress.setValue(i);
-        progress.setLabelText(tr("Reading %1…").arg(QFileInfo(files[i]).fileName()));
-        const std::string path = files[i].toStdString();
-        const double h = pt->height_cm / 100.0, m = pt->mass_kg;
-        // Reading and analysis run in a worker thread; the event loop keeps the window alive.
-        QFutureWatcher<std::pair<Recording, TrialResult>> w;
-        QEventLoop loop;
-        connect(&w, &QFutureWatcherBase::finished, &loop, &QEventLoop::quit);
-        Conventions conv;
-        try {
-            conv = AppSettings::load().conventions();
-        } catch (const std::exception&) {
-        }
-        w.setFuture(QtConcurrent::run([path, h, m, conv] {
-            Recording rec = readRecording(path);
-            rec.subject.height_m = h;
-            rec.subject.mass_kg = m;
-            AnalysisOptions ao;
-            ao.conventions = conv;
-            TrialResult r = analyze(rec, ao);
-            return std::make_pair(std::move(rec), std::move(r));
-        }));
-        loop.exec();
-        try {
-            auto [rec, result] = w.result();
-            TrialInfo info;
-            info.patient_id = std::to_string(pt->id);
-            info.protocol = "import";
-            info.condition = rec.condition;
-            info.device = "import:" + QFileInfo(files[i]).fileName().toStdString();
-            study_->numberAsNextRepetition(info);
-            study_->storeTrial(rec, info, &result);
-            ++stored;
-        } catch (const std::exception& e) {
-            errs << QStringLiteral("%1: %2").arg(QFileInfo(files[i]).fileName(),
-                                                 QString::fromStdString(e.what()));
-        }
+    ImportRequest req;
+    req.patientId = patientId;
+    req.files = files;
+    try {
+        req.conventions = AppSettings::load().conventions();
+    } catch (const std::exception&) {
     }
-    progress.setValue(static_cast<int>(files.size()));
+    QStringList errs;
+    const int stored = importRecordings(*study_, req, this, errs);
     page_->refresh();
     patients_->reload();
     showMessage(tr("Imported %1 of %2 recording(s) into %3.").arg(stored).arg(files.size()).arg(pt->name));
