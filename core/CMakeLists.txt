@@ -19,6 +19,7 @@ add_library(swaylab_core STATIC
   src/analysis.cpp
   src/simulation.cpp
   src/los.cpp
+  src/stance_checks.cpp
 )
 target_include_directories(swaylab_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_BINARY_DIR}/generated)

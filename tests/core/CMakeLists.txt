@@ -1,4 +1,4 @@
-foreach(t dsp measures com cop imu simulation conventions quality los)
+foreach(t dsp measures com cop imu simulation conventions quality los stance_checks)
   swaylab_test(tst_core_${t} tst_${t}.cpp swaylab_core)
 endforeach()
 swaylab_test(tst_core_bds tst_bds.cpp swaylab_core swaylab_devices)

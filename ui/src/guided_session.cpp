@@ -37,6 +37,7 @@ GuidedSession::GuidedSession(AcquisitionSession* acq, Study* study, const Patien
     connect(acq_, &AcquisitionSession::tared, this, [this](const QString& summary) {
         if (phase_ == Phase::Tare) {
             cursor_ = acq_->samples();
+            weightCheck_.reset();
             setPhase(Phase::WeightCheck, tr("%1 Ask the patient to step onto the plate.").arg(summary));
             onData();
         }
@@ -134,7 +135,9 @@ void GuidedSession::startStepDevice() {
     deviceMessage_.clear();
     losTarget_ = -1;
     cues_.clear();
-    lowRun_ = liftRun_ = 0;
+    stepOff_.reset();
+    footLift_.reset();
+    weightCheck_.reset();
     std::unique_ptr<Device> dev;
     QString why = tr("No device to record with.");
     try {
@@ -191,7 +194,8 @@ void GuidedSession::startTrial() {
 void GuidedSession::beginRecording() {
     recordStart_ = opt_.fast ? cursor_ : acq_->samples();
     scanPos_ = recordStart_;
-    lowRun_ = liftRun_ = 0;
+    stepOff_.reset();
+    footLift_.reset();
     losTarget_ = -1;
     cues_.clear();
     // The journal: from the first recorded sample, in its own thread.
@@ -248,32 +252,23 @@ void GuidedSession::onData() {
     if (fs <= 0) return;
     const double bw = bodyWeightN();
     if (phase_ == Phase::WeightCheck) {
-        const std::size_t w =
-            std::max<std::size_t>(2, static_cast<std::size_t>(std::lround(opt_.weight_window_s * fs)));
-        // Scan forward from the cursor for the first steady window near the body weight.
-        double sum = 0;
-        std::size_t from = cursor_;
-        for (std::size_t i = cursor_; i < n; ++i) {
-            const double f = acq_->loadAt(i);
-            const bool ok = bw > 0 ? std::abs(f - bw) <= opt_.weight_tolerance * bw : f >= opt_.min_load_n;
-            if (!ok) {
-                from = i + 1;
-                sum = 0;
-                continue;
-            }
-            sum += f;
-            if (i + 1 - from >= w) {
+        // The first steady window near the body weight (core/stance_checks), fed from the cursor.
+        if (!weightCheck_)
+            weightCheck_.emplace(
+                bw, opt_.weight_tolerance, opt_.min_load_n,
+                std::max<std::size_t>(2, static_cast<std::size_t>(std::lround(opt_.weight_window_s * fs))));
+        for (std::size_t i = cursor_; i < n; ++i)
+            if (const auto mean = weightCheck_->feed(acq_->loadAt(i))) {
                 cursor_ = i + 1;
-                const double mean = sum / static_cast<double>(i + 1 - from);
+                weightCheck_.reset();
                 setPhase(Phase::Ready, tr("Load %1 N (%2 kg). %3")
-                                           .arg(mean, 0, 'f', 0)
-                                           .arg(mean / kGravity, 0, 'f', 1)
+                                           .arg(*mean, 0, 'f', 0)
+                                           .arg(*mean / kGravity, 0, 'f', 1)
                                            .arg(currentStep()->condition.instructions));
                 if (opt_.auto_start) startTrial();
                 return;
             }
-        }
-        cursor_ = from;  // nothing before here can start a steady window any more
+        cursor_ = n;
         return;
     }
     if (phase_ != Phase::Recording) return;
@@ -290,9 +285,9 @@ void GuidedSession::onData() {
         }
         const double f = acq_->loadAt(i);
         if (protocol_.checkStepOff && bw > 0) {
-            lowRun_ = f < opt_.step_off_fraction * bw ? lowRun_ + 1 : 0;
-            if (lowRun_ >= minRun) {
-                const std::size_t at = i + 1 - lowRun_;
+            if (!stepOff_) stepOff_.emplace(bw, opt_.step_off_fraction, minRun);
+            if (const auto run = stepOff_->feed(f)) {
+                const std::size_t at = i + 1 - *run;
                 finishTrial(QStringLiteral("flagged"),
                             tr("the patient stepped off the plate at %1 s")
                                 .arg(static_cast<double>(at - recordStart_) / fs, 0, 'f', 1),
@@ -301,22 +296,18 @@ void GuidedSession::onData() {
             }
         }
         if (protocol_.checkFootLift) {
-            if (const auto lr = acq_->leftRightAt(i); lr && f > 0) {
-                const bool leftUp = lr->first < opt_.foot_lift_fraction * f;
-                const bool rightUp = lr->second < opt_.foot_lift_fraction * f;
-                liftRun_ = leftUp || rightUp ? liftRun_ + 1 : 0;
-                if (leftUp) liftSide_ = tr("left");
-                if (rightUp) liftSide_ = tr("right");
-                if (liftRun_ >= minRun) {
-                    const std::size_t at = i + 1 - liftRun_;
-                    finishTrial(QStringLiteral("flagged"),
-                                tr("the %1 foot lifted at %2 s")
-                                    .arg(liftSide_)
-                                    .arg(static_cast<double>(at - recordStart_) / fs, 0, 'f', 1),
-                                at);
+            if (!footLift_) footLift_.emplace(opt_.foot_lift_fraction, minRun);
+            if (const auto lr = acq_->leftRightAt(i))
+                if (const auto lift = footLift_->feed(f, lr->first, lr->second)) {
+                    const std::size_t at = i + 1 - lift->run;
+                    finishTrial(
+                        QStringLiteral("flagged"),
+                        tr("the %1 foot lifted at %2 s")
+                            .arg(lift->side == FootLiftDetector::Side::Left ? tr("left") : tr("right"))
+                            .arg(static_cast<double>(at - recordStart_) / fs, 0, 'f', 1),
+                        at);
                     return;
                 }
-            }
         }
         if (protocol_.los) {
             const double cycle = L.window_s + L.return_s;

@@ -17,6 +17,7 @@
 
 #include "swaylab/core/analysis.h"
 #include "swaylab/core/los.h"
+#include "swaylab/core/stance_checks.h"
 #include "swaylab/storage/journal.h"
 #include "swaylab/storage/study.h"
 #include "swaylab/ui/protocol.h"
@@ -133,7 +134,11 @@ class GuidedSession : public QObject {
     Phase phase_ = Phase::Idle;
     QString message_;
     unsigned seed_ = 0;
-    std::size_t cursor_ = 0, recordStart_ = 0, scanPos_ = 0, lowRun_ = 0, liftRun_ = 0;
+    std::size_t cursor_ = 0, recordStart_ = 0, scanPos_ = 0;
+    // The stance checks (core/stance_checks), made when first needed and reset per trial.
+    std::optional<SteadyWeightDetector> weightCheck_;
+    std::optional<StepOffDetector> stepOff_;
+    std::optional<FootLiftDetector> footLift_;
     // Acquisition journal of the trial being recorded (written in its own thread): what reaches the
     // screen reaches the disk within ~0.3 s; removed once the trial is stored, recovered at the next
     // opening of the study after a crash.
@@ -143,7 +148,6 @@ class GuidedSession : public QObject {
     std::uint64_t journalSeq_ = 0;
     bool journalErrorShown_ = false;
     std::string trialUuid_;
-    QString liftSide_;
     QTimer countdownTimer_;
     int countdownLeft_ = 0;
     bool abortAfterStore_ = false, deviceEnded_ = false;
