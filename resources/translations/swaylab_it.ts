@@ -32,41 +32,6 @@
     </message>
 </context>
 <context>
-    <name>LosView</name>
-    <message>
-        <source>Forward</source>
-        <translation>Avanti</translation>
-    </message>
-    <message>
-        <source>Forward right</source>
-        <translation>Avanti a destra</translation>
-    </message>
-    <message>
-        <source>Right</source>
-        <translation>Destra</translation>
-    </message>
-    <message>
-        <source>Backward right</source>
-        <translation>Indietro a destra</translation>
-    </message>
-    <message>
-        <source>Backward</source>
-        <translation>Indietro</translation>
-    </message>
-    <message>
-        <source>Backward left</source>
-        <translation>Indietro a sinistra</translation>
-    </message>
-    <message>
-        <source>Left</source>
-        <translation>Sinistra</translation>
-    </message>
-    <message>
-        <source>Forward left</source>
-        <translation>Avanti a sinistra</translation>
-    </message>
-</context>
-<context>
     <name>Measures</name>
     <message>
         <source>mean distance</source>

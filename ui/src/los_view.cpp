@@ -16,20 +16,6 @@ namespace swaylab {
 
 namespace {
 constexpr double kRad = 180.0 / 3.14159265358979323846;
-QString directionName(const std::string& id) {
-    static const std::map<std::string, const char*> names = {
-        {"forward", QT_TRANSLATE_NOOP("LosView", "Forward")},
-        {"forward_right", QT_TRANSLATE_NOOP("LosView", "Forward right")},
-        {"right", QT_TRANSLATE_NOOP("LosView", "Right")},
-        {"backward_right", QT_TRANSLATE_NOOP("LosView", "Backward right")},
-        {"backward", QT_TRANSLATE_NOOP("LosView", "Backward")},
-        {"backward_left", QT_TRANSLATE_NOOP("LosView", "Backward left")},
-        {"left", QT_TRANSLATE_NOOP("LosView", "Left")},
-        {"forward_left", QT_TRANSLATE_NOOP("LosView", "Forward left")}};
-    const auto it = names.find(id);
-    return it == names.end() ? QString::fromStdString(id)
-                             : QCoreApplication::translate("LosView", it->second);
-}
 }  // namespace
 
 LosView::LosView(QWidget* parent) : QWidget(parent) {
@@ -141,7 +127,7 @@ void LosView::setActiveTarget(int i) {
             QPen(on ? QColor(0, 120, 40) : QColor(40, 90, 160), on ? 3 : 2));
     }
     prompt_->setText(i >= 0 ? tr("Lean towards the green target: %1.")
-                                  .arg(directionName(targets_[static_cast<std::size_t>(i)].id))
+                                  .arg(losDirectionLabel(targets_[static_cast<std::size_t>(i)].id))
                             : tr("Come back to the centre and stand still."));
     plot_->replot(QCustomPlot::rpQueuedReplot);
 }
@@ -179,7 +165,7 @@ void LosView::showResults(const std::vector<LosDirectionResult>& r) {
     for (const auto& d : r) {
         const int row = table_->rowCount();
         table_->insertRow(row);
-        auto* name = new QTableWidgetItem(directionName(d.target.id));
+        auto* name = new QTableWidgetItem(losDirectionLabel(d.target.id));
         if (!d.reason.empty()) name->setToolTip(qualityText(d.reason));
         table_->setItem(row, 0, name);
         const std::array<std::optional<double>, 5> v = {d.reaction_time_s, d.movement_velocity_deg_s,
