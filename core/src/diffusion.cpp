@@ -17,19 +17,23 @@ Series meanSquareDisplacement(const Series& xIn, std::size_t maxLag) {
     // Linear (not circular) correlation up to maxLag needs n + maxLag points of zero padding.
     const std::size_t len = dsp::fastFftSize(n + maxLag + 1);
     const double m = dsp::mean(xIn);
-    std::vector<double> x(len, 0.0), r;
-    for (std::size_t i = 0; i < n; ++i) x[i] = xIn[i] - m;
-    std::vector<std::complex<double>> spec;
-    dsp::realFft(x, spec);
-    for (auto& v : spec) v = std::norm(v);
-    dsp::inverseRealFft(spec, len, r);
+    dsp::RealTransform ft(len);  // the demeaned series, zero-padded; then its autocorrelation
+    double* r = ft.real();
+    for (std::size_t i = 0; i < n; ++i) r[i] = xIn[i] - m;
+    std::fill(r + n, r + len, 0.0);
+    ft.forward();
+    std::complex<double>* spec = ft.spectrum();
+    for (std::size_t k = 0; k < ft.bins(); ++k) spec[k] = std::norm(spec[k]);
+    ft.inverse();
     // The two sums of squares for lag τ are the whole sum less its first τ (tail) or last τ (head)
-    // terms.
+    // terms. The whole sum is the correlation at lag 0: with the FFT's own rounding, which then
+    // cancels at short lags, where the MSD is a small difference of large sums.
     const double total = r[0];
     double first = 0, last = 0;  // Σ_{i<τ} x[i]², Σ_{i≥n−τ} x[i]²
     for (std::size_t tau = 1; tau <= maxLag; ++tau) {
-        first += x[tau - 1] * x[tau - 1];
-        last += x[n - tau] * x[n - tau];
+        const double a = xIn[tau - 1] - m, b = xIn[n - tau] - m;
+        first += a * a;
+        last += b * b;
         const double head = total - last;   // Σ_{i<n−τ} x[i]²
         const double tail = total - first;  // Σ_{i≥τ} x[i]²
         msd[tau] = std::max(0.0, (head + tail - 2.0 * r[tau]) / static_cast<double>(n - tau));

@@ -20,11 +20,17 @@ double mean(const Series& x) {
 }
 
 std::pair<double, double> extremes(const Series& x) {
+    // NaN compares false and is skipped by the first loop; an infinity is not, and is left out by
+    // the second one, which runs only when there is one.
     double lo = INFINITY, hi = -INFINITY;
     for (double v : x) {
-        if (!std::isfinite(v)) continue;
-        lo = std::min(lo, v);
-        hi = std::max(hi, v);
+        lo = v < lo ? v : lo;
+        hi = v > hi ? v : hi;
+    }
+    if (lo == -INFINITY || hi == INFINITY) {
+        lo = INFINITY, hi = -INFINITY;
+        for (double v : x)
+            if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
     }
     return {lo, hi};
 }
@@ -206,13 +212,21 @@ Series twoSidedExponential(const Series& xIn, double fs, double a) {
     for (std::size_t i = 1; i <= pad; ++i) x[pad + n0 - 1 + i] = 2.0 * xIn[n0 - 1] - xIn[n0 - 1 - i];
     const double T = 1.0 / fs;
     const double beta = T / (a * T + 2.0), gamma = (2.0 - a * T) / (2.0 + a * T);
-    Series fwd(n), bwd(n);
-    fwd[0] = x[0] / a;  // steady state for a constant past (future)
-    bwd[n - 1] = x[n - 1] / a;
-    for (std::size_t i = 1; i < n; ++i) fwd[i] = beta * (x[i] + x[i - 1]) + gamma * fwd[i - 1];
-    for (std::size_t j = n - 1; j-- > 0;) bwd[j] = beta * (x[j] + x[j + 1]) + gamma * bwd[j + 1];
+    // The causal part forwards and the anti-causal part backwards over the padded series, each
+    // from the steady state of a constant past (future); their sum over the original samples.
     Series out(n0);
-    for (std::size_t i = 0; i < n0; ++i) out[i] = 0.5 * a * (fwd[pad + i] + bwd[pad + i]);
+    double y = x[0] / a;
+    for (std::size_t i = 1; i < pad + n0; ++i) {
+        y = beta * (x[i] + x[i - 1]) + gamma * y;
+        if (i >= pad) out[i - pad] = y;
+    }
+    if (pad == 0) out[0] = x[0] / a;
+    y = x[n - 1] / a;
+    for (std::size_t j = n - 1; j-- > pad;) {
+        y = beta * (x[j] + x[j + 1]) + gamma * y;
+        if (j < pad + n0) out[j - pad] = 0.5 * a * (out[j - pad] + y);
+    }
+    if (pad == 0) out[n0 - 1] = 0.5 * a * (out[n0 - 1] + x[n - 1] / a);
     return out;
 }
 
@@ -236,7 +250,7 @@ Series twoSidedExponentialFft(const Series& x, double fs, double a, double padSe
         spec[k] *= a2 / (a2 + w * w);
     }
     std::vector<double> back;
-    inverseRealFft(spec, len, back);
+    inverseRealFft(std::move(spec), len, back);
     Series out(n);
     for (std::size_t i = 0; i < n; ++i) out[i] = back[i + pad] + m;
     return out;
@@ -266,13 +280,15 @@ Spectrum welch(const Series& x, double fs, std::size_t nperseg, std::size_t nove
     for (std::size_t k = 0; k < bins; ++k) out.f[k] = static_cast<double>(k) * fs / static_cast<double>(nfft);
     out.p.assign(bins, 0.0);
     Series seg(nperseg);
-    std::vector<double> padded(nfft, 0.0);  // [nperseg, nfft) stays the zero padding
-    std::vector<std::complex<double>> spec;
+    RealTransform ft(nfft);
+    double* padded = ft.real();
+    std::fill(padded + nperseg, padded + nfft, 0.0);  // the zero padding, the same for every segment
     for (std::size_t s = 0; s < segments; ++s) {
         std::copy_n(x.begin() + static_cast<std::ptrdiff_t>(s * step), nperseg, seg.begin());
         detrendInPlace(seg, detrend);
         for (std::size_t i = 0; i < nperseg; ++i) padded[i] = seg[i] * w[i];
-        realFft(padded, spec);
+        ft.forward();
+        const std::complex<double>* spec = ft.spectrum();
         for (std::size_t k = 0; k < bins; ++k) out.p[k] += std::norm(spec[k]);
     }
     // One-sided: every bin but 0 and (for even nfft) Nyquist counts twice.

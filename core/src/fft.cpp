@@ -5,18 +5,19 @@
 // Welch segment or a whole recording has whatever length the file gives), while the kissfft
 // back-end of Eigen's unsupported module falls back to O(n·p) butterflies for a large prime factor.
 //
-// Plans are made with FFTW_ESTIMATE (no timing runs: the same plan, hence the same bits, on every
-// run) and FFTW_UNALIGNED (so that any std::vector can be passed to the new-array execute
-// functions), once per length and kind, under a mutex: FFTW's planner is not thread-safe, its
-// execute functions are. Plans live until the process ends.
+// Plans are made once per length and kind, under a mutex (FFTW's planner is not thread-safe, its
+// execute functions are), with FFTW_ESTIMATE: no timing runs, so the same plan, hence the same bits,
+// on every run. They are made for arrays from fftw_malloc, which all have the same alignment, and
+// executed only on such arrays (RealTransform's), so FFTW's vector codelets apply. Plans live until
+// the process ends.
 #include <fftw3.h>
 
-#include <complex>
+#include <algorithm>
 #include <map>
 #include <mutex>
+#include <new>
 #include <stdexcept>
-#include <utility>
-#include <vector>
+#include <tuple>
 
 #include "swaylab/core/dsp.h"
 
@@ -26,74 +27,96 @@ namespace {
 
 enum class Kind { RealForward, RealInverse, ComplexForward };
 
-// A length's plan of one kind, made on first use. The arrays given to the planner are only
-// placeholders: FFTW_ESTIMATE neither reads nor writes them.
-fftw_plan planFor(Kind kind, std::size_t n) {
-    static std::mutex mutex;
-    static std::map<std::pair<Kind, std::size_t>, fftw_plan> plans;
-    std::lock_guard lock(mutex);
-    auto& plan = plans[{kind, n}];
-    if (plan) return plan;
-    const int len = static_cast<int>(n);
-    std::vector<double> re(n);
-    std::vector<std::complex<double>> c(n / 2 + 1), c2(kind == Kind::ComplexForward ? n : 0);
-    const unsigned flags = FFTW_ESTIMATE | FFTW_UNALIGNED;
-    auto* cp = reinterpret_cast<fftw_complex*>(c.data());
-    switch (kind) {
-        case Kind::RealForward:
-            plan = fftw_plan_dft_r2c_1d(len, re.data(), cp, flags);
-            break;
-        case Kind::RealInverse:
-            plan = fftw_plan_dft_c2r_1d(len, cp, re.data(), flags);
-            break;
-        case Kind::ComplexForward: {
-            std::vector<std::complex<double>> in(n);
-            plan = fftw_plan_dft_1d(len, reinterpret_cast<fftw_complex*>(in.data()),
-                                    reinterpret_cast<fftw_complex*>(c2.data()), FFTW_FORWARD, flags);
-            break;
-        }
-    }
-    if (!plan) throw std::runtime_error("FFTW could not plan a transform of length " + std::to_string(n));
-    return plan;
-}
-
 fftw_complex* asFftw(std::complex<double>* p) {
     return reinterpret_cast<fftw_complex*>(p);  // the layout FFTW documents as compatible
 }
 
-}  // namespace
-
-void realFft(const std::vector<double>& in, std::vector<std::complex<double>>& halfSpectrum) {
-    const std::size_t n = in.size();
-    halfSpectrum.assign(n / 2 + 1, {});
-    if (n == 0) return;
-    // r2c leaves its input intact for one-dimensional transforms (FFTW manual §4.3.2), but takes a
-    // non-const pointer.
-    fftw_execute_dft_r2c(planFor(Kind::RealForward, n), const_cast<double*>(in.data()),
-                         asFftw(halfSpectrum.data()));
+template <class T>
+T* alignedArray(std::size_t count) {
+    void* p = fftw_malloc(std::max<std::size_t>(1, count) * sizeof(T));
+    if (!p) throw std::bad_alloc();
+    return static_cast<T*>(p);
 }
 
-void inverseRealFft(const std::vector<std::complex<double>>& halfSpectrum, std::size_t n,
-                    std::vector<double>& out) {
-    out.assign(n, 0.0);
-    if (n == 0) return;
-    // c2r overwrites its input: a copy, with the imaginary parts of bin 0 (and n/2) dropped as for a
-    // real signal.
-    std::vector<std::complex<double>> spec(n / 2 + 1);
-    for (std::size_t k = 0; k < spec.size() && k < halfSpectrum.size(); ++k) spec[k] = halfSpectrum[k];
-    spec[0].imag(0.0);
-    if (n % 2 == 0) spec[n / 2].imag(0.0);
-    fftw_execute_dft_c2r(planFor(Kind::RealInverse, n), asFftw(spec.data()), out.data());
-    const double scale = 1.0 / static_cast<double>(n);  // FFTW's inverse is unnormalised
-    for (double& v : out) v *= scale;
+// A length's plan of one kind, made on first use with placeholder arrays (FFTW_ESTIMATE neither
+// reads nor writes them) of fftw_malloc's alignment.
+fftw_plan planFor(Kind kind, std::size_t n) {
+    static std::mutex mutex;
+    static std::map<std::tuple<Kind, std::size_t>, fftw_plan> plans;
+    std::lock_guard lock(mutex);
+    fftw_plan& plan = plans[{kind, n}];
+    if (plan) return plan;
+    const int len = static_cast<int>(n);
+    double* re = alignedArray<double>(n);
+    auto* a = alignedArray<std::complex<double>>(n);
+    auto* b = alignedArray<std::complex<double>>(n);
+    switch (kind) {
+        case Kind::RealForward:
+            plan = fftw_plan_dft_r2c_1d(len, re, asFftw(a), FFTW_ESTIMATE);
+            break;
+        case Kind::RealInverse:
+            plan = fftw_plan_dft_c2r_1d(len, asFftw(a), re, FFTW_ESTIMATE);
+            break;
+        case Kind::ComplexForward:
+            plan = fftw_plan_dft_1d(len, asFftw(a), asFftw(b), FFTW_FORWARD, FFTW_ESTIMATE);
+            break;
+    }
+    fftw_free(re);
+    fftw_free(a);
+    fftw_free(b);
+    if (!plan) throw std::runtime_error("FFTW could not plan a transform of length " + std::to_string(n));
+    return plan;
+}
+
+}  // namespace
+
+RealTransform::RealTransform(std::size_t n)
+    : n_(n), real_(alignedArray<double>(n)), spectrum_(alignedArray<std::complex<double>>(n / 2 + 1)) {}
+
+RealTransform::~RealTransform() {
+    fftw_free(real_);
+    fftw_free(spectrum_);
+}
+
+void RealTransform::forward() {
+    if (n_ > 0) fftw_execute_dft_r2c(planFor(Kind::RealForward, n_), real_, asFftw(spectrum_));
+}
+
+void RealTransform::inverse() {
+    if (n_ == 0) return;
+    spectrum_[0].imag(0.0);  // as for a real signal
+    if (n_ % 2 == 0) spectrum_[n_ / 2].imag(0.0);
+    fftw_execute_dft_c2r(planFor(Kind::RealInverse, n_), asFftw(spectrum_), real_);
+    const double scale = 1.0 / static_cast<double>(n_);  // FFTW's inverse is unnormalised
+    for (std::size_t i = 0; i < n_; ++i) real_[i] *= scale;
+}
+
+void realFft(const std::vector<double>& in, std::vector<std::complex<double>>& halfSpectrum) {
+    RealTransform t(in.size());
+    std::copy(in.begin(), in.end(), t.real());
+    t.forward();
+    halfSpectrum.assign(t.spectrum(), t.spectrum() + t.bins());
+}
+
+void inverseRealFft(std::vector<std::complex<double>> spec, std::size_t n, std::vector<double>& out) {
+    RealTransform t(n);
+    spec.resize(t.bins());
+    std::copy(spec.begin(), spec.end(), t.spectrum());
+    t.inverse();
+    out.assign(t.real(), t.real() + n);
 }
 
 void complexFft(const std::vector<std::complex<double>>& in, std::vector<std::complex<double>>& out) {
     const std::size_t n = in.size();
     out.assign(n, {});
     if (n == 0) return;
-    fftw_execute_dft(planFor(Kind::ComplexForward, n), asFftw(const_cast<std::complex<double>*>(in.data())),
-                     asFftw(out.data()));
+    auto* a = alignedArray<std::complex<double>>(n);
+    auto* b = alignedArray<std::complex<double>>(n);
+    std::copy(in.begin(), in.end(), a);
+    fftw_execute_dft(planFor(Kind::ComplexForward, n), asFftw(a), asFftw(b));
+    std::copy(b, b + n, out.begin());
+    fftw_free(a);
+    fftw_free(b);
 }
 
 }  // namespace swaylab::dsp

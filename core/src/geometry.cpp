@@ -44,31 +44,19 @@ double diameter(const Series& ap, const Series& ml) {
     // Akl & Toussaint (1978): the points of largest ap, ap+ml, ml, ml−ap, −ap, −ap−ml, −ml and ap−ml
     // (the first of each) span an octagon; points strictly inside it cannot be on the hull, so
     // dropping them first leaves few points to sort.
-    auto key = [&](int k, std::size_t i) {
+    auto keys = [&](std::size_t i, double(&k)[8]) {
         const double x = ap[i], y = ml[i];
-        switch (k) {
-            case 0:
-                return x;
-            case 1:
-                return x + y;
-            case 2:
-                return y;
-            case 3:
-                return y - x;
-            case 4:
-                return -x;
-            case 5:
-                return -(x + y);
-            case 6:
-                return -y;
-            default:
-                return -(y - x);
-        }
+        k[0] = x, k[1] = x + y, k[2] = y, k[3] = y - x;
+        k[4] = -x, k[5] = -(x + y), k[6] = -y, k[7] = -(y - x);
     };
     std::size_t ext[8] = {};
-    for (int k = 0; k < 8; ++k)
-        for (std::size_t i = 1; i < n; ++i)
-            if (key(k, i) > key(k, ext[k])) ext[k] = i;
+    double top[8], k[8];
+    keys(0, top);
+    for (std::size_t i = 1; i < n; ++i) {
+        keys(i, k);
+        for (int e = 0; e < 8; ++e)
+            if (k[e] > top[e]) top[e] = k[e], ext[e] = i;
+    }
     std::vector<Point> poly;  // counter-clockwise: the eight directions turn counter-clockwise
     for (std::size_t e : ext) {
         const Point q{ap[e], ml[e]};

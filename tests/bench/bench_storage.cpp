@@ -10,6 +10,7 @@
 #include <QVariant>
 #include <filesystem>
 
+#include "swaylab/core/analysis.h"
 #include "swaylab/core/simulation.h"
 #include "swaylab/storage/study.h"
 
@@ -97,6 +98,33 @@ static void BM_WriteTrial60s1000Hz(benchmark::State& st) {
     st.counters["MB_per_minute"] = static_cast<double>(std::filesystem::file_size(path)) / 1e6;
 }
 BENCHMARK(BM_WriteTrial60s1000Hz)->Unit(benchmark::kMillisecond);
+
+// A guided trial as the workstation stores it when it ends: the analysis of 60 s of a 1 kHz plate
+// and a 200 Hz IMU (the default COM method only, as the guided session runs it), the trial file
+// (written atomically, fsync'd) and its registry row.
+static void BM_StoreGuidedTrial(benchmark::State& st) {
+    SimulationParams p;
+    p.duration_s = 60;
+    p.fp_rate_hz = 1000;
+    p.imu_rate_hz = 200;
+    Recording rec = simulate(p);
+    const QString dir = scratch().filePath("guided");
+    Study s(dir);
+    Patient pt;
+    pt.name = "Guided";
+    pt.height_cm = 170;
+    pt.mass_kg = 70;
+    const qint64 id = s.addPatient(pt);
+    for (auto _ : st) {
+        const TrialResult r = analyze(rec, AnalysisOptions{});
+        TrialInfo info;
+        info.patient_id = std::to_string(id);
+        info.protocol = "quiet-stance";
+        info.condition = "eo-firm";
+        benchmark::DoNotOptimize(s.storeTrial(rec, info, &r));
+    }
+}
+BENCHMARK(BM_StoreGuidedTrial)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // 20 trials of 60 s: plate at st.range(0) Hz; with a 200 Hz IMU when st.range(1). Every COM
 // estimator and its measures, as `batch --reanalyze` does.

@@ -63,13 +63,37 @@ Spectrum welch(const Series& x, double fs, std::size_t nperseg, std::size_t nove
 /// Linear resampling after an anti-alias zero-phase low-pass at 0.45·min(fs, fsOut) when down-sampling.
 Series resample(const Series& x, double fs, double fsOut);
 
-/// Discrete Fourier transforms (core/src/fft.cpp, FFTW 3). Forward: X[k] = Σ x[t]·e^{-2πi kt/n}; the
-/// inverse includes the 1/n. realFft gives the half spectrum (n/2 + 1 bins) of any length;
+/// A real Fourier transform of one length with its own buffers, aligned for FFTW's vector code: fill
+/// real() (n values), forward() gives spectrum() (n/2 + 1 bins, X[k] = Σ x[t]·e^{-2πi kt/n}); or fill
+/// spectrum(), inverse() gives real() with the 1/n (the spectrum is overwritten; the imaginary parts
+/// of bins 0 and n/2 are ignored, as for a real signal). One object serves many transforms of its
+/// length; several objects may transform at once from several threads.
+class RealTransform {
+  public:
+    explicit RealTransform(std::size_t n);
+    ~RealTransform();
+    RealTransform(const RealTransform&) = delete;
+    RealTransform& operator=(const RealTransform&) = delete;
+    std::size_t size() const { return n_; }
+    std::size_t bins() const { return n_ / 2 + 1; }
+    double* real() { return real_; }
+    std::complex<double>* spectrum() { return spectrum_; }
+    void forward();
+    void inverse();
+
+  private:
+    std::size_t n_;
+    double* real_;
+    std::complex<double>* spectrum_;
+};
+
+/// The same for one transform of data in vectors (core/src/fft.cpp, FFTW 3). Forward: X[k] = Σ x[t]·e^{-2πi
+/// kt/n}; the inverse includes the 1/n. realFft gives the half spectrum (n/2 + 1 bins) of any length;
 /// inverseRealFft takes it back to n real samples (imaginary parts of the 0 and n/2 bins are ignored,
-/// as for a real signal). Safe to call from several threads at once.
+/// as for a real signal; the spectrum is taken by value: move it in when it is not needed after).
+/// Safe to call from several threads at once.
 void realFft(const std::vector<double>& in, std::vector<std::complex<double>>& halfSpectrum);
-void inverseRealFft(const std::vector<std::complex<double>>& halfSpectrum, std::size_t n,
-                    std::vector<double>& out);
+void inverseRealFft(std::vector<std::complex<double>> halfSpectrum, std::size_t n, std::vector<double>& out);
 void complexFft(const std::vector<std::complex<double>>& in, std::vector<std::complex<double>>& out);
 /// The smallest even n' >= max(n, 8) whose only prime factors are 2, 3 and 5 (fast FFT sizes).
 std::size_t fastFftSize(std::size_t n);
