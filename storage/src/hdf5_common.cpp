@@ -5,7 +5,6 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <QCryptographicHash>
 #include <cerrno>
 #include <chrono>
 #include <cstring>
@@ -14,6 +13,7 @@
 #include <thread>
 
 #include "swaylab/devices/reader.h"
+#include "swaylab/storage/results_json.h"
 
 namespace swaylab::h5 {
 
@@ -34,9 +34,7 @@ constexpr std::string_view kMagic = "\nSWAYLAB-SEAL sha256 ";
 constexpr std::size_t kSealBytes = kMagic.size() + 64 + 1;
 
 std::string digestOf(std::string_view bytes) {
-    const QByteArray d = QCryptographicHash::hash(
-        QByteArrayView(bytes.data(), static_cast<qsizetype>(bytes.size())), QCryptographicHash::Sha256);
-    return d.toHex().toStdString();
+    return sha256Hex(bytes);
 }
 
 hid_t openImage(const std::string& image, const std::string& path) {

@@ -57,7 +57,9 @@ class Writer {
         if (H5Fflush(file_, H5F_SCOPE_GLOBAL) < 0) throw StorageError(path_ + ": HDF5 flush failed");
         const ssize_t n = H5Fget_file_image(file_, nullptr, 0);
         if (n <= 0) throw StorageError(path_ + ": cannot take the HDF5 file image");
-        std::string bytes(static_cast<std::size_t>(n), '\0');
+        std::string bytes;
+        bytes.reserve(static_cast<std::size_t>(n) + 128);  // room for the seal
+        bytes.resize(static_cast<std::size_t>(n));
         if (H5Fget_file_image(file_, bytes.data(), bytes.size()) != n)
             throw StorageError(path_ + ": cannot take the HDF5 file image");
         H5Fclose(file_);
@@ -78,7 +80,7 @@ class Writer {
     /// 0..9 (what a device's decimal or ADC resolution gives), it is stored as int32 c with the
     /// attribute decimal_scale = k: lossless (checked bit for bit here) and 3–5× smaller after
     /// shuffle + deflate than float64 noise bits. Anything else is stored as float64.
-    void series(const std::string& name, const Series& v, const std::string& unit, int level = 4) {
+    void series(const std::string& name, const Series& v, const std::string& unit, int level = 1) {
         const hsize_t n = v.size();
         const std::optional<int> k = decimalScale(v);
         h5::Handle space(H5Screate_simple(1, &n, nullptr), H5Sclose);

@@ -100,14 +100,16 @@ static void BM_WriteTrial60s1000Hz(benchmark::State& st) {
 BENCHMARK(BM_WriteTrial60s1000Hz)->Unit(benchmark::kMillisecond);
 
 // A guided trial as the workstation stores it when it ends: the analysis of 60 s of a 1 kHz plate
-// and a 200 Hz IMU (the default COM method only, as the guided session runs it), the trial file
-// (written atomically, fsync'd) and its registry row.
+// and a 200 Hz IMU (every COM estimator, as the guided session runs it), the trial file (written
+// atomically, fsync'd) and its registry row. A real device's recording: no simulated truth.
 static void BM_StoreGuidedTrial(benchmark::State& st) {
     SimulationParams p;
     p.duration_s = 60;
     p.fp_rate_hz = 1000;
     p.imu_rate_hz = 200;
     Recording rec = simulate(p);
+    rec.truth_com_ap.clear(), rec.truth_com_ml.clear(), rec.truth_cop_ap.clear(), rec.truth_cop_ml.clear();
+    rec.truth_theta_ap.clear(), rec.truth_theta_ml.clear();
     const QString dir = scratch().filePath("guided");
     Study s(dir);
     Patient pt;
