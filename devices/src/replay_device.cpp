@@ -61,6 +61,24 @@ Recording sliceRecording(const Recording& r, std::size_t b, std::size_t e, std::
     return o;
 }
 
+std::size_t imuIndexAt(const Recording& r, std::size_t b) {
+    if (!r.imu || !(r.fs > 0)) return 0;
+    const ImuData& m = *r.imu;
+    const double t = b < r.time.size() ? r.time[b] : static_cast<double>(b) / r.fs;
+    std::size_t k = 0;
+    if (!m.time.empty())
+        while (k < m.time.size() && m.time[k] < t - 1e-9) ++k;
+    else if (m.fs > 0)
+        k = static_cast<std::size_t>(std::ceil(t * m.fs - 1e-9));
+    return std::min(k, m.size());
+}
+
+void shiftTime(Recording& r, double t0) {
+    for (double& t : r.time) t -= t0;
+    if (r.imu)
+        for (double& t : r.imu->time) t -= t0;
+}
+
 ReplayDevice::ReplayDevice(Recording rec, Pacing pacing, double speed, std::string id)
     : rec_(std::move(rec)), pacing_(pacing), speed_(speed > 0 ? speed : 1.0), id_(std::move(id)) {}
 

@@ -37,6 +37,7 @@ void AcquisitionSession::setSubject(std::optional<double> height_m, std::optiona
 void AcquisitionSession::start(std::unique_ptr<Device> device, double windowSeconds, double drainHz) {
     stop();
     window_ = windowSeconds;
+    origin_ = 0;
     cop_.clear();
     com_.clear();
     imu_.clear();
@@ -173,6 +174,13 @@ void AcquisitionSession::applyTare(Recording& d) const {
     }
 }
 
+void AcquisitionSession::setTimeOrigin(double deviceTime) {
+    origin_ = deviceTime;
+    cop_.clear();
+    com_.clear();
+    imu_.clear();
+}
+
 void AcquisitionSession::drain() {
     if (!runner_) return;
     auto blocks = runner_->buffer()->pullAll();
@@ -218,8 +226,8 @@ void AcquisitionSession::drain() {
                 comMl_ += dt * comVml_;
             }
             if (t - lastDisplayT_ >= 1.0 / displayRate_ - 1e-9) {
-                cop_.append(t, ap, ml, window_);
-                com_.append(t, comAp_, comMl_, window_);
+                cop_.append(t - origin_, ap, ml, window_);
+                com_.append(t - origin_, comAp_, comMl_, window_);
                 lastDisplayT_ = t;
             }
         }
@@ -248,7 +256,7 @@ void AcquisitionSession::drain() {
                 }
                 const double t = i < m.time.size() ? m.time[i] : t0 + static_cast<double>(i) * di;
                 if (t - lastImuDisplayT_ >= 1.0 / 100.0 - 1e-9) {
-                    imu_.append(t, thAp_ - imuOffAp_, thMl_ - imuOffMl_, window_);
+                    imu_.append(t - origin_, thAp_ - imuOffAp_, thMl_ - imuOffMl_, window_);
                     lastImuDisplayT_ = t;
                 }
             }

@@ -201,11 +201,21 @@ void GuidedSession::beginRecording() {
     // The journal: from the first recorded sample, in its own thread.
     trialUuid_ = newUuid().toStdString();
     journaled_ = recordStart_;
-    journalImu_ = 0;
+    // One time axis from the trial's start, for the plate and the IMU alike: the IMU from its first
+    // sample at or after the trial's first plate sample, every time stamp moved so that the trial
+    // starts at 0 (the device's time of that start is kept in the metadata).
+    {
+        const Recording& all = acq_->recording();
+        imuStart_ = imuIndexAt(all, recordStart_);
+        trialT0_ = recordStart_ < all.time.size() ? all.time[recordStart_]
+                                                  : static_cast<double>(recordStart_) / all.fs;
+    }
+    journalImu_ = imuStart_;
+    acq_->setTimeOrigin(trialT0_);  // the live plots show the trial's elapsed time
     journalSeq_ = 0;
     journalErrorShown_ = false;
     {
-        std::size_t imu = 0;
+        std::size_t imu = imuStart_;
         Recording layout = sliceRecording(acq_->recording(), recordStart_, recordStart_, imu);
         if (patient_.height_cm > 0) layout.subject.height_m = patient_.height_cm / 100.0;
         if (patient_.mass_kg > 0) layout.subject.mass_kg = patient_.mass_kg;
@@ -233,6 +243,7 @@ void GuidedSession::journalUpTo(std::size_t end) {
         SampleBlock b;
         b.sequence = journalSeq_++;
         b.data = sliceRecording(acq_->recording(), journaled_, end, journalImu_);
+        shiftTime(b.data, trialT0_);
         journal_->push(std::move(b));
         journaled_ = end;
     }
@@ -364,9 +375,11 @@ void GuidedSession::finishTrial(const QString& status, const QString& reason, st
     end = std::min(end, all.samples());
     journalUpTo(acq_->samples());
     storingJournal_ = std::move(journal_);  // closed (flushed) when the trial is stored
-    std::size_t imuFrom = 0;
+    std::size_t imuFrom = imuStart_;
     p->rec = sliceRecording(all, std::min(recordStart_, end), end, imuFrom);
     Recording& rec = p->rec;
+    shiftTime(rec, trialT0_);
+    rec.metadata["trial.device_time_start_s"] = std::to_string(trialT0_);
     rec.condition = s.condition.id.toStdString();
     if (patient_.height_cm > 0) rec.subject.height_m = patient_.height_cm / 100.0;
     if (patient_.mass_kg > 0) rec.subject.mass_kg = patient_.mass_kg;

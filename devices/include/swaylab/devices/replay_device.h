@@ -35,7 +35,13 @@ class ReplayDevice : public Device {
     double startOffset_ = 0;
 };
 
-/// One slice [b, e) of a recording's plate samples, with the IMU samples of the same time span.
+/// One slice [b, e) of a recording's plate samples, with the IMU samples from imuFrom to the end of
+/// the slice's time span (imuFrom is moved past them, for the next slice).
 Recording sliceRecording(const Recording& r, std::size_t b, std::size_t e, std::size_t& imuFrom);
+/// The first IMU sample at or after plate sample b's time (by the IMU's time stamps where it has
+/// them, else by both rates from a common start).
+std::size_t imuIndexAt(const Recording& r, std::size_t b);
+/// Moves a recording's time axis (plate and IMU time stamps) so that t0 becomes 0.
+void shiftTime(Recording& r, double t0);
 
 }  // namespace swaylab

@@ -65,6 +65,9 @@ class AcquisitionSession : public QObject {
     bool taring() const { return tareRemaining_ > 0; }
     const std::optional<TareOffsets>& tare() const { return tare_; }
     void clearTare() { tare_.reset(); }
+    /// The live series' time axis counts from this device time [s]: a trial's start, so that the
+    /// plots show the trial's elapsed time. Clears what the series hold. start() resets it to 0.
+    void setTimeOrigin(double deviceTime);
     /// Drains once now (also called by the timer); public for tests and benchmarks.
     void drain();
 
@@ -83,6 +86,7 @@ class AcquisitionSession : public QObject {
     std::unique_ptr<DeviceRunner> runner_;
     QTimer timer_;
     LiveSeries cop_, com_, imu_;
+    double origin_ = 0;  // device time shown as 0 [s]
     Recording rec_;
     double window_ = 60.0, displayRate_ = 100.0, lastDisplayT_ = -1e9, lastImuDisplayT_ = -1e9,
            lastLoad_ = 0.0;

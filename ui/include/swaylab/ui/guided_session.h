@@ -135,6 +135,8 @@ class GuidedSession : public QObject {
     QString message_;
     unsigned seed_ = 0;
     std::size_t cursor_ = 0, recordStart_ = 0, scanPos_ = 0;
+    std::size_t imuStart_ = 0;  // the trial's first IMU sample
+    double trialT0_ = 0;        // the device time of the trial's first plate sample [s]
     // The stance checks (core/stance_checks), made when first needed and reset per trial.
     std::optional<SteadyWeightDetector> weightCheck_;
     std::optional<StepOffDetector> stepOff_;

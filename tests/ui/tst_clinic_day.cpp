@@ -1,0 +1,148 @@
+// A clinic day in one MainWindow, offscreen: several protocols one after another (a second one
+// crashed the window), an aborted run, and every simulated trial's trunk IMU on the trial's own time
+// axis (it was shifted by the trial's start: the IMU stored from the device's start).
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include "swaylab/core/analysis.h"
+#include "swaylab/core/dsp.h"
+#include "swaylab/devices/simulator_device.h"
+#include "swaylab/storage/study.h"
+#include "swaylab/ui/guided_session.h"
+#include "swaylab/ui/main_window.h"
+#include "swaylab/ui/patients_panel.h"
+#include "swaylab/ui/protocol.h"
+#include "swaylab/ui/protocol_panel.h"
+
+using namespace swaylab;
+
+namespace {
+qint64 addPatient(MainWindow& w, const QString& name, const QString& mrn, double h, double m) {
+    Patient p;
+    p.name = name;
+    p.mrn = mrn;
+    p.birth_date = "1950-05-05";
+    p.height_cm = h;
+    p.mass_kg = m;
+    const qint64 id = w.patients()->createPatient(p);
+    w.patients()->selectPatient(id);
+    return id;
+}
+GuidedOptions fastOptions() {
+    GuidedOptions o;
+    o.auto_tare = true;
+    o.auto_start = true;
+    o.fast = true;
+    o.countdown_s = 0;
+    o.seed = 5;
+    o.examiner = "test";
+    return o;
+}
+// The simulator for a patient; its first 1.5 s with an empty plate, so that each trial starts well
+// after the device (the IMU was stored from the device's start).
+GuidedSession::DeviceFactory simulator(double h, double m, int* calls = nullptr,
+                                       SimulatorDevice::Pacing pacing = SimulatorDevice::Pacing::Fast) {
+    return [h, m, calls, pacing](const ProtocolStep& s, const Protocol& p) {
+        SimulationParams sp;
+        sp.height_m = h / 100.0;
+        sp.mass_kg = m;
+        sp.condition = s.condition.simModel.toStdString();
+        sp.duration_s = p.trialSeconds() + 12;
+        sp.step_on_at_s = 1.5;
+        sp.imu_rate_hz = 100;
+        sp.seed = 300 + static_cast<std::uint64_t>(s.repetition) * 11 +
+                  (calls ? static_cast<std::uint64_t>(*calls) : 0);
+        if (calls) ++*calls;
+        return std::make_unique<SimulatorDevice>(sp, pacing);
+    };
+}
+// RMS difference [m] of the analysed IMU COM and the simulator's true COM on the trial's time axis,
+// both about their means, edges left out.
+double imuComError(const Recording& rec) {
+    AnalysisOptions o;
+    const TrialResult r = analyze(rec, o);
+    const ComEstimate* c = r.comMethod("imu");
+    if (!c) return INFINITY;
+    const auto b = static_cast<std::size_t>(std::llround(r.start_time * rec.fs));
+    if (b + c->ap.size() > rec.truth_com_ap.size()) return INFINITY;
+    Series a = c->ap, t(rec.truth_com_ap.begin() + static_cast<std::ptrdiff_t>(b),
+                        rec.truth_com_ap.begin() + static_cast<std::ptrdiff_t>(b + c->ap.size()));
+    const double ma = dsp::mean(a), mt = dsp::mean(t);
+    double s = 0;
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        if (!c->edge[i]) s += (a[i] - ma - (t[i] - mt)) * (a[i] - ma - (t[i] - mt)), ++n;
+    return n ? std::sqrt(s / static_cast<double>(n)) : INFINITY;
+}
+}  // namespace
+
+class TestClinicDay : public QObject {
+    Q_OBJECT
+  private slots:
+    void initTestCase() {
+        QCoreApplication::setOrganizationName("SwayLabTest");
+        QCoreApplication::setApplicationName("tst_ui_clinic_day");
+    }
+    // Romberg, then the limits of stability, then quiet stance aborted and run again: all in one
+    // window, each trial stored with its protocol, condition and status; the IMU of every trial on
+    // its time axis (the IMU COM within 1 mm RMS of the true COM), and the trial's time from 0.
+    void protocolsOneAfterAnotherInOneWindow() {
+        QTemporaryDir dir;
+        MainWindow w(dir.path());
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        const qint64 pid = addPatient(w, "Anna Bianchi", "AB-1", 162, 58);
+        int calls = 0;
+        GuidedSession* g = w.startProtocol("romberg", fastOptions(), simulator(162, 58, &calls));
+        QVERIFY(g);
+        QTRY_COMPARE_WITH_TIMEOUT(g->phase(), GuidedSession::Phase::Finished, 60000);
+        GuidedOptions los = fastOptions();
+        g = w.startProtocol("limits-of-stability", los, simulator(162, 58, &calls));
+        QVERIFY(g);
+        QTRY_COMPARE_WITH_TIMEOUT(g->phase(), GuidedSession::Phase::Finished, 120000);
+        // In real time: the examiner aborts a second into the recording.
+        GuidedOptions live = fastOptions();
+        live.fast = false;
+        g = w.startProtocol("quiet-stance", live,
+                            simulator(162, 58, &calls, SimulatorDevice::Pacing::RealTime));
+        QVERIFY(g);
+        QTRY_COMPARE_WITH_TIMEOUT(g->phase(), GuidedSession::Phase::Recording, 30000);
+        QTest::qWait(1000);
+        g->abort();
+        QTRY_COMPARE_WITH_TIMEOUT(g->phase(), GuidedSession::Phase::Aborted, 30000);
+        g = w.startProtocol("quiet-stance", fastOptions(), simulator(162, 58, &calls));
+        QVERIFY(g);
+        QTRY_COMPARE_WITH_TIMEOUT(g->phase(), GuidedSession::Phase::Finished, 60000);
+
+        QMap<QString, QStringList> byProtocol;
+        int aborted = 0;
+        for (const TrialRow& t : w.study()->listTrials(pid)) {
+            byProtocol[t.protocol] << t.condition;
+            aborted += t.status == "aborted";
+            const TrialFileContents c = readTrialFile(w.study()->trialPath(t.uuid).toStdString());
+            const Recording& rec = c.recording;
+            // One time axis: the trial's first sample at 0, the device's time of it recorded.
+            QVERIFY(!rec.time.empty());
+            QVERIFY2(std::abs(rec.time.front()) < 1e-9, qPrintable(QString::number(rec.time.front())));
+            QVERIFY(std::stod(rec.metadata.at("trial.device_time_start_s")) > 1.0);
+            if (t.status != "complete" || t.protocol == "limits-of-stability") continue;
+            // The IMU covers the trial's seconds (not the device's from its start)...
+            QVERIFY(rec.imu);
+            const double imuSeconds = static_cast<double>(rec.imu->size()) / rec.imu->fs;
+            QVERIFY2(std::abs(imuSeconds - rec.duration()) < 0.05,
+                     qPrintable(QString("IMU %1 s, plate %2 s").arg(imuSeconds).arg(rec.duration())));
+            // ... and lines up with the plate: its COM follows the true COM.
+            const double e = imuComError(rec);
+            qInfo("%s %s: IMU COM %.3f mm RMS from the true COM", qPrintable(t.protocol),
+                  qPrintable(t.condition), e * 1e3);
+            QVERIFY2(e < 1e-3, qPrintable(QString("%1 mm").arg(e * 1e3)));
+        }
+        QCOMPARE(byProtocol.value("romberg").size(), 2);
+        QCOMPARE(byProtocol.value("limits-of-stability").size(), 1);
+        QVERIFY(byProtocol.value("quiet-stance").size() >= 2);  // the aborted one kept, then the run
+        QCOMPARE(aborted, 1);
+    }
+};
+
+QTEST_MAIN(TestClinicDay)
+#include "tst_clinic_day.moc"
