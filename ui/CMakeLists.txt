@@ -26,6 +26,7 @@ add_library(swaylab_ui STATIC
   src/acquisition_session.cpp
   src/device_chooser.cpp
   src/first_run_dialog.cpp
+  src/import_dialog.cpp
   src/guided_session.cpp
   src/live_view.cpp
   src/los_view.cpp
@@ -41,6 +42,7 @@ add_library(swaylab_ui STATIC
   include/swaylab/ui/acquisition_session.h
   include/swaylab/ui/device_chooser.h
   include/swaylab/ui/first_run_dialog.h
+  include/swaylab/ui/import_dialog.h
   include/swaylab/ui/guided_session.h
   include/swaylab/ui/live_view.h
   include/swaylab/ui/los_view.h

@@ -120,6 +120,35 @@ void nullSignal(const std::string& signal, double fs, const AnalysisOptions& opt
     }
 }
 
+// The per-direction results of a limits-of-stability trial, from its cues and the default COM.
+void limitsOfStability(const Recording& rec, TrialResult& r) {
+    const auto cuesIt = rec.metadata.find("los.cues_s");
+    if (cuesIt == rec.metadata.end() || r.com.empty() || !r.pendulum) return;
+    auto number = [&](const char* key, double fallback) {
+        const auto it = rec.metadata.find(key);
+        if (it == rec.metadata.end()) return fallback;
+        try {
+            return std::stod(it->second);
+        } catch (const std::exception&) {
+            return fallback;
+        }
+    };
+    std::vector<double> cues;  // relative to the analysed COM's first sample
+    std::istringstream in(cuesIt->second);
+    for (std::string c; std::getline(in, c, ',');) try {
+            cues.push_back(std::stod(c) - r.start_time);
+        } catch (const std::exception&) {
+        }
+    LosOptions lo;
+    lo.target_percent = number("los.target_percent", 100.0);
+    lo.window_s = number("los.window_s", 8.0);
+    const auto targets = losTargets(lo.limits, lo.target_percent);
+    Series ap, ml;
+    comAngles(r.com.front().ap, r.com.front().ml, r.pendulum->d_m, ap, ml);
+    r.los = losMeasures(ap, ml, r.fs, targets, cues, lo);
+    losMeasureSet(r.los, r.measures);
+}
+
 }  // namespace
 
 void imuMeasures(const ImuSway& s, const ImuSwayOptions& opt, const Conventions& c, MeasureSet& out) {
@@ -517,6 +546,7 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
         r.measures.null("com.equilibrium_score", noCom);
     }
     if (r.imu) imuMeasures(*r.imu, imuOpt, conv, r.measures);
+    limitsOfStability(rec, r);
     return r;
 }
 

@@ -217,22 +217,6 @@
 <context>
     <name>QObject</name>
     <message>
-        <source>within norms (≤ 84th percentile)</source>
-        <translation>nella norma (≤ 84° percentile)</translation>
-    </message>
-    <message>
-        <source>borderline (84th–97.7th percentile)</source>
-        <translation>al limite (84°–97,7° percentile)</translation>
-    </message>
-    <message>
-        <source>above norms (&gt; 97.7th percentile)</source>
-        <translation>sopra la norma (&gt; 97,7° percentile)</translation>
-    </message>
-    <message>
-        <source>below norms (&lt; 2.3rd percentile)</source>
-        <translation>sotto la norma (&lt; 2,3° percentile)</translation>
-    </message>
-    <message>
         <source>the conventions differ from preset %1</source>
         <translation>le convenzioni differiscono dal preset %1</translation>
     </message>
@@ -483,6 +467,42 @@
     <message>
         <source>Re-analysing trial %1 of %2…</source>
         <translation>Rianalisi della prova %1 di %2…</translation>
+    </message>
+    <message>
+        <source>within norms</source>
+        <translation>nella norma</translation>
+    </message>
+    <message>
+        <source>borderline (75th–95th percentile)</source>
+        <translation>al limite (75°–95° percentile)</translation>
+    </message>
+    <message>
+        <source>above norms (&gt; 95th percentile)</source>
+        <translation>sopra la norma (&gt; 95° percentile)</translation>
+    </message>
+    <message>
+        <source>below norms (&lt; 5th percentile)</source>
+        <translation>sotto la norma (&lt; 5° percentile)</translation>
+    </message>
+    <message>
+        <source>subjects' percentiles</source>
+        <translation>percentili dei soggetti</translation>
+    </message>
+    <message>
+        <source>log-normal from mean ± SD</source>
+        <translation>log-normale da media ± DS</translation>
+    </message>
+    <message>
+        <source>&lt; P%1 (%2)</source>
+        <translation>&lt; P%1 (%2)</translation>
+    </message>
+    <message>
+        <source>&gt; P%1 (%2)</source>
+        <translation>&gt; P%1 (%2)</translation>
+    </message>
+    <message>
+        <source>P%1 (%2)</source>
+        <translation>P%1 (%2)</translation>
     </message>
 </context>
 <context>
@@ -758,6 +778,10 @@
         <source>Limits of stability</source>
         <translation>Limiti di stabilità</translation>
     </message>
+    <message>
+        <source>No condition</source>
+        <translation>Nessuna condizione</translation>
+    </message>
 </context>
 <context>
     <name>Review</name>
@@ -1008,6 +1032,33 @@
     <message>
         <source>The device cannot be started: %1</source>
         <translation>Il dispositivo non può essere avviato: %1</translation>
+    </message>
+</context>
+<context>
+    <name>swaylab::ImportDialog</name>
+    <message>
+        <source>Import recordings</source>
+        <translation>Importa registrazioni</translation>
+    </message>
+    <message>
+        <source>The condition of each recording (used for the norms, the quotients and the trends):</source>
+        <translation>La condizione di ogni registrazione (usata per le norme, i quozienti e gli andamenti):</translation>
+    </message>
+    <message>
+        <source>Conditions from a protocol…</source>
+        <translation>Condizioni da un protocollo…</translation>
+    </message>
+    <message>
+        <source>File</source>
+        <translation>File</translation>
+    </message>
+    <message>
+        <source>Condition</source>
+        <translation>Condizione</translation>
+    </message>
+    <message>
+        <source>Import</source>
+        <translation>Importazione</translation>
     </message>
 </context>
 <context>
@@ -1736,6 +1787,66 @@
     <message>
         <source>&lt;b&gt;Session summary, %1&lt;/b&gt;&lt;br&gt;%2</source>
         <translation>&lt;b&gt;Riepilogo della seduta, %1&lt;/b&gt;&lt;br&gt;%2</translation>
+    </message>
+    <message>
+        <source>Set condition…</source>
+        <translation>Imposta la condizione…</translation>
+    </message>
+    <message>
+        <source>Delete trial…</source>
+        <translation>Elimina la prova…</translation>
+    </message>
+    <message>
+        <source>%1 · %2</source>
+        <translation>%1 · %2</translation>
+    </message>
+    <message>
+        <source>No condition: not compared with norms, quotients or trends. F2 sets it.</source>
+        <translation>Nessuna condizione: non confrontata con norme, quozienti o andamenti. F2 la imposta.</translation>
+    </message>
+    <message>
+        <source>Open in review</source>
+        <translation>Apri in revisione</translation>
+    </message>
+    <message>
+        <source>Export as CSV…</source>
+        <translation>Esporta in CSV…</translation>
+    </message>
+    <message>
+        <source>Export trial</source>
+        <translation>Esporta la prova</translation>
+    </message>
+    <message>
+        <source>CSV (*.csv)</source>
+        <translation>CSV (*.csv)</translation>
+    </message>
+    <message>
+        <source>Restore a deleted trial…</source>
+        <translation>Ripristina una prova eliminata…</translation>
+    </message>
+    <message>
+        <source>Condition of this trial:</source>
+        <translation>Condizione di questa prova:</translation>
+    </message>
+    <message>
+        <source>Delete trial</source>
+        <translation>Elimina la prova</translation>
+    </message>
+    <message>
+        <source>Delete the trial of %1 (%2, repetition %3)? It can be restored later.</source>
+        <translation>Eliminare la prova del %1 (%2, ripetizione %3)? Potrà essere ripristinata.</translation>
+    </message>
+    <message>
+        <source>%1 · %2 · repetition %3</source>
+        <translation>%1 · %2 · ripetizione %3</translation>
+    </message>
+    <message>
+        <source>Restore trial</source>
+        <translation>Ripristina la prova</translation>
+    </message>
+    <message>
+        <source>Deleted trial:</source>
+        <translation>Prova eliminata:</translation>
     </message>
 </context>
 <context>

@@ -367,6 +367,56 @@ void Study::restoreTrial(const QString& uuid) {
     setDeleted(QStringLiteral("trials"), QStringLiteral("uuid"), uuid, false);
 }
 
+std::vector<TrialRow> Study::deletedTrials(qint64 patientId) const {
+    auto q = exec(connection_,
+                  QStringLiteral(
+                      "SELECT uuid, protocol, condition, status, recorded_utc, repetition, duration_s, device"
+                      " FROM trials WHERE deleted = 1 AND patient_id = ? ORDER BY recorded_utc DESC"),
+                  {patientId});
+    std::vector<TrialRow> out;
+    while (q.next()) {
+        TrialRow t;
+        t.uuid = q.value(0).toString();
+        t.patient_id = patientId;
+        t.protocol = q.value(1).toString();
+        t.condition = q.value(2).toString();
+        t.status = q.value(3).toString();
+        t.recorded_utc = q.value(4).toString();
+        t.repetition = q.value(5).toInt();
+        t.duration_s = q.value(6).toDouble();
+        t.device = q.value(7).toString();
+        out.push_back(t);
+    }
+    return out;
+}
+
+void Study::setTrialCondition(const QString& uuid, const QString& condition) {
+    const auto old = trial(uuid);
+    if (!old) throw StorageError("trial " + uuid.toStdString() + ": no such trial");
+    if (old->condition == condition) return;
+    // The file first (it alone is enough to rebuild the row), with its results as stored.
+    const std::string path = trialPath(uuid).toStdString();
+    TrialFileContents c = readTrialFile(path);
+    c.info.condition = condition.toStdString();
+    c.recording.condition = c.info.condition;
+    AnalysisOptions ao;
+    ao.conventions = Conventions::fromDescription(c.conventions);
+    rewriteTrialResults(path, c.recording, c.info, analyze(c.recording, ao));
+    QSqlDatabase db = QSqlDatabase::database(connection_);
+    db.transaction();
+    try {
+        exec(connection_, QStringLiteral("UPDATE trials SET condition = ? WHERE uuid = ?"),
+             {condition, uuid});
+        audit(QStringLiteral("edit"), QStringLiteral("trials"), uuid,
+              QStringLiteral("condition: %1 → %2").arg(old->condition, condition));
+        if (!db.commit())
+            throw StorageError(dir_.toStdString() + "/study.sqlite: the change could not be committed");
+    } catch (...) {
+        db.rollback();
+        throw;
+    }
+}
+
 std::vector<Patient> Study::deletedPatients() const {
     auto q =
         exec(connection_, QStringLiteral("SELECT id, name FROM patients WHERE deleted = 1 ORDER BY name"));

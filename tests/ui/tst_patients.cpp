@@ -1,11 +1,13 @@
 // Patients in the real widgets: create through the dialog with QTest keys, validation messages,
 // edit, undo, incremental search, sorting, soft delete with confirmation, and the patient page.
+#include <QComboBox>
 #include <QDialogButtonBox>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMessageBox>
 #include <QPushButton>
 #include <QTableView>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTreeWidget>
 #include <QUndoStack>
@@ -14,6 +16,7 @@
 
 #include "swaylab/core/simulation.h"
 #include "swaylab/storage/study.h"
+#include "swaylab/ui/import_dialog.h"
 #include "swaylab/ui/main_window.h"
 #include "swaylab/ui/patient_page.h"
 #include "swaylab/ui/patients_panel.h"
@@ -211,7 +214,7 @@ class TestPatients : public QObject {
         }
         files << dir.filePath("rec0.csv") << dir.filePath("rec1.csv") << dir.filePath("missing.csv");
         QStringList problems;
-        QCOMPARE(w.importFiles(id, files, &problems), 2);
+        QCOMPARE(w.importFiles(id, files, {}, &problems), 2);
         QCOMPARE(problems.size(), 1);
         QVERIFY2(problems[0].contains("missing.csv"), qPrintable(problems.join("\n")));
         w.patients()->selectPatient(id);
@@ -228,9 +231,31 @@ class TestPatients : public QObject {
         QDragEnterEvent enter(at, Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
         QApplication::sendEvent(view, &enter);
         QVERIFY(enter.isAccepted());
+        // The import dialog names the file and asks its condition: the examiner picks one.
+        bool asked = false;
+        QTimer::singleShot(100, [&asked] {
+            for (QWidget* top : QApplication::topLevelWidgets())
+                if (auto* d = qobject_cast<ImportDialog*>(top)) {
+                    asked = d->table()->item(0, 0)->text() == "rec0.csv";
+                    auto* box = qobject_cast<QComboBox*>(d->table()->cellWidget(0, 1));
+                    box->setCurrentIndex(box->findData("ec-foam"));
+                    d->accept();
+                }
+        });
         QDropEvent drop(QPointF(at), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
         QApplication::sendEvent(view, &drop);
         QTRY_COMPARE(w.patientPage()->trialCount(), 3);
+        QVERIFY(asked);
+        int ecFoam = 0;
+        for (const TrialRow& t : w.study()->listTrials(id)) ecFoam += t.condition == "ec-foam";
+        QCOMPARE(ecFoam, 1);
+        // The row shows the file's name and the condition in words.
+        bool shown = false;
+        QTreeWidgetItem* visit = w.patientPage()->history()->topLevelItem(0);
+        for (int i = 0; i < visit->childCount(); ++i)
+            shown |= visit->child(i)->text(0).endsWith("rec0.csv") &&
+                     visit->child(i)->text(2) == "Eyes closed, foam surface";
+        QVERIFY(shown);
     }
 };
 

@@ -53,13 +53,32 @@ class TestReport : public QObject {
         QCOMPARE(c.group, QString("young"));
         QCOMPARE(normGroupName(c.group), QString("young adults"));  // as the report and review show it
         QVERIFY(std::abs(*c.z - (0.945 - 2.492) / 2.149) < 1e-12);
-        QVERIFY(std::abs(*c.percentile - 100 * normalCdf((0.945 - 2.492) / 2.149)) < 1e-9);
+        // The percentile from the BDS subjects' own (../shared/data/README.md: young, eyes open firm,
+        // area P5 0.675, P25 1.126): 5 + 20·(0.945 − 0.675)/(1.126 − 0.675), not the normal
+        // approximation's 23.7 (the area's SD is close to its mean).
+        QCOMPARE(c.method, PercentileMethod::SubjectPercentiles);
+        QVERIFY2(std::abs(*c.percentile - (5 + 20 * (0.945 - 0.675) / (1.126 - 0.675))) < 1e-9,
+                 qPrintable(QString::number(*c.percentile)));
         QCOMPARE(c.band, NormBand::Typical);
-        // Old group, eyes closed foam, velocity 7 cm/s: z = (7 − 4.375)/1.111 > 2 → outside.
+        // Between P75 (3.076) and P95 (5.932): borderline; above P95: outside, flagged beyond.
+        QCOMPARE(compareWithNorms(bds, "cop.ellipse_area_95", 4.0e-4, 33, "eo-firm", describe).band,
+                 NormBand::Borderline);
+        const auto far = compareWithNorms(bds, "cop.ellipse_area_95", 9.0e-4, 33, "eo-firm", describe);
+        QCOMPARE(far.band, NormBand::Outside);
+        QVERIFY(far.beyondTable && *far.percentile == 95);
+        // Old group, eyes closed foam, velocity 7 cm/s: z = (7 − 4.375)/1.111, above P95 (6.263).
         const auto o = compareWithNorms(bds, "cop.mean_velocity", 0.07, 71, "ec-foam", describe);
         QCOMPARE(o.group, QString("old"));
         QVERIFY(std::abs(*o.z - (7 - 4.375) / 1.111) < 1e-12);
         QCOMPARE(o.band, NormBand::Outside);
+        // PDS has mean ± SD only: a log-normal with that mean and SD. Young, eyes open rigid, area
+        // 2.55 ± 1.24 cm²: σ² = ln(1 + (1.24/2.55)²), μ = ln 2.55 − σ²/2; at 2.0 cm², Φ((ln 2 − μ)/σ).
+        const NormTable& pds = tables[1];
+        const auto l = compareWithNorms(pds, "cop.ellipse_area_95", 2.0e-4, 30, "eo-firm", describe);
+        QVERIFY2(!l.refused, qPrintable(l.reason));
+        QCOMPARE(l.method, PercentileMethod::LogNormal);
+        const double s2 = std::log(1 + (1.24 / 2.55) * (1.24 / 2.55)), mu = std::log(2.55) - s2 / 2;
+        QVERIFY(std::abs(*l.percentile - 100 * normalCdf((std::log(2.0) - mu) / std::sqrt(s2))) < 1e-9);
         // Another ellipse convention: refused, and the reason names the option.
         Conventions other = Conventions::preset_bds();
         other.set("ellipse", "confidence");

@@ -421,38 +421,25 @@ void GuidedSession::finishTrial(const QString& status, const QString& reason, st
     rec.metadata["device.id"] = deviceId_;
     p->label = s.condition.label;
     p->reason = reason;
-    std::vector<double> cues = cues_;
-    const bool los = protocol_.los;
-    if (los) {
+    if (protocol_.los) {
         std::string c;
-        for (double v : cues) c += (c.empty() ? "" : ",") + std::to_string(v);
+        for (double v : cues_) c += (c.empty() ? "" : ",") + std::to_string(v);
         rec.metadata["los.cues_s"] = c;
         rec.metadata["los.target_percent"] = std::to_string(protocol_.losSettings.target_percent);
         rec.metadata["los.limits_deg"] = "anterior 8.0, posterior 4.5, left 8.0, right 8.0 (Nashner 1993)";
+        rec.metadata["los.window_s"] = std::to_string(protocol_.losSettings.window_s);
     }
-    const auto targets = targets_;
-    const double window = protocol_.losSettings.window_s;
     const Conventions conv = opt_.conventions ? *opt_.conventions : Conventions{};
     // The trial file is written in the worker too (HDF5 + fsync); only the registry row is written
     // back on the GUI thread.
     p->info.uuid = trialUuid_.empty() ? newUuid().toStdString() : trialUuid_;  // the journal's uuid
     p->info.recorded_utc = QDateTime::currentDateTimeUtc().toString(Qt::ISODate).toStdString();
     const std::string filePath = study_->trialPath(QString::fromStdString(p->info.uuid)).toStdString();
-    watcher_.setFuture(QtConcurrent::run([p, los, cues, targets, window, conv, filePath]() {
+    watcher_.setFuture(QtConcurrent::run([p, conv, filePath]() {
         AnalysisOptions opt;
         opt.conventions = conv;
         p->result = analyze(p->rec, opt);
-        if (los && p->result.pendulum && !p->result.com.empty()) {
-            Series ap, ml;
-            comAngles(p->result.com.front().ap, p->result.com.front().ml, p->result.pendulum->d_m, ap, ml);
-            LosOptions lo;
-            lo.window_s = window;
-            // Cues are relative to the trial start; the analysed COM starts at result.start_time.
-            std::vector<double> rel;
-            for (double c : cues) rel.push_back(c - p->result.start_time);
-            p->los = losMeasures(ap, ml, p->result.fs, targets, rel, lo);
-            losMeasureSet(p->los, p->result.measures);
-        }
+        p->los = p->result.los;  // from the cues in the metadata (core analyze)
         try {
             writeTrialFile(filePath, p->rec, p->info, &p->result);
         } catch (const std::exception& e) {

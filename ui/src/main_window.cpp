@@ -34,6 +34,7 @@
 #include "swaylab/storage/study.h"
 #include "swaylab/ui/acquisition_session.h"
 #include "swaylab/ui/device_chooser.h"
+#include "swaylab/ui/import_dialog.h"
 #include "swaylab/ui/live_view.h"
 #include "swaylab/ui/los_view.h"
 #include "swaylab/ui/patient_page.h"
@@ -132,6 +133,10 @@ MainWindow::MainWindow(const QString& studyDir, QWidget* parent) : QMainWindow(p
         review_->setDisplayUnitsCm(AppSettings::load().cm);
         if (review_->showTrial(study_.get(), uuid)) tabs_->setCurrentWidget(review_);
     });
+    connect(page_, &PatientPage::trialsChanged, this, [this] {
+        patients_->reload();
+        trends_->show(study_.get(), patients_->selectedPatientId());
+    });
     connect(review_, &ReviewView::reviewChanged, this, [this] {
         page_->refresh();
         trends_->show(study_.get(), patients_->selectedPatientId());
@@ -148,7 +153,7 @@ MainWindow::MainWindow(const QString& studyDir, QWidget* parent) : QMainWindow(p
     connect(patients_, &PatientsPanel::patientsChanged, this, [this] { page_->refresh(); });
     connect(patients_, &PatientsPanel::message, this, [this](const QString& m) { showMessage(m); });
     connect(patients_, &PatientsPanel::filesDropped, this,
-            [this](qint64 id, const QStringList& files) { importFiles(id, files); });
+            [this](qint64 id, const QStringList& files) { askImport(id, files); });
 
     auto* tb = addToolBar(tr("Acquisition"));
     tb->setObjectName("acquisitionToolbar");
@@ -247,7 +252,7 @@ void MainWindow::buildMenus() {
         const QStringList f = QFileDialog::getOpenFileNames(
             this, tr("Import recordings"), QString(),
             tr("Recordings (*.c3d *.C3D *.csv *.tsv *.txt *.h5);;All files (*)"));
-        if (!f.isEmpty()) importFiles(id, f);
+        if (!f.isEmpty()) askImport(id, f);
     });
     QAction* reanalyse = file->addAction(tr("&Re-analyse study…"), this, [this] { reanalyzeStudy(); });
     reanalyse->setObjectName("reanalyzeAction");
@@ -502,12 +507,20 @@ int MainWindow::reanalyzeStudy(QStringList* problems) {
     return n;
 }
 
-int MainWindow::importFiles(qint64 patientId, const QStringList& files, QStringList* problems) {
+int MainWindow::askImport(qint64 patientId, const QStringList& files) {
+    ImportDialog d(files, protocolPanel_->protocols(), this);
+    if (d.exec() != QDialog::Accepted) return 0;
+    return importFiles(patientId, files, d.conditions());
+}
+
+int MainWindow::importFiles(qint64 patientId, const QStringList& files, const QStringList& conditions,
+                            QStringList* problems) {
     const auto pt = study_ ? study_->patient(patientId) : std::nullopt;
     if (!pt) return 0;
     ImportRequest req;
     req.patientId = patientId;
     req.files = files;
+    req.conditions = conditions;
     try {
         req.conventions = AppSettings::load().conventions();
     } catch (const std::exception&) {

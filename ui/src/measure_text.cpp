@@ -3,6 +3,7 @@
 #include <QCoreApplication>
 #include <QLocale>
 #include <QStringList>
+#include <algorithm>
 #include <map>
 #include <vector>
 
@@ -61,7 +62,8 @@ QString labelOf(const std::map<QString, const char*>& labels, const QString& key
 }
 }  // namespace
 
-QString conditionLabel(const QString& c) {
+namespace {
+const std::map<QString, const char*>& conditionLabels() {
     static const std::map<QString, const char*> labels = {
         {"eo-firm", QT_TRANSLATE_NOOP("Report", "Eyes open, firm surface")},
         {"ec-firm", QT_TRANSLATE_NOOP("Report", "Eyes closed, firm surface")},
@@ -71,7 +73,24 @@ QString conditionLabel(const QString& c) {
         {"single-leg-left", QT_TRANSLATE_NOOP("Report", "Single-leg stance, left")},
         {"single-leg-right", QT_TRANSLATE_NOOP("Report", "Single-leg stance, right")},
         {"los", QT_TRANSLATE_NOOP("Report", "Limits of stability")}};
-    return labelOf(labels, c, "Report");
+    return labels;
+}
+}  // namespace
+
+QString conditionLabel(const QString& c) {
+    if (c.isEmpty()) return QCoreApplication::translate("Report", "No condition");
+    return labelOf(conditionLabels(), c, "Report");
+}
+
+QStringList knownConditions() {
+    QStringList ids;
+    for (const auto& [id, label] : conditionLabels()) ids << id;
+    // The order a clinician expects: eyes open before closed, firm before foam.
+    const QStringList order = {"eo-firm",   "ec-firm",         "eo-foam",          "ec-foam",
+                               "tandem-eo", "single-leg-left", "single-leg-right", "los"};
+    std::sort(ids.begin(), ids.end(),
+              [&](const QString& a, const QString& b) { return order.indexOf(a) < order.indexOf(b); });
+    return ids;
 }
 
 QString termLabel(const QString& term) {

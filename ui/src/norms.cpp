@@ -84,6 +84,20 @@ NormTable loadNormTable(const QString& path) {
             if (!(e.sd > 0) || !std::isfinite(e.mean))
                 fail(path, QStringLiteral("table[%1].%2").arg(i).arg(it.key()),
                      "mean and a positive sd are required");
+            const QJsonObject pct = it.value().toObject().value("percentiles").toObject();
+            for (auto pit = pct.begin(); pit != pct.end(); ++pit) {
+                bool ok = false;
+                const double at = pit.key().mid(1).toDouble(&ok);
+                if (!ok || !pit.key().startsWith('p') || !pit.value().isDouble())
+                    fail(path, QStringLiteral("table[%1].%2.percentiles").arg(i).arg(it.key()),
+                         "expected \"p<percent>\": value pairs such as \"p25\": 1.126");
+                e.percentiles.emplace_back(at, pit.value().toDouble());
+            }
+            std::sort(e.percentiles.begin(), e.percentiles.end());
+            for (std::size_t k = 1; k < e.percentiles.size(); ++k)
+                if (!(e.percentiles[k].second >= e.percentiles[k - 1].second))
+                    fail(path, QStringLiteral("table[%1].%2.percentiles").arg(i).arg(it.key()),
+                         "percentile values must not decrease");
             e.unit = u.value("unit").toString();
             e.to_si = u.value("to_si").toDouble(1.0);
             t.entries.push_back(e);
@@ -106,15 +120,27 @@ double normalCdf(double z) {
 QString bandText(NormBand b) {
     switch (b) {
         case NormBand::Typical:
-            return QObject::tr("within norms (≤ 84th percentile)");
+            return QObject::tr("within norms");
         case NormBand::Borderline:
-            return QObject::tr("borderline (84th–97.7th percentile)");
+            return QObject::tr("borderline (75th–95th percentile)");
         case NormBand::Outside:
-            return QObject::tr("above norms (> 97.7th percentile)");
+            return QObject::tr("above norms (> 95th percentile)");
         case NormBand::BelowTypical:
-            return QObject::tr("below norms (< 2.3rd percentile)");
+            return QObject::tr("below norms (< 5th percentile)");
     }
     return {};
+}
+
+QString percentileText(const NormComparison& c) {
+    if (!c.percentile) return {};
+    const QString how = c.method == PercentileMethod::SubjectPercentiles
+                            ? QObject::tr("subjects' percentiles")
+                            : QObject::tr("log-normal from mean ± SD");
+    if (c.beyondTable)
+        return (*c.percentile <= 50 ? QObject::tr("< P%1 (%2)") : QObject::tr("> P%1 (%2)"))
+            .arg(*c.percentile, 0, 'f', 0)
+            .arg(how);
+    return QObject::tr("P%1 (%2)").arg(*c.percentile, 0, 'f', 0).arg(how);
 }
 
 QStringList conventionDifferences(const std::vector<std::pair<std::string, std::string>>& recorded,
@@ -174,11 +200,35 @@ NormComparison compareWithNorms(const NormTable& t, const QString& measure, doub
     }
     const double x = valueSi / c.norm->to_si;
     c.z = (x - c.norm->mean) / c.norm->sd;
-    c.percentile = 100.0 * normalCdf(*c.z);
-    c.band = *c.z > 2    ? NormBand::Outside
-             : *c.z > 1  ? NormBand::Borderline
-             : *c.z < -2 ? NormBand::BelowTypical
-                         : NormBand::Typical;
+    const auto& q = c.norm->percentiles;
+    if (q.size() >= 2) {
+        // Linear between the tabulated percentiles; beyond them, the outermost one with a flag.
+        c.method = PercentileMethod::SubjectPercentiles;
+        if (x <= q.front().second) {
+            c.percentile = q.front().first, c.beyondTable = x < q.front().second;
+        } else if (x >= q.back().second) {
+            c.percentile = q.back().first, c.beyondTable = x > q.back().second;
+        } else {
+            for (std::size_t k = 1; k < q.size(); ++k)
+                if (x <= q[k].second) {
+                    const double u = (x - q[k - 1].second) / (q[k].second - q[k - 1].second);
+                    c.percentile = q[k - 1].first + u * (q[k].first - q[k - 1].first);
+                    break;
+                }
+        }
+    } else if (c.norm->mean > 0 && x > 0) {
+        // Log-normal with the table's mean m and SD s: σ² = ln(1 + s²/m²), μ = ln m − σ²/2.
+        c.method = PercentileMethod::LogNormal;
+        const double s2 = std::log(1.0 + (c.norm->sd * c.norm->sd) / (c.norm->mean * c.norm->mean));
+        c.percentile = 100.0 * normalCdf((std::log(x) - (std::log(c.norm->mean) - 0.5 * s2)) / std::sqrt(s2));
+    } else {
+        c.percentile = 100.0 * normalCdf(*c.z);
+    }
+    const double pc = *c.percentile;
+    c.band = pc > 95 || (c.beyondTable && pc >= 95) ? NormBand::Outside
+             : pc > 75                              ? NormBand::Borderline
+             : pc < 5 || (c.beyondTable && pc <= 5) ? NormBand::BelowTypical
+                                                    : NormBand::Typical;
     return c;
 }
 

@@ -2,11 +2,22 @@
 
 #include "swaylab/ui/report.h"
 
+#include "swaylab/storage/atomic_file.h"
+#include "swaylab/storage/exports.h"
+#include "swaylab/ui/measure_text.h"
+
+#include <QAction>
+#include <QContextMenuEvent>
 #include <QDate>
+#include <QFileDialog>
+#include <QFileInfo>
 #include <QHeaderView>
+#include <QInputDialog>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLabel>
+#include <QMenu>
+#include <QMessageBox>
 #include <QTreeWidget>
 #include <QVBoxLayout>
 #include <map>
@@ -31,6 +42,25 @@ PatientPage::PatientPage(QWidget* parent) : QWidget(parent) {
         const QString uuid = it->data(0, Qt::UserRole).toString();
         if (!uuid.isEmpty()) emit trialActivated(uuid);
     });
+    history_->setContextMenuPolicy(Qt::CustomContextMenu);
+    connect(history_, &QWidget::customContextMenuRequested, this,
+            [this](const QPoint& p) { showMenu(history_->viewport()->mapToGlobal(p)); });
+    auto* setCond = new QAction(tr("Set condition…"), this);
+    setCond->setObjectName("setConditionAction");
+    setCond->setShortcut(Qt::Key_F2);
+    setCond->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+    connect(setCond, &QAction::triggered, this, [this] {
+        if (const QString u = selectedTrial(); !u.isEmpty()) askCondition(u);
+    });
+    auto* del = new QAction(tr("Delete trial…"), this);
+    del->setObjectName("deleteTrialAction");
+    del->setShortcut(QKeySequence::Delete);
+    del->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+    connect(del, &QAction::triggered, this, [this] {
+        if (const QString u = selectedTrial(); !u.isEmpty()) deleteTrial(u);
+    });
+    history_->addAction(setCond);
+    history_->addAction(del);
     summary_ = new QLabel(this);
     summary_->setObjectName("sessionSummary");
     summary_->setWordWrap(true);
@@ -81,9 +111,11 @@ void PatientPage::refresh() {
     for (const auto& [day, trials] : visits) {
         auto* v = new QTreeWidgetItem(history_);
         QStringList protocols;
+        auto protocolName = [this](const QString& id) {
+            return protocolNames_.contains(id) ? protocolNames_.value(id) : termLabel(id);
+        };
         for (const auto& t : trials)
-            if (!protocols.contains(protocolNames_.value(t.protocol, t.protocol)))
-                protocols << protocolNames_.value(t.protocol, t.protocol);
+            if (!protocols.contains(protocolName(t.protocol))) protocols << protocolName(t.protocol);
         v->setText(0, tr("Visit %1").arg(day));
         v->setText(1, protocols.join(", "));
         v->setText(2, tr("%n trial(s)", nullptr, static_cast<int>(trials.size())));
@@ -93,12 +125,21 @@ void PatientPage::refresh() {
         for (const auto& t : trials) {
             auto* it = new QTreeWidgetItem(v);
             it->setData(0, Qt::UserRole, t.uuid);
-            it->setText(
-                0, QDateTime::fromString(t.recorded_utc, Qt::ISODate).toLocalTime().toString("HH:mm:ss"));
-            it->setText(1, protocolNames_.value(t.protocol, t.protocol));
-            it->setText(2, t.condition);
+            const QString time =
+                QDateTime::fromString(t.recorded_utc, Qt::ISODate).toLocalTime().toString("HH:mm:ss");
+            // An import shows the file it came from ("import:BDS00001.txt").
+            const QString file = t.device.startsWith("import:") ? t.device.mid(7) : QString();
+            it->setText(0, file.isEmpty() ? time : tr("%1 · %2").arg(time, file));
+            it->setToolTip(0, t.device);
+            it->setText(1, protocolName(t.protocol));
+            it->setText(2, conditionLabel(t.condition));
+            if (t.condition.isEmpty()) {
+                it->setForeground(2, QColor(150, 150, 150));
+                it->setToolTip(2,
+                               tr("No condition: not compared with norms, quotients or trends. F2 sets it."));
+            }
             it->setText(3, QString::number(t.repetition));
-            it->setText(4, t.status);
+            it->setText(4, termLabel(t.status));
             it->setText(5, QString::number(t.duration_s, 'f', 1));
             const QJsonObject s = QJsonDocument::fromJson(t.summary_json.toUtf8()).object();
             if (s.contains("cop.ellipse_area_95"))
@@ -121,6 +162,122 @@ void PatientPage::refresh() {
         summary_->clear();
     }
     for (int c = 0; c < history_->columnCount(); ++c) history_->resizeColumnToContents(c);
+}
+
+QString PatientPage::selectedTrial() const {
+    const QTreeWidgetItem* it = history_->currentItem();
+    return it ? it->data(0, Qt::UserRole).toString() : QString();
+}
+
+void PatientPage::contextMenuEvent(QContextMenuEvent* e) {
+    showMenu(e->globalPos());
+}
+
+void PatientPage::showMenu(const QPoint& globalPos) {
+    if (!study_ || !id_) return;
+    const QString uuid = selectedTrial();
+    QMenu menu(this);
+    menu.setObjectName("trialMenu");
+    if (!uuid.isEmpty()) {
+        menu.addAction(tr("Open in review"), this, [this, uuid] { emit trialActivated(uuid); });
+        menu.addAction(tr("Set condition…"), this, [this, uuid] { askCondition(uuid); })
+            ->setShortcut(Qt::Key_F2);
+        menu.addAction(tr("Export as CSV…"), this, [this, uuid] {
+            const QString path =
+                QFileDialog::getSaveFileName(this, tr("Export trial"), uuid + ".csv", tr("CSV (*.csv)"));
+            if (!path.isEmpty()) exportTrial(uuid, path);
+        });
+        menu.addSeparator();
+        menu.addAction(tr("Delete trial…"), this, [this, uuid] { deleteTrial(uuid); })
+            ->setShortcut(QKeySequence::Delete);
+    }
+    auto* restore = menu.addAction(tr("Restore a deleted trial…"), this, [this] { askRestore(); });
+    restore->setEnabled(!study_->deletedTrials(id_).empty());
+    menu.exec(globalPos);
+}
+
+void PatientPage::askCondition(const QString& uuid) {
+    const auto t = study_ ? study_->trial(uuid) : std::nullopt;
+    if (!t) return;
+    QStringList ids = knownConditions(), labels;
+    ids.prepend(QString());
+    for (const QString& id : ids) labels << conditionLabel(id);
+    bool ok = false;
+    const int current = std::max<qsizetype>(0, ids.indexOf(t->condition));
+    const QString choice = QInputDialog::getItem(this, tr("Condition"), tr("Condition of this trial:"),
+                                                 labels, static_cast<int>(current), false, &ok);
+    if (!ok) return;
+    setCondition(uuid, ids[labels.indexOf(choice)]);
+}
+
+bool PatientPage::setCondition(const QString& uuid, const QString& condition) {
+    try {
+        study_->setTrialCondition(uuid, condition);
+    } catch (const std::exception& e) {
+        QMessageBox::warning(this, tr("Condition"), QString::fromStdString(e.what()));
+        return false;
+    }
+    refresh();
+    emit trialsChanged();
+    return true;
+}
+
+bool PatientPage::deleteTrial(const QString& uuid, bool ask) {
+    const auto t = study_ ? study_->trial(uuid) : std::nullopt;
+    if (!t) return false;
+    if (ask &&
+        QMessageBox::question(this, tr("Delete trial"),
+                              tr("Delete the trial of %1 (%2, repetition %3)? It can be restored later.")
+                                  .arg(t->recorded_utc.left(10), conditionLabel(t->condition))
+                                  .arg(t->repetition)) != QMessageBox::Yes)
+        return false;
+    try {
+        study_->deleteTrial(uuid);
+    } catch (const std::exception& e) {
+        QMessageBox::warning(this, tr("Delete trial"), QString::fromStdString(e.what()));
+        return false;
+    }
+    refresh();
+    emit trialsChanged();
+    return true;
+}
+
+void PatientPage::askRestore() {
+    const auto deleted = study_->deletedTrials(id_);
+    QStringList items;
+    for (const auto& t : deleted)
+        items << tr("%1 · %2 · repetition %3")
+                     .arg(t.recorded_utc.left(16).replace('T', ' '), conditionLabel(t.condition))
+                     .arg(t.repetition);
+    bool ok = false;
+    const QString choice =
+        QInputDialog::getItem(this, tr("Restore trial"), tr("Deleted trial:"), items, 0, false, &ok);
+    if (ok && !choice.isEmpty()) restoreTrial(deleted[static_cast<std::size_t>(items.indexOf(choice))].uuid);
+}
+
+bool PatientPage::restoreTrial(const QString& uuid) {
+    try {
+        study_->restoreTrial(uuid);
+    } catch (const std::exception& e) {
+        QMessageBox::warning(this, tr("Restore trial"), QString::fromStdString(e.what()));
+        return false;
+    }
+    refresh();
+    emit trialsChanged();
+    return true;
+}
+
+bool PatientPage::exportTrial(const QString& uuid, const QString& csvPath) {
+    try {
+        const TrialFileContents c = readTrialFile(study_->trialPath(uuid).toStdString());
+        AnalysisOptions ao;
+        ao.conventions = Conventions::fromDescription(c.conventions);
+        writeFileAtomically(csvPath.toStdString(), trialCsv(c.recording, analyze(c.recording, ao)));
+    } catch (const std::exception& e) {
+        QMessageBox::warning(this, tr("Export trial"), QString::fromStdString(e.what()));
+        return false;
+    }
+    return true;
 }
 
 }  // namespace swaylab

@@ -496,8 +496,7 @@ int renderReport(const ReportData& d, const ReportOptions& opt, QPagedPaintDevic
                                         .replace(QStringLiteral("^2"), QStringLiteral("²")))
                                .arg(normGroupName(m.norm->group));
                     z = localNumber(*m.norm->z, 'f', 2);
-                    band =
-                        bandText(m.norm->band) + QStringLiteral(" · P%1").arg(*m.norm->percentile, 0, 'f', 0);
+                    band = bandText(m.norm->band) + QStringLiteral(" · ") + percentileText(*m.norm);
                     colour = m.norm->band == NormBand::Outside      ? QStringLiteral("#f4c0c0")
                              : m.norm->band == NormBand::Borderline ? QStringLiteral("#fbe8b0")
                                                                     : QStringLiteral("#d8f0d8");

@@ -37,16 +37,18 @@ int importRecordings(Study& study, const ImportRequest& request, QWidget* parent
         const std::string path = files[i].toStdString();
         const double h = pt->height_cm / 100.0, m = pt->mass_kg;
         const Conventions conv = request.conventions;
-        const std::string condition = request.condition;
+        const std::string condition =
+            i < request.conditions.size() ? request.conditions[i].toStdString() : std::string();
         // Reading and analysis in a worker; the event loop keeps the window alive.
         QFutureWatcher<std::pair<Recording, TrialResult>> w;
         QEventLoop loop;
         QObject::connect(&w, &QFutureWatcherBase::finished, &loop, &QEventLoop::quit);
-        w.setFuture(QtConcurrent::run([path, h, m, conv, condition] {
+        const bool given = i < request.conditions.size();
+        w.setFuture(QtConcurrent::run([path, h, m, conv, condition, given] {
             Recording rec = readRecording(path);
             rec.subject.height_m = h;
             rec.subject.mass_kg = m;
-            if (!condition.empty()) rec.condition = condition;
+            if (given) rec.condition = condition;
             AnalysisOptions ao;
             ao.conventions = conv;
             TrialResult r = analyze(rec, ao);

@@ -9,6 +9,7 @@
 #include "swaylab/core/diffusion.h"
 #include "swaylab/core/errors.h"
 #include "swaylab/core/imu.h"
+#include "swaylab/core/los.h"
 #include "swaylab/core/measures.h"
 #include "swaylab/core/quality.h"
 
@@ -33,10 +34,15 @@ struct TrialResult {
     CopSeries cop;                 // analysed COP (after gap handling, trim, resample, low-pass)
     std::vector<ComEstimate> com;  // every available estimator; com.front() is the default method
     std::optional<ImuSway> imu;
+    /// A limits-of-stability trial's per-direction results (empty for any other trial): made when
+    /// the recording carries its cues (metadata los.cues_s, [s] from the recording's start, one per
+    /// target; los.target_percent; los.window_s), from the default COM.
+    std::vector<LosDirectionResult> los;
     MeasureSet measures;
     QualityReport quality;
     std::vector<std::pair<std::string, std::string>> subject;  // what the analysis used, for the record
     const ComEstimate* comMethod(const std::string& id) const;
+    bool isLimitsOfStability() const { return !los.empty(); }
 };
 
 /// Never throws for bad data: every measure that cannot be computed is null with its reason, and

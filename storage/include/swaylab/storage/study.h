@@ -61,6 +61,12 @@ class Study {
     void restorePatient(qint64 id);
     void deleteTrial(const QString& uuid);
     void restoreTrial(const QString& uuid);
+    /// A patient's soft-deleted trials (newest first), for restoring them.
+    std::vector<TrialRow> deletedTrials(qint64 patientId) const;
+    /// Sets or changes a trial's condition (an id such as eo-firm, or empty for none): in its file
+    /// (rewritten atomically, results kept) and in its registry row, audited as "condition: a → b".
+    /// Throws StorageError for an unknown trial.
+    void setTrialCondition(const QString& uuid, const QString& condition);
     std::vector<Patient> deletedPatients() const;
 
     /// Writes the trial file atomically, then its registry row in one transaction.

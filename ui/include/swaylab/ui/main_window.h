@@ -68,9 +68,13 @@ class MainWindow : public QMainWindow {
     /// toolbar's choice. Returns nullptr (and says why) when no patient is selected.
     GuidedSession* startProtocol(const QString& protocolId, GuidedOptions opt = {},
                                  GuidedSession::DeviceFactory factory = {});
-    /// Imports recordings into a patient: read and analysed in a worker thread, stored here, with a
-    /// progress dialog that can cancel. Returns the number stored; problems are listed per file.
-    int importFiles(qint64 patientId, const QStringList& files, QStringList* problems = nullptr);
+    /// Imports recordings into a patient, one condition per file ("" for none; a missing entry: the
+    /// file's own): read and analysed in a worker thread, stored here, with a progress dialog that
+    /// can cancel. Returns the number stored; problems are listed per file.
+    int importFiles(qint64 patientId, const QStringList& files, const QStringList& conditions = {},
+                    QStringList* problems = nullptr);
+    /// The import dialog (the files by name, a condition for each), then importFiles().
+    int askImport(qint64 patientId, const QStringList& files);
     /// Re-analyses every trial of the study with the analysis settings (File → Re-analyse study):
     /// in a worker thread (its own registry connection), with a progress dialog that can cancel.
     /// Returns the number re-analysed; problems, if any, are listed per trial.

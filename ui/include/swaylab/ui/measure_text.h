@@ -1,6 +1,7 @@
 #pragma once
 // Human names of measure ids and their display units (SI inside; mm or cm on screen and in reports).
 #include <QString>
+#include <QStringList>
 #include <string>
 #include <vector>
 
@@ -13,8 +14,11 @@ struct DisplayValue {
     QString unit;
 };
 
-/// "eo-firm" → "Eyes open, firm surface" (translated); an unknown condition as it is.
+/// "eo-firm" → "Eyes open, firm surface" (translated); an unknown condition as it is; none →
+/// "No condition".
 QString conditionLabel(const QString& condition);
+/// The condition ids SwayLab knows (in a clinician's order), for choosing one.
+QStringList knownConditions();
 /// A trial's status (complete, aborted, recovered, flagged), review state (pending, accepted,
 /// rejected), the import protocol or an ellipse convention, in words (translated); anything else as
 /// it is.

@@ -15,6 +15,9 @@ struct NormEntry {
     double mean = 0, sd = 0;            // in the table's unit
     double to_si = 1;                   // table unit → SI factor
     QString unit;                       // the table's unit (cm^2, cm/s, Hz)
+    /// The subjects' percentiles where the table has them: (percent, value in the table's unit),
+    /// ascending (BDS: P5, P25, P50, P75, P95).
+    std::vector<std::pair<double, double>> percentiles;
 };
 
 struct NormTable {
@@ -38,10 +41,19 @@ std::vector<NormTable> builtinNormTables();
 
 enum class NormBand { Typical, Borderline, Outside, BelowTypical };
 
+/// How a percentile was found: from the subjects' own percentiles, or — where a table has only
+/// mean ± SD — from a log-normal distribution with that mean and SD (sway measures are positive and
+/// right-skewed: the BDS area's SD is close to its mean, which a normal distribution would put
+/// below zero for many subjects).
+enum class PercentileMethod { SubjectPercentiles, LogNormal };
+
 struct NormComparison {
     bool refused = false;
-    QString reason;  // why refused, in words (the differing conventions), or why there is no norm
-    std::optional<double> z, percentile;  // percentile from the normal approximation [0, 100]
+    QString reason;           // why refused, in words (the differing conventions), or why there is no norm
+    std::optional<double> z;  // (x − mean)/SD, as published tables report it
+    std::optional<double> percentile;  // [0, 100]; with subject percentiles, clamped to their range
+    bool beyondTable = false;          // below the lowest or above the highest tabulated percentile
+    PercentileMethod method = PercentileMethod::LogNormal;
     NormBand band = NormBand::Typical;
     std::optional<NormEntry> norm;  // a copy: the comparison outlives the table
     QString group;                  // the table's group id ("young", "old")
@@ -53,7 +65,8 @@ QString normGroupName(const QString& id);
 
 /// Compares `valueSi` of `measure` for a patient of `ageYears` in `condition` with the table.
 /// `conventions` are those recorded with the trial's results ((name, value) pairs). Sway measures
-/// are worse when larger: z ≤ 1 typical, 1 < z ≤ 2 borderline, z > 2 outside, z < −2 below typical.
+/// are worse when larger; the band comes from the percentile: up to the 75th typical, 75th–95th
+/// borderline, above the 95th outside, below the 5th below typical.
 NormComparison compareWithNorms(const NormTable& t, const QString& measure, double valueSi, double ageYears,
                                 const QString& condition,
                                 const std::vector<std::pair<std::string, std::string>>& conventions);
@@ -63,6 +76,8 @@ QStringList conventionDifferences(const std::vector<std::pair<std::string, std::
                                   const std::string& preset);
 
 QString bandText(NormBand b);
+/// "P62 (subject percentiles)", "> P95", "P40 (log-normal from mean ± SD)", in words.
+QString percentileText(const NormComparison& c);
 /// Standard normal cumulative distribution.
 double normalCdf(double z);
 

@@ -7,6 +7,7 @@
 
 class QLabel;
 class QTreeWidget;
+class QContextMenuEvent;
 
 namespace swaylab {
 
@@ -25,10 +26,27 @@ class PatientPage : public QWidget {
     /// Trials shown (children of the visit rows).
     int trialCount() const;
 
+    /// The selected trial's uuid (empty when a visit row or nothing is selected).
+    QString selectedTrial() const;
+    /// The trial actions of the context menu (also on keys: Enter opens, F2 sets the condition,
+    /// Delete deletes); each change is in the study's audit log. Return false when nothing changed.
+    bool setCondition(const QString& uuid, const QString& condition);
+    bool deleteTrial(const QString& uuid, bool ask = true);
+    bool restoreTrial(const QString& uuid);
+    bool exportTrial(const QString& uuid, const QString& csvPath);
+
   signals:
     void trialActivated(QString uuid);
+    /// A trial's condition changed, or a trial was deleted or restored.
+    void trialsChanged();
+
+  protected:
+    void contextMenuEvent(QContextMenuEvent* e) override;
 
   private:
+    void showMenu(const QPoint& globalPos);
+    void askCondition(const QString& uuid);
+    void askRestore();
     Study* study_ = nullptr;
     qint64 id_ = 0;
     QLabel *header_, *summary_;

@@ -16,7 +16,7 @@ class Study;
 struct ImportRequest {
     qint64 patientId = 0;
     QStringList files;
-    std::string condition;  // for every file; empty: each file's own (or none)
+    QStringList conditions;  // one per file ("" for none); missing entries: the file's own (or none)
     Conventions conventions;
 };
 
