@@ -3,9 +3,13 @@
 add_library(swaylab_report STATIC
   src/measure_text.cpp
   src/norms.cpp
+  src/protocol.cpp
   src/report.cpp
+  src/report_data.cpp
+  src/report_plots.cpp
   include/swaylab/ui/measure_text.h
   include/swaylab/ui/norms.h
+  include/swaylab/ui/protocol.h
   include/swaylab/ui/report.h
 )
 target_include_directories(swaylab_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -15,7 +19,8 @@ qt_add_resources(swaylab_report swaylab_norms
   BASE "${CMAKE_SOURCE_DIR}/resources"
   FILES
     "${CMAKE_SOURCE_DIR}/resources/norms/bds2016.json"
-    "${CMAKE_SOURCE_DIR}/resources/norms/pds2017.json")
+    "${CMAKE_SOURCE_DIR}/resources/norms/pds2017.json"
+    "${CMAKE_SOURCE_DIR}/resources/protocols/protocols.json")
 
 if(NOT SWAYLAB_BUILD_GUI)
   return()
@@ -33,7 +38,6 @@ add_library(swaylab_ui STATIC
   src/main_window.cpp
   src/patient_page.cpp
   src/patients_panel.cpp
-  src/protocol.cpp
   src/protocol_panel.cpp
   src/review_view.cpp
   src/settings_dialog.cpp
@@ -49,7 +53,6 @@ add_library(swaylab_ui STATIC
   include/swaylab/ui/main_window.h
   include/swaylab/ui/patient_page.h
   include/swaylab/ui/patients_panel.h
-  include/swaylab/ui/protocol.h
   include/swaylab/ui/protocol_panel.h
   include/swaylab/ui/review_view.h
   include/swaylab/ui/settings_dialog.h
@@ -67,7 +70,6 @@ qt_add_resources(swaylab_ui swaylab_resources
   PREFIX "/"
   BASE "${CMAKE_SOURCE_DIR}/resources"
   FILES
-    "${CMAKE_SOURCE_DIR}/resources/protocols/protocols.json"
     "${CMAKE_SOURCE_DIR}/resources/icons/swaylab.svg")
 
 # Translations: resources/translations/swaylab_<lang>.ts → .qm, embedded as :/translations/.

@@ -277,14 +277,6 @@
         <translation>eliminazione paziente %1</translation>
     </message>
     <message>
-        <source>ML [%1] (right +)</source>
-        <translation>ML [%1] (destra +)</translation>
-    </message>
-    <message>
-        <source>AP [%1] (anterior +)</source>
-        <translation>AP [%1] (anteriore +)</translation>
-    </message>
-    <message>
         <source>95 % ellipse (%1)</source>
         <translation>ellisse al 95 % (%1)</translation>
     </message>
@@ -365,25 +357,8 @@
         <translation>&lt;tr&gt;&lt;td&gt;&lt;b&gt;Paziente&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%1&lt;/td&gt;&lt;td&gt;&lt;b&gt;Data dell'esame&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%2&lt;/td&gt;&lt;/tr&gt;</translation>
     </message>
     <message>
-        <source>&lt;tr&gt;&lt;td&gt;&lt;b&gt;Age&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%1 years&lt;/td&gt;&lt;td&gt;&lt;b&gt;Examiner&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%2&lt;/td&gt;&lt;/tr&gt;</source>
-        <translation>&lt;tr&gt;&lt;td&gt;&lt;b&gt;Età&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%1 anni&lt;/td&gt;&lt;td&gt;&lt;b&gt;Esaminatore&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%2&lt;/td&gt;&lt;/tr&gt;</translation>
-    </message>
-    <message>
-        <source>&lt;tr&gt;&lt;td&gt;&lt;b&gt;MRN&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%1&lt;/td&gt;&lt;td&gt;&lt;b&gt;Examiner&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%2&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Born&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%3 (%4 years)&lt;/td&gt;&lt;td&gt;&lt;b&gt;Sex&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%5&lt;/td&gt;&lt;/tr&gt;</source>
-        <translation>&lt;tr&gt;&lt;td&gt;&lt;b&gt;MRN&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%1&lt;/td&gt;&lt;td&gt;&lt;b&gt;Esaminatore&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%2&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Nato/a&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%3 (%4 anni)&lt;/td&gt;&lt;td&gt;&lt;b&gt;Sesso&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%5&lt;/td&gt;&lt;/tr&gt;</translation>
-    </message>
-    <message>
         <source>&lt;tr&gt;&lt;td&gt;&lt;b&gt;Height&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%1 cm&lt;/td&gt;&lt;td&gt;&lt;b&gt;Mass&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%2 kg&lt;/td&gt;&lt;/tr&gt;</source>
         <translation>&lt;tr&gt;&lt;td&gt;&lt;b&gt;Altezza&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%1 cm&lt;/td&gt;&lt;td&gt;&lt;b&gt;Massa&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%2 kg&lt;/td&gt;&lt;/tr&gt;</translation>
-    </message>
-    <message>
-        <source>&lt;tr&gt;&lt;td&gt;&lt;b&gt;Protocol&lt;/b&gt;&lt;/td&gt;&lt;td colspan='3'&gt;%1&lt;/td&gt;&lt;/tr&gt;</source>
-        <translation>&lt;tr&gt;&lt;td&gt;&lt;b&gt;Protocollo&lt;/b&gt;&lt;/td&gt;&lt;td colspan='3'&gt;%1&lt;/td&gt;&lt;/tr&gt;</translation>
-    </message>
-    <message numerus="yes">
-        <source>&lt;h3 style='color:#1f4e8c'&gt;%1&lt;/h3&gt;&lt;p&gt;%n trial(s); values are the median of the trials, as in the norms.&lt;/p&gt;</source>
-        <translation>
-            <numerusform>&lt;h3 style='color:#1f4e8c'&gt;%1&lt;/h3&gt;&lt;p&gt;%n prova/e; i valori sono la mediana delle prove, come nei valori normativi.&lt;/p&gt;</numerusform><numerusform>&lt;h3 style='color:#1f4e8c'&gt;%1&lt;/h3&gt;&lt;p&gt;%n prova/e; i valori sono la mediana delle prove, come nei valori normativi.&lt;/p&gt;</numerusform></translation>
     </message>
     <message>
         <source>&lt;tr style='background:#e8eef7'&gt;&lt;th align='left'&gt;Measure&lt;/th&gt;&lt;th align='right'&gt;Value&lt;/th&gt;&lt;th align='left'&gt;Unit&lt;/th&gt;&lt;th align='left'&gt;Norm (mean ± SD)&lt;/th&gt;&lt;th align='right'&gt;z&lt;/th&gt;&lt;th align='left'&gt;Percentile band&lt;/th&gt;&lt;/tr&gt;</source>
@@ -394,24 +369,8 @@
         <translation>n.d.: %1</translation>
     </message>
     <message>
-        <source>&lt;h3 style='color:#1f4e8c'&gt;Session summary&lt;/h3&gt;&lt;ul&gt;</source>
-        <translation>&lt;h3 style='color:#1f4e8c'&gt;Riepilogo della seduta&lt;/h3&gt;&lt;ul&gt;</translation>
-    </message>
-    <message>
-        <source>&lt;h3 style='color:#1f4e8c'&gt;Quality&lt;/h3&gt;</source>
-        <translation>&lt;h3 style='color:#1f4e8c'&gt;Qualità&lt;/h3&gt;</translation>
-    </message>
-    <message>
         <source>&lt;p&gt;No quality flags.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Nessuna segnalazione di qualità.&lt;/p&gt;</translation>
-    </message>
-    <message>
-        <source>&lt;h3 style='color:#1f4e8c'&gt;Method&lt;/h3&gt;&lt;p&gt;COP from the force plate; COM by the inverted-pendulum filter; measures after Prieto et al. (1996) and Santos &amp;amp; Duarte (2016). Norms: %1.&lt;/p&gt;&lt;p style='font-size:7pt'&gt;Conventions: %2&lt;/p&gt;</source>
-        <translation>&lt;h3 style='color:#1f4e8c'&gt;Metodo&lt;/h3&gt;&lt;p&gt;COP dalla pedana di forza; COM con il filtro del pendolo inverso; misure secondo Prieto et al. (1996) e Santos &amp;amp; Duarte (2016). Valori normativi: %1.&lt;/p&gt;&lt;p style='font-size:7pt'&gt;Convenzioni: %2&lt;/p&gt;</translation>
-    </message>
-    <message>
-        <source>SwayLab %1 · preset %2 · COM %3 · %4</source>
-        <translation>SwayLab %1 · preset %2 · COM %3 · %4</translation>
     </message>
     <message>
         <source>Page %1 of %2</source>
@@ -473,36 +432,137 @@
         <translation>nella norma</translation>
     </message>
     <message>
-        <source>borderline (75th–95th percentile)</source>
-        <translation>al limite (75°–95° percentile)</translation>
-    </message>
-    <message>
-        <source>above norms (&gt; 95th percentile)</source>
-        <translation>sopra la norma (&gt; 95° percentile)</translation>
-    </message>
-    <message>
-        <source>below norms (&lt; 5th percentile)</source>
-        <translation>sotto la norma (&lt; 5° percentile)</translation>
-    </message>
-    <message>
-        <source>subjects' percentiles</source>
-        <translation>percentili dei soggetti</translation>
-    </message>
-    <message>
         <source>log-normal from mean ± SD</source>
         <translation>log-normale da media ± DS</translation>
     </message>
     <message>
-        <source>&lt; P%1 (%2)</source>
-        <translation>&lt; P%1 (%2)</translation>
+        <source>borderline</source>
+        <translation>al limite</translation>
     </message>
     <message>
-        <source>&gt; P%1 (%2)</source>
-        <translation>&gt; P%1 (%2)</translation>
+        <source>above norms</source>
+        <translation>sopra la norma</translation>
     </message>
     <message>
-        <source>P%1 (%2)</source>
-        <translation>P%1 (%2)</translation>
+        <source>below norms</source>
+        <translation>sotto la norma</translation>
+    </message>
+    <message>
+        <source>the norm subjects' percentiles</source>
+        <translation>i percentili dei soggetti normativi</translation>
+    </message>
+    <message>
+        <source>%1 years</source>
+        <translation>%1 anni</translation>
+    </message>
+    <message>
+        <source>&lt;tr&gt;&lt;td&gt;&lt;b&gt;Age&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%1&lt;/td&gt;&lt;td&gt;&lt;b&gt;Examiner&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%2&lt;/td&gt;&lt;/tr&gt;</source>
+        <translation>&lt;tr&gt;&lt;td&gt;&lt;b&gt;Età&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%1&lt;/td&gt;&lt;td&gt;&lt;b&gt;Esaminatore&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%2&lt;/td&gt;&lt;/tr&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;tr&gt;&lt;td&gt;&lt;b&gt;MRN&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%1&lt;/td&gt;&lt;td&gt;&lt;b&gt;Examiner&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%2&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Born&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%3&lt;/td&gt;&lt;td&gt;&lt;b&gt;Sex&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%4&lt;/td&gt;&lt;/tr&gt;</source>
+        <translation>&lt;tr&gt;&lt;td&gt;&lt;b&gt;N. cartella&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%1&lt;/td&gt;&lt;td&gt;&lt;b&gt;Esaminatore&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%2&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Nato/a&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%3&lt;/td&gt;&lt;td&gt;&lt;b&gt;Sesso&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%4&lt;/td&gt;&lt;/tr&gt;</translation>
+    </message>
+    <message>
+        <source>female</source>
+        <translation>femmina</translation>
+    </message>
+    <message>
+        <source>male</source>
+        <translation>maschio</translation>
+    </message>
+    <message>
+        <source>&lt;tr&gt;&lt;td&gt;&lt;b&gt;Tests&lt;/b&gt;&lt;/td&gt;&lt;td colspan='3'&gt;%1&lt;/td&gt;&lt;/tr&gt;</source>
+        <translation>&lt;tr&gt;&lt;td&gt;&lt;b&gt;Test&lt;/b&gt;&lt;/td&gt;&lt;td colspan='3'&gt;%1&lt;/td&gt;&lt;/tr&gt;</translation>
+    </message>
+    <message>
+        <source>The visit at a glance</source>
+        <translation>La visita in sintesi</translation>
+    </message>
+    <message>
+        <source>&lt;p style='font-size:7pt'&gt;Each measure on its norm's percentile scale (%1, the patient's age group): green within norms (to the 75th percentile), amber borderline (75th–95th), red above norms (beyond the 95th); larger values mean more sway.&lt;/p&gt;</source>
+        <translation>&lt;p style='font-size:7pt'&gt;Ogni misura sulla scala dei percentili della sua norma (%1, fascia d'età del paziente): verde nella norma (fino al 75° percentile), ambra al limite (75°–95°), rosso sopra la norma (oltre il 95°); valori più grandi indicano più oscillazione.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;No measure of this visit could be compared with the norms.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;Nessuna misura di questa visita ha potuto essere confrontata con le norme.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;Limits of stability (trial %1): reaction time %2 s, movement velocity %3 °/s, endpoint excursion %4 %, maximum excursion %5 %, directional control %6 % (means over the eight directions).&lt;/p&gt;</source>
+        <translation>&lt;p&gt;Limiti di stabilità (prova %1): tempo di reazione %2 s, velocità del movimento %3 °/s, escursione finale %4 %, escursione massima %5 %, controllo direzionale %6 % (medie sulle otto direzioni).&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;&lt;b&gt;Interpretation&lt;/b&gt;&lt;/p&gt;</source>
+        <translation>&lt;p&gt;&lt;b&gt;Interpretazione&lt;/b&gt;&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;&amp;nbsp;&lt;/p&gt;&lt;table width='100%'&gt;&lt;tr&gt;&lt;td&gt;Examiner: %1&lt;/td&gt;&lt;td&gt;Signature: ______________________&lt;/td&gt;&lt;td align='right'&gt;Date: ____________&lt;/td&gt;&lt;/tr&gt;&lt;/table&gt;</source>
+        <translation>&lt;p&gt;&amp;nbsp;&lt;/p&gt;&lt;table width='100%'&gt;&lt;tr&gt;&lt;td&gt;Esaminatore: %1&lt;/td&gt;&lt;td&gt;Firma: ______________________&lt;/td&gt;&lt;td align='right'&gt;Data: ____________&lt;/td&gt;&lt;/tr&gt;&lt;/table&gt;</translation>
+    </message>
+    <message numerus="yes">
+        <source>&lt;p&gt;%n trial(s); values are the median of the trials, as in the norms.&lt;/p&gt;</source>
+        <translation>
+            <numerusform>&lt;p&gt;%n prova/e; i valori sono la mediana delle prove, come nelle norme.&lt;/p&gt;</numerusform><numerusform>&lt;p&gt;%n prova/e; i valori sono la mediana delle prove, come nelle norme.&lt;/p&gt;</numerusform></translation>
+    </message>
+    <message>
+        <source>&lt;p style='font-size:7pt'&gt;Norms: %1, %2. Bands: within norms to the 75th percentile, borderline to the 95th, above norms beyond it.&lt;/p&gt;</source>
+        <translation>&lt;p style='font-size:7pt'&gt;Norme: %1, %2. Fasce: nella norma fino al 75° percentile, al limite fino al 95°, sopra la norma oltre.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>Limits of stability, trial %1</source>
+        <translation>Limiti di stabilità, prova %1</translation>
+    </message>
+    <message>
+        <source>&lt;tr style='background:#e8eef7'&gt;&lt;th align='left'&gt;Direction&lt;/th&gt;&lt;th&gt;Reaction time [s]&lt;/th&gt;&lt;th&gt;Movement velocity [°/s]&lt;/th&gt;&lt;th&gt;Endpoint excursion [%]&lt;/th&gt;&lt;th&gt;Maximum excursion [%]&lt;/th&gt;&lt;th&gt;Directional control [%]&lt;/th&gt;&lt;/tr&gt;</source>
+        <translation>&lt;tr style='background:#e8eef7'&gt;&lt;th align='left'&gt;Direzione&lt;/th&gt;&lt;th&gt;Tempo di reazione [s]&lt;/th&gt;&lt;th&gt;Velocità del movimento [°/s]&lt;/th&gt;&lt;th&gt;Escursione finale [%]&lt;/th&gt;&lt;th&gt;Escursione massima [%]&lt;/th&gt;&lt;th&gt;Controllo direzionale [%]&lt;/th&gt;&lt;/tr&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;tr style='font-weight:bold'&gt;&lt;td&gt;Composite (mean)&lt;/td&gt;&lt;td align='right'&gt;%1&lt;/td&gt;&lt;td align='right'&gt;%2&lt;/td&gt;&lt;td align='right'&gt;%3&lt;/td&gt;&lt;td align='right'&gt;%4&lt;/td&gt;&lt;td align='right'&gt;%5&lt;/td&gt;&lt;/tr&gt;</source>
+        <translation>&lt;tr style='font-weight:bold'&gt;&lt;td&gt;Composito (media)&lt;/td&gt;&lt;td align='right'&gt;%1&lt;/td&gt;&lt;td align='right'&gt;%2&lt;/td&gt;&lt;td align='right'&gt;%3&lt;/td&gt;&lt;td align='right'&gt;%4&lt;/td&gt;&lt;td align='right'&gt;%5&lt;/td&gt;&lt;/tr&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;p style='font-size:7pt'&gt;Targets at the theoretical limits of stability (8° anterior, 4.5° posterior, 8° to each side; Nashner 1993); NeuroCom definitions of the measures.&lt;/p&gt;</source>
+        <translation>&lt;p style='font-size:7pt'&gt;Bersagli ai limiti teorici di stabilità (8° anteriore, 4,5° posteriore, 8° per lato; Nashner 1993); definizioni NeuroCom delle misure.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>Trials without a condition</source>
+        <translation>Prove senza condizione</translation>
+    </message>
+    <message>
+        <source>Quality</source>
+        <translation>Qualità</translation>
+    </message>
+    <message>
+        <source>Method</source>
+        <translation>Metodo</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;COP from the force plate; COM by the inverted-pendulum filter; measures after Prieto et al. (1996) and Santos &amp;amp; Duarte (2016). Norms: %1. Percentiles from the norm subjects' own percentiles where the table has them (linear between them), else from a log-normal distribution with the table's mean and SD.&lt;/p&gt;&lt;p style='font-size:7pt'&gt;Conventions: %2&lt;/p&gt;</source>
+        <translation>&lt;p&gt;COP dalla pedana di forza; COM con il filtro del pendolo inverso; misure secondo Prieto et al. (1996) e Santos &amp;amp; Duarte (2016). Norme: %1. Percentili dai percentili dei soggetti normativi dove la tabella li riporta (lineari fra essi), altrimenti da una distribuzione log-normale con media e DS della tabella.&lt;/p&gt;&lt;p style='font-size:7pt'&gt;Convenzioni: %2&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>SwayLab %1 · %2 · %3 · preset %4 · COM %5 · %6</source>
+        <translation>SwayLab %1 · %2 · %3 · preset %4 · COM %5 · %6</translation>
+    </message>
+    <message>
+        <source>%1 %2 (%3): no condition, not compared with the norms</source>
+        <translation>%1 %2 (%3): nessuna condizione, non confrontata con le norme</translation>
+    </message>
+    <message>
+        <source>ML [%1], mean removed (right +)</source>
+        <translation>ML [%1], media rimossa (destra +)</translation>
+    </message>
+    <message>
+        <source>AP [%1], mean removed (anterior +)</source>
+        <translation>AP [%1], media rimossa (anteriore +)</translation>
+    </message>
+    <message>
+        <source>ML [°] (right +)</source>
+        <translation>ML [°] (destra +)</translation>
+    </message>
+    <message>
+        <source>AP [°] (anterior +)</source>
+        <translation>AP [°] (anteriore +)</translation>
     </message>
 </context>
 <context>
@@ -1596,6 +1656,14 @@
         <source>%n trial(s) could not be re-analysed:</source>
         <translation>
             <numerusform>Non è stato possibile rianalizzare %n prova/e:</numerusform><numerusform>Non è stato possibile rianalizzare %n prova/e:</numerusform></translation>
+    </message>
+    <message>
+        <source>Examiner</source>
+        <translation>Esaminatore</translation>
+    </message>
+    <message>
+        <source>Your name as the examiner printed on reports (Settings changes it):</source>
+        <translation>Il suo nome come esaminatore sui referti (si cambia nelle Impostazioni):</translation>
     </message>
 </context>
 <context>

@@ -1,6 +1,8 @@
 // A clinic day in one MainWindow, offscreen: several protocols one after another (a second one
 // crashed the window), an aborted run, and every simulated trial's trunk IMU on the trial's own time
 // axis (it was shifted by the trial's start: the IMU stored from the device's start).
+#include <QPrinter>
+#include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -13,6 +15,7 @@
 #include "swaylab/ui/patients_panel.h"
 #include "swaylab/ui/protocol.h"
 #include "swaylab/ui/protocol_panel.h"
+#include "swaylab/ui/report.h"
 
 using namespace swaylab;
 
@@ -41,8 +44,9 @@ GuidedOptions fastOptions() {
 // The simulator for a patient; its first 1.5 s with an empty plate, so that each trial starts well
 // after the device (the IMU was stored from the device's start).
 GuidedSession::DeviceFactory simulator(double h, double m, int* calls = nullptr,
-                                       SimulatorDevice::Pacing pacing = SimulatorDevice::Pacing::Fast) {
-    return [h, m, calls, pacing](const ProtocolStep& s, const Protocol& p) {
+                                       SimulatorDevice::Pacing pacing = SimulatorDevice::Pacing::Fast,
+                                       double speed = 1.0) {
+    return [h, m, calls, pacing, speed](const ProtocolStep& s, const Protocol& p) {
         SimulationParams sp;
         sp.height_m = h / 100.0;
         sp.mass_kg = m;
@@ -53,8 +57,15 @@ GuidedSession::DeviceFactory simulator(double h, double m, int* calls = nullptr,
         sp.seed = 300 + static_cast<std::uint64_t>(s.repetition) * 11 +
                   (calls ? static_cast<std::uint64_t>(*calls) : 0);
         if (calls) ++*calls;
-        return std::make_unique<SimulatorDevice>(sp, pacing);
+        return std::make_unique<SimulatorDevice>(sp, pacing, 0.02, speed);
     };
+}
+// The text of a PDF (pdftotext, poppler-utils).
+QString pdfText(const QString& pdf) {
+    QProcess p;
+    p.start("pdftotext", {"-layout", pdf, "-"});
+    p.waitForFinished(30000);
+    return QString::fromUtf8(p.readAllStandardOutput());
 }
 // RMS difference [m] of the analysed IMU COM and the simulator's true COM on the trial's time axis,
 // both about their means, edges left out.
@@ -96,8 +107,11 @@ class TestClinicDay : public QObject {
         GuidedSession* g = w.startProtocol("romberg", fastOptions(), simulator(162, 58, &calls));
         QVERIFY(g);
         QTRY_COMPARE_WITH_TIMEOUT(g->phase(), GuidedSession::Phase::Finished, 60000);
+        // The limits of stability in real time (6× faster): the simulated subject reacts to the cues.
         GuidedOptions los = fastOptions();
-        g = w.startProtocol("limits-of-stability", los, simulator(162, 58, &calls));
+        los.fast = false;
+        g = w.startProtocol("limits-of-stability", los,
+                            simulator(162, 58, &calls, SimulatorDevice::Pacing::RealTime, 6.0));
         QVERIFY(g);
         QTRY_COMPARE_WITH_TIMEOUT(g->phase(), GuidedSession::Phase::Finished, 120000);
         // In real time: the examiner aborts a second into the recording.
@@ -141,6 +155,33 @@ class TestClinicDay : public QObject {
         QCOMPARE(byProtocol.value("limits-of-stability").size(), 1);
         QVERIFY(byProtocol.value("quiet-stance").size() >= 2);  // the aborted one kept, then the run
         QCOMPARE(aborted, 1);
+
+        // The visit's report, read back as text: a titled section per condition, the limits of
+        // stability with their per-direction results, and no quiet-stance measure for them.
+        const ReportOptions ro;
+        const ReportData data = buildReport(*w.study(), pid, {}, ro);
+        QCOMPARE(data.los.size(), std::size_t{1});
+        for (const auto& rc : data.conditions) QVERIFY(!rc.label.isEmpty() && rc.condition != "los");
+        int withReaction = 0;
+        for (const auto& dir : data.los.front().directions) withReaction += dir.reaction_s.has_value();
+        QVERIFY2(withReaction >= 6, qPrintable(QString::number(withReaction)));
+        const QString pdf = dir.filePath("visit.pdf");
+        const int pages = writeReportPdf(data, ro, pdf);
+        const QString text = pdfText(pdf);
+        for (const char* s : {"The visit at a glance", "Eyes open, firm surface", "Eyes closed, firm surface",
+                              "Limits of stability, trial 1", "Reaction", "velocity", "Endpoint", "Maximum",
+                              "excursion", "Directional", "control", "Forward right", "Backward left",
+                              "Composite", "Interpretation", "Signature"})
+            QVERIFY2(text.contains(s), qPrintable(QString("%1 not in:\n%2").arg(s, text.right(2000))));
+        QVERIFY2(!text.contains(", :"), "an untitled condition in the summary");
+        QVERIFY2(!text.contains("Equilibrium score, Limits"), "an equilibrium score for the LOS trial");
+        // The print preview lays out the same pages as the PDF.
+        QPrinter printer(QPrinter::HighResolution);
+        setUpReportPage(&printer);
+        printer.setResolution(kReportDpi);
+        printer.setOutputFormat(QPrinter::PdfFormat);
+        printer.setOutputFileName(dir.filePath("preview.pdf"));
+        QCOMPARE(renderReport(data, ro, &printer), pages);
     }
 };
 

@@ -297,8 +297,11 @@ void MainWindow::buildMenus() {
     abort->setObjectName("abortAction");
 
     QMenu* report = menuBar()->addMenu(tr("Re&port"));
-    report->addAction(tr("Print &preview…"), QKeySequence::Print, this, &MainWindow::printPreview);
+    report->addAction(tr("Print &preview…"), QKeySequence::Print, this, [this] {
+        if (askExaminer()) printPreview();
+    });
     report->addAction(tr("&Export PDF…"), QKeySequence(tr("Ctrl+E")), this, [this] {
+        if (!askExaminer()) return;
         const QString f =
             QFileDialog::getSaveFileName(this, tr("Export the report"), tr("report.pdf"), tr("PDF (*.pdf)"));
         if (!f.isEmpty()) exportReport(f, QSettings().value("report/anonymised", false).toBool());
@@ -550,6 +553,19 @@ ReportOptions reportOptions(bool anonymised) {
 }
 }  // namespace
 
+bool MainWindow::askExaminer() {
+    AppSettings s = AppSettings::load();
+    if (!s.examiner.isEmpty()) return true;
+    bool ok = false;
+    const QString name = QInputDialog::getText(
+        this, tr("Examiner"), tr("Your name as the examiner printed on reports (Settings changes it):"),
+        QLineEdit::Normal, qEnvironmentVariable("USER"), &ok);
+    if (!ok) return false;
+    s.examiner = name.trimmed();
+    s.save();
+    return true;
+}
+
 int MainWindow::exportReport(const QString& path, bool anonymised, const QString& day) {
     const qint64 id = patients_->selectedPatientId();
     if (!study_ || !id) {
@@ -593,8 +609,8 @@ void MainWindow::printPreview() {
         return;
     }
     QPrinter printer(QPrinter::HighResolution);
-    printer.setPageSize(QPageSize(QPageSize::A4));
-    printer.setPageMargins(QMarginsF(15, 12, 15, 10), QPageLayout::Millimeter);
+    setUpReportPage(&printer);
+    printer.setResolution(kReportDpi);  // as the PDF: the same pages
     QPrintPreviewDialog preview(&printer, this);
     preview.setObjectName("reportPreview");
     connect(&preview, &QPrintPreviewDialog::paintRequested, this,

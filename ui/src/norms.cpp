@@ -122,25 +122,27 @@ QString bandText(NormBand b) {
         case NormBand::Typical:
             return QObject::tr("within norms");
         case NormBand::Borderline:
-            return QObject::tr("borderline (75th–95th percentile)");
+            return QObject::tr("borderline");
         case NormBand::Outside:
-            return QObject::tr("above norms (> 95th percentile)");
+            return QObject::tr("above norms");
         case NormBand::BelowTypical:
-            return QObject::tr("below norms (< 5th percentile)");
+            return QObject::tr("below norms");
     }
     return {};
 }
 
-QString percentileText(const NormComparison& c) {
+QString percentileMethodText(PercentileMethod m) {
+    return m == PercentileMethod::SubjectPercentiles ? QObject::tr("the norm subjects' percentiles")
+                                                     : QObject::tr("log-normal from mean ± SD");
+}
+
+QString percentileText(const NormComparison& c, bool withMethod) {
     if (!c.percentile) return {};
-    const QString how = c.method == PercentileMethod::SubjectPercentiles
-                            ? QObject::tr("subjects' percentiles")
-                            : QObject::tr("log-normal from mean ± SD");
-    if (c.beyondTable)
-        return (*c.percentile <= 50 ? QObject::tr("< P%1 (%2)") : QObject::tr("> P%1 (%2)"))
-            .arg(*c.percentile, 0, 'f', 0)
-            .arg(how);
-    return QObject::tr("P%1 (%2)").arg(*c.percentile, 0, 'f', 0).arg(how);
+    QString t = c.beyondTable ? (*c.percentile <= 50 ? QStringLiteral("< P%1") : QStringLiteral("> P%1"))
+                                    .arg(*c.percentile, 0, 'f', 0)
+                              : QStringLiteral("P%1").arg(*c.percentile, 0, 'f', 0);
+    if (withMethod) t += QStringLiteral(" (%1)").arg(percentileMethodText(c.method));
+    return t;
 }
 
 QStringList conventionDifferences(const std::vector<std::pair<std::string, std::string>>& recorded,

@@ -570,7 +570,8 @@ void ReviewView::fillTable() {
                 auto* z = new QTableWidgetItem(localNumber(*c.z, 'f', 2));
                 z->setData(Qt::UserRole, *c.z);
                 table_->setItem(row, 4, z);
-                auto* b = new QTableWidgetItem(bandText(c.band) + QStringLiteral(" · ") + percentileText(c));
+                auto* b =
+                    new QTableWidgetItem(bandText(c.band) + QStringLiteral(" · ") + percentileText(c, true));
                 const QColor col = c.band == NormBand::Outside      ? QColor(244, 192, 192)
                                    : c.band == NormBand::Borderline ? QColor(251, 232, 176)
                                                                     : QColor(216, 240, 216);

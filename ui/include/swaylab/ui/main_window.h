@@ -53,6 +53,9 @@ class MainWindow : public QMainWindow {
     /// The report of the selected patient's latest visit (or `day`) as PDF; returns the pages.
     int exportReport(const QString& path, bool anonymised, const QString& day = {});
     void printPreview();
+    /// Asks for the examiner's name when the settings have none (the first report); false when the
+    /// user cancels.
+    bool askExaminer();
     /// Opens a stored trial on the review screen (selects its patient).
     bool reviewTrial(const QString& uuid);
     void openSettings();

@@ -75,9 +75,12 @@ NormComparison compareWithNorms(const NormTable& t, const QString& measure, doub
 QStringList conventionDifferences(const std::vector<std::pair<std::string, std::string>>& recorded,
                                   const std::string& preset);
 
+/// "within norms" (to the 75th percentile), "borderline" (75th–95th), "above norms" (beyond the
+/// 95th), "below norms" (under the 5th).
 QString bandText(NormBand b);
-/// "P62 (subject percentiles)", "> P95", "P40 (log-normal from mean ± SD)", in words.
-QString percentileText(const NormComparison& c);
+/// "P62", "> P95"; with the method: "P40 (log-normal from mean ± SD)".
+QString percentileText(const NormComparison& c, bool withMethod = false);
+QString percentileMethodText(PercentileMethod m);
 /// Standard normal cumulative distribution.
 double normalCdf(double z);
 
