@@ -9,6 +9,8 @@ add_library(swaylab_storage STATIC
   src/imu_hdf5_reader.cpp
   src/atomic_file.cpp
   src/study.cpp
+  src/study_patients.cpp
+  src/registry_sql.cpp
   src/results_text.cpp
   src/results_json.cpp
   src/journal.cpp

@@ -1,6 +1,7 @@
 #include "swaylab/storage/study.h"
 #include <unistd.h>
 
+#include "registry_sql.h"
 #include "swaylab/storage/journal.h"
 
 #include <fcntl.h>
@@ -12,6 +13,7 @@
 #include <QFileInfo>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QRegularExpression>
 #include <QSqlDatabase>
 #include <QSqlError>
 #include <QSqlQuery>
@@ -24,17 +26,13 @@
 #include <optional>
 
 namespace swaylab {
+
+using registry::exec;
+using registry::Transaction;
+
 namespace {
 
 std::atomic<int> connectionCounter{0};
-
-QSqlQuery exec(const QString& conn, const QString& sql, const QVariantList& args = {}) {
-    QSqlQuery q(QSqlDatabase::database(conn));
-    if (!q.prepare(sql)) throw StorageError(("registry: " + sql + ": " + q.lastError().text()).toStdString());
-    for (const auto& a : args) q.addBindValue(a);
-    if (!q.exec()) throw StorageError(("registry: " + q.lastError().text()).toStdString());
-    return q;
-}
 
 QString osUser() {
     const QByteArray u = qgetenv("USER");
@@ -88,6 +86,7 @@ Study::Study(const QString& dir, const QString& user)
 }
 
 QString Study::journalPath(const QString& uuid) const {
+    if (!isTrialUuid(uuid)) throw StorageError("'" + uuid.left(60).toStdString() + "' is not a trial uuid");
     return dir_ + "/journal/" + uuid + ".part";
 }
 
@@ -181,59 +180,49 @@ void Study::migrate() {
                                .toStdString());
     if (v == kRegistrySchemaVersion) return;
     // One transaction for all steps: a failed migration leaves the old schema untouched.
-    QSqlDatabase db = QSqlDatabase::database(connection_);
-    db.transaction();
-    try {
-        if (v < 1) {
-            exec(connection_,
-                 QStringLiteral(
-                     "CREATE TABLE patients (id INTEGER PRIMARY KEY AUTOINCREMENT, mrn TEXT, name TEXT NOT "
-                     "NULL,"
-                     " birth_date TEXT, sex TEXT, height_cm REAL NOT NULL, mass_kg REAL NOT NULL, notes TEXT,"
-                     " dominant_side TEXT, deleted INTEGER NOT NULL DEFAULT 0, created_utc TEXT NOT NULL)"));
-            exec(connection_, QStringLiteral("CREATE INDEX patients_name ON patients(name COLLATE NOCASE)"));
-            exec(connection_, QStringLiteral("CREATE INDEX patients_mrn ON patients(mrn)"));
-            exec(
-                connection_,
-                QStringLiteral(
-                    "CREATE TABLE sessions (id INTEGER PRIMARY KEY AUTOINCREMENT, patient_id INTEGER NOT NULL"
-                    " REFERENCES patients(id), started_utc TEXT NOT NULL, examiner TEXT, notes TEXT,"
-                    " deleted INTEGER NOT NULL DEFAULT 0)"));
-            exec(
-                connection_,
-                QStringLiteral(
-                    "CREATE TABLE trials (uuid TEXT PRIMARY KEY, patient_id INTEGER NOT NULL REFERENCES "
-                    "patients(id),"
-                    " session_id INTEGER REFERENCES sessions(id), protocol TEXT, condition TEXT, repetition "
-                    "INTEGER,"
-                    " status TEXT NOT NULL, device TEXT, recorded_utc TEXT, duration_s REAL, samples INTEGER,"
-                    " summary_json TEXT, deleted INTEGER NOT NULL DEFAULT 0)"));
-            exec(connection_, QStringLiteral("CREATE INDEX trials_patient ON trials(patient_id)"));
-            exec(connection_,
-                 QStringLiteral(
-                     "CREATE TABLE audit_log (id INTEGER PRIMARY KEY AUTOINCREMENT, at_utc TEXT NOT "
-                     "NULL, who TEXT NOT NULL,"
-                     " action TEXT NOT NULL, tbl TEXT NOT NULL, row_key TEXT, detail TEXT)"));
-        }
-        if (v < 2) {
-            // v2: review of trials (accept / reject with a reason, notes) and the time of a soft delete.
-            exec(connection_,
-                 QStringLiteral(
-                     "ALTER TABLE trials ADD COLUMN review_status TEXT NOT NULL DEFAULT 'pending'"));
-            exec(connection_, QStringLiteral("ALTER TABLE trials ADD COLUMN review_reason TEXT"));
-            exec(connection_, QStringLiteral("ALTER TABLE trials ADD COLUMN notes TEXT"));
-            exec(connection_, QStringLiteral("ALTER TABLE patients ADD COLUMN deleted_utc TEXT"));
-            exec(connection_, QStringLiteral("ALTER TABLE trials ADD COLUMN deleted_utc TEXT"));
-        }
-        exec(connection_, QStringLiteral("PRAGMA user_version = %1").arg(kRegistrySchemaVersion));
-        if (v > 0)
-            audit(QStringLiteral("migrate"), QStringLiteral("schema"), QString::number(v),
-                  QStringLiteral("schema %1 → %2").arg(v).arg(kRegistrySchemaVersion));
-        db.commit();
-    } catch (...) {
-        db.rollback();
-        throw;
+    Transaction tx(connection_, dir_);
+    if (v < 1) {
+        exec(connection_,
+             QStringLiteral(
+                 "CREATE TABLE patients (id INTEGER PRIMARY KEY AUTOINCREMENT, mrn TEXT, name TEXT NOT "
+                 "NULL,"
+                 " birth_date TEXT, sex TEXT, height_cm REAL NOT NULL, mass_kg REAL NOT NULL, notes TEXT,"
+                 " dominant_side TEXT, deleted INTEGER NOT NULL DEFAULT 0, created_utc TEXT NOT NULL)"));
+        exec(connection_, QStringLiteral("CREATE INDEX patients_name ON patients(name COLLATE NOCASE)"));
+        exec(connection_, QStringLiteral("CREATE INDEX patients_mrn ON patients(mrn)"));
+        exec(connection_,
+             QStringLiteral(
+                 "CREATE TABLE sessions (id INTEGER PRIMARY KEY AUTOINCREMENT, patient_id INTEGER NOT NULL"
+                 " REFERENCES patients(id), started_utc TEXT NOT NULL, examiner TEXT, notes TEXT,"
+                 " deleted INTEGER NOT NULL DEFAULT 0)"));
+        exec(connection_,
+             QStringLiteral(
+                 "CREATE TABLE trials (uuid TEXT PRIMARY KEY, patient_id INTEGER NOT NULL REFERENCES "
+                 "patients(id),"
+                 " session_id INTEGER REFERENCES sessions(id), protocol TEXT, condition TEXT, repetition "
+                 "INTEGER,"
+                 " status TEXT NOT NULL, device TEXT, recorded_utc TEXT, duration_s REAL, samples INTEGER,"
+                 " summary_json TEXT, deleted INTEGER NOT NULL DEFAULT 0)"));
+        exec(connection_, QStringLiteral("CREATE INDEX trials_patient ON trials(patient_id)"));
+        exec(connection_,
+             QStringLiteral("CREATE TABLE audit_log (id INTEGER PRIMARY KEY AUTOINCREMENT, at_utc TEXT NOT "
+                            "NULL, who TEXT NOT NULL,"
+                            " action TEXT NOT NULL, tbl TEXT NOT NULL, row_key TEXT, detail TEXT)"));
     }
+    if (v < 2) {
+        // v2: review of trials (accept / reject with a reason, notes) and the time of a soft delete.
+        exec(connection_,
+             QStringLiteral("ALTER TABLE trials ADD COLUMN review_status TEXT NOT NULL DEFAULT 'pending'"));
+        exec(connection_, QStringLiteral("ALTER TABLE trials ADD COLUMN review_reason TEXT"));
+        exec(connection_, QStringLiteral("ALTER TABLE trials ADD COLUMN notes TEXT"));
+        exec(connection_, QStringLiteral("ALTER TABLE patients ADD COLUMN deleted_utc TEXT"));
+        exec(connection_, QStringLiteral("ALTER TABLE trials ADD COLUMN deleted_utc TEXT"));
+    }
+    exec(connection_, QStringLiteral("PRAGMA user_version = %1").arg(kRegistrySchemaVersion));
+    if (v > 0)
+        audit(QStringLiteral("migrate"), QStringLiteral("schema"), QString::number(v),
+              QStringLiteral("schema %1 → %2").arg(v).arg(kRegistrySchemaVersion));
+    tx.commit();
 }
 
 void Study::audit(const QString& action, const QString& table, const QString& key, const QString& detail) {
@@ -244,196 +233,8 @@ void Study::audit(const QString& action, const QString& table, const QString& ke
 }
 
 QString Study::trialPath(const QString& uuid) const {
+    if (!isTrialUuid(uuid)) throw StorageError("'" + uuid.left(60).toStdString() + "' is not a trial uuid");
     return dir_ + "/trials/" + uuid + ".h5";
-}
-
-qint64 Study::addPatient(const Patient& p) {
-    if (p.name.trimmed().isEmpty()) throw StorageError("patient: a name is required");
-    if (!(p.height_cm >= 50 && p.height_cm <= 250)) throw StorageError("patient: height must be 50–250 cm");
-    if (!(p.mass_kg >= 10 && p.mass_kg <= 300)) throw StorageError("patient: mass must be 10–300 kg");
-    QSqlDatabase db = QSqlDatabase::database(connection_);
-    db.transaction();
-    try {
-        auto q =
-            exec(connection_,
-                 QStringLiteral("INSERT INTO patients (mrn, name, birth_date, sex, height_cm, mass_kg, notes,"
-                                " dominant_side, created_utc) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)"),
-                 {p.mrn, p.name.trimmed(), p.birth_date, p.sex, p.height_cm, p.mass_kg, p.notes,
-                  p.dominant_side, QDateTime::currentDateTimeUtc().toString(Qt::ISODate)});
-        const qint64 id = q.lastInsertId().toLongLong();
-        audit(QStringLiteral("create"), QStringLiteral("patients"), QString::number(id),
-              QStringLiteral("height_cm=%1 mass_kg=%2").arg(p.height_cm).arg(p.mass_kg));
-        db.commit();
-        return id;
-    } catch (...) {
-        db.rollback();
-        throw;
-    }
-}
-
-std::vector<Patient> Study::listPatients(const QString& search) const {
-    const QString like = search.trimmed() + "%";
-    auto q = exec(
-        connection_,
-        QStringLiteral("SELECT p.id, p.mrn, p.name, p.birth_date, p.sex, p.height_cm, p.mass_kg, p.notes,"
-                       " p.dominant_side, (SELECT MAX(recorded_utc) FROM trials t WHERE t.patient_id = p.id"
-                       " AND t.deleted = 0) FROM patients p WHERE p.deleted = 0 AND (p.name LIKE ? OR"
-                       " p.mrn LIKE ?) ORDER BY p.name COLLATE NOCASE"),
-        {like, like});
-    std::vector<Patient> out;
-    while (q.next()) {
-        Patient p;
-        p.id = q.value(0).toLongLong();
-        p.mrn = q.value(1).toString();
-        p.name = q.value(2).toString();
-        p.birth_date = q.value(3).toString();
-        p.sex = q.value(4).toString();
-        p.height_cm = q.value(5).toDouble();
-        p.mass_kg = q.value(6).toDouble();
-        p.notes = q.value(7).toString();
-        p.dominant_side = q.value(8).toString();
-        p.last_visit = q.value(9).toString();
-        out.push_back(p);
-    }
-    return out;
-}
-
-void Study::editPatient(qint64 id, const Patient& p) {
-    const auto old = patient(id);
-    if (!old) throw StorageError("patient " + std::to_string(id) + ": no such patient");
-    if (p.name.trimmed().isEmpty()) throw StorageError("patient: a name is required");
-    if (!(p.height_cm >= 50 && p.height_cm <= 250)) throw StorageError("patient: height must be 50–250 cm");
-    if (!(p.mass_kg >= 10 && p.mass_kg <= 300)) throw StorageError("patient: mass must be 10–300 kg");
-    // What changed, field by field, for the audit log.
-    QStringList changes;
-    auto cmp = [&](const char* field, const QString& a, const QString& b) {
-        if (a != b) changes << QStringLiteral("%1: %2 → %3").arg(QLatin1String(field), a, b);
-    };
-    cmp("mrn", old->mrn, p.mrn);
-    cmp("name", old->name, p.name.trimmed());
-    cmp("birth_date", old->birth_date, p.birth_date);
-    cmp("sex", old->sex, p.sex);
-    cmp("height_cm", QString::number(old->height_cm), QString::number(p.height_cm));
-    cmp("mass_kg", QString::number(old->mass_kg), QString::number(p.mass_kg));
-    cmp("notes", old->notes, p.notes);
-    cmp("dominant_side", old->dominant_side, p.dominant_side);
-    if (changes.isEmpty()) return;
-    QSqlDatabase db = QSqlDatabase::database(connection_);
-    db.transaction();
-    try {
-        exec(connection_,
-             QStringLiteral(
-                 "UPDATE patients SET mrn = ?, name = ?, birth_date = ?, sex = ?, height_cm = ?, mass_kg = ?,"
-                 " notes = ?, dominant_side = ? WHERE id = ?"),
-             {p.mrn, p.name.trimmed(), p.birth_date, p.sex, p.height_cm, p.mass_kg, p.notes, p.dominant_side,
-              id});
-        audit(QStringLiteral("edit"), QStringLiteral("patients"), QString::number(id), changes.join("; "));
-        db.commit();
-    } catch (...) {
-        db.rollback();
-        throw;
-    }
-}
-
-void Study::setDeleted(const QString& table, const QString& keyColumn, const QVariant& key, bool deleted) {
-    QSqlDatabase db = QSqlDatabase::database(connection_);
-    db.transaction();
-    try {
-        auto q = exec(
-            connection_,
-            QStringLiteral("UPDATE %1 SET deleted = ?, deleted_utc = ? WHERE %2 = ?").arg(table, keyColumn),
-            {deleted ? 1 : 0, deleted ? QDateTime::currentDateTimeUtc().toString(Qt::ISODate) : QString(),
-             key});
-        if (q.numRowsAffected() != 1)
-            throw StorageError((table + " " + key.toString() + ": no such row").toStdString());
-        audit(deleted ? QStringLiteral("delete") : QStringLiteral("restore"), table, key.toString(), {});
-        db.commit();
-    } catch (...) {
-        db.rollback();
-        throw;
-    }
-}
-
-void Study::deletePatient(qint64 id) {
-    setDeleted(QStringLiteral("patients"), QStringLiteral("id"), id, true);
-}
-void Study::restorePatient(qint64 id) {
-    setDeleted(QStringLiteral("patients"), QStringLiteral("id"), id, false);
-}
-void Study::deleteTrial(const QString& uuid) {
-    setDeleted(QStringLiteral("trials"), QStringLiteral("uuid"), uuid, true);
-}
-void Study::restoreTrial(const QString& uuid) {
-    setDeleted(QStringLiteral("trials"), QStringLiteral("uuid"), uuid, false);
-}
-
-std::vector<TrialRow> Study::deletedTrials(qint64 patientId) const {
-    auto q = exec(connection_,
-                  QStringLiteral(
-                      "SELECT uuid, protocol, condition, status, recorded_utc, repetition, duration_s, device"
-                      " FROM trials WHERE deleted = 1 AND patient_id = ? ORDER BY recorded_utc DESC"),
-                  {patientId});
-    std::vector<TrialRow> out;
-    while (q.next()) {
-        TrialRow t;
-        t.uuid = q.value(0).toString();
-        t.patient_id = patientId;
-        t.protocol = q.value(1).toString();
-        t.condition = q.value(2).toString();
-        t.status = q.value(3).toString();
-        t.recorded_utc = q.value(4).toString();
-        t.repetition = q.value(5).toInt();
-        t.duration_s = q.value(6).toDouble();
-        t.device = q.value(7).toString();
-        out.push_back(t);
-    }
-    return out;
-}
-
-void Study::setTrialCondition(const QString& uuid, const QString& condition) {
-    const auto old = trial(uuid);
-    if (!old) throw StorageError("trial " + uuid.toStdString() + ": no such trial");
-    if (old->condition == condition) return;
-    // The file first (it alone is enough to rebuild the row), with its results as stored.
-    const std::string path = trialPath(uuid).toStdString();
-    TrialFileContents c = readTrialFile(path);
-    c.info.condition = condition.toStdString();
-    c.recording.condition = c.info.condition;
-    AnalysisOptions ao;
-    ao.conventions = Conventions::fromDescription(c.conventions);
-    rewriteTrialResults(path, c.recording, c.info, analyze(c.recording, ao));
-    QSqlDatabase db = QSqlDatabase::database(connection_);
-    db.transaction();
-    try {
-        exec(connection_, QStringLiteral("UPDATE trials SET condition = ? WHERE uuid = ?"),
-             {condition, uuid});
-        audit(QStringLiteral("edit"), QStringLiteral("trials"), uuid,
-              QStringLiteral("condition: %1 → %2").arg(old->condition, condition));
-        if (!db.commit())
-            throw StorageError(dir_.toStdString() + "/study.sqlite: the change could not be committed");
-    } catch (...) {
-        db.rollback();
-        throw;
-    }
-}
-
-std::vector<Patient> Study::deletedPatients() const {
-    auto q =
-        exec(connection_, QStringLiteral("SELECT id, name FROM patients WHERE deleted = 1 ORDER BY name"));
-    std::vector<Patient> out;
-    while (q.next()) {
-        Patient p;
-        p.id = q.value(0).toLongLong();
-        p.name = q.value(1).toString();
-        out.push_back(p);
-    }
-    return out;
-}
-
-std::optional<Patient> Study::patient(qint64 id) const {
-    for (const auto& p : listPatients())
-        if (p.id == id) return p;
-    return std::nullopt;
 }
 
 QString Study::storeTrial(const Recording& rec, TrialInfo info, const TrialResult* result) {
@@ -452,26 +253,17 @@ QString Study::registerTrial(const TrialInfo& info, double duration_s, qint64 sa
         for (const char* id : {"cop.ellipse_area_95", "cop.mean_velocity", "cop.mean_power_frequency",
                                "cop.path_length", "com.equilibrium_score"})
             if (auto v = result->measures.value(id)) summary[id] = *v;
-    QSqlDatabase db = QSqlDatabase::database(connection_);
-    db.transaction();
-    try {
-        exec(
-            connection_,
-            QStringLiteral(
-                "INSERT INTO trials (uuid, patient_id, protocol, condition, repetition, status, device,"
-                " recorded_utc, duration_s, samples, summary_json) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"),
-            {uuid, QString::fromStdString(info.patient_id).toLongLong(),
-             QString::fromStdString(info.protocol), QString::fromStdString(info.condition), info.repetition,
-             QString::fromStdString(info.status), QString::fromStdString(info.device),
-             QString::fromStdString(info.recorded_utc), duration_s, samples,
-             QString::fromUtf8(QJsonDocument(summary).toJson(QJsonDocument::Compact))});
-        audit(QStringLiteral("create"), QStringLiteral("trials"), uuid,
-              QString::fromStdString(info.condition));
-        db.commit();
-    } catch (...) {
-        db.rollback();
-        throw;
-    }
+    Transaction tx(connection_, dir_);
+    exec(connection_,
+         QStringLiteral(
+             "INSERT INTO trials (uuid, patient_id, protocol, condition, repetition, status, device,"
+             " recorded_utc, duration_s, samples, summary_json) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"),
+         {uuid, QString::fromStdString(info.patient_id).toLongLong(), QString::fromStdString(info.protocol),
+          QString::fromStdString(info.condition), info.repetition, QString::fromStdString(info.status),
+          QString::fromStdString(info.device), QString::fromStdString(info.recorded_utc), duration_s, samples,
+          QString::fromUtf8(QJsonDocument(summary).toJson(QJsonDocument::Compact))});
+    audit(QStringLiteral("create"), QStringLiteral("trials"), uuid, QString::fromStdString(info.condition));
+    tx.commit();
     return uuid;
 }
 
@@ -486,18 +278,30 @@ const char* kSummaryIds[] = {"cop.ellipse_area_95", "cop.mean_velocity", "cop.me
                              "cop.path_length", "com.equilibrium_score"};
 }  // namespace
 
+bool isTrialUuid(const QString& s) {
+    // The form newUuid() writes: 8-4-4-4-12 hexadecimal digits, nothing a path could be built from.
+    static const QRegularExpression re(
+        QStringLiteral("^[0-9a-f]{8}-[0-9a-f]{4}-[0-9a-f]{4}-[0-9a-f]{4}-[0-9a-f]{12}$"));
+    return re.match(s).hasMatch();
+}
+
 bool Study::indexTrialFile(const QString& path, std::vector<std::string>* errors) {
-    QSqlDatabase db = QSqlDatabase::database(connection_);
     try {
         const TrialFileContents c = readTrialFile(path.toStdString());
-        const QString uuid = QString::fromStdString(
-            c.info.uuid.empty() ? QFileInfo(path).completeBaseName().toStdString() : c.info.uuid);
+        // The row is keyed by the file's name, which must be a trial uuid; a uuid inside the file
+        // that differs (or is not a uuid: "../../x") is refused, never used to build a path.
+        const QString uuid = QFileInfo(path).completeBaseName();
+        if (!isTrialUuid(uuid))
+            throw StorageError(path.toStdString() + ": not a trial file name (expected <uuid>.h5)");
+        if (!c.info.uuid.empty() && QString::fromStdString(c.info.uuid) != uuid)
+            throw StorageError(path.toStdString() + ": its uuid attribute '" + c.info.uuid.substr(0, 60) +
+                               "' is not its file name's; not indexed");
         const qint64 pid = QString::fromStdString(c.info.patient_id).toLongLong();
         std::vector<std::pair<std::string, std::optional<double>>> sum;
         for (const char* id : kSummaryIds)
             for (const auto& m : c.measures)
                 if (m.id == id) sum.emplace_back(id, m.value);
-        db.transaction();
+        Transaction tx(connection_, dir_);
         auto has = exec(connection_, QStringLiteral("SELECT COUNT(*) FROM patients WHERE id = ?"), {pid});
         if (has.next() && has.value(0).toInt() == 0)
             exec(connection_,
@@ -519,10 +323,9 @@ bool Study::indexTrialFile(const QString& path, std::vector<std::string>* errors
               QString::fromStdString(c.info.recorded_utc), c.recording.duration(),
               static_cast<qint64>(c.recording.samples()), summaryJson(sum)});
         audit(QStringLiteral("rebuild"), QStringLiteral("trials"), uuid, QFileInfo(path).fileName());
-        db.commit();
+        tx.commit();
         return true;
     } catch (const std::exception& e) {
-        db.rollback();
         if (errors) errors->push_back(e.what());
         return false;
     }
@@ -547,17 +350,11 @@ std::size_t Study::reanalyze(const AnalysisOptions& opt,
     std::vector<std::pair<QString, QString>> pending;
     auto commit = [&] {
         if (pending.empty()) return;
-        QSqlDatabase db = QSqlDatabase::database(connection_);
-        db.transaction();
-        try {
-            for (const auto& [uuid, json] : pending)
-                exec(connection_, QStringLiteral("UPDATE trials SET summary_json = ? WHERE uuid = ?"),
-                     {json, uuid});
-            db.commit();
-        } catch (...) {
-            db.rollback();
-            throw;
-        }
+        Transaction tx(connection_, dir_);
+        for (const auto& [uuid, json] : pending)
+            exec(connection_, QStringLiteral("UPDATE trials SET summary_json = ? WHERE uuid = ?"),
+                 {json, uuid});
+        tx.commit();
         pending.clear();
     };
     // Trials are re-analysed on the process' thread pool (QThreadPool::globalInstance()): reading
@@ -686,22 +483,15 @@ void Study::setReview(const QString& uuid, const QString& status, const QString&
         throw StorageError("trial " + uuid.toStdString() + ": a reason is required to reject a trial");
     const auto old = trial(uuid);
     if (!old) throw StorageError("trial " + uuid.toStdString() + ": no such trial");
-    QSqlDatabase db = QSqlDatabase::database(connection_);
-    db.transaction();
-    try {
-        exec(connection_,
-             QStringLiteral(
-                 "UPDATE trials SET review_status = ?, review_reason = ?, notes = ? WHERE uuid = ?"),
-             {status, reason, notes, uuid});
-        audit(QStringLiteral("review"), QStringLiteral("trials"), uuid,
-              QStringLiteral("review: %1 → %2%3")
-                  .arg(old->review_status, status,
-                       reason.isEmpty() ? QString() : QStringLiteral(" (%1)").arg(reason)));
-        db.commit();
-    } catch (...) {
-        db.rollback();
-        throw;
-    }
+    Transaction tx(connection_, dir_);
+    exec(connection_,
+         QStringLiteral("UPDATE trials SET review_status = ?, review_reason = ?, notes = ? WHERE uuid = ?"),
+         {status, reason, notes, uuid});
+    audit(QStringLiteral("review"), QStringLiteral("trials"), uuid,
+          QStringLiteral("review: %1 → %2%3")
+              .arg(old->review_status, status,
+                   reason.isEmpty() ? QString() : QStringLiteral(" (%1)").arg(reason)));
+    tx.commit();
 }
 
 int ageYears(const QString& birthIso, const QDate& on) {

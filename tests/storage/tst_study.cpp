@@ -210,7 +210,7 @@ class TestStudy : public QObject {
         }
         QSqlDatabase::removeDatabase("v1");
         Study s(dir.filePath("s"), "migrator");
-        QCOMPARE(s.schemaVersion(), 2);
+        QCOMPARE(s.schemaVersion(), kRegistrySchemaVersion);
         QCOMPARE(s.listPatients().front().name, QString("Old Patient"));
         QCOMPARE(s.listTrials().front().samples, qint64{6000});
         QCOMPARE(s.integrityCheck(), QString("ok"));
@@ -254,6 +254,86 @@ class TestStudy : public QObject {
                  qPrintable(details[1]));
         db.close();
     }
+    // An MRN names one patient: a second patient with it, an edit to it, or restoring a deleted
+    // patient whose MRN was meanwhile given to another are refused with the holder's name.
+    void mrnBelongsToOnePatient() {
+        QTemporaryDir dir;
+        Study s(dir.filePath("s"));
+        Patient a;
+        a.name = "Ada First";
+        a.mrn = "MRN-1";
+        a.height_cm = 170;
+        a.mass_kg = 60;
+        const qint64 ida = s.addPatient(a);
+        Patient b = a;
+        b.name = "Bea Second";
+        try {
+            s.addPatient(b);
+            QFAIL("a duplicate MRN was accepted");
+        } catch (const StorageError& e) {
+            QVERIFY2(QString(e.what()).contains("Ada First"), e.what());
+        }
+        b.mrn = "MRN-2";
+        const qint64 idb = s.addPatient(b);
+        Patient edit = b;
+        edit.mrn = "MRN-1";
+        QVERIFY_THROWS_EXCEPTION(StorageError, s.editPatient(idb, edit));
+        QCOMPARE(s.patient(idb)->mrn, QString("MRN-2"));
+        // Editing a patient without changing its own MRN is fine.
+        Patient same = a;
+        same.notes = "follow-up";
+        s.editPatient(ida, same);
+        // Deleted, its MRN is free for a new patient; it can then not be restored with it.
+        s.deletePatient(ida);
+        Patient c = a;
+        c.name = "Cy Third";
+        s.addPatient(c);
+        QVERIFY_THROWS_EXCEPTION(StorageError, s.restorePatient(ida));
+        QCOMPARE(s.deletedPatients().size(), std::size_t{1});
+        // Blank MRNs are not duplicates of each other.
+        Patient n1 = a, n2 = a;
+        n1.mrn.clear();
+        n2.mrn.clear();
+        n1.name = "No Number One";
+        n2.name = "No Number Two";
+        s.addPatient(n1);
+        s.addPatient(n2);
+    }
+
+    // Rebuilding the index never builds a path from a file's contents: a trial file whose uuid
+    // attribute reads "../../x", or whose name is not a uuid, is refused with the file named.
+    void rebuildIndexRefusesForeignUuids() {
+        QTemporaryDir dir;
+        const QString path = dir.filePath("s");
+        Study s(path);
+        Patient p;
+        p.name = "Traversal";
+        p.height_cm = 170;
+        p.mass_kg = 70;
+        const qint64 pid = s.addPatient(p);
+        SimulationParams sp;
+        sp.duration_s = 5;
+        sp.imu = false;
+        const Recording rec = simulate(sp);
+        TrialInfo info;
+        info.patient_id = std::to_string(pid);
+        info.uuid = "../../x";
+        const QString named = s.trialPath("33333333-4444-4555-8666-777777777777");
+        writeTrialFile(named.toStdString(), rec, info, nullptr);
+        info.uuid = "44444444-5555-4666-8777-888888888888";
+        const QString badName = QFileInfo(named).absolutePath() + "/notauuid.h5";
+        writeTrialFile(badName.toStdString(), rec, info, nullptr);
+        QVERIFY_THROWS_EXCEPTION(StorageError, s.trialPath("../../x"));
+        std::vector<std::string> errors;
+        QCOMPARE(s.rebuildIndex(&errors), std::size_t{0});
+        QCOMPARE(errors.size(), std::size_t{2});
+        const std::string all = errors[0] + "\n" + errors[1];
+        QVERIFY2(all.find("../../x") != std::string::npos, all.c_str());
+        QVERIFY2(all.find("notauuid.h5") != std::string::npos, all.c_str());
+        QVERIFY(s.listTrials().empty());
+        QVERIFY(!QFile::exists(dir.filePath("x")) && !QFile::exists(dir.filePath("x.h5")));
+    }
+
     void rebuildIndexFromTrialFilesAlone() {
         QTemporaryDir dir;
         const QString path = dir.filePath("s");

@@ -13,7 +13,8 @@
 
 namespace swaylab {
 
-inline constexpr int kRegistrySchemaVersion = 2;  // 1: first release; 2: trial review, delete times
+inline constexpr int kRegistrySchemaVersion = 3;  // 1: first release; 2: trial review, delete times;
+                                                  // 3: unique MRNs
 
 struct Patient {
     qint64 id = 0;
@@ -103,6 +104,8 @@ class Study {
     /// Writes (or replaces) the registry row of one trial file, and its patient if missing.
     bool indexTrialFile(const QString& path, std::vector<std::string>* errors);
     void migrate();
+    /// Throws StorageError naming the other patient when a live patient other than `self` has `mrn`.
+    void checkMrnFree(const QString& mrn, qint64 self) const;
     void recoverJournals();
     void setDeleted(const QString& table, const QString& keyColumn, const QVariant& key, bool deleted);
     std::vector<QString> recovered_;
@@ -111,6 +114,9 @@ class Study {
 };
 
 QString newUuid();
+/// Whether `s` has the form newUuid() gives (lower-case 8-4-4-4-12 hexadecimal digits): the only
+/// trial ids from which a path is built.
+bool isTrialUuid(const QString& s);
 
 /// Age in whole years on `on` from an ISO birth date (YYYY-MM-DD); −1 when either is unknown.
 int ageYears(const QString& birthIso, const QDate& on);

@@ -1,0 +1,191 @@
+// The study's patients: adding, editing, deleting and restoring them, with unique MRNs.
+#include "registry_sql.h"
+
+#include <QSqlQuery>
+#include <QVariant>
+
+namespace swaylab {
+
+using registry::exec;
+using registry::Transaction;
+
+void Study::checkMrnFree(const QString& mrn, qint64 self) const {
+    if (mrn.trimmed().isEmpty()) return;
+    auto q = exec(connection_,
+                  QStringLiteral("SELECT id, name FROM patients WHERE mrn = ? AND deleted = 0 AND id <> ?"),
+                  {mrn.trimmed(), self});
+    if (q.next())
+        throw StorageError(("MRN " + mrn.trimmed() + " already belongs to " + q.value(1).toString() +
+                            " (id " + q.value(0).toString() + ")")
+                               .toStdString());
+}
+
+qint64 Study::addPatient(const Patient& p) {
+    if (p.name.trimmed().isEmpty()) throw StorageError("patient: a name is required");
+    if (!(p.height_cm >= 50 && p.height_cm <= 250)) throw StorageError("patient: height must be 50–250 cm");
+    if (!(p.mass_kg >= 10 && p.mass_kg <= 300)) throw StorageError("patient: mass must be 10–300 kg");
+    checkMrnFree(p.mrn, 0);
+    Transaction tx(connection_, dir_);
+    auto q =
+        exec(connection_,
+             QStringLiteral("INSERT INTO patients (mrn, name, birth_date, sex, height_cm, mass_kg, notes,"
+                            " dominant_side, created_utc) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)"),
+             {p.mrn, p.name.trimmed(), p.birth_date, p.sex, p.height_cm, p.mass_kg, p.notes, p.dominant_side,
+              QDateTime::currentDateTimeUtc().toString(Qt::ISODate)});
+    const qint64 id = q.lastInsertId().toLongLong();
+    audit(QStringLiteral("create"), QStringLiteral("patients"), QString::number(id),
+          QStringLiteral("height_cm=%1 mass_kg=%2").arg(p.height_cm).arg(p.mass_kg));
+    tx.commit();
+    return id;
+}
+
+std::vector<Patient> Study::listPatients(const QString& search) const {
+    const QString like = search.trimmed() + "%";
+    auto q = exec(
+        connection_,
+        QStringLiteral("SELECT p.id, p.mrn, p.name, p.birth_date, p.sex, p.height_cm, p.mass_kg, p.notes,"
+                       " p.dominant_side, (SELECT MAX(recorded_utc) FROM trials t WHERE t.patient_id = p.id"
+                       " AND t.deleted = 0) FROM patients p WHERE p.deleted = 0 AND (p.name LIKE ? OR"
+                       " p.mrn LIKE ?) ORDER BY p.name COLLATE NOCASE"),
+        {like, like});
+    std::vector<Patient> out;
+    while (q.next()) {
+        Patient p;
+        p.id = q.value(0).toLongLong();
+        p.mrn = q.value(1).toString();
+        p.name = q.value(2).toString();
+        p.birth_date = q.value(3).toString();
+        p.sex = q.value(4).toString();
+        p.height_cm = q.value(5).toDouble();
+        p.mass_kg = q.value(6).toDouble();
+        p.notes = q.value(7).toString();
+        p.dominant_side = q.value(8).toString();
+        p.last_visit = q.value(9).toString();
+        out.push_back(p);
+    }
+    return out;
+}
+
+void Study::editPatient(qint64 id, const Patient& p) {
+    const auto old = patient(id);
+    if (!old) throw StorageError("patient " + std::to_string(id) + ": no such patient");
+    if (p.name.trimmed().isEmpty()) throw StorageError("patient: a name is required");
+    if (!(p.height_cm >= 50 && p.height_cm <= 250)) throw StorageError("patient: height must be 50–250 cm");
+    if (!(p.mass_kg >= 10 && p.mass_kg <= 300)) throw StorageError("patient: mass must be 10–300 kg");
+    // What changed, field by field, for the audit log.
+    QStringList changes;
+    auto cmp = [&](const char* field, const QString& a, const QString& b) {
+        if (a != b) changes << QStringLiteral("%1: %2 → %3").arg(QLatin1String(field), a, b);
+    };
+    cmp("mrn", old->mrn, p.mrn);
+    cmp("name", old->name, p.name.trimmed());
+    cmp("birth_date", old->birth_date, p.birth_date);
+    cmp("sex", old->sex, p.sex);
+    cmp("height_cm", QString::number(old->height_cm), QString::number(p.height_cm));
+    cmp("mass_kg", QString::number(old->mass_kg), QString::number(p.mass_kg));
+    cmp("notes", old->notes, p.notes);
+    cmp("dominant_side", old->dominant_side, p.dominant_side);
+    if (changes.isEmpty()) return;
+    checkMrnFree(p.mrn, id);
+    Transaction tx(connection_, dir_);
+    exec(
+        connection_,
+        QStringLiteral(
+            "UPDATE patients SET mrn = ?, name = ?, birth_date = ?, sex = ?, height_cm = ?, mass_kg = ?,"
+            " notes = ?, dominant_side = ? WHERE id = ?"),
+        {p.mrn, p.name.trimmed(), p.birth_date, p.sex, p.height_cm, p.mass_kg, p.notes, p.dominant_side, id});
+    audit(QStringLiteral("edit"), QStringLiteral("patients"), QString::number(id), changes.join("; "));
+    tx.commit();
+}
+
+void Study::setDeleted(const QString& table, const QString& keyColumn, const QVariant& key, bool deleted) {
+    Transaction tx(connection_, dir_);
+    auto q = exec(
+        connection_,
+        QStringLiteral("UPDATE %1 SET deleted = ?, deleted_utc = ? WHERE %2 = ?").arg(table, keyColumn),
+        {deleted ? 1 : 0, deleted ? QDateTime::currentDateTimeUtc().toString(Qt::ISODate) : QString(), key});
+    if (q.numRowsAffected() != 1)
+        throw StorageError((table + " " + key.toString() + ": no such row").toStdString());
+    audit(deleted ? QStringLiteral("delete") : QStringLiteral("restore"), table, key.toString(), {});
+    tx.commit();
+}
+
+void Study::deletePatient(qint64 id) {
+    setDeleted(QStringLiteral("patients"), QStringLiteral("id"), id, true);
+}
+void Study::restorePatient(qint64 id) {
+    {
+        auto q = exec(connection_, QStringLiteral("SELECT mrn FROM patients WHERE id = ?"), {id});
+        if (q.next()) checkMrnFree(q.value(0).toString(), id);
+    }
+    setDeleted(QStringLiteral("patients"), QStringLiteral("id"), id, false);
+}
+void Study::deleteTrial(const QString& uuid) {
+    setDeleted(QStringLiteral("trials"), QStringLiteral("uuid"), uuid, true);
+}
+void Study::restoreTrial(const QString& uuid) {
+    setDeleted(QStringLiteral("trials"), QStringLiteral("uuid"), uuid, false);
+}
+
+std::vector<TrialRow> Study::deletedTrials(qint64 patientId) const {
+    auto q = exec(connection_,
+                  QStringLiteral(
+                      "SELECT uuid, protocol, condition, status, recorded_utc, repetition, duration_s, device"
+                      " FROM trials WHERE deleted = 1 AND patient_id = ? ORDER BY recorded_utc DESC"),
+                  {patientId});
+    std::vector<TrialRow> out;
+    while (q.next()) {
+        TrialRow t;
+        t.uuid = q.value(0).toString();
+        t.patient_id = patientId;
+        t.protocol = q.value(1).toString();
+        t.condition = q.value(2).toString();
+        t.status = q.value(3).toString();
+        t.recorded_utc = q.value(4).toString();
+        t.repetition = q.value(5).toInt();
+        t.duration_s = q.value(6).toDouble();
+        t.device = q.value(7).toString();
+        out.push_back(t);
+    }
+    return out;
+}
+
+void Study::setTrialCondition(const QString& uuid, const QString& condition) {
+    const auto old = trial(uuid);
+    if (!old) throw StorageError("trial " + uuid.toStdString() + ": no such trial");
+    if (old->condition == condition) return;
+    // The file first (it alone is enough to rebuild the row), with its results as stored.
+    const std::string path = trialPath(uuid).toStdString();
+    TrialFileContents c = readTrialFile(path);
+    c.info.condition = condition.toStdString();
+    c.recording.condition = c.info.condition;
+    AnalysisOptions ao;
+    ao.conventions = Conventions::fromDescription(c.conventions);
+    rewriteTrialResults(path, c.recording, c.info, analyze(c.recording, ao));
+    Transaction tx(connection_, dir_);
+    exec(connection_, QStringLiteral("UPDATE trials SET condition = ? WHERE uuid = ?"), {condition, uuid});
+    audit(QStringLiteral("edit"), QStringLiteral("trials"), uuid,
+          QStringLiteral("condition: %1 → %2").arg(old->condition, condition));
+    tx.commit();
+}
+
+std::vector<Patient> Study::deletedPatients() const {
+    auto q =
+        exec(connection_, QStringLiteral("SELECT id, name FROM patients WHERE deleted = 1 ORDER BY name"));
+    std::vector<Patient> out;
+    while (q.next()) {
+        Patient p;
+        p.id = q.value(0).toLongLong();
+        p.name = q.value(1).toString();
+        out.push_back(p);
+    }
+    return out;
+}
+
+std::optional<Patient> Study::patient(qint64 id) const {
+    for (const auto& p : listPatients())
+        if (p.id == id) return p;
+    return std::nullopt;
+}
+
+}  // namespace swaylab
