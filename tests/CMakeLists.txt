@@ -5,6 +5,7 @@ set(SWAYLAB_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Referen
 function(swaylab_test name source)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE ${ARGN} Qt6::Test)
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests/support)
   target_compile_definitions(${name} PRIVATE
     SWAYLAB_SHARED_DATA="${SWAYLAB_SHARED_DATA}"
     SWAYLAB_CLI="$<TARGET_FILE:swaylab-cli>"

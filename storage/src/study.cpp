@@ -433,18 +433,14 @@ void Study::numberAsNextRepetition(TrialInfo& info) const {
                                      QString::fromStdString(info.recorded_utc).left(10));
 }
 
-std::vector<TrialRow> Study::listTrials(std::optional<qint64> patientId) const {
-    QString sql = QStringLiteral(
-        "SELECT uuid, patient_id, protocol, condition, status, device, recorded_utc, repetition,"
-        " duration_s, samples, summary_json, review_status, review_reason, notes FROM trials WHERE deleted = "
-        "0");
-    QVariantList args;
-    if (patientId) {
-        sql += QStringLiteral(" AND patient_id = ?");
-        args << *patientId;
-    }
-    sql += QStringLiteral(" ORDER BY recorded_utc");
-    auto q = exec(connection_, sql, args);
+std::vector<TrialRow> Study::selectTrials(const QString& where, const QVariantList& args) const {
+    auto q =
+        exec(connection_,
+             QStringLiteral("SELECT uuid, patient_id, protocol, condition, status, device, recorded_utc,"
+                            " repetition, duration_s, samples, summary_json, review_status, review_reason,"
+                            " notes FROM trials WHERE ") +
+                 where,
+             args);
     std::vector<TrialRow> out;
     while (q.next()) {
         TrialRow t;
@@ -467,10 +463,22 @@ std::vector<TrialRow> Study::listTrials(std::optional<qint64> patientId) const {
     return out;
 }
 
+std::vector<TrialRow> Study::listTrials(std::optional<qint64> patientId) const {
+    if (patientId)
+        return selectTrials(QStringLiteral("deleted = 0 AND patient_id = ? ORDER BY recorded_utc"),
+                            {*patientId});
+    return selectTrials(QStringLiteral("deleted = 0 ORDER BY recorded_utc"));
+}
+
+std::vector<TrialRow> Study::deletedTrials(qint64 patientId) const {
+    return selectTrials(QStringLiteral("deleted = 1 AND patient_id = ? ORDER BY recorded_utc DESC"),
+                        {patientId});
+}
+
 std::optional<TrialRow> Study::trial(const QString& uuid) const {
-    for (auto& t : listTrials())
-        if (t.uuid == uuid) return t;
-    return std::nullopt;
+    auto rows = selectTrials(QStringLiteral("deleted = 0 AND uuid = ?"), {uuid});
+    if (rows.empty()) return std::nullopt;
+    return rows.front();
 }
 
 void Study::setReview(const QString& uuid, const QString& status, const QString& reason,

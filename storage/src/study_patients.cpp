@@ -127,29 +127,6 @@ void Study::restoreTrial(const QString& uuid) {
     setDeleted(QStringLiteral("trials"), QStringLiteral("uuid"), uuid, false);
 }
 
-std::vector<TrialRow> Study::deletedTrials(qint64 patientId) const {
-    auto q = exec(connection_,
-                  QStringLiteral(
-                      "SELECT uuid, protocol, condition, status, recorded_utc, repetition, duration_s, device"
-                      " FROM trials WHERE deleted = 1 AND patient_id = ? ORDER BY recorded_utc DESC"),
-                  {patientId});
-    std::vector<TrialRow> out;
-    while (q.next()) {
-        TrialRow t;
-        t.uuid = q.value(0).toString();
-        t.patient_id = patientId;
-        t.protocol = q.value(1).toString();
-        t.condition = q.value(2).toString();
-        t.status = q.value(3).toString();
-        t.recorded_utc = q.value(4).toString();
-        t.repetition = q.value(5).toInt();
-        t.duration_s = q.value(6).toDouble();
-        t.device = q.value(7).toString();
-        out.push_back(t);
-    }
-    return out;
-}
-
 void Study::setTrialCondition(const QString& uuid, const QString& condition) {
     const auto old = trial(uuid);
     if (!old) throw StorageError("trial " + uuid.toStdString() + ": no such trial");

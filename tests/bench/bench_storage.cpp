@@ -10,6 +10,7 @@
 #include <QVariant>
 #include <filesystem>
 
+#include "fixtures.h"
 #include "swaylab/core/analysis.h"
 #include "swaylab/core/simulation.h"
 #include "swaylab/storage/study.h"
@@ -87,10 +88,8 @@ static void BM_WriteTrial60s1000Hz(benchmark::State& st) {
     p.duration_s = 60;
     p.fp_rate_hz = 1000;
     p.imu_rate_hz = 200;
-    Recording rec = simulate(p);
     // Raw channels only (the truth channels are the simulator's extra): 6 plate + 6 IMU channels.
-    rec.truth_com_ap.clear(), rec.truth_com_ml.clear(), rec.truth_cop_ap.clear(), rec.truth_cop_ml.clear();
-    rec.truth_theta_ap.clear(), rec.truth_theta_ml.clear();
+    const Recording rec = test::deviceRecording(p);
     const std::string path = scratch().filePath("t.h5").toStdString();
     TrialInfo info;
     info.uuid = "bench";
@@ -107,16 +106,10 @@ static void BM_StoreGuidedTrial(benchmark::State& st) {
     p.duration_s = 60;
     p.fp_rate_hz = 1000;
     p.imu_rate_hz = 200;
-    Recording rec = simulate(p);
-    rec.truth_com_ap.clear(), rec.truth_com_ml.clear(), rec.truth_cop_ap.clear(), rec.truth_cop_ml.clear();
-    rec.truth_theta_ap.clear(), rec.truth_theta_ml.clear();
+    const Recording rec = test::deviceRecording(p);
     const QString dir = scratch().filePath("guided");
     Study s(dir);
-    Patient pt;
-    pt.name = "Guided";
-    pt.height_cm = 170;
-    pt.mass_kg = 70;
-    const qint64 id = s.addPatient(pt);
+    const qint64 id = s.addPatient(test::patient("Guided"));
     for (auto _ : st) {
         const TrialResult r = analyze(rec, AnalysisOptions{});
         TrialInfo info;
@@ -134,11 +127,7 @@ static void BM_BatchReanalysis(benchmark::State& st) {
     const QString p = scratch().filePath(QString("batch-%1-%2").arg(st.range(0)).arg(st.range(1)));
     {
         Study s(p);
-        Patient pt;
-        pt.name = "Batch";
-        pt.height_cm = 170;
-        pt.mass_kg = 70;
-        const qint64 id = s.addPatient(pt);
+        const qint64 id = s.addPatient(test::patient("Batch"));
         for (int i = 0; i < 20; ++i) {
             SimulationParams sp;
             sp.seed = static_cast<std::uint64_t>(i + 1);

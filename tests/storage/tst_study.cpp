@@ -5,6 +5,7 @@
 #include <QtTest>
 #include <cstring>
 
+#include "fixtures.h"
 #include "swaylab/core/simulation.h"
 #include "swaylab/storage/journal.h"
 #include "swaylab/storage/study.h"
@@ -259,11 +260,7 @@ class TestStudy : public QObject {
     void mrnBelongsToOnePatient() {
         QTemporaryDir dir;
         Study s(dir.filePath("s"));
-        Patient a;
-        a.name = "Ada First";
-        a.mrn = "MRN-1";
-        a.height_cm = 170;
-        a.mass_kg = 60;
+        const Patient a = test::patient("Ada First", 170, 60, "MRN-1");
         const qint64 ida = s.addPatient(a);
         Patient b = a;
         b.name = "Bea Second";
@@ -306,11 +303,7 @@ class TestStudy : public QObject {
         QTemporaryDir dir;
         const QString path = dir.filePath("s");
         Study s(path);
-        Patient p;
-        p.name = "Traversal";
-        p.height_cm = 170;
-        p.mass_kg = 70;
-        const qint64 pid = s.addPatient(p);
+        const qint64 pid = s.addPatient(test::patient("Traversal"));
         SimulationParams sp;
         sp.duration_s = 5;
         sp.imu = false;

@@ -17,30 +17,13 @@
 #include "swaylab/ui/protocol_panel.h"
 #include "swaylab/ui/report.h"
 
+#include "gui_fixtures.h"
+
 using namespace swaylab;
 
 namespace {
-qint64 addPatient(MainWindow& w, const QString& name, const QString& mrn, double h, double m) {
-    Patient p;
-    p.name = name;
-    p.mrn = mrn;
-    p.birth_date = "1950-05-05";
-    p.height_cm = h;
-    p.mass_kg = m;
-    const qint64 id = w.patients()->createPatient(p);
-    w.patients()->selectPatient(id);
-    return id;
-}
-GuidedOptions fastOptions() {
-    GuidedOptions o;
-    o.auto_tare = true;
-    o.auto_start = true;
-    o.fast = true;
-    o.countdown_s = 0;
-    o.seed = 5;
-    o.examiner = "test";
-    return o;
-}
+using test::addPatient;
+using test::fastOptions;
 // The simulator for a patient; its first 1.5 s with an empty plate, so that each trial starts well
 // after the device (the IMU was stored from the device's start).
 GuidedSession::DeviceFactory simulator(double h, double m, int* calls = nullptr,

@@ -26,30 +26,15 @@
 #include "swaylab/ui/protocol.h"
 #include "swaylab/ui/protocol_panel.h"
 
+#include "gui_fixtures.h"
+
 using namespace swaylab;
 
 namespace {
 qint64 addPatient(MainWindow& w) {
-    Patient p;
-    p.name = "Elena Conti";
-    p.mrn = "EC-77";
-    p.birth_date = "1949-09-09";
-    p.height_cm = 165;
-    p.mass_kg = 68;
-    const qint64 id = w.patients()->createPatient(p);
-    w.patients()->selectPatient(id);
-    return id;
+    return test::addPatient(w, "Elena Conti", "EC-77", 165, 68, "1949-09-09");
 }
-GuidedOptions fastOptions() {
-    GuidedOptions o;
-    o.auto_tare = true;
-    o.auto_start = true;
-    o.fast = true;
-    o.countdown_s = 0;
-    o.seed = 5;
-    o.examiner = "test";
-    return o;
-}
+using test::fastOptions;
 // A simulator for 165 cm / 68 kg, empty plate for the first second.
 SimulationParams simFor(const ProtocolStep& s, const Protocol& p) {
     SimulationParams sp;

@@ -35,6 +35,17 @@ namespace swaylab {
 
 namespace {
 
+// Starts painting `img` (filled white) with the report's font at `fontPx` pixels; returns the font.
+QFont beginPlot(QImage& img, QPainter& p, int fontPx) {
+    img.fill(Qt::white);
+    p.begin(&img);
+    p.setRenderHint(QPainter::Antialiasing);
+    QFont f("DejaVu Sans");
+    f.setPixelSize(fontPx);
+    p.setFont(f);
+    return f;
+}
+
 // Axis ticks at 1, 2 or 5 × 10^k.
 double niceStep(double range, int ticks) {
     const double raw = range / std::max(1, ticks);
@@ -99,14 +110,11 @@ QPainterPath polyline(std::size_t n, F at) {
 
 QImage stabilogramImage(const TrialResult& r, const Conventions& c, QSize size, bool cm) {
     QImage img(size, QImage::Format_RGB32);
-    img.fill(Qt::white);
-    QPainter p(&img);
-    p.setRenderHint(QPainter::Antialiasing);
-    QFont f("DejaVu Sans");
-    f.setPixelSize(std::max(10, size.height() / 28));
-    p.setFont(f);
-    const double k = cm ? 100.0 : 1000.0;
-    const QString u = cm ? QStringLiteral("cm") : QStringLiteral("mm");
+    QPainter p;
+    const QFont f = beginPlot(img, p, std::max(10, size.height() / 28));
+    const DisplayValue length = displayValue(1.0, "m", cm);  // [m] → mm or cm
+    const double k = length.value;
+    const QString& u = length.unit;
     const Series& ap = r.cop.ap;
     const Series& ml = r.cop.ml;
     const Ellipse e = ellipse95(ap, ml, c);
@@ -115,7 +123,7 @@ QImage stabilogramImage(const TrialResult& r, const Conventions& c, QSize size, 
     for (std::size_t i = 0; i < ap.size(); ++i)
         if (std::isfinite(ap[i]) && std::isfinite(ml[i]))
             half = std::max({half, std::abs(ap[i] - ca), std::abs(ml[i] - cm_)});
-    half = std::max(half * 1.1, cm ? 0.005 : 0.005) * k;
+    half = std::max(half * 1.1, 0.005) * k;
     const double fh = QFontMetricsF(f).height();
     const double side = std::min(size.width() - 4.6 * fh, size.height() - 3.0 * fh);
     const QRectF plot(4.1 * fh, 0.5 * fh, side, side);
@@ -152,14 +160,11 @@ QImage stabilogramImage(const TrialResult& r, const Conventions& c, QSize size, 
 
 QImage timeSeriesImage(const TrialResult& r, QSize size, bool cm) {
     QImage img(size, QImage::Format_RGB32);
-    img.fill(Qt::white);
-    QPainter p(&img);
-    p.setRenderHint(QPainter::Antialiasing);
-    QFont f("DejaVu Sans");
-    f.setPixelSize(std::max(10, size.height() / 30));
-    p.setFont(f);
-    const double k = cm ? 100.0 : 1000.0;
-    const QString u = cm ? QStringLiteral("cm") : QStringLiteral("mm");
+    QPainter p;
+    const QFont f = beginPlot(img, p, std::max(10, size.height() / 30));
+    const DisplayValue length = displayValue(1.0, "m", cm);  // [m] → mm or cm
+    const double k = length.value;
+    const QString& u = length.unit;
     const std::size_t n = r.cop.ap.size();
     const double fs = r.fs > 0 ? r.fs : 100.0;
     const double T = static_cast<double>(n) / fs;
@@ -208,12 +213,8 @@ QImage timeSeriesImage(const TrialResult& r, QSize size, bool cm) {
 
 QImage summaryChartImage(const ReportData& d, QSize size) {
     QImage img(size, QImage::Format_RGB32);
-    img.fill(Qt::white);
-    QPainter p(&img);
-    p.setRenderHint(QPainter::Antialiasing);
-    QFont f("DejaVu Sans");
-    f.setPixelSize(std::max(12, size.width() / 70));
-    p.setFont(f);
+    QPainter p;
+    const QFont f = beginPlot(img, p, std::max(12, size.width() / 70));
     const double fh = QFontMetricsF(f).height();
     struct Row {
         QString label, value;
@@ -276,12 +277,8 @@ QImage summaryChartImage(const ReportData& d, QSize size) {
 
 QImage losImage(const ReportLos& l, QSize size) {
     QImage img(size, QImage::Format_RGB32);
-    img.fill(Qt::white);
-    QPainter p(&img);
-    p.setRenderHint(QPainter::Antialiasing);
-    QFont f("DejaVu Sans");
-    f.setPixelSize(std::max(10, size.height() / 28));
-    p.setFont(f);
+    QPainter p;
+    const QFont f = beginPlot(img, p, std::max(10, size.height() / 28));
     const double fh = QFontMetricsF(f).height();
     const double side = std::min(size.width() - 4.6 * fh, size.height() - 3.0 * fh);
     const QRectF plot(4.1 * fh, 0.5 * fh, side, side);

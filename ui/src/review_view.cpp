@@ -326,8 +326,9 @@ void ReviewView::redraw() {
         p->clearPlottables();
         p->clearItems();
     }
-    const double k = cm_ ? 100.0 : 1000.0;
-    const QString u = cm_ ? QStringLiteral("cm") : QStringLiteral("mm");
+    const DisplayValue length = displayValue(1.0, "m", cm_);  // [m] → mm or cm
+    const double k = length.value;
+    const QString& u = length.unit;
     const Series& ap = result_.cop.ap;
     const Series& ml = result_.cop.ml;
     if (ap.empty()) {

@@ -101,6 +101,8 @@ class Study {
                           std::vector<std::string>* errors = nullptr);
 
   private:
+    // The trial rows matching an SQL condition (and ORDER BY) on the trials table.
+    std::vector<TrialRow> selectTrials(const QString& where, const QVariantList& args = {}) const;
     /// Writes (or replaces) the registry row of one trial file, and its patient if missing.
     bool indexTrialFile(const QString& path, std::vector<std::string>* errors);
     void migrate();
