@@ -36,6 +36,7 @@ add_library(swaylab_ui STATIC
   src/live_view.cpp
   src/los_view.cpp
   src/main_window.cpp
+  src/main_window_runs.cpp
   src/patient_page.cpp
   src/patients_panel.cpp
   src/protocol_panel.cpp

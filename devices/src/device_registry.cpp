@@ -28,7 +28,8 @@ const std::vector<DeviceKind>& deviceKinds() {
              p.duration_s = c.duration_s;
              p.step_on_at_s = c.step_on_at_s;
              p.seed = c.seed;
-             return std::make_unique<SimulatorDevice>(p, SimulatorDevice::Pacing::RealTime);
+             return std::make_unique<SimulatorDevice>(p, SimulatorDevice::Pacing::RealTime, 0.02,
+                                                      c.speed > 0 ? c.speed : 1.0);
          }},
         {"serial", QT_TRANSLATE_NOOP("Devices", "Serial device (SwayLab line protocol)"), "PATH",
          QT_TRANSLATE_NOOP("Devices", "serial port"),

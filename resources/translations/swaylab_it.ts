@@ -889,6 +889,10 @@
         <source>χ²</source>
         <translation>χ²</translation>
     </message>
+    <message>
+        <source>incomplete</source>
+        <translation>incompleta</translation>
+    </message>
 </context>
 <context>
     <name>swaylab::AcquisitionSession</name>
@@ -1092,6 +1096,26 @@
     <message>
         <source>The device cannot be started: %1</source>
         <translation>Il dispositivo non può essere avviato: %1</translation>
+    </message>
+    <message>
+        <source>Trial stored</source>
+        <translation>Prova salvata</translation>
+    </message>
+    <message>
+        <source>%1 stored (%2 s). Redo it, or keep it to end the protocol (Space).</source>
+        <translation>%1 salvata (%2 s). La ripeta, oppure la tenga per concludere il protocollo (Spazio).</translation>
+    </message>
+    <message>
+        <source>%1 stored (%2 s). Redo it, or keep it and go on to the next trial (Space).</source>
+        <translation>%1 salvata (%2 s). La ripeta, oppure la tenga e passi alla prova successiva (Spazio).</translation>
+    </message>
+    <message>
+        <source>redone by the examiner</source>
+        <translation>ripetuta dall'esaminatore</translation>
+    </message>
+    <message>
+        <source>The trial to redo could not be marked rejected: %1</source>
+        <translation>La prova da ripetere non ha potuto essere segnata come rifiutata: %1</translation>
     </message>
 </context>
 <context>
@@ -1495,10 +1519,6 @@
         <translation>Ctrl+T</translation>
     </message>
     <message>
-        <source>&amp;Abort run</source>
-        <translation>A&amp;nnulla la sessione</translation>
-    </message>
-    <message>
         <source>Re&amp;port</source>
         <translation>Re&amp;ferto</translation>
     </message>
@@ -1664,6 +1684,76 @@
     <message>
         <source>Your name as the examiner printed on reports (Settings changes it):</source>
         <translation>Il suo nome come esaminatore sui referti (si cambia nelle Impostazioni):</translation>
+    </message>
+    <message>
+        <source>End it and start</source>
+        <translation>Concludilo e avvia</translation>
+    </message>
+    <message>
+        <source>&amp;Abort run…</source>
+        <translation>&amp;Interrompi la sessione…</translation>
+    </message>
+    <message>
+        <source>Tare</source>
+        <translation>Azzeramento</translation>
+    </message>
+    <message>
+        <source>Start trial</source>
+        <translation>Avvia prova</translation>
+    </message>
+    <message>
+        <source>Stop trial</source>
+        <translation>Ferma prova</translation>
+    </message>
+    <message>
+        <source>Redo trial</source>
+        <translation>Ripeti prova</translation>
+    </message>
+    <message>
+        <source>Keep and continue</source>
+        <translation>Tieni e continua</translation>
+    </message>
+    <message>
+        <source>End the protocol?</source>
+        <translation>Concludere il protocollo?</translation>
+    </message>
+    <message>
+        <source>%1 is being recorded. End the protocol now? The part recorded so far is kept, stored as aborted.</source>
+        <translation>%1 in registrazione. Concludere ora il protocollo? La parte registrata finora viene tenuta, salvata come interrotta.</translation>
+    </message>
+    <message>
+        <source>End the protocol %1 now? The trials stored so far are kept.</source>
+        <translation>Concludere ora il protocollo %1? Le prove salvate finora vengono tenute.</translation>
+    </message>
+    <message>
+        <source>Continue recording</source>
+        <translation>Continua a registrare</translation>
+    </message>
+    <message>
+        <source>Continue</source>
+        <translation>Continua</translation>
+    </message>
+    <message>
+        <source>End protocol</source>
+        <translation>Concludi il protocollo</translation>
+    </message>
+    <message>
+        <source>Cannot start %1: %2</source>
+        <translation>Impossibile avviare %1: %2</translation>
+    </message>
+    <message numerus="yes">
+        <source>Protocol ended early: %n trial(s) stored.</source>
+        <translation>
+            <numerusform>Protocollo concluso in anticipo: %n prova/e salvata/e.</numerusform><numerusform>Protocollo concluso in anticipo: %n prova/e salvata/e.</numerusform></translation>
+    </message>
+    <message numerus="yes">
+        <source>All protocols done: %n trial(s) stored.</source>
+        <translation>
+            <numerusform>Tutti i protocolli completati: %n prova/e salvata/e.</numerusform><numerusform>Tutti i protocolli completati: %n prova/e salvata/e.</numerusform></translation>
+    </message>
+    <message>
+        <source>End and close</source>
+        <translation>Concludi e chiudi</translation>
     </message>
 </context>
 <context>
@@ -2067,16 +2157,8 @@
         <translation>&amp;Ripeti la prova</translation>
     </message>
     <message>
-        <source>Record this condition again</source>
-        <translation>Registra di nuovo questa condizione</translation>
-    </message>
-    <message>
         <source>Keep and &amp;continue</source>
         <translation>Tieni e &amp;continua</translation>
-    </message>
-    <message>
-        <source>Keep the stopped trial and go to the next condition</source>
-        <translation>Tiene la prova interrotta e passa alla condizione successiva</translation>
     </message>
     <message>
         <source>&amp;Abort</source>
@@ -2107,6 +2189,40 @@
     <message>
         <source>%1 — %2 (trial %3 of %4)</source>
         <translation>%1 — %2 (prova %3 di %4)</translation>
+    </message>
+    <message>
+        <source>Record this condition again (a stored trial is kept, marked as redone)</source>
+        <translation>Registra di nuovo questa condizione (una prova salvata viene tenuta, segnata come ripetuta)</translation>
+    </message>
+    <message>
+        <source>Keep the trial and go to the next one (Space)</source>
+        <translation>Tiene la prova e passa alla successiva (Spazio)</translation>
+    </message>
+    <message>
+        <source>%1
+In this order: %2.</source>
+        <translation>%1
+In questo ordine: %2.</translation>
+    </message>
+    <message>
+        <source>, then </source>
+        <translation>, poi </translation>
+    </message>
+    <message>
+        <source>Battery: %1</source>
+        <translation>Batteria: %1</translation>
+    </message>
+    <message>
+        <source>Protocol %1 of %2</source>
+        <translation>Protocollo %1 di %2</translation>
+    </message>
+    <message>
+        <source>%1: protocol %2 of %3</source>
+        <translation>%1: protocollo %2 di %3</translation>
+    </message>
+    <message>
+        <source>%1 (redone)</source>
+        <translation>%1 (ripetuta)</translation>
     </message>
 </context>
 <context>

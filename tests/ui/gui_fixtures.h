@@ -23,6 +23,7 @@ inline GuidedOptions fastOptions() {
     GuidedOptions o;
     o.auto_tare = true;
     o.auto_start = true;
+    o.auto_continue = true;
     o.fast = true;
     o.countdown_s = 0;
     o.seed = 5;

@@ -58,11 +58,12 @@ std::optional<std::string> DeviceChooser::askSpec() {
     return id + ":" + arg.toStdString();
 }
 
-GuidedSession::DeviceFactory deviceFactoryFor(const std::string& spec, const Patient& patient) {
+GuidedSession::DeviceFactory deviceFactoryFor(const std::string& spec, const Patient& patient, double simSpeed) {
     DeviceContext base;
     if (patient.height_cm > 0) base.height_m = patient.height_cm / 100.0;
     if (patient.mass_kg > 0) base.mass_kg = patient.mass_kg;
     base.step_on_at_s = 1.0;  // an empty plate first: the tare
+    base.speed = simSpeed;
     return [spec, base](const ProtocolStep& s, const Protocol& p) -> std::unique_ptr<Device> {
         DeviceContext c = base;
         c.condition = s.condition.simModel.toStdString();

@@ -1,6 +1,7 @@
 #include "swaylab/ui/guided_session.h"
 
 #include <QDateTime>
+#include <QLocale>
 #include <QProcess>
 #include <QStandardPaths>
 #include <QtConcurrent/QtConcurrentRun>
@@ -76,6 +77,8 @@ QString GuidedSession::phaseName(Phase p) {
             return tr("Analysing");
         case Phase::Flagged:
             return tr("Trial stopped");
+        case Phase::Stored:
+            return tr("Trial stored");
         case Phase::Finished:
             return tr("Finished");
         case Phase::Aborted:
@@ -484,7 +487,16 @@ void GuidedSession::onAnalysed() {
         return;
     }
     if (st.status == QLatin1String("complete")) {
-        advance();
+        if (opt_.auto_continue) {
+            advance();
+            return;
+        }
+        const bool last = step_ + 1 >= static_cast<int>(steps_.size());
+        setPhase(Phase::Stored,
+                 (last ? tr("%1 stored (%2 s). Redo it, or keep it to end the protocol (Space).")
+                       : tr("%1 stored (%2 s). Redo it, or keep it and go on to the next "
+                            "trial (Space)."))
+                     .arg(st.label, QLocale().toString(st.duration_s, 'f', 1)));
     } else {
         setPhase(
             Phase::Flagged,
@@ -512,13 +524,38 @@ void GuidedSession::stopTrial() {
 }
 
 void GuidedSession::redo() {
-    if (phase_ != Phase::Flagged) return;
+    if (phase_ == Phase::Stored && !stored_.empty()) {
+        // The examiner redoes a complete trial: it stays in the study, marked as replaced.
+        StoredTrialInfo& last = stored_.back();
+        try {
+            const auto row = study_->trial(last.uuid);
+            study_->setReview(last.uuid, QStringLiteral("rejected"), tr("redone by the examiner"),
+                              row ? row->notes : QString());
+            last.status = QStringLiteral("rejected");
+            emit trialRedone(last.uuid);
+        } catch (const std::exception& e) {
+            emit problem(tr("The trial to redo could not be marked rejected: %1")
+                             .arg(QString::fromStdString(e.what())));
+        }
+    } else if (phase_ != Phase::Flagged) {
+        return;
+    }
     startStepDevice();
 }
 
 void GuidedSession::keepAndContinue() {
-    if (phase_ != Phase::Flagged) return;
+    if (phase_ != Phase::Flagged && phase_ != Phase::Stored) return;
     advance();
+}
+
+void GuidedSession::abortAndStore() {
+    abort();
+    if (phase_ != Phase::Analysing) return;
+    // The trial's analysis and file write are under way in the pool: wait for them, then register
+    // the trial now (this object is about to go; its queued 'finished' must not run it twice).
+    disconnect(&watcher_, nullptr, this, nullptr);
+    watcher_.waitForFinished();
+    onAnalysed();
 }
 
 void GuidedSession::abort() {

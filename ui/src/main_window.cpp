@@ -105,13 +105,12 @@ MainWindow::MainWindow(const QString& studyDir, QWidget* parent) : QMainWindow(p
     protocolPanel_ = new ProtocolPanel(this);
     protocolPanel_->setMaximumWidth(360);
     try {
-        protocolPanel_->setProtocols(loadProtocols());
+        protocolPanel_->setProtocols(loadProtocols(), loadBatteries());
     } catch (const std::exception& e) {
         QMessageBox::warning(this, tr("Protocols"), QString::fromStdString(e.what()));
     }
-    connect(protocolPanel_, &ProtocolPanel::startRequested, this, [this](int i) {
-        if (i >= 0 && i < static_cast<int>(protocolPanel_->protocols().size()))
-            startProtocol(protocolPanel_->protocols()[static_cast<std::size_t>(i)].id);
+    connect(protocolPanel_, &ProtocolPanel::startRequested, this, [this](const QString& id) {
+        if (confirmEndRun(tr("End it and start"))) startProtocol(id);
     });
     auto* acquisition = new QSplitter(this);
     acquisition->setObjectName("acquisitionSplitter");
@@ -286,14 +285,13 @@ void MainWindow::buildMenus() {
     QMenu* acq = menuBar()->addMenu(tr("&Acquisition"));
     acq->addAction(startAction_);
     acq->addAction(tr("&Tare"), QKeySequence(tr("Ctrl+T")), this, [this] {
-        if (run_)
+        if (run_ && run_->active())
             run_->tareNow();
         else if (session_->running())
             session_->tareNext();
     });
-    QAction* abort = acq->addAction(tr("&Abort run"), QKeySequence(Qt::Key_Escape), this, [this] {
-        if (run_) run_->abort();
-    });
+    QAction* abort = acq->addAction(tr("&Abort run…"), QKeySequence(Qt::Key_Escape), this,
+                                    &MainWindow::abortRunAsked);
     abort->setObjectName("abortAction");
 
     QMenu* report = menuBar()->addMenu(tr("Re&port"));
@@ -327,153 +325,12 @@ void MainWindow::onPatientSelected(qint64 id) {
         if (const auto p = study_->patient(id)) live_->setBodyWeight(p->mass_kg * kGravity);
 }
 
-void MainWindow::toggleRecording() {
-    if (run_) {
-        switch (run_->phase()) {
-            case GuidedSession::Phase::Ready:
-                run_->startTrial();
-                return;
-            case GuidedSession::Phase::Tare:
-                run_->tareNow();
-                return;
-            case GuidedSession::Phase::Recording:
-            case GuidedSession::Phase::Countdown:
-                run_->stopTrial();
-                return;
-            case GuidedSession::Phase::Flagged:
-                run_->redo();
-                return;
-            default:
-                return;
-        }
-    }
-    if (session_->running())
-        stopAcquisition();
-    else
-        startSelectedDevice();
-}
-
-void MainWindow::startSimulator(const SimulationParams& p) {
-    session_->start(std::make_unique<SimulatorDevice>(p, SimulatorDevice::Pacing::RealTime));
-    startAction_->setText(tr("Stop"));
-}
-
-void MainWindow::startSelectedDevice() {
-    bool ok = false;
-    Patient none;
-    auto factory = deviceFactory(none, &ok);
-    if (!ok) return;
-    ProtocolStep step;
-    step.condition.simModel = QStringLiteral("eo-firm");
-    Protocol free;
-    free.duration_s = 600;
-    auto dev = factory(step, free);
-    if (!dev) return;
-    session_->start(std::move(dev));
-    startAction_->setText(tr("Stop"));
-}
-
-GuidedSession::DeviceFactory MainWindow::deviceFactory(const Patient& pt, bool* ok) {
-    const std::optional<std::string> spec = deviceChooser_->askSpec();
-    *ok = spec.has_value();
-    if (!spec) return {};
-    if (deviceChooser_->kindId() == "replay") {  // a file that cannot be read is said now, not per trial
-        try {
-            (void)readRecording(spec->substr(spec->find(':') + 1));
-        } catch (const std::exception& e) {
-            QMessageBox::warning(this, tr("Replay"), QString::fromStdString(e.what()));
-            return *ok = false, GuidedSession::DeviceFactory{};
-        }
-    }
-    return deviceFactoryFor(*spec, pt);
-}
-
-GuidedSession* MainWindow::startProtocol(const QString& protocolId, GuidedOptions opt,
-                                         GuidedSession::DeviceFactory factory) {
-    const qint64 pid = patients_->selectedPatientId();
-    const auto pt = study_ && pid ? study_->patient(pid) : std::nullopt;
-    if (!pt) {
-        QMessageBox::information(this, tr("Protocol"),
-                                 tr("Select a patient first (or create one with Ctrl+N)."));
-        return nullptr;
-    }
-    const auto& all = protocolPanel_->protocols();
-    const auto it =
-        std::find_if(all.begin(), all.end(), [&](const Protocol& p) { return p.id == protocolId; });
-    if (it == all.end()) return nullptr;
-    if (!factory) {
-        bool ok = false;
-        factory = deviceFactory(*pt, &ok);
-        if (!ok) return nullptr;
-        if (deviceChooser_->kindId() == "sim") opt.auto_tare = true;  // its plate starts empty
-    }
-    if (opt.examiner.isEmpty())
-        opt.examiner = QSettings().value("examiner", qEnvironmentVariable("USER")).toString();
-    if (!opt.plate) {
-        const AppSettings st = AppSettings::load();
-        if (QSettings().contains("plate/length_m")) opt.plate = st.plate;
-        opt.flip_ap = st.flip_ap;
-        opt.flip_ml = st.flip_ml;
-    }
-    if (!opt.conventions) {
-        try {
-            opt.conventions = AppSettings::load().conventions();
-        } catch (const std::exception& e) {
-            showMessage(tr("Analysis settings ignored: %1").arg(QString::fromStdString(e.what())));
-        }
-    }
-    if (QSettings().value("speakInstructions", false).toBool()) opt.speak = true;
-    protocolPanel_->attach(nullptr);
-    delete run_;
-    session_->stop();
-    auto* g = new GuidedSession(session_, study_.get(), *pt, *it, std::move(factory), opt, this);
-    run_ = g;
-    protocolPanel_->selectProtocol(protocolId);
-    protocolPanel_->attach(g);
-    live_->setBodyWeight(pt->mass_kg * kGravity);
-    liveStack_->setCurrentWidget(it->los ? static_cast<QWidget*>(los_) : live_);
-    tabs_->setCurrentIndex(1);
-    if (it->los) {
-        los_->setTargets(g->losTargetsDeg());
-        los_->setComHeight(pendulumParams(Anthropometry::Breniere, pt->height_cm / 100.0, pt->mass_kg).d_m);
-        connect(g, &GuidedSession::losTargetChanged, los_, &LosView::setActiveTarget);
-        connect(g, &GuidedSession::trialStored, this, [this, g] { los_->showResults(g->losResults()); });
-    }
-    connect(g, &GuidedSession::problem, this, [this](const QString& m) {
-        showMessage(m, 20000);
-        QMessageBox* box = new QMessageBox(QMessageBox::Warning, tr("Acquisition"), m, QMessageBox::Ok, this);
-        box->setObjectName("acquisitionProblem");
-        box->setAttribute(Qt::WA_DeleteOnClose);
-        box->open();  // not modal-blocking: the run goes on
-    });
-    connect(g, &GuidedSession::trialStored, this, [this] {
-        page_->refresh();
-        patients_->reload();
-    });
-    connect(g, &GuidedSession::phaseChanged, this, [this](GuidedSession::Phase p) {
-        startAction_->setText(p == GuidedSession::Phase::Recording ? tr("Stop") : tr("Start"));
-    });
-    // Acquisition uses the whole width; the patient list comes back when the run ends.
-    auto* dock = findChild<QDockWidget*>("patientsDock");
-    const bool dockWasVisible = dock && dock->isVisible();
-    if (dock) dock->hide();
-    connect(g, &GuidedSession::runFinished, this, [this, dock, dockWasVisible] {
-        if (dock && dockWasVisible) dock->show();
-        page_->refresh();
-    });
-    protocolPanel_->setPatient(
-        tr("%1 · MRN %2 · %3 cm · %4 kg").arg(pt->name, pt->mrn).arg(pt->height_cm).arg(pt->mass_kg));
-    g->begin();
-    return g;
-}
-
 int MainWindow::reanalyzeStudy(QStringList* problems) {
     if (!study_) {
         showMessage(tr("Open a study first."));
         return 0;
     }
-    if (run_ && run_->phase() != GuidedSession::Phase::Idle &&
-        run_->phase() != GuidedSession::Phase::Finished && run_->phase() != GuidedSession::Phase::Aborted) {
+    if (run_ && run_->active()) {
         showMessage(tr("Finish or abort the running protocol first."));
         return 0;
     }
@@ -625,21 +482,6 @@ void MainWindow::openSettings() {
     s.save();
     review_->setDisplayUnitsCm(s.cm);
     showMessage(tr("Settings saved."));
-}
-
-void MainWindow::stopAcquisition() {
-    if (run_) run_->abort();
-    session_->stop();
-    startAction_->setText(tr("Start"));
-}
-
-void MainWindow::closeEvent(QCloseEvent* e) {
-    if (run_ && run_->phase() == GuidedSession::Phase::Recording) run_->abort();
-    session_->stop();
-    QSettings settings;
-    settings.setValue("mainWindow/geometry", saveGeometry());
-    settings.setValue("mainWindow/state", saveState());
-    e->accept();
 }
 
 }  // namespace swaylab

@@ -99,6 +99,7 @@ QString termLabel(const QString& term) {
         {"aborted", QT_TRANSLATE_NOOP("Review", "aborted")},
         {"recovered", QT_TRANSLATE_NOOP("Review", "recovered after a crash")},
         {"flagged", QT_TRANSLATE_NOOP("Review", "flagged")},
+        {"incomplete", QT_TRANSLATE_NOOP("Review", "incomplete")},
         {"pending", QT_TRANSLATE_NOOP("Review", "pending")},
         {"accepted", QT_TRANSLATE_NOOP("Review", "accepted")},
         {"rejected", QT_TRANSLATE_NOOP("Review", "rejected")},

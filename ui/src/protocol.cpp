@@ -46,9 +46,8 @@ double number(const QJsonObject& o, const char* key, double def, double lo, doub
         fail(path, where, QStringLiteral("\"%1\" = %2 is outside %3–%4").arg(key).arg(x).arg(lo).arg(hi));
     return x;
 }
-}  // namespace
 
-std::vector<Protocol> loadProtocols(const QString& path) {
+QJsonObject protocolFile(const QString& path) {
     QFile f(path);
     if (!f.open(QIODevice::ReadOnly)) fail(path, QStringLiteral("open"), f.errorString());
     QJsonParseError err{};
@@ -58,6 +57,12 @@ std::vector<Protocol> loadProtocols(const QString& path) {
     const QJsonObject root = doc.object();
     if (root.value("format").toString() != QLatin1String("swaylab-protocols"))
         fail(path, QStringLiteral("root"), QStringLiteral("\"format\" must be \"swaylab-protocols\""));
+    return root;
+}
+}  // namespace
+
+std::vector<Protocol> loadProtocols(const QString& path) {
+    const QJsonObject root = protocolFile(path);
     std::vector<Protocol> out;
     const QJsonArray arr = root.value("protocols").toArray();
     for (int i = 0; i < arr.size(); ++i) {
@@ -101,6 +106,61 @@ std::vector<Protocol> loadProtocols(const QString& path) {
         out.push_back(p);
     }
     if (out.empty()) fail(path, QStringLiteral("root"), QStringLiteral("no protocols"));
+    return out;
+}
+
+std::vector<Battery> loadBatteries(const QString& path) {
+    const QJsonObject root = protocolFile(path);
+    const std::vector<Protocol> protocols = loadProtocols(path);
+    std::vector<Battery> out;
+    const QJsonArray arr = root.value("batteries").toArray();
+    for (int i = 0; i < arr.size(); ++i) {
+        const QJsonObject o = arr.at(i).toObject();
+        Battery b;
+        b.id = text(o, "id", path, QStringLiteral("batteries[%1]").arg(i), true);
+        const QString w = QStringLiteral("battery \"%1\"").arg(b.id);
+        for (const auto& p : protocols)
+            if (p.id == b.id) fail(path, w, QStringLiteral("a protocol has the same id"));
+        b.name = text(o, "name", path, w, true);
+        b.description = text(o, "description", path, w, false);
+        const QJsonArray list = o.value("protocols").toArray();
+        if (list.isEmpty()) fail(path, w, QStringLiteral("\"protocols\" must list at least one protocol id"));
+        for (const QJsonValue& v : list) {
+            const QString id = v.toString();
+            if (std::none_of(protocols.begin(), protocols.end(),
+                             [&](const Protocol& p) { return p.id == id; }))
+                fail(path, w, QStringLiteral("\"%1\" is not a protocol of this file").arg(id));
+            b.protocols << id;
+        }
+        out.push_back(b);
+    }
+    return out;
+}
+
+QStringList expandProtocolList(const QString& spec, const std::vector<Protocol>& protocols,
+                               const std::vector<Battery>& batteries, QString* error) {
+    QStringList out;
+    for (const QString& raw : spec.split(QLatin1Char(','), Qt::SkipEmptyParts)) {
+        const QString id = raw.trimmed();
+        if (std::any_of(protocols.begin(), protocols.end(), [&](const Protocol& p) { return p.id == id; })) {
+            out << id;
+            continue;
+        }
+        const auto b =
+            std::find_if(batteries.begin(), batteries.end(), [&](const Battery& x) { return x.id == id; });
+        if (b != batteries.end()) {
+            out << b->protocols;
+            continue;
+        }
+        if (error) {
+            QStringList known;
+            for (const auto& p : protocols) known << p.id;
+            for (const auto& x : batteries) known << x.id;
+            *error = QStringLiteral("no protocol or battery \"%1\" (known: %2)").arg(id, known.join(", "));
+        }
+        return {};
+    }
+    if (out.isEmpty() && error) *error = QStringLiteral("no protocol given");
     return out;
 }
 

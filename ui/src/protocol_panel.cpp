@@ -8,6 +8,8 @@
 #include <QPushButton>
 #include <QVBoxLayout>
 
+#include "swaylab/ui/measure_text.h"
+
 namespace swaylab {
 
 ProtocolPanel::ProtocolPanel(QWidget* parent) : QWidget(parent) {
@@ -15,6 +17,9 @@ ProtocolPanel::ProtocolPanel(QWidget* parent) : QWidget(parent) {
     chooser_ = new QComboBox(this);
     chooser_->setObjectName("protocolChooser");
     chooser_->setAccessibleName(tr("Protocol"));
+    // A long battery name must not widen the panel (the window fits 1280 × 800).
+    chooser_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    chooser_->setMinimumContentsLength(24);
     patient_ = new QLabel(this);
     patient_->setObjectName("runPatient");
     patient_->setWordWrap(true);
@@ -26,6 +31,9 @@ ProtocolPanel::ProtocolPanel(QWidget* parent) : QWidget(parent) {
     start_ = new QPushButton(tr("Start &protocol"), this);
     start_->setObjectName("startProtocol");
     start_->setToolTip(tr("Run the chosen protocol for the selected patient"));
+    battery_ = new QLabel(this);
+    battery_->setObjectName("runPosition");
+    battery_->setWordWrap(true);
     phase_ = new QLabel(tr("No protocol running"), this);
     phase_->setObjectName("phaseLabel");
     QFont pf = phase_->font();
@@ -49,6 +57,7 @@ ProtocolPanel::ProtocolPanel(QWidget* parent) : QWidget(parent) {
     cf.setBold(true);
     countdown_->setFont(cf);
     countdown_->setAlignment(Qt::AlignCenter);
+    countdown_->setFixedHeight(countdown_->fontMetrics().height());  // the buttons never move
     progress_ = new QProgressBar(this);
     progress_->setObjectName("trialProgress");
     progress_->setAccessibleName(tr("Trial progress"));
@@ -68,9 +77,9 @@ ProtocolPanel::ProtocolPanel(QWidget* parent) : QWidget(parent) {
     skip_ = mk("skipWeightCheck", tr("S&kip weight check"),
                tr("Go on although the load differs from the recorded mass"));
     go_ = mk("startTrial", tr("Start trial (Space)"), tr("Instructions and countdown, then recording"));
-    redo_ = mk("redoTrial", tr("&Redo trial"), tr("Record this condition again"));
-    keep_ =
-        mk("keepTrial", tr("Keep and &continue"), tr("Keep the stopped trial and go to the next condition"));
+    redo_ = mk("redoTrial", tr("&Redo trial"),
+               tr("Record this condition again (a stored trial is kept, marked as redone)"));
+    keep_ = mk("keepTrial", tr("Keep and &continue"), tr("Keep the trial and go to the next one (Space)"));
     abort_ = mk("abortRun", tr("&Abort"), tr("End the run; what was recorded is kept"));
     trials_ = new QListWidget(this);
     trials_->setObjectName("runTrials");
@@ -88,34 +97,59 @@ ProtocolPanel::ProtocolPanel(QWidget* parent) : QWidget(parent) {
     lay->addWidget(description_);
     lay->addWidget(start_);
     lay->addSpacing(8);
+    lay->addWidget(battery_);
     lay->addWidget(phase_);
-    lay->addWidget(instructions_);
-    lay->addWidget(countdown_);
+    // The examiner's buttons stay where they are whatever the length of the instructions below.
+    lay->addLayout(grid);
     lay->addWidget(progress_);
     lay->addWidget(time_);
-    lay->addLayout(grid);
+    lay->addWidget(countdown_);
+    lay->addWidget(instructions_);
     lay->addWidget(trials_, 1);
-    connect(chooser_, &QComboBox::currentIndexChanged, this, [this](int i) {
-        if (i >= 0 && i < static_cast<int>(protocols_.size())) {
-            const Protocol& p = protocols_[static_cast<std::size_t>(i)];
-            description_->setText(tr("%1\n%2 condition(s) × %3, %4 s each.")
-                                      .arg(p.description)
-                                      .arg(p.conditions.size())
-                                      .arg(p.repetitions)
-                                      .arg(p.trialSeconds(), 0, 'f', 0));
-        }
+    connect(chooser_, &QComboBox::currentIndexChanged, this, [this] {
+        const QString id = currentId();
+        for (const Protocol& p : protocols_)
+            if (p.id == id)
+                description_->setText(tr("%1\n%2 condition(s) × %3, %4 s each.")
+                                          .arg(p.description)
+                                          .arg(p.conditions.size())
+                                          .arg(p.repetitions)
+                                          .arg(p.trialSeconds(), 0, 'f', 0));
+        for (const Battery& b : batteries_)
+            if (b.id == id) {
+                QStringList names;
+                for (const QString& pid : b.protocols)
+                    for (const Protocol& p : protocols_)
+                        if (p.id == pid) names << p.name;
+                description_->setText(
+                    tr("%1\nIn this order: %2.").arg(b.description, names.join(tr(", then "))));
+            }
     });
-    connect(start_, &QPushButton::clicked, this, [this] { emit startRequested(currentProtocol()); });
+    connect(start_, &QPushButton::clicked, this, [this] { emit startRequested(currentId()); });
 }
 
-void ProtocolPanel::setProtocols(std::vector<Protocol> p) {
+void ProtocolPanel::setProtocols(std::vector<Protocol> p, std::vector<Battery> batteries) {
     protocols_ = std::move(p);
+    batteries_ = std::move(batteries);
     chooser_->clear();
     for (const auto& x : protocols_) chooser_->addItem(x.name, x.id);
+    if (!batteries_.empty()) chooser_->insertSeparator(chooser_->count());
+    for (const auto& b : batteries_) chooser_->addItem(tr("Battery: %1").arg(b.name), b.id);
 }
 
-int ProtocolPanel::currentProtocol() const {
-    return chooser_->currentIndex();
+QString ProtocolPanel::currentId() const {
+    return chooser_->currentData().toString();
+}
+
+void ProtocolPanel::setRunPosition(int k, int n, const QString& batteryName) {
+    runK_ = k;
+    runN_ = n;
+    batteryName_ = batteryName;
+    battery_->setText(n > 1 ? (batteryName.isEmpty()
+                                   ? tr("Protocol %1 of %2").arg(k).arg(n)
+                                   : tr("%1: protocol %2 of %3").arg(batteryName).arg(k).arg(n))
+                            : QString());
+    battery_->setVisible(n > 1);
 }
 
 void ProtocolPanel::selectProtocol(const QString& id) {
@@ -133,7 +167,7 @@ QPushButton* ProtocolPanel::button(const QString& objectName) const {
 void ProtocolPanel::attach(GuidedSession* g) {
     if (run_) disconnect(run_, nullptr, this, nullptr);
     run_ = g;
-    trials_->clear();
+    if (runK_ <= 1) trials_->clear();  // a battery's trials stay listed from protocol to protocol
     if (!g) {
         update(GuidedSession::Phase::Idle, tr("No protocol running"));
         return;
@@ -154,10 +188,19 @@ void ProtocolPanel::attach(GuidedSession* g) {
             tr("Elapsed %1 s · remaining %2 s").arg(e, 0, 'f', 1).arg(std::max(0.0, total - e), 0, 'f', 1));
     });
     connect(g, &GuidedSession::trialStored, this,
-            [this](const QString&, const QString& label, const QString& status) {
-                auto* it = new QListWidgetItem(tr("%1 — %2").arg(label, status), trials_);
+            [this](const QString& uuid, const QString& label, const QString& status) {
+                auto* it = new QListWidgetItem(tr("%1 — %2").arg(label, termLabel(status)), trials_);
+                it->setData(Qt::UserRole, uuid);
                 if (status != QLatin1String("complete")) it->setForeground(QColor(170, 90, 0));
+                trials_->scrollToItem(it);
             });
+    connect(g, &GuidedSession::trialRedone, this, [this](const QString& uuid) {
+        for (int i = 0; i < trials_->count(); ++i)
+            if (QListWidgetItem* it = trials_->item(i); it->data(Qt::UserRole).toString() == uuid) {
+                it->setText(tr("%1 (redone)").arg(it->text()));
+                it->setForeground(QColor(120, 120, 120));
+            }
+    });
     update(g->phase(), g->message());
 }
 
@@ -179,8 +222,8 @@ void ProtocolPanel::update(GuidedSession::Phase p, const QString& msg) {
     tare_->setEnabled(p == P::Tare);
     skip_->setEnabled(p == P::WeightCheck);
     go_->setEnabled(p == P::Ready);
-    redo_->setEnabled(p == P::Flagged);
-    keep_->setEnabled(p == P::Flagged);
+    redo_->setEnabled(p == P::Flagged || p == P::Stored);
+    keep_->setEnabled(p == P::Flagged || p == P::Stored);
     abort_->setEnabled(running);
     start_->setEnabled(!running);
     chooser_->setEnabled(!running);

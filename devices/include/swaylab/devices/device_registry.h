@@ -23,6 +23,7 @@ struct DeviceContext {
     double duration_s = 600.0;          // the longest the device may run [s]
     double step_on_at_s = 0.0;          // the simulated subject steps on after this time [s]
     std::uint64_t seed = 1;
+    double speed = 1.0;  // the simulator's pace: times faster than real time
 };
 
 struct DeviceKind {

@@ -23,7 +23,9 @@ class DeviceChooser : public QComboBox {
 };
 
 /// The devices of a guided run: one per trial, from `spec`; the simulator takes the patient's
-/// height and mass and each step's condition model, and starts with an empty plate (for the tare).
-GuidedSession::DeviceFactory deviceFactoryFor(const std::string& spec, const Patient& patient);
+/// height and mass and each step's condition model, and starts with an empty plate (for the tare);
+/// it runs `simSpeed` times faster than real time (demonstrations; 1: real time).
+GuidedSession::DeviceFactory deviceFactoryFor(const std::string& spec, const Patient& patient,
+                                              double simSpeed = 1.0);
 
 }  // namespace swaylab

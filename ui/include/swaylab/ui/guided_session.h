@@ -38,6 +38,9 @@ struct GuidedOptions {
     double check_min_s = 0.20;         // a check must hold this long before it stops the trial [s]
     bool auto_tare = false;            // tare at once when the first device starts (plate known empty)
     bool auto_start = false;           // start each trial as soon as the weight check passes
+    /// Go on to the next trial at once after a complete one; without it the examiner is offered
+    /// Redo and Keep and continue after every trial (unattended runs and tests set it).
+    bool auto_continue = false;
     /// The device runs faster than real time: a trial starts at the sample where the previous
     /// phase ended rather than at the newest sample.
     bool fast = false;
@@ -68,6 +71,7 @@ class GuidedSession : public QObject {
         Recording,
         Analysing,
         Flagged,
+        Stored,  // a complete trial stored: the examiner redoes it or keeps it and goes on
         Finished,
         Aborted
     };
@@ -83,9 +87,18 @@ class GuidedSession : public QObject {
     void continueWithoutWeightCheck();  // WeightCheck: the examiner overrides
     void startTrial();                  // Ready: countdown, then recording
     void stopTrial();                   // Countdown: back to Ready; Recording: stop, keep, offer redo
-    void redo();                        // Flagged: record the same condition again
-    void keepAndContinue();             // Flagged: keep the flagged trial, go on
-    void abort();                       // anywhere: what was recorded is stored, the run ends
+    /// Flagged or Stored: record the same condition again (a stored complete trial is marked
+    /// rejected, "redone by the examiner", in the study: kept, but out of the medians and norms).
+    void redo();
+    void keepAndContinue();  // Flagged or Stored: keep the trial, go on
+    void abort();            // anywhere: what was recorded is stored, the run ends
+    /// abort(), and the trial being recorded or analysed stored before this returns (the run is
+    /// about to be replaced or the window closed). Waits at most for one analysis and file write.
+    void abortAndStore();
+    /// A run that is neither idle nor over.
+    bool active() const {
+        return phase_ != Phase::Idle && phase_ != Phase::Finished && phase_ != Phase::Aborted;
+    }
 
     Phase phase() const { return phase_; }
     static QString phaseName(Phase p);
@@ -108,6 +121,7 @@ class GuidedSession : public QObject {
     void countdownTick(int secondsLeft);
     void recordingProgress(double elapsed_s, double total_s);
     void trialStored(QString uuid, QString label, QString status);
+    void trialRedone(QString uuid);  // a stored complete trial marked rejected: recorded again
     void losTargetChanged(int index);
     void problem(QString message);
     void runFinished(int trialsStored, bool aborted);

@@ -67,10 +67,18 @@ class MainWindow : public QMainWindow {
     /// Starts the device chosen in the toolbar (asks for the port or file where needed).
     void startSelectedDevice();
     void stopAcquisition();
-    /// Runs a protocol for the selected patient. Without a factory, devices come from the
-    /// toolbar's choice. Returns nullptr (and says why) when no patient is selected.
-    GuidedSession* startProtocol(const QString& protocolId, GuidedOptions opt = {},
+    /// Runs protocols for the selected patient, one after another in this window: `spec` is a
+    /// protocol id, a battery id (protocols.json) or a comma list of them. Without a factory, the
+    /// devices come from the toolbar's choice (asked once for the whole battery). A run still
+    /// recording is ended first, its trial stored as aborted. Returns the first protocol's run, or
+    /// nullptr (and says why) when no patient is selected or an id is unknown.
+    GuidedSession* startProtocol(const QString& spec, GuidedOptions opt = {},
                                  GuidedSession::DeviceFactory factory = {});
+    /// Asks before a running protocol is ended ("End protocol" / "Continue recording"); true when
+    /// the examiner ends it, or when no run is active. `action` names the ending button.
+    bool confirmEndRun(const QString& action);
+    /// The simulated subject runs this many times faster than real time (demonstrations).
+    void setDemoSpeed(double s) { demoSpeed_ = s; }
     /// Imports recordings into a patient, one condition per file ("" for none; a missing entry: the
     /// file's own): read and analysed in a worker thread, stored here, with a progress dialog that
     /// can cancel. Returns the number stored; problems are listed per file.
@@ -83,6 +91,11 @@ class MainWindow : public QMainWindow {
     /// Returns the number re-analysed; problems, if any, are listed per trial.
     int reanalyzeStudy(QStringList* problems = nullptr);
 
+  signals:
+    /// The last protocol of a battery (or the only one) ended: the trials stored by the whole
+    /// battery, and whether every protocol ran to its end.
+    void batteryFinished(int trialsStored, bool complete);
+
   protected:
     void closeEvent(QCloseEvent* e) override;
 
@@ -90,6 +103,21 @@ class MainWindow : public QMainWindow {
     void buildMenus();
     void onPatientSelected(qint64 id);
     void toggleRecording();
+    void updateStartAction();
+    void abortRunAsked();
+    GuidedSession* runNextProtocol();
+    struct BatteryRun {
+        QStringList ids;  // the protocols, in order
+        int next = 0;     // the next one to run
+        GuidedOptions opt;
+        GuidedSession::DeviceFactory factory;
+        int stored = 0;
+        QString name;  // a battery's name; empty for a single protocol or a list
+        bool dockWasVisible = false;
+    };
+    BatteryRun battery_;
+    quint64 runGeneration_ = 0;
+    double demoSpeed_ = 1.0;
     GuidedSession::DeviceFactory deviceFactory(const Patient& p, bool* ok);
     void showMessage(const QString& m, int ms = 8000);
     AcquisitionSession* session_;

@@ -41,8 +41,23 @@ struct ProtocolStep {
     int repetition = 1;
 };
 
+/// A battery: protocols run one after another for one patient in one sitting (e.g. a fall-risk
+/// screen: mCTSIB, then the limits of stability), defined in the same file under "batteries".
+struct Battery {
+    QString id, name, description;
+    QStringList protocols;  // protocol ids, in order
+};
+
 /// Parses a protocol file; throws std::runtime_error naming the file, the protocol and the field.
 std::vector<Protocol> loadProtocols(const QString& path = QStringLiteral(":/protocols/protocols.json"));
+/// The batteries of a protocol file (none when it has no "batteries"); throws std::runtime_error
+/// naming the file, the battery and the field, also for a protocol id the file does not define.
+std::vector<Battery> loadBatteries(const QString& path = QStringLiteral(":/protocols/protocols.json"));
+/// The protocols a run names, in order: a battery id, or protocol ids separated by commas
+/// ("romberg,limits-of-stability"); batteries inside a list are expanded. Empty, with `error` set
+/// (naming the unknown id and the known ones), when an id is neither.
+QStringList expandProtocolList(const QString& spec, const std::vector<Protocol>& protocols,
+                               const std::vector<Battery>& batteries, QString* error = nullptr);
 /// The trials of a run: repetitions × conditions, each block shuffled with `seed` when randomised.
 std::vector<ProtocolStep> protocolSteps(const Protocol& p, unsigned seed);
 

@@ -21,10 +21,14 @@ class ProtocolPanel : public QWidget {
     Q_OBJECT
   public:
     explicit ProtocolPanel(QWidget* parent = nullptr);
-    void setProtocols(std::vector<Protocol> p);
+    void setProtocols(std::vector<Protocol> p, std::vector<Battery> batteries = {});
     const std::vector<Protocol>& protocols() const { return protocols_; }
-    int currentProtocol() const;
+    const std::vector<Battery>& batteries() const { return batteries_; }
+    /// The chosen protocol's or battery's id.
+    QString currentId() const;
     void selectProtocol(const QString& id);
+    /// Where a battery's run is: protocol `k` of `n` (n ≤ 1: a single protocol).
+    void setRunPosition(int k, int n, const QString& batteryName = {});
     /// Follows a run (nullptr: no run).
     void attach(GuidedSession* g);
     QPushButton* button(const QString& objectName) const;
@@ -34,14 +38,17 @@ class ProtocolPanel : public QWidget {
     QListWidget* trialList() const { return trials_; }
 
   signals:
-    void startRequested(int protocolIndex);
+    void startRequested(const QString& protocolOrBatteryId);
 
   private:
     void update(GuidedSession::Phase p, const QString& msg);
     std::vector<Protocol> protocols_;
+    std::vector<Battery> batteries_;
+    int runK_ = 0, runN_ = 0;
+    QString batteryName_;
     QPointer<GuidedSession> run_;  // cleared when the run is deleted (a new protocol starts)
     QComboBox* chooser_;
-    QLabel *patient_, *description_, *phase_, *instructions_, *countdown_, *time_;
+    QLabel *patient_, *description_, *battery_, *phase_, *instructions_, *countdown_, *time_;
     QProgressBar* progress_;
     QPushButton *start_, *tare_, *skip_, *go_, *redo_, *keep_, *abort_;
     QListWidget* trials_;
