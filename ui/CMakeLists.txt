@@ -1,12 +1,14 @@
 # swaylab_report: normative comparison and the clinical PDF report. Qt Gui only (no widgets): used by
 # `swaylab-cli report` as well as by the workstation.
 add_library(swaylab_report STATIC
+  src/clinical_measures.cpp
   src/measure_text.cpp
   src/norms.cpp
   src/protocol.cpp
   src/report.cpp
   src/report_data.cpp
   src/report_plots.cpp
+  include/swaylab/ui/clinical_measures.h
   include/swaylab/ui/measure_text.h
   include/swaylab/ui/norms.h
   include/swaylab/ui/protocol.h
@@ -40,6 +42,7 @@ add_library(swaylab_ui STATIC
   src/patient_page.cpp
   src/patients_panel.cpp
   src/protocol_panel.cpp
+  src/review_clinical.cpp
   src/review_view.cpp
   src/settings_dialog.cpp
   src/study_jobs.cpp
@@ -60,6 +63,7 @@ add_library(swaylab_ui STATIC
   include/swaylab/ui/study_jobs.h
   include/swaylab/ui/trends_view.h
   include/swaylab/ui/square_box.h
+  include/swaylab/ui/plot_style.h
 )
 target_include_directories(swaylab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(swaylab_ui PUBLIC swaylab_report swaylab_storage swaylab_devices swaylab_core

@@ -1,6 +1,69 @@
 <?xml version='1.0' encoding='utf-8'?>
 <TS version="2.1" language="it_IT">
 <context>
+    <name>ClinicalMeasures</name>
+    <message>
+        <source>Romberg quotient (eyes closed / eyes open, firm)</source>
+        <translation>Quoziente di Romberg (occhi chiusi / occhi aperti, superficie rigida)</translation>
+    </message>
+    <message>
+        <source>Romberg quotient on foam (eyes closed / eyes open, foam)</source>
+        <translation>Quoziente di Romberg su gommapiuma (occhi chiusi / occhi aperti, gommapiuma)</translation>
+    </message>
+    <message>
+        <source>Somatosensory ratio (mCTSIB: eyes closed firm / eyes open firm)</source>
+        <translation>Rapporto somatosensoriale (mCTSIB: occhi chiusi rigida / occhi aperti rigida)</translation>
+    </message>
+    <message>
+        <source>Visual ratio (mCTSIB: eyes open foam / eyes open firm)</source>
+        <translation>Rapporto visivo (mCTSIB: occhi aperti gommapiuma / occhi aperti rigida)</translation>
+    </message>
+    <message>
+        <source>Vestibular ratio (mCTSIB: eyes closed foam / eyes open firm)</source>
+        <translation>Rapporto vestibolare (mCTSIB: occhi chiusi gommapiuma / occhi aperti rigida)</translation>
+    </message>
+    <message>
+        <source>%1, %2: %3</source>
+        <translation>%1, %2: %3</translation>
+    </message>
+    <message>
+        <source>Equilibrium score, %1: %2</source>
+        <translation>Punteggio di equilibrio, %1: %2</translation>
+    </message>
+    <message>
+        <source>100: no sway; 0: sway reaching the limits of stability (NeuroCom's definition).</source>
+        <translation>100: nessuna oscillazione; 0: oscillazione fino ai limiti di stabilità (definizione NeuroCom).</translation>
+    </message>
+    <message>
+        <source>not compared</source>
+        <translation>non confrontato</translation>
+    </message>
+    <message>
+        <source>The trial has no condition: set it on the patient page.</source>
+        <translation>La prova non ha una condizione: la imposti nella pagina del paziente.</translation>
+    </message>
+    <message>
+        <source>No birth date: the age group is unknown.</source>
+        <translation>Nessuna data di nascita: la fascia d'età è sconosciuta.</translation>
+    </message>
+    <message>
+        <source>Higher than in 95 % of healthy %1.</source>
+        <translation>Più alto che nel 95 % delle persone sane (%1).</translation>
+    </message>
+    <message>
+        <source>Lower than in 95 % of healthy %1.</source>
+        <translation>Più basso che nel 95 % delle persone sane (%1).</translation>
+    </message>
+    <message>
+        <source>Higher than in %1 % of healthy %2.</source>
+        <translation>Più alto che nel %1 % delle persone sane (%2).</translation>
+    </message>
+    <message>
+        <source>Lower than in %1 % of healthy %2.</source>
+        <translation>Più basso che nel %1 % delle persone sane (%2).</translation>
+    </message>
+</context>
+<context>
     <name>Devices</name>
     <message>
         <source>Simulator</source>
@@ -319,34 +382,6 @@
     <message>
         <source>%1, trial %2: %3 (%4 s recorded); not used in the medians.</source>
         <translation>%1, prova %2: %3 (%4 s registrati); non usata nelle mediane.</translation>
-    </message>
-    <message>
-        <source>%1, %2: %3</source>
-        <translation>%1, %2: %3</translation>
-    </message>
-    <message>
-        <source>Romberg quotient (eyes closed / eyes open, firm)</source>
-        <translation>Quoziente di Romberg (occhi chiusi / occhi aperti, superficie rigida)</translation>
-    </message>
-    <message>
-        <source>Romberg quotient on foam (eyes closed / eyes open, foam)</source>
-        <translation>Quoziente di Romberg su gommapiuma (occhi chiusi / occhi aperti, gommapiuma)</translation>
-    </message>
-    <message>
-        <source>Somatosensory ratio (mCTSIB: eyes closed firm / eyes open firm)</source>
-        <translation>Rapporto somatosensoriale (mCTSIB: occhi chiusi rigida / occhi aperti rigida)</translation>
-    </message>
-    <message>
-        <source>Visual ratio (mCTSIB: eyes open foam / eyes open firm)</source>
-        <translation>Rapporto visivo (mCTSIB: occhi aperti gommapiuma / occhi aperti rigida)</translation>
-    </message>
-    <message>
-        <source>Vestibular ratio (mCTSIB: eyes closed foam / eyes open firm)</source>
-        <translation>Rapporto vestibolare (mCTSIB: occhi chiusi gommapiuma / occhi aperti rigida)</translation>
-    </message>
-    <message>
-        <source>Equilibrium score, %1: %2</source>
-        <translation>Punteggio di equilibrio, %1: %2</translation>
     </message>
     <message>
         <source>Posturography report</source>
@@ -893,6 +928,14 @@
         <source>incomplete</source>
         <translation>incompleta</translation>
     </message>
+    <message>
+        <source>not computed</source>
+        <translation>non calcolata</translation>
+    </message>
+    <message>
+        <source>no protocol</source>
+        <translation>nessun protocollo</translation>
+    </message>
 </context>
 <context>
     <name>swaylab::AcquisitionSession</name>
@@ -1152,14 +1195,6 @@
         <translation>Stabilogramma del COP</translation>
     </message>
     <message>
-        <source>ML [mm] (right +)</source>
-        <translation>ML [mm] (destra +)</translation>
-    </message>
-    <message>
-        <source>AP [mm] (anterior +)</source>
-        <translation>AP [mm] (anteriore +)</translation>
-    </message>
-    <message>
         <source>COP (last 2 s)</source>
         <translation>COP (ultimi 2 s)</translation>
     </message>
@@ -1190,14 +1225,6 @@
     <message>
         <source>time [s]</source>
         <translation>tempo [s]</translation>
-    </message>
-    <message>
-        <source>COP</source>
-        <translation>COP</translation>
-    </message>
-    <message>
-        <source>COM</source>
-        <translation>COM</translation>
     </message>
     <message>
         <source>Trunk sway angle</source>
@@ -1260,8 +1287,32 @@
         <translation>Saturazione %1</translation>
     </message>
     <message>
-        <source>device time %1 s</source>
-        <translation>tempo del dispositivo %1 s</translation>
+        <source>COP (AP)</source>
+        <translation>COP (AP)</translation>
+    </message>
+    <message>
+        <source>COP (ML)</source>
+        <translation>COP (ML)</translation>
+    </message>
+    <message>
+        <source>ML [%1] (right +)</source>
+        <translation>ML [%1] (destra +)</translation>
+    </message>
+    <message>
+        <source>AP [%1] (anterior +)</source>
+        <translation>AP [%1] (anteriore +)</translation>
+    </message>
+    <message>
+        <source>AP [%1]</source>
+        <translation>AP [%1]</translation>
+    </message>
+    <message>
+        <source>ML [%1]</source>
+        <translation>ML [%1]</translation>
+    </message>
+    <message>
+        <source>time %1 s</source>
+        <translation>tempo %1 s</translation>
     </message>
 </context>
 <context>
@@ -1902,14 +1953,6 @@
         <translation>Durata [s]</translation>
     </message>
     <message>
-        <source>Area 95 % [cm²]</source>
-        <translation>Area 95 % [cm²]</translation>
-    </message>
-    <message>
-        <source>Velocity [cm/s]</source>
-        <translation>Velocità [cm/s]</translation>
-    </message>
-    <message>
         <source>&lt;i&gt;Select a patient in the list.&lt;/i&gt;</source>
         <translation>&lt;i&gt;Selezionare un paziente nell'elenco.&lt;/i&gt;</translation>
     </message>
@@ -2005,6 +2048,14 @@
     <message>
         <source>Deleted trial:</source>
         <translation>Prova eliminata:</translation>
+    </message>
+    <message>
+        <source>Area 95 % [%1]</source>
+        <translation>Area 95 % [%1]</translation>
+    </message>
+    <message>
+        <source>Velocity [%1]</source>
+        <translation>Velocità [%1]</translation>
     </message>
 </context>
 <context>
@@ -2488,10 +2539,6 @@ In questo ordine: %2.</translation>
         <translation>⟨Δr²⟩ [%1]</translation>
     </message>
     <message>
-        <source>no protocol</source>
-        <translation>nessun protocollo</translation>
-    </message>
-    <message>
         <source>⚠ %1 (%2 sample(s) from %3 s)</source>
         <translation>⚠ %1 (%2 campione/i da %3 s)</translation>
     </message>
@@ -2514,6 +2561,90 @@ In questo ordine: %2.</translation>
     <message>
         <source>critical point (linear fits)</source>
         <translation>punto critico (rette lineari)</translation>
+    </message>
+    <message>
+        <source>Norm: median (P5–P95)</source>
+        <translation>Norma: mediana (P5–P95)</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;This visit&lt;/b&gt;&lt;br&gt;%1</source>
+        <translation>&lt;b&gt;Questa visita&lt;/b&gt;&lt;br&gt;%1</translation>
+    </message>
+    <message>
+        <source>Direction</source>
+        <translation>Direzione</translation>
+    </message>
+    <message>
+        <source>Reaction time [s]</source>
+        <translation>Tempo di reazione [s]</translation>
+    </message>
+    <message>
+        <source>Movement velocity [°/s]</source>
+        <translation>Velocità del movimento [°/s]</translation>
+    </message>
+    <message>
+        <source>Endpoint excursion [%]</source>
+        <translation>Escursione finale [%]</translation>
+    </message>
+    <message>
+        <source>Maximum excursion [%]</source>
+        <translation>Escursione massima [%]</translation>
+    </message>
+    <message>
+        <source>Directional control [%]</source>
+        <translation>Controllo direzionale [%]</translation>
+    </message>
+    <message>
+        <source>Composite (mean)</source>
+        <translation>Composito (media)</translation>
+    </message>
+    <message>
+        <source>Limits of stability: targets at the theoretical limits (8° anterior, 4.5° posterior, 8° to each side; Nashner 1993); NeuroCom's definitions of the measures. Quiet-stance measures, norms and the equilibrium score do not apply.</source>
+        <translation>Limiti di stabilità: bersagli ai limiti teorici (8° anteriore, 4,5° posteriore, 8° per lato; Nashner 1993); definizioni NeuroCom delle misure. Le misure della stazione eretta quieta, le norme e il punteggio di equilibrio non si applicano.</translation>
+    </message>
+    <message>
+        <source>Limits of stability: the COM path and the targets</source>
+        <translation>Limiti di stabilità: il percorso del COM e i bersagli</translation>
+    </message>
+    <message>
+        <source>Limits of stability</source>
+        <translation>Limiti di stabilità</translation>
+    </message>
+    <message>
+        <source>Clinical measures</source>
+        <translation>Misure cliniche</translation>
+    </message>
+    <message>
+        <source>All measures (research)</source>
+        <translation>Tutte le misure (ricerca)</translation>
+    </message>
+    <message>
+        <source>Every measure of every signal and COM method, with z-scores and ids</source>
+        <translation>Ogni misura di ogni segnale e metodo del COM, con punteggi z e identificativi</translation>
+    </message>
+    <message>
+        <source>Compared with the norm</source>
+        <translation>Confronto con la norma</translation>
+    </message>
+    <message>
+        <source>RT [s]</source>
+        <translation>TR [s]</translation>
+    </message>
+    <message>
+        <source>MVL [°/s]</source>
+        <translation>VM [°/s]</translation>
+    </message>
+    <message>
+        <source>EPE [%]</source>
+        <translation>EPF [%]</translation>
+    </message>
+    <message>
+        <source>MXE [%]</source>
+        <translation>EM [%]</translation>
+    </message>
+    <message>
+        <source>DCL [%]</source>
+        <translation>CD [%]</translation>
     </message>
 </context>
 <context>

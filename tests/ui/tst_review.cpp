@@ -4,6 +4,7 @@
 // tab-separated text, the review stored in the study, and the report from the GUI.
 #include <qcustomplot.h>
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QLabel>
 #include <QTabWidget>
@@ -280,6 +281,7 @@ class TestReview : public QObject {
         QVERIFY(shownInReview(w, uuid));
         ReviewView* rv = w.review();
         w.tabs()->setCurrentWidget(rv);
+        rv->researchSwitch()->setChecked(true);  // the full research set
         QCoreApplication::processEvents();
         QTableWidget* t = rv->table();
         QCOMPARE(t->columnCount(), 8);

@@ -3,9 +3,12 @@
 #include <qcustomplot.h>
 
 #include <QHBoxLayout>
+#include <QLocale>
 #include <QVBoxLayout>
 
 #include "swaylab/ui/acquisition_session.h"
+#include "swaylab/ui/measure_text.h"
+#include "swaylab/ui/plot_style.h"
 #include "swaylab/ui/square_box.h"
 
 namespace swaylab {
@@ -42,10 +45,8 @@ LiveView::LiveView(QWidget* parent) : QWidget(parent) {
     stabilogram_ = new QCustomPlot(this);
     stabilogram_->setObjectName("stabilogram");
     stabilogram_->setAccessibleName(tr("COP stabilogram"));
-    stabilogram_->xAxis->setLabel(tr("ML [mm] (right +)"));
-    stabilogram_->yAxis->setLabel(tr("AP [mm] (anterior +)"));
-    stabilogram_->xAxis->setRange(-40, 40);
-    stabilogram_->yAxis->setRange(-40, 40);
+    stabilogram_->xAxis->setRange(-4, 4);
+    stabilogram_->yAxis->setRange(-4, 4);
     stabilogram_->setMinimumSize(240, 240);
     // Live plots redraw 30 times a second: cosmetic 1-px pens and no antialiasing on the data keep
     // Qt's raster engine on its fast line path (wide antialiased pens cost ~40 % of a core).
@@ -64,12 +65,9 @@ LiveView::LiveView(QWidget* parent) : QWidget(parent) {
     copDot_->setLineStyle(QCPGraph::lsNone);
     copDot_->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle, QColor(30, 90, 200), 7));
     copDot_->setName(tr("COP now"));
-    stabilogram_->legend->setVisible(true);
     QFont lf = font();
     lf.setPointSizeF(lf.pointSizeF() * 0.85);
-    stabilogram_->legend->setFont(lf);
-    stabilogram_->legend->setBrush(QColor(255, 255, 255, 200));
-    stabilogram_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignBottom | Qt::AlignRight);
+    legendBelow(stabilogram_, lf);
     stabilogram_->legend->removeItem(stabilogram_->legend->itemCount() - 1);  // COP now
     for (int i = 3; i >= 1; --i) stabilogram_->legend->removeItem(i);         // older trail parts
     stabilogram_->setNotAntialiasedElements(QCP::aePlottables);
@@ -85,11 +83,22 @@ LiveView::LiveView(QWidget* parent) : QWidget(parent) {
         rect->axis(QCPAxis::atBottom)->setLabel(tr("time [s]"));
         auto* cop = series_->addGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
         cop->setPen(cosmeticPen(i == 0 ? QColor(200, 60, 40) : QColor(40, 140, 60)));
-        cop->setName(tr("COP"));
+        cop->setName(i == 0 ? tr("COP (AP)") : tr("COP (ML)"));
         auto* com = series_->addGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
         com->setPen(cosmeticPen(QColor(220, 110, 0)));
-        com->setName(tr("COM"));
+        com->setName(tr("COM (live estimate)"));
+        cop->removeFromLegend();
+        com->removeFromLegend();
     }
+    // Which line is which, below the plots (never over the data).
+    auto* seriesLegend = new QCPLegend;
+    series_->plotLayout()->addElement(2, 0, seriesLegend);
+    seriesLegend->setLayer(QStringLiteral("legend"));
+    seriesLegend->setFont(lf);
+    seriesLegend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
+    seriesLegend->setBorderPen(Qt::NoPen);
+    series_->plotLayout()->setRowStretchFactor(2, 0.001);
+    for (int g : {0, 2, 1}) series_->graph(g)->addToLegend(seriesLegend);
     series_->setMinimumSize(300, 240);
     series_->setNotAntialiasedElements(QCP::aePlottables);
 
@@ -103,7 +112,7 @@ LiveView::LiveView(QWidget* parent) : QWidget(parent) {
         g->setPen(cosmeticPen(i == 0 ? QColor(200, 60, 40) : QColor(40, 140, 60)));
         g->setName(i == 0 ? tr("AP") : tr("ML"));
     }
-    imu_->legend->setVisible(true);
+    legendBelow(imu_, lf);
     imu_->setNotAntialiasedElements(QCP::aePlottables);
     imu_->setMinimumHeight(130);
     imu_->hide();  // until an IMU delivers data
@@ -130,6 +139,16 @@ LiveView::LiveView(QWidget* parent) : QWidget(parent) {
     auto* lay = new QVBoxLayout(this);
     lay->addLayout(plots, 1);
     lay->addLayout(indicators);
+    setDisplayUnitsCm(true);
+}
+
+void LiveView::setDisplayUnitsCm(bool cm) {
+    const DisplayValue length = displayValue(1.0, "m", cm);
+    scale_ = length.value;
+    stabilogram_->xAxis->setLabel(tr("ML [%1] (right +)").arg(length.unit));
+    stabilogram_->yAxis->setLabel(tr("AP [%1] (anterior +)").arg(length.unit));
+    series_->axisRect(0)->axis(QCPAxis::atLeft)->setLabel(tr("AP [%1]").arg(length.unit));
+    series_->axisRect(1)->axis(QCPAxis::atLeft)->setLabel(tr("ML [%1]").arg(length.unit));
 }
 
 void LiveView::attach(AcquisitionSession* s) {
@@ -164,8 +183,8 @@ void LiveView::refresh() {
             const auto k = static_cast<std::size_t>(i);
             if (!std::isfinite(c.ap[k])) continue;
             idx.push_back(i);
-            x.push_back(c.ml[k] * 1e3);
-            y.push_back(c.ap[k] * 1e3);
+            x.push_back(c.ml[k] * scale_);
+            y.push_back(c.ap[k] * scale_);
         }
         trail_[s]->setData(idx, x, y, true);
         if (s <= 2 && !x.isEmpty()) {  // scale to the last 10 s
@@ -178,19 +197,19 @@ void LiveView::refresh() {
         hi = lo;
     }
     const std::size_t last = static_cast<std::size_t>(n - 1);
-    comDot_->setData(QVector<double>{m.ml.empty() ? 0 : m.ml.back() * 1e3},
-                     QVector<double>{m.ap.empty() ? 0 : m.ap.back() * 1e3});
+    comDot_->setData(QVector<double>{m.ml.empty() ? 0 : m.ml.back() * scale_},
+                     QVector<double>{m.ap.empty() ? 0 : m.ap.back() * scale_});
     if (std::isfinite(c.ap[last]))
-        copDot_->setData(QVector<double>{c.ml[last] * 1e3}, QVector<double>{c.ap[last] * 1e3});
+        copDot_->setData(QVector<double>{c.ml[last] * scale_}, QVector<double>{c.ap[last] * scale_});
     // Time series: COP and COM, ap and ml.
     QVector<double> t(n), ap(n), ml(n), cap(n), cml(n);
     for (int i = 0; i < n; ++i) {
         const auto k = static_cast<std::size_t>(i);
         t[i] = c.t[k];
-        ap[i] = c.ap[k] * 1e3;
-        ml[i] = c.ml[k] * 1e3;
-        cap[i] = k < m.ap.size() ? m.ap[k] * 1e3 : qQNaN();
-        cml[i] = k < m.ml.size() ? m.ml[k] * 1e3 : qQNaN();
+        ap[i] = c.ap[k] * scale_;
+        ml[i] = c.ml[k] * scale_;
+        cap[i] = k < m.ap.size() ? m.ap[k] * scale_ : qQNaN();
+        cml[i] = k < m.ml.size() ? m.ml[k] * scale_ : qQNaN();
     }
     series_->graph(0)->setData(t, ap, true);
     series_->graph(1)->setData(t, cap, true);
@@ -202,7 +221,9 @@ void LiveView::refresh() {
         rect->axis(QCPAxis::atBottom)->setRange(t0, std::max(t0 + 10.0, tEnd));
         series_->graph(2 * i)->rescaleValueAxis(false, true);
         auto* va = rect->axis(QCPAxis::atLeft);
-        if (va->range().size() < 10) va->setRange(va->range().center() - 5, va->range().center() + 5);
+        const double least = 0.010 * scale_;  // at least 10 mm shown
+        if (va->range().size() < least)
+            va->setRange(va->range().center() - least / 2, va->range().center() + least / 2);
     }
     // IMU trunk angle, when there is one.
     const LiveSeries& a = session_->imuAngle();
@@ -231,7 +252,7 @@ void LiveView::refresh() {
     }
     // Square stabilogram centred on the recent trail, 1 mm the same length on both axes.
     if (haveRange) {
-        const double half = std::max({20.0, rx.size() * 0.6, ry.size() * 0.6});
+        const double half = std::max({0.020 * scale_, rx.size() * 0.6, ry.size() * 0.6});
         stabilogram_->xAxis->setRange(rx.center() - half, rx.center() + half);
         stabilogram_->yAxis->setRange(ry.center() - half, ry.center() + half);
     }
@@ -240,19 +261,21 @@ void LiveView::refresh() {
     const double load = session_->lastLoadN();
     if (bodyWeight_ > 0) {
         const double pct = 100.0 * load / bodyWeight_;
-        setChip(load_, tr("Load %1 N (%2 % BW)").arg(load, 0, 'f', 0).arg(pct, 0, 'f', 0),
-                std::abs(pct - 100) <= 15 ? 0
-                : pct < 30                ? 2
-                                          : 1);
+        setChip(
+            load_,
+            tr("Load %1 N (%2 % BW)").arg(QLocale().toString(load, 'f', 0), QLocale().toString(pct, 'f', 0)),
+            std::abs(pct - 100) <= 15 ? 0
+            : pct < 30                ? 2
+                                      : 1);
     } else {
-        setChip(load_, tr("Load %1 N").arg(load, 0, 'f', 0), load > 150 ? 0 : 1);
+        setChip(load_, tr("Load %1 N").arg(QLocale().toString(load, 'f', 0)), load > 150 ? 0 : 1);
     }
     const auto dropped = session_->droppedSamples();
     const auto gaps = session_->sequenceGaps();
     setChip(drops_, tr("Drops %1 · gaps %2").arg(dropped).arg(gaps), dropped + gaps > 0 ? 2 : 0);
     const auto clipped = session_->clippedSamples();
     setChip(clip_, tr("Clipping %1").arg(clipped), clipped > 0 ? 2 : 0);
-    status_->setText(tr("device time %1 s").arg(tEnd, 0, 'f', 1));
+    status_->setText(tr("time %1 s").arg(QLocale().toString(tEnd, 'f', 1)));
     stabilogram_->replot(QCustomPlot::rpQueuedReplot);
     series_->replot(QCustomPlot::rpQueuedReplot);
     ++replots_;

@@ -10,6 +10,7 @@
 
 #include "swaylab/ui/acquisition_session.h"
 #include "swaylab/ui/measure_text.h"
+#include "swaylab/ui/plot_style.h"
 #include "swaylab/ui/square_box.h"
 
 namespace swaylab {
@@ -38,9 +39,7 @@ LosView::LosView(QWidget* parent) : QWidget(parent) {
     cursor_->setLineStyle(QCPGraph::lsNone);
     cursor_->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, QColor(220, 110, 0), 16));
     cursor_->setName(tr("COM"));
-    plot_->legend->setVisible(true);
-    plot_->legend->setBrush(QColor(255, 255, 255, 210));
-    plot_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
+    legendBelow(plot_, font());
     auto* centre = new QCPItemEllipse(plot_);
     centre->topLeft->setCoords(-0.6, 0.6);
     centre->bottomRight->setCoords(0.6, -0.6);

@@ -97,6 +97,7 @@ MainWindow::MainWindow(const QString& studyDir, QWidget* parent) : QMainWindow(p
 
     live_ = new LiveView(this);
     live_->attach(session_);
+    live_->setDisplayUnitsCm(AppSettings::load().cm);
     los_ = new LosView(this);
     los_->attach(session_);
     liveStack_ = new QStackedWidget(this);
@@ -119,13 +120,14 @@ MainWindow::MainWindow(const QString& studyDir, QWidget* parent) : QMainWindow(p
     acquisition->setStretchFactor(1, 1);
 
     page_ = new PatientPage(this);
-    for (const auto& p : protocolPanel_->protocols()) page_->setProtocolName(p.id, p.name);
+    page_->setDisplayUnitsCm(AppSettings::load().cm);
     tabs_ = new QTabWidget(this);
     tabs_->setObjectName("mainTabs");
     tabs_->addTab(page_, tr("&Patient"));
     tabs_->addTab(acquisition, tr("&Acquisition"));
     review_ = new ReviewView(this);
     trends_ = new TrendsView(this);
+    trends_->setDisplayUnitsCm(AppSettings::load().cm);
     tabs_->addTab(review_, tr("&Review"));
     tabs_->addTab(trends_, tr("T&rends"));
     connect(page_, &PatientPage::trialActivated, this, [this](const QString& uuid) {
@@ -290,8 +292,8 @@ void MainWindow::buildMenus() {
         else if (session_->running())
             session_->tareNext();
     });
-    QAction* abort = acq->addAction(tr("&Abort run…"), QKeySequence(Qt::Key_Escape), this,
-                                    &MainWindow::abortRunAsked);
+    QAction* abort =
+        acq->addAction(tr("&Abort run…"), QKeySequence(Qt::Key_Escape), this, &MainWindow::abortRunAsked);
     abort->setObjectName("abortAction");
 
     QMenu* report = menuBar()->addMenu(tr("Re&port"));
@@ -481,6 +483,9 @@ void MainWindow::openSettings() {
     const AppSettings s = d.settings();
     s.save();
     review_->setDisplayUnitsCm(s.cm);
+    trends_->setDisplayUnitsCm(s.cm);
+    live_->setDisplayUnitsCm(s.cm);
+    page_->setDisplayUnitsCm(s.cm);
     showMessage(tr("Settings saved."));
 }
 

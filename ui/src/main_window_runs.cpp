@@ -194,13 +194,13 @@ GuidedSession* MainWindow::runNextProtocol() {
     if (QSettings().value("speakInstructions", false).toBool()) opt.speak = true;
     // A run replaced while it records: its trial is stored (as aborted) before it goes.
     if (run_ && run_->active()) run_->abortAndStore();
+    protocolPanel_->setRunPosition(battery_.next, static_cast<int>(battery_.ids.size()), battery_.name);
     protocolPanel_->attach(nullptr);
     delete run_;
     session_->stop();
     auto* g = new GuidedSession(session_, study_.get(), *pt, *it, battery_.factory, opt, this);
     run_ = g;
     protocolPanel_->selectProtocol(protocolId);
-    protocolPanel_->setRunPosition(battery_.next, static_cast<int>(battery_.ids.size()), battery_.name);
     protocolPanel_->attach(g);
     live_->setBodyWeight(pt->mass_kg * kGravity);
     liveStack_->setCurrentWidget(it->los ? static_cast<QWidget*>(los_) : live_);

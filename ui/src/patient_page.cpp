@@ -4,7 +4,9 @@
 
 #include "swaylab/storage/atomic_file.h"
 #include "swaylab/storage/exports.h"
+#include "swaylab/ui/clinical_measures.h"
 #include "swaylab/ui/measure_text.h"
+#include "swaylab/ui/protocol.h"
 
 #include <QAction>
 #include <QContextMenuEvent>
@@ -16,11 +18,13 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLabel>
+#include <QLocale>
 #include <QMenu>
 #include <QMessageBox>
 #include <QTreeWidget>
 #include <QVBoxLayout>
 #include <map>
+#include <tuple>
 
 namespace swaylab {
 
@@ -34,8 +38,7 @@ PatientPage::PatientPage(QWidget* parent) : QWidget(parent) {
     history_ = new QTreeWidget(this);
     history_->setObjectName("trialHistory");
     history_->setAccessibleName(tr("Visits and trials"));
-    history_->setHeaderLabels({tr("Visit / trial"), tr("Protocol"), tr("Condition"), tr("Rep."), tr("Status"),
-                               tr("Duration [s]"), tr("Area 95 % [cm²]"), tr("Velocity [cm/s]")});
+    setDisplayUnitsCm(true);
     history_->setAlternatingRowColors(true);
     history_->header()->setStretchLastSection(false);
     connect(history_, &QTreeWidget::itemActivated, this, [this](QTreeWidgetItem* it) {
@@ -97,12 +100,13 @@ void PatientPage::refresh() {
     const QString sex = p->sex == "F" ? tr("female") : p->sex == "M" ? tr("male") : tr("sex not stated");
     header_->setText(
         tr("<h2>%1</h2><p>MRN <b>%2</b> · born %3 (%4 years) · %5 · %6 cm · %7 kg · BMI %8%9</p>")
-            .arg(p->name.toHtmlEscaped(), p->mrn.toHtmlEscaped(), p->birth_date)
+            .arg(p->name.toHtmlEscaped(), p->mrn.toHtmlEscaped(),
+                 QLocale().toString(QDate::fromString(p->birth_date, Qt::ISODate), QLocale::LongFormat))
             .arg(age >= 0 ? QString::number(age) : tr("?"))
             .arg(sex)
-            .arg(p->height_cm)
-            .arg(p->mass_kg)
-            .arg(bmi, 0, 'f', 1)
+            .arg(QLocale().toString(p->height_cm))
+            .arg(QLocale().toString(p->mass_kg))
+            .arg(QLocale().toString(bmi, 'f', 1))
             .arg(p->notes.isEmpty() ? QString()
                                     : QStringLiteral("<br><i>%1</i>").arg(p->notes.toHtmlEscaped())));
     // Trials grouped by visit day, newest first.
@@ -111,13 +115,14 @@ void PatientPage::refresh() {
     for (const auto& [day, trials] : visits) {
         auto* v = new QTreeWidgetItem(history_);
         QStringList protocols;
-        auto protocolName = [this](const QString& id) {
-            return protocolNames_.contains(id) ? protocolNames_.value(id) : termLabel(id);
-        };
+        auto protocolName = [](const QString& id) { return protocolLabel(id); };
         for (const auto& t : trials)
             if (!protocols.contains(protocolName(t.protocol))) protocols << protocolName(t.protocol);
-        v->setText(0, tr("Visit %1").arg(day));
-        v->setText(1, protocols.join(", "));
+        v->setText(0,
+                   tr("Visit %1")
+                       .arg(QLocale().toString(QDate::fromString(day, Qt::ISODate), QLocale::ShortFormat)));
+        v->setText(1, protocols.join(", "));  // elided in its column; whole in the tooltip
+        v->setToolTip(1, protocols.join("\n"));
         v->setText(2, tr("%n trial(s)", nullptr, static_cast<int>(trials.size())));
         QFont f = v->font(0);
         f.setBold(true);
@@ -140,28 +145,45 @@ void PatientPage::refresh() {
             }
             it->setText(3, QString::number(t.repetition));
             it->setText(4, termLabel(t.status));
-            it->setText(5, QString::number(t.duration_s, 'f', 1));
+            it->setText(5, QLocale().toString(t.duration_s, 'f', 1));
+            // The key sway measures in the display unit; none for the limits of stability.
             const QJsonObject s = QJsonDocument::fromJson(t.summary_json.toUtf8()).object();
-            if (s.contains("cop.ellipse_area_95"))
-                it->setText(6, QString::number(s["cop.ellipse_area_95"].toDouble() * 1e4, 'f', 2));
-            if (s.contains("cop.mean_velocity"))
-                it->setText(7, QString::number(s["cop.mean_velocity"].toDouble() * 100, 'f', 2));
+            if (!isLosTrial(t.protocol, t.condition))
+                for (const auto& [column, id, unit] :
+                     {std::tuple{6, "cop.ellipse_area_95", "m^2"}, std::tuple{7, "cop.mean_velocity", "m/s"}})
+                    if (s.contains(QLatin1String(id)))
+                        it->setText(
+                            column,
+                            significant(displayValue(s[QLatin1String(id)].toDouble(), unit, cm_).value));
             if (t.status != QLatin1String("complete")) it->setForeground(4, QColor(170, 90, 0));
         }
     }
     history_->expandAll();
     // Session summary of the latest visit: Romberg quotients, sensory ratios, equilibrium scores
     // (medians of the repetitions, as the norms use them).
-    try {
-        const ReportData d = buildReport(*study_, id_, {}, ReportOptions{});
+    {
+        const auto all = study_->listTrials(id_);
+        const SessionSummary sum = swaylab::sessionSummary(all, latestDay(all));
+        const QStringList lines = sum.lines();
         summary_->setText(
-            d.ratios.isEmpty()
+            lines.isEmpty()
                 ? QString()
-                : tr("<b>Session summary, %1</b><br>%2").arg(d.visitDate, d.ratios.join("<br>")));
-    } catch (const std::exception&) {
-        summary_->clear();
+                : tr("<b>Session summary, %1</b><br>%2")
+                      .arg(QLocale().toString(QDate::fromString(sum.day, Qt::ISODate), QLocale::LongFormat),
+                           lines.join("<br>")));
     }
     for (int c = 0; c < history_->columnCount(); ++c) history_->resizeColumnToContents(c);
+    // A visit's protocol list must not push the measures out of view.
+    history_->setColumnWidth(1, std::min(history_->columnWidth(1), std::max(160, history_->width() / 4)));
+}
+
+void PatientPage::setDisplayUnitsCm(bool cm) {
+    cm_ = cm;
+    history_->setHeaderLabels({tr("Visit / trial"), tr("Protocol"), tr("Condition"), tr("Rep."), tr("Status"),
+                               tr("Duration [s]"),
+                               tr("Area 95 % [%1]").arg(displayValue(1.0, "m^2", cm).unit),
+                               tr("Velocity [%1]").arg(displayValue(1.0, "m/s", cm).unit)});
+    if (study_ && id_) refresh();
 }
 
 QString PatientPage::selectedTrial() const {

@@ -1,11 +1,14 @@
 #include "swaylab/ui/protocol.h"
 
+#include <QCoreApplication>
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLocale>
+#include <QMutex>
 #include <algorithm>
+#include <map>
 #include <random>
 #include <stdexcept>
 
@@ -162,6 +165,26 @@ QStringList expandProtocolList(const QString& spec, const std::vector<Protocol>&
     }
     if (out.isEmpty() && error) *error = QStringLiteral("no protocol given");
     return out;
+}
+
+QString protocolLabel(const QString& id) {
+    if (id.isEmpty()) return QCoreApplication::translate("Review", "no protocol");
+    if (id == QLatin1String("import")) return QCoreApplication::translate("Review", "imported");
+    // The built-in file, read once per language (its names come in the language of the locale).
+    static QMutex mutex;
+    static std::map<QString, std::map<QString, QString>> byLanguage;
+    const QMutexLocker lock(&mutex);
+    auto& names = byLanguage[QLocale().name()];
+    if (names.empty()) {
+        try {
+            for (const Protocol& p : loadProtocols()) names[p.id] = p.name;
+            for (const Battery& b : loadBatteries()) names[b.id] = b.name;
+        } catch (const std::exception&) {
+            names[QString()] = QString();  // unreadable: do not try again
+        }
+    }
+    const auto it = names.find(id);
+    return it != names.end() && !it->second.isEmpty() ? it->second : id;
 }
 
 std::vector<ProtocolStep> protocolSteps(const Protocol& p, unsigned seed) {

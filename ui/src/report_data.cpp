@@ -26,6 +26,7 @@
 
 #include "swaylab/core/version.h"
 #include "swaylab/storage/trial_file.h"
+#include "swaylab/ui/clinical_measures.h"
 #include "swaylab/ui/measure_text.h"
 #include "swaylab/ui/protocol.h"
 
@@ -41,12 +42,6 @@ const std::vector<std::string> kReportMeasures = {
     "cop.path_length",      "cop.f95.ap",           "cop.f95.ml",
     "com.equilibrium_score"};
 
-double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    const std::size_t n = v.size();
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 }  // namespace
 
 Conventions recordedConventions(const std::vector<std::pair<std::string, std::string>>& d) {
@@ -57,13 +52,10 @@ Conventions recordedConventions(const std::vector<std::pair<std::string, std::st
     }
 }
 
-namespace {
-
-// A limits-of-stability trial's stored results, and its COM path for the plot.
-ReportLos losOf(const TrialRow& t, const TrialFileContents& c) {
+ReportLos reportLos(const QString& uuid, int repetition, const TrialFileContents& c) {
     ReportLos l;
-    l.uuid = t.uuid;
-    l.repetition = t.repetition;
+    l.uuid = uuid;
+    l.repetition = repetition;
     auto value = [&](const std::string& id) -> std::pair<std::optional<double>, Text> {
         for (const auto& m : c.measures)
             if (m.id == id) return {m.value, m.reason};
@@ -108,16 +100,13 @@ ReportLos losOf(const TrialRow& t, const TrialFileContents& c) {
     return l;
 }
 
-}  // namespace
-
 ReportData buildReport(const Study& study, qint64 patientId, const QString& dayIn, const ReportOptions& opt) {
     const auto pt = study.patient(patientId);
     if (!pt) throw std::runtime_error("report: no patient with id " + std::to_string(patientId));
     const auto all = study.listTrials(patientId);
     if (all.empty()) throw std::runtime_error("report: patient " + pt->name.toStdString() + " has no trials");
     QString day = dayIn;
-    if (day.isEmpty())
-        for (const auto& t : all) day = std::max(day, t.recorded_utc.left(10));
+    if (day.isEmpty()) day = latestDay(all);
     ReportData d;
     d.patient = *pt;
     d.visitDate = day;
@@ -140,17 +129,11 @@ ReportData buildReport(const Study& study, qint64 patientId, const QString& dayI
         if (t.id == opt.normsId) norms = &t;
     if (norms) d.normsCitation = norms->citation, d.normsName = norms->name;
     QStringList examiners, protocols;
-    std::map<QString, QString> protocolNames;  // id → name, from the protocol file
-    try {
-        for (const Protocol& p : loadProtocols()) protocolNames[p.id] = p.name;
-    } catch (const std::exception&) {
-    }
     std::map<QString, std::size_t> index;
     std::vector<std::map<std::string, std::vector<double>>> values;  // per condition: measure → trials
     for (const auto& t : all) {
         if (t.recorded_utc.left(10) != day) continue;
-        const QString protocolName =
-            protocolNames.count(t.protocol) ? protocolNames[t.protocol] : termLabel(t.protocol);
+        const QString protocolName = protocolLabel(t.protocol);
         if (!protocols.contains(protocolName)) protocols << protocolName;
         if (t.review_status == QLatin1String("rejected")) {
             d.quality << QObject::tr("%1, trial %2: rejected in review (%3); not used.")
@@ -190,8 +173,8 @@ ReportData buildReport(const Study& study, qint64 patientId, const QString& dayI
             continue;
         }
         // A limits-of-stability trial: its per-direction results, not quiet-stance measures.
-        if (t.protocol == QLatin1String("limits-of-stability") || t.condition == QLatin1String("los")) {
-            d.los.push_back(losOf(t, c));
+        if (isLosTrial(t.protocol, t.condition)) {
+            d.los.push_back(reportLos(t.uuid, t.repetition, c));
             continue;
         }
         // A trial without a condition has no norms, no quotients: listed only.
@@ -262,35 +245,9 @@ ReportData buildReport(const Study& study, qint64 patientId, const QString& dayI
                 m.unit = dv.unit;
             }
     }
-    // Session summary: Romberg quotients and sensory ratios of the medians.
-    auto med = [&](const char* cond, const char* id) -> std::optional<double> {
-        const auto it = index.find(QString::fromLatin1(cond));
-        if (it == index.end()) return std::nullopt;
-        for (const auto& m : d.conditions[it->second].measures)
-            if (m.id == id && m.value) return m.valueSi;
-        return std::nullopt;
-    };
-    auto ratio = [&](const QString& label, const char* num, const char* den, const char* id) {
-        const auto a = med(num, id), b = med(den, id);
-        if (a && b && *b > 0)
-            d.ratios << QObject::tr("%1, %2: %3").arg(label, measureName(id), localNumber(*a / *b, 'f', 2));
-    };
-    for (const char* id : {"cop.ellipse_area_95", "cop.mean_velocity"})
-        ratio(QObject::tr("Romberg quotient (eyes closed / eyes open, firm)"), "ec-firm", "eo-firm", id);
-    for (const char* id : {"cop.ellipse_area_95", "cop.mean_velocity"})
-        ratio(QObject::tr("Romberg quotient on foam (eyes closed / eyes open, foam)"), "ec-foam", "eo-foam",
-              id);
-    ratio(QObject::tr("Somatosensory ratio (mCTSIB: eyes closed firm / eyes open firm)"), "ec-firm",
-          "eo-firm", "cop.mean_velocity");
-    ratio(QObject::tr("Visual ratio (mCTSIB: eyes open foam / eyes open firm)"), "eo-foam", "eo-firm",
-          "cop.mean_velocity");
-    ratio(QObject::tr("Vestibular ratio (mCTSIB: eyes closed foam / eyes open firm)"), "ec-foam", "eo-firm",
-          "cop.mean_velocity");
-    for (const auto& rc : d.conditions)
-        for (const auto& m : rc.measures)
-            if (m.id == "com.equilibrium_score" && m.value)
-                d.ratios
-                    << QObject::tr("Equilibrium score, %1: %2").arg(rc.label, localNumber(*m.value, 'f', 1));
+    // Session summary: Romberg quotients, sensory ratios and equilibrium scores of the medians (the
+    // registry's key measures of the same trials: the patient page and the review show the same).
+    d.ratios = sessionSummary(all, day).lines();
     d.examiner = !opt.examiner.isEmpty() ? opt.examiner : examiners.join(", ");
     d.protocols = protocols.join(", ");
     if (!d.conditions.empty()) {

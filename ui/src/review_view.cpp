@@ -3,6 +3,7 @@
 #include <qcustomplot.h>
 
 #include <QApplication>
+#include <QCheckBox>
 #include <QClipboard>
 #include <QComboBox>
 #include <QDate>
@@ -20,6 +21,7 @@
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSplitter>
+#include <QStackedWidget>
 #include <QSvgGenerator>
 #include <QTabWidget>
 #include <QTableWidget>
@@ -29,8 +31,11 @@
 
 #include "swaylab/core/diffusion.h"
 #include "swaylab/storage/trial_file.h"
+#include "swaylab/ui/clinical_measures.h"
 #include "swaylab/ui/measure_text.h"
 #include "swaylab/ui/patient_page.h"
+#include "swaylab/ui/plot_style.h"
+#include "swaylab/ui/protocol.h"
 #include "swaylab/ui/square_box.h"
 
 namespace swaylab {
@@ -112,6 +117,7 @@ ReviewView::ReviewView(QWidget* parent) : QWidget(parent) {
             m.exec(p->mapToGlobal(at));
         });
     auto* plots = new QTabWidget(this);
+    plots_ = plots;
     plots->setObjectName("reviewPlots");
     auto* first = new QWidget(this);
     auto* fl = new QHBoxLayout(first);
@@ -124,6 +130,30 @@ ReviewView::ReviewView(QWidget* parent) : QWidget(parent) {
     sl->addWidget(diffusion_);
     plots->addTab(second, tr("Spectrum and diffusion"));
     plots->addTab(imu_, tr("Trunk (IMU)"));
+    losPlot_ = new QLabel(this);
+    losPlot_->setObjectName("losPlot");
+    losPlot_->setAccessibleName(tr("Limits of stability: the COM path and the targets"));
+    losPlot_->setAlignment(Qt::AlignCenter);
+    losPlot_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Ignored);  // never sets the window's size
+    plots->addTab(losPlot_, tr("Limits of stability"));
+    plots->setTabVisible(3, false);
+
+    clinical_ = new QTableWidget(0, 6, this);
+    clinical_->setObjectName("clinicalTable");
+    clinical_->setAccessibleName(tr("Clinical measures"));
+    clinical_->verticalHeader()->hide();
+    clinical_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    clinical_->verticalHeader()->setDefaultSectionSize(clinical_->fontMetrics().height() + 8);
+    // The wrapped notes: rows as tall as their text at the columns' current widths.
+    connect(clinical_->horizontalHeader(), &QHeaderView::sectionResized, clinical_,
+            &QTableWidget::resizeRowsToContents);
+    session_ = new QLabel(this);
+    session_->setObjectName("sessionQuotients");
+    session_->setWordWrap(true);
+    session_->setTextFormat(Qt::RichText);
+    research_ = new QCheckBox(tr("All measures (research)"), this);
+    research_->setObjectName("researchSwitch");
+    research_->setToolTip(tr("Every measure of every signal and COM method, with z-scores and ids"));
 
     table_ = new QTableWidget(0, 8, this);
     table_->setObjectName("measureTable");
@@ -226,8 +256,26 @@ ReviewView::ReviewView(QWidget* parent) : QWidget(parent) {
     right->addLayout(rb);
     auto* rw = new QWidget(this);
     rw->setLayout(right);
+    // The clinical view first; the research set behind the switch.
+    auto* clinicalPage = new QWidget(this);
+    auto* cl = new QVBoxLayout(clinicalPage);
+    cl->setContentsMargins(0, 0, 0, 0);
+    cl->addWidget(clinical_, 1);
+    cl->addWidget(session_);
+    measureStack_ = new QStackedWidget(this);
+    measureStack_->addWidget(clinicalPage);
+    measureStack_->addWidget(table_);
+    connect(research_, &QCheckBox::toggled, this, [this](bool on) {
+        measureStack_->setCurrentIndex(on ? 1 : 0);
+        if (on) fitNameColumn(false);
+    });
+    auto* measures = new QWidget(this);
+    auto* ml = new QVBoxLayout(measures);
+    ml->setContentsMargins(0, 0, 0, 0);
+    ml->addWidget(measureStack_, 1);
+    ml->addWidget(research_);
     auto* bottom = new QSplitter(this);
-    bottom->addWidget(table_);
+    bottom->addWidget(measures);
     bottom->addWidget(rw);
     bottom->setStretchFactor(0, 5);
     bottom->setStretchFactor(1, 2);
@@ -235,8 +283,9 @@ ReviewView::ReviewView(QWidget* parent) : QWidget(parent) {
     split->setObjectName("reviewSplitter");
     split->addWidget(plots);
     split->addWidget(bottom);
-    split->setStretchFactor(0, 3);
-    split->setStretchFactor(1, 2);
+    split->setStretchFactor(0, 1);
+    split->setStretchFactor(1, 1);
+    split->setSizes({360, 400});  // the measures as much room as the plots
     auto* lay = new QVBoxLayout(this);
     lay->addWidget(header_);
     lay->addLayout(choosers);
@@ -265,6 +314,14 @@ bool ReviewView::showTrial(Study* study, const QString& uuid) {
         return false;
     }
     uuid_ = uuid;
+    los_ =
+        isLosTrial(QString::fromStdString(file_.info.protocol), QString::fromStdString(file_.info.condition));
+    // An LOS trial: its targets and COM path; the quiet-stance plots and conventions do not apply.
+    for (int i = 0; i < 3; ++i) plots_->setTabVisible(i, !los_);
+    plots_->setTabVisible(3, los_);
+    plots_->setCurrentIndex(los_ ? 3 : std::min(plots_->currentIndex(), 2));
+    ellipse_->setEnabled(!los_);
+    com_->setEnabled(!los_);
     try {
         conventions_ = Conventions::fromDescription(file_.conventions);
     } catch (const std::exception&) {
@@ -280,10 +337,11 @@ bool ReviewView::showTrial(Study* study, const QString& uuid) {
     const auto row = study->trial(uuid);
     const QString protocol = QString::fromStdString(file_.info.protocol);
     header_->setText(tr("<b>%1</b> · %2 · %3, repetition %4 · %5 · status <b>%6</b> · review <b>%7</b>")
-                         .arg(pt ? pt->name.toHtmlEscaped() : tr("unknown patient"), day,
+                         .arg(pt ? pt->name.toHtmlEscaped() : tr("unknown patient"),
+                              QLocale().toString(QDate::fromString(day, Qt::ISODate), QLocale::ShortFormat),
                               conditionLabel(QString::fromStdString(file_.info.condition)).toHtmlEscaped())
                          .arg(file_.info.repetition)
-                         .arg(protocol.isEmpty() ? tr("no protocol") : termLabel(protocol).toHtmlEscaped(),
+                         .arg(protocolLabel(protocol).toHtmlEscaped(),
                               termLabel(QString::fromStdString(file_.info.status)).toHtmlEscaped(),
                               row ? termLabel(row->review_status).toHtmlEscaped() : QStringLiteral("?")));
     notes_->setPlainText(row ? row->notes : QString());
@@ -297,7 +355,7 @@ bool ReviewView::showTrial(Study* study, const QString& uuid) {
         const QSignalBlocker b(com_);
         com_->clear();
         for (const auto& c : result_.com)
-            com_->addItem(QString::fromStdString(c.method), QString::fromStdString(c.method));
+            com_->addItem(comMethodLabel(c.method), QString::fromStdString(c.method));
     }
     // Each warning with where its samples are, as shaded (the first three stretches; for the longest
     // valid stretch the part left out); else how many samples, from when.
@@ -366,9 +424,7 @@ void ReviewView::redraw() {
     const double half = std::max(stab_->xAxis->range().size(), stab_->yAxis->range().size()) * 0.55;
     stab_->xAxis->setRange(stab_->xAxis->range().center() - half, stab_->xAxis->range().center() + half);
     stab_->yAxis->setRange(stab_->yAxis->range().center() - half, stab_->yAxis->range().center() + half);
-    stab_->legend->setVisible(true);
-    stab_->legend->setBrush(QColor(255, 255, 255, 210));
-    stab_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
+    if (stab_->plotLayout()->rowCount() < 2) legendBelow(stab_, font());  // not over the ellipse
 
     // Time series: COP and the chosen COM, with quality flags shaded.
     series_->plotLayout()->clear();
@@ -396,7 +452,7 @@ void ReviewView::redraw() {
             auto* cg = series_->addGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
             cg->setData(t.mid(0, cv.size()), cv, true);
             cg->setPen(pen(QColor(220, 110, 0), 2));
-            cg->setName(tr("COM (%1)").arg(QString::fromStdString(com->method)));
+            cg->setName(tr("COM (%1)").arg(comMethodLabel(com->method)));
         }
         rect->axis(QCPAxis::atBottom)->setRange(t.front(), t.back());
         g->rescaleValueAxis(false, true);
@@ -527,6 +583,7 @@ void ReviewView::fillTable() {
         if (x.id == norms_->currentData().toString()) t = &x;
     QStringList refused;
     for (const auto& m : file_.measures) {
+        if (los_ != (m.id.rfind("los.", 0) == 0)) continue;  // an LOS trial: its own measures only
         const int row = table_->rowCount();
         table_->insertRow(row);
         table_->setItem(row, 6, new QTableWidgetItem(QString::fromStdString(m.id)));
@@ -591,6 +648,7 @@ void ReviewView::fillTable() {
     for (const auto& [k, v] : file_.conventions)
         conv << QStringLiteral("%1 = %2").arg(QString::fromStdString(k), QString::fromStdString(v));
     footnote_->setText(tr("Conventions of these results: %1").arg(conv.join("; ")));
+    fillClinical();
 }
 
 void ReviewView::fitNameColumn(bool onResize) {

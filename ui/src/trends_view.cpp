@@ -7,10 +7,13 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLabel>
+#include <QLocale>
 #include <QVBoxLayout>
 #include <cmath>
 #include <map>
 
+#include "swaylab/core/measure_catalog.h"
+#include "swaylab/ui/clinical_measures.h"
 #include "swaylab/ui/measure_text.h"
 
 namespace swaylab {
@@ -18,7 +21,7 @@ namespace swaylab {
 Trend computeTrend(const std::vector<TrialRow>& trials, const QString& condition, const QString& measure) {
     std::map<QString, std::vector<double>> byDay;
     for (const auto& t : trials) {
-        if (t.condition != condition || t.status != QLatin1String("complete") ||
+        if (t.condition.isEmpty() || t.condition != condition || t.status != QLatin1String("complete") ||
             t.review_status == QLatin1String("rejected"))
             continue;
         const QJsonObject s = QJsonDocument::fromJson(t.summary_json.toUtf8()).object();
@@ -28,12 +31,11 @@ Trend computeTrend(const std::vector<TrialRow>& trials, const QString& condition
     double ss = 0;
     int dof = 0;
     for (auto& [day, v] : byDay) {
-        std::sort(v.begin(), v.end());
         const std::size_t n = v.size();
         TrendPoint p;
         p.day = day;
         p.trials = static_cast<int>(n);
-        p.median = n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+        p.median = median(v);
         tr.points.push_back(p);
         if (n >= 2) {
             double m = 0;
@@ -91,6 +93,11 @@ TrendsView::TrendsView(QWidget* parent) : QWidget(parent) {
     lay->addWidget(note_);
 }
 
+void TrendsView::setDisplayUnitsCm(bool cm) {
+    cm_ = cm;
+    redraw();
+}
+
 void TrendsView::show(Study* study, qint64 patientId) {
     study_ = study;
     id_ = patientId;
@@ -99,10 +106,11 @@ void TrendsView::show(Study* study, qint64 patientId) {
     const QSignalBlocker b(condition_);
     condition_->clear();
     QStringList seen;
+    // Conditions in words; trials without one, and the limits of stability, have no trend.
     for (const auto& t : trials_)
-        if (!seen.contains(t.condition) && t.protocol != QLatin1String("limits-of-stability")) {
+        if (!t.condition.isEmpty() && !seen.contains(t.condition) && !isLosTrial(t.protocol, t.condition)) {
             seen << t.condition;
-            condition_->addItem(t.condition, t.condition);
+            condition_->addItem(conditionLabel(t.condition), t.condition);
         }
     condition_->setCurrentIndex(std::max(0, condition_->findData(keep)));
     redraw();
@@ -113,19 +121,20 @@ void TrendsView::redraw() {
     plot_->clearItems();
     const QString measure = measure_->currentData().toString();
     trend_ = computeTrend(trials_, condition_->currentData().toString(), measure);
-    // Display units: cm, cm², cm/s as the norms.
-    const std::string unit = measure.endsWith("area_95")       ? "m^2"
-                             : measure.endsWith("velocity")    ? "m/s"
-                             : measure.endsWith("path_length") ? "m"
-                                                               : "1";
-    const double scale = displayValue(1.0, unit, true).value;
-    const QString u = displayValue(1.0, unit, true).unit;
+    // The display unit of the review and the report (Settings: cm or mm).
+    const DisplayValue unit = displayValue(1.0, measureUnit(measure.toStdString()), cm_);
+    const double scale = unit.value;
+    const QString& u = unit.unit;
     QVector<double> x, y, xo, yo;
+    QVector<double> ticks;
+    QVector<QString> labels;
     for (const auto& p : trend_.points) {
-        const double t = static_cast<double>(
-            QDateTime(QDate::fromString(p.day, Qt::ISODate), QTime(12, 0), Qt::UTC).toSecsSinceEpoch());
+        const QDate day = QDate::fromString(p.day, Qt::ISODate);
+        const double t = static_cast<double>(QDateTime(day, QTime(12, 0), Qt::UTC).toSecsSinceEpoch());
         x << t, y << p.median * scale;
         if (p.beyondMdc) xo << t, yo << p.median * scale;
+        ticks << t;
+        labels << QLocale().toString(day, QLocale::ShortFormat);  // one tick per visit
     }
     auto* g = plot_->addGraph();
     g->setData(x, y, true);
@@ -148,24 +157,33 @@ void TrendsView::redraw() {
         band->bottomRight->setTypeY(QCPItemPosition::ptPlotCoords);
         band->bottomRight->setTypeX(QCPItemPosition::ptAxisRectRatio);
         band->topLeft->setCoords(0, base + m);
-        band->bottomRight->setCoords(1, base - m);
+        band->bottomRight->setCoords(1, std::max(0.0, base - m));
         band->setBrush(QColor(120, 180, 120, 50));
         band->setPen(Qt::NoPen);
     }
-    auto ticker = QSharedPointer<QCPAxisTickerDateTime>(new QCPAxisTickerDateTime);
-    ticker->setDateTimeFormat("yyyy-MM-dd");
-    ticker->setDateTimeSpec(Qt::UTC);
+    auto ticker = QSharedPointer<QCPAxisTickerText>(new QCPAxisTickerText);
+    ticker->setTicks(ticks, labels);
     plot_->xAxis->setTicker(ticker);
     plot_->xAxis->setLabel(tr("visit"));
     plot_->yAxis->setLabel(QStringLiteral("%1 [%2]").arg(measure_->currentText(), u));
-    plot_->rescaleAxes();
-    plot_->xAxis->scaleRange(1.2);
-    plot_->yAxis->scaleRange(1.4);
+    // The axes fitted to the visits and the MDC band, a day's margin either side; a sway measure
+    // is positive: the axis never goes below zero.
+    const double day = 86400.0;
+    if (!x.isEmpty()) {
+        const double span = std::max(x.back() - x.front(), 2 * day);
+        plot_->xAxis->setRange(x.front() - 0.1 * span - day / 2, x.back() + 0.1 * span + day / 2);
+        double lo = *std::min_element(y.begin(), y.end()), hi = *std::max_element(y.begin(), y.end());
+        if (trend_.mdc) {
+            const double base = trend_.points.front().median * scale, m = *trend_.mdc * scale;
+            lo = std::min(lo, base - m), hi = std::max(hi, base + m);
+        }
+        const double pad = std::max(0.1 * (hi - lo), 0.05 * std::abs(hi));
+        plot_->yAxis->setRange(std::max(0.0, lo - pad), hi + pad);
+    }
     plot_->legend->setVisible(true);
     plot_->replot();
     note_->setText(trend_.mdc ? tr("Shaded: first visit ± MDC (%1 %2). %3")
-                                    .arg(*trend_.mdc * scale, 0, 'f', 3)
-                                    .arg(u, trend_.source)
+                                    .arg(significant(*trend_.mdc * scale), u, trend_.source)
                               : trend_.source);
 }
 

@@ -28,6 +28,8 @@ class LiveView : public QWidget {
     std::uint64_t replots() const { return replots_; }
     /// Body weight [N] for the load indicator (0: unknown).
     void setBodyWeight(double n) { bodyWeight_ = n; }
+    /// Lengths in cm or mm, as the review and the report (Settings).
+    void setDisplayUnitsCm(bool cm);
     QLabel* loadIndicator() const { return load_; }
     QLabel* dropIndicator() const { return drops_; }
     QLabel* clipIndicator() const { return clip_; }
@@ -45,6 +47,7 @@ class LiveView : public QWidget {
     QCPGraph* copDot_ = nullptr;
     QLabel *status_, *load_, *drops_, *clip_;
     double bodyWeight_ = 0;
+    double scale_ = 100.0;  // display units per metre
     std::uint64_t replots_ = 0;
 };
 

@@ -17,8 +17,8 @@ class PatientPage : public QWidget {
     explicit PatientPage(QWidget* parent = nullptr);
     void show(Study* study, qint64 patientId);
     void refresh();
-    /// Display names of protocol ids (from the protocol file).
-    void setProtocolName(const QString& id, const QString& name) { protocolNames_[id] = name; }
+    /// Lengths in cm or mm, as the review and the report (Settings).
+    void setDisplayUnitsCm(bool cm);
     qint64 patientId() const { return id_; }
     QTreeWidget* history() const { return history_; }
     QLabel* demographics() const { return header_; }
@@ -49,9 +49,9 @@ class PatientPage : public QWidget {
     void askRestore();
     Study* study_ = nullptr;
     qint64 id_ = 0;
+    bool cm_ = true;
     QLabel *header_, *summary_;
     QTreeWidget* history_;
-    QHash<QString, QString> protocolNames_;
 };
 
 }  // namespace swaylab

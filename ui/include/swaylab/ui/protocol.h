@@ -58,6 +58,9 @@ std::vector<Battery> loadBatteries(const QString& path = QStringLiteral(":/proto
 /// (naming the unknown id and the known ones), when an id is neither.
 QStringList expandProtocolList(const QString& spec, const std::vector<Protocol>& protocols,
                                const std::vector<Battery>& batteries, QString* error = nullptr);
+/// A protocol id in words, in the user's language: the built-in protocol's (or battery's) name,
+/// "imported" for an import, no protocol → "no protocol"; an unknown id as it is.
+QString protocolLabel(const QString& id);
 /// The trials of a run: repetitions × conditions, each block shuffled with `seed` when randomised.
 std::vector<ProtocolStep> protocolSteps(const Protocol& p, unsigned seed);
 

@@ -77,6 +77,9 @@ struct ReportData {
 /// The conventions recorded with a trial's results; the defaults when they cannot be read.
 Conventions recordedConventions(const std::vector<std::pair<std::string, std::string>>& described);
 
+/// A limits-of-stability trial's stored per-direction results and composite, and its COM path
+/// (re-analysed with the recorded conventions) for the plot.
+ReportLos reportLos(const QString& uuid, int repetition, const TrialFileContents& contents);
 /// Collects the visit (`day` YYYY-MM-DD; empty: the latest) of a patient. Trials rejected in review
 /// are left out; flagged or incomplete ones are listed in the quality section but not in medians.
 /// Throws std::runtime_error when the patient or the visit has no trials.

@@ -1,9 +1,12 @@
 #pragma once
 // Trial review: stabilogram with the 95 % ellipse (convention selectable), COP and COM time series
 // (every COM method selectable), power spectrum and stabilogram-diffusion plot, IMU sway angle,
-// quality flags shaded on the plots, the measure table (id, name, value, unit, norm, z) with the
-// convention footnote, notes and accept/reject with a reason; plots export as PNG, SVG or PDF and
-// the table copies as tab-separated text.
+// quality flags shaded on the plots; first the clinical view (the measures with norms, at sensible
+// precision, with the norm's median and P5–P95, the band and a note in words; the visit's
+// quotients), behind a switch the whole research set (id, name, value, unit, norm, z) with the
+// convention footnote; a limits-of-stability trial shows its per-direction results and plot
+// instead. Notes and accept/reject with a reason; plots export as PNG, SVG or PDF and the table
+// copies as tab-separated text.
 #include <QWidget>
 #include <optional>
 
@@ -15,6 +18,9 @@ class QCustomPlot;
 class QComboBox;
 class QLabel;
 class QTableWidget;
+class QCheckBox;
+class QStackedWidget;
+class QTabWidget;
 class QPlainTextEdit;
 class QLineEdit;
 class QPushButton;
@@ -34,7 +40,10 @@ class ReviewView : public QWidget {
     QComboBox* ellipseChooser() const { return ellipse_; }
     QComboBox* comChooser() const { return com_; }
     QComboBox* normsChooser() const { return norms_; }
-    QTableWidget* table() const { return table_; }
+    QTableWidget* table() const { return table_; }             // the research set
+    QTableWidget* clinicalTable() const { return clinical_; }  // the clinical view (or LOS)
+    QCheckBox* researchSwitch() const { return research_; }
+    QLabel* sessionQuotients() const { return session_; }
     QLabel* normStatus() const { return normStatus_; }
     QLabel* header() const { return header_; }
     /// Area of the ellipse drawn [m²] (for tests: it follows the chosen convention).
@@ -53,6 +62,9 @@ class ReviewView : public QWidget {
   private:
     void redraw();
     void fillTable();
+    void fillClinical();  // review_clinical.cpp
+    void showLos();       // review_clinical.cpp: the per-direction table and plot of an LOS trial
+    bool los_ = false;
     int autoNameWidth_ = -1;  // the name column's width as fitNameColumn set it [px]
     /// The measure-name column at most half of the table's width (see the constructor); on a resize
     /// (`onResize`), not after the user has set its width.
@@ -69,7 +81,11 @@ class ReviewView : public QWidget {
     QLabel *header_, *footnote_, *normStatus_, *flags_;
     QComboBox *ellipse_, *com_, *norms_;
     QCustomPlot *stab_, *series_, *spectrum_, *diffusion_, *imu_;
-    QTableWidget* table_;
+    QTableWidget *table_, *clinical_;
+    QCheckBox* research_;
+    QStackedWidget* measureStack_;
+    QLabel *session_, *losPlot_;
+    QTabWidget* plots_;
     QPlainTextEdit* notes_;
     QLineEdit* reason_;
 };

@@ -36,6 +36,8 @@ class TrendsView : public QWidget {
   public:
     explicit TrendsView(QWidget* parent = nullptr);
     void show(Study* study, qint64 patientId);
+    /// Lengths in cm (cm², cm/s) or mm, as the review and the report.
+    void setDisplayUnitsCm(bool cm);
     const Trend& trend() const { return trend_; }
     QCustomPlot* plot() const { return plot_; }
     QComboBox* conditionChooser() const { return condition_; }
@@ -45,6 +47,7 @@ class TrendsView : public QWidget {
     void redraw();
     Study* study_ = nullptr;
     qint64 id_ = 0;
+    bool cm_ = true;
     std::vector<TrialRow> trials_;
     Trend trend_;
     QComboBox *condition_, *measure_;

@@ -1,0 +1,19 @@
+#pragma once
+// Plot conventions shared by the live view, the LOS screen and the review.
+#include <qcustomplot.h>
+
+namespace swaylab {
+
+/// The legend in a row of its own below the axes, items side by side: over the data it hid a
+/// quarter of the live stabilogram at 1280 × 800, and the LOS screen's top target.
+inline void legendBelow(QCustomPlot* p, const QFont& font) {
+    p->legend->setVisible(true);
+    p->legend->setFont(font);
+    p->legend->setBorderPen(Qt::NoPen);
+    p->axisRect()->insetLayout()->take(p->legend);
+    p->plotLayout()->addElement(1, 0, p->legend);
+    p->legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
+    p->plotLayout()->setRowStretchFactor(1, 0.001);
+}
+
+}  // namespace swaylab

@@ -1,0 +1,135 @@
+// The review's clinical view: the measures with norms as a clinician reads them, the visit's
+// quotients, and a limits-of-stability trial's per-direction results and plot.
+#include <QCheckBox>
+#include <QComboBox>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLocale>
+#include <QStackedWidget>
+#include <QTabWidget>
+#include <QTableWidget>
+
+#include "swaylab/ui/clinical_measures.h"
+#include "swaylab/ui/measure_text.h"
+#include "swaylab/ui/report.h"
+#include "swaylab/ui/review_view.h"
+
+namespace swaylab {
+
+namespace {
+QTableWidgetItem* cell(const QString& text, bool right = false) {
+    auto* it = new QTableWidgetItem(text);
+    it->setToolTip(text);
+    if (right) it->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+    return it;
+}
+QColor bandColour(NormBand b) {
+    return b == NormBand::Outside      ? QColor(244, 192, 192)
+           : b == NormBand::Borderline ? QColor(251, 232, 176)
+                                       : QColor(216, 240, 216);
+}
+}  // namespace
+
+void ReviewView::fillClinical() {
+    clinical_->clear();
+    clinical_->setRowCount(0);
+    if (los_) {
+        showLos();
+        return;
+    }
+    clinical_->setColumnCount(4);
+    clinical_->setHorizontalHeaderLabels(
+        {tr("Measure"), tr("Value"), tr("Norm: median (P5–P95)"), tr("Compared with the norm")});
+    const NormTable* t = nullptr;
+    for (const auto& x : tables_)
+        if (x.id == norms_->currentData().toString()) t = &x;
+    if (t) {
+        const QString condition = QString::fromStdString(file_.info.condition);
+        for (const ClinicalRow& r :
+             clinicalRows(file_.measures, *t, age_, condition, file_.conventions, cm_)) {
+            const int row = clinical_->rowCount();
+            clinical_->insertRow(row);
+            clinical_->setItem(row, 0, cell(r.name));
+            clinical_->item(row, 0)->setData(Qt::UserRole, QString::fromStdString(r.id));
+            // The unit once, with the value; the norm is in the same unit.
+            clinical_->setItem(row, 1,
+                               cell(r.unit.isEmpty() || r.unit == QLatin1String("1")
+                                        ? r.value
+                                        : QStringLiteral("%1 %2").arg(r.value, r.unit),
+                                    true));
+            clinical_->setItem(row, 2, cell(r.norm, true));
+            // The band and, in words, what it means.
+            clinical_->setItem(
+                row, 3, cell(r.note.isEmpty() ? r.band : QStringLiteral("%1\n%2").arg(r.band, r.note)));
+            if (r.bandKind) clinical_->item(row, 3)->setBackground(bandColour(*r.bandKind));
+        }
+    }
+    // The note wraps in what is left of the width; the rows grow to it.
+    clinical_->setWordWrap(true);
+    for (int c = 0; c < 3; ++c)
+        clinical_->horizontalHeader()->setSectionResizeMode(c, QHeaderView::ResizeToContents);
+    clinical_->horizontalHeader()->setSectionResizeMode(3, QHeaderView::Stretch);
+    clinical_->resizeRowsToContents();
+    // The visit's quotients (Romberg, the mCTSIB ratios), from the same trials as the report's.
+    QStringList lines;
+    if (study_) {
+        const auto row = study_->trial(uuid_);
+        if (row)
+            lines = sessionSummary(study_->listTrials(row->patient_id), row->recorded_utc.left(10)).lines();
+    }
+    session_->setText(lines.isEmpty() ? QString() : tr("<b>This visit</b><br>%1").arg(lines.join("<br>")));
+    session_->setVisible(!lines.isEmpty());
+}
+
+void ReviewView::showLos() {
+    const ReportLos l = reportLos(uuid_, file_.info.repetition, file_);
+    clinical_->setWordWrap(false);
+    clinical_->setColumnCount(6);
+    // NeuroCom's abbreviations, as on the live screen; the names in the tooltips.
+    clinical_->setHorizontalHeaderLabels(
+        {tr("Direction"), tr("RT [s]"), tr("MVL [°/s]"), tr("EPE [%]"), tr("MXE [%]"), tr("DCL [%]")});
+    const QStringList full = {tr("Direction"),
+                              tr("Reaction time [s]"),
+                              tr("Movement velocity [°/s]"),
+                              tr("Endpoint excursion [%]"),
+                              tr("Maximum excursion [%]"),
+                              tr("Directional control [%]")};
+    for (int c = 0; c < 6; ++c) clinical_->horizontalHeaderItem(c)->setToolTip(full[c]);
+    auto num = [](const std::optional<double>& v, int decimals) {
+        return v ? QLocale().toString(*v, 'f', decimals) : QStringLiteral("—");
+    };
+    auto addRow = [&](const QString& label, const std::optional<double>& rt, const std::optional<double>& mvl,
+                      const std::optional<double>& epe, const std::optional<double>& mxe,
+                      const std::optional<double>& dcl, const QString& why) {
+        const int row = clinical_->rowCount();
+        clinical_->insertRow(row);
+        clinical_->setItem(row, 0, cell(label));
+        clinical_->setItem(row, 1, cell(num(rt, 2), true));
+        clinical_->setItem(row, 2, cell(num(mvl, 1), true));
+        clinical_->setItem(row, 3, cell(num(epe, 0), true));
+        clinical_->setItem(row, 4, cell(num(mxe, 0), true));
+        clinical_->setItem(row, 5, cell(num(dcl, 0), true));
+        if (!why.isEmpty())
+            for (int c = 0; c < 6; ++c) clinical_->item(row, c)->setToolTip(why);
+    };
+    for (const ReportLosDirection& d : l.directions)
+        addRow(d.label, d.reaction_s, d.velocity_deg_s, d.endpoint_pct, d.maximum_pct, d.control_pct,
+               qualityText(d.reason));
+    addRow(tr("Composite (mean)"), l.reaction_s, l.velocity_deg_s, l.endpoint_pct, l.maximum_pct,
+           l.control_pct, {});
+    QFont bold = clinical_->font();
+    bold.setBold(true);
+    for (int c = 0; c < 6; ++c) clinical_->item(clinical_->rowCount() - 1, c)->setFont(bold);
+    for (int c = 0; c < 6; ++c)
+        clinical_->horizontalHeader()->setSectionResizeMode(c, QHeaderView::ResizeToContents);
+    clinical_->resizeRowsToContents();
+    const int side = std::max(240, std::min(losPlot_->width(), losPlot_->height()));
+    losPlot_->setPixmap(QPixmap::fromImage(losImage(l, QSize(side, side))));
+    session_->setText(
+        tr("Limits of stability: targets at the theoretical limits (8° anterior, 4.5° posterior, "
+           "8° to each side; Nashner 1993); NeuroCom's definitions of the measures. "
+           "Quiet-stance measures, norms and the equilibrium score do not apply."));
+    session_->setVisible(true);
+}
+
+}  // namespace swaylab
