@@ -412,4 +412,9 @@ IT.update({
     'Area 95 % [%1]': 'Area 95 % [%1]',
     'Velocity [%1]': 'Velocità [%1]',
     'Compared with the norm': 'Confronto con la norma',
+    'Birth date is required (e.g. %1).': 'La data di nascita è obbligatoria (es. %1).',
+    'Birth date "%1" is not a date; write it as %2 or 1961-04-23.': 'La data di nascita "%1" non è una data; la scriva come %2 o 1961-04-23.',
+    'e.g. %1 or 1961-04-23': 'es. %1 o 1961-04-23',
+    'Calendar…': 'Calendario…',
+    'Choose the birth date on a calendar': 'Scegliere la data di nascita su un calendario',
 })

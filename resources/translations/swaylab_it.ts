@@ -304,14 +304,6 @@
         <translation>Il numero di cartella clinica (MRN) è obbligatorio.</translation>
     </message>
     <message>
-        <source>Birth date is required (YYYY-MM-DD).</source>
-        <translation>La data di nascita è obbligatoria (AAAA-MM-GG).</translation>
-    </message>
-    <message>
-        <source>Birth date "%1" is not a date; write it as YYYY-MM-DD, e.g. 1961-04-23.</source>
-        <translation>La data di nascita "%1" non è una data; scriverla come AAAA-MM-GG, ad es. 1961-04-23.</translation>
-    </message>
-    <message>
         <source>Birth date %1 is in the future.</source>
         <translation>La data di nascita %1 è nel futuro.</translation>
     </message>
@@ -598,6 +590,14 @@
     <message>
         <source>AP [°] (anterior +)</source>
         <translation>AP [°] (anteriore +)</translation>
+    </message>
+    <message>
+        <source>Birth date is required (e.g. %1).</source>
+        <translation>La data di nascita è obbligatoria (es. %1).</translation>
+    </message>
+    <message>
+        <source>Birth date "%1" is not a date; write it as %2 or 1961-04-23.</source>
+        <translation>La data di nascita "%1" non è una data; la scriva come %2 o 1961-04-23.</translation>
     </message>
 </context>
 <context>
@@ -1830,10 +1830,6 @@
         <translation>Data di nascita</translation>
     </message>
     <message>
-        <source>YYYY-MM-DD</source>
-        <translation>AAAA-MM-GG</translation>
-    </message>
-    <message>
         <source>Height in cm</source>
         <translation>Altezza in cm</translation>
     </message>
@@ -1920,6 +1916,18 @@
     <message>
         <source>You have changed this patient's record. Discard the changes?</source>
         <translation>La scheda del paziente è stata modificata. Scartare le modifiche?</translation>
+    </message>
+    <message>
+        <source>e.g. %1 or 1961-04-23</source>
+        <translation>es. %1 o 1961-04-23</translation>
+    </message>
+    <message>
+        <source>Calendar…</source>
+        <translation>Calendario…</translation>
+    </message>
+    <message>
+        <source>Choose the birth date on a calendar</source>
+        <translation>Scegliere la data di nascita su un calendario</translation>
     </message>
 </context>
 <context>

@@ -90,6 +90,11 @@ QString Study::journalPath(const QString& uuid) const {
     return dir_ + "/journal/" + uuid + ".part";
 }
 
+qint64 Study::dataVersion() const {
+    auto q = exec(connection_, QStringLiteral("PRAGMA data_version"));
+    return q.next() ? q.value(0).toLongLong() : -1;
+}
+
 QString Study::integrityCheck() const {
     auto q = exec(connection_, QStringLiteral("PRAGMA integrity_check"));
     return q.next() ? q.value(0).toString() : QStringLiteral("no answer");

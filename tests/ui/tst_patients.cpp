@@ -1,5 +1,6 @@
 // Patients in the real widgets: create through the dialog with QTest keys, validation messages,
 // edit, undo, incremental search, sorting, soft delete with confirmation, and the patient page.
+#include <QCalendarWidget>
 #include <QComboBox>
 #include <QDialogButtonBox>
 #include <QLabel>
@@ -20,6 +21,8 @@
 #include "swaylab/ui/main_window.h"
 #include "swaylab/ui/patient_page.h"
 #include "swaylab/ui/patients_panel.h"
+
+#include "fixtures.h"
 
 using namespace swaylab;
 
@@ -71,6 +74,55 @@ class TestPatients : public QObject {
         QVERIFY(patientProblems(p, "1970-02-28", today).isEmpty());
         p.height_cm = 251;
         QCOMPARE(patientProblems(p, "1970-02-28", today).size(), 1);
+    }
+    // A birth date as a clinician types it: ISO, the locale's own order, day first with dots.
+    void birthDatesAsTyped() {
+        const QLocale it(QLocale::Italian, QLocale::Italy), us(QLocale::English, QLocale::UnitedStates);
+        QCOMPARE(parseBirthDate("12/03/1956", it), QDate(1956, 3, 12));
+        QCOMPARE(parseBirthDate("12/03/1956", us), QDate(1956, 12, 3));
+        QCOMPARE(parseBirthDate("3/12/1956", us), QDate(1956, 3, 12));
+        QCOMPARE(parseBirthDate("12.03.1956", us), QDate(1956, 3, 12));
+        QCOMPARE(parseBirthDate(" 1956-03-12 ", it), QDate(1956, 3, 12));
+        QVERIFY(!parseBirthDate("2024-02-30", it).isValid());
+        QVERIFY(!parseBirthDate("31/02/1956", it).isValid());
+        QVERIFY(!parseBirthDate("12/03/56", it).isValid());  // a birth year is never guessed
+        QVERIFY(!parseBirthDate("yesterday", us).isValid());
+    }
+    // The dialog starts in Name, says how it read the date, stores ISO, and has a calendar.
+    void dialogStartsInNameWithACalendar() {
+        QLocale::setDefault(QLocale(QLocale::Italian, QLocale::Italy));
+        PatientDialog d(Patient{});
+        d.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&d));
+        QTRY_COMPARE(QApplication::focusWidget(), static_cast<QWidget*>(d.field("name")));
+        QTest::keyClicks(d.field("birthDate"), "12/03/1956");
+        QCOMPARE(d.birthDateInWords()->text(), QLocale().toString(QDate(1956, 3, 12), QLocale::LongFormat));
+        QCOMPARE(d.patient().birth_date, QString("1956-03-12"));
+        QTimer::singleShot(0, [] {
+            auto* cal = qobject_cast<QDialog*>(QApplication::activeModalWidget());
+            QVERIFY(cal && cal->objectName() == "birthCalendar");
+            cal->findChild<QCalendarWidget*>("calendar")->setSelectedDate(QDate(1950, 5, 5));
+            cal->accept();
+        });
+        d.openCalendar();
+        QCOMPARE(d.patient().birth_date, QString("1950-05-05"));
+        QLocale::setDefault(QLocale::c());
+    }
+    // A patient added by another process (here a second connection to the same registry, as the
+    // CLI or another workstation has) appears without a restart.
+    void listFollowsOtherWorkstations() {
+        QTemporaryDir dir;
+        MainWindow w(dir.path());
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QCOMPARE(w.patients()->visibleRows(), 0);
+        {
+            Study other(dir.path());
+            Patient p = test::patient("Luca Verdi", 180, 80, "LV-7");
+            p.birth_date = "1948-07-01";
+            other.addPatient(p);
+        }
+        QTRY_COMPARE_WITH_TIMEOUT(w.patients()->visibleRows(), 1, 6000);
     }
     void createEditSearchUndoDelete() {
         QTemporaryDir dir;

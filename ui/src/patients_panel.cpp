@@ -1,5 +1,6 @@
 #include "swaylab/ui/patients_panel.h"
 
+#include <QCalendarWidget>
 #include <QComboBox>
 #include <QDate>
 #include <QDialogButtonBox>
@@ -15,21 +16,49 @@
 #include <QPushButton>
 #include <QRegularExpression>
 #include <QTableView>
+#include <QTimer>
+#include <QToolButton>
 #include <QUndoStack>
 #include <QVBoxLayout>
 
 namespace swaylab {
 
+namespace {
+constexpr int kSortRole = Qt::UserRole + 1;
+// An example of the locale's short date form with a four-digit year ("23/04/1961", "4/23/1961").
+QString birthExample() {
+    QString f = QLocale().dateFormat(QLocale::ShortFormat);
+    if (!f.contains(QLatin1String("yyyy"))) f.replace(QLatin1String("yy"), QLatin1String("yyyy"));
+    return QLocale().toString(QDate(1961, 4, 23), f);
+}
+}  // namespace
+
+QDate parseBirthDate(const QString& raw, const QLocale& locale) {
+    const QString text = raw.trimmed();
+    if (text.isEmpty()) return {};
+    if (const QDate iso = QDate::fromString(text, QStringLiteral("yyyy-MM-dd")); iso.isValid()) return iso;
+    // The locale's short form, with the year in four digits (a birth year is never guessed).
+    QString f = locale.dateFormat(QLocale::ShortFormat);
+    if (!f.contains(QLatin1String("yyyy"))) f.replace(QLatin1String("yy"), QLatin1String("yyyy"));
+    for (const QString& form : {f, QString(f)
+                                       .replace(QLatin1String("dd"), QLatin1String("d"))
+                                       .replace(QLatin1String("MM"), QLatin1String("M"))})
+        if (const QDate d = locale.toDate(text, form); d.isValid()) return d;
+    for (const char* form : {"d/M/yyyy", "d.M.yyyy", "d-M-yyyy"})
+        if (const QDate d = QDate::fromString(text, QString::fromLatin1(form)); d.isValid()) return d;
+    return {};
+}
+
 QStringList patientProblems(const Patient& p, const QString& birthText, const QDate& today) {
     QStringList e;
     if (p.name.trimmed().isEmpty()) e << QObject::tr("Name is required.");
     if (p.mrn.trimmed().isEmpty()) e << QObject::tr("Medical record number (MRN) is required.");
-    const QDate b = QDate::fromString(birthText.trimmed(), Qt::ISODate);
+    const QDate b = parseBirthDate(birthText);
     if (birthText.trimmed().isEmpty())
-        e << QObject::tr("Birth date is required (YYYY-MM-DD).");
+        e << QObject::tr("Birth date is required (e.g. %1).").arg(birthExample());
     else if (!b.isValid())
-        e << QObject::tr("Birth date \"%1\" is not a date; write it as YYYY-MM-DD, e.g. 1961-04-23.")
-                 .arg(birthText);
+        e << QObject::tr("Birth date \"%1\" is not a date; write it as %2 or 1961-04-23.")
+                 .arg(birthText, birthExample());
     else if (b > today)
         e << QObject::tr("Birth date %1 is in the future.").arg(b.toString(Qt::ISODate));
     else if (b < today.addYears(-120))
@@ -55,7 +84,23 @@ PatientDialog::PatientDialog(const Patient& initial, QWidget* parent) : QDialog(
     mrn_ = mk("mrn", initial.mrn, tr("Medical record number"));
     name_ = mk("name", initial.name, tr("Name"));
     birth_ = mk("birthDate", initial.birth_date, tr("Birth date"));
-    birth_->setPlaceholderText(tr("YYYY-MM-DD"));
+    birth_->setPlaceholderText(tr("e.g. %1 or 1961-04-23").arg(birthExample()));
+    birthWords_ = new QLabel(this);
+    birthWords_->setObjectName("birthDateInWords");
+    auto* calendar = new QToolButton(this);
+    calendar->setObjectName("calendarButton");
+    calendar->setText(tr("Calendar…"));
+    calendar->setToolTip(tr("Choose the birth date on a calendar"));
+    connect(calendar, &QToolButton::clicked, this, &PatientDialog::openCalendar);
+    auto* birthRow = new QHBoxLayout;
+    birthRow->addWidget(birth_, 1);
+    birthRow->addWidget(calendar);
+    auto showBirth = [this] {
+        const QDate d = parseBirthDate(birth_->text());
+        birthWords_->setText(d.isValid() ? QLocale().toString(d, QLocale::LongFormat) : QString());
+    };
+    connect(birth_, &QLineEdit::textChanged, this, showBirth);
+    showBirth();
     height_ = mk("height", initial.height_cm > 0 ? QString::number(initial.height_cm) : QString(),
                  tr("Height in cm"));
     mass_ = mk("mass", initial.mass_kg > 0 ? QString::number(initial.mass_kg) : QString(), tr("Mass in kg"));
@@ -85,7 +130,8 @@ PatientDialog::PatientDialog(const Patient& initial, QWidget* parent) : QDialog(
     auto* form = new QFormLayout;
     form->addRow(tr("&Name:"), name_);
     form->addRow(tr("&MRN:"), mrn_);
-    form->addRow(tr("&Birth date:"), birth_);
+    form->addRow(tr("&Birth date:"), birthRow);
+    form->addRow(QString(), birthWords_);
     form->addRow(tr("&Sex:"), sex_);
     form->addRow(tr("&Height [cm]:"), height_);
     form->addRow(tr("M&ass [kg]:"), mass_);
@@ -99,11 +145,33 @@ PatientDialog::PatientDialog(const Patient& initial, QWidget* parent) : QDialog(
     lay->addLayout(form);
     lay->addWidget(errors_);
     lay->addWidget(buttons);
+    setTabOrder(name_, mrn_);
+    name_->setFocus();  // a clinician types the name first
     // Messages update as the user types, once a first attempt has shown them.
     for (QLineEdit* e : {mrn_, name_, birth_, height_, mass_})
         connect(e, &QLineEdit::textChanged, this, [this] {
             if (!errors_->text().isEmpty()) errors_->setText(problems().join("\n"));
         });
+}
+
+void PatientDialog::openCalendar() {
+    QDialog d(this);
+    d.setObjectName("birthCalendar");
+    d.setWindowTitle(tr("Birth date"));
+    auto* cal = new QCalendarWidget(&d);
+    cal->setObjectName("calendar");
+    cal->setMaximumDate(QDate::currentDate());
+    cal->setMinimumDate(QDate::currentDate().addYears(-120));
+    const QDate shown = parseBirthDate(birth_->text());
+    cal->setSelectedDate(shown.isValid() ? shown : QDate::currentDate().addYears(-60));
+    auto* lay = new QVBoxLayout(&d);
+    lay->addWidget(cal);
+    auto* bb = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &d);
+    lay->addWidget(bb);
+    connect(bb, &QDialogButtonBox::accepted, &d, &QDialog::accept);
+    connect(bb, &QDialogButtonBox::rejected, &d, &QDialog::reject);
+    connect(cal, &QCalendarWidget::activated, &d, &QDialog::accept);
+    if (d.exec() == QDialog::Accepted) birth_->setText(cal->selectedDate().toString(Qt::ISODate));
 }
 
 QLineEdit* PatientDialog::field(const QString& objectName) const {
@@ -114,7 +182,9 @@ Patient PatientDialog::patient() const {
     Patient p = initial_;
     p.mrn = mrn_->text().trimmed();
     p.name = name_->text().trimmed();
-    p.birth_date = birth_->text().trimmed();
+    // Stored as ISO whatever form was typed; kept as typed when it is no date (problems() says so).
+    const QDate b = parseBirthDate(birth_->text());
+    p.birth_date = b.isValid() ? b.toString(Qt::ISODate) : birth_->text().trimmed();
     p.sex = sex_->currentData().toString();
     p.dominant_side = side_->currentData().toString();
     p.notes = notes_->toPlainText();
@@ -256,6 +326,14 @@ PatientsPanel::PatientsPanel(QWidget* parent) : QWidget(parent) {
     proxy_ = new PatientFilter(this);
     proxy_->setSourceModel(model_);
     proxy_->setSortCaseSensitivity(Qt::CaseInsensitive);
+    proxy_->setSortRole(kSortRole);  // dates sort as dates, shown in the locale's form
+    // Another workstation or the CLI changes the study: SQLite's data_version moves when another
+    // connection commits; looked at every 2 s (a cheap pragma), the list follows.
+    auto* poll = new QTimer(this);
+    poll->setObjectName("studyPoll");
+    poll->setInterval(2000);
+    connect(poll, &QTimer::timeout, this, &PatientsPanel::followStudy);
+    poll->start();
     search_ = new QLineEdit(this);
     search_->setObjectName("patientSearch");
     search_->setAccessibleName(tr("Search patients by name or MRN"));
@@ -324,12 +402,21 @@ void PatientsPanel::reload() {
         empty_->show();
         return;
     }
+    seenVersion_ = study_->dataVersion();
+    auto item = [](const QString& text, const QString& sortKey) {
+        auto* it = new QStandardItem(text);
+        it->setData(sortKey, kSortRole);
+        return it;
+    };
+    auto date = [&](const QString& iso) {
+        const QDate d = QDate::fromString(iso.left(10), Qt::ISODate);
+        return item(d.isValid() ? QLocale().toString(d, QLocale::ShortFormat) : iso, iso);
+    };
     for (const auto& p : study_->listPatients()) {
         QList<QStandardItem*> row;
-        auto* name = new QStandardItem(p.name);
+        auto* name = item(p.name, p.name);
         name->setData(p.id, Qt::UserRole);
-        row << name << new QStandardItem(p.mrn) << new QStandardItem(p.birth_date) << new QStandardItem(p.sex)
-            << new QStandardItem(p.last_visit.left(10));
+        row << name << item(p.mrn, p.mrn) << date(p.birth_date) << item(p.sex, p.sex) << date(p.last_visit);
         model_->appendRow(row);
     }
     empty_->setText(model_->rowCount() == 0 ? tr("No patients yet: press New… to add the first.")
@@ -338,6 +425,14 @@ void PatientsPanel::reload() {
     table_->resizeColumnsToContents();
     if (keep) selectPatient(keep);
     emit patientsChanged();
+}
+
+void PatientsPanel::followStudy() {
+    if (!study_) return;
+    try {
+        if (study_->dataVersion() != seenVersion_) reload();
+    } catch (const std::exception&) {  // a registry that cannot be read now: said at the next action
+    }
 }
 
 int PatientsPanel::visibleRows() const {

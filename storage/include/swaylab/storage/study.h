@@ -51,6 +51,9 @@ class Study {
     /// SQLite's integrity check ("ok" when the registry is sound).
     QString integrityCheck() const;
     int schemaVersion() const;
+    /// SQLite's data_version: changes when another connection commits (a second workstation or
+    /// the CLI changed the study), not for this connection's own changes.
+    qint64 dataVersion() const;
 
     qint64 addPatient(const Patient& p);
     std::vector<Patient> listPatients(const QString& search = {}) const;

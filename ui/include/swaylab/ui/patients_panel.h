@@ -19,8 +19,13 @@ class QDialogButtonBox;
 
 namespace swaylab {
 
+/// A birth date as a clinician types it: ISO (1956-03-12), the locale's own short form with a
+/// four-digit year (12/03/1956 is 12 March in Italian, 3 December in US English), or day first
+/// with '/', '.' or '-' (12.03.1956). An invalid QDate when it is none of these (2024-02-30).
+QDate parseBirthDate(const QString& text, const QLocale& locale = QLocale());
+
 /// What is wrong with a patient record, one clinician-readable line per problem (empty: valid).
-/// `birthText` is the birth date as typed (YYYY-MM-DD); `today` bounds it.
+/// `birthText` is the birth date as typed (see parseBirthDate); `today` bounds it.
 QStringList patientProblems(const Patient& p, const QString& birthText, const QDate& today);
 
 class PatientDialog : public QDialog {
@@ -32,6 +37,10 @@ class PatientDialog : public QDialog {
     bool modified() const;
     QLineEdit* field(const QString& objectName) const;
     QLabel* errorLabel() const { return errors_; }
+    /// The birth date as understood, in words ("12 March 1956"), beside the field.
+    QLabel* birthDateInWords() const { return birthWords_; }
+    /// The calendar popup for the birth date (for tests: it is made when first opened).
+    void openCalendar();
 
   public slots:
     void accept() override;
@@ -42,7 +51,7 @@ class PatientDialog : public QDialog {
     QLineEdit *mrn_, *name_, *birth_, *height_, *mass_;
     QComboBox *sex_, *side_;
     QPlainTextEdit* notes_;
-    QLabel* errors_;
+    QLabel *errors_, *birthWords_;
 };
 
 /// Filters on the name and MRN columns only, case-insensitively, as the user types.
@@ -97,6 +106,9 @@ class PatientsPanel : public QWidget {
     bool eventFilter(QObject* o, QEvent* e) override;
 
   private:
+    /// Reloads when another connection (a second workstation, the CLI) has committed.
+    void followStudy();
+    qint64 seenVersion_ = -1;
     Study* study_ = nullptr;
     QStandardItemModel* model_;
     PatientFilter* proxy_;
