@@ -3,30 +3,6 @@
 <context>
     <name>ClinicalMeasures</name>
     <message>
-        <source>Romberg quotient (eyes closed / eyes open, firm)</source>
-        <translation>Quoziente di Romberg (occhi chiusi / occhi aperti, superficie rigida)</translation>
-    </message>
-    <message>
-        <source>Romberg quotient on foam (eyes closed / eyes open, foam)</source>
-        <translation>Quoziente di Romberg su gommapiuma (occhi chiusi / occhi aperti, gommapiuma)</translation>
-    </message>
-    <message>
-        <source>Somatosensory ratio (mCTSIB: eyes closed firm / eyes open firm)</source>
-        <translation>Rapporto somatosensoriale (mCTSIB: occhi chiusi rigida / occhi aperti rigida)</translation>
-    </message>
-    <message>
-        <source>Visual ratio (mCTSIB: eyes open foam / eyes open firm)</source>
-        <translation>Rapporto visivo (mCTSIB: occhi aperti gommapiuma / occhi aperti rigida)</translation>
-    </message>
-    <message>
-        <source>Vestibular ratio (mCTSIB: eyes closed foam / eyes open firm)</source>
-        <translation>Rapporto vestibolare (mCTSIB: occhi chiusi gommapiuma / occhi aperti rigida)</translation>
-    </message>
-    <message>
-        <source>%1, %2: %3</source>
-        <translation>%1, %2: %3</translation>
-    </message>
-    <message>
         <source>Equilibrium score, %1: %2</source>
         <translation>Punteggio di equilibrio, %1: %2</translation>
     </message>
@@ -61,6 +37,50 @@
     <message>
         <source>Lower than in %1 % of healthy %2.</source>
         <translation>Più basso che nel %1 % delle persone sane (%2).</translation>
+    </message>
+    <message>
+        <source>Romberg quotient</source>
+        <translation>Quoziente di Romberg</translation>
+    </message>
+    <message>
+        <source>Romberg quotient on foam</source>
+        <translation>Quoziente di Romberg su gommapiuma</translation>
+    </message>
+    <message>
+        <source>eyes closed / eyes open, firm</source>
+        <translation>occhi chiusi / occhi aperti, superficie rigida</translation>
+    </message>
+    <message>
+        <source>eyes closed / eyes open, foam</source>
+        <translation>occhi chiusi / occhi aperti, gommapiuma</translation>
+    </message>
+    <message>
+        <source>Somatosensory ratio</source>
+        <translation>Rapporto somatosensoriale</translation>
+    </message>
+    <message>
+        <source>mCTSIB: eyes closed firm / eyes open firm</source>
+        <translation>mCTSIB: occhi chiusi rigida / occhi aperti rigida</translation>
+    </message>
+    <message>
+        <source>Visual ratio</source>
+        <translation>Rapporto visivo</translation>
+    </message>
+    <message>
+        <source>mCTSIB: eyes open foam / eyes open firm</source>
+        <translation>mCTSIB: occhi aperti gommapiuma / occhi aperti rigida</translation>
+    </message>
+    <message>
+        <source>Vestibular ratio</source>
+        <translation>Rapporto vestibolare</translation>
+    </message>
+    <message>
+        <source>mCTSIB: eyes closed foam / eyes open firm</source>
+        <translation>mCTSIB: occhi chiusi gommapiuma / occhi aperti rigida</translation>
+    </message>
+    <message>
+        <source>%1 (%2), %3: %4</source>
+        <translation>%1 (%2), %3: %4</translation>
     </message>
 </context>
 <context>
@@ -2575,10 +2595,6 @@ In questo ordine: %2.</translation>
         <translation>Norma: mediana (P5–P95)</translation>
     </message>
     <message>
-        <source>&lt;b&gt;This visit&lt;/b&gt;&lt;br&gt;%1</source>
-        <translation>&lt;b&gt;Questa visita&lt;/b&gt;&lt;br&gt;%1</translation>
-    </message>
-    <message>
         <source>Direction</source>
         <translation>Direzione</translation>
     </message>
@@ -2653,6 +2669,10 @@ In questo ordine: %2.</translation>
     <message>
         <source>DCL [%]</source>
         <translation>CD [%]</translation>
+    </message>
+    <message>
+        <source>This visit</source>
+        <translation>Questa visita</translation>
     </message>
 </context>
 <context>

@@ -148,29 +148,32 @@ SessionSummary sessionSummary(const std::vector<TrialRow>& trials, const QString
         if (m == c->second.end() || m->second.empty()) return std::nullopt;
         return median(m->second);
     };
-    auto ratio = [&](const char* label, const char* num, const char* den, const char* id) {
+    auto ratio = [&](const char* name, const char* what, const char* num, const char* den, const char* id) {
         const auto a = med(num, id), b = med(den, id);
         if (a && b && *b > 0)
-            s.quotients.push_back({QCoreApplication::translate("ClinicalMeasures", label), id, *a / *b});
+            s.quotients.push_back({QCoreApplication::translate("ClinicalMeasures", name),
+                                   QCoreApplication::translate("ClinicalMeasures", what), id, *a / *b});
     };
+    static const char* const romberg = QT_TRANSLATE_NOOP("ClinicalMeasures", "Romberg quotient");
+    static const char* const rombergFoam = QT_TRANSLATE_NOOP("ClinicalMeasures", "Romberg quotient on foam");
     for (const char* id : {"cop.ellipse_area_95", "cop.mean_velocity"})
-        ratio(QT_TRANSLATE_NOOP("ClinicalMeasures", "Romberg quotient (eyes closed / eyes open, firm)"),
-              "ec-firm", "eo-firm", id);
+        ratio(romberg, QT_TRANSLATE_NOOP("ClinicalMeasures", "eyes closed / eyes open, firm"), "ec-firm",
+              "eo-firm", id);
     for (const char* id : {"cop.ellipse_area_95", "cop.mean_velocity"})
-        ratio(
-            QT_TRANSLATE_NOOP("ClinicalMeasures", "Romberg quotient on foam (eyes closed / eyes open, foam)"),
-            "ec-foam", "eo-foam", id);
+        ratio(rombergFoam, QT_TRANSLATE_NOOP("ClinicalMeasures", "eyes closed / eyes open, foam"), "ec-foam",
+              "eo-foam", id);
     // The mCTSIB's sensory ratios: only where the visit has the foam conditions too (with two firm
     // conditions alone, the "somatosensory ratio" would repeat the Romberg quotient).
     if (values.count(QStringLiteral("eo-foam")) || values.count(QStringLiteral("ec-foam"))) {
-        ratio(QT_TRANSLATE_NOOP("ClinicalMeasures",
-                                "Somatosensory ratio (mCTSIB: eyes closed firm / eyes open firm)"),
-              "ec-firm", "eo-firm", "cop.mean_velocity");
-        ratio(QT_TRANSLATE_NOOP("ClinicalMeasures", "Visual ratio (mCTSIB: eyes open foam / eyes open firm)"),
-              "eo-foam", "eo-firm", "cop.mean_velocity");
-        ratio(QT_TRANSLATE_NOOP("ClinicalMeasures",
-                                "Vestibular ratio (mCTSIB: eyes closed foam / eyes open firm)"),
-              "ec-foam", "eo-firm", "cop.mean_velocity");
+        ratio(QT_TRANSLATE_NOOP("ClinicalMeasures", "Somatosensory ratio"),
+              QT_TRANSLATE_NOOP("ClinicalMeasures", "mCTSIB: eyes closed firm / eyes open firm"), "ec-firm",
+              "eo-firm", "cop.mean_velocity");
+        ratio(QT_TRANSLATE_NOOP("ClinicalMeasures", "Visual ratio"),
+              QT_TRANSLATE_NOOP("ClinicalMeasures", "mCTSIB: eyes open foam / eyes open firm"), "eo-foam",
+              "eo-firm", "cop.mean_velocity");
+        ratio(QT_TRANSLATE_NOOP("ClinicalMeasures", "Vestibular ratio"),
+              QT_TRANSLATE_NOOP("ClinicalMeasures", "mCTSIB: eyes closed foam / eyes open firm"), "ec-foam",
+              "eo-firm", "cop.mean_velocity");
     }
     for (const QString& c : knownConditions())
         if (const auto es = med(c.toLatin1().constData(), "com.equilibrium_score"))
@@ -181,8 +184,8 @@ SessionSummary sessionSummary(const std::vector<TrialRow>& trials, const QString
 QStringList SessionSummary::lines() const {
     QStringList out;
     for (const auto& q : quotients)
-        out << QCoreApplication::translate("ClinicalMeasures", "%1, %2: %3")
-                   .arg(q.label, measureName(q.measure), QLocale().toString(q.value, 'f', 2));
+        out << QCoreApplication::translate("ClinicalMeasures", "%1 (%2), %3: %4")
+                   .arg(q.name, q.ratio, measureName(q.measure), QLocale().toString(q.value, 'f', 2));
     for (const auto& [label, score] : equilibriumScores)
         out << QCoreApplication::translate("ClinicalMeasures", "Equilibrium score, %1: %2")
                    .arg(label, QLocale().toString(score, 'f', 1));

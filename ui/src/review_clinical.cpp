@@ -32,6 +32,7 @@ QColor bandColour(NormBand b) {
 
 void ReviewView::fillClinical() {
     clinical_->clear();
+    clinical_->clearSpans();
     clinical_->setRowCount(0);
     if (los_) {
         showLos();
@@ -64,21 +65,39 @@ void ReviewView::fillClinical() {
             if (r.bandKind) clinical_->item(row, 3)->setBackground(bandColour(*r.bandKind));
         }
     }
-    // The note wraps in what is left of the width; the rows grow to it.
+    // The visit's quotients (Romberg, the mCTSIB ratios) below, one line each, from the same trials
+    // as the report's.
+    if (study_)
+        if (const auto row = study_->trial(uuid_)) {
+            const SessionSummary sum =
+                sessionSummary(study_->listTrials(row->patient_id), row->recorded_utc.left(10));
+            if (!sum.quotients.empty()) {
+                const int head = clinical_->rowCount();
+                clinical_->insertRow(head);
+                auto* title = cell(tr("This visit"));
+                QFont bold = title->font();
+                bold.setBold(true);
+                title->setFont(bold);
+                clinical_->setItem(head, 0, title);
+                clinical_->setSpan(head, 0, 1, 4);
+            }
+            for (const SessionQuotient& q : sum.quotients) {
+                const int r = clinical_->rowCount();
+                clinical_->insertRow(r);
+                clinical_->setItem(r, 0, cell(QStringLiteral("%1, %2").arg(q.name, measureName(q.measure))));
+                clinical_->item(r, 0)->setData(Qt::UserRole, QStringLiteral("quotient"));
+                clinical_->setItem(r, 1, cell(QLocale().toString(q.value, 'f', 2), true));
+                clinical_->setItem(r, 3, cell(q.ratio));
+            }
+        }
+    session_->clear();
+    session_->hide();
+    // The names and the notes share what the value and the norm leave, wrapped; the rows grow to it.
     clinical_->setWordWrap(true);
-    for (int c = 0; c < 3; ++c)
+    for (int c : {1, 2})
         clinical_->horizontalHeader()->setSectionResizeMode(c, QHeaderView::ResizeToContents);
-    clinical_->horizontalHeader()->setSectionResizeMode(3, QHeaderView::Stretch);
+    for (int c : {0, 3}) clinical_->horizontalHeader()->setSectionResizeMode(c, QHeaderView::Stretch);
     clinical_->resizeRowsToContents();
-    // The visit's quotients (Romberg, the mCTSIB ratios), from the same trials as the report's.
-    QStringList lines;
-    if (study_) {
-        const auto row = study_->trial(uuid_);
-        if (row)
-            lines = sessionSummary(study_->listTrials(row->patient_id), row->recorded_utc.left(10)).lines();
-    }
-    session_->setText(lines.isEmpty() ? QString() : tr("<b>This visit</b><br>%1").arg(lines.join("<br>")));
-    session_->setVisible(!lines.isEmpty());
 }
 
 void ReviewView::showLos() {

@@ -81,6 +81,7 @@ ReviewView::ReviewView(QWidget* parent) : QWidget(parent) {
     header_ = new QLabel(tr("<i>Open a trial from the patient page (double-click).</i>"), this);
     header_->setObjectName("reviewHeader");
     header_->setTextFormat(Qt::RichText);
+    header_->setWordWrap(true);
     ellipse_ = new QComboBox(this);
     ellipse_->setObjectName("ellipseChooser");
     ellipse_->setAccessibleName(tr("Ellipse convention"));

@@ -66,6 +66,7 @@ TrendsView::TrendsView(QWidget* parent) : QWidget(parent) {
     condition_ = new QComboBox(this);
     condition_->setObjectName("trendCondition");
     condition_->setAccessibleName(tr("Condition"));
+    condition_->setSizeAdjustPolicy(QComboBox::AdjustToContents);  // filled later: "Eyes closed, foam"
     measure_ = new QComboBox(this);
     measure_->setObjectName("trendMeasure");
     measure_->setAccessibleName(tr("Measure"));

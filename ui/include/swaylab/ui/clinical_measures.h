@@ -40,7 +40,8 @@ std::vector<ClinicalRow> clinicalRows(const std::vector<StoredMeasure>& measures
                                       bool cm);
 
 struct SessionQuotient {
-    QString label;        // "Romberg quotient (eyes closed / eyes open, firm)"
+    QString name;         // "Romberg quotient"
+    QString ratio;        // what is divided by what: "eyes closed / eyes open, firm"
     std::string measure;  // the measure compared
     double value = 0;
 };
