@@ -76,6 +76,13 @@ qt_add_resources(swaylab_ui swaylab_resources
   BASE "${CMAKE_SOURCE_DIR}/resources"
   FILES
     "${CMAKE_SOURCE_DIR}/resources/icons/swaylab.svg")
+# The user guide (Help ▸ User guide, F1) and its screenshots, as docs/ has them.
+file(GLOB SWAYLAB_GUIDE_PICTURES CONFIGURE_DEPENDS
+  "${CMAKE_SOURCE_DIR}/docs/screenshots/*.png")
+qt_add_resources(swaylab_ui swaylab_guide
+  PREFIX "/guide"
+  BASE "${CMAKE_SOURCE_DIR}/docs"
+  FILES "${CMAKE_SOURCE_DIR}/docs/user-guide.md" ${SWAYLAB_GUIDE_PICTURES})
 
 # Translations: resources/translations/swaylab_<lang>.ts → .qm, embedded as :/translations/.
 # scripts/update-translations re-extracts the strings and applies the Italian dictionary.

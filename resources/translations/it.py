@@ -429,4 +429,8 @@ IT.update({
     'mCTSIB: eyes closed foam / eyes open firm': 'mCTSIB: occhi chiusi gommapiuma / occhi aperti rigida',
     '%1 (%2), %3: %4': '%1 (%2), %3: %4',
     'This visit': 'Questa visita',
+    '&User guide': "&Guida per l'utente",
+    'SwayLab user guide': "Guida per l'utente di SwayLab",
+    '%1 · rejected': '%1 · rifiutata',
+    'Rejected: %1': 'Rifiutata: %1',
 })

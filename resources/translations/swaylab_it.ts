@@ -1826,6 +1826,14 @@
         <source>End and close</source>
         <translation>Concludi e chiudi</translation>
     </message>
+    <message>
+        <source>&amp;User guide</source>
+        <translation>&amp;Guida per l'utente</translation>
+    </message>
+    <message>
+        <source>SwayLab user guide</source>
+        <translation>Guida per l'utente di SwayLab</translation>
+    </message>
 </context>
 <context>
     <name>swaylab::PatientDialog</name>
@@ -2084,6 +2092,14 @@
     <message>
         <source>Velocity [%1]</source>
         <translation>Velocità [%1]</translation>
+    </message>
+    <message>
+        <source>%1 · rejected</source>
+        <translation>%1 · rifiutata</translation>
+    </message>
+    <message>
+        <source>Rejected: %1</source>
+        <translation>Rifiutata: %1</translation>
     </message>
 </context>
 <context>

@@ -344,6 +344,9 @@ class TestClinicDay : public QObject {
                               "Visual ratio", "Vestibular ratio", "Somatosensory ratio", "Interpretation"})
             QVERIFY2(text.contains(s), qPrintable(QString("%1 not in the report").arg(s)));
         QVERIFY2(!text.contains(", :"), "an untitled condition");
+        if (!shots.isEmpty())  // page 1 as the README shows it (poppler-utils)
+            QProcess::execute("pdftoppm", {"-png", "-r", "70", "-f", "1", "-l", "1", "-singlefile", pdf,
+                                           QDir(shots).filePath("report-page1")});
         for (const QString& line : sessionSummary(trials, latestDay(trials)).lines())
             QVERIFY2(w.patientPage()->sessionSummary()->text().contains(line.toHtmlEscaped()),
                      qPrintable(line));

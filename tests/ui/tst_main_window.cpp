@@ -1,6 +1,8 @@
 #include <qcustomplot.h>
 
 #include <QTemporaryDir>
+#include <QTextBlock>
+#include <QTextBrowser>
 #include <QtTest>
 
 #include <QAbstractButton>
@@ -172,6 +174,31 @@ class TestMainWindow : public QObject {
         QVERIFY(QFileInfo::exists(dir.filePath("new study/study.sqlite")));
         QCOMPARE(QSettings().value("lastStudy").toString(),
                  QFileInfo(dir.filePath("new study")).absoluteFilePath());
+    }
+    // Help ▸ User guide (F1): the guide of docs/, with its pictures, in the program.
+    void userGuideOpensOnF1() {
+        QTemporaryDir dir;
+        MainWindow w(dir.path());
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QAction* guide = w.findChild<QAction*>("userGuideAction");
+        QVERIFY(guide);
+        QCOMPARE(guide->shortcut(), QKeySequence(QKeySequence::HelpContents));
+        guide->trigger();
+        auto* text = w.findChild<QTextBrowser*>("userGuideText");
+        QVERIFY(text && text->isVisible());
+        QVERIFY(text->toPlainText().contains("SwayLab user guide"));
+        QVERIFY(text->toPlainText().contains("Keep and continue"));
+        int pictures = 0;
+        for (QTextBlock b = text->document()->begin(); b.isValid(); b = b.next())
+            for (auto it = b.begin(); !it.atEnd(); ++it)
+                if (it.fragment().charFormat().isImageFormat()) {
+                    const QString name = it.fragment().charFormat().toImageFormat().name();
+                    const QVariant img = text->document()->resource(QTextDocument::ImageResource, QUrl(name));
+                    QVERIFY2(img.isValid() && !img.value<QImage>().isNull(), qPrintable(name));
+                    ++pictures;
+                }
+        QVERIFY2(pictures >= 5, qPrintable(QString::number(pictures)));
     }
     void layoutIsSavedAndControlsHaveNames() {
         {

@@ -96,7 +96,7 @@ class TestPatients : public QObject {
         QVERIFY(QTest::qWaitForWindowExposed(&d));
         QTRY_COMPARE(QApplication::focusWidget(), static_cast<QWidget*>(d.field("name")));
         QTest::keyClicks(d.field("birthDate"), "12/03/1956");
-        QCOMPARE(d.birthDateInWords()->text(), QLocale().toString(QDate(1956, 3, 12), QLocale::LongFormat));
+        QCOMPARE(d.birthDateInWords()->text(), QString("12 marzo 1956"));
         QCOMPARE(d.patient().birth_date, QString("1956-03-12"));
         QTimer::singleShot(0, [] {
             auto* cal = qobject_cast<QDialog*>(QApplication::activeModalWidget());

@@ -4,6 +4,7 @@
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDateTime>
+#include <QDialogButtonBox>
 #include <QDockWidget>
 #include <QElapsedTimer>
 #include <QFileDialog>
@@ -20,9 +21,11 @@
 #include <QStackedWidget>
 #include <QStatusBar>
 #include <QTabWidget>
+#include <QTextBrowser>
 #include <QTimer>
 #include <QTranslator>
 #include <QUndoStack>
+#include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrentRun>
 #include <atomic>
 
@@ -312,12 +315,39 @@ void MainWindow::buildMenus() {
     connect(anon, &QAction::toggled, this, [](bool on) { QSettings().setValue("report/anonymised", on); });
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
+    QAction* guide =
+        help->addAction(tr("&User guide"), QKeySequence::HelpContents, this, &MainWindow::showUserGuide);
+    guide->setObjectName("userGuideAction");
     help->addAction(tr("&About SwayLab"), this, [this] {
         QMessageBox::about(
             this, tr("About SwayLab"),
             tr("<b>SwayLab %1</b><br>Open-source posturography workstation.<br>GPL-3.0-or-later.")
                 .arg(QString::fromLatin1(kVersion)));
     });
+}
+
+void MainWindow::showUserGuide() {
+    // docs/user-guide.md and its screenshots, compiled in (:/guide/): the same text as the
+    // repository's, so that it cannot drift from what ships.
+    auto* d = findChild<QDialog*>("userGuide");
+    if (!d) {
+        d = new QDialog(this);
+        d->setObjectName("userGuide");
+        d->setWindowTitle(tr("SwayLab user guide"));
+        auto* browser = new QTextBrowser(d);
+        browser->setObjectName("userGuideText");
+        browser->setOpenExternalLinks(true);
+        browser->setSource(QUrl(QStringLiteral("qrc:/guide/user-guide.md")), QTextDocument::MarkdownResource);
+        auto* lay = new QVBoxLayout(d);
+        lay->addWidget(browser);
+        auto* close = new QDialogButtonBox(QDialogButtonBox::Close, d);
+        connect(close, &QDialogButtonBox::rejected, d, &QDialog::close);
+        lay->addWidget(close);
+        d->resize(std::min(1000, width() - 40), std::min(900, height() - 40));
+    }
+    d->show();
+    d->raise();
+    d->activateWindow();
 }
 
 void MainWindow::onPatientSelected(qint64 id) {

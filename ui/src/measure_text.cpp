@@ -2,6 +2,7 @@
 
 #include <QCoreApplication>
 #include <QLocale>
+#include <QRegularExpression>
 #include <QStringList>
 #include <algorithm>
 #include <map>
@@ -11,6 +12,13 @@
 #include "swaylab/core/quality.h"
 
 namespace swaylab {
+
+QString dateInWords(const QDate& d) {
+    if (!d.isValid()) return {};
+    QString f = QLocale().dateFormat(QLocale::LongFormat);
+    f.remove(QRegularExpression(QStringLiteral("dddd[,]?\\s*")));
+    return QLocale().toString(d, f.trimmed());
+}
 
 QString localNumber(double v, char format, int precision) {
     QLocale l;

@@ -101,7 +101,7 @@ void PatientPage::refresh() {
     header_->setText(
         tr("<h2>%1</h2><p>MRN <b>%2</b> · born %3 (%4 years) · %5 · %6 cm · %7 kg · BMI %8%9</p>")
             .arg(p->name.toHtmlEscaped(), p->mrn.toHtmlEscaped(),
-                 QLocale().toString(QDate::fromString(p->birth_date, Qt::ISODate), QLocale::LongFormat))
+                 dateInWords(QDate::fromString(p->birth_date, Qt::ISODate)))
             .arg(age >= 0 ? QString::number(age) : tr("?"))
             .arg(sex)
             .arg(QLocale().toString(p->height_cm))
@@ -144,7 +144,13 @@ void PatientPage::refresh() {
                                tr("No condition: not compared with norms, quotients or trends. F2 sets it."));
             }
             it->setText(3, QString::number(t.repetition));
-            it->setText(4, termLabel(t.status));
+            // A trial rejected in review (or redone) stays listed, greyed, with the reason.
+            const bool rejected = t.review_status == QLatin1String("rejected");
+            it->setText(4, rejected ? tr("%1 · rejected").arg(termLabel(t.status)) : termLabel(t.status));
+            if (rejected) {
+                for (int c = 0; c < 8; ++c) it->setForeground(c, QColor(140, 140, 140));
+                it->setToolTip(4, tr("Rejected: %1").arg(t.review_reason));
+            }
             it->setText(5, QLocale().toString(t.duration_s, 'f', 1));
             // The key sway measures in the display unit; none for the limits of stability.
             const QJsonObject s = QJsonDocument::fromJson(t.summary_json.toUtf8()).object();
@@ -165,16 +171,14 @@ void PatientPage::refresh() {
         const auto all = study_->listTrials(id_);
         const SessionSummary sum = swaylab::sessionSummary(all, latestDay(all));
         const QStringList lines = sum.lines();
-        summary_->setText(
-            lines.isEmpty()
-                ? QString()
-                : tr("<b>Session summary, %1</b><br>%2")
-                      .arg(QLocale().toString(QDate::fromString(sum.day, Qt::ISODate), QLocale::LongFormat),
-                           lines.join("<br>")));
+        summary_->setText(lines.isEmpty() ? QString()
+                                          : tr("<b>Session summary, %1</b><br>%2")
+                                                .arg(dateInWords(QDate::fromString(sum.day, Qt::ISODate)),
+                                                     lines.join("<br>")));
     }
     for (int c = 0; c < history_->columnCount(); ++c) history_->resizeColumnToContents(c);
     // A visit's protocol list must not push the measures out of view.
-    history_->setColumnWidth(1, std::min(history_->columnWidth(1), std::max(160, history_->width() / 4)));
+    history_->setColumnWidth(1, std::min(history_->columnWidth(1), std::max(140, history_->width() / 6)));
 }
 
 void PatientPage::setDisplayUnitsCm(bool cm) {

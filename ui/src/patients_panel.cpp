@@ -21,6 +21,8 @@
 #include <QUndoStack>
 #include <QVBoxLayout>
 
+#include "swaylab/ui/measure_text.h"
+
 namespace swaylab {
 
 namespace {
@@ -97,7 +99,7 @@ PatientDialog::PatientDialog(const Patient& initial, QWidget* parent) : QDialog(
     birthRow->addWidget(calendar);
     auto showBirth = [this] {
         const QDate d = parseBirthDate(birth_->text());
-        birthWords_->setText(d.isValid() ? QLocale().toString(d, QLocale::LongFormat) : QString());
+        birthWords_->setText(d.isValid() ? dateInWords(d) : QString());
     };
     connect(birth_, &QLineEdit::textChanged, this, showBirth);
     showBirth();

@@ -59,6 +59,8 @@ class MainWindow : public QMainWindow {
     /// Opens a stored trial on the review screen (selects its patient).
     bool reviewTrial(const QString& uuid);
     void openSettings();
+    /// Help ▸ User guide (F1): docs/user-guide.md with its pictures, compiled in.
+    void showUserGuide();
     GuidedSession* run() const { return run_; }
     DeviceChooser* deviceChooser() const { return deviceChooser_; }
     QLabel* deviceStatus() const { return deviceStatus_; }

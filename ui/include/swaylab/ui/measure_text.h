@@ -1,5 +1,6 @@
 #pragma once
 // Human names of measure ids and their display units (SI inside; mm or cm on screen and in reports).
+#include <QDate>
 #include <QString>
 #include <QStringList>
 #include <string>
@@ -42,6 +43,8 @@ QString losDirectionLabel(const std::string& direction);
 /// (core/text.h), coded arguments translated too, numbers in the locale's format; a plain text (an
 /// older file's English, a reader's error) as it is.
 QString qualityText(const Text& text);
+/// A date in words in the user's locale, without the weekday ("5 May 1950", "5 maggio 1950").
+QString dateInWords(const QDate& d);
 /// A number in the user's locale (decimal comma in Italian), without group separators (so that a
 /// copied table pastes into that locale's spreadsheet as numbers).
 QString localNumber(double v, char format = 'g', int precision = 6);
