@@ -433,4 +433,5 @@ IT.update({
     'SwayLab user guide': "Guida per l'utente di SwayLab",
     '%1 · rejected': '%1 · rifiutata',
     'Rejected: %1': 'Rifiutata: %1',
+    'trunk [°]': 'tronco [°]',
 })

@@ -1251,10 +1251,6 @@
         <translation>Angolo di oscillazione del tronco</translation>
     </message>
     <message>
-        <source>trunk angle [°]</source>
-        <translation>angolo del tronco [°]</translation>
-    </message>
-    <message>
         <source>AP</source>
         <translation>AP</translation>
     </message>
@@ -1333,6 +1329,10 @@
     <message>
         <source>time %1 s</source>
         <translation>tempo %1 s</translation>
+    </message>
+    <message>
+        <source>trunk [°]</source>
+        <translation>tronco [°]</translation>
     </message>
 </context>
 <context>

@@ -105,7 +105,7 @@ LiveView::LiveView(QWidget* parent) : QWidget(parent) {
     imu_ = new QCustomPlot(this);
     imu_->setObjectName("imuPlot");
     imu_->setAccessibleName(tr("Trunk sway angle"));
-    imu_->yAxis->setLabel(tr("trunk angle [°]"));
+    imu_->yAxis->setLabel(tr("trunk [°]"));
     imu_->xAxis->setLabel(tr("time [s]"));
     for (int i = 0; i < 2; ++i) {
         auto* g = imu_->addGraph();

@@ -39,7 +39,7 @@ LosView::LosView(QWidget* parent) : QWidget(parent) {
     cursor_->setLineStyle(QCPGraph::lsNone);
     cursor_->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, QColor(220, 110, 0), 16));
     cursor_->setName(tr("COM"));
-    legendBelow(plot_, font());
+    legendBelow(plot_, font(), 2);
     auto* centre = new QCPItemEllipse(plot_);
     centre->topLeft->setCoords(-0.6, 0.6);
     centre->bottomRight->setCoords(0.6, -0.6);

@@ -4,6 +4,7 @@
 #include <QGridLayout>
 #include <QLabel>
 #include <QListWidget>
+#include <QLocale>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QVBoxLayout>
@@ -84,6 +85,7 @@ ProtocolPanel::ProtocolPanel(QWidget* parent) : QWidget(parent) {
     trials_ = new QListWidget(this);
     trials_->setObjectName("runTrials");
     trials_->setAccessibleName(tr("Trials of this run"));
+    trials_->setMaximumHeight(6 * trials_->fontMetrics().height() + 8);
     auto* grid = new QGridLayout;
     grid->addWidget(tare_, 0, 0);
     grid->addWidget(skip_, 0, 1);
@@ -104,8 +106,8 @@ ProtocolPanel::ProtocolPanel(QWidget* parent) : QWidget(parent) {
     lay->addWidget(progress_);
     lay->addWidget(time_);
     lay->addWidget(countdown_);
-    lay->addWidget(instructions_);
-    lay->addWidget(trials_, 1);
+    lay->addWidget(instructions_, 1);  // the patient's instructions before the list of trials
+    lay->addWidget(trials_);
     connect(chooser_, &QComboBox::currentIndexChanged, this, [this] {
         const QString id = currentId();
         for (const Protocol& p : protocols_)
@@ -185,7 +187,8 @@ void ProtocolPanel::attach(GuidedSession* g) {
     connect(g, &GuidedSession::recordingProgress, this, [this](double e, double total) {
         progress_->setValue(static_cast<int>(1000.0 * std::min(1.0, e / total)));
         time_->setText(
-            tr("Elapsed %1 s · remaining %2 s").arg(e, 0, 'f', 1).arg(std::max(0.0, total - e), 0, 'f', 1));
+            tr("Elapsed %1 s · remaining %2 s")
+                .arg(QLocale().toString(e, 'f', 1), QLocale().toString(std::max(0.0, total - e), 'f', 1)));
     });
     connect(g, &GuidedSession::trialStored, this,
             [this](const QString& uuid, const QString& label, const QString& status) {

@@ -6,13 +6,15 @@ namespace swaylab {
 
 /// The legend in a row of its own below the axes, items side by side: over the data it hid a
 /// quarter of the live stabilogram at 1280 × 800, and the LOS screen's top target.
-inline void legendBelow(QCustomPlot* p, const QFont& font) {
+/// `columns` items in a row before the next (0: all in one row); narrow plots wrap.
+inline void legendBelow(QCustomPlot* p, const QFont& font, int columns = 0) {
     p->legend->setVisible(true);
     p->legend->setFont(font);
     p->legend->setBorderPen(Qt::NoPen);
     p->axisRect()->insetLayout()->take(p->legend);
     p->plotLayout()->addElement(1, 0, p->legend);
     p->legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
+    if (columns > 0) p->legend->setWrap(columns);
     p->plotLayout()->setRowStretchFactor(1, 0.001);
 }
 
