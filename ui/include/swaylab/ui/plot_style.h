@@ -13,8 +13,8 @@ inline void legendBelow(QCustomPlot* p, const QFont& font, int columns = 0) {
     p->legend->setBorderPen(Qt::NoPen);
     p->axisRect()->insetLayout()->take(p->legend);
     p->plotLayout()->addElement(1, 0, p->legend);
-    p->legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
     if (columns > 0) p->legend->setWrap(columns);
+    p->legend->setFillOrder(QCPLayoutGrid::foColumnsFirst, true);  // the items laid out again
     p->plotLayout()->setRowStretchFactor(1, 0.001);
 }
 
