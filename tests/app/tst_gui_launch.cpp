@@ -1,0 +1,95 @@
+// The workstation's launch options, as another program (a hospital system, a script) uses them:
+// `swaylab --study DIR --patient MRN --demo --protocol romberg,limits-of-stability --quit-when-done`
+// runs the listed protocols unattended on the simulator, in order, in one window, and exits 0 once
+// the last trial is stored; an unknown patient or protocol is exit 2 with the reason, no dialog.
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest>
+
+namespace {
+struct Run {
+    int code = -1;
+    QString out, err;
+};
+Run run(const QString& program, const QStringList& args, int timeoutMs = 240000) {
+    QProcess p;
+    p.start(program, args);
+    Run r;
+    if (!p.waitForFinished(timeoutMs)) {
+        p.kill();
+        p.waitForFinished();
+        r.err = "timed out";
+        return r;
+    }
+    r.code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+    r.out = QString::fromUtf8(p.readAllStandardOutput());
+    r.err = QString::fromUtf8(p.readAllStandardError());
+    return r;
+}
+}  // namespace
+
+class TestGuiLaunch : public QObject {
+    Q_OBJECT
+    QTemporaryDir dir_;
+    QString study_;
+
+  private slots:
+    void initTestCase() {
+        study_ = dir_.filePath("study");
+        const Run add =
+            run(SWAYLAB_CLI, {"patients", "--study", study_, "add", "--name", "Maria Rossi", "--height-cm",
+                              "165", "--mass-kg", "62", "--birth-date", "1950-03-12", "--mrn", "MR-1"});
+        QCOMPARE(add.code, 0);
+    }
+    void unattendedBatteryStoresEveryProtocol() {
+        // 20 times faster than real time: 2 × 30 s of Romberg and 90 s of LOS in seconds.
+        const Run r =
+            run(SWAYLAB_GUI, {"--study", study_, "--patient", "MR-1", "--demo", "--demo-speed", "20",
+                              "--protocol", "romberg,limits-of-stability", "--quit-when-done"});
+        QVERIFY2(r.code == 0, qPrintable(r.err + r.out));
+        QVERIFY2(r.out.contains("swaylab: 3 trial(s) stored"), qPrintable(r.out));
+        const Run t = run(SWAYLAB_CLI, {"trials", "--study", study_, "--json"});
+        QCOMPARE(t.code, 0);
+        const QJsonArray trials = QJsonDocument::fromJson(t.out.toUtf8()).array();
+        QStringList seen;
+        for (const QJsonValue& v : trials) {
+            const QJsonObject o = v.toObject();
+            QCOMPARE(o["status"].toString(), QString("complete"));
+            seen << o["protocol"].toString() + "/" + o["condition"].toString();
+        }
+        seen.sort();
+        QCOMPARE(seen, QStringList({"limits-of-stability/los", "romberg/ec-firm", "romberg/eo-firm"}));
+        // The visit's report: a titled section per condition and the LOS results.
+        const QString pdf = dir_.filePath("visit.pdf");
+        const Run rep = run(SWAYLAB_CLI, {"report", "--study", study_, "--patient", "MR-1", "--out", pdf});
+        QVERIFY2(rep.code == 0, qPrintable(rep.err));
+        QProcess text;
+        text.start("pdftotext", {"-layout", pdf, "-"});
+        QVERIFY(text.waitForFinished(30000));
+        const QString s = QString::fromUtf8(text.readAllStandardOutput());
+        for (const char* want :
+             {"Eyes open, firm surface", "Eyes closed, firm surface", "Limits of stability, trial 1",
+              "Reaction time", "Movement", "Endpoint", "Maximum", "Directional", "Composite"})
+            QVERIFY2(s.contains(want), want);
+    }
+    void badLaunchesAreRefusedWithoutADialog() {
+        const Run patient = run(
+            SWAYLAB_GUI,
+            {"--study", study_, "--patient", "NOPE", "--demo", "--protocol", "romberg", "--quit-when-done"},
+            30000);
+        QCOMPARE(patient.code, 2);
+        QVERIFY2(patient.err.contains("no patient with MRN or id NOPE"), qPrintable(patient.err));
+        const Run protocol =
+            run(SWAYLAB_GUI,
+                {"--study", study_, "--patient", "MR-1", "--protocol", "bogus", "--quit-when-done"}, 30000);
+        QCOMPARE(protocol.code, 2);
+        QVERIFY2(protocol.err.contains("no protocol or battery \"bogus\""), qPrintable(protocol.err));
+        QVERIFY2(protocol.err.contains("fall-risk"), qPrintable(protocol.err));  // the known ones named
+    }
+};
+
+QTEST_GUILESS_MAIN(TestGuiLaunch)
+#include "tst_gui_launch.moc"
