@@ -91,96 +91,6 @@ class TestClinicDay : public QObject {
         QCoreApplication::setOrganizationName("SwayLabTest");
         QCoreApplication::setApplicationName("tst_ui_clinic_day");
     }
-    // Romberg, then the limits of stability, then quiet stance aborted and run again: all in one
-    // window, each trial stored with its protocol, condition and status; the IMU of every trial on
-    // its time axis (the IMU COM within 1 mm RMS of the true COM), and the trial's time from 0.
-    void protocolsOneAfterAnotherInOneWindow() {
-        QTemporaryDir dir;
-        MainWindow w(dir.path());
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
-        const qint64 pid = addPatient(w, "Anna Bianchi", "AB-1", 162, 58);
-        int calls = 0;
-        GuidedSession* g = w.startProtocol("romberg", fastOptions(), simulator(162, 58, &calls));
-        QVERIFY(g);
-        QTRY_COMPARE_WITH_TIMEOUT(g->phase(), GuidedSession::Phase::Finished, 60000);
-        // The limits of stability in real time (6× faster): the simulated subject reacts to the cues.
-        GuidedOptions los = fastOptions();
-        los.fast = false;
-        g = w.startProtocol("limits-of-stability", los,
-                            simulator(162, 58, &calls, SimulatorDevice::Pacing::RealTime, 6.0));
-        QVERIFY(g);
-        QTRY_COMPARE_WITH_TIMEOUT(g->phase(), GuidedSession::Phase::Finished, 120000);
-        // In real time: the examiner aborts a second into the recording.
-        GuidedOptions live = fastOptions();
-        live.fast = false;
-        g = w.startProtocol("quiet-stance", live,
-                            simulator(162, 58, &calls, SimulatorDevice::Pacing::RealTime));
-        QVERIFY(g);
-        QTRY_COMPARE_WITH_TIMEOUT(g->phase(), GuidedSession::Phase::Recording, 30000);
-        QTest::qWait(1000);
-        g->abort();
-        QTRY_COMPARE_WITH_TIMEOUT(g->phase(), GuidedSession::Phase::Aborted, 30000);
-        g = w.startProtocol("quiet-stance", fastOptions(), simulator(162, 58, &calls));
-        QVERIFY(g);
-        QTRY_COMPARE_WITH_TIMEOUT(g->phase(), GuidedSession::Phase::Finished, 60000);
-
-        QMap<QString, QStringList> byProtocol;
-        int aborted = 0;
-        for (const TrialRow& t : w.study()->listTrials(pid)) {
-            byProtocol[t.protocol] << t.condition;
-            aborted += t.status == "aborted";
-            const TrialFileContents c = readTrialFile(w.study()->trialPath(t.uuid).toStdString());
-            const Recording& rec = c.recording;
-            // One time axis: the trial's first sample at 0, the device's time of it recorded.
-            QVERIFY(!rec.time.empty());
-            QVERIFY2(std::abs(rec.time.front()) < 1e-9, qPrintable(QString::number(rec.time.front())));
-            QVERIFY(std::stod(rec.metadata.at("trial.device_time_start_s")) > 1.0);
-            if (t.status != "complete" || t.protocol == "limits-of-stability") continue;
-            // The IMU covers the trial's seconds (not the device's from its start)...
-            QVERIFY(rec.imu);
-            const double imuSeconds = static_cast<double>(rec.imu->size()) / rec.imu->fs;
-            QVERIFY2(std::abs(imuSeconds - rec.duration()) < 0.05,
-                     qPrintable(QString("IMU %1 s, plate %2 s").arg(imuSeconds).arg(rec.duration())));
-            // ... and lines up with the plate: its COM follows the true COM.
-            const double e = imuComError(rec);
-            qInfo("%s %s: IMU COM %.3f mm RMS from the true COM", qPrintable(t.protocol),
-                  qPrintable(t.condition), e * 1e3);
-            QVERIFY2(e < 1e-3, qPrintable(QString("%1 mm").arg(e * 1e3)));
-        }
-        QCOMPARE(byProtocol.value("romberg").size(), 2);
-        QCOMPARE(byProtocol.value("limits-of-stability").size(), 1);
-        QVERIFY(byProtocol.value("quiet-stance").size() >= 2);  // the aborted one kept, then the run
-        QCOMPARE(aborted, 1);
-
-        // The visit's report, read back as text: a titled section per condition, the limits of
-        // stability with their per-direction results, and no quiet-stance measure for them.
-        const ReportOptions ro;
-        const ReportData data = buildReport(*w.study(), pid, {}, ro);
-        QCOMPARE(data.los.size(), std::size_t{1});
-        for (const auto& rc : data.conditions) QVERIFY(!rc.label.isEmpty() && rc.condition != "los");
-        int withReaction = 0;
-        for (const auto& dir : data.los.front().directions) withReaction += dir.reaction_s.has_value();
-        QVERIFY2(withReaction >= 6, qPrintable(QString::number(withReaction)));
-        const QString pdf = dir.filePath("visit.pdf");
-        const int pages = writeReportPdf(data, ro, pdf);
-        const QString text = pdfText(pdf);
-        for (const char* s : {"The visit at a glance", "Eyes open, firm surface", "Eyes closed, firm surface",
-                              "Limits of stability, trial 1", "Reaction", "velocity", "Endpoint", "Maximum",
-                              "excursion", "Directional", "control", "Forward right", "Backward left",
-                              "Composite", "Interpretation", "Signature"})
-            QVERIFY2(text.contains(s), qPrintable(QString("%1 not in:\n%2").arg(s, text.right(2000))));
-        QVERIFY2(!text.contains(", :"), "an untitled condition in the summary");
-        QVERIFY2(!text.contains("Equilibrium score, Limits"), "an equilibrium score for the LOS trial");
-        // The print preview lays out the same pages as the PDF.
-        QPrinter printer(QPrinter::HighResolution);
-        setUpReportPage(&printer);
-        printer.setResolution(kReportDpi);
-        printer.setOutputFormat(QPrinter::PdfFormat);
-        printer.setOutputFileName(dir.filePath("preview.pdf"));
-        QCOMPARE(renderReport(data, ro, &printer), pages);
-    }
-
     // A whole clinic day in one window, as a clinician works through it: two patients; Romberg,
     // mCTSIB (one trial redone), the limits of stability and quiet stance (Esc: first "Continue
     // recording", then "End protocol"), in that order; six recordings imported with their
@@ -312,10 +222,20 @@ class TestClinicDay : public QObject {
                 QVERIFY2(!clinical->item(0, 2)->text().isEmpty(), "no norm shown");
                 if (t.condition == "ec-firm" && t.protocol == "romberg") shot(&w, "review");
             }
-            if (t.status != "complete" || t.protocol == "limits-of-stability" || t.protocol == "import")
-                continue;
+            if (t.protocol == "import") continue;
+            // One time axis: the trial's first sample at 0, the device's time of it recorded (the
+            // IMU was stored from the device's start, the plate from the trial's).
             const TrialFileContents c = readTrialFile(w.study()->trialPath(t.uuid).toStdString());
-            const double e = imuComError(c.recording);
+            const Recording& rec = c.recording;
+            QVERIFY(!rec.time.empty());
+            QVERIFY2(std::abs(rec.time.front()) < 1e-9, qPrintable(QString::number(rec.time.front())));
+            QVERIFY(std::stod(rec.metadata.at("trial.device_time_start_s")) > 1.0);
+            if (t.status != "complete" || t.protocol == "limits-of-stability") continue;
+            QVERIFY(rec.imu);
+            const double imuSeconds = static_cast<double>(rec.imu->size()) / rec.imu->fs;
+            QVERIFY2(std::abs(imuSeconds - rec.duration()) < 0.05,
+                     qPrintable(QString("IMU %1 s, plate %2 s").arg(imuSeconds).arg(rec.duration())));
+            const double e = imuComError(rec);
             QVERIFY2(
                 e < 1e-3,
                 qPrintable(QString("%1 %2: IMU COM %3 mm RMS").arg(t.protocol, t.condition).arg(e * 1e3)));
@@ -337,13 +257,24 @@ class TestClinicDay : public QObject {
         const ReportOptions ro;
         const ReportData data = buildReport(*w.study(), anna, {}, ro);
         const QString pdf = dir.filePath("visit.pdf");
-        QVERIFY(writeReportPdf(data, ro, pdf) >= 2);
+        const int pages = writeReportPdf(data, ro, pdf);
+        QVERIFY(pages >= 2);
+        // The print preview lays out the same pages as the PDF.
+        QPrinter printer(QPrinter::HighResolution);
+        setUpReportPage(&printer);
+        printer.setResolution(kReportDpi);
+        printer.setOutputFormat(QPrinter::PdfFormat);
+        printer.setOutputFileName(dir.filePath("preview.pdf"));
+        QCOMPARE(renderReport(data, ro, &printer), pages);
         const QString text = pdfText(pdf);
-        for (const char* s : {"Eyes open, firm surface", "Eyes closed, firm surface", "Eyes open, foam",
-                              "Eyes closed, foam", "Limits of stability, trial 1", "Romberg quotient",
-                              "Visual ratio", "Vestibular ratio", "Somatosensory ratio", "Interpretation"})
+        for (const char* s :
+             {"The visit at a glance", "Eyes open, firm surface", "Eyes closed, firm surface",
+              "Eyes open, foam", "Eyes closed, foam", "Limits of stability, trial 1", "Reaction", "Endpoint",
+              "Directional", "Forward right", "Backward left", "Composite", "Signature", "Romberg quotient",
+              "Visual ratio", "Vestibular ratio", "Somatosensory ratio", "Interpretation"})
             QVERIFY2(text.contains(s), qPrintable(QString("%1 not in the report").arg(s)));
         QVERIFY2(!text.contains(", :"), "an untitled condition");
+        QVERIFY2(!text.contains("Equilibrium score, Limits"), "an equilibrium score for the LOS trial");
         if (!shots.isEmpty())  // page 1 as the README shows it (poppler-utils)
             QProcess::execute("pdftoppm", {"-png", "-r", "70", "-f", "1", "-l", "1", "-singlefile", pdf,
                                            QDir(shots).filePath("report-page1")});
