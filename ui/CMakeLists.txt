@@ -42,7 +42,7 @@ add_library(swaylab_ui STATIC
   src/patient_page.cpp
   src/patients_panel.cpp
   src/protocol_panel.cpp
-  src/review_clinical.cpp
+  src/review_tables.cpp
   src/review_view.cpp
   src/settings_dialog.cpp
   src/study_jobs.cpp

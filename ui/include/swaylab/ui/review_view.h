@@ -60,10 +60,11 @@ class ReviewView : public QWidget {
     void reviewChanged(QString uuid);
 
   private:
+    static constexpr int kNoteColumn = 7;  // the research table's last column (why a measure is null)
     void redraw();
     void fillTable();
-    void fillClinical();  // review_clinical.cpp
-    void showLos();       // review_clinical.cpp: the per-direction table and plot of an LOS trial
+    void fillClinical();  // review_tables.cpp
+    void showLos();       // review_tables.cpp: the per-direction table and plot of an LOS trial
     bool los_ = false;
     int autoNameWidth_ = -1;  // the name column's width as fitNameColumn set it [px]
     /// The measure-name column at most half of the table's width (see the constructor); on a resize

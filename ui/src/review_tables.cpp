@@ -1,7 +1,11 @@
-// The review's clinical view: the measures with norms as a clinician reads them, the visit's
-// quotients, and a limits-of-stability trial's per-direction results and plot.
+// The review's two measure tables: the clinical view (the measures with norms as a clinician reads
+// them, the visit's quotients, a limits-of-stability trial's per-direction results and plot) and
+// the research set (every measure with its id, z-score and the convention footnote).
+#include <QApplication>
 #include <QCheckBox>
+#include <QClipboard>
 #include <QComboBox>
+#include <QEvent>
 #include <QHeaderView>
 #include <QLabel>
 #include <QLocale>
@@ -29,6 +33,113 @@ QColor bandColour(NormBand b) {
                                        : QColor(216, 240, 216);
 }
 }  // namespace
+
+void ReviewView::fillTable() {
+    table_->setRowCount(0);
+    const NormTable* t = nullptr;
+    for (const auto& x : tables_)
+        if (x.id == norms_->currentData().toString()) t = &x;
+    QStringList refused;
+    for (const auto& m : file_.measures) {
+        if (los_ != (m.id.rfind("los.", 0) == 0)) continue;  // an LOS trial: its own measures only
+        const int row = table_->rowCount();
+        table_->insertRow(row);
+        table_->setItem(row, 6, new QTableWidgetItem(QString::fromStdString(m.id)));
+        auto* name = new QTableWidgetItem(measureName(m.id));
+        name->setToolTip(name->text());
+        table_->setItem(row, 0, name);
+        if (m.value) {
+            const DisplayValue dv = displayValue(*m.value, m.unit, cm_);
+            auto* v = new QTableWidgetItem(localNumber(dv.value, 'g', 5));
+            v->setData(Qt::UserRole, dv.value);
+            v->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+            table_->setItem(row, 1, v);
+            table_->setItem(row, 2, new QTableWidgetItem(dv.unit));
+        } else {
+            const QString why = qualityText(m.reason);
+            auto* v = new QTableWidgetItem(tr("not computed"));
+            v->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+            v->setToolTip(why);
+            v->setForeground(QColor(120, 120, 120));
+            table_->setItem(row, 1, v);
+            table_->setItem(row, 2, new QTableWidgetItem(displayValue(0.0, m.unit, cm_).unit));
+            auto* note = new QTableWidgetItem(why);
+            note->setToolTip(why);
+            table_->setItem(row, kNoteColumn, note);
+        }
+        const bool normed = t && t->hasNorms(QString::fromStdString(m.id));
+        if (t && normed && m.value && age_ >= 0) {
+            const auto c = compareWithNorms(*t, QString::fromStdString(m.id), *m.value, age_,
+                                            QString::fromStdString(file_.info.condition), file_.conventions);
+            if (c.refused) {
+                refused << c.reason;
+                table_->setItem(row, 5, new QTableWidgetItem(tr("not compared")));
+            } else {
+                table_->setItem(
+                    row, 3,
+                    // In the user's locale, as the report gives them (one arg() call:
+                    // a value is never read as a placeholder).
+                    new QTableWidgetItem(QStringLiteral("%1 ± %2 %3 (%4)")
+                                             .arg(localNumber(c.norm->mean), localNumber(c.norm->sd),
+                                                  QString(c.norm->unit).replace("^2", "²"),
+                                                  normGroupName(c.group))));
+                auto* z = new QTableWidgetItem(localNumber(*c.z, 'f', 2));
+                z->setData(Qt::UserRole, *c.z);
+                table_->setItem(row, 4, z);
+                auto* b =
+                    new QTableWidgetItem(bandText(c.band) + QStringLiteral(" · ") + percentileText(c, true));
+                const QColor col = c.band == NormBand::Outside      ? QColor(244, 192, 192)
+                                   : c.band == NormBand::Borderline ? QColor(251, 232, 176)
+                                                                    : QColor(216, 240, 216);
+                z->setBackground(col);
+                b->setBackground(col);
+                table_->setItem(row, 5, b);
+            }
+        }
+    }
+    fitNameColumn(false);
+    refused.removeDuplicates();
+    normStatus_->setText(refused.isEmpty() ? (t ? tr("Norms: %1.").arg(t->citation) : QString())
+                                           : refused.join("\n"));
+    normStatus_->setStyleSheet(refused.isEmpty() ? QString() : QStringLiteral("color:#a00000;"));
+    QStringList conv;
+    for (const auto& [k, v] : file_.conventions)
+        conv << QStringLiteral("%1 = %2").arg(QString::fromStdString(k), QString::fromStdString(v));
+    footnote_->setText(tr("Conventions of these results: %1").arg(conv.join("; ")));
+    fillClinical();
+}
+
+void ReviewView::fitNameColumn(bool onResize) {
+    if (onResize && table_->columnWidth(0) != autoNameWidth_) return;  // the user's width
+    const int cap = std::max(160, table_->viewport()->width() / 2);
+    table_->resizeColumnToContents(0);
+    autoNameWidth_ = std::min(table_->columnWidth(0), cap);
+    table_->setColumnWidth(0, autoNameWidth_);
+}
+
+bool ReviewView::eventFilter(QObject* watched, QEvent* event) {
+    if (watched == table_->viewport() && event->type() == QEvent::Resize && table_->rowCount() > 0)
+        fitNameColumn(true);
+    return QWidget::eventFilter(watched, event);
+}
+
+QString ReviewView::tableText() const {
+    QStringList lines;
+    QStringList head;
+    for (int c = 0; c < table_->columnCount(); ++c) head << table_->horizontalHeaderItem(c)->text();
+    lines << head.join('\t');
+    for (int r = 0; r < table_->rowCount(); ++r) {
+        QStringList cells;
+        for (int c = 0; c < table_->columnCount(); ++c)
+            cells << (table_->item(r, c) ? table_->item(r, c)->text() : QString());
+        lines << cells.join('\t');
+    }
+    return lines.join('\n') + '\n';
+}
+
+void ReviewView::copyTable() {
+    QApplication::clipboard()->setText(tableText());
+}
 
 void ReviewView::fillClinical() {
     clinical_->clear();
