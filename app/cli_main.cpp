@@ -3,6 +3,7 @@
 // cli_commands.cpp, cli_analyze.cpp or cli_report.cpp.
 #include <QCoreApplication>
 #include <QGuiApplication>
+#include <csignal>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -32,6 +33,9 @@ constexpr Entry kCommands[] = {
 }  // namespace
 
 int main(int argc, char** argv) {
+    // A file-size limit (ulimit -f) is a write error like a full disk: the write fails with EFBIG,
+    // the command says so, removes its temporaries and exits 1, instead of dying from SIGXFSZ.
+    std::signal(SIGXFSZ, SIG_IGN);
     const std::vector<std::string> args(argv + 1, argv + argc);
     if (const int rc = swaylab::cli::helpOrVersion(args); rc >= 0) return rc;
     const std::string& cmd = args[0];

@@ -6,6 +6,7 @@
 #include <QIcon>
 #include <QSettings>
 #include <QTimer>
+#include <csignal>
 #include <cstdio>
 
 #include "swaylab/core/version.h"
@@ -16,6 +17,7 @@
 #include "swaylab/ui/protocol_panel.h"
 
 int main(int argc, char** argv) {
+    std::signal(SIGXFSZ, SIG_IGN);  // a file-size limit fails the write (EFBIG), said, nothing lost
     QApplication app(argc, argv);
     QApplication::setApplicationName("SwayLab");
     QApplication::setOrganizationName("SwayLab");

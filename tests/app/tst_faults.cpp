@@ -24,7 +24,6 @@ Run cli(const QStringList& args, rlim_t fileLimit = RLIM_INFINITY, bool asNobody
             if (::setgid(65534) != 0 || ::setuid(65534) != 0) ::_exit(99);
         }
         if (fileLimit != RLIM_INFINITY) {
-            ::signal(SIGXFSZ, SIG_IGN);  // writes past the limit then fail with EFBIG, as on a full disk
             rlimit r{fileLimit, fileLimit};
             ::setrlimit(RLIMIT_FSIZE, &r);
         }
@@ -68,7 +67,29 @@ class TestFaults : public QObject {
         QCOMPARE(s.listTrials().size(), std::size_t{1});
         QVERIFY(readTrialFile(s.trialPath(s.listTrials().front().uuid).toStdString()).recording.samples() ==
                 500);
-        Q_UNUSED(before);
+        // The registry file itself unchanged by the failed import (nothing half-written).
+        QFile after(study + "/study.sqlite");
+        QVERIFY(after.open(QIODevice::ReadOnly));
+        QCOMPARE(after.readAll(), before);
+    }
+    // Under a file-size limit (ulimit -f) every writing command fails cleanly: one line, exit 1,
+    // no temporary left beside its output (it was killed by SIGXFSZ, exit 153, with .tmp-PID files).
+    void fileSizeLimitIsAWriteError() {
+        QTemporaryDir dir;
+        const QString out = dir.filePath("big.h5");
+        const auto sim = cli({"simulate", "--out", out, "--duration", "300", "--fp-rate", "1000"}, 100 << 10);
+        QCOMPARE(sim.code, 1);
+        QCOMPARE(sim.err.count('\n'), 1);
+        QVERIFY2(sim.err.contains("big.h5"), sim.err.constData());
+        QCOMPARE(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden | QDir::NoDotAndDotDot),
+                 QStringList());
+        const QString small = dir.filePath("small.h5");
+        QCOMPARE(cli({"simulate", "--out", small, "--duration", "300", "--fp-rate", "1000"}).code, 0);
+        const auto conv = cli({"convert", small, dir.filePath("out.csv")}, 100 << 10);
+        QCOMPARE(conv.code, 1);
+        QVERIFY2(conv.err.contains("out.csv"), conv.err.constData());
+        QCOMPARE(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden | QDir::NoDotAndDotDot),
+                 QStringList{"small.h5"});
     }
     void readOnlyStudyGivesAClearError() {
         QTemporaryDir dir;
