@@ -385,7 +385,21 @@ int cmdBatch(const std::vector<std::string>& args) {
     if (!dir) throw UsageError("batch: --study DIR is required");
     if (!p.has("reanalyze") && !p.has("rebuild-index") && !p.get("export"))
         throw UsageError("batch: give --reanalyze, --rebuild-index and/or --export OUT");
-    Study study(QString::fromStdString(*dir));
+    // --rebuild-index works on a damaged registry too: it is set aside (and said where), then the
+    // registry is rebuilt from the trial files.
+    const QString studyDir = QString::fromStdString(*dir);
+    if (p.has("rebuild-index")) {
+        bool damaged = !Study::registryProblem(studyDir).isEmpty();
+        if (!damaged) try {
+                Study probe(studyDir);
+            } catch (const DamagedRegistryError&) {
+                damaged = true;
+            }
+        if (damaged)
+            std::printf("the damaged registry was set aside as %s\n",
+                        Study::setRegistryAside(studyDir).toLocal8Bit().constData());
+    }
+    Study study(studyDir);
     std::vector<std::string> errors;
     if (p.has("rebuild-index")) {
         const auto n = study.rebuildIndex(&errors);

@@ -69,6 +69,15 @@ Study::Study(const QString& dir, const QString& user)
                     .toStdString());
     connection_ = QStringLiteral("swaylab-study-%1").arg(connectionCounter.fetch_add(1));
     const QString dbPath = dir_ + "/study.sqlite";
+    // A registry that is empty beside trial files, or not a database at all, is never taken for a
+    // new study (every patient would silently disappear): refused, naming it and the way out.
+    const QString advice =
+        QStringLiteral(
+            "; nothing was changed. `swaylab-cli batch --study %1 --rebuild-index` sets it aside and "
+            "rebuilds the registry from the trial files")
+            .arg(dir_);
+    if (const QString problem = registryProblem(dir_); !problem.isEmpty())
+        throw DamagedRegistryError((dbPath + ": " + problem + advice).toStdString());
     const bool fresh = !QFile::exists(dbPath);
     {
         QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), connection_);
@@ -79,10 +88,48 @@ Study::Study(const QString& dir, const QString& user)
             throw StorageError((dbPath + ": cannot open: " + db.lastError().text()).toStdString());
     }
     if (fresh) ::chmod(dbPath.toLocal8Bit().constData(), 0600);
-    exec(connection_, QStringLiteral("PRAGMA foreign_keys = ON"));
-    exec(connection_, QStringLiteral("PRAGMA journal_mode = WAL"));
-    migrate();
+    try {
+        exec(connection_, QStringLiteral("PRAGMA foreign_keys = ON"));
+        exec(connection_, QStringLiteral("PRAGMA journal_mode = WAL"));
+        migrate();
+    } catch (const StorageError& e) {  // damaged past its header: said with its path
+        QSqlDatabase::removeDatabase(connection_);
+        throw DamagedRegistryError(
+            (dbPath + ": the registry cannot be read (" + QString::fromStdString(e.what()) + ")" + advice)
+                .toStdString());
+    }
     recoverJournals();
+}
+
+QString Study::registryProblem(const QString& dir) {
+    const QFileInfo db(QDir(dir).filePath(QStringLiteral("study.sqlite")));
+    if (!db.exists()) return {};
+    if (db.size() == 0) {
+        const auto trials = QDir(QDir(dir).filePath(QStringLiteral("trials")))
+                                .entryList({QStringLiteral("*.h5")}, QDir::Files);
+        return trials.isEmpty()
+                   ? QString()
+                   : QStringLiteral("the registry is empty (0 bytes) while trials/ holds %1 trial file(s)")
+                         .arg(trials.size());
+    }
+    QFile f(db.filePath());
+    if (!f.open(QIODevice::ReadOnly)) return {};  // said by the open that follows
+    static const QByteArray header("SQLite format 3\0", 16);
+    if (f.read(16) != header) return QStringLiteral("the registry is not an SQLite database (damaged)");
+    return {};
+}
+
+QString Study::setRegistryAside(const QString& dir) {
+    const QString db = QDir(dir).filePath(QStringLiteral("study.sqlite"));
+    if (!QFile::exists(db)) return {};
+    const QString aside = db + QStringLiteral(".damaged-") +
+                          QDateTime::currentDateTimeUtc().toString(QStringLiteral("yyyyMMddTHHmmssZ"));
+    for (const char* suffix : {"", "-wal", "-shm"}) {
+        const QString from = db + QLatin1String(suffix), to = aside + QLatin1String(suffix);
+        if (QFile::exists(from) && !QFile::rename(from, to))
+            throw StorageError((from + ": cannot move the damaged registry aside to " + to).toStdString());
+    }
+    return aside;
 }
 
 QString Study::journalPath(const QString& uuid) const {

@@ -91,6 +91,43 @@ class TestFaults : public QObject {
         QCOMPARE(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden | QDir::NoDotAndDotDot),
                  QStringList{"small.h5"});
     }
+    // A zero-byte or garbage study.sqlite beside trial files was taken for a new, empty study (every
+    // patient gone, exit 0): refused naming the file and the way out; --rebuild-index sets it aside
+    // (saying where) and rebuilds the registry from the trial files.
+    void damagedRegistryIsRefusedAndRebuilt() {
+        QTemporaryDir dir;
+        const QString study = dir.filePath("s"), trial = dir.filePath("t.h5");
+        QCOMPARE(cli({"patients", "--study", study, "add", "--name", "Reg Test", "--height-cm", "170",
+                      "--mass-kg", "70", "--mrn", "R-1"})
+                     .code,
+                 0);
+        QCOMPARE(cli({"simulate", "--out", trial, "--duration", "5"}).code, 0);
+        QCOMPARE(cli({"import", "--study", study, "--patient", "R-1", trial}).code, 0);
+        for (const QByteArray& damage : {QByteArray(), QByteArray("not a database\n")}) {
+            for (const char* side : {"/study.sqlite-wal", "/study.sqlite-shm"}) QFile::remove(study + side);
+            QFile db(study + "/study.sqlite");
+            QVERIFY(db.open(QIODevice::WriteOnly | QIODevice::Truncate));
+            db.write(damage);
+            db.close();
+            const auto list = cli({"patients", "--study", study, "list"});
+            QCOMPARE(list.code, 1);
+            QCOMPARE(list.err.count('\n'), 1);
+            QVERIFY2(
+                list.err.contains((study + "/study.sqlite").toUtf8()) && list.err.contains("--rebuild-index"),
+                list.err.constData());
+            QCOMPARE(QFileInfo(study + "/study.sqlite").size(), damage.size());  // nothing changed
+            const auto rebuild = cli({"batch", "--study", study, "--rebuild-index"});
+            QVERIFY2(rebuild.code == 0, rebuild.err.constData());
+            QVERIFY2(rebuild.out.contains("set aside as") && rebuild.out.contains("study.sqlite.damaged-"),
+                     rebuild.out.constData());
+            QVERIFY(rebuild.out.contains("rebuilt 1 trial row(s)"));
+            Study s(study);
+            QCOMPARE(s.listTrials().size(), std::size_t{1});
+            QCOMPARE(s.integrityCheck(), QString("ok"));
+            QTest::qWait(1100);  // the next set-aside name has another second
+        }
+        QCOMPARE(QDir(study).entryList({"study.sqlite.damaged-*"}, QDir::Files).size(), 2);
+    }
     void readOnlyStudyGivesAClearError() {
         QTemporaryDir dir;
         const QString study = dir.filePath("ro");

@@ -16,6 +16,13 @@ namespace swaylab {
 inline constexpr int kRegistrySchemaVersion = 3;  // 1: first release; 2: trial review, delete times;
                                                   // 3: unique MRNs
 
+/// The registry file is damaged (or empty beside trial files): the message names it and says how to
+/// rebuild it; `batch --rebuild-index` sets it aside.
+class DamagedRegistryError : public StorageError {
+  public:
+    using StorageError::StorageError;
+};
+
 struct Patient {
     qint64 id = 0;
     QString mrn, name, birth_date /* YYYY-MM-DD */, sex /* F|M|X */, notes, dominant_side;
@@ -44,6 +51,12 @@ class Study {
     Study& operator=(const Study&) = delete;
 
     QString dir() const { return dir_; }
+    /// What is wrong with the registry file of the study at `dir` before it is opened: empty while
+    /// trial files exist, or not an SQLite database; empty when it is sound or absent.
+    static QString registryProblem(const QString& dir);
+    /// Moves a damaged registry (and its -wal, -shm) aside as study.sqlite.damaged-<UTC time>, for
+    /// rebuildIndex() on a fresh one; returns the new path (empty when there was none).
+    static QString setRegistryAside(const QString& dir);
     QString trialPath(const QString& uuid) const;
     QString journalPath(const QString& uuid) const;
     /// Journals found unfinished when the study was opened and turned into `recovered` trials.
