@@ -369,7 +369,8 @@ int cmdBatch(const std::vector<std::string>& args) {
             "                 trial) and OUT/trials/<uuid>.csv (raw channels, COP, each COM, IMU angle)\n"
             "--anonymise      research export: pseudonymous patient ids, age in years, days since the first\n"
             "                 visit; no names, MRNs, birth dates or dates\n"
-            "--no-csv         leave out the per-trial CSV files\n\n%s",
+            "--no-csv         leave out the per-trial CSV files\n"
+            "--keep-free-text with --anonymise: keep conditions that are free text (else \"other\")\n\n%s",
             kConventionHelp);
         return 0;
     }
@@ -380,7 +381,8 @@ int cmdBatch(const std::vector<std::string>& args) {
                                                                            {"export", true},
                                                                            {"anonymise", false},
                                                                            {"anonymize", false},
-                                                                           {"no-csv", false}}));
+                                                                           {"no-csv", false},
+                                                                           {"keep-free-text", false}}));
     const auto dir = p.get("study");
     if (!dir) throw UsageError("batch: --study DIR is required");
     if (!p.has("reanalyze") && !p.has("rebuild-index") && !p.get("export"))
@@ -421,6 +423,7 @@ int cmdBatch(const std::vector<std::string>& args) {
         ExportOptions eo;
         eo.anonymise = p.has("anonymise") || p.has("anonymize");
         eo.csv = !p.has("no-csv");
+        eo.freeTextConditions = p.has("keep-free-text");
         QElapsedTimer t;
         t.start();
         const auto r = exportStudy(study, QString::fromStdString(*out), eo, progress);
@@ -428,6 +431,8 @@ int cmdBatch(const std::vector<std::string>& args) {
         errors.insert(errors.end(), r.errors.begin(), r.errors.end());
         std::printf("exported %zu trial(s) to %s in %.2f s%s\n", r.trials, out->c_str(),
                     static_cast<double>(t.elapsed()) / 1000.0, eo.anonymise ? " (anonymised)" : "");
+        if (r.deletedPatientTrials)
+            std::printf("left out %zu trial(s) of deleted patients\n", r.deletedPatientTrials);
     }
     for (const auto& e : errors) std::fprintf(stderr, "swaylab-cli: %s\n", e.c_str());
     return errors.empty() ? 0 : 1;

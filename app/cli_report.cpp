@@ -7,6 +7,7 @@
 #include "cli_args.h"
 #include "cli_commands.h"
 #include "cli_common.h"
+#include "swaylab/storage/exports.h"
 #include "swaylab/storage/study.h"
 #include "swaylab/ui/report.h"
 
@@ -22,7 +23,9 @@ int cmdReport(const std::vector<std::string>& args) {
             "stabilogram with the 95 % ellipse, the COP/COM time series and the measures against the\n"
             "norms (median of the repetitions), the Romberg quotients and ratios, and the quality flags.\n"
             "--anonymise replaces the name, MRN and birth date by a pseudonym and the age.\n"
-            "Default output: DIR/exports/report-<patient>-<visit>.pdf. Prints the path and the page count.\n",
+            "Default output: DIR/exports/report-<patient>-<visit>.pdf (anonymised: "
+            "report-<pseudonym>-day<N>.pdf).\nPrints the path and the page count. The PDF is owner-only "
+            "(0600).\n",
             stdout);
         return 0;
     }
@@ -56,11 +59,18 @@ int cmdReport(const std::vector<std::string>& args) {
     const auto data = buildReport(s, pt.id, visit, opt);
     QString out = QString::fromStdString(p.get("out").value_or(""));
     if (out.isEmpty()) {
-        QDir(study).mkpath("exports");
-        out = QDir(study).filePath(
-            QStringLiteral("exports/report-%1-%2%3.pdf")
-                .arg(pt.id)
-                .arg(data.visitDate, opt.anonymised ? QStringLiteral("-anon") : QString()));
+        // exports/ is the study's: owner-only, as the rest of it.
+        const QString exports = QDir(study).filePath(QStringLiteral("exports"));
+        if (!QDir().mkpath(exports))
+            throw std::runtime_error(exports.toStdString() + ": cannot create the folder");
+        QFile::setPermissions(exports,
+                              QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ExeOwner);
+        // An anonymised report's name has neither the patient's id nor the date.
+        out = QDir(exports).filePath(opt.anonymised
+                                         ? QStringLiteral("report-%1-day%2.pdf")
+                                               .arg(patientPseudonym(s, pt.id))
+                                               .arg(data.daysSinceFirstVisit)
+                                         : QStringLiteral("report-%1-%2.pdf").arg(pt.id).arg(data.visitIso));
     }
     const int pages = writeReportPdf(data, opt, out);
     std::printf("%s\t%d page(s)\n", qPrintable(out), pages);

@@ -434,4 +434,5 @@ IT.update({
     '%1 · rejected': '%1 · rifiutata',
     'Rejected: %1': 'Rifiutata: %1',
     'trunk [°]': 'tronco [°]',
+    'day %1 since the first visit': 'giorno %1 dalla prima visita',
 })

@@ -619,6 +619,10 @@
         <source>Birth date "%1" is not a date; write it as %2 or 1961-04-23.</source>
         <translation>La data di nascita "%1" non è una data; la scriva come %2 o 1961-04-23.</translation>
     </message>
+    <message>
+        <source>day %1 since the first visit</source>
+        <translation>giorno %1 dalla prima visita</translation>
+    </message>
 </context>
 <context>
     <name>Quality</name>

@@ -8,8 +8,10 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QRandomGenerator>
+#include <QRegularExpression>
 #include <cmath>
 #include <map>
+#include <set>
 
 #include "swaylab/core/dsp.h"
 #include "swaylab/core/version.h"
@@ -129,7 +131,24 @@ ExportSummary exportStudy(const Study& study, const QString& out, const ExportOp
     for (const QString& d : {out, out + QStringLiteral("/trials")})
         QFile::setPermissions(
             d, QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ExeOwner);  // 0700
-    const auto rows = study.listTrials();
+    // A deleted patient's trials are not exported (their rows stay in the registry for a restore).
+    std::set<qint64> deleted;
+    for (const Patient& p : study.deletedPatients()) deleted.insert(p.id);
+    std::vector<TrialRow> rows;
+    for (auto& t : study.listTrials()) {
+        if (deleted.count(t.patient_id))
+            ++sum.deletedPatientTrials;
+        else
+            rows.push_back(std::move(t));
+    }
+    // A condition code (eo-firm, single-leg-left, …) is exported as it is; anonymised, free text is not.
+    static const QRegularExpression code(QStringLiteral("^[a-z0-9]+(-[a-z0-9]+)*$"));
+    auto condition = [&](const QString& c) {
+        return !opt.anonymise || opt.freeTextConditions || c.isEmpty() ||
+                       (c.size() <= 32 && code.match(c).hasMatch())
+                   ? c
+                   : QStringLiteral("other");
+    };
     std::map<qint64, std::optional<Patient>> patients;
     std::map<qint64, QString> firstVisit;
     for (const auto& t : rows) {
@@ -178,7 +197,7 @@ ExportSummary exportStudy(const Study& study, const QString& out, const ExportOp
         o["height_cm"] = p ? p->height_cm : 0;
         o["mass_kg"] = p ? p->mass_kg : 0;
         o["protocol"] = t.protocol;
-        o["condition"] = t.condition;
+        o["condition"] = condition(t.condition);
         o["repetition"] = t.repetition;
         o["status"] = t.status;
         o["review"] = t.review_status;
@@ -217,10 +236,10 @@ ExportSummary exportStudy(const Study& study, const QString& out, const ExportOp
             row << QString::number(days);
         else
             row << csvText(p ? p->mrn : QString()) << csvText(p ? p->name : QString()) << t.recorded_utc;
-        row << csvText(t.protocol) << csvText(t.condition) << QString::number(t.repetition) << t.status
-            << t.review_status << QString::number(t.duration_s, 'f', 3) << num("cop.ellipse_area_95")
-            << num("cop.mean_velocity") << num("cop.mean_power_frequency") << num("cop.path_length")
-            << num("com.equilibrium_score");
+        row << csvText(t.protocol) << csvText(condition(t.condition)) << QString::number(t.repetition)
+            << t.status << t.review_status << QString::number(t.duration_s, 'f', 3)
+            << num("cop.ellipse_area_95") << num("cop.mean_velocity") << num("cop.mean_power_frequency")
+            << num("cop.path_length") << num("com.equilibrium_score");
         summary += row.join(',') + '\n';
         if (opt.csv) {
             AnalysisOptions ao;

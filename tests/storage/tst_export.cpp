@@ -13,6 +13,8 @@
 #include "swaylab/storage/exports.h"
 #include "swaylab/storage/study.h"
 
+#include "fixtures.h"
+
 using namespace swaylab;
 
 namespace {
@@ -106,6 +108,47 @@ class TestExport : public QObject {
         QCOMPARE(patientPseudonym(s, pid), pseudo);
         QVERIFY(patientPseudonym(s, pid + 1) != pseudo);
         Q_UNUSED(b);
+    }
+    // Anonymised, a condition typed as free text (it may name the patient) is "other" unless the
+    // user opts in; a deleted patient's trials are not exported at all.
+    void anonymisedExportLeavesOutFreeTextAndDeletedPatients() {
+        QTemporaryDir dir;
+        Study s(dir.path());
+        Patient keep = test::patient("Anna Verdi", 160, 60, "K-1"),
+                gone = test::patient("Gino Rossi", 170, 70, "G-2");
+        keep.birth_date = gone.birth_date = "1950-01-01";
+        const qint64 k = s.addPatient(keep), g = s.addPatient(gone);
+        SimulationParams sp;
+        sp.duration_s = 10;
+        const Recording rec = test::deviceRecording(sp);
+        for (const auto& [pid, condition] :
+             {std::pair{k, std::string("eo-firm")}, std::pair{k, std::string("after Mrs Verdi's fall")},
+              std::pair{g, std::string("eo-firm")}}) {
+            TrialInfo info;
+            info.patient_id = std::to_string(pid);
+            info.protocol = "import";
+            info.condition = condition;
+            info.status = "complete";
+            const TrialResult r = analyze(rec, AnalysisOptions{});
+            s.storeTrial(rec, info, &r);
+        }
+        s.deletePatient(g);
+        ExportOptions o;
+        o.anonymise = true;
+        o.csv = false;
+        const auto r = exportStudy(s, dir.filePath("anon"), o);
+        QCOMPARE(r.trials, std::size_t{2});
+        QCOMPARE(r.deletedPatientTrials, std::size_t{1});
+        const QByteArray json = readAll(dir.filePath("anon/results.json")),
+                         summary = readAll(dir.filePath("anon/summary.csv"));
+        for (const QByteArray& text : {json, summary}) {
+            QVERIFY(!text.contains("Verdi") && !text.contains("fall"));
+            QVERIFY(text.contains("other") && text.contains("eo-firm"));
+            QVERIFY(!text.contains(patientPseudonym(s, g).toUtf8()));
+        }
+        o.freeTextConditions = true;
+        exportStudy(s, dir.filePath("anon2"), o);
+        QVERIFY(readAll(dir.filePath("anon2/summary.csv")).contains("after Mrs Verdi's fall"));
     }
 };
 

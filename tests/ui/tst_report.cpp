@@ -12,6 +12,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "swaylab/storage/exports.h"
+#include "swaylab/storage/study.h"
 #include "swaylab/ui/norms.h"
 #include "swaylab/ui/report.h"
 
@@ -266,8 +268,27 @@ class TestReport : public QObject {
         const QString at = pdfText(anon);
         QVERIFY(!at.contains("Sofia") && !at.contains("Marino") && !at.contains("BDS-1") &&
                 !at.contains("1993"));
-        QVERIFY(at.contains(QRegularExpression("Patient\\s+Patient [0-9A-F]{8}")));
+        // One pseudonym: the research export's, and the visit as days since the first, no date.
+        {
+            Study st(study);
+            const qint64 id = st.listPatients().front().id;
+            QVERIFY2(at.contains("Patient " + patientPseudonym(st, id)), qPrintable(at.left(400)));
+        }
+        QVERIFY(at.contains("day 0 since the first visit"));
+        QVERIFY2(!at.contains(QRegularExpression("20[0-9][0-9]-[01][0-9]-[0-3][0-9]")),
+                 "a date in the report");
         QVERIFY(at.contains("33 years"));
+        // Reports hold a name, an MRN and a birth date: owner-only files, in an owner-only exports/.
+        QCOMPARE(QFileInfo(anon).permissions() & QFileDevice::Permissions(0x0077),
+                 QFileDevice::Permissions{});
+        const QString byDefault = run({"report", "--study", study, "--patient", "BDS-1"}, &code).trimmed();
+        QCOMPARE(code, 0);
+        const QString written = byDefault.section('\t', 0, 0);
+        QVERIFY2(QFileInfo::exists(written), qPrintable(byDefault));
+        QCOMPARE(QFileInfo(written).permissions() & QFileDevice::Permissions(0x0077),
+                 QFileDevice::Permissions{});
+        QCOMPARE(QFileInfo(QFileInfo(written).path()).permissions() & QFileDevice::Permissions(0x0077),
+                 QFileDevice::Permissions{});
         // Bad input: an unknown patient is a clear error, no file.
         const QString bad =
             run({"report", "--study", study, "--patient", "99", "--out", dir.filePath("x.pdf")}, &code);

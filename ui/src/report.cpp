@@ -1,4 +1,5 @@
 #include "swaylab/ui/report.h"
+#include "swaylab/storage/atomic_file.h"
 
 #include <QAbstractTextDocumentLayout>
 #include <QCoreApplication>
@@ -332,23 +333,28 @@ void setUpReportPage(QPagedPaintDevice* dev) {
 }
 
 int writeReportPdf(const ReportData& d, const ReportOptions& opt, const QString& path) {
-    const QString tmp = path + QStringLiteral(".part");
+    if (!QFileInfo(path).dir().exists())
+        throw std::runtime_error(path.toStdString() + ": the folder does not exist");
+    // A report holds a name, an MRN and a birth date: written owner-only (0600), synced, then
+    // renamed into place; a full disk leaves no half-written file.
     int pages = 0;
-    {
-        QPdfWriter pdf(tmp);
-        if (!QFileInfo(tmp).dir().exists())
-            throw std::runtime_error(path.toStdString() + ": the folder does not exist");
-        setUpReportPage(&pdf);
-        pdf.setResolution(kReportDpi);
-        pdf.setTitle(QObject::tr("Posturography report — %1").arg(d.displayName));
-        pdf.setCreator(QStringLiteral("SwayLab %1").arg(d.version));
-        pages = renderReport(d, opt, &pdf);
-    }
-    QFile t(tmp);
-    if (!t.exists() || t.size() == 0)
-        throw std::runtime_error(path.toStdString() + ": the PDF could not be written");
-    QFile::remove(path);
-    if (!QFile::rename(tmp, path)) throw std::runtime_error(path.toStdString() + ": cannot replace the file");
+    writeAtomically(path.toStdString(), [&](const std::string& tmpPath) {
+        QFile f(QString::fromStdString(tmpPath));
+        if (!f.open(QIODevice::WriteOnly | QIODevice::Truncate))
+            throw StorageError(tmpPath + ": cannot write: " + f.errorString().toStdString());
+        f.setPermissions(QFileDevice::ReadOwner | QFileDevice::WriteOwner);
+        {
+            QPdfWriter pdf(&f);
+            setUpReportPage(&pdf);
+            pdf.setResolution(kReportDpi);
+            pdf.setTitle(QObject::tr("Posturography report — %1").arg(d.displayName));
+            pdf.setCreator(QStringLiteral("SwayLab %1").arg(d.version));
+            pages = renderReport(d, opt, &pdf);
+        }
+        if (!f.flush() || f.error() != QFileDevice::NoError || f.size() == 0)
+            throw StorageError(path.toStdString() +
+                               ": the PDF could not be written: " + f.errorString().toStdString());
+    });
     return pages;
 }
 

@@ -25,6 +25,7 @@
 #include <stdexcept>
 
 #include "swaylab/core/version.h"
+#include "swaylab/storage/exports.h"
 #include "swaylab/storage/trial_file.h"
 #include "swaylab/ui/clinical_measures.h"
 #include "swaylab/ui/measure_text.h"
@@ -109,13 +110,21 @@ ReportData buildReport(const Study& study, qint64 patientId, const QString& dayI
     if (day.isEmpty()) day = latestDay(all);
     ReportData d;
     d.patient = *pt;
+    d.visitIso = day;
     d.visitDate = day;
     d.version = QString::fromLatin1(kVersion);
     d.age = ageYears(pt->birth_date, QDate::fromString(day, Qt::ISODate));
+    {
+        QString first = day;
+        for (const auto& t : all) first = std::min(first, t.recorded_utc.left(10));
+        d.daysSinceFirstVisit = static_cast<int>(
+            QDate::fromString(first, Qt::ISODate).daysTo(QDate::fromString(day, Qt::ISODate)));
+    }
     if (opt.anonymised) {
-        const QByteArray h =
-            QCryptographicHash::hash((pt->mrn + pt->name).toUtf8(), QCryptographicHash::Sha256);
-        d.displayName = QObject::tr("Patient %1").arg(QString::fromLatin1(h.toHex().left(8)).toUpper());
+        // The research export's pseudonym (one per patient, salted per study), and the visit as days
+        // since the first: no name, MRN, birth date or calendar date.
+        d.displayName = QObject::tr("Patient %1").arg(patientPseudonym(study, patientId));
+        d.visitDate = QObject::tr("day %1 since the first visit").arg(d.daysSinceFirstVisit);
     } else {
         d.displayName = pt->name;
     }

@@ -21,10 +21,14 @@ std::string trialCsv(const Recording& rec, const TrialResult& r);
 struct ExportOptions {
     bool anonymise = false;
     bool csv = true;  // the per-trial CSV files (large); results and summary are always written
+    /// Anonymised: a condition that is not a code (free text a user typed, which may name the
+    /// patient) is exported as "other" unless this is set.
+    bool freeTextConditions = false;
 };
 
 struct ExportSummary {
     std::size_t trials = 0;
+    std::size_t deletedPatientTrials = 0;  // trials of soft-deleted patients, left out
     std::vector<std::string> errors;  // trials that could not be read, with the file and the cause
 };
 

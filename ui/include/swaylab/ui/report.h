@@ -64,7 +64,10 @@ struct ReportLos {
 
 struct ReportData {
     Patient patient;
-    QString displayName, visitDate, examiner, protocols;
+    QString displayName, examiner, protocols;
+    QString visitIso;   // the visit's day, YYYY-MM-DD
+    QString visitDate;  // as printed: the day, or (anonymised) "day N since the first visit"
+    int daysSinceFirstVisit = 0;
     int age = -1;
     std::vector<ReportCondition> conditions;  // quiet-stance conditions (not LOS, not unlabelled)
     std::vector<ReportLos> los;               // the visit's limits-of-stability trials
