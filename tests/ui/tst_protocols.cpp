@@ -267,10 +267,13 @@ class TestProtocols : public QObject {
                      qPrintable(id + ": " + QString::fromStdString(d.reason.english())));
             QVERIFY(d.reaction_time_s && d.movement_velocity_deg_s && d.endpoint_excursion_pct &&
                     d.maximum_excursion_pct && d.directional_control_pct);
-            // The simulated subject leans to 85 % of each target 0.45 s after seeing it, plus the
-            // display latency (about one 33-ms drain, i.e. 0.2 s of data at 6× speed; more on a
-            // loaded machine).
-            QVERIFY2(*d.reaction_time_s > 0.3 && *d.reaction_time_s < 1.6,
+            // The simulated subject leans to 85 % of each target 0.45 s after seeing it; the cue is
+            // timed when it is shown, so only the device's lead over the screen (a fraction of a
+            // drain) and the onset detection come on top: 0.52-0.56 s seen. No detector may report
+            // less than the simulated 0.45 s.
+            qInfo("%s: rt %.2f s, mxe %.0f %%, dcl %.0f %%", qPrintable(id), *d.reaction_time_s,
+                  *d.maximum_excursion_pct, *d.directional_control_pct);
+            QVERIFY2(*d.reaction_time_s >= 0.45 && *d.reaction_time_s < 1.2,
                      qPrintable(id + QString(" rt %1").arg(*d.reaction_time_s)));
             QVERIFY2(std::abs(*d.maximum_excursion_pct - 85) < 12,
                      qPrintable(id + QString(" mxe %1").arg(*d.maximum_excursion_pct)));

@@ -332,7 +332,11 @@ void GuidedSession::onData() {
                 if (k < 8 && in < L.window_s) target = k;
             }
             if (target != losTarget_) {
-                if (target >= 0) cues_.push_back(rel);
+                // The cue's time is when the patient sees it: the newest sample at this drain (the
+                // target lights up now), not the sample where the schedule changed it; behind the
+                // device (a busy GUI, a simulator faster than real time) the difference went into
+                // the reaction time.
+                if (target >= 0) cues_.push_back(static_cast<double>(n - 1 - recordStart_) / fs);
                 losTarget_ = target;
                 emit losTargetChanged(target);
                 // The simulated subject sees the screen too.
