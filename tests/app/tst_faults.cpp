@@ -128,6 +128,66 @@ class TestFaults : public QObject {
         }
         QCOMPARE(QDir(study).entryList({"study.sqlite.damaged-*"}, QDir::Files).size(), 2);
     }
+    // A real full filesystem (a loop-mounted 8-MB ext4 image): every writing command fails with one
+    // line naming the path, prints no id, leaves no temporary, and what it said was not stored is
+    // not there once space is back; what was stored before is intact.
+    void realFullDiskNeverReportsWhatWasNotStored() {
+        QTemporaryDir dir;
+        const QString image = dir.filePath("disk.ext4"), mnt = dir.filePath("mnt");
+        QDir().mkpath(mnt);
+        auto sh = [](const QString& program, const QStringList& args) {
+            QProcess p;
+            p.start(program, args);
+            return p.waitForFinished(60000) && p.exitStatus() == QProcess::NormalExit && p.exitCode() == 0;
+        };
+        if (::geteuid() != 0 || !sh("truncate", {"-s", "8M", image}) || !sh("mkfs.ext4", {"-q", image}) ||
+            !sh("mount", {"-o", "loop", image, mnt}))
+            QSKIP(
+                "cannot loop-mount an ext4 image here (needs root and a loop device): no real full-disk "
+                "test");
+        struct Unmount {
+            QString at;
+            ~Unmount() { QProcess::execute("umount", {at}); }
+        } unmount{mnt};
+        const QString study = mnt + "/study", trial = dir.filePath("t.h5");
+        QCOMPARE(cli({"patients", "--study", study, "add", "--name", "First Patient", "--height-cm", "170",
+                      "--mass-kg", "70", "--mrn", "F-1"})
+                     .code,
+                 0);
+        QCOMPARE(cli({"simulate", "--out", trial, "--duration", "20"}).code, 0);
+        QCOMPARE(cli({"import", "--study", study, "--patient", "F-1", trial}).code, 0);
+        // Fill the disk to the last block.
+        {
+            QFile filler(mnt + "/filler");
+            QVERIFY(filler.open(QIODevice::WriteOnly));
+            const QByteArray block(4096, 'x');
+            while (filler.write(block) == block.size() && filler.flush()) {
+            }
+        }
+        const auto add = cli({"patients", "--study", study, "add", "--name", "Second Patient", "--height-cm",
+                              "160", "--mass-kg", "60", "--mrn", "S-2"});
+        QVERIFY2(add.code == 1, add.out.constData());
+        QVERIFY2(add.out.trimmed().isEmpty(), add.out.constData());  // no id for what was not stored
+        QCOMPARE(add.err.count('\n'), 1);
+        QVERIFY2(add.err.contains(study.toUtf8()), add.err.constData());
+        const auto edit = cli({"patients", "--study", study, "edit", "F-1", "--name", "Renamed Patient"});
+        QVERIFY2(edit.code == 1, edit.err.constData());
+        const auto imp = cli({"import", "--study", study, "--patient", "F-1", trial});
+        QVERIFY2(imp.code == 1, imp.out.constData());
+        QCOMPARE(imp.err.count('\n'), 1);
+        const auto sim = cli({"simulate", "--out", mnt + "/x.h5", "--duration", "60"});
+        QCOMPARE(sim.code, 1);
+        // Space back: the study opens, holds exactly what was stored before, and no temporaries.
+        QVERIFY(QFile::remove(mnt + "/filler"));
+        QCOMPARE(QDir(mnt).entryList({"*.h5", ".*tmp*"}, QDir::Files | QDir::Hidden), QStringList());
+        QCOMPARE(QDir(study + "/trials").entryList(QDir::Files | QDir::Hidden).size(), 1);
+        Study s(study);
+        QCOMPARE(s.integrityCheck(), QString("ok"));
+        const auto patients = s.listPatients();
+        QCOMPARE(patients.size(), std::size_t{1});
+        QCOMPARE(patients.front().name, QString("First Patient"));
+        QCOMPARE(s.listTrials().size(), std::size_t{1});
+    }
     void readOnlyStudyGivesAClearError() {
         QTemporaryDir dir;
         const QString study = dir.filePath("ro");
