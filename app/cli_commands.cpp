@@ -74,6 +74,13 @@ bool stopRequested() {
 
 }  // namespace
 
+std::unique_ptr<Study> openStudy(const QString& dir) {
+    auto s = std::make_unique<Study>(dir);
+    for (const QString& problem : s->journalProblems())
+        std::fprintf(stderr, "swaylab-cli: %s\n", problem.toLocal8Bit().constData());
+    return s;
+}
+
 Patient findPatient(const Study& study, const std::string& command, const std::string& value) {
     const QString v = QString::fromStdString(value);
     std::optional<Patient> found;
@@ -208,7 +215,8 @@ int cmdPatients(const std::vector<std::string>& args) {
     const auto dir = p.get("study");
     if (!dir) throw UsageError("patients: --study DIR is required");
     if (p.positional.empty()) throw UsageError("patients: expected add or list");
-    Study study(QString::fromStdString(*dir));
+    const auto opened = openStudy(QString::fromStdString(*dir));
+    Study& study = *opened;
     const std::string verb = p.positional[0];
     if (verb == "add") {
         Patient pt;
@@ -293,7 +301,8 @@ int cmdImport(const std::vector<std::string>& args) {
     const auto pid = p.get("patient");
     if (!dir || !pid) throw UsageError("import: --study DIR and --patient MRN|ID are required");
     if (p.positional.empty()) throw UsageError("import: give at least one file");
-    Study study(QString::fromStdString(*dir));
+    const auto opened = openStudy(QString::fromStdString(*dir));
+    Study& study = *opened;
     const std::optional<Patient> pt = findPatient(study, "import", *pid);
     const ReadOptions ro = readOptionsFrom(p);
     // Read and analyse everything first: a bad file stops the import before anything is stored.
@@ -327,7 +336,8 @@ int cmdTrials(const std::vector<std::string>& args) {
     const auto p = parse("trials", args, {{"study", true}, {"patient", true}, {"json", false}});
     const auto dir = p.get("study");
     if (!dir) throw UsageError("trials: --study DIR is required");
-    Study study(QString::fromStdString(*dir));
+    const auto opened = openStudy(QString::fromStdString(*dir));
+    Study& study = *opened;
     std::optional<qint64> pid;
     if (auto v = p.get("patient")) pid = findPatient(study, "trials", *v).id;
     const auto rows = study.listTrials(pid);
@@ -401,7 +411,8 @@ int cmdBatch(const std::vector<std::string>& args) {
             std::printf("the damaged registry was set aside as %s\n",
                         Study::setRegistryAside(studyDir).toLocal8Bit().constData());
     }
-    Study study(studyDir);
+    const auto opened = openStudy(studyDir);
+    Study& study = *opened;
     std::vector<std::string> errors;
     if (p.has("rebuild-index")) {
         const auto n = study.rebuildIndex(&errors);
@@ -465,7 +476,8 @@ int cmdRecord(const std::vector<std::string>& args) {
         throw UsageError("record: --study DIR, --patient MRN|ID and --protocol NAME are required");
     const double duration = p.number("duration").value_or(30.0);
     if (!(duration > 0 && duration <= 3600)) throw UsageError("record: --duration must be in (0, 3600] s");
-    Study study(QString::fromStdString(*dir));
+    const auto opened = openStudy(QString::fromStdString(*dir));
+    Study& study = *opened;
     const std::optional<Patient> pt = findPatient(study, "record", *pid);
     const std::string dev = p.get("device").value_or("sim");
     const std::string condition = p.get("condition").value_or("eo-firm");
@@ -572,7 +584,8 @@ int cmdDemo(const std::vector<std::string>& args) {
     }
     const auto p = parse("demo", args, {{"out", true}, {"seed", true}});
     const QString dir = QString::fromStdString(p.get("out").value_or("demo-study"));
-    Study study(dir);
+    const auto opened = openStudy(dir);
+    Study& study = *opened;
     Patient pt;
     pt.name = "Demo Subject";
     pt.mrn = "DEMO-001";

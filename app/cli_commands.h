@@ -1,4 +1,5 @@
 #pragma once
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -16,4 +17,7 @@ int cmdBatch(const std::vector<std::string>& args);
 /// The patient a --patient value names: an MRN, else a numeric id; a UsageError-free runtime_error
 /// naming `command` and the value when there is none.
 Patient findPatient(const Study& study, const std::string& command, const std::string& value);
+/// Opens the study at `dir` and says on stderr, one line each, what could not be recovered from
+/// its journal (a journal set aside as unreadable, or kept because storing it failed).
+std::unique_ptr<Study> openStudy(const QString& dir);
 }  // namespace swaylab::cli

@@ -53,7 +53,8 @@ int cmdReport(const std::vector<std::string>& args) {
         opt.cm = *u == "cm";
     }
     const QString study = QString::fromStdString(*dir);
-    Study s(study);
+    const auto opened = openStudy(study);
+    Study& s = *opened;
     const Patient pt = findPatient(s, "report", *patientArg);
     const QString visit = QString::fromStdString(p.get("visit").value_or(""));
     const auto data = buildReport(s, pt.id, visit, opt);

@@ -176,8 +176,21 @@ void Study::recoverJournals() {
             int fd;
             ~Unlock() { ::close(fd); }
         } unlock{lockFd};
+        // Only a journal that cannot be read is set aside (and said); one that cannot be *stored*
+        // now (a full disk, trials/ not a folder) is kept for the next opening, and said too.
+        RecoveredJournal j;
         try {
-            RecoveredJournal j = readJournal(path.toStdString());
+            j = readJournal(path.toStdString());
+        } catch (const std::exception& e) {
+            const QString aside = path + ".unreadable";
+            QFile::rename(path, aside);
+            journalProblems_ << QStringLiteral("%1: unreadable (%2); set aside as %3, nothing recovered")
+                                    .arg(path, QString::fromStdString(e.what()), aside);
+            audit(QStringLiteral("recover-failed"), QStringLiteral("trials"), f,
+                  QString::fromStdString(e.what()));
+            continue;
+        }
+        try {
             if (j.recording.samples() == 0) {
                 QFile::remove(path);  // nothing was recorded before the stop
                 continue;
@@ -202,8 +215,10 @@ void Study::recoverJournals() {
             QFile::remove(path);
             recovered_.push_back(uuid);
         } catch (const std::exception& e) {
-            // Keep the bytes for a later attempt or by hand; the study still opens.
-            QFile::rename(path, path + ".unreadable");
+            journalProblems_ << QStringLiteral(
+                                    "%1: a recording interrupted last time could not be stored (%2); "
+                                    "the journal is kept and recovered at the next opening")
+                                    .arg(path, QString::fromStdString(e.what()));
             audit(QStringLiteral("recover-failed"), QStringLiteral("trials"), f,
                   QString::fromStdString(e.what()));
         }

@@ -8,7 +8,12 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "swaylab/core/simulation.h"
+#include "swaylab/devices/replay_device.h"
+#include "swaylab/storage/journal.h"
 #include "swaylab/storage/study.h"
+
+#include "fixtures.h"
 
 using namespace swaylab;
 
@@ -187,6 +192,54 @@ class TestFaults : public QObject {
         QCOMPARE(patients.size(), std::size_t{1});
         QCOMPARE(patients.front().name, QString("First Patient"));
         QCOMPARE(s.listTrials().size(), std::size_t{1});
+    }
+    // An intact journal whose trial cannot be stored now (the file-size limit of a full disk) is
+    // kept, and said; the next command without the limit recovers it. Only an unreadable journal is
+    // set aside, and said (both were renamed .unreadable silently, with exit 0).
+    void journalsAreKeptUnlessUnreadable() {
+        QTemporaryDir dir;
+        const QString study = dir.filePath("s");
+        const auto add = cli({"patients", "--study", study, "add", "--name", "Journal Test", "--height-cm",
+                              "170", "--mass-kg", "70"});
+        QCOMPARE(add.code, 0);
+        const QString uuid = newUuid();
+        {
+            SimulationParams sp;
+            sp.duration_s = 40;
+            sp.fp_rate_hz = 1000;
+            const Recording rec = test::deviceRecording(sp);
+            TrialInfo info;
+            info.uuid = uuid.toStdString();
+            info.patient_id = add.out.trimmed().toStdString();
+            info.protocol = "quiet-stance";
+            info.condition = "eo-firm";
+            std::size_t imu = 0;
+            JournalWriter j((study + "/journal/" + uuid + ".part").toStdString(),
+                            sliceRecording(rec, 0, 0, imu), info);
+            SampleBlock b;
+            b.data = rec;
+            j.append(b);
+            j.flush();
+        }  // the recording process died here: the journal stays
+        const auto limited =
+            cli({"trials", "--study", study}, 256 << 10);  // the trial file cannot be written
+        QVERIFY2(limited.err.contains(uuid.toUtf8() + ".part") && limited.err.contains("kept"),
+                 limited.err.constData());
+        QVERIFY(QFileInfo::exists(study + "/journal/" + uuid + ".part"));
+        const auto again = cli({"trials", "--study", study});
+        QCOMPARE(again.code, 0);
+        QVERIFY2(again.out.contains(uuid.toUtf8()) && again.out.contains("recovered"), again.out.constData());
+        QVERIFY(!QFileInfo::exists(study + "/journal/" + uuid + ".part"));
+        // A journal that is not one at all: set aside, and said.
+        const QString junk = study + "/journal/" + newUuid() + ".part";
+        QFile f(junk);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("this is not a journal");
+        f.close();
+        const auto bad = cli({"trials", "--study", study});
+        QCOMPARE(bad.code, 0);
+        QVERIFY2(bad.err.contains("unreadable") && bad.err.contains(".part.unreadable"), bad.err.constData());
+        QVERIFY(QFileInfo::exists(junk + ".unreadable"));
     }
     void readOnlyStudyGivesAClearError() {
         QTemporaryDir dir;

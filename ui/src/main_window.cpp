@@ -216,6 +216,10 @@ bool MainWindow::openStudy(const QString& dir) {
     page_->show(study_.get(), 0);
     setWindowTitle(
         tr("SwayLab %1 — %2").arg(QString::fromLatin1(kVersion), QFileInfo(dir).absoluteFilePath()));
+    if (!study_->journalProblems().isEmpty())
+        QMessageBox::warning(this, tr("Interrupted recordings"),
+                             tr("Some recordings interrupted last time could not be recovered now:\n%1")
+                                 .arg(study_->journalProblems().join("\n")));
     if (!study_->recovered().empty())
         QMessageBox::information(
             this, tr("Recovered trials"),

@@ -61,6 +61,9 @@ class Study {
     QString journalPath(const QString& uuid) const;
     /// Journals found unfinished when the study was opened and turned into `recovered` trials.
     const std::vector<QString>& recovered() const { return recovered_; }
+    /// Journals that could not be recovered when the study was opened, one line each with the path
+    /// and what was done (set aside as unreadable, or kept for the next try).
+    const QStringList& journalProblems() const { return journalProblems_; }
     /// SQLite's integrity check ("ok" when the registry is sound).
     QString integrityCheck() const;
     int schemaVersion() const;
@@ -127,6 +130,7 @@ class Study {
     void recoverJournals();
     void setDeleted(const QString& table, const QString& keyColumn, const QVariant& key, bool deleted);
     std::vector<QString> recovered_;
+    QStringList journalProblems_;
     void audit(const QString& action, const QString& table, const QString& key, const QString& detail);
     QString dir_, connection_, user_;
 };
