@@ -5,6 +5,7 @@
 #include "swaylab/storage/journal.h"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/file.h>
 #include <sys/stat.h>
 
@@ -67,6 +68,7 @@ Study::Study(const QString& dir, const QString& user)
                  " (no write permission): SwayLab writes its registry, journal and trial files "
                  "there; copy the study to a writable folder or fix its permissions")
                     .toStdString());
+    removeStaleTemporaries();
     connection_ = QStringLiteral("swaylab-study-%1").arg(connectionCounter.fetch_add(1));
     const QString dbPath = dir_ + "/study.sqlite";
     // A registry that is empty beside trial files, or not a database at all, is never taken for a
@@ -99,6 +101,21 @@ Study::Study(const QString& dir, const QString& user)
                 .toStdString());
     }
     recoverJournals();
+}
+
+void Study::removeStaleTemporaries() {
+    // A writer killed mid-write leaves ".<name>.tmp-<pid>" (atomic_file): removed once that
+    // process is gone (a live one is still writing it).
+    static const QRegularExpression tmp(QStringLiteral("^\\..+\\.tmp-([0-9]+)$"));
+    for (const QString& sub : {QStringLiteral("trials"), QString()}) {
+        QDir d(sub.isEmpty() ? dir_ : dir_ + "/" + sub);
+        for (const QString& f : d.entryList(QDir::Files | QDir::Hidden)) {
+            const auto m = tmp.match(f);
+            if (!m.hasMatch()) continue;
+            const pid_t pid = static_cast<pid_t>(m.captured(1).toLongLong());
+            if (pid > 0 && ::kill(pid, 0) != 0 && errno == ESRCH) QFile::remove(d.filePath(f));
+        }
+    }
 }
 
 QString Study::registryProblem(const QString& dir) {
@@ -135,6 +152,35 @@ QString Study::setRegistryAside(const QString& dir) {
 QString Study::journalPath(const QString& uuid) const {
     if (!isTrialUuid(uuid)) throw StorageError("'" + uuid.left(60).toStdString() + "' is not a trial uuid");
     return dir_ + "/journal/" + uuid + ".part";
+}
+
+BatchLock::BatchLock(const QString& studyDir, const QString& what) {
+    const QString path = QDir(studyDir).filePath(QStringLiteral(".batch.lock"));
+    fd_ = ::open(QFile::encodeName(path).constData(), O_RDWR | O_CREAT | O_CLOEXEC, 0600);
+    if (fd_ < 0)
+        throw StorageError((path + ": cannot open the batch lock: " + qt_error_string(errno)).toStdString());
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+        char who[256] = {};
+        const ssize_t n = ::pread(fd_, who, sizeof who - 1, 0);
+        ::close(fd_);
+        fd_ = -1;
+        throw StorageError(
+            (QDir(studyDir).absolutePath() + ": another batch operation is running on this study (" +
+             (n > 0 ? QString::fromUtf8(who, static_cast<int>(n)).trimmed() : QStringLiteral("unknown")) +
+             "); wait for it to finish, then try again")
+                .toStdString());
+    }
+    const QByteArray me = (what + QStringLiteral(" by process %1 since %2\n")
+                                      .arg(::getpid())
+                                      .arg(QDateTime::currentDateTimeUtc().toString(Qt::ISODate)))
+                              .toUtf8();
+    if (::ftruncate(fd_, 0) == 0 && ::pwrite(fd_, me.constData(), static_cast<size_t>(me.size()), 0) < 0) {
+        // who holds it is only informative: the flock is the lock
+    }
+}
+
+BatchLock::~BatchLock() {
+    if (fd_ >= 0) ::close(fd_);  // releases the flock
 }
 
 qint64 Study::dataVersion() const {
@@ -399,6 +445,7 @@ bool Study::indexTrialFile(const QString& path, std::vector<std::string>* errors
 }
 
 std::size_t Study::rebuildIndex(std::vector<std::string>* errors) {
+    const BatchLock lock(dir_, QStringLiteral("an index rebuild"));
     QDir td(dir_ + "/trials");
     std::size_t written = 0;
     for (const QString& f : td.entryList({QStringLiteral("*.h5")}, QDir::Files))
@@ -409,11 +456,12 @@ std::size_t Study::rebuildIndex(std::vector<std::string>* errors) {
 std::size_t Study::reanalyze(const AnalysisOptions& opt,
                              const std::function<bool(std::size_t, std::size_t)>& progress,
                              std::vector<std::string>* errors) {
+    const BatchLock lock(dir_, QStringLiteral("a re-analysis"));
     const auto rows = listTrials();
     std::size_t done = 0;
-    // The registry's summaries are committed in groups (one fsync per group, not per trial); each
-    // trial file is still replaced atomically on its own. After a crash mid-way, the summaries of
-    // at most one group are stale and a new --reanalyze brings them in step.
+    // Each trial file is replaced atomically on its own and its summary committed as soon as it is
+    // (those finished together in one transaction). After a kill, only the summaries of the files
+    // in flight can be stale; a new --reanalyze (or --rebuild-index) brings them in step.
     std::vector<std::pair<QString, QString>> pending;
     auto commit = [&] {
         if (pending.empty()) return;
@@ -465,7 +513,7 @@ std::size_t Study::reanalyze(const AnalysisOptions& opt,
         ready.clear();
         const std::size_t f = finished;
         g.unlock();
-        if (pending.size() >= 64) commit();
+        commit();  // each finished file's summary at once: a kill leaves at most those in flight stale
         if (f == rows.size() || work.isFinished()) break;
         if (progress && !progress(f, rows.size())) {
             work.cancel();  // the trials in hand are finished, no new one is taken

@@ -241,6 +241,52 @@ class TestFaults : public QObject {
         QVERIFY2(bad.err.contains("unreadable") && bad.err.contains(".part.unreadable"), bad.err.constData());
         QVERIFY(QFileInfo::exists(junk + ".unreadable"));
     }
+    // Batch operations take a study-wide lock: a second one (here the CLI while this process holds
+    // it) refuses at once, naming the first; two re-analyses with different conventions both
+    // exited 0 and left the registry disagreeing with the files. Temporaries of dead writers are
+    // removed when the study is opened; a live writer's is left alone.
+    void batchOperationsExcludeEachOtherAndStaleTemporariesGo() {
+        QTemporaryDir dir;
+        const QString study = dir.filePath("s"), trial = dir.filePath("t.h5");
+        QCOMPARE(cli({"patients", "--study", study, "add", "--name", "Lock Test", "--height-cm", "170",
+                      "--mass-kg", "70", "--mrn", "L-1"})
+                     .code,
+                 0);
+        QCOMPARE(cli({"simulate", "--out", trial, "--duration", "5"}).code, 0);
+        QCOMPARE(cli({"import", "--study", study, "--patient", "L-1", trial}).code, 0);
+        {
+            const BatchLock held(study, "a re-analysis (test)");
+            for (const QStringList& args :
+                 {QStringList{"batch", "--study", study, "--reanalyze", "--preset", "prieto1996"},
+                  QStringList{"batch", "--study", study, "--export", dir.filePath("out")},
+                  QStringList{"batch", "--study", study, "--rebuild-index"}}) {
+                const auto r = cli(args);
+                QCOMPARE(r.code, 1);
+                QCOMPARE(r.err.count('\n'), 1);
+                QVERIFY2(r.err.contains("another batch operation is running") &&
+                             r.err.contains("a re-analysis (test) by process"),
+                         r.err.constData());
+            }
+            QVERIFY(!QFileInfo::exists(dir.filePath("out/results.json")));
+        }
+        QCOMPARE(cli({"batch", "--study", study, "--reanalyze", "--preset", "prieto1996"}).code, 0);
+        // A dead writer's temporary (a finished child's pid) goes; a live one's (ours) stays.
+        QProcess child;
+        child.start("sleep", {"0.2"});
+        QVERIFY(child.waitForStarted(10000));
+        const qint64 dead = child.processId();
+        QVERIFY(child.waitForFinished(10000));
+        const QString stale = study + QString("/trials/.x.h5.tmp-%1").arg(dead),
+                      live = study + QString("/trials/.y.h5.tmp-%1").arg(::getpid());
+        for (const QString& f : {stale, live}) {
+            QFile t(f);
+            QVERIFY(t.open(QIODevice::WriteOnly));
+            t.write("partial");
+        }
+        { Study s(study); }
+        QVERIFY(!QFileInfo::exists(stale));
+        QVERIFY(QFileInfo::exists(live));
+    }
     void readOnlyStudyGivesAClearError() {
         QTemporaryDir dir;
         const QString study = dir.filePath("ro");

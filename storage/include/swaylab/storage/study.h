@@ -128,11 +128,26 @@ class Study {
     /// Throws StorageError naming the other patient when a live patient other than `self` has `mrn`.
     void checkMrnFree(const QString& mrn, qint64 self) const;
     void recoverJournals();
+    void removeStaleTemporaries();
     void setDeleted(const QString& table, const QString& keyColumn, const QVariant& key, bool deleted);
     std::vector<QString> recovered_;
     QStringList journalProblems_;
     void audit(const QString& action, const QString& table, const QString& key, const QString& detail);
     QString dir_, connection_, user_;
+};
+
+/// The study-wide lock of batch operations (re-analysis, index rebuild, export), in every process:
+/// an flock on <study>/.batch.lock, released when this goes. A second batch operation refuses at
+/// once with StorageError naming the one that runs (what, process id, since when).
+class BatchLock {
+  public:
+    BatchLock(const QString& studyDir, const QString& what);
+    ~BatchLock();
+    BatchLock(const BatchLock&) = delete;
+    BatchLock& operator=(const BatchLock&) = delete;
+
+  private:
+    int fd_ = -1;
 };
 
 QString newUuid();
