@@ -25,6 +25,7 @@
 #include "swaylab/storage/results_json.h"
 #include "swaylab/storage/study.h"
 #include "swaylab/storage/trial_file.h"
+#include "swaylab/ui/protocol.h"
 
 #include <QCoreApplication>
 #include <QDateTime>
@@ -480,7 +481,24 @@ int cmdRecord(const std::vector<std::string>& args) {
     Study& study = *opened;
     const std::optional<Patient> pt = findPatient(study, "record", *pid);
     const std::string dev = p.get("device").value_or("sim");
-    const std::string condition = p.get("condition").value_or("eo-firm");
+    // The protocol and the condition as the protocol file defines them (a typo was recorded as is).
+    const auto protocols = loadProtocols();
+    const auto proto = std::find_if(protocols.begin(), protocols.end(),
+                                    [&](const Protocol& x) { return x.id.toStdString() == *protocol; });
+    if (proto == protocols.end()) {
+        QStringList known;
+        for (const auto& x : protocols) known << x.id;
+        throw UsageError("record: no protocol '" + *protocol + "' (known: " + known.join(", ").toStdString() +
+                         ")");
+    }
+    const std::string condition = p.get("condition").value_or(proto->conditions.front().id.toStdString());
+    if (std::none_of(proto->conditions.begin(), proto->conditions.end(),
+                     [&](const ProtocolCondition& c) { return c.id.toStdString() == condition; })) {
+        QStringList known;
+        for (const auto& c : proto->conditions) known << c.id;
+        throw UsageError("record: protocol " + *protocol + " has no condition '" + condition +
+                         "' (its conditions: " + known.join(", ").toStdString() + ")");
+    }
     DeviceContext ctx;
     ctx.duration_s = duration;
     ctx.height_m = pt->height_cm / 100.0;

@@ -20,10 +20,41 @@ void Study::checkMrnFree(const QString& mrn, qint64 self) const {
                                .toStdString());
 }
 
-qint64 Study::addPatient(const Patient& p) {
+namespace {
+// Every path that stores a patient (the GUI, every CLI command, a rebuild) checks the same: a name,
+// text fields without control characters (a tab or newline broke `patients list`), a real birth date
+// that is not in the future and gives an age of at most 120, plausible height and mass.
+void validatePatient(const Patient& p) {
     if (p.name.trimmed().isEmpty()) throw StorageError("patient: a name is required");
+    for (const auto& [field, text] : {std::pair{"name", p.name}, std::pair{"MRN", p.mrn}})
+        for (const QChar c : text)
+            if (c.category() == QChar::Other_Control)
+                throw StorageError(
+                    std::string("patient: the ") + field +
+                    " holds a control character (a tab or a line break?); type it on one line");
+    if (p.name.size() > 200 || p.mrn.size() > 64)
+        throw StorageError("patient: the name (200) or the MRN (64 characters) is too long");
+    if (!p.birth_date.isEmpty()) {
+        const QDate b = QDate::fromString(p.birth_date, QStringLiteral("yyyy-MM-dd"));
+        const QDate today = QDate::currentDate();
+        if (!b.isValid())
+            throw StorageError("patient: birth date '" + p.birth_date.left(40).toStdString() +
+                               "' is not a date (YYYY-MM-DD expected, e.g. 1961-04-23)");
+        if (b > today)
+            throw StorageError("patient: birth date " + p.birth_date.toStdString() + " is in the future");
+        if (b < today.addYears(-120))
+            throw StorageError("patient: birth date " + p.birth_date.toStdString() +
+                               " gives an age over 120 years");
+    }
+    if (!p.sex.isEmpty() && p.sex != "F" && p.sex != "M" && p.sex != "X")
+        throw StorageError("patient: sex must be F, M or X");
     if (!(p.height_cm >= 50 && p.height_cm <= 250)) throw StorageError("patient: height must be 50–250 cm");
     if (!(p.mass_kg >= 10 && p.mass_kg <= 300)) throw StorageError("patient: mass must be 10–300 kg");
+}
+}  // namespace
+
+qint64 Study::addPatient(const Patient& p) {
+    validatePatient(p);
     checkMrnFree(p.mrn, 0);
     Transaction tx(connection_, dir_);
     auto q =
@@ -69,9 +100,7 @@ std::vector<Patient> Study::listPatients(const QString& search) const {
 void Study::editPatient(qint64 id, const Patient& p) {
     const auto old = patient(id);
     if (!old) throw StorageError("patient " + std::to_string(id) + ": no such patient");
-    if (p.name.trimmed().isEmpty()) throw StorageError("patient: a name is required");
-    if (!(p.height_cm >= 50 && p.height_cm <= 250)) throw StorageError("patient: height must be 50–250 cm");
-    if (!(p.mass_kg >= 10 && p.mass_kg <= 300)) throw StorageError("patient: mass must be 10–300 kg");
+    validatePatient(p);
     // What changed, field by field, for the audit log.
     QStringList changes;
     auto cmp = [&](const char* field, const QString& a, const QString& b) {

@@ -1,11 +1,14 @@
 // swaylab-cli as a whole process: exit codes, messages, the JSON contract, atomic outputs.
 #include <QCryptographicHash>
+#include <QDate>
+#include <QDir>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <tuple>
 
 namespace {
 struct Run {
@@ -23,6 +26,45 @@ Run cli(const QStringList& args) {
 class TestCli : public QObject {
     Q_OBJECT
   private slots:
+    // What a user mistypes is refused with one line saying what is wrong, on every path into the
+    // registry: a tab in a name (it broke `patients list`), 30 February, a birth date in the
+    // future; `record` with a protocol or a condition that does not exist (both were recorded).
+    void mistypedPatientsAndProtocolsAreRefused() {
+        QTemporaryDir dir;
+        const QString study = dir.filePath("s");
+        auto add = [&](const QString& name, const QString& birth) {
+            return cli({"patients", "--study", study, "add", "--name", name, "--height-cm", "170",
+                        "--mass-kg", "70", "--birth-date", birth});
+        };
+        for (const auto& [name, birth, why] :
+             {std::tuple{QString("Anna\tRossi"), QString("1950-01-01"), "control character"},
+              std::tuple{QString("Anna\nRossi"), QString("1950-01-01"), "control character"},
+              std::tuple{QString("Anna Rossi"), QString("2024-02-30"), "is not a date"},
+              std::tuple{QString("Anna Rossi"), QDate::currentDate().addDays(1).toString(Qt::ISODate),
+                         "in the future"},
+              std::tuple{QString("Anna Rossi"), QString("1890-01-01"), "over 120"}}) {
+            const auto r = add(name, birth);
+            QCOMPARE(r.code, 1);
+            QVERIFY2(r.out.isEmpty(), r.out.constData());
+            QCOMPARE(r.err.count('\n'), 1);
+            QVERIFY2(r.err.contains(why), r.err.constData());
+        }
+        const auto ok = add("Anna Rossi", "1950-01-01");
+        QCOMPARE(ok.code, 0);
+        const auto edit = cli({"patients", "--study", study, "edit", ok.out.trimmed(), "--name", "A\tB"});
+        QCOMPARE(edit.code, 1);
+        const auto bogus =
+            cli({"record", "--study", study, "--patient", ok.out.trimmed(), "--protocol", "bogus"});
+        QCOMPARE(bogus.code, 2);
+        QVERIFY2(bogus.err.contains("no protocol 'bogus'") && bogus.err.contains("romberg"),
+                 bogus.err.constData());
+        const auto cond = cli({"record", "--study", study, "--patient", ok.out.trimmed(), "--protocol",
+                               "romberg", "--condition", "xx"});
+        QCOMPARE(cond.code, 2);
+        QVERIFY2(cond.err.contains("no condition 'xx'") && cond.err.contains("ec-firm"),
+                 cond.err.constData());
+        QVERIFY(QDir(study + "/trials").entryList(QDir::Files).isEmpty());
+    }
     void versionHelpAndUsageErrors() {
         auto r = cli({"--version"});
         QCOMPARE(r.code, 0);
