@@ -37,6 +37,15 @@ Run cli(const QStringList& args, rlim_t fileLimit = RLIM_INFINITY, bool asNobody
     p.waitForFinished(120000);
     return {p.exitCode(), p.readAllStandardOutput(), p.readAllStandardError()};
 }
+// A study at `study` with one patient (MRN `mrn`) and one imported trial simulated into `trial`
+// (`seconds` long), made through the CLI as a user would.
+bool studyWithOneTrial(const QString& study, const QString& mrn, const QString& trial, int seconds = 5) {
+    return cli({"patients", "--study", study, "add", "--name", "Test Patient", "--height-cm", "170",
+                "--mass-kg", "70", "--mrn", mrn})
+                   .code == 0 &&
+           cli({"simulate", "--out", trial, "--duration", QString::number(seconds)}).code == 0 &&
+           cli({"import", "--study", study, "--patient", mrn, trial}).code == 0;
+}
 }  // namespace
 
 class TestFaults : public QObject {
@@ -102,12 +111,7 @@ class TestFaults : public QObject {
     void damagedRegistryIsRefusedAndRebuilt() {
         QTemporaryDir dir;
         const QString study = dir.filePath("s"), trial = dir.filePath("t.h5");
-        QCOMPARE(cli({"patients", "--study", study, "add", "--name", "Reg Test", "--height-cm", "170",
-                      "--mass-kg", "70", "--mrn", "R-1"})
-                     .code,
-                 0);
-        QCOMPARE(cli({"simulate", "--out", trial, "--duration", "5"}).code, 0);
-        QCOMPARE(cli({"import", "--study", study, "--patient", "R-1", trial}).code, 0);
+        QVERIFY(studyWithOneTrial(study, "R-1", trial));
         for (const QByteArray& damage : {QByteArray(), QByteArray("not a database\n")}) {
             for (const char* side : {"/study.sqlite-wal", "/study.sqlite-shm"}) QFile::remove(study + side);
             QFile db(study + "/study.sqlite");
@@ -155,12 +159,7 @@ class TestFaults : public QObject {
             ~Unmount() { QProcess::execute("umount", {at}); }
         } unmount{mnt};
         const QString study = mnt + "/study", trial = dir.filePath("t.h5");
-        QCOMPARE(cli({"patients", "--study", study, "add", "--name", "First Patient", "--height-cm", "170",
-                      "--mass-kg", "70", "--mrn", "F-1"})
-                     .code,
-                 0);
-        QCOMPARE(cli({"simulate", "--out", trial, "--duration", "20"}).code, 0);
-        QCOMPARE(cli({"import", "--study", study, "--patient", "F-1", trial}).code, 0);
+        QVERIFY(studyWithOneTrial(study, "F-1", trial, 20));
         // Fill the disk to the last block.
         {
             QFile filler(mnt + "/filler");
@@ -190,7 +189,7 @@ class TestFaults : public QObject {
         QCOMPARE(s.integrityCheck(), QString("ok"));
         const auto patients = s.listPatients();
         QCOMPARE(patients.size(), std::size_t{1});
-        QCOMPARE(patients.front().name, QString("First Patient"));
+        QCOMPARE(patients.front().name, QString("Test Patient"));
         QCOMPARE(s.listTrials().size(), std::size_t{1});
     }
     // An intact journal whose trial cannot be stored now (the file-size limit of a full disk) is
@@ -248,12 +247,7 @@ class TestFaults : public QObject {
     void batchOperationsExcludeEachOtherAndStaleTemporariesGo() {
         QTemporaryDir dir;
         const QString study = dir.filePath("s"), trial = dir.filePath("t.h5");
-        QCOMPARE(cli({"patients", "--study", study, "add", "--name", "Lock Test", "--height-cm", "170",
-                      "--mass-kg", "70", "--mrn", "L-1"})
-                     .code,
-                 0);
-        QCOMPARE(cli({"simulate", "--out", trial, "--duration", "5"}).code, 0);
-        QCOMPARE(cli({"import", "--study", study, "--patient", "L-1", trial}).code, 0);
+        QVERIFY(studyWithOneTrial(study, "L-1", trial));
         {
             const BatchLock held(study, "a re-analysis (test)");
             for (const QStringList& args :

@@ -58,7 +58,8 @@ std::optional<std::string> DeviceChooser::askSpec() {
     return id + ":" + arg.toStdString();
 }
 
-GuidedSession::DeviceFactory deviceFactoryFor(const std::string& spec, const Patient& patient, double simSpeed) {
+GuidedSession::DeviceFactory deviceFactoryFor(const std::string& spec, const Patient& patient,
+                                              double simSpeed) {
     DeviceContext base;
     if (patient.height_cm > 0) base.height_m = patient.height_cm / 100.0;
     if (patient.mass_kg > 0) base.mass_kg = patient.mass_kg;

@@ -29,7 +29,7 @@ struct ExportOptions {
 struct ExportSummary {
     std::size_t trials = 0;
     std::size_t deletedPatientTrials = 0;  // trials of soft-deleted patients, left out
-    std::vector<std::string> errors;  // trials that could not be read, with the file and the cause
+    std::vector<std::string> errors;       // trials that could not be read, with the file and the cause
 };
 
 /// Writes `<out>/results.json`, `<out>/summary.csv` and `<out>/trials/<uuid>.csv`. Re-analyses each
