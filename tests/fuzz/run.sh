@@ -1,15 +1,21 @@
 #!/usr/bin/env bash
 # Builds the fuzz targets with clang (-DSWAYLAB_FUZZ=ON, ASan + UBSan) and runs each for SECONDS
 # (default 300), two at a time, with seed corpora made by the project's own writers and simulator.
+# `run.sh runs=N` runs each target for N inputs instead (CI's short run). Exits 1 when a target
+# found a crash, a leak of the limits or a timeout.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
-secs="${1:-300}"
+arg="${1:-300}"
+case "$arg" in
+  runs=*) limit="-runs=${arg#runs=}" ;;
+  *) limit="-max_total_time=$arg" ;;
+esac
 build="$root/build-fuzz"
 CC=clang CXX=clang++ cmake -S "$root" -B "$build" -G Ninja -DSWAYLAB_FUZZ=ON -DSWAYLAB_SANITIZE=ON \
   -DSWAYLAB_BUILD_GUI=OFF -DSWAYLAB_BUILD_BENCH=OFF -DSWAYLAB_BUILD_TESTS=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
-cmake --build "$build" -j2 --target fuzz_text fuzz_c3d fuzz_serial_line fuzz_trial_h5 fuzz_analysis
+cmake --build "$build" -j2 --target fuzz_text fuzz_c3d fuzz_serial_line fuzz_trial_h5 fuzz_journal fuzz_analysis
 corpus="$build/corpus"
-mkdir -p "$corpus"/{text,c3d,serial_line,trial_h5,analysis}
+mkdir -p "$corpus"/{text,c3d,serial_line,trial_h5,journal,analysis}
 # Seeds: a simulated trial as CSV and HDF5, a C3D from the project's writer, protocol lines.
 cli="$root/build/app/swaylab-cli"
 if [ -x "$cli" ]; then
@@ -22,6 +28,16 @@ if [ -x "$cli" ]; then
            NR <= 40 { printf "%.3f", $1; for (i = 2; i <= 9; ++i) printf "\t%.6f", (i >= 8 ? 100 * $i : $i); print "" }' \
     "$corpus/text/sim.csv" > "$corpus/text/plain.txt"
   rm "$corpus/text/sim.csv"
+  # A journal as a killed recording leaves it (the project's own journal writer).
+  jstudy="$build/journal-study"
+  rm -rf "$jstudy"
+  "$cli" patients --study "$jstudy" add --name Fuzz --height-cm 170 --mass-kg 70 --mrn F >/dev/null
+  "$cli" record --study "$jstudy" --patient F --protocol quiet-stance --duration 20 >/dev/null &
+  rec=$!
+  sleep 2
+  kill -9 "$rec" 2>/dev/null || true
+  wait "$rec" 2>/dev/null || true
+  for j in "$jstudy"/journal/*.part; do [ -f "$j" ] && head -c 60000 "$j" > "$corpus/journal/killed.part"; done
 fi
 printf '#SWAYLAB,1,RATE=80,CHANNELS=tl[N];tr[N];bl[N];br[N]\n' > "$corpus/serial_line/h"
 printf '0,171.2,168.9,175.0,169.3*5A\n' > "$corpus/serial_line/d"
@@ -30,14 +46,24 @@ for f in "$root"/../shared/data/c3d/*/*.c3d "$root"/../shared/data/c3d/*/*.C3D; 
   [ -f "$f" ] && [ "$(stat -c %s "$f")" -lt 400000 ] && cp "$f" "$corpus/c3d/" || true
 done
 export ASAN_OPTIONS="detect_leaks=0:allocator_may_return_null=1"
-run() { "$build/tests/fuzz/fuzz_$1" -max_total_time="$secs" -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 "$corpus/$1" 2>&1 | tail -12 > "$build/fuzz_$1.log"; }
+failed="$build/fuzz-failed"
+rm -f "$failed"
+run() {
+  "$build/tests/fuzz/fuzz_$1" "$limit" -timeout=30 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 \
+    -artifact_prefix="$build/fuzz_$1-" "$corpus/$1" > "$build/fuzz_$1.log" 2>&1 || echo "$1" >> "$failed"
+}
 run text & run c3d & wait
 run serial_line & run trial_h5 & wait
+run journal
 # The analysis: seeds of every layout at 100 Hz, 30 s (the rest of each input damages the trial).
 for layout in 0 1 2 3 4 5 6 7 248 249 250 251; do
   printf "\\x$(printf %02x $layout)\\x00\\xb8\\x0b\\x01\\x02\\x03\\x04" > "$corpus/analysis/seed$layout"
 done
 run analysis
-for t in text c3d serial_line trial_h5 analysis; do
-  echo "== fuzz_$t"; grep -E 'stat::number_of_executed_units|stat::peak_rss_mb|ERROR|crash' "$build/fuzz_$t.log" || true
+for t in text c3d serial_line trial_h5 journal analysis; do
+  echo "== fuzz_$t"; grep -E 'stat::number_of_executed_units|stat::peak_rss_mb|ERROR|crash-|timeout-' "$build/fuzz_$t.log" || true
 done
+if [ -f "$failed" ]; then
+  echo "fuzz: a finding in: $(tr '\n' ' ' < "$failed")(logs and inputs in $build)"
+  exit 1
+fi
