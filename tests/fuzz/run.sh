@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Builds the fuzz targets with clang (-DSWAYLAB_FUZZ=ON, ASan + UBSan) and runs each for SECONDS
 # (default 300), two at a time, with seed corpora made by the project's own writers and simulator.
-# `run.sh runs=N` runs each target for N inputs instead (CI's short run). Exits 1 when a target
-# found a crash, a leak of the limits or a timeout.
+# `run.sh runs=N` runs each target for N inputs instead (CI's short run); FUZZ_SKIP="t ..." leaves
+# targets out. Exits 1 when a target found a crash, a leak of the limits or a timeout.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 arg="${1:-300}"
@@ -49,7 +49,11 @@ export ASAN_OPTIONS="detect_leaks=0:allocator_may_return_null=1"
 failed="$build/fuzz-failed"
 rm -f "$failed"
 run() {
-  "$build/tests/fuzz/fuzz_$1" "$limit" -timeout=30 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 \
+  case " ${FUZZ_SKIP:-} " in *" $1 "*) echo "fuzz_$1: skipped (FUZZ_SKIP)" > "$build/fuzz_$1.log"; return 0 ;; esac
+  # A trial file of a second is ~70 kB: a shorter limit would cut every seed (and its seal) short.
+  local len=65536
+  [ "$1" = trial_h5 ] && len=262144
+  "$build/tests/fuzz/fuzz_$1" "$limit" -timeout=30 -rss_limit_mb=2048 -max_len="$len" -print_final_stats=1 \
     -artifact_prefix="$build/fuzz_$1-" "$corpus/$1" > "$build/fuzz_$1.log" 2>&1 || echo "$1" >> "$failed"
 }
 run text & run c3d & wait
