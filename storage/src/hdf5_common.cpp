@@ -29,9 +29,9 @@ void quiet() {
 
 namespace {
 
-// "\nSWAYLAB-SEAL sha256 " + 64 hex digits + "\n"
+// "\nSWAYLAB-SEAL sha256 " + 64 hex digits + "\n"; the second seal says "SWAYLAB-SEAL2".
 constexpr std::string_view kMagic = "\nSWAYLAB-SEAL sha256 ";
-constexpr std::size_t kSealBytes = kMagic.size() + 64 + 1;
+constexpr std::string_view kMagic2 = "\nSWAYLAB-SEAL2 sha256 ";
 
 std::string digestOf(std::string_view bytes) {
     return sha256Hex(bytes);
@@ -130,24 +130,34 @@ void checkInChild(const std::string& path, const std::string& image,
 
 }  // namespace
 
-void seal(std::string& image) {
+void seal(std::string& image, bool fixedStrings) {
     const std::string digest = digestOf(image);
-    image.append(kMagic).append(digest).append("\n");
+    image.append(fixedStrings ? kMagic2 : kMagic).append(digest).append("\n");
 }
 
 SafeFile::SafeFile(const std::string& path, std::size_t maxBytes, const std::function<void(hid_t)>& check) {
     const std::string image = readFileBytes(path, maxBytes);
     size_ = image.size();
     const std::string_view all(image);
-    if (image.size() > kSealBytes && all.substr(image.size() - kSealBytes, kMagic.size()) == kMagic) {
-        const std::size_t body = image.size() - kSealBytes;
-        const std::string stored(all.substr(body + kMagic.size(), 64));
+    auto sealedWith = [&](std::string_view magic) {
+        const std::size_t n = magic.size() + 64 + 1;
+        return image.size() > n && all.substr(image.size() - n, magic.size()) == magic;
+    };
+    const bool second = sealedWith(kMagic2);
+    if (second || sealedWith(kMagic)) {
+        const std::string_view magic = second ? kMagic2 : kMagic;
+        const std::size_t body = image.size() - (magic.size() + 64 + 1);
+        const std::string stored(all.substr(body + magic.size(), 64));
         const std::string actual = digestOf(all.substr(0, body));
         if (stored != actual)
             throw ReadError(path, "bytes 0-" + std::to_string(body),
                             "damaged: its content no longer matches the SHA-256 it was written with (" +
                                 stored.substr(0, 12) + "…, now " + actual.substr(0, 12) + "…)");
         sealed_ = true;
+        fixedStrings_ = second;
+        // Variable-length strings come from HDF5's global heap, which a forged seal does not make
+        // safe: such a file is parsed in a child first, as an unsealed one.
+        if (!second) checkInChild(path, image, check);
     } else {
         if (!looksHdf5(std::string_view(image).substr(0, 4096)))
             throw ReadError(path, "offset 0", "not an HDF5 file (no HDF5 signature)");

@@ -31,8 +31,12 @@ struct Handle {
 /// Every trial file SwayLab writes ends with a seal after the HDF5 image (HDF5 ignores bytes past its
 /// end of file): a magic word and the SHA-256 of the bytes before it, so that any damage is found
 /// before HDF5 parses the file (HDF5 itself crashes or hangs on some damaged files).
-/// Appends the seal to a file image.
-void seal(std::string& image);
+/// The second seal ("SWAYLAB-SEAL2") also says that the file stores every string fixed-length:
+/// nothing in it is read through HDF5's global heap, whose damage crashes HDF5 (H5HG_read) even
+/// under a valid seal. Files with the first seal (variable-length strings) are parsed in a child
+/// process first, as unsealed ones are.
+/// Appends the seal to a file image; `fixedStrings`: the second seal.
+void seal(std::string& image, bool fixedStrings);
 
 /// An HDF5 file opened read-only from its bytes in memory, after they were checked: a sealed file by
 /// its digest (ReadError "damaged" when it does not match), any other (an older trial file, a
@@ -48,11 +52,13 @@ class SafeFile {
     /// The file's size in bytes (for checks of declared sizes).
     std::size_t size() const { return size_; }
     bool sealed() const { return sealed_; }
+    /// Sealed as storing every string fixed-length: a variable-length string in it is damage.
+    bool fixedStrings() const { return fixedStrings_; }
 
   private:
     hid_t file_ = -1;
     std::size_t size_ = 0;
-    bool sealed_ = false;
+    bool sealed_ = false, fixedStrings_ = false;
 };
 
 /// 10^k for the integer storage of series (value = stored / 10^decimal_scale, schema 2).

@@ -17,8 +17,10 @@ namespace {
 // allocating for it.
 class Reader {
   public:
-    Reader(hid_t file, const std::string& path, std::size_t fileBytes)
-        : path_(path), file_(file), fileBytes_(fileBytes) {}
+    /// `fixedOnly`: the file is sealed as storing fixed-length strings only; a variable-length one
+    /// is then refused, never read (it would come from HDF5's global heap).
+    Reader(hid_t file, const std::string& path, std::size_t fileBytes, bool fixedOnly = false)
+        : path_(path), file_(file), fileBytes_(fileBytes), fixedOnly_(fixedOnly) {}
     bool exists(const std::string& obj) const {
         // Check each path component so that a missing parent is not an error.
         std::size_t pos = 1;
@@ -74,16 +76,54 @@ class Reader {
         if (H5Sget_simple_extent_ndims(space) != 1 || H5Sget_simple_extent_dims(space, &n, nullptr) < 0 ||
             n > fileBytes_ / 8)
             throw ReadError(path_, name, "expected a list of strings as long as the file can hold");
+        h5::Handle ftype(H5Dget_type(ds), H5Tclose);
+        if (H5Tget_class(ftype) != H5T_STRING) throw ReadError(path_, name, "expected a list of strings");
+        std::vector<std::string> out;
+        if (const std::size_t size = fixedSize(ftype, name)) {
+            // Fixed-length: n × size bytes from the dataset's own storage, at most the file's size.
+            if (n * size > fileBytes_) throw ReadError(path_, name, "declares more text than the file holds");
+            h5::Handle type(memoryString(size), H5Tclose);
+            std::string buf(static_cast<std::size_t>(n) * size, '\0');
+            if (n > 0 && H5Dread(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()) < 0)
+                throw ReadError(path_, name, "cannot read strings");
+            for (std::size_t i = 0; i < n; ++i) out.push_back(unpad(buf.data() + i * size, size));
+            return out;
+        }
         h5::Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
         H5Tset_size(type, H5T_VARIABLE);
         H5Tset_cset(type, H5T_CSET_UTF8);
         std::vector<char*> ptrs(n, nullptr);
         if (n > 0 && H5Dread(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, ptrs.data()) < 0)
             throw ReadError(path_, name, "cannot read strings");
-        std::vector<std::string> out;
         for (char* p : ptrs) out.emplace_back(p ? p : "");
         if (n > 0) H5Dvlen_reclaim(type, space, H5P_DEFAULT, ptrs.data());
         return out;
+    }
+    /// The size of a fixed-length string type; 0 for a variable-length one, which a file sealed as
+    /// having none must not hold (ReadError: damage).
+    std::size_t fixedSize(hid_t ftype, const std::string& where) const {
+        if (H5Tis_variable_str(ftype) > 0) {
+            if (fixedOnly_)
+                throw ReadError(path_, where,
+                                "damaged: a variable-length string in a file sealed as having none");
+            return 0;
+        }
+        const std::size_t size = H5Tget_size(ftype);
+        if (size == 0 || size > fileBytes_)
+            throw ReadError(path_, where, "damaged: a string larger than the file");
+        return size;
+    }
+    static hid_t memoryString(std::size_t size) {  // a new type id: the caller closes it
+        const hid_t type = H5Tcopy(H5T_C_S1);
+        H5Tset_size(type, size);
+        H5Tset_strpad(type, H5T_STR_NULLPAD);
+        H5Tset_cset(type, H5T_CSET_UTF8);
+        return type;
+    }
+    static std::string unpad(const char* p, std::size_t size) {
+        std::size_t n = 0;
+        while (n < size && p[n] != '\0') ++n;
+        return std::string(p, n);
     }
     std::optional<std::string> attrString(const std::string& obj, const std::string& key) const {
         if (obj != "/" && !exists(obj)) return std::nullopt;
@@ -91,6 +131,14 @@ class Reader {
         h5::Handle a(H5Aopen_by_name(file_, obj.c_str(), key.c_str(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
         h5::Handle ftype(H5Aget_type(a), H5Tclose);
         if (H5Tget_class(ftype) != H5T_STRING) return std::nullopt;
+        if (H5Sget_simple_extent_npoints(h5::Handle(H5Aget_space(a), H5Sclose)) != 1)
+            throw ReadError(path_, obj + "@" + key, "expected one string");
+        if (const std::size_t size = fixedSize(ftype, obj + "@" + key)) {
+            h5::Handle type(memoryString(size), H5Tclose);
+            std::string buf(size, '\0');
+            if (H5Aread(a, type, buf.data()) < 0) return std::nullopt;
+            return unpad(buf.data(), size);
+        }
         h5::Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
         H5Tset_size(type, H5T_VARIABLE);
         H5Tset_cset(type, H5T_CSET_UTF8);
@@ -130,6 +178,7 @@ class Reader {
     std::string path_;
     hid_t file_;
     std::size_t fileBytes_;
+    bool fixedOnly_ = false;
 };
 
 }  // namespace
@@ -308,7 +357,7 @@ TrialFileContents readTrialFile(const std::string& path, bool withTruth) {
         const h5::SafeFile file(path, kMaxTrialFileBytes, [&](hid_t f) {
             (void)readContents(Reader(f, path, kMaxTrialFileBytes), path, withTruth);
         });
-        return readContents(Reader(file.id(), path, file.size()), path, withTruth);
+        return readContents(Reader(file.id(), path, file.size(), file.fixedStrings()), path, withTruth);
     } catch (const std::bad_alloc&) {
         throw ReadError(path, "", "out of memory reading it (damaged, or larger than this machine can hold)");
     }

@@ -52,8 +52,9 @@ class Writer {
     ~Writer() {
         if (file_ >= 0) H5Fclose(file_);
     }
-    /// The complete file image; closes the in-memory file.
-    std::string image() {
+    /// The complete file image, sealed (with the second seal when every string is fixed-length);
+    /// closes the in-memory file.
+    std::string image(bool fixedStrings = true) {
         if (H5Fflush(file_, H5F_SCOPE_GLOBAL) < 0) throw StorageError(path_ + ": HDF5 flush failed");
         const ssize_t n = H5Fget_file_image(file_, nullptr, 0);
         if (n <= 0) throw StorageError(path_ + ": cannot take the HDF5 file image");
@@ -64,7 +65,7 @@ class Writer {
             throw StorageError(path_ + ": cannot take the HDF5 file image");
         H5Fclose(file_);
         file_ = -1;
-        h5::seal(bytes);  // the SHA-256 of the image after it (hdf5_common.h)
+        h5::seal(bytes, fixedStrings);  // the SHA-256 of the image after it (hdf5_common.h)
         return bytes;
     }
     hid_t root() const { return file_; }
@@ -114,31 +115,40 @@ class Writer {
         }
         if (!unit.empty()) attr(name, "unit", unit);
     }
+    // Strings are fixed-length (UTF-8, padded with NULs to the longest): nothing goes to HDF5's
+    // global heap (the second seal says so; hdf5_common.h).
+    static hid_t fixedString(std::size_t size) {  // a new type id: the caller closes it
+        const hid_t type = H5Tcopy(H5T_C_S1);
+        H5Tset_size(type, std::max<std::size_t>(1, size));
+        H5Tset_strpad(type, H5T_STR_NULLPAD);
+        H5Tset_cset(type, H5T_CSET_UTF8);
+        return type;
+    }
     void strings(const std::string& name, const std::vector<std::string>& v) {
         const hsize_t n = v.size();
-        h5::Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
-        H5Tset_size(type, H5T_VARIABLE);
-        H5Tset_cset(type, H5T_CSET_UTF8);
+        std::size_t size = 1;
+        for (const auto& s : v) size = std::max(size, s.size());
+        h5::Handle type(fixedString(size), H5Tclose);
         h5::Handle space(H5Screate_simple(1, &n, nullptr), H5Sclose);
         h5::Handle ds(H5Dcreate2(file_, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
                       H5Dclose);
         if (ds < 0) throw StorageError(path_ + ": cannot create dataset " + name);
-        std::vector<const char*> ptrs;
-        for (const auto& s : v) ptrs.push_back(s.c_str());
-        if (n > 0 && H5Dwrite(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, ptrs.data()) < 0)
+        std::string buf(static_cast<std::size_t>(n) * size, '\0');
+        for (std::size_t i = 0; i < v.size(); ++i)
+            std::copy(v[i].begin(), v[i].end(), buf.begin() + i * size);
+        if (n > 0 && H5Dwrite(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()) < 0)
             throw StorageError(path_ + ": writing " + name + " failed");
     }
     void attr(const std::string& obj, const std::string& key, const std::string& value) {
-        h5::Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
-        H5Tset_size(type, H5T_VARIABLE);
-        H5Tset_cset(type, H5T_CSET_UTF8);
+        h5::Handle type(fixedString(value.size()), H5Tclose);
         h5::Handle space(H5Screate(H5S_SCALAR), H5Sclose);
         h5::Handle a(H5Acreate_by_name(file_, obj.c_str(), key.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT,
                                        H5P_DEFAULT),
                      H5Aclose);
         if (a < 0) throw StorageError(path_ + ": cannot write attribute " + obj + "@" + key);
-        const char* p = value.c_str();
-        H5Awrite(a, type, &p);
+        std::string padded = value;
+        if (padded.empty()) padded.push_back('\0');
+        H5Awrite(a, type, padded.data());
     }
     void attr(const std::string& obj, const std::string& key, double value) {
         h5::Handle space(H5Screate(H5S_SCALAR), H5Sclose);
@@ -377,7 +387,9 @@ void rewriteTrialResults(const std::string& path, const Recording& rec, const Tr
                 throw StorageError(path + ": cannot copy " + g + " into the rewritten file");
         }
         writeResults(w, result);
-        bytes = w.image();
+        // The copied groups keep their strings as stored: an older file's variable-length strings
+        // keep the first seal (and its check in a child process when read).
+        bytes = w.image(safe.fixedStrings());
     }
     lock.unlock();
     writeFileAtomically(path, bytes);

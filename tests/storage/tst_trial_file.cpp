@@ -192,6 +192,162 @@ class TestTrialFile : public QObject {
         writeTrialFile(good, simulate(p), TrialInfo{}, nullptr);
         QVERIFY(readTrialFile(good).recording.samples() == 100);
     }
+    // Trial files store every string fixed-length under the second seal (nothing from HDF5's global
+    // heap, whose damage crashes HDF5 under a valid seal). A file of the first format (variable-
+    // length strings, first seal; made here from a new one with HDF5 itself) is still read, with
+    // the same contents; variable-length strings under the second seal are damage and refused.
+    void olderVariableLengthFilesAreReadAndForgedOnesRefused() {
+        QTemporaryDir dir;
+        SimulationParams sp;
+        sp.duration_s = 5;
+        const Recording rec = simulate(sp);
+        TrialInfo info;
+        info.patient_id = "7";
+        info.protocol = "romberg";
+        info.condition = "ec-firm";
+        info.examiner = "Dr Ünal";  // UTF-8 survives both forms
+        const TrialResult r = analyze(rec, AnalysisOptions{});
+        const std::string path = dir.filePath("new.h5").toStdString();
+        writeTrialFile(path, rec, info, &r);
+        const TrialFileContents fresh = readTrialFile(path);
+        QByteArray bytes = [&] {
+            QFile f(QString::fromStdString(path));
+            f.open(QIODevice::ReadOnly);
+            return f.readAll();
+        }();
+        const QByteArray seal2 = "\nSWAYLAB-SEAL2 sha256 ";
+        const qsizetype at = bytes.lastIndexOf(seal2);
+        QVERIFY2(at > 0 && bytes.size() - at == seal2.size() + 65, "the new file has the second seal");
+        // The image, with every string attribute and string dataset rewritten variable-length.
+        const QString image = dir.filePath("image.h5");
+        {
+            QFile f(image);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write(bytes.left(at));
+        }
+        const hid_t file = H5Fopen(image.toUtf8().constData(), H5F_ACC_RDWR, H5P_DEFAULT);
+        QVERIFY(file >= 0);
+        std::vector<std::string> objects;
+        H5Ovisit2(
+            file, H5_INDEX_NAME, H5_ITER_INC,
+            [](hid_t, const char* name, const H5O_info_t*, void* out) -> herr_t {
+                static_cast<std::vector<std::string>*>(out)->push_back(name);
+                return 0;
+            },
+            &objects, H5O_INFO_BASIC);
+        const hid_t vlen = H5Tcopy(H5T_C_S1);
+        H5Tset_size(vlen, H5T_VARIABLE);
+        H5Tset_cset(vlen, H5T_CSET_UTF8);
+        auto fixedText = [](hid_t type, const char* p) {
+            return std::string(p, strnlen(p, H5Tget_size(type)));
+        };
+        int converted = 0;
+        for (const std::string& o : objects) {
+            const hid_t obj = H5Oopen(file, o.c_str(), H5P_DEFAULT);
+            H5O_info_t oi;
+            H5Oget_info2(obj, &oi, H5O_INFO_BASIC | H5O_INFO_NUM_ATTRS);
+            std::vector<std::pair<std::string, std::string>> attrs;
+            for (hsize_t k = 0; k < oi.num_attrs; ++k) {
+                // In creation order where the file keeps it (as the writer made them), else by name.
+                hid_t a =
+                    H5Aopen_by_idx(obj, ".", H5_INDEX_CRT_ORDER, H5_ITER_INC, k, H5P_DEFAULT, H5P_DEFAULT);
+                if (a < 0)
+                    a = H5Aopen_by_idx(obj, ".", H5_INDEX_NAME, H5_ITER_INC, k, H5P_DEFAULT, H5P_DEFAULT);
+                const hid_t t = H5Aget_type(a);
+                if (H5Tget_class(t) == H5T_STRING && H5Tis_variable_str(t) == 0) {
+                    std::string buf(H5Tget_size(t), '\0');
+                    H5Aread(a, t, buf.data());
+                    char name[256];
+                    H5Aget_name(a, sizeof name, name);
+                    attrs.emplace_back(name, fixedText(t, buf.data()));
+                }
+                H5Tclose(t);
+                H5Aclose(a);
+            }
+            for (const auto& [name, value] : attrs) {
+                H5Adelete(obj, name.c_str());
+                const hid_t space = H5Screate(H5S_SCALAR);
+                const hid_t a = H5Acreate2(obj, name.c_str(), vlen, space, H5P_DEFAULT, H5P_DEFAULT);
+                const char* p = value.c_str();
+                H5Awrite(a, vlen, &p);
+                H5Aclose(a);
+                H5Sclose(space);
+                ++converted;
+            }
+            H5Oclose(obj);
+            if (oi.type != H5O_TYPE_DATASET) continue;
+            const hid_t ds = H5Dopen2(file, o.c_str(), H5P_DEFAULT);
+            const hid_t t = H5Dget_type(ds);
+            if (H5Tget_class(t) == H5T_STRING && H5Tis_variable_str(t) == 0) {
+                const hid_t space = H5Dget_space(ds);
+                const hssize_t n = H5Sget_simple_extent_npoints(space);
+                const std::size_t size = H5Tget_size(t);
+                std::string buf(static_cast<std::size_t>(n) * size, '\0');
+                H5Dread(ds, t, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data());
+                std::vector<std::string> values;
+                for (hssize_t k = 0; k < n; ++k) values.push_back(fixedText(t, buf.data() + k * size));
+                H5Dclose(ds);
+                H5Ldelete(file, o.c_str(), H5P_DEFAULT);
+                const hid_t nds =
+                    H5Dcreate2(file, o.c_str(), vlen, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+                std::vector<const char*> ptrs;
+                for (const auto& v : values) ptrs.push_back(v.c_str());
+                if (n > 0) H5Dwrite(nds, vlen, H5S_ALL, H5S_ALL, H5P_DEFAULT, ptrs.data());
+                H5Dclose(nds);
+                H5Sclose(space);
+                ++converted;
+            } else {
+                H5Dclose(ds);
+            }
+            H5Tclose(t);
+        }
+        H5Tclose(vlen);
+        H5Fclose(file);
+        QVERIFY2(converted > 20, qPrintable(QString::number(converted)));
+        QByteArray legacy = [&] {
+            QFile f(image);
+            f.open(QIODevice::ReadOnly);
+            return f.readAll();
+        }();
+        auto sealed = [&](const QByteArray& magic) {
+            return legacy + magic + QCryptographicHash::hash(legacy, QCryptographicHash::Sha256).toHex() +
+                   "\n";
+        };
+        auto save = [&](const QString& name, const QByteArray& b) {
+            QFile f(dir.filePath(name));
+            f.open(QIODevice::WriteOnly);
+            f.write(b);
+            return dir.filePath(name).toStdString();
+        };
+        // The first form, first seal: read (in a child process first), the same contents.
+        const TrialFileContents old = readTrialFile(save("old.h5", sealed("\nSWAYLAB-SEAL sha256 ")));
+        QCOMPARE(old.info.uuid, fresh.info.uuid);
+        QCOMPARE(old.info.condition, std::string("ec-firm"));
+        QCOMPARE(old.info.examiner, std::string("Dr Ünal"));
+        // (The conversion above re-creates the attributes, so their order may differ: compared as sets.)
+        auto sorted = [](auto v) {
+            std::sort(v.begin(), v.end());
+            return v;
+        };
+        QCOMPARE(sorted(old.conventions), sorted(fresh.conventions));
+        QCOMPARE(old.recording.samples(), fresh.recording.samples());
+        QCOMPARE(old.measures.size(), fresh.measures.size());
+        for (std::size_t k = 0; k < old.measures.size(); ++k) {
+            QCOMPARE(old.measures[k].id, fresh.measures[k].id);
+            QCOMPARE(old.measures[k].unit, fresh.measures[k].unit);
+            QCOMPARE(old.measures[k].value.has_value(), fresh.measures[k].value.has_value());
+            if (old.measures[k].value) QCOMPARE(*old.measures[k].value, *fresh.measures[k].value);
+        }
+        // Variable-length strings under the second seal: damage, refused before any is read.
+        try {
+            (void)readTrialFile(save("forged.h5", sealed(seal2)));
+            QFAIL("a variable-length string under the second seal was read");
+        } catch (const ReadError& e) {
+            QVERIFY2(std::string(e.what()).find("variable-length string in a file sealed as having none") !=
+                         std::string::npos,
+                     e.what());
+        }
+    }
     void failedWriteLeavesTheOldFile() {
         QTemporaryDir dir;
         const std::string path = dir.filePath("keep.h5").toStdString();
