@@ -161,13 +161,18 @@ class Reader {
         if (!exists(obj)) return out;
         h5::Handle o(H5Oopen(file_, obj.c_str(), H5P_DEFAULT), H5Oclose);
         H5O_info_t info;
-        H5Oget_info2(o, &info, H5O_INFO_NUM_ATTRS);
+        if (H5Oget_info2(o, &info, H5O_INFO_NUM_ATTRS) < 0)
+            throw ReadError(path_, obj, "damaged: its attributes cannot be listed");
+        // A damaged header may declare billions of attributes: each failed lookup costs HDF5 an error
+        // stack, so a count beyond what the file can hold, or one lookup that fails, is damage.
+        if (info.num_attrs > fileBytes_ / 16)
+            throw ReadError(path_, obj, "damaged: declares " + std::to_string(info.num_attrs) + " attributes");
         for (hsize_t i = 0; i < info.num_attrs; ++i) {
             char name[512];
             if (H5Aget_name_by_idx(o, ".", H5_INDEX_CRT_ORDER, H5_ITER_INC, i, name, sizeof name,
                                    H5P_DEFAULT) < 0 &&
                 H5Aget_name_by_idx(o, ".", H5_INDEX_NAME, H5_ITER_INC, i, name, sizeof name, H5P_DEFAULT) < 0)
-                continue;
+                throw ReadError(path_, obj, "damaged: attribute " + std::to_string(i) + " cannot be read");
             if (auto v = attrString(obj, name)) out.emplace_back(name, *v);
         }
         return out;
