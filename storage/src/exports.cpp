@@ -172,7 +172,7 @@ ExportSummary exportStudy(const Study& study, const QString& out, const ExportOp
         ++done;
         TrialFileContents c;
         try {
-            c = readTrialFile(study.trialPath(t.uuid).toStdString());
+            c = readTrialFile(study.trialPath(t.uuid).toStdString(), true, TrialSource::OwnStudy);
         } catch (const std::exception& e) {
             sum.errors.push_back(e.what());
             continue;

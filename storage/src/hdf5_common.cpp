@@ -135,7 +135,8 @@ void seal(std::string& image, bool fixedStrings) {
     image.append(fixedStrings ? kMagic2 : kMagic).append(digest).append("\n");
 }
 
-SafeFile::SafeFile(const std::string& path, std::size_t maxBytes, const std::function<void(hid_t)>& check) {
+SafeFile::SafeFile(const std::string& path, std::size_t maxBytes, const std::function<void(hid_t)>& check,
+                   bool untrusted) {
     const std::string image = readFileBytes(path, maxBytes);
     size_ = image.size();
     const std::string_view all(image);
@@ -157,7 +158,7 @@ SafeFile::SafeFile(const std::string& path, std::size_t maxBytes, const std::fun
         fixedStrings_ = second;
         // Variable-length strings come from HDF5's global heap, which a forged seal does not make
         // safe: such a file is parsed in a child first, as an unsealed one.
-        if (!second) checkInChild(path, image, check);
+        if (!second || untrusted) checkInChild(path, image, check);
     } else {
         if (!looksHdf5(std::string_view(image).substr(0, 4096)))
             throw ReadError(path, "offset 0", "not an HDF5 file (no HDF5 signature)");

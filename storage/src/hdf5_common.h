@@ -39,12 +39,14 @@ struct Handle {
 void seal(std::string& image, bool fixedStrings);
 
 /// An HDF5 file opened read-only from its bytes in memory, after they were checked: a sealed file by
-/// its digest (ReadError "damaged" when it does not match), any other (an older trial file, a
-/// foreign HDF5 file) by parsing it first in a child process with a time and memory limit, running
-/// `check` there (ReadError when it fails, crashes, hangs or runs out of memory). Call under lock().
+/// its digest (ReadError "damaged" when it does not match); a file that is not sealed with the
+/// second seal, or any file when `untrusted`, also by parsing it first in a child process with a
+/// time and memory limit, running `check` there (ReadError when it fails, crashes, hangs or runs
+/// out of memory). Call under lock().
 class SafeFile {
   public:
-    SafeFile(const std::string& path, std::size_t maxBytes, const std::function<void(hid_t)>& check);
+    SafeFile(const std::string& path, std::size_t maxBytes, const std::function<void(hid_t)>& check,
+             bool untrusted = true);
     ~SafeFile();
     SafeFile(const SafeFile&) = delete;
     SafeFile& operator=(const SafeFile&) = delete;

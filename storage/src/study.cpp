@@ -487,7 +487,7 @@ std::size_t Study::reanalyze(const AnalysisOptions& opt,
         std::optional<std::pair<QString, QString>> row;
         std::string error;
         try {
-            TrialFileContents c = readTrialFile(path.toStdString(), false);
+            TrialFileContents c = readTrialFile(path.toStdString(), false, TrialSource::OwnStudy);
             const TrialResult r = analyze(c.recording, opt);
             rewriteTrialResults(path.toStdString(), c.recording, c.info, r);
             std::vector<std::pair<std::string, std::optional<double>>> sum;

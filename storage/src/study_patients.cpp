@@ -162,7 +162,7 @@ void Study::setTrialCondition(const QString& uuid, const QString& condition) {
     if (old->condition == condition) return;
     // The file first (it alone is enough to rebuild the row), with its results as stored.
     const std::string path = trialPath(uuid).toStdString();
-    TrialFileContents c = readTrialFile(path);
+    TrialFileContents c = readTrialFile(path, true, TrialSource::OwnStudy);
     c.info.condition = condition.toStdString();
     c.recording.condition = c.info.condition;
     AnalysisOptions ao;

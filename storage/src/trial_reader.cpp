@@ -166,7 +166,8 @@ class Reader {
         // A damaged header may declare billions of attributes: each failed lookup costs HDF5 an error
         // stack, so a count beyond what the file can hold, or one lookup that fails, is damage.
         if (info.num_attrs > fileBytes_ / 16)
-            throw ReadError(path_, obj, "damaged: declares " + std::to_string(info.num_attrs) + " attributes");
+            throw ReadError(path_, obj,
+                            "damaged: declares " + std::to_string(info.num_attrs) + " attributes");
         for (hsize_t i = 0; i < info.num_attrs; ++i) {
             char name[512];
             if (H5Aget_name_by_idx(o, ".", H5_INDEX_CRT_ORDER, H5_ITER_INC, i, name, sizeof name,
@@ -355,13 +356,14 @@ TrialFileContents readContents(const Reader& r, const std::string& path, bool wi
 }
 }  // namespace
 
-TrialFileContents readTrialFile(const std::string& path, bool withTruth) {
+TrialFileContents readTrialFile(const std::string& path, bool withTruth, TrialSource source) {
     const std::lock_guard<std::recursive_mutex> lock(h5::lock());
     h5::quiet();
     try {
-        const h5::SafeFile file(path, kMaxTrialFileBytes, [&](hid_t f) {
-            (void)readContents(Reader(f, path, kMaxTrialFileBytes), path, withTruth);
-        });
+        const h5::SafeFile file(
+            path, kMaxTrialFileBytes,
+            [&](hid_t f) { (void)readContents(Reader(f, path, kMaxTrialFileBytes), path, withTruth); },
+            source == TrialSource::Outside);
         return readContents(Reader(file.id(), path, file.size(), file.fixedStrings()), path, withTruth);
     } catch (const std::bad_alloc&) {
         throw ReadError(path, "", "out of memory reading it (damaged, or larger than this machine can hold)");

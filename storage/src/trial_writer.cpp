@@ -375,7 +375,9 @@ void rewriteTrialResults(const std::string& path, const Recording& rec, const Tr
     std::string bytes;
     {
         // The file as it is now (checked: it was read just before, but may have changed since).
-        const h5::SafeFile safe(path, kMaxTrialFileBytes, [&](hid_t) { (void)readTrialFile(path, false); });
+        const h5::SafeFile safe(
+            path, kMaxTrialFileBytes, [&](hid_t) { (void)readTrialFile(path, false, TrialSource::OwnStudy); },
+            false);  // a trial of the study, as re-analysis reads it
         const hid_t src = safe.id();
         Writer w(path);
         writeHeader(w, rec, info);

@@ -1,4 +1,6 @@
-// HDF5 readers (trial file and APDM IMU layout) on damaged files, structure-aware:
+// HDF5 readers (trial file and APDM IMU layout) on damaged files as they come from outside (a file
+// given on the command line or imported: parsed in a child process first, whatever its seal),
+// structure-aware:
 // - every input is sealed again, with the seal it had (the second one for today's files), before it
 //   is read (the seal is the SHA-256 of the HDF5 image), so the damage reaches HDF5's own parsing
 //   instead of stopping at the seal check, as a file with a forged seal would;

@@ -295,7 +295,8 @@ bool PatientPage::restoreTrial(const QString& uuid) {
 
 bool PatientPage::exportTrial(const QString& uuid, const QString& csvPath) {
     try {
-        const TrialFileContents c = readTrialFile(study_->trialPath(uuid).toStdString());
+        const TrialFileContents c =
+            readTrialFile(study_->trialPath(uuid).toStdString(), true, TrialSource::OwnStudy);
         AnalysisOptions ao;
         ao.conventions = Conventions::fromDescription(c.conventions);
         writeFileAtomically(csvPath.toStdString(), trialCsv(c.recording, analyze(c.recording, ao)));

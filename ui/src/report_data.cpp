@@ -153,7 +153,7 @@ ReportData buildReport(const Study& study, qint64 patientId, const QString& dayI
         }
         TrialFileContents c;
         try {
-            c = readTrialFile(study.trialPath(t.uuid).toStdString());
+            c = readTrialFile(study.trialPath(t.uuid).toStdString(), true, TrialSource::OwnStudy);
         } catch (const std::exception& e) {
             d.quality << QObject::tr("%1: the trial file cannot be read (%2); not used.")
                              .arg(t.uuid, QString::fromStdString(e.what()));

@@ -307,7 +307,7 @@ void ReviewView::setDisplayUnitsCm(bool cm) {
 bool ReviewView::showTrial(Study* study, const QString& uuid) {
     study_ = study;
     try {
-        file_ = readTrialFile(study->trialPath(uuid).toStdString());
+        file_ = readTrialFile(study->trialPath(uuid).toStdString(), true, TrialSource::OwnStudy);
     } catch (const std::exception& e) {
         header_->setText(
             tr("<b>Cannot open the trial:</b> %1").arg(QString::fromStdString(e.what()).toHtmlEscaped()));

@@ -57,8 +57,15 @@ struct TrialFileContents {
 /// written anew from `info` (and `rec` for the condition). Atomic, like writeTrialFile.
 void rewriteTrialResults(const std::string& path, const Recording& rec, const TrialInfo& info,
                          const TrialResult& result);
+/// Where a trial file comes from. HDF5 is not safe on every damaged structure (the fuzzer found
+/// crashes inside it), so a file from outside — given on the command line, imported, found in
+/// trials/ by an index rebuild — is parsed first in a child process with a time and memory limit,
+/// whatever its seal says; a file SwayLab wrote into its own study (trials/<uuid>.h5, read by the
+/// review, the report, exports and re-analysis) is read in-process once its seal matches.
+enum class TrialSource { Outside, OwnStudy };
 /// `withTruth` = false skips the simulator's ground-truth series (not needed to re-analyse).
-TrialFileContents readTrialFile(const std::string& path, bool withTruth = true);
+TrialFileContents readTrialFile(const std::string& path, bool withTruth = true,
+                                TrialSource source = TrialSource::Outside);
 
 /// Reads an IMU recording in the APDM-style layout /Sensors/<id>/{Accelerometer, Gyroscope, Time}
 /// (N×3 float64 in m/s² and rad/s, Time in µs). Axes mapped with ReadOptions::imu_axes; the gyroscope
