@@ -51,9 +51,13 @@ rm -f "$failed"
 run() {
   case " ${FUZZ_SKIP:-} " in *" $1 "*) echo "fuzz_$1: skipped (FUZZ_SKIP)" > "$build/fuzz_$1.log"; return 0 ;; esac
   # A trial file of a second is ~70 kB: a shorter limit would cut every seed (and its seal) short.
-  local len=65536
-  [ "$1" = trial_h5 ] && len=262144
-  "$build/tests/fuzz/fuzz_$1" "$limit" -timeout=30 -rss_limit_mb=2048 -max_len="$len" -print_final_stats=1 \
+  local len=65536 lim="$limit"
+  if [ "$1" = trial_h5 ]; then
+    len=262144
+    # Each input is parsed in a child process first (a file from outside): ~12 inputs a second.
+    case "$lim" in -runs=*) lim="-runs=$(( ${lim#-runs=} / 6 ))" ;; esac
+  fi
+  "$build/tests/fuzz/fuzz_$1" "$lim" -timeout=30 -rss_limit_mb=2048 -max_len="$len" -print_final_stats=1 \
     -artifact_prefix="$build/fuzz_$1-" "$corpus/$1" > "$build/fuzz_$1.log" 2>&1 || echo "$1" >> "$failed"
 }
 run text & run c3d & wait
