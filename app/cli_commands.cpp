@@ -78,7 +78,7 @@ bool stopRequested() {
 std::unique_ptr<Study> openStudy(const QString& dir) {
     auto s = std::make_unique<Study>(dir);
     for (const QString& problem : s->journalProblems())
-        std::fprintf(stderr, "swaylab-cli: %s\n", problem.toLocal8Bit().constData());
+        std::fprintf(stderr, "swaylab-cli: %s\n", printable(problem).c_str());
     return s;
 }
 
@@ -244,7 +244,7 @@ int cmdPatients(const std::vector<std::string>& args) {
         } else {
             for (const auto& pt : list)
                 std::printf("%lld\t%s\t%s\t%.1f cm\t%.1f kg\n", static_cast<long long>(pt.id),
-                            pt.mrn.toUtf8().constData(), pt.name.toUtf8().constData(), pt.height_cm,
+                            printable(pt.mrn).c_str(), printable(pt.name).c_str(), pt.height_cm,
                             pt.mass_kg);
         }
         return 0;
@@ -361,8 +361,8 @@ int cmdTrials(const std::vector<std::string>& args) {
     } else {
         for (const auto& t : rows)
             std::printf("%s\t%lld\t%s\t%s\t%s\t%.1f s\t%lld\n", t.uuid.toUtf8().constData(),
-                        static_cast<long long>(t.patient_id), t.protocol.toUtf8().constData(),
-                        t.condition.toUtf8().constData(), t.status.toUtf8().constData(), t.duration_s,
+                        static_cast<long long>(t.patient_id), printable(t.protocol).c_str(),
+                        printable(t.condition).c_str(), printable(t.status).c_str(), t.duration_s,
                         static_cast<long long>(t.samples));
     }
     return 0;
@@ -446,7 +446,7 @@ int cmdBatch(const std::vector<std::string>& args) {
         if (r.deletedPatientTrials)
             std::printf("left out %zu trial(s) of deleted patients\n", r.deletedPatientTrials);
     }
-    for (const auto& e : errors) std::fprintf(stderr, "swaylab-cli: %s\n", e.c_str());
+    for (const auto& e : errors) std::fprintf(stderr, "swaylab-cli: %s\n", printable(e).c_str());
     return errors.empty() ? 0 : 1;
 }
 
@@ -532,7 +532,7 @@ int cmdRecord(const std::vector<std::string>& args) {
         if (s == DeviceState::Finished || s == DeviceState::Error) finished = true;
     });
     QObject::connect(runner.device(), &Device::problem, &context, [](const QString& m) {
-        std::fprintf(stderr, "swaylab-cli: %s\n", m.toUtf8().constData());
+        std::fprintf(stderr, "swaylab-cli: %s\n", printable(m).c_str());
     });
     stopRequested();  // installs the handlers before acquisition starts
     QElapsedTimer clock;
@@ -587,7 +587,7 @@ int cmdRecord(const std::vector<std::string>& args) {
     std::printf("%s\n", info.uuid.c_str());
     if (!failure.isEmpty())
         std::fprintf(stderr, "swaylab-cli: %s (the samples before it were stored)\n",
-                     failure.toUtf8().constData());
+                     printable(failure).c_str());
     return failure.isEmpty() ? 0 : 1;
 }
 

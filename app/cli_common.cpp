@@ -132,16 +132,23 @@ int runReportingErrors(const std::function<int()>& command) {
     try {
         return command();
     } catch (const UsageError& e) {
-        std::fprintf(stderr, "swaylab-cli: %s\n", e.what());
+        std::fprintf(stderr, "swaylab-cli: %s\n", printable(e.what()).c_str());
         return 2;
     } catch (const std::exception& e) {
-        std::fprintf(stderr, "swaylab-cli: %s\n", e.what());
+        std::fprintf(stderr, "swaylab-cli: %s\n", printable(e.what()).c_str());
         return 1;
     }
 }
 
+std::string printable(std::string_view text) {
+    std::string out(text);
+    for (char& c : out)
+        if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+    return out;
+}
+
 std::string tableText(const std::string& input, const TrialResult& r) {
-    std::string o = input + "\n";
+    std::string o = printable(input) + "\n";
     char buf[512];
     for (const auto& f : r.quality.flags) {
         std::snprintf(buf, sizeof buf, "  [%s] %s: ", toString(f.severity), f.id.c_str());

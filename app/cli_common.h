@@ -2,7 +2,10 @@
 // What the swaylab-cli commands share: option tables, help texts, option → settings.
 #include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
+
+#include <QString>
 
 #include "cli_args.h"
 #include "swaylab/core/analysis.h"
@@ -39,5 +42,13 @@ AnalysisOptions analysisOptionsFrom(const Parsed& p);
 std::string fmtValue(const Measure& m);
 /// The plain-text table of `analyze` without --json.
 std::string tableText(const std::string& input, const TrialResult& r);
+
+/// Text from a file, a file name or a study, made safe for a terminal: every control byte (escape
+/// sequences, tabs, line breaks, bells) becomes '?', so that it can neither drive the terminal nor
+/// break a one-line message or a tab-separated listing.
+std::string printable(std::string_view text);
+inline std::string printable(const char* text) { return printable(std::string_view(text)); }
+inline std::string printable(const std::string& text) { return printable(std::string_view(text)); }
+inline std::string printable(const QString& text) { return printable(text.toUtf8().toStdString()); }
 
 }  // namespace swaylab::cli

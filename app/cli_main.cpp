@@ -53,6 +53,6 @@ int main(int argc, char** argv) {
     for (const Entry& e : kCommands)
         if (cmd == e.name) return swaylab::cli::runReportingErrors([&] { return e.run(rest); });
     std::fprintf(stderr, "swaylab-cli: unknown %s '%s' (see swaylab-cli --help)\n",
-                 cmd.rfind("--", 0) == 0 ? "option" : "command", cmd.c_str());
+                 cmd.rfind("--", 0) == 0 ? "option" : "command", swaylab::cli::printable(cmd).c_str());
     return 2;
 }

@@ -229,6 +229,24 @@ class TestCli : public QObject {
         QCOMPARE(cli({"convert", bad, dir.filePath("out.csv")}).code, 1);
         QVERIFY(!QFile::exists(dir.filePath("out.csv")));
     }
+    // Control bytes from a file name, an argument or a file never reach the terminal raw: an escape
+    // sequence in a name could clear the screen or forge a line of output.
+    void controlBytesAreNeverEchoedRaw() {
+        QTemporaryDir dir;
+        const QString weird = dir.filePath(QString::fromUtf8("we\x1b[2Jird\x07.csv"));
+        QFile f(weird);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("time,cop_ap,cop_ml\n0,0.001,0.002\n0.01,abc,0.002\n");
+        f.close();
+        const auto r = cli({"analyze", weird});
+        QCOMPARE(r.code, 1);
+        QVERIFY2(r.err.contains("we?[2Jird?.csv:line 3"), r.err.constData());
+        const auto u = cli({QString::fromUtf8("bo\x1bgus")});
+        QCOMPARE(u.code, 2);
+        QVERIFY2(u.err.contains("'bo?gus'"), u.err.constData());
+        for (const QByteArray& text : {r.out, r.err, u.out, u.err})
+            for (char c : text) QVERIFY2(static_cast<unsigned char>(c) >= 0x20 || c == '\n', text.constData());
+    }
     void demoStoresAnAnalysedStudy() {
         QTemporaryDir dir;
         const QString s = dir.filePath("study");
