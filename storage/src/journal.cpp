@@ -251,6 +251,29 @@ std::string AsyncJournal::error() const {
     return s_->error;
 }
 
+std::string RecoveredJournal::lossText() const {
+    if (gaps.empty() && !truncated) return {};
+    const double fs = recording.fs > 0 ? recording.fs : 1;
+    std::string t;
+    char buf[200];
+    std::size_t lost = 0;
+    for (const JournalGap& g : gaps) {
+        std::snprintf(buf, sizeof buf, "%s%zu damaged byte(s) at %.2f s: %llu block(s), about %zu samples (%.2f s) lost",
+                      t.empty() ? "" : "; ", g.bytes, static_cast<double>(g.at_sample) / fs,
+                      static_cast<unsigned long long>(g.blocks), g.samples_estimate,
+                      static_cast<double>(g.samples_estimate) / fs);
+        t += buf;
+        lost += g.samples_estimate;
+    }
+    if (truncated) {
+        std::snprintf(buf, sizeof buf, "%sthe last block was incomplete (%zu byte(s) left out)", t.empty() ? "" : "; ",
+                      trailing_bytes);
+        t += buf;
+    }
+    std::snprintf(buf, sizeof buf, "; %zu samples kept", recording.samples());
+    return t + buf;
+}
+
 RecoveredJournal readJournal(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw ReadError(path, "", "cannot open the journal");
@@ -283,68 +306,122 @@ RecoveredJournal readJournal(const std::string& path) {
     g.surface_from_origin_ml = h["origin_ml"].toDouble();
     g.surface_from_origin_down = h["origin_down"].toDouble();
     rec.metadata["source"] = "journal recovery";
-    std::size_t pos = 12 + hlen;
-    auto read = [&](std::size_t& p, void* to, std::size_t n) {
-        if (n > b.size() - p) return false;
-        std::memcpy(to, b.data() + p, n);
-        p += n;
-        return true;
+    // A block is taken only whole: its magic, its length, its CRC and every group inside it check.
+    struct Group {
+        std::uint8_t id;
+        std::uint32_t n;
+        std::size_t at;
     };
-    while (pos < b.size()) {
-        std::uint32_t magic = 0, len = 0, crc = 0;
-        std::size_t p = pos;
-        if (!read(p, &magic, 4) || !read(p, &len, 4) || !read(p, &crc, 4) || magic != 0x314B4C42u ||
-            len > b.size() - p || crc32(b.data() + p, len) != crc) {
-            r.truncated = true;
-            break;
-        }
-        const std::size_t end = p + len;
-        std::uint64_t seq;
-        read(p, &seq, 8);
-        while (p < end) {
-            std::uint8_t id = 0;
-            std::uint32_t n = 0;
-            if (!read(p, &id, 1) || !read(p, &n, 4)) break;
+    auto u32 = [&](std::size_t p) {
+        std::uint32_t v;
+        std::memcpy(&v, b.data() + p, 4);
+        return v;
+    };
+    std::vector<Group> groups;
+    std::uint64_t seq = 0;
+    auto parse = [&](std::size_t at) -> std::size_t {  // the block's end, or 0 if it is not whole
+        if (b.size() - at < 12 + 8 || u32(at) != 0x314B4C42u) return 0;
+        const std::uint32_t len = u32(at + 4), crc = u32(at + 8);
+        const std::size_t p0 = at + 12;
+        if (len < 8 || len > b.size() - p0 || crc32(b.data() + p0, len) != crc) return 0;
+        const std::size_t end = p0 + len;
+        std::memcpy(&seq, b.data() + p0, 8);
+        groups.clear();
+        for (std::size_t p = p0 + 8; p < end;) {
+            if (end - p < 5) return 0;
+            const std::uint8_t id = static_cast<std::uint8_t>(b[p]);
+            const std::uint32_t n = u32(p + 1);
             const std::size_t ch = id == 1 ? 6 : id == 2 ? 4 : id == 3 ? 6 : 0;
-            if (ch == 0 || static_cast<std::size_t>(n) * ch * 8 > end - p) {
-                r.truncated = true;
-                break;
-            }
-            std::vector<Series> s(ch, Series(n));
-            for (auto& x : s) read(p, x.data(), n * 8);
-            auto app = [](Series& to, const Series& from) { to.insert(to.end(), from.begin(), from.end()); };
-            if (id == 1) {
+            p += 5;
+            if (ch == 0 || static_cast<std::size_t>(n) * ch * 8 > end - p) return 0;
+            groups.push_back({id, n, p});
+            p += static_cast<std::size_t>(n) * ch * 8;
+        }
+        return end;
+    };
+    auto append = [&]() {
+        auto app = [&](Series& to, std::size_t at, std::uint32_t n) {
+            const std::size_t old = to.size();
+            to.resize(old + n);
+            std::memcpy(to.data() + old, b.data() + at, static_cast<std::size_t>(n) * 8);
+        };
+        for (const Group& gr : groups) {
+            const std::size_t step = static_cast<std::size_t>(gr.n) * 8;
+            std::size_t at = gr.at;
+            auto next = [&](Series& to) {
+                app(to, at, gr.n);
+                at += step;
+            };
+            if (gr.id == 1) {
                 if (rec.plates.empty()) {
                     rec.plates.resize(1);
                     rec.geometry = {g};
                 }
                 auto& pl = rec.plates[0];
-                app(pl.fx, s[0]), app(pl.fy, s[1]), app(pl.fz, s[2]), app(pl.mx, s[3]), app(pl.my, s[4]),
-                    app(pl.mz, s[5]);
-            } else if (id == 2) {
+                for (Series* x : {&pl.fx, &pl.fy, &pl.fz, &pl.mx, &pl.my, &pl.mz}) next(*x);
+            } else if (gr.id == 2) {
                 if (!rec.load_cells) {
                     rec.load_cells = LoadCells{};
                     rec.load_cells->width_ml = h["cells_width_ml"].toDouble(0.433);
                     rec.load_cells->length_ap = h["cells_length_ap"].toDouble(0.238);
                 }
                 auto& c = *rec.load_cells;
-                app(c.tl, s[0]), app(c.tr, s[1]), app(c.bl, s[2]), app(c.br, s[3]);
+                for (Series* x : {&c.tl, &c.tr, &c.bl, &c.br}) next(*x);
             } else {
                 if (!rec.imu) {
                     rec.imu = ImuData{};
                     rec.imu->fs = h["imu_fs"].toDouble();
                 }
                 auto& m = *rec.imu;
-                app(m.acc_ap, s[0]), app(m.acc_ml, s[1]), app(m.acc_v, s[2]);
-                app(m.gyro_ap, s[3]), app(m.gyro_ml, s[4]), app(m.gyro_v, s[5]);
+                for (Series* x : {&m.acc_ap, &m.acc_ml, &m.acc_v, &m.gyro_ap, &m.gyro_ml, &m.gyro_v}) next(*x);
             }
         }
-        if (r.truncated) break;
+    };
+    // Damage in the middle (a bad sector, a torn write) costs only the blocks it touches: the reader
+    // looks for the next whole block after it and goes on, and says what was lost (the sequence
+    // numbers count the blocks; their samples are estimated from the first whole block after it).
+    std::size_t pos = 12 + hlen, lastSamples = 0;
+    std::uint64_t lastSeq = 0;
+    bool any = false;
+    auto samplesNow = [&] { return rec.samples(); };
+    while (pos < b.size()) {
+        std::size_t end = parse(pos);
+        if (end == 0) {
+            std::size_t q = pos + 1;
+            for (; q + 12 <= b.size(); ++q) {
+                q = b.find("BLK1", q);
+                if (q == std::string::npos) break;
+                if ((end = parse(q)) != 0) break;
+            }
+            if (end == 0) {  // nothing whole after the damage: the last block was being written
+                r.truncated = true;
+                r.trailing_bytes = b.size() - pos;
+                break;
+            }
+            JournalGap gap;
+            gap.at_sample = samplesNow();
+            gap.bytes = q - pos;
+            gap.blocks = !any ? seq : seq > lastSeq ? seq - lastSeq - 1 : 0;
+            r.gaps.push_back(gap);
+            pos = q;
+        }
+        const std::size_t before = samplesNow();
+        append();
+        lastSamples = samplesNow() - before;
+        for (JournalGap& gap : r.gaps)  // blocks lost × the samples of the first whole block after
+            if (gap.samples_estimate == 0) gap.samples_estimate = static_cast<std::size_t>(gap.blocks) * lastSamples;
+        lastSeq = seq;
+        any = true;
         ++r.blocks;
         pos = end;
     }
+    // The time axis keeps each gap's estimated length, so that the analysis flags the jump.
     rec.time.resize(rec.samples());
-    for (std::size_t i = 0; i < rec.time.size(); ++i) rec.time[i] = static_cast<double>(i) / rec.fs;
+    std::size_t shift = 0, gi = 0;
+    for (std::size_t i = 0; i < rec.time.size(); ++i) {
+        while (gi < r.gaps.size() && r.gaps[gi].at_sample == i) shift += r.gaps[gi++].samples_estimate;
+        rec.time[i] = static_cast<double>(i + shift) / rec.fs;
+    }
     return r;
 }
 

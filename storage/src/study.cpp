@@ -254,12 +254,16 @@ void Study::recoverJournals() {
                 continue;
             }
             const TrialResult r = analyze(j.recording, AnalysisOptions{});
+            const std::string loss = j.lossText();
             j.info.notes = "recovered from the acquisition journal: " + std::to_string(j.blocks) +
                            " block(s), " + std::to_string(j.recording.samples()) + " samples" +
-                           (j.truncated ? ", last block incomplete" : "");
+                           (loss.empty() ? "" : " (" + loss + ")");
             storeTrial(j.recording, j.info, &r);
             QFile::remove(path);
             recovered_.push_back(uuid);
+            if (!j.gaps.empty())  // damage in the middle: the user is told what was lost
+                journalProblems_ << QStringLiteral("%1: damaged; recovered as trial %2 with losses: %3")
+                                        .arg(path, uuid, QString::fromStdString(loss));
         } catch (const std::exception& e) {
             journalProblems_ << QStringLiteral(
                                     "%1: a recording interrupted last time could not be stored (%2); "

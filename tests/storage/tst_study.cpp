@@ -59,6 +59,88 @@ class TestStudy : public QObject {
         QVERIFY(trials[0].summary_json.contains("cop.ellipse_area_95"));
         QVERIFY(!QFile::exists(again.journalPath(uuid)));
     }
+    // Damage in the middle of a journal (a bad sector, a torn write) costs only the blocks it
+    // touches: the blocks before and after are recovered, the sample values exactly, the time axis
+    // keeps the gap, and the user is told how much was lost. (Reading stopped at the first bad
+    // block: 4 of 10 blocks kept.)
+    void journalDamagedInTheMiddleKeepsWhatIsBeforeAndAfter() {
+        QTemporaryDir dir;
+        const QString path = dir.filePath("study");
+        qint64 pid = 0;
+        {
+            Study s(path);
+            Patient p;
+            p.name = "Torn Journal";
+            p.height_cm = 170;
+            p.mass_kg = 70;
+            pid = s.addPatient(p);
+        }
+        SimulationParams sp;
+        sp.duration_s = 1;
+        sp.imu = false;
+        const Recording rec = simulate(sp);  // 100 samples: one block
+        TrialInfo info;
+        info.uuid = "33333333-4444-4555-8666-777777777777";
+        info.patient_id = std::to_string(pid);
+        info.protocol = "quiet-stance";
+        const QString jpath = path + "/journal/" + QString::fromStdString(info.uuid) + ".part";
+        const std::size_t n = rec.samples();
+        std::vector<qint64> blockStart;
+        {
+            JournalWriter w(jpath.toStdString(), rec, info);
+            for (std::uint64_t k = 0; k < 10; ++k) {
+                SampleBlock b;
+                b.sequence = k;
+                b.data.fs = rec.fs;
+                b.data.plates = rec.plates;
+                b.data.geometry = rec.geometry;
+                for (std::size_t i = 0; i < n; ++i) b.data.plates[0].fx[i] = 1000.0 * k + i;  // block, sample
+                w.flush();
+                blockStart.push_back(static_cast<qint64>(w.bytes()));
+                w.append(b);
+            }
+        }
+        QFile f(jpath);
+        QVERIFY(f.open(QIODevice::ReadWrite));
+        const qint64 headerEnd = QFileInfo(jpath).size() - 10 * (blockStart[1] - blockStart[0]);
+        const qint64 blockLen = blockStart[1] - blockStart[0];
+        f.seek(headerEnd + 4 * blockLen + 300);  // a flipped byte inside block 4
+        QByteArray one = f.read(1);
+        one[0] = static_cast<char>(one[0] ^ 0x10);
+        f.seek(headerEnd + 4 * blockLen + 300);
+        f.write(one);
+        f.seek(headerEnd + 7 * blockLen - 20);  // zeros across the boundary of blocks 6 and 7
+        f.write(QByteArray(40, '\0'));
+        f.seek(headerEnd + 10 * blockLen);
+        f.write(QByteArray("BLK1\x10\x00\x00"));  // a last block torn while being written
+        f.close();
+
+        const RecoveredJournal j = readJournal(jpath.toStdString());
+        QCOMPARE(j.blocks, std::size_t{7});  // 0-3, 5, 8, 9
+        QCOMPARE(j.recording.samples(), 7 * n);
+        QCOMPARE(j.gaps.size(), std::size_t{2});
+        QCOMPARE(j.gaps[0].at_sample, 4 * n);
+        QCOMPARE(j.gaps[0].blocks, std::uint64_t{1});
+        QCOMPARE(j.gaps[0].samples_estimate, n);
+        QCOMPARE(j.gaps[1].at_sample, 5 * n);
+        QCOMPARE(j.gaps[1].blocks, std::uint64_t{2});
+        QVERIFY(j.truncated);
+        const auto& fx = j.recording.plates[0].fx;
+        const std::uint64_t kept[] = {0, 1, 2, 3, 5, 8, 9};
+        for (std::size_t b = 0; b < 7; ++b)
+            for (std::size_t i : {std::size_t{0}, n / 2, n - 1}) QCOMPARE(fx[b * n + i], 1000.0 * kept[b] + i);
+        QCOMPARE(j.recording.time[4 * n], 5.0 * n / rec.fs);  // the gap stays in the time axis
+        QCOMPARE(j.recording.time[5 * n], 8.0 * n / rec.fs);
+        QVERIFY(QString::fromStdString(j.lossText()).contains("1 block(s), about 100 samples (1.00 s) lost"));
+
+        Study s(path);
+        QCOMPARE(s.recovered().size(), std::size_t{1});
+        QCOMPARE(s.listTrials().front().samples, qint64(7 * n));
+        QCOMPARE(s.journalProblems().size(), qsizetype{1});
+        QVERIFY2(s.journalProblems()[0].contains("with losses") && s.journalProblems()[0].contains(jpath),
+                 qPrintable(s.journalProblems()[0]));
+        QVERIFY(!QFile::exists(jpath));
+    }
     void liveJournalIsLeftAloneAndRecoveredAfterItsWriterDies() {
         QTemporaryDir dir;
         const QString path = dir.filePath("study");

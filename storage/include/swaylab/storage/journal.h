@@ -5,8 +5,8 @@
 // subject), then blocks: u32 magic "BLK1", u32 payload length, u32 CRC-32 of the payload, payload.
 // Payload: u64 sequence, then groups {u8 id, u32 count, count × channels × f64}: 1 = plate 0
 // (fx fy fz mx my mz), 2 = load cells (tl tr bl br), 3 = IMU (acc ap ml v, gyro ap ml v).
-// Recovery reads blocks until the first incomplete or corrupt one: a kill loses only the block being
-// written (the writer flushes and fdatasyncs at least every `flushSeconds`).
+// Recovery keeps every whole block: a kill loses only the block being written (the writer flushes
+// and fdatasyncs at least every `flushSeconds`), damage in the middle only the blocks it touches.
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -65,11 +65,23 @@ class AsyncJournal {
     std::unique_ptr<State> s_;
 };
 
+/// Damage inside a journal, skipped by the reader: the whole blocks before and after it are kept.
+struct JournalGap {
+    std::size_t at_sample = 0;         // the first sample after the damage (plate or load cells)
+    std::size_t bytes = 0;             // bytes skipped
+    std::uint64_t blocks = 0;          // blocks lost, from the blocks' sequence numbers
+    std::size_t samples_estimate = 0;  // samples lost: blocks × the samples of the block after
+};
+
 struct RecoveredJournal {
     Recording recording;
     TrialInfo info;
-    std::size_t blocks = 0;
-    bool truncated = false;  // ended in an incomplete or corrupt block
+    std::size_t blocks = 0;            // whole blocks read
+    std::vector<JournalGap> gaps;      // damage in the middle, skipped
+    bool truncated = false;            // ended in an incomplete or corrupt block
+    std::size_t trailing_bytes = 0;    // the bytes of that last block
+    /// One line for the user: what was recovered and what was lost (empty when nothing was).
+    std::string lossText() const;
 };
 
 /// Reads a journal; throws ReadError when even the header is unreadable.
