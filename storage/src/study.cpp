@@ -101,6 +101,7 @@ Study::Study(const QString& dir, const QString& user)
                 .toStdString());
     }
     recoverJournals();
+    resyncPendingResults();
 }
 
 void Study::removeStaleTemporaries() {
@@ -335,6 +336,8 @@ void Study::migrate() {
         exec(connection_, QStringLiteral("ALTER TABLE patients ADD COLUMN deleted_utc TEXT"));
         exec(connection_, QStringLiteral("ALTER TABLE trials ADD COLUMN deleted_utc TEXT"));
     }
+    if (v < 4)  // v4: the trials whose files a batch is rewriting (resynchronised after a kill)
+        exec(connection_, QStringLiteral("CREATE TABLE pending_results (uuid TEXT PRIMARY KEY)"));
     exec(connection_, QStringLiteral("PRAGMA user_version = %1").arg(kRegistrySchemaVersion));
     if (v > 0)
         audit(QStringLiteral("migrate"), QStringLiteral("schema"), QString::number(v),
@@ -393,6 +396,14 @@ QString summaryJson(const std::vector<std::pair<std::string, std::optional<doubl
 }
 const char* kSummaryIds[] = {"cop.ellipse_area_95", "cop.mean_velocity", "cop.mean_power_frequency",
                              "cop.path_length", "com.equilibrium_score"};
+// The registry's summary of a trial, from the results stored in its file.
+QString summaryOfFile(const TrialFileContents& c) {
+    std::vector<std::pair<std::string, std::optional<double>>> sum;
+    for (const char* id : kSummaryIds)
+        for (const auto& m : c.measures)
+            if (m.id == id) sum.emplace_back(id, m.value);
+    return summaryJson(sum);
+}
 }  // namespace
 
 bool isTrialUuid(const QString& s) {
@@ -414,10 +425,6 @@ bool Study::indexTrialFile(const QString& path, std::vector<std::string>* errors
             throw StorageError(path.toStdString() + ": its uuid attribute '" + c.info.uuid.substr(0, 60) +
                                "' is not its file name's; not indexed");
         const qint64 pid = QString::fromStdString(c.info.patient_id).toLongLong();
-        std::vector<std::pair<std::string, std::optional<double>>> sum;
-        for (const char* id : kSummaryIds)
-            for (const auto& m : c.measures)
-                if (m.id == id) sum.emplace_back(id, m.value);
         Transaction tx(connection_, dir_);
         auto has = exec(connection_, QStringLiteral("SELECT COUNT(*) FROM patients WHERE id = ?"), {pid});
         if (has.next() && has.value(0).toInt() == 0)
@@ -438,7 +445,7 @@ bool Study::indexTrialFile(const QString& path, std::vector<std::string>* errors
              {uuid, pid, QString::fromStdString(c.info.protocol), QString::fromStdString(c.info.condition),
               c.info.repetition, QString::fromStdString(c.info.status), QString::fromStdString(c.info.device),
               QString::fromStdString(c.info.recorded_utc), c.recording.duration(),
-              static_cast<qint64>(c.recording.samples()), summaryJson(sum)});
+              static_cast<qint64>(c.recording.samples()), summaryOfFile(c)});
         audit(QStringLiteral("rebuild"), QStringLiteral("trials"), uuid, QFileInfo(path).fileName());
         tx.commit();
         return true;
@@ -457,6 +464,43 @@ std::size_t Study::rebuildIndex(std::vector<std::string>* errors) {
     return written;
 }
 
+void Study::resyncPendingResults() {
+    QStringList uuids;
+    for (auto q = exec(connection_, QStringLiteral("SELECT uuid FROM pending_results")); q.next();)
+        uuids << q.value(0).toString();
+    if (uuids.isEmpty()) return;
+    std::optional<BatchLock> lock;
+    try {
+        lock.emplace(dir_, QStringLiteral("resynchronising results"));
+    } catch (const StorageError&) {
+        return;  // the batch that wrote them is still running
+    }
+    // A batch killed while rewriting: each file is whole (old or new results, written atomically);
+    // the registry's summary is taken from the file, so that the two agree again.
+    for (const QString& uuid : uuids) {
+        try {
+            if (isTrialUuid(uuid) && QFile::exists(trialPath(uuid))) {
+                const TrialFileContents c =
+                    readTrialFile(trialPath(uuid).toStdString(), false, TrialSource::OwnStudy);
+                Transaction tx(connection_, dir_);
+                exec(connection_, QStringLiteral("UPDATE trials SET summary_json = ? WHERE uuid = ?"),
+                     {summaryOfFile(c), uuid});
+                exec(connection_, QStringLiteral("DELETE FROM pending_results WHERE uuid = ?"), {uuid});
+                tx.commit();
+            } else {
+                exec(connection_, QStringLiteral("DELETE FROM pending_results WHERE uuid = ?"), {uuid});
+            }
+        } catch (const std::exception& e) {  // damaged: said, and tried again at the next opening
+            journalProblems_ << QStringLiteral("trial %1: its results could not be brought in step with "
+                                               "the registry after an interrupted batch (%2)")
+                                    .arg(uuid, QString::fromStdString(e.what()));
+        }
+    }
+    audit(QStringLiteral("resync"), QStringLiteral("trials"), QString::number(uuids.size()),
+          QStringLiteral("%1 trial summary(ies) taken from their files after an interrupted batch")
+              .arg(uuids.size()));
+}
+
 std::size_t Study::reanalyze(const AnalysisOptions& opt,
                              const std::function<bool(std::size_t, std::size_t)>& progress,
                              std::vector<std::string>* errors) {
@@ -464,15 +508,26 @@ std::size_t Study::reanalyze(const AnalysisOptions& opt,
     const auto rows = listTrials();
     std::size_t done = 0;
     // Each trial file is replaced atomically on its own and its summary committed as soon as it is
-    // (those finished together in one transaction). After a kill, only the summaries of the files
-    // in flight can be stale; a new --reanalyze (or --rebuild-index) brings them in step.
+    // (those finished together in one transaction). Before any file is touched, every trial is
+    // marked pending in the registry; the mark goes in the transaction of its summary. A kill
+    // leaves the marks of the files in flight, and the next opening takes their summaries from the
+    // files (resyncPendingResults): the registry never keeps disagreeing with a file.
+    {
+        Transaction tx(connection_, dir_);
+        for (const auto& row : rows)
+            exec(connection_, QStringLiteral("INSERT OR IGNORE INTO pending_results (uuid) VALUES (?)"),
+                 {row.uuid});
+        tx.commit();
+    }
     std::vector<std::pair<QString, QString>> pending;
     auto commit = [&] {
         if (pending.empty()) return;
         Transaction tx(connection_, dir_);
-        for (const auto& [uuid, json] : pending)
+        for (const auto& [uuid, json] : pending) {
             exec(connection_, QStringLiteral("UPDATE trials SET summary_json = ? WHERE uuid = ?"),
                  {json, uuid});
+            exec(connection_, QStringLiteral("DELETE FROM pending_results WHERE uuid = ?"), {uuid});
+        }
         tx.commit();
         pending.clear();
     };
@@ -531,6 +586,9 @@ std::size_t Study::reanalyze(const AnalysisOptions& opt,
         done += ready.size();
     }
     commit();
+    // What is still marked was not rewritten (failed to read, or cancelled before it was taken):
+    // its file and its summary are the old ones, still in step.
+    exec(connection_, QStringLiteral("DELETE FROM pending_results"));
     if (progress) progress(rows.size(), rows.size());
     audit(QStringLiteral("reanalyze"), QStringLiteral("trials"), QString::number(done),
           QStringLiteral("%1 trial(s)").arg(done));

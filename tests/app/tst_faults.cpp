@@ -4,7 +4,11 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <QElapsedTimer>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QProcess>
+#include <QSet>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -280,6 +284,60 @@ class TestFaults : public QObject {
         { Study s(study); }
         QVERIFY(!QFileInfo::exists(stale));
         QVERIFY(QFileInfo::exists(live));
+    }
+    // `batch --reanalyze` killed at random moments, each time with other conventions: once the study
+    // is opened again, every trial's registry summary equals the results stored in its file (the
+    // summaries of the files in flight were stale until the next re-analysis).
+    void killedReanalysisLeavesRegistryAndFilesInStep() {
+        QTemporaryDir dir;
+        const QString study = dir.filePath("s");
+        QVERIFY(studyWithOneTrial(study, "K-1", dir.filePath("t0.h5"), 30));
+        QStringList more;
+        for (int i = 1; i < 24; ++i) {
+            more << dir.filePath(QString("t%1.h5").arg(i));
+            QCOMPARE(cli({"simulate", "--out", more.last(), "--duration", "30", "--seed", QString::number(i)}).code, 0);
+        }
+        QCOMPARE(cli(QStringList{"import", "--study", study, "--patient", "K-1"} + more).code, 0);
+        const QStringList presets[] = {{"--preset", "prieto1996"}, {"--preset", "bds"},
+                                       {"--preset", "prieto1996", "--detrend", "linear"}};
+        // The registry's summary (Study::listTrials().summary_json): these measures, when they have a value.
+        const QSet<std::string> kSummary = {"cop.ellipse_area_95", "cop.mean_velocity", "cop.mean_power_frequency",
+                                            "cop.path_length", "com.equilibrium_score"};
+        // Kills spread over the length of a whole re-analysis, measured first (it varies by machine
+        // and build).
+        QElapsedTimer whole;
+        whole.start();
+        QCOMPARE(cli({"batch", "--study", study, "--reanalyze"}).code, 0);
+        const qint64 wholeMs = whole.elapsed();
+        int killed = 0;
+        const int rounds = 14;
+        for (int round = 0; round < rounds; ++round) {
+            QProcess p;
+            p.start(SWAYLAB_CLI, QStringList{"batch", "--study", study, "--reanalyze"} + presets[round % 3]);
+            QVERIFY(p.waitForStarted(10000));
+            QTest::qWait(static_cast<int>(wholeMs * (round + 1) / (rounds + 1)));
+            if (p.state() == QProcess::Running) {
+                ::kill(static_cast<pid_t>(p.processId()), SIGKILL);
+                ++killed;
+            }
+            p.waitForFinished(60000);
+            Study s(study);  // the opening after the kill
+            QCOMPARE(s.listTrials().size(), std::size_t{24});
+            for (const auto& row : s.listTrials()) {
+                const auto c = readTrialFile(s.trialPath(row.uuid).toStdString(), false);
+                const QJsonObject sum = QJsonDocument::fromJson(row.summary_json.toUtf8()).object();
+                QVERIFY(!sum.isEmpty());
+                for (const auto& m : c.measures)
+                    if (sum.contains(QString::fromStdString(m.id)) || (m.value && kSummary.contains(m.id)))
+                        QVERIFY2(m.value && sum[QString::fromStdString(m.id)].toDouble() == *m.value,
+                                 qPrintable(QString("round %1, trial %2, %3: registry %4, file %5")
+                                                .arg(round)
+                                                .arg(row.uuid, QString::fromStdString(m.id))
+                                                .arg(sum[QString::fromStdString(m.id)].toDouble())
+                                                .arg(m.value.value_or(NAN))));
+            }
+        }
+        QVERIFY2(killed >= rounds / 2, "the re-analysis finished before most kills");
     }
     void readOnlyStudyGivesAClearError() {
         QTemporaryDir dir;

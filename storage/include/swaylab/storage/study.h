@@ -13,8 +13,8 @@
 
 namespace swaylab {
 
-inline constexpr int kRegistrySchemaVersion = 3;  // 1: first release; 2: trial review, delete times;
-                                                  // 3: unique MRNs
+inline constexpr int kRegistrySchemaVersion = 4;  // 1: first release; 2: trial review, delete times;
+                                                  // 3: unique MRNs; 4: results being rewritten
 
 /// The registry file is damaged (or empty beside trial files): the message names it and says how to
 /// rebuild it; `batch --rebuild-index` sets it aside.
@@ -128,6 +128,7 @@ class Study {
     /// Throws StorageError naming the other patient when a live patient other than `self` has `mrn`.
     void checkMrnFree(const QString& mrn, qint64 self) const;
     void recoverJournals();
+    void resyncPendingResults();
     void removeStaleTemporaries();
     void setDeleted(const QString& table, const QString& keyColumn, const QVariant& key, bool deleted);
     std::vector<QString> recovered_;
