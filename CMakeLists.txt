@@ -14,11 +14,21 @@ option(SWAYLAB_BUILD_TESTS "Build the Qt Test suite" ON)
 option(SWAYLAB_BUILD_BENCH "Build the Google Benchmark executables in tests/bench" ON)
 option(SWAYLAB_BUILD_GUI "Build the Qt Widgets workstation" ON)
 option(SWAYLAB_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only)" OFF)
+option(SWAYLAB_STDLIB_CHECKS "libstdc++'s bounds and precondition checks (_GLIBCXX_ASSERTIONS; with \
+SWAYLAB_SANITIZE also ASan's annotations of std::vector, _GLIBCXX_SANITIZE_VECTOR)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(SWAYLAB_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(SWAYLAB_STDLIB_CHECKS)
+  add_compile_definitions(_GLIBCXX_ASSERTIONS)
+  # No std::vector crosses into Qt, HDF5 or Eigen code built without the annotations, which is the
+  # condition under which they give no false container-overflow reports.
+  if(SWAYLAB_SANITIZE)
+    add_compile_definitions(_GLIBCXX_SANITIZE_VECTOR)
+  endif()
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

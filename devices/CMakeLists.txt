@@ -6,6 +6,8 @@ add_library(swaylab_devices STATIC
   src/text_reader.cpp
   src/c3d_reader.cpp
   src/c3d_writer.cpp
+  src/imu_axes.cpp
+  src/phone_reader.cpp
   src/ring_buffer.cpp
   src/device.cpp
   src/device_registry.cpp
@@ -20,5 +22,7 @@ add_library(swaylab_devices STATIC
   include/swaylab/devices/simulator_device.h
 )
 target_include_directories(swaylab_devices PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(swaylab_devices PUBLIC swaylab_core Qt6::Core Qt6::SerialPort)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
+target_link_libraries(swaylab_devices PUBLIC swaylab_core Qt6::Core Qt6::SerialPort PRIVATE PkgConfig::LIBZIP)
 set_target_properties(swaylab_devices PROPERTIES AUTOMOC ON)

@@ -230,9 +230,18 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
             r.imu = computeImuSway(*rec.imu, io);
             r.fs = rec.imu->fs;
             imuMeasures(*r.imu, io, conv, r.measures);
+            // The IMU COM, x = d·θ (science.md §2, 5), about the mean posture (no COP to place it on).
         } catch (const AnalysisError& ex) {
             r.quality.add(
                 {"imu_invalid", Severity::Error, 0, 0, coded(quality_text::kImuInvalid, {ex.text()})});
+        }
+        if (r.imu && height) {
+            try {
+                r.pendulum = pendulumParams(conv.anthropometry, *height, mass.value_or(70.0));
+                r.com.push_back(comFromImu(r.imu->theta_ap, r.imu->theta_ml, r.imu->fs, r.pendulum->d_m,
+                                           r.imu->fs, r.imu->theta_ap.size(), 0.0, 0.0));
+            } catch (const AnalysisError&) {  // a height out of the anthropometric range: no COM
+            }
         }
         return r;
     }

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <mutex>
 
 #include "swaylab/devices/c3d_reader.h"
@@ -40,6 +41,8 @@ bool looksC3d(const std::string& path, const std::string& head) {
 std::vector<ReaderEntry>& registry() {
     static std::vector<ReaderEntry> r = {
         {"c3d", "C3D (c3d.org) with force platforms of types 1–4", looksC3d, readC3d},
+        {"phone", "smartphone IMU export (phyphox, Sensor Logger): a folder, a zip or one CSV", looksPhoneExport,
+         readPhoneExport},
         {"text", "delimited text with a header row (CSV, TSV, BDS/PDS/AMTI layouts, IMU CSV)", looksText,
          readDelimitedText},
     };
@@ -142,6 +145,10 @@ Recording readRecording(const std::string& path, const ReadOptions& opt) {
         std::lock_guard lock(registryMutex());
         entries = registry();
     }
+    // A folder is one phone export (the only format that is a folder).
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec) && (opt.format == "auto" || opt.format == "phone"))
+        return readPhoneExport(path, opt);
     // Every reader gets a regular file (a FIFO would block HDF5's or a stream's open).
     const std::string head = readFileHead(path, 4096);
     if (opt.format != "auto") {

@@ -30,7 +30,53 @@ std::string csvNumber(double v) {
 
 }  // namespace
 
+namespace {
+std::string csvTable(const std::vector<std::pair<std::string, const Series*>>& cols, std::size_t n) {
+    std::string out;
+    out.reserve(n * cols.size() * 12 + 256);
+    for (std::size_t c = 0; c < cols.size(); ++c) out += (c ? "," : "") + cols[c].first;
+    out += "\n";
+    for (std::size_t i = 0; i < n; ++i) {
+        for (std::size_t c = 0; c < cols.size(); ++c) {
+            if (c) out += ',';
+            const Series& s = *cols[c].second;
+            if (i < s.size()) out += csvNumber(s[i]);
+        }
+        out += '\n';
+    }
+    return out;
+}
+
+// An IMU recorded alone: one row per IMU sample, the raw channels, the tilt-corrected sway angle
+// and the IMU COM (when the height is known), on the IMU's own time axis.
+std::string imuCsv(const ImuData& imu, const TrialResult& r) {
+    const std::size_t n = imu.size();
+    Series time = imu.time;
+    if (time.size() != n) {
+        time.resize(n);
+        for (std::size_t i = 0; i < n; ++i) time[i] = static_cast<double>(i) / imu.fs;
+    }
+    std::vector<std::pair<std::string, const Series*>> cols = {
+        {"time[s]", &time}, {"acc_ap[m/s^2]", &imu.acc_ap}, {"acc_ml[m/s^2]", &imu.acc_ml},
+        {"acc_v[m/s^2]", &imu.acc_v}};
+    if (imu.hasGyro())
+        for (const auto& c : std::vector<std::pair<std::string, const Series*>>{
+                 {"gyro_ap[rad/s]", &imu.gyro_ap}, {"gyro_ml[rad/s]", &imu.gyro_ml}, {"gyro_v[rad/s]", &imu.gyro_v}})
+            cols.push_back(c);
+    if (r.imu) {
+        cols.push_back({"imu_angle_ap[rad]", &r.imu->theta_ap});
+        cols.push_back({"imu_angle_ml[rad]", &r.imu->theta_ml});
+        if (const ComEstimate* ic = r.comMethod("imu")) {
+            cols.push_back({"imu_com_ap[m]", &ic->ap});
+            cols.push_back({"imu_com_ml[m]", &ic->ml});
+        }
+    }
+    return csvTable(cols, n);
+}
+}  // namespace
+
 std::string trialCsv(const Recording& rec, const TrialResult& r) {
+    if (rec.samples() == 0 && rec.imu && rec.imu->size() > 0) return imuCsv(*rec.imu, r);
     std::vector<std::pair<std::string, const Series*>> cols;
     std::vector<Series> owned;
     owned.reserve(64);
@@ -86,19 +132,7 @@ std::string trialCsv(const Recording& rec, const TrialResult& r) {
             cols.push_back({"imu_com_ml[m]", place(ic->ml)});
         }
     }
-    std::string out;
-    out.reserve(n * cols.size() * 12 + 256);
-    for (std::size_t c = 0; c < cols.size(); ++c) out += (c ? "," : "") + cols[c].first;
-    out += "\n";
-    for (std::size_t i = 0; i < n; ++i) {
-        for (std::size_t c = 0; c < cols.size(); ++c) {
-            if (c) out += ',';
-            const Series& s = *cols[c].second;
-            if (i < s.size()) out += csvNumber(s[i]);
-        }
-        out += '\n';
-    }
-    return out;
+    return csvTable(cols, n);
 }
 
 namespace {

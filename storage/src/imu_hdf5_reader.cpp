@@ -7,61 +7,16 @@
 #include <cmath>
 
 #include "hdf5_common.h"
+#include "swaylab/devices/imu_axes.h"
 #include "swaylab/devices/reader.h"
 
 namespace swaylab {
 
-namespace {
-
-// Parses "+x,-y,+z" into (index, sign) for ap, ml, v.
-std::array<std::pair<int, double>, 3> parseAxes(const std::string& path, const std::string& spec) {
-    std::array<std::pair<int, double>, 3> out{};
-    std::vector<std::string> parts;
-    std::string cur;
-    for (char c : spec + ",") {
-        if (c == ',') {
-            parts.push_back(cur);
-            cur.clear();
-        } else if (c != ' ') {
-            cur.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(c))));
-        }
-    }
-    bool used[3] = {false, false, false};
-    if (parts.size() != 3)
-        throw ReadError(path, "--imu-axes", "expected three axes AP,ML,V such as +x,+y,+z");
-    for (int k = 0; k < 3; ++k) {
-        std::string p = parts[static_cast<std::size_t>(k)];
-        double sign = 1;
-        if (!p.empty() && (p[0] == '+' || p[0] == '-')) {
-            sign = p[0] == '-' ? -1 : 1;
-            p = p.substr(1);
-        }
-        if (p.size() != 1 || p[0] < 'x' || p[0] > 'z' || used[p[0] - 'x'])
-            throw ReadError(path, "--imu-axes",
-                            "expected each of x, y, z once with an optional sign, got '" + spec + "'");
-        used[p[0] - 'x'] = true;
-        out[static_cast<std::size_t>(k)] = {p[0] - 'x', sign};
-    }
-    // Sensor frames are right-handed, and so is (ap, v, ml): a mapping that is not would flip the
-    // sign of the angular velocity.
-    Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
-    const int order[3] = {0, 2, 1};  // rows ap, v, ml
-    for (int r = 0; r < 3; ++r)
-        m(r, out[static_cast<std::size_t>(order[r])].first) = out[static_cast<std::size_t>(order[r])].second;
-    if (m.determinant() < 0)
-        throw ReadError(path, "--imu-axes",
-                        "'" + spec +
-                            "' is a left-handed mapping: flip the sign of one axis (x forward, y right, z "
-                            "down is +x,+y,-z)");
-    return out;
-}
-
-}  // namespace
 
 namespace {
 Recording readImu(hid_t file, const std::string& path, const std::string& axesSpec,
                   const std::string& sensorWanted) {
-    const auto axes = parseAxes(path, axesSpec);
+    const ImuAxisMap axes = parseImuAxes(path, axesSpec);
     if (H5Lexists(file, "/Sensors", H5P_DEFAULT) <= 0)
         throw ReadError(path, "/Sensors",
                         "missing group: expected /Sensors/<id>/{Accelerometer,Gyroscope,Time}");
@@ -118,21 +73,7 @@ Recording readImu(hid_t file, const std::string& path, const std::string& axesSp
         throw ReadError(path, g + "/Time",
                         "missing or wrong-length Time dataset (µs), needed for the sample rate");
     }
-    auto comp = [&](const std::vector<double>& v, std::size_t i, int k) {
-        return axes[static_cast<std::size_t>(k)].second *
-               v[i * 3 + static_cast<std::size_t>(axes[static_cast<std::size_t>(k)].first)];
-    };
-    for (std::size_t i = 0; i < n; ++i) {
-        m.acc_ap.push_back(comp(acc, i, 0));
-        m.acc_ml.push_back(comp(acc, i, 1));
-        m.acc_v.push_back(comp(acc, i, 2));
-        if (!gyr.empty()) {
-            // ω in (ap, v, ml): the rate of the ap sway angle is −ω_ml, of the ml angle +ω_ap.
-            m.gyro_ap.push_back(-comp(gyr, i, 1));
-            m.gyro_ml.push_back(comp(gyr, i, 0));
-            m.gyro_v.push_back(comp(gyr, i, 2));
-        }
-    }
+    for (std::size_t i = 0; i < n; ++i) appendMapped(m, axes, &acc[i * 3], gyr.empty() ? nullptr : &gyr[i * 3]);
     Recording r;
     r.imu = std::move(m);
     r.metadata["source.format"] = "imu-hdf5 (APDM layout)";
@@ -167,7 +108,7 @@ void registerStorageReaders() {
                  const h5::SafeFile f(path, kMaxTrialFileBytes, [&](hid_t id) { (void)isApdm(id); });
                  apdm = isApdm(f.id());
              }
-             return apdm ? readImuHdf5(path, opt.imu_axes, opt.imu_sensor) : readTrialFile(path).recording;
+             return apdm ? readImuHdf5(path, opt.imu_axes.empty() ? "+x,+y,-z" : opt.imu_axes, opt.imu_sensor) : readTrialFile(path).recording;
          }});
 }
 

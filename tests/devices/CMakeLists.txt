@@ -5,3 +5,7 @@ swaylab_test(tst_devices_c3d_reader tst_c3d_reader.cpp swaylab_devices)
 swaylab_test(tst_devices_serial tst_serial_device.cpp swaylab_devices util)
 swaylab_test(tst_devices_wbb tst_wbb_device.cpp swaylab_devices)
 swaylab_test(tst_devices_replay tst_replay_device.cpp swaylab_devices)
+# Phone exports: the fixtures are written with libzip, as the apps zip them.
+pkg_check_modules(LIBZIP_TESTS REQUIRED IMPORTED_TARGET libzip)
+swaylab_test(tst_devices_phone tst_phone_reader.cpp swaylab_devices PkgConfig::LIBZIP_TESTS)
+add_dependencies(tst_devices_phone swaylab-cli)

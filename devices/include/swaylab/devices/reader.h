@@ -34,9 +34,12 @@ struct ReadOptions {
     std::map<std::string, std::string> units;      // role → unit (--unit ROLE=UNIT)
     std::optional<double> rate_hz;                 // when the file has no time column
     std::size_t max_bytes = std::size_t{2} << 30;  // refuse larger files
-    /// IMU HDF5 (APDM layout): which sensor axis is ap, ml and v (a right-handed mapping), e.g.
-    /// "+x,+y,-z" (default: x forward, y right, z down) or "-z,+y,-x" for x down and z backwards.
-    std::string imu_axes = "+x,+y,-z";
+    /// IMU readers: which sensor axis is ap, ml and v (a right-handed mapping, imu_axes.h), e.g.
+    /// "+x,+y,-z" for x forward, y right, z down. Empty: the format's default (APDM HDF5 +x,+y,-z;
+    /// a phone export the axes of `imu_placement`).
+    std::string imu_axes;
+    /// Phone exports: where the phone is worn, top edge up: lower-back (default) or sternum.
+    std::string imu_placement;
     std::string imu_sensor;  // sensor id under /Sensors; empty: the first one
 };
 
@@ -64,6 +67,13 @@ Recording readRecording(const std::string& path, const ReadOptions& opt = {});
 std::string readFileBytes(const std::string& path, std::size_t maxBytes);
 /// A regular file's first bytes (up to `n`), for sniffing; the same refusals as readFileBytes.
 std::string readFileHead(const std::string& path, std::size_t n);
+
+/// Smartphone IMU exports (phone_reader.cpp): a phyphox or Sensor Logger folder, zip or CSV file,
+/// resampled onto a uniform grid, axes mapped with `imu_axes` or `imu_placement`.
+Recording readPhoneExport(const std::string& path, const ReadOptions& opt);
+/// A zip archive, or a CSV whose header is a phone sensor table (time in s, then x, y, z with an
+/// acceleration or angular-rate unit; or Sensor Logger's time, seconds_elapsed, z, y, x).
+bool looksPhoneExport(const std::string& path, const std::string& head);
 
 /// The delimited-text reader (CSV/TSV, BDS/PDS layouts, AMTI-style exports, IMU CSV).
 Recording readDelimitedText(const std::string& path, const ReadOptions& opt);
