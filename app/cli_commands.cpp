@@ -159,7 +159,11 @@ int cmdConvert(const std::vector<std::string>& args) {
     const ReadOptions ro = readOptionsFrom(p);
     Recording rec = readRecording(in, ro);
     if (auto imuPath = p.get("imu")) {
-        Recording imu = readRecording(*imuPath, ReadOptions{});
+        ReadOptions io;  // the IMU options apply to the IMU recording, the others to IN
+        io.imu_axes = ro.imu_axes;
+        io.imu_placement = ro.imu_placement;
+        io.imu_sensor = ro.imu_sensor;
+        Recording imu = readRecording(*imuPath, io);
         if (!imu.imu)
             throw std::runtime_error(*imuPath + ": no IMU channels (expected acc_ap, acc_ml, acc_v)");
         rec.imu = imu.imu;

@@ -25,7 +25,7 @@ bool wantsHelp(const std::vector<std::string>& a) {
 
 std::vector<OptionSpec> readerOptions() {
     return {{"format", true}, {"column", true, true}, {"unit", true, true},
-            {"rate", true},   {"imu-axes", true},     {"imu-sensor", true}};
+            {"rate", true},   {"imu-axes", true},     {"imu-sensor", true}, {"imu-placement", true}};
 }
 std::vector<OptionSpec> subjectOptions() {
     return {{"height-cm", true}, {"mass-kg", true}, {"imu-height-cm", true}};
@@ -58,9 +58,13 @@ const char* const kReaderHelp =
     "gyro_*)\n"
     "  --unit ROLE=UNIT                  unit of a role's column when the header has none\n"
     "  --rate HZ                         sample rate when the file has no time column\n"
-    "  --imu-axes AP,ML,V                IMU HDF5 (APDM layout): sensor axes as ap, ml, v (default "
+    "  --imu-axes AP,ML,V                IMU readers: sensor axes as ap, ml, v (APDM HDF5 default "
     "+x,+y,-z)\n"
-    "  --imu-sensor ID                   IMU HDF5: which sensor under /Sensors (default the first)\n";
+    "  --imu-sensor ID                   IMU HDF5: which sensor under /Sensors (default the first)\n"
+    "  --imu-placement lower-back|sternum  phone exports (a phyphox or Sensor Logger folder, zip or "
+    "CSV):\n"
+    "                                    where the phone is worn, top edge up (default lower-back; "
+    "docs/phone-placement.md)\n";
 
 ReadOptions readOptionsFrom(const Parsed& p) {
     ReadOptions o;
@@ -78,6 +82,11 @@ ReadOptions readOptionsFrom(const Parsed& p) {
     o.rate_hz = p.number("rate");
     if (auto a = p.get("imu-axes")) o.imu_axes = *a;
     if (auto s = p.get("imu-sensor")) o.imu_sensor = *s;
+    if (auto pl = p.get("imu-placement")) {
+        if (*pl != "lower-back" && *pl != "sternum")
+            throw UsageError("--imu-placement: expected lower-back or sternum, got '" + *pl + "'");
+        o.imu_placement = *pl;
+    }
     return o;
 }
 

@@ -1546,10 +1546,6 @@
         <translation>Importa registrazioni</translation>
     </message>
     <message>
-        <source>Recordings (*.c3d *.C3D *.csv *.tsv *.txt *.h5);;All files (*)</source>
-        <translation>Registrazioni (*.c3d *.C3D *.csv *.tsv *.txt *.h5);;Tutti i file (*)</translation>
-    </message>
-    <message>
         <source>&amp;Settings…</source>
         <translation>&amp;Impostazioni…</translation>
     </message>
@@ -1837,6 +1833,28 @@
     <message>
         <source>SwayLab user guide</source>
         <translation>Guida per l'utente di SwayLab</translation>
+    </message>
+    <message>
+        <source>Interrupted recordings</source>
+        <translation>Registrazioni interrotte</translation>
+    </message>
+    <message>
+        <source>Some recordings interrupted last time could not be recovered now:
+%1</source>
+        <translation>Alcune registrazioni interrotte l'ultima volta non hanno potuto essere recuperate ora:
+%1</translation>
+    </message>
+    <message>
+        <source>Recordings (*.c3d *.C3D *.csv *.tsv *.txt *.h5 *.zip);;All files (*)</source>
+        <translation>Registrazioni (*.c3d *.C3D *.csv *.tsv *.txt *.h5 *.zip);;Tutti i file (*)</translation>
+    </message>
+    <message>
+        <source>Import a phone &amp;export folder…</source>
+        <translation>Importa la cartella di un &amp;export del telefono…</translation>
+    </message>
+    <message>
+        <source>Phone export folder (phyphox, Sensor Logger)</source>
+        <translation>Cartella di un export del telefono (phyphox, Sensor Logger)</translation>
     </message>
 </context>
 <context>

@@ -259,8 +259,18 @@ void MainWindow::buildMenus() {
         }
         const QStringList f = QFileDialog::getOpenFileNames(
             this, tr("Import recordings"), QString(),
-            tr("Recordings (*.c3d *.C3D *.csv *.tsv *.txt *.h5);;All files (*)"));
+            tr("Recordings (*.c3d *.C3D *.csv *.tsv *.txt *.h5 *.zip);;All files (*)"));
         if (!f.isEmpty()) askImport(id, f);
+    });
+    // A phone export (phyphox, Sensor Logger) that was unzipped is a folder: one recording.
+    file->addAction(tr("Import a phone &export folder…"), this, [this] {
+        const qint64 id = patients_->selectedPatientId();
+        if (!id) {
+            showMessage(tr("Select a patient first."));
+            return;
+        }
+        const QString d = QFileDialog::getExistingDirectory(this, tr("Phone export folder (phyphox, Sensor Logger)"));
+        if (!d.isEmpty()) askImport(id, {d});
     });
     QAction* reanalyse = file->addAction(tr("&Re-analyse study…"), this, [this] { reanalyzeStudy(); });
     reanalyse->setObjectName("reanalyzeAction");
