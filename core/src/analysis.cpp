@@ -217,6 +217,14 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
     if (rec.subject.age_years) r.subject.emplace_back("age_years", fmt(*rec.subject.age_years, 4));
     if (!rec.subject.sex.empty()) r.subject.emplace_back("sex", rec.subject.sex);
 
+    // A file the reader found cut short and read up to its last whole frame (C3D): said with every
+    // result, so that a shorter trial is never taken for a complete one.
+    if (const auto it = rec.metadata.find("source.frames_read"); it != rec.metadata.end())
+        r.quality.add({"truncated", Severity::Warning, 0, 0,
+                       coded(quality_text::kTruncatedSource,
+                             {it->second, rec.metadata.count("source.frames_declared")
+                                              ? rec.metadata.at("source.frames_declared")
+                                              : std::string("?")})});
     double fs = rec.fs;
     const std::size_t n = rec.samples();
     r.fs = fs;

@@ -30,6 +30,9 @@ const std::vector<TextTemplate>& textTemplates() {
         {"lowpass_above_rate", SWAYLAB_TR_NOOP("Quality", "--lowpass %1 Hz must be below 0.45·fs = %2 Hz")},
         {"imu_tilt", SWAYLAB_TR_NOOP("Quality", "IMU mounting tilt corrected: %1° forward, %2° right")},
         {"imu_invalid", SWAYLAB_TR_NOOP("Quality", "IMU not analysed: %1")},
+        {"truncated_source", SWAYLAB_TR_NOOP("Quality",
+                                             "truncated file: %1 of the %2 frames its header announces are "
+                                             "there; the recording is analysed up to where it stops")},
         {"force_offset",
          SWAYLAB_TR_NOOP("Quality",
                          "horizontal force offset removed before the force-based COM estimates: %1 N ap, %2 "

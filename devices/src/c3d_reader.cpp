@@ -245,7 +245,8 @@ C3dFile parseC3d(const std::string& bytes, const std::string& name, double fzThr
             throw ReadError(name, "offset " + std::to_string(dataStart),
                             "truncated data section: header announces " + std::to_string(f.frames) +
                                 " frames of " + std::to_string(perFrame) + " bytes");
-        f.frames = fit;  // a truncated recording is read up to its last complete frame
+        f.declaredFrames = f.frames;
+        f.frames = fit;  // a truncated recording is read up to its last complete frame (and flagged)
     }
     if (f.analogChannels * f.analogPerFrame != analogTotal)
         throw ReadError(name, "offset 4",
@@ -460,6 +461,10 @@ Recording readC3d(const std::string& path, const ReadOptions& opt) {
     r.metadata["source.file"] = path;
     r.metadata["c3d.processor"] = f.processor;
     r.metadata["c3d.data"] = f.floatData ? "float" : "integer";
+    if (f.declaredFrames) {  // the analysis flags it (quality "truncated")
+        r.metadata["source.frames_read"] = std::to_string(f.frames);
+        r.metadata["source.frames_declared"] = std::to_string(f.declaredFrames);
+    }
     // Internal frame from the first plate: up = the plate normal pointing away from the floor
     // (the loaded side: the vertical force on the plate then points down), ap = lab X projected.
     const C3dPlate& p0 = f.plates.front();

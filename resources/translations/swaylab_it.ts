@@ -862,6 +862,10 @@
         <source>fits do not intersect within the lag range</source>
         <translation>le rette non si incrociano entro l'intervallo dei ritardi</translation>
     </message>
+    <message>
+        <source>truncated file: %1 of the %2 frames its header announces are there; the recording is analysed up to where it stops</source>
+        <translation>file troncato: ci sono %1 dei %2 fotogrammi annunciati dalla sua intestazione; la registrazione è analizzata fino al punto in cui si interrompe</translation>
+    </message>
 </context>
 <context>
     <name>Report</name>

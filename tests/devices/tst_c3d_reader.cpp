@@ -1,3 +1,4 @@
+#include <QTemporaryDir>
 #include <QtTest>
 
 #include <array>
@@ -7,6 +8,7 @@
 #include <random>
 #include <sstream>
 
+#include "swaylab/core/analysis.h"
 #include "swaylab/core/simulation.h"
 #include "swaylab/devices/c3d_reader.h"
 #include "swaylab/devices/c3d_writer.h"
@@ -167,6 +169,51 @@ class TestC3dReader : public QObject {
         double fz = 0;
         for (const auto& p : st.plates) fz += p.fz[0];
         QVERIFY2(fz > 300 && fz < 1500, qPrintable(QString::number(fz)));
+    }
+    // A data section shorter than the header's frame count (a copy cut short): read up to its last
+    // whole frame and flagged "truncated: N of M frames" in the analysis (it was read as a shorter
+    // trial without a word); no whole frame is an error.
+    void truncatedDataSectionIsFlagged() {
+        C3dWriteSpec w;
+        w.point_rate_hz = 100;
+        w.analog_per_frame = 2;
+        w.labels = {"FX1", "FY1", "FZ1", "MX1", "MY1", "MZ1"};
+        w.units = {"N", "N", "N", "Nmm", "Nmm", "Nmm"};
+        w.analog.assign(6, Series(2 * 1500));
+        for (std::size_t i = 0; i < w.analog[0].size(); ++i) {
+            w.analog[0][i] = std::sin(0.01 * i), w.analog[1][i] = std::cos(0.013 * i), w.analog[2][i] = 700;
+            for (int k = 3; k < 6; ++k) w.analog[static_cast<std::size_t>(k)][i] = 1e3 * std::sin(0.002 * k * i);
+        }
+        w.plates = {C3dWriteSpec::Plate{
+            {1, 2, 3, 4, 5, 6}, {{250, -250, 0}, {-250, -250, 0}, {-250, 250, 0}, {250, 250, 0}}, {0, 0, 0}}};
+        const std::string bytes = writeC3d(w);
+        const std::size_t dataStart =
+            (static_cast<unsigned char>(bytes[16]) + 256u * static_cast<unsigned char>(bytes[17]) - 1) * 512;
+        const std::size_t perFrame = 2 * 6 * 4;  // float analog, no points
+        QTemporaryDir dir;
+        const std::string cut = dir.filePath("cut.c3d").toStdString();
+        {
+            std::ofstream o(cut, std::ios::binary);
+            o << bytes.substr(0, dataStart + 1100 * perFrame + perFrame / 2);
+        }
+        const Recording r = readRecording(cut);
+        QCOMPARE(r.samples(), std::size_t{2 * 1100});  // two analog samples a frame
+        const TrialResult a = analyze(r, AnalysisOptions{});
+        const QualityFlag* flag = nullptr;
+        for (const auto& f : a.quality.flags)
+            if (f.id == "truncated") flag = &f;
+        QVERIFY(flag);
+        QVERIFY2(flag->message().find("1100 of the 1500 frames") != std::string::npos, flag->message().c_str());
+        {
+            std::ofstream o(cut, std::ios::binary | std::ios::trunc);
+            o << bytes.substr(0, dataStart + perFrame / 2);
+        }
+        try {
+            (void)readRecording(cut);
+            QFAIL("a C3D without one whole frame was read");
+        } catch (const ReadError& e) {
+            QVERIFY2(std::string(e.what()).find("truncated data section") != std::string::npos, e.what());
+        }
     }
     void ownWriterRoundTripsASimulatedTrial() {
         // A simulated plate written as a type-2 C3D (lab frame = plate frame turned so that z is up)

@@ -13,9 +13,9 @@ esac
 build="$root/build-fuzz"
 CC=clang CXX=clang++ cmake -S "$root" -B "$build" -G Ninja -DSWAYLAB_FUZZ=ON -DSWAYLAB_SANITIZE=ON \
   -DSWAYLAB_BUILD_GUI=OFF -DSWAYLAB_BUILD_BENCH=OFF -DSWAYLAB_BUILD_TESTS=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
-cmake --build "$build" -j2 --target fuzz_text fuzz_c3d fuzz_serial_line fuzz_trial_h5 fuzz_journal fuzz_analysis
+cmake --build "$build" -j2 --target fuzz_text fuzz_c3d fuzz_serial_line fuzz_trial_h5 fuzz_journal fuzz_analysis fuzz_phone
 corpus="$build/corpus"
-mkdir -p "$corpus"/{text,c3d,serial_line,trial_h5,journal,analysis}
+mkdir -p "$corpus"/{text,c3d,serial_line,trial_h5,journal,analysis,phone}
 # Seeds: a simulated trial as CSV and HDF5, a C3D from the project's writer, protocol lines.
 cli="$root/build/app/swaylab-cli"
 if [ -x "$cli" ]; then
@@ -39,6 +39,26 @@ if [ -x "$cli" ]; then
   wait "$rec" 2>/dev/null || true
   for j in "$jstudy"/journal/*.part; do [ -f "$j" ] && head -c 60000 "$j" > "$corpus/journal/killed.part"; done
 fi
+# Phone exports: a phyphox accelerometer table (tab, decimal comma, German), a Sensor Logger
+# TotalAcceleration table and a zip of phyphox files (python3's zipfile).
+python3 - "$corpus/phone" <<'PY'
+import io, math, sys, zipfile
+out = sys.argv[1]
+def rows(fmt, n=40):
+    return "".join(fmt(i / 100, 0.1 * math.sin(i / 7), 9.8 + 0.01 * math.cos(i), 0.2 * math.sin(i / 5)) for i in range(n))
+de = '"Zeit (s)"\t"Beschleunigung x (m/s^2)"\t"Beschleunigung y (m/s^2)"\t"Beschleunigung z (m/s^2)"\n' + rows(
+    lambda t, x, y, z: ("%.9E\t%.9E\t%.9E\t%.9E\n" % (t, x, y, z)).replace(".", ","))
+open(out + "/phyphox-de.csv", "w").write(de)
+sl = "time,seconds_elapsed,z,y,x\n" + rows(lambda t, x, y, z: "%d,%r,%r,%r,%r\n" % (1760565906248623000 + int(t * 1e9), t, z, y, x))
+open(out + "/TotalAcceleration.csv", "w").write(sl)
+en = '"Time (s)","Acceleration x (m/s^2)","Acceleration y (m/s^2)","Acceleration z (m/s^2)"\n' + rows(
+    lambda t, x, y, z: "%.9E,%.9E,%.9E,%.9E\n" % (t, x, y, z))
+b = io.BytesIO()
+with zipfile.ZipFile(b, "w", zipfile.ZIP_DEFLATED) as z:
+    z.writestr("Accelerometer.csv", en)
+    z.writestr("meta/time.csv", '"event","experiment time"\n')
+open(out + "/export.zip", "wb").write(b.getvalue())
+PY
 printf '#SWAYLAB,1,RATE=80,CHANNELS=tl[N];tr[N];bl[N];br[N]\n' > "$corpus/serial_line/h"
 printf '0,171.2,168.9,175.0,169.3*5A\n' > "$corpus/serial_line/d"
 # C3D seeds: the public sample files when ../shared/data is there (copied into the build folder only).
@@ -62,13 +82,13 @@ run() {
 }
 run text & run c3d & wait
 run serial_line & run trial_h5 & wait
-run journal
+run journal & run phone & wait
 # The analysis: seeds of every layout at 100 Hz, 30 s (the rest of each input damages the trial).
 for layout in 0 1 2 3 4 5 6 7 248 249 250 251; do
   printf "\\x$(printf %02x $layout)\\x00\\xb8\\x0b\\x01\\x02\\x03\\x04" > "$corpus/analysis/seed$layout"
 done
 run analysis
-for t in text c3d serial_line trial_h5 journal analysis; do
+for t in text c3d serial_line trial_h5 journal analysis phone; do
   echo "== fuzz_$t"; grep -E 'stat::number_of_executed_units|stat::peak_rss_mb|ERROR|crash-|timeout-' "$build/fuzz_$t.log" || true
 done
 if [ -f "$failed" ]; then

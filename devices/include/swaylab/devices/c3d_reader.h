@@ -40,6 +40,7 @@ struct C3dFile {
     bool floatData = false;
     double pointRate = 0, analogRate = 0;
     std::size_t frames = 0, points = 0, analogChannels = 0, analogPerFrame = 0;
+    std::size_t declaredFrames = 0;  // the header's count when the data section is shorter (else 0)
     std::map<std::string, C3dParameter> parameters;  // "GROUP:NAME"
     std::vector<std::string> analogLabels;
     std::vector<Series> analog;  // scaled analog channels
