@@ -53,7 +53,7 @@ const char* const kConventionHelp =
 
 const char* const kReaderHelp =
     "Input options:\n"
-    "  --format auto|text|h5             default auto-detected\n"
+    "  --format auto|text|c3d|h5|phone   default auto-detected (a folder is a phone export)\n"
     "  --column ROLE=HEADER              map a column to a role (time, fx..mz, cop_ap, cop_ml, acc_*, "
     "gyro_*)\n"
     "  --unit ROLE=UNIT                  unit of a role's column when the header has none\n"
