@@ -206,8 +206,81 @@ void imuMeasures(const ImuSway& s, const ImuSwayOptions& opt, const Conventions&
     out.set("imu.ellipse_area_95", ellipseArea95(accs[0], accs[1], c));
 }
 
-TrialResult analyze(const Recording& rec, const AnalysisOptions& opt) {
+std::optional<Recording> uniformOnStamps(const Recording& rec) {
+    const std::size_t n = rec.samples();
+    const Series& t = rec.time;
+    if (!(rec.fs > 0) || n < 3 || t.size() != n) return std::nullopt;
+    const double dt = 1.0 / rec.fs;
+    bool irregular = false;
+    for (std::size_t i = 1; i < n; ++i) {
+        const double d = t[i] - t[i - 1];
+        if (!(d > 0) || !std::isfinite(d)) return std::nullopt;  // duplicates: taken as uniform (flagged)
+        irregular = irregular || std::abs(d - dt) > 0.1 * dt;
+    }
+    if (!irregular) return std::nullopt;
+    // The grid's rate: the nominal one, unless the stamps' median rate is more than 10 % off it
+    // (a Balance Board delivering 80 events a second at a nominal 100 Hz): then that, in whole hertz.
+    const double medianRate = [&] {
+        Series d(n - 1);
+        for (std::size_t i = 1; i < n; ++i) d[i - 1] = t[i] - t[i - 1];
+        std::nth_element(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(d.size() / 2), d.end());
+        return 1.0 / d[d.size() / 2];
+    }();
+    const double fs = std::abs(medianRate - rec.fs) > 0.1 * rec.fs ? std::max(1.0, std::round(medianRate)) : rec.fs;
+    const double step = 1.0 / fs;
+    const double span = (t.back() - t.front()) * fs;
+    // Stamps spanning far more than the samples could fill are not resampled (a wrong stamp).
+    if (!(span < 4.0 * static_cast<double>(n))) return std::nullopt;
+    const std::size_t m = static_cast<std::size_t>(std::floor(span + 1e-9)) + 1;
+    Recording u = rec;
+    u.fs = fs;
+    u.time.resize(m);
+    std::vector<std::size_t> left(m);
+    std::vector<double> w(m);
+    std::size_t j = 0, gaps = 0;
+    for (std::size_t k = 0; k < m; ++k) {
+        const double tk = t.front() + static_cast<double>(k) * step;
+        u.time[k] = tk;
+        while (j + 2 < n && t[j + 1] < tk) ++j;
+        left[k] = j;
+        w[k] = std::clamp((tk - t[j]) / (t[j + 1] - t[j]), 0.0, 1.0);
+        if (t[j + 1] - t[j] > 5 * std::max(dt, step)) {
+            w[k] = std::nan("");  // inside a gap: missing
+            ++gaps;
+        }
+    }
+    auto onGrid = [&](Series& s) {
+        if (s.size() != n) return;
+        Series o(m);
+        for (std::size_t k = 0; k < m; ++k) o[k] = s[left[k]] + w[k] * (s[left[k] + 1] - s[left[k]]);
+        s = std::move(o);
+    };
+    for (SixAxis& p : u.plates)
+        for (Series* s : {&p.fx, &p.fy, &p.fz, &p.mx, &p.my, &p.mz}) onGrid(*s);
+    if (u.load_cells)
+        for (Series* s : {&u.load_cells->tl, &u.load_cells->tr, &u.load_cells->bl, &u.load_cells->br}) onGrid(*s);
+    onGrid(u.cop_ap);
+    onGrid(u.cop_ml);
+    for (ExtraChannel& e : u.extra) onGrid(e.values);
+    for (Series* s : {&u.truth_com_ap, &u.truth_com_ml, &u.truth_cop_ap, &u.truth_cop_ml}) onGrid(*s);
+    u.metadata["time.resampled"] = std::to_string(n) + " " + fmt(medianRate, 4) + " " + std::to_string(gaps);
+    return u;
+}
+
+TrialResult analyze(const Recording& asGiven, const AnalysisOptions& opt) {
+    // Irregular stamps: analysed on a uniform grid made on them, and said (with the raw check of
+    // the stamps, which the grid no longer shows).
+    const std::optional<Recording> uniform = uniformOnStamps(asGiven);
+    const Recording& rec = uniform ? *uniform : asGiven;
     TrialResult r;
+    if (uniform) {
+        checkTimestamps(asGiven.time, asGiven.fs, r.quality);
+        std::istringstream in(uniform->metadata.at("time.resampled"));
+        std::string n, rate, gaps;
+        in >> n >> rate >> gaps;
+        r.quality.add({"time_resampled", Severity::Info, 0, 0,
+                       coded(quality_text::kTimeResampled, {n, rate, fmt(uniform->fs, 4), gaps})});
+    }
     r.conventions = opt.conventions;
     const Conventions& conv = opt.conventions;
     const auto height = opt.height_m ? opt.height_m : rec.subject.height_m;

@@ -51,6 +51,10 @@ const std::vector<TextTemplate>& textTemplates() {
              "%1 duplicate or backward time stamp(s); samples taken as uniform at the nominal rate")},
         {"time_nonuniform",
          SWAYLAB_TR_NOOP("Quality", "%1 sampling interval(s) off the nominal 1/fs by more than 10 %")},
+        {"time_resampled",
+         SWAYLAB_TR_NOOP("Quality",
+                         "%1 samples on irregular time stamps (median rate %2 Hz) resampled to %3 Hz by "
+                         "linear interpolation on the stamps; %4 grid point(s) in gaps left missing")},
         {"no_plate_data", SWAYLAB_TR_NOOP("Quality", "no force-plate or COP data in this recording")},
         {"no_valid_sample_long",
          SWAYLAB_TR_NOOP("Quality", "no valid sample (no load on the plate, or all values invalid)")},

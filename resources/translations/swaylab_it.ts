@@ -866,6 +866,10 @@
         <source>truncated file: %1 of the %2 frames its header announces are there; the recording is analysed up to where it stops</source>
         <translation>file troncato: ci sono %1 dei %2 fotogrammi annunciati dalla sua intestazione; la registrazione è analizzata fino al punto in cui si interrompe</translation>
     </message>
+    <message>
+        <source>%1 samples on irregular time stamps (median rate %2 Hz) resampled to %3 Hz by linear interpolation on the stamps; %4 grid point(s) in gaps left missing</source>
+        <translation>%1 campioni su istanti irregolari (frequenza mediana %2 Hz) ricampionati a %3 Hz per interpolazione lineare sugli istanti; %4 punto/i della griglia nelle lacune lasciati mancanti</translation>
+    </message>
 </context>
 <context>
     <name>Report</name>

@@ -77,6 +77,8 @@ std::string imuCsv(const ImuData& imu, const TrialResult& r) {
 
 std::string trialCsv(const Recording& rec, const TrialResult& r) {
     if (rec.samples() == 0 && rec.imu && rec.imu->size() > 0) return imuCsv(*rec.imu, r);
+    // Irregular stamps: the rows of the uniform grid the analysis used.
+    if (const auto uniform = uniformOnStamps(rec)) return trialCsv(*uniform, r);
     std::vector<std::pair<std::string, const Series*>> cols;
     std::vector<Series> owned;
     owned.reserve(64);

@@ -221,6 +221,74 @@ class TestQuality : public QObject {
         QCOMPARE(f->spans[0].start_s, 15.0);
         QCOMPARE(f->spans[0].end_s, 15.2);
     }
+    // A plate whose samples come at irregular event times (the Wii Balance Board: ~80 events a
+    // second at a nominal 100 Hz, ±3 ms jitter) is analysed on a uniform grid made on its stamps:
+    // its measures match those of the same sway sampled uniformly (within 2 %; 0.16 % seen), and a
+    // 0.3-s pause is left missing, not made up. Taken as uniform at the nominal rate (as before),
+    // the trial lasted 20 % less and its velocity came out 25 % too high.
+    void irregularStampsAreResampledOnTheStamps() {
+        SimulationParams p;
+        p.duration_s = 60;
+        p.fp_rate_hz = 1000;
+        p.imu = false;
+        // The sway alone: white measurement noise would be averaged by any interpolation (less
+        // path) and is not what the comparison is about.
+        p.force_noise_n = p.fz_noise_n = p.moment_noise_nm = 0;
+        const Recording fine = simulate(p);
+        auto at = [&](const Series& s, double t) {
+            const double x = t * 1000;
+            const auto i = std::min(static_cast<std::size_t>(x), s.size() - 2);
+            return s[i] + (x - static_cast<double>(i)) * (s[i + 1] - s[i]);
+        };
+        auto sampled = [&](const Series& times, double fs) {
+            Recording r;
+            r.fs = fs;
+            r.geometry = fine.geometry;
+            r.plates.resize(1);
+            r.time = times;
+            const auto& f = fine.plates[0];
+            auto& o = r.plates[0];
+            for (double t : times) {
+                o.fx.push_back(at(f.fx, t)), o.fy.push_back(at(f.fy, t)), o.fz.push_back(at(f.fz, t));
+                o.mx.push_back(at(f.mx, t)), o.my.push_back(at(f.my, t)), o.mz.push_back(at(f.mz, t));
+            }
+            return r;
+        };
+        Series uniformT, eventT;
+        // The reference: the same sway sampled uniformly at the events' mean rate (80 Hz), so that
+        // the noise a rate adds to the path is the same.
+        for (std::size_t k = 0; k < 4800; ++k) uniformT.push_back(0.005 + static_cast<double>(k) / 80);
+        std::mt19937 g(3);
+        std::uniform_real_distribution<double> jitter(-0.003, 0.003);
+        Series pausedT;  // the same with a 0.3-s pause
+        for (double t = 0.005; t < 59.9;) {
+            eventT.push_back(t);
+            t += 0.0125 + jitter(g);
+        }
+        for (double t : eventT)
+            if (t < 30 || t > 30.3) pausedT.push_back(t);
+        const TrialResult ref = analyze(sampled(uniformT, 80), AnalysisOptions{});
+        const Recording events = sampled(eventT, 100);
+        const TrialResult got = analyze(events, AnalysisOptions{});
+        QVERIFY(got.quality.has("time_nonuniform"));
+        QVERIFY(got.quality.has("time_resampled"));
+        QVERIFY2(got.quality.find("time_resampled")->message().find("resampled to 80 Hz") != std::string::npos,
+                 got.quality.find("time_resampled")->message().c_str());
+        const auto u = uniformOnStamps(sampled(pausedT, 100));
+        QVERIFY(u);
+        std::size_t missing = 0;
+        for (double v : u->plates[0].fz) missing += std::isnan(v);
+        QVERIFY2(missing >= 22 && missing <= 26, qPrintable(QString::number(missing)));  // the 0.3-s pause at 80 Hz
+        for (const char* id : {"cop.mean_velocity", "cop.ellipse_area_95", "cop.rms"}) {
+            const double a = *ref.measures.value(id), b = *got.measures.value(id);
+            qInfo("%s: uniform %.6g, resampled events %.6g (%+.2f %%)", id, a, b, 100 * (b - a) / a);
+            QVERIFY2(std::abs(b - a) < 0.02 * a, id);
+        }
+        Recording asUniform = events;  // the old reading: the events taken as 100 Hz samples
+        asUniform.time.clear();
+        const double old = *analyze(asUniform, AnalysisOptions{}).measures.value("cop.mean_velocity");
+        QVERIFY(old > 1.15 * *ref.measures.value("cop.mean_velocity"));
+    }
     void duplicateTimestampsAndSaturation() {
         Recording r = copOnly(3000, 100, 0.0);
         r.time.resize(3000);

@@ -69,6 +69,7 @@ inline constexpr const char* kComImplausible = "com_implausible";
 inline constexpr const char* kComImplausibleNoOffset = "com_implausible_no_offset";
 inline constexpr const char* kTimeDuplicate = "time_duplicate";
 inline constexpr const char* kTruncatedSource = "truncated_source";
+inline constexpr const char* kTimeResampled = "time_resampled";
 inline constexpr const char* kTimeNonuniform = "time_nonuniform";
 inline constexpr const char* kNoPlateData = "no_plate_data";
 inline constexpr const char* kNoValidSampleLong = "no_valid_sample_long";
