@@ -172,6 +172,7 @@ IT = {
 'Recordings (*.c3d *.C3D *.csv *.tsv *.txt *.h5);;All files (*)': 'Registrazioni (*.c3d *.C3D *.csv *.tsv *.txt *.h5);;Tutti i file (*)',
 'Recordings (*.c3d *.C3D *.csv *.tsv *.txt *.h5 *.zip);;All files (*)': 'Registrazioni (*.c3d *.C3D *.csv *.tsv *.txt *.h5 *.zip);;Tutti i file (*)',
 'Interrupted recordings': 'Registrazioni interrotte',
+'Trunk sway from the IMU: the norm tables have no trunk measures.': "Oscillazione del tronco dall'IMU: le tabelle normative non hanno misure del tronco.",
 '%1 samples on irregular time stamps (median rate %2 Hz) resampled to %3 Hz by linear interpolation on the stamps; %4 grid point(s) in gaps left missing': '%1 campioni su istanti irregolari (frequenza mediana %2 Hz) ricampionati a %3 Hz per interpolazione lineare sugli istanti; %4 punto/i della griglia nelle lacune lasciati mancanti',
 'truncated file: %1 of the %2 frames its header announces are there; the recording is analysed up to where it stops': 'file troncato: ci sono %1 dei %2 fotogrammi annunciati dalla sua intestazione; la registrazione è analizzata fino al punto in cui si interrompe',
 'Some recordings interrupted last time could not be recovered now:\n%1': "Alcune registrazioni interrotte l'ultima volta non hanno potuto essere recuperate ora:\n%1",

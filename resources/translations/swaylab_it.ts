@@ -82,6 +82,10 @@
         <source>%1 (%2), %3: %4</source>
         <translation>%1 (%2), %3: %4</translation>
     </message>
+    <message>
+        <source>Trunk sway from the IMU: the norm tables have no trunk measures.</source>
+        <translation>Oscillazione del tronco dall'IMU: le tabelle normative non hanno misure del tronco.</translation>
+    </message>
 </context>
 <context>
     <name>Devices</name>

@@ -362,7 +362,7 @@ QString Study::storeTrial(const Recording& rec, TrialInfo info, const TrialResul
     if (info.recorded_utc.empty())
         info.recorded_utc = QDateTime::currentDateTimeUtc().toString(Qt::ISODate).toStdString();
     writeTrialFile(trialPath(QString::fromStdString(info.uuid)).toStdString(), rec, info, result);
-    return registerTrial(info, rec.duration(), static_cast<qint64>(rec.samples()), result);
+    return registerTrial(info, rec.duration(), static_cast<qint64>(rec.recordedSamples()), result);
 }
 
 QString Study::registerTrial(const TrialInfo& info, double duration_s, qint64 samples,
@@ -445,7 +445,7 @@ bool Study::indexTrialFile(const QString& path, std::vector<std::string>* errors
              {uuid, pid, QString::fromStdString(c.info.protocol), QString::fromStdString(c.info.condition),
               c.info.repetition, QString::fromStdString(c.info.status), QString::fromStdString(c.info.device),
               QString::fromStdString(c.info.recorded_utc), c.recording.duration(),
-              static_cast<qint64>(c.recording.samples()), summaryOfFile(c)});
+              static_cast<qint64>(c.recording.recordedSamples()), summaryOfFile(c)});
         audit(QStringLiteral("rebuild"), QStringLiteral("trials"), uuid, QFileInfo(path).fileName());
         tx.commit();
         return true;

@@ -359,6 +359,48 @@ class TestReview : public QObject {
                                   "(masked) (at 20.0 s)", "stretch 11–40 s (left out: 0.0–11.0 s)"})
             QVERIFY2(flags.contains(QString::fromUtf8(where)), qPrintable(flags));
     }
+    // A trunk IMU recorded alone (a phone export): the review opens on the trunk's sway angle with
+    // both traces over the trial, and the clinical table lists the trunk's measures (with the
+    // angle in degrees) instead of plate measures that cannot be computed. The angle plot was empty
+    // and the table all "not computed".
+    void imuRecordedAloneOpensOnTheTrunk() {
+        QTemporaryDir dir;
+        QString uuid;
+        double rmsAp = 0;
+        {
+            Study s(dir.path());
+            const qint64 pid = addOlderPatient(s);
+            SimulationParams sp;
+            sp.duration_s = 30;
+            Recording rec = simulate(sp);
+            rec.plates.clear();
+            rec.geometry.clear();
+            rec.time.clear();
+            rec.fs = 0;
+            AnalysisOptions o;
+            o.height_m = 1.62;
+            const TrialResult r = analyze(rec, o);
+            rmsAp = *r.measures.value("imu.sway_angle_rms.ap");
+            TrialInfo info;
+            info.patient_id = std::to_string(pid);
+            info.condition = "eo-firm";
+            uuid = s.storeTrial(rec, info, &r);
+            QCOMPARE(s.trial(uuid)->duration_s, 30.0);
+        }
+        MainWindow w(dir.path());
+        QVERIFY(shownInReview(w, uuid));
+        ReviewView* rv = w.review();
+        auto* tabs = rv->findChild<QTabWidget*>("reviewPlots");
+        QCOMPARE(tabs->currentWidget(), static_cast<QWidget*>(rv->plot("imu")));
+        QCustomPlot* imu = rv->plot("imu");
+        QCOMPARE(imu->graphCount(), 2);
+        QVERIFY(imu->graph(0)->dataCount() > 2900);
+        auto* table = rv->findChild<QTableWidget*>("clinicalTable");
+        QVERIFY(table->rowCount() >= 4);
+        QCOMPARE(table->item(0, 0)->data(Qt::UserRole).toString(), QString("imu.sway_angle_rms.ap"));
+        const QString shown = QLocale().toString(rmsAp * 180 / 3.14159265358979323846, 'f', 3);
+        QVERIFY2(table->item(0, 1)->text().startsWith(shown.left(4)), qPrintable(table->item(0, 1)->text() + " vs " + shown));
+    }
     void settingsRoundTrip() {
         AppSettings s;
         s.plate.length_ap = 0.6;

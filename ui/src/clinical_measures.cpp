@@ -113,6 +113,33 @@ std::vector<ClinicalRow> clinicalRows(const std::vector<StoredMeasure>& measures
         }
         rows.push_back(r);
     }
+    // A trunk IMU recorded alone (a phone export): no plate measure has a value; the trunk's sway
+    // measures instead, which have no norms in the tables.
+    const bool anyPlate = std::any_of(rows.begin(), rows.end(), [&](const ClinicalRow& r) {
+        for (const StoredMeasure& m : measures)
+            if (m.id == r.id) return m.value.has_value();
+        return false;
+    });
+    if (!anyPlate) {
+        std::vector<ClinicalRow> trunk;
+        for (const char* id : {"imu.sway_angle_rms.ap", "imu.sway_angle_rms.ml", "imu.sway_angle_range.ap",
+                               "imu.sway_angle_range.ml", "imu.acc_rms.ap", "imu.acc_rms.ml"})
+            for (const StoredMeasure& m : measures)
+                if (m.id == id && m.value) {
+                    ClinicalRow r;
+                    r.id = m.id;
+                    r.name = measureName(m.id);
+                    const DisplayValue dv = displayValue(*m.value, m.unit, cm);
+                    r.value = significant(dv.value);
+                    r.unit = dv.unit;
+                    r.band = QCoreApplication::translate("ClinicalMeasures", "not compared");
+                    r.note = QCoreApplication::translate("ClinicalMeasures",
+                                                         "Trunk sway from the IMU: the norm tables have no "
+                                                         "trunk measures.");
+                    trunk.push_back(r);
+                }
+        if (!trunk.empty()) return trunk;
+    }
     return rows;
 }
 

@@ -375,6 +375,9 @@ bool ReviewView::showTrial(Study* study, const QString& uuid) {
     flags_->setText(flags.isEmpty() ? tr("No quality flags.") : flags.join("\n"));
     flags_->setStyleSheet(flags.isEmpty() ? QString() : QStringLiteral("color:#a05000;"));
     redraw();
+    // A trunk IMU recorded alone (a phone export) opens on its sway; a plate trial on its stabilogram.
+    if (result_.cop.ap.empty() && result_.imu) plots_->setCurrentWidget(imu_);
+    else if (plots_->currentWidget() == imu_ && !result_.imu) plots_->setCurrentIndex(0);
     fillTable();
     return true;
 }
@@ -389,6 +392,7 @@ void ReviewView::redraw() {
     const QString& u = length.unit;
     const Series& ap = result_.cop.ap;
     const Series& ml = result_.cop.ml;
+    drawImu();  // also for a trunk IMU recorded alone (a phone export): no plate, no COP
     if (ap.empty()) {
         for (QCustomPlot* p : {stab_, series_, spectrum_, diffusion_, imu_}) p->replot();
         return;
@@ -549,6 +553,10 @@ void ReviewView::redraw() {
         // The curves rise to the right: the legend where they are not.
         diffusion_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignBottom | Qt::AlignRight);
     }
+    for (QCustomPlot* p : {stab_, series_, spectrum_, diffusion_, imu_}) p->replot();
+}
+
+void ReviewView::drawImu() {
     // IMU sway angle, on the recording's time axis (the IMU is analysed over the same seconds as
     // the plate: from start_time).
     imu_->xAxis->setLabel(tr("time [s]"));
@@ -573,7 +581,6 @@ void ReviewView::redraw() {
         t->position->setCoords(0.5, 0.5);
         t->setText(tr("No IMU was used in this trial."));
     }
-    for (QCustomPlot* p : {stab_, series_, spectrum_, diffusion_, imu_}) p->replot();
 }
 
 bool ReviewView::exportPlot(const QString& name, const QString& path) {

@@ -89,8 +89,14 @@ struct Recording {
     /// Ground truth from the simulator (empty otherwise) [m] / [rad].
     Series truth_com_ap, truth_com_ml, truth_cop_ap, truth_cop_ml, truth_theta_ap, truth_theta_ml;
 
-    std::size_t samples() const;
-    double duration() const { return fs > 0 ? static_cast<double>(samples()) / fs : 0.0; }
+    std::size_t samples() const;  // the plate's (or the file's COP's) samples
+    /// What a trial is listed with: the plate's samples and seconds, or the IMU's when it was
+    /// recorded alone (a phone export).
+    std::size_t recordedSamples() const { return samples() > 0 || !imu ? samples() : imu->size(); }
+    double duration() const {
+        if (samples() == 0 && imu && imu->fs > 0) return static_cast<double>(imu->size()) / imu->fs;
+        return fs > 0 ? static_cast<double>(samples()) / fs : 0.0;
+    }
 };
 
 }  // namespace swaylab

@@ -62,6 +62,7 @@ class ReviewView : public QWidget {
   private:
     static constexpr int kNoteColumn = 7;  // the research table's last column (why a measure is null)
     void redraw();
+    void drawImu();
     void fillTable();
     void fillClinical();  // review_tables.cpp
     void showLos();       // review_tables.cpp: the per-direction table and plot of an LOS trial
