@@ -120,14 +120,8 @@ class TestPhoneReader : public QObject {
             {"Linear Acceleration.csv", phyphoxCsv(lin, lst, false)},
             {"meta/device.csv", "\"property\",\"value\"\n\"deviceModel\",\"Pixel\"\n"},
             {"meta/time.csv", "\"event\",\"experiment time\",\"system time\",\"system time text\"\n"}};
-        QString path = dir.filePath("export");
-        if (form == "zip") {
-            path += ".zip";
-            QVERIFY(writeZip(path, entries));
-        } else {
-            for (const auto& [name, bytes] : entries)
-                QVERIFY(writeFile(path + "/" + QString::fromStdString(name), bytes));
-        }
+        const QString path = writeExport(dir.filePath("export"), entries, form);
+        QVERIFY(!path.isEmpty());
         ReadOptions ro;
         ro.imu_placement = placement.toStdString();
         const Recording r = readRecording(path.toStdString(), ro);
@@ -165,14 +159,8 @@ class TestPhoneReader : public QObject {
             {"Gyroscope.csv", sensorLoggerCsv(g, epoch, nullptr, true, 1)},
             {"Metadata.csv", "version,device name,recording time,platform\n1.40,iPhone,2025-10-15,ios\n"}};
         for (const QString form : {QStringLiteral("folder"), QStringLiteral("zip")}) {
-            QString path = dir.filePath("sl-" + form);
-            if (form == "zip") {
-                path += ".zip";
-                QVERIFY(writeZip(path, entries));
-            } else {
-                for (const auto& [name, bytes] : entries)
-                    QVERIFY(writeFile(path + "/" + QString::fromStdString(name), bytes));
-            }
+            const QString path = writeExport(dir.filePath("sl-" + form), entries, form);
+            QVERIFY(!path.isEmpty());
             const Recording r = readRecording(path.toStdString(), {});
             QCOMPARE(r.metadata.at("source.format"), std::string("phone export (Sensor Logger)"));
             QVERIFY2(r.metadata.at("imu.gravity").find("negated") != std::string::npos,
