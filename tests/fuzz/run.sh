@@ -65,6 +65,7 @@ printf '0,171.2,168.9,175.0,169.3*5A\n' > "$corpus/serial_line/d"
 for f in "$root"/../shared/data/c3d/*/*.c3d "$root"/../shared/data/c3d/*/*.C3D; do
   [ -f "$f" ] && [ "$(stat -c %s "$f")" -lt 400000 ] && cp "$f" "$corpus/c3d/" || true
 done
+runs_start=$SECONDS  # the runs themselves, after the build and the seeds
 export ASAN_OPTIONS="detect_leaks=0:allocator_may_return_null=1"
 failed="$build/fuzz-failed"
 rm -f "$failed"
@@ -91,6 +92,7 @@ run analysis
 for t in text c3d serial_line trial_h5 journal analysis phone; do
   echo "== fuzz_$t"; grep -E 'stat::number_of_executed_units|stat::peak_rss_mb|ERROR|crash-|timeout-' "$build/fuzz_$t.log" || true
 done
+echo "fuzz: the runs took $((SECONDS - runs_start)) s"
 if [ -f "$failed" ]; then
   echo "fuzz: a finding in: $(tr '\n' ' ' < "$failed")(logs and inputs in $build)"
   exit 1

@@ -86,7 +86,8 @@ struct Recording {
     std::string condition;  // eo-firm, ec-firm, eo-foam, ec-foam, or free text
     /// Free-form provenance: source format, the vendor's original sign convention, ...
     std::map<std::string, std::string> metadata;
-    /// Ground truth from the simulator (empty otherwise) [m] / [rad].
+    /// Ground truth from the simulator (empty otherwise) [m] / [rad]: COM and COP at the plate's
+    /// rate (`fs`), the sway angles at the IMU's (`imu->fs`), one per IMU sample.
     Series truth_com_ap, truth_com_ml, truth_cop_ap, truth_cop_ml, truth_theta_ap, truth_theta_ml;
 
     std::size_t samples() const;  // the plate's (or the file's COP's) samples
