@@ -2,6 +2,7 @@
 // on the process' one thread pool (QThreadPool::globalInstance); the output keeps the order of the
 // inputs, and the first failing input (in that order) is the error.
 #include <QtConcurrent/QtConcurrentMap>
+#include <optional>
 #include <cstdio>
 #include <exception>
 #include <new>
@@ -38,12 +39,26 @@ int cmdAnalyze(const std::vector<std::string>& args) {
         std::string input;
         std::string text;  // JSON object or table
         std::exception_ptr error;
+        std::optional<Recording> read;  // HDF5 inputs, read before the parallel part
     };
     std::vector<Item> items;
-    for (const auto& in : p.positional) items.push_back({in, {}, {}});
-    QtConcurrent::blockingMap(items, [&](Item& it) {
+    for (const auto& in : p.positional) items.push_back({in, {}, {}, {}});
+    // An HDF5 file from outside is parsed in a forked child first (storage/hdf5_common.cpp). A fork
+    // while other threads allocate can leave the child a lock that is never released (seen under
+    // AddressSanitizer: a 30-s hang, then a valid file refused), so the HDF5 inputs are read here,
+    // on this thread alone, and only the rest in parallel.
+    for (Item& it : items) {
         try {
-            const Recording rec = readRecording(it.input, ro);
+            if (looksHdf5(readFileHead(it.input, 4096))) it.read = readRecording(it.input, ro);
+        } catch (...) {
+            it.error = std::current_exception();
+        }
+    }
+    QtConcurrent::blockingMap(items, [&](Item& it) {
+        if (it.error) return;
+        try {
+            const Recording rec = it.read ? std::move(*it.read) : readRecording(it.input, ro);
+            it.read.reset();
             const TrialResult r = analyze(rec, ao);
             const std::string sha = fileSha256(QString::fromStdString(it.input)).toStdString();
             it.text = json ? trialResultJsonText(it.input, sha, r, 4) : tableText(it.input, r);
