@@ -48,8 +48,13 @@ int cmdAnalyze(const std::vector<std::string>& args) {
     // AddressSanitizer: a 30-s hang, then a valid file refused), so the HDF5 inputs are read here,
     // on this thread alone, and only the rest in parallel.
     for (Item& it : items) {
+        bool hdf5 = false;
         try {
-            if (looksHdf5(readFileHead(it.input, 4096))) it.read = readRecording(it.input, ro);
+            hdf5 = looksHdf5(readFileHead(it.input, 4096));
+        } catch (const ReadError&) {  // a folder (a phone export), a missing file: read below
+        }
+        try {
+            if (hdf5) it.read = readRecording(it.input, ro);
         } catch (...) {
             it.error = std::current_exception();
         }

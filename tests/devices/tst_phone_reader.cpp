@@ -211,6 +211,11 @@ class TestPhoneReader : public QObject {
         QVERIFY(writeFile(path + "/Accelerometer.csv", phyphoxCsv(phoneSamples(sim_, spec, 100, 0.002, 0, 5), st, false)));
         QVERIFY(writeFile(path + "/Gyroscope.csv", phyphoxCsv(phoneSamples(sim_, spec, 100, 0.002, 0, 6), st, true)));
         const std::size_t n = readRecording(path.toStdString(), {}).imu->size();
+        QProcess a;  // a folder is an input of analyze as of every command
+        a.start(SWAYLAB_CLI, {"analyze", path, "--json"});
+        QVERIFY(a.waitForFinished(60000));
+        QVERIFY2(a.exitCode() == 0 && a.readAllStandardOutput().contains("imu.sway_angle_rms.ap"),
+                 a.readAllStandardError().constData());
         QProcess p;
         p.start(SWAYLAB_CLI, {"convert", path, dir.filePath("out.csv"), "--height-cm", "170"});
         QVERIFY(p.waitForFinished(60000));
