@@ -27,6 +27,7 @@
 
 #include "swaylab/devices/imu_axes.h"
 #include "swaylab/devices/reader.h"
+#include "text_layouts.h"
 
 namespace swaylab {
 namespace {
@@ -52,18 +53,6 @@ struct SensorTable {
     double maxGap = 0;                     // [s]
     std::optional<std::int64_t> epochNs;   // Sensor Logger: the first stamp [ns since the epoch]
 };
-
-std::string lower(std::string s) {
-    for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return s;
-}
-
-std::string trim(std::string_view s) {
-    std::size_t a = 0, b = s.size();
-    while (a < b && (s[a] == ' ' || s[a] == '\r' || s[a] == '"')) ++a;
-    while (b > a && (s[b - 1] == ' ' || s[b - 1] == '\r' || s[b - 1] == '"')) --b;
-    return std::string(s.substr(a, b - a));
-}
 
 std::vector<std::string_view> splitCells(std::string_view line, char sep) {
     std::vector<std::string_view> out;
@@ -94,13 +83,6 @@ char separatorOf(std::string_view header) {
     return tabs ? '\t' : semis ? ';' : commas ? ',' : '\0';
 }
 
-// Splits "Acceleration x (m/s^2)" into its name and its unit (the last parenthesis).
-std::pair<std::string, std::string> nameAndUnit(const std::string& cell) {
-    const std::size_t open = cell.rfind('('), close = cell.rfind(')');
-    if (open == std::string::npos || close == std::string::npos || close < open) return {lower(cell), ""};
-    return {lower(cell.substr(0, open)), cell.substr(open + 1, close - open - 1)};
-}
-
 // The axis a column name stands for: a lone x, y or z among its words ("Acceleration x",
 // "Accel_X", "Beschleunigung x", "Gyroscope z"); -1 when there is none or more than one.
 int axisOf(const std::string& name) {
@@ -119,54 +101,14 @@ int axisOf(const std::string& name) {
     return axis < 0 ? -1 : axis;
 }
 
-// SI factor of an acceleration or angular-rate unit; nullopt for another unit.
-struct UnitKind {
-    bool rate;
-    double factor;
-};
-std::optional<UnitKind> unitKind(std::string u) {
-    std::string s;
-    for (std::size_t i = 0; i < u.size(); ++i) {
-        const unsigned char c = static_cast<unsigned char>(u[i]);
-        if (c == ' ') continue;
-        if (c == 0xC2 && i + 1 < u.size() && static_cast<unsigned char>(u[i + 1]) == 0xB2) {  // ²
-            s += "^2";
-            ++i;
-        } else if (c == 0xC2 && i + 1 < u.size() && static_cast<unsigned char>(u[i + 1]) == 0xB0) {  // °
-            s += "deg";
-            ++i;
-        } else {
-            s.push_back(static_cast<char>(std::tolower(c)));
-        }
-    }
-    if (s == "m/s^2" || s == "m/s2" || s == "ms^-2" || s == "ms-2") return UnitKind{false, 1.0};
-    if (s == "g") return UnitKind{false, kG};
-    if (s == "rad/s") return UnitKind{true, 1.0};
-    if (s == "deg/s" || s == "dps") return UnitKind{true, std::acos(-1.0) / 180.0};
-    return std::nullopt;
-}
-
+// A cell's number (text::parseNumber) after the decimal comma, if the file uses one; an empty cell
+// is no number.
 std::optional<double> number(std::string_view cell, bool decimalComma, std::string& scratch) {
-    std::string_view s = cell;
-    while (!s.empty() && (s.front() == ' ' || s.front() == '"')) s.remove_prefix(1);
-    while (!s.empty() && (s.back() == ' ' || s.back() == '"' || s.back() == '\r')) s.remove_suffix(1);
-    if (s.empty()) return std::nullopt;
-    if (decimalComma) {
-        scratch.assign(s);
-        std::replace(scratch.begin(), scratch.end(), ',', '.');
-        s = scratch;
-    }
-    if (s.front() == '+') s.remove_prefix(1);
-    double v = 0;
-    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-    if (ec != std::errc() || end != s.data() + s.size()) return std::nullopt;
-    return v;
+    scratch = text::trim(cell);
+    if (scratch.empty()) return std::nullopt;
+    if (decimalComma) std::replace(scratch.begin(), scratch.end(), ',', '.');
+    return text::parseNumber(scratch);
 }
-
-struct Column {
-    int index;
-    int axis;
-};
 
 // Reads the sensors of one CSV file (none when it is no sensor table, such as phyphox's meta files).
 std::vector<SensorTable> parseSensorCsv(const CsvFile& f) {
@@ -178,7 +120,7 @@ std::vector<SensorTable> parseSensorCsv(const CsvFile& f) {
     const char sep = separatorOf(header);
     if (!sep) return {};
     std::vector<std::string> names;
-    for (auto c : splitCells(header, sep)) names.push_back(trim(c));
+    for (auto c : splitCells(header, sep)) names.push_back(text::trim(c));
     if (names.size() < 2 || names.size() > 64) return {};
 
     // Sensor Logger: time (ns since the epoch), seconds_elapsed, then z, y, x; the sensor is named by
@@ -194,7 +136,7 @@ std::vector<SensorTable> parseSensorCsv(const CsvFile& f) {
     std::vector<Group> groups;
     auto has = [&](const char* n) {
         for (std::size_t i = 0; i < names.size(); ++i)
-            if (lower(names[i]) == n) return static_cast<int>(i);
+            if (text::lower(names[i]) == n) return static_cast<int>(i);
         return -1;
     };
     if (has("seconds_elapsed") >= 0 && has("x") >= 0 && has("y") >= 0 && has("z") >= 0) {
@@ -217,18 +159,20 @@ std::vector<SensorTable> parseSensorCsv(const CsvFile& f) {
         groups.push_back({k, 1.0, {has("x"), has("y"), has("z")}});
     } else {
         // phyphox and the like: the first column is a time in seconds, whatever its language.
-        const auto [tname, tunit] = nameAndUnit(names[0]);
-        if (lower(tunit) != "s") return {};
+        if (text::lower(text::parseHeader(names[0]).unit) != "s") return {};
         timeCol = 0;
         const bool linearHint = f.base.find("linear") != std::string::npos;
         const bool gravityHint = f.base.find("gravity") != std::string::npos;
         for (std::size_t i = 1; i < names.size(); ++i) {
-            const auto [n, u] = nameAndUnit(names[i]);
-            const auto kind = unitKind(u);
+            const text::Header h = text::parseHeader(names[i]);
+            const std::string& n = h.name;
+            // The unit decides: an acceleration or an angular rate (a column without one is not used).
+            const auto acc = h.unit.empty() ? std::nullopt : text::unitFactor('A', h.unit);
+            const auto rate = h.unit.empty() || acc ? std::nullopt : text::unitFactor('G', h.unit);
             const int axis = axisOf(n);
-            if (!kind || axis < 0) continue;  // "Absolute acceleration (m/s^2)" and others
+            if ((!acc && !rate) || axis < 0) continue;  // "Absolute acceleration (m/s^2)" and others
             const bool linear = linearHint || n.find("linear") != std::string::npos;
-            const Kind k = kind->rate ? Kind::Gyro
+            const Kind k = rate ? Kind::Gyro
                            : gravityHint || n.find("gravity") != std::string::npos ? Kind::Gravity
                            : linear ? Kind::AccNoGravity
                                     : Kind::Acc;
@@ -236,7 +180,7 @@ std::vector<SensorTable> parseSensorCsv(const CsvFile& f) {
                 return x.kind == k && x.col[static_cast<std::size_t>(axis)] < 0;
             });
             if (g == groups.end()) {
-                groups.push_back({k, kind->factor, {-1, -1, -1}});
+                groups.push_back({k, acc ? *acc : *rate, {-1, -1, -1}});
                 g = groups.end() - 1;
             }
             g->col[static_cast<std::size_t>(axis)] = static_cast<int>(i);
@@ -263,7 +207,7 @@ std::vector<SensorTable> parseSensorCsv(const CsvFile& f) {
         const std::string_view row = text.substr(pos, end - pos);
         pos = end + 1;
         ++line;
-        if (trim(row).empty()) continue;
+        if (text::trim(row).empty()) continue;
         const auto cells = splitCells(row, sep);
         auto where = [&] { return "line " + std::to_string(line); };
         if (cells.size() < names.size())
@@ -272,9 +216,7 @@ std::vector<SensorTable> parseSensorCsv(const CsvFile& f) {
                                 std::to_string(cells.size()));
         double t;
         if (nanoseconds) {
-            std::string_view c = cells[static_cast<std::size_t>(timeCol)];
-            while (!c.empty() && (c.front() == ' ' || c.front() == '"')) c.remove_prefix(1);
-            while (!c.empty() && (c.back() == ' ' || c.back() == '"' || c.back() == '\r')) c.remove_suffix(1);
+            const std::string c = text::trim(cells[static_cast<std::size_t>(timeCol)]);
             std::int64_t ns = 0;
             const auto [e, ec] = std::from_chars(c.data(), c.data() + c.size(), ns);
             if (ec != std::errc() || e != c.data() + c.size())
@@ -297,7 +239,7 @@ std::vector<SensorTable> parseSensorCsv(const CsvFile& f) {
                 const auto x = number(cells[c], decimalComma, scratch);
                 if (!x)
                     throw ReadError(f.name, where() + ", column '" + names[c] + "'",
-                                    "expected a number, found '" + trim(cells[c].substr(0, 30)) + "'");
+                                    "expected a number, found '" + text::trim(cells[c].substr(0, 30)) + "'");
                 v[a] = *x * groups[gi].factor;
                 ok = ok && std::isfinite(v[a]);
             }
@@ -332,7 +274,7 @@ std::vector<CsvFile> gatherFiles(const std::string& path, const ReadOptions& opt
     auto baseOf = [](std::string name) {
         const std::size_t slash = name.find_last_of('/');
         if (slash != std::string::npos) name = name.substr(slash + 1);
-        name = lower(name);
+        name = text::lower(name);
         if (name.ends_with(".csv")) name.resize(name.size() - 4);
         return name;
     };
@@ -341,7 +283,7 @@ std::vector<CsvFile> gatherFiles(const std::string& path, const ReadOptions& opt
         std::vector<fs::path> entries;
         for (const auto& e : fs::directory_iterator(path, ec)) {
             if (entries.size() > kMaxEntries) throw ReadError(path, "", "more than 4096 files in the folder");
-            if (e.is_regular_file(ec) && lower(e.path().extension().string()) == ".csv") entries.push_back(e.path());
+            if (e.is_regular_file(ec) && text::lower(e.path().extension().string()) == ".csv") entries.push_back(e.path());
         }
         if (ec) throw ReadError(path, "", "cannot list the folder (" + ec.message() + ")");
         std::sort(entries.begin(), entries.end());
@@ -383,7 +325,8 @@ std::vector<CsvFile> gatherFiles(const std::string& path, const ReadOptions& opt
         if (zip_stat_index(z.get(), static_cast<zip_uint64_t>(i), 0, &st) != 0 || !(st.valid & ZIP_STAT_NAME))
             continue;
         const std::string name = st.name;
-        if (!lower(name).ends_with(".csv") || lower(name).starts_with("meta/") || name.find("__MACOSX") == 0)
+        const std::string lname = text::lower(name);
+        if (!lname.ends_with(".csv") || lname.starts_with("meta/") || name.find("__MACOSX") == 0)
             continue;
         const std::string shown = path + ":" + name;
         if ((st.valid & ZIP_STAT_SIZE) && st.size > budget)
@@ -449,7 +392,7 @@ bool looksPhoneExport(const std::string& path, const std::string& head) {
     if (head.starts_with("PK\x03\x04")) return true;
     CsvFile f{path, "", head.substr(0, head.find('\n'))};
     const std::size_t slash = path.find_last_of('/');
-    f.base = lower(path.substr(slash == std::string::npos ? 0 : slash + 1));
+    f.base = text::lower(path.substr(slash == std::string::npos ? 0 : slash + 1));
     if (f.base.ends_with(".csv")) f.base.resize(f.base.size() - 4);
     // Only the header decides (the rows are read later): a phone sensor table's header.
     f.text += "\n";

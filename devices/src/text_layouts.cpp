@@ -1,6 +1,7 @@
 #include "text_layouts.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cctype>
 #include <cmath>
 #include <numbers>
@@ -18,6 +19,22 @@ std::string trim(std::string_view s) {
     if (b == std::string_view::npos) return {};
     const auto e = s.find_last_not_of(" \t\r\"'");
     return std::string(s.substr(b, e - b + 1));
+}
+
+std::optional<double> parseNumber(std::string_view f) {
+    if (f.empty()) return std::nan("");
+    const char* b = f.data();
+    const char* e = b + f.size();
+    if (*b == '+') ++b;
+    double v = 0;
+    const auto [p, ec] = std::from_chars(b, e, v);
+    if (ec == std::errc() && p == e) return v;
+    if (ec == std::errc::result_out_of_range && p == e) return std::nan("");
+    const std::string l = text::lower(std::string(f));
+    if (l == "nan" || l == "na") return std::nan("");
+    if (l == "inf" || l == "+inf" || l == "infinity") return INFINITY;
+    if (l == "-inf" || l == "-infinity") return -INFINITY;
+    return std::nullopt;
 }
 
 Header parseHeader(std::string_view cell) {
@@ -95,7 +112,7 @@ std::optional<double> unitFactor(char kind, std::string u) {
             if (u == "mm") return 1e-3;
             return std::nullopt;
         case 'A':
-            if (u.empty() || u == "m/s^2" || u == "m/s2" || u == "m/s²" || u == "ms-2") return 1.0;
+            if (u.empty() || u == "m/s^2" || u == "m/s2" || u == "m/s²" || u == "ms-2" || u == "ms^-2") return 1.0;
             if (u == "g") return 9.80665;
             if (u == "mg") return 9.80665e-3;
             return std::nullopt;

@@ -14,6 +14,9 @@ namespace swaylab::text {
 std::string lower(std::string s);
 /// s without surrounding blanks and quotes.
 std::string trim(std::string_view s);
+/// A number as written in a cell ("−7.988789", "1e-3", "+2", "NaN", "inf"; empty or out of range:
+/// NaN); nullopt for anything else. Shared by the delimited-text and phone-export readers.
+std::optional<double> parseNumber(std::string_view cell);
 
 /// One header cell: "COPx[cm]" is raw "COPx[cm]", name "copx", unit "cm"; "Accel_X (m/s^2)" is
 /// name "accel_x", unit "m/s^2".

@@ -12,6 +12,7 @@ namespace swaylab {
 namespace {
 
 using text::Header;
+using text::parseNumber;
 
 constexpr std::size_t kMaxLineBytes = std::size_t{1} << 16;  // a row or the header
 constexpr std::size_t kMaxColumns = 4096;
@@ -46,23 +47,6 @@ void splitLine(std::string_view line, char delim, bool whitespace, std::vector<s
         if (j == std::string_view::npos) break;
         i = j + 1;
     }
-}
-
-// A number as written in a cell ("−7.988789", "1e-3", "+2", "NaN", "inf"); nullopt for anything else.
-std::optional<double> parseNumber(std::string_view f) {
-    if (f.empty()) return std::nan("");
-    const char* b = f.data();
-    const char* e = b + f.size();
-    if (*b == '+') ++b;
-    double v = 0;
-    const auto [p, ec] = std::from_chars(b, e, v);
-    if (ec == std::errc() && p == e) return v;
-    if (ec == std::errc::result_out_of_range && p == e) return std::nan("");
-    const std::string l = text::lower(std::string(f));
-    if (l == "nan" || l == "na") return std::nan("");
-    if (l == "inf" || l == "+inf" || l == "infinity") return INFINITY;
-    if (l == "-inf" || l == "-infinity") return -INFINITY;
-    return std::nullopt;
 }
 
 class Parser {
