@@ -206,7 +206,15 @@ void imuMeasures(const ImuSway& s, const ImuSwayOptions& opt, const Conventions&
     out.set("imu.ellipse_area_95", ellipseArea95(accs[0], accs[1], c));
 }
 
-std::optional<Recording> uniformOnStamps(const Recording& rec) {
+namespace {
+// uniformOnStamps, and what analyze() says of it.
+struct StampGrid {
+    Recording recording;
+    double medianRate = 0;  // [Hz] of the stamps
+    std::size_t gaps = 0;   // grid points left missing
+};
+
+std::optional<StampGrid> gridOnStamps(const Recording& rec) {
     const std::size_t n = rec.samples();
     const Series& t = rec.time;
     if (!(rec.fs > 0) || n < 3 || t.size() != n) return std::nullopt;
@@ -263,23 +271,28 @@ std::optional<Recording> uniformOnStamps(const Recording& rec) {
     onGrid(u.cop_ml);
     for (ExtraChannel& e : u.extra) onGrid(e.values);
     for (Series* s : {&u.truth_com_ap, &u.truth_com_ml, &u.truth_cop_ap, &u.truth_cop_ml}) onGrid(*s);
-    u.metadata["time.resampled"] = std::to_string(n) + " " + fmt(medianRate, 4) + " " + std::to_string(gaps);
-    return u;
+    return StampGrid{std::move(u), medianRate, gaps};
+}
+}  // namespace
+
+std::optional<Recording> uniformOnStamps(const Recording& rec) {
+    std::optional<StampGrid> g = gridOnStamps(rec);
+    if (!g) return std::nullopt;
+    return std::move(g->recording);
 }
 
 TrialResult analyze(const Recording& asGiven, const AnalysisOptions& opt) {
     // Irregular stamps: analysed on a uniform grid made on them, and said (with the raw check of
     // the stamps, which the grid no longer shows).
-    const std::optional<Recording> uniform = uniformOnStamps(asGiven);
-    const Recording& rec = uniform ? *uniform : asGiven;
+    const std::optional<StampGrid> grid = gridOnStamps(asGiven);
+    const Recording& rec = grid ? grid->recording : asGiven;
     TrialResult r;
-    if (uniform) {
+    if (grid) {
         checkTimestamps(asGiven.time, asGiven.fs, r.quality);
-        std::istringstream in(uniform->metadata.at("time.resampled"));
-        std::string n, rate, gaps;
-        in >> n >> rate >> gaps;
         r.quality.add({"time_resampled", Severity::Info, 0, 0,
-                       coded(quality_text::kTimeResampled, {n, rate, fmt(uniform->fs, 4), gaps})});
+                       coded(quality_text::kTimeResampled,
+                             {std::to_string(asGiven.samples()), fmt(grid->medianRate, 4), fmt(rec.fs, 4),
+                              std::to_string(grid->gaps)})});
     }
     r.conventions = opt.conventions;
     const Conventions& conv = opt.conventions;
@@ -311,11 +324,11 @@ TrialResult analyze(const Recording& asGiven, const AnalysisOptions& opt) {
             r.imu = computeImuSway(*rec.imu, io);
             r.fs = rec.imu->fs;
             imuMeasures(*r.imu, io, conv, r.measures);
-            // The IMU COM, x = d·θ (science.md §2, 5), about the mean posture (no COP to place it on).
         } catch (const AnalysisError& ex) {
             r.quality.add(
                 {"imu_invalid", Severity::Error, 0, 0, coded(quality_text::kImuInvalid, {ex.text()})});
         }
+        // The IMU COM, x = d·θ (science.md §2, 5), about the mean posture (no COP to place it on).
         if (r.imu && height) {
             try {
                 r.pendulum = pendulumParams(conv.anthropometry, *height, mass.value_or(70.0));

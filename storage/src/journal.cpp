@@ -256,14 +256,12 @@ std::string RecoveredJournal::lossText() const {
     const double fs = recording.fs > 0 ? recording.fs : 1;
     std::string t;
     char buf[200];
-    std::size_t lost = 0;
     for (const JournalGap& g : gaps) {
         std::snprintf(buf, sizeof buf, "%s%zu damaged byte(s) at %.2f s: %llu block(s), about %zu samples (%.2f s) lost",
                       t.empty() ? "" : "; ", g.bytes, static_cast<double>(g.at_sample) / fs,
                       static_cast<unsigned long long>(g.blocks), g.samples_estimate,
                       static_cast<double>(g.samples_estimate) / fs);
         t += buf;
-        lost += g.samples_estimate;
     }
     if (truncated) {
         std::snprintf(buf, sizeof buf, "%sthe last block was incomplete (%zu byte(s) left out)", t.empty() ? "" : "; ",
@@ -383,7 +381,6 @@ RecoveredJournal readJournal(const std::string& path) {
     std::size_t pos = 12 + hlen, lastSamples = 0;
     std::uint64_t lastSeq = 0;
     bool any = false;
-    auto samplesNow = [&] { return rec.samples(); };
     while (pos < b.size()) {
         std::size_t end = parse(pos);
         if (end == 0) {
@@ -399,15 +396,15 @@ RecoveredJournal readJournal(const std::string& path) {
                 break;
             }
             JournalGap gap;
-            gap.at_sample = samplesNow();
+            gap.at_sample = rec.samples();
             gap.bytes = q - pos;
             gap.blocks = !any ? seq : seq > lastSeq ? seq - lastSeq - 1 : 0;
             r.gaps.push_back(gap);
             pos = q;
         }
-        const std::size_t before = samplesNow();
+        const std::size_t before = rec.samples();
         append();
-        lastSamples = samplesNow() - before;
+        lastSamples = rec.samples() - before;
         for (JournalGap& gap : r.gaps)  // blocks lost × the samples of the first whole block after
             if (gap.samples_estimate == 0) gap.samples_estimate = static_cast<std::size_t>(gap.blocks) * lastSamples;
         lastSeq = seq;
