@@ -32,6 +32,14 @@ QString significant(double v, int digits) {
     return QLocale().toString(rounded, 'f', decimals);
 }
 
+const std::vector<std::string>& trunkMeasureIds() {
+    static const std::vector<std::string> ids = {"imu.sway_angle_rms.ap",   "imu.sway_angle_rms.ml",
+                                                 "imu.sway_angle_range.ap", "imu.sway_angle_range.ml",
+                                                 "imu.acc_rms.ap",          "imu.acc_rms.ml",
+                                                 "imu.ellipse_area_95"};
+    return ids;
+}
+
 std::vector<ClinicalRow> clinicalRows(const std::vector<StoredMeasure>& measures, const NormTable& table,
                                       double age, const QString& condition,
                                       const std::vector<std::pair<std::string, std::string>>& conventions,
@@ -122,8 +130,7 @@ std::vector<ClinicalRow> clinicalRows(const std::vector<StoredMeasure>& measures
     });
     if (!anyPlate) {
         std::vector<ClinicalRow> trunk;
-        for (const char* id : {"imu.sway_angle_rms.ap", "imu.sway_angle_rms.ml", "imu.sway_angle_range.ap",
-                               "imu.sway_angle_range.ml", "imu.acc_rms.ap", "imu.acc_rms.ml"})
+        for (const std::string& id : trunkMeasureIds())
             for (const StoredMeasure& m : measures)
                 if (m.id == id && m.value) {
                     ClinicalRow r;

@@ -42,11 +42,6 @@ const std::vector<std::string> kReportMeasures = {
     "cop.rms.ml",           "cop.range.ap",         "cop.range.ml",
     "cop.path_length",      "cop.f95.ap",           "cop.f95.ml",
     "com.equilibrium_score"};
-// A trunk IMU recorded alone (a phone export): its sway instead (no norms in the tables).
-const std::vector<std::string> kTrunkMeasures = {"imu.sway_angle_rms.ap",   "imu.sway_angle_rms.ml",
-                                                 "imu.sway_angle_range.ap", "imu.sway_angle_range.ml",
-                                                 "imu.acc_rms.ap",          "imu.acc_rms.ml",
-                                                 "imu.ellipse_area_95"};
 
 }  // namespace
 
@@ -223,7 +218,7 @@ ReportData buildReport(const Study& study, qint64 patientId, const QString& dayI
             return std::any_of(c.measures.begin(), c.measures.end(),
                                [&](const StoredMeasure& m) { return m.id == id && m.value; });
         });
-        for (const auto& id : plate || c.recording.samples() > 0 ? kReportMeasures : kTrunkMeasures) {
+        for (const auto& id : plate || c.recording.samples() > 0 ? kReportMeasures : trunkMeasureIds()) {
             auto it = std::find_if(rc.measures.begin(), rc.measures.end(),
                                    [&](const ReportMeasure& m) { return m.id == id; });
             const auto sm = std::find_if(c.measures.begin(), c.measures.end(),

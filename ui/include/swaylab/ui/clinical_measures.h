@@ -32,6 +32,10 @@ struct ClinicalRow {
     QString note;  // in plain words: how the value stands against healthy people of that age
 };
 
+/// The trunk's sway measures shown for a trunk IMU recorded alone (a phone export), in the review's
+/// clinical table and the report, in this order; the norm tables have none of them.
+const std::vector<std::string>& trunkMeasureIds();
+
 /// The rows of one trial's measures that have norms in `table` (plus the equilibrium score, which
 /// has none but is read clinically), in the order of the measure table. `age` < 0: no comparison.
 std::vector<ClinicalRow> clinicalRows(const std::vector<StoredMeasure>& measures, const NormTable& table,
