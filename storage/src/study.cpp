@@ -479,17 +479,16 @@ void Study::resyncPendingResults() {
     // the registry's summary is taken from the file, so that the two agree again.
     for (const QString& uuid : uuids) {
         try {
-            if (isTrialUuid(uuid) && QFile::exists(trialPath(uuid))) {
-                const TrialFileContents c =
-                    readTrialFile(trialPath(uuid).toStdString(), false, TrialSource::OwnStudy);
-                Transaction tx(connection_, dir_);
+            const bool file = isTrialUuid(uuid) && QFile::exists(trialPath(uuid));
+            const QString summary =
+                file ? summaryOfFile(readTrialFile(trialPath(uuid).toStdString(), false, TrialSource::OwnStudy))
+                     : QString();
+            Transaction tx(connection_, dir_);
+            if (file)
                 exec(connection_, QStringLiteral("UPDATE trials SET summary_json = ? WHERE uuid = ?"),
-                     {summaryOfFile(c), uuid});
-                exec(connection_, QStringLiteral("DELETE FROM pending_results WHERE uuid = ?"), {uuid});
-                tx.commit();
-            } else {
-                exec(connection_, QStringLiteral("DELETE FROM pending_results WHERE uuid = ?"), {uuid});
-            }
+                     {summary, uuid});
+            exec(connection_, QStringLiteral("DELETE FROM pending_results WHERE uuid = ?"), {uuid});
+            tx.commit();
         } catch (const std::exception& e) {  // damaged: said, and tried again at the next opening
             journalProblems_ << QStringLiteral("trial %1: its results could not be brought in step with "
                                                "the registry after an interrupted batch (%2)")
