@@ -2,10 +2,10 @@
 // on the process' one thread pool (QThreadPool::globalInstance); the output keeps the order of the
 // inputs, and the first failing input (in that order) is the error.
 #include <QtConcurrent/QtConcurrentMap>
-#include <optional>
 #include <cstdio>
 #include <exception>
 #include <new>
+#include <optional>
 #include <stdexcept>
 
 #include "cli_analyze.h"

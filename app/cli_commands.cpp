@@ -248,8 +248,7 @@ int cmdPatients(const std::vector<std::string>& args) {
         } else {
             for (const auto& pt : list)
                 std::printf("%lld\t%s\t%s\t%.1f cm\t%.1f kg\n", static_cast<long long>(pt.id),
-                            printable(pt.mrn).c_str(), printable(pt.name).c_str(), pt.height_cm,
-                            pt.mass_kg);
+                            printable(pt.mrn).c_str(), printable(pt.name).c_str(), pt.height_cm, pt.mass_kg);
         }
         return 0;
     }

@@ -24,8 +24,8 @@ bool wantsHelp(const std::vector<std::string>& a) {
 }
 
 std::vector<OptionSpec> readerOptions() {
-    return {{"format", true}, {"column", true, true}, {"unit", true, true},
-            {"rate", true},   {"imu-axes", true},     {"imu-sensor", true}, {"imu-placement", true}};
+    return {{"format", true},   {"column", true, true}, {"unit", true, true},   {"rate", true},
+            {"imu-axes", true}, {"imu-sensor", true},   {"imu-placement", true}};
 }
 std::vector<OptionSpec> subjectOptions() {
     return {{"height-cm", true}, {"mass-kg", true}, {"imu-height-cm", true}};

@@ -47,8 +47,14 @@ std::string tableText(const std::string& input, const TrialResult& r);
 /// sequences, tabs, line breaks, bells) becomes '?', so that it can neither drive the terminal nor
 /// break a one-line message or a tab-separated listing.
 std::string printable(std::string_view text);
-inline std::string printable(const char* text) { return printable(std::string_view(text)); }
-inline std::string printable(const std::string& text) { return printable(std::string_view(text)); }
-inline std::string printable(const QString& text) { return printable(text.toUtf8().toStdString()); }
+inline std::string printable(const char* text) {
+    return printable(std::string_view(text));
+}
+inline std::string printable(const std::string& text) {
+    return printable(std::string_view(text));
+}
+inline std::string printable(const QString& text) {
+    return printable(text.toUtf8().toStdString());
+}
 
 }  // namespace swaylab::cli

@@ -234,7 +234,8 @@ std::optional<StampGrid> gridOnStamps(const Recording& rec) {
         std::nth_element(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(d.size() / 2), d.end());
         return 1.0 / d[d.size() / 2];
     }();
-    const double fs = std::abs(medianRate - rec.fs) > 0.1 * rec.fs ? std::max(1.0, std::round(medianRate)) : rec.fs;
+    const double fs =
+        std::abs(medianRate - rec.fs) > 0.1 * rec.fs ? std::max(1.0, std::round(medianRate)) : rec.fs;
     const double step = 1.0 / fs;
     const double span = (t.back() - t.front()) * fs;
     // Stamps spanning far more than the samples could fill are not resampled (a wrong stamp).
@@ -266,7 +267,8 @@ std::optional<StampGrid> gridOnStamps(const Recording& rec) {
     for (SixAxis& p : u.plates)
         for (Series* s : {&p.fx, &p.fy, &p.fz, &p.mx, &p.my, &p.mz}) onGrid(*s);
     if (u.load_cells)
-        for (Series* s : {&u.load_cells->tl, &u.load_cells->tr, &u.load_cells->bl, &u.load_cells->br}) onGrid(*s);
+        for (Series* s : {&u.load_cells->tl, &u.load_cells->tr, &u.load_cells->bl, &u.load_cells->br})
+            onGrid(*s);
     onGrid(u.cop_ap);
     onGrid(u.cop_ml);
     for (ExtraChannel& e : u.extra) onGrid(e.values);
@@ -289,10 +291,10 @@ TrialResult analyze(const Recording& asGiven, const AnalysisOptions& opt) {
     TrialResult r;
     if (grid) {
         checkTimestamps(asGiven.time, asGiven.fs, r.quality);
-        r.quality.add({"time_resampled", Severity::Info, 0, 0,
-                       coded(quality_text::kTimeResampled,
-                             {std::to_string(asGiven.samples()), fmt(grid->medianRate, 4), fmt(rec.fs, 4),
-                              std::to_string(grid->gaps)})});
+        r.quality.add(
+            {"time_resampled", Severity::Info, 0, 0,
+             coded(quality_text::kTimeResampled, {std::to_string(asGiven.samples()), fmt(grid->medianRate, 4),
+                                                  fmt(rec.fs, 4), std::to_string(grid->gaps)})});
     }
     r.conventions = opt.conventions;
     const Conventions& conv = opt.conventions;

@@ -22,7 +22,8 @@ ImuAxisMap parseImuAxes(const std::string& file, const std::string& spec) {
         }
     }
     bool used[3] = {false, false, false};
-    if (parts.size() != 3) throw ReadError(file, "--imu-axes", "expected three axes AP,ML,V such as +x,+y,+z");
+    if (parts.size() != 3)
+        throw ReadError(file, "--imu-axes", "expected three axes AP,ML,V such as +x,+y,+z");
     for (std::size_t k = 0; k < 3; ++k) {
         std::string p = parts[k];
         double sign = 1;

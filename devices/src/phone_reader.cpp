@@ -172,10 +172,10 @@ std::vector<SensorTable> parseSensorCsv(const CsvFile& f) {
             const int axis = axisOf(n);
             if ((!acc && !rate) || axis < 0) continue;  // "Absolute acceleration (m/s^2)" and others
             const bool linear = linearHint || n.find("linear") != std::string::npos;
-            const Kind k = rate ? Kind::Gyro
+            const Kind k = rate                                                    ? Kind::Gyro
                            : gravityHint || n.find("gravity") != std::string::npos ? Kind::Gravity
-                           : linear ? Kind::AccNoGravity
-                                    : Kind::Acc;
+                           : linear                                                ? Kind::AccNoGravity
+                                                                                   : Kind::Acc;
             auto g = std::find_if(groups.begin(), groups.end(), [&](const Group& x) {
                 return x.kind == k && x.col[static_cast<std::size_t>(axis)] < 0;
             });
@@ -188,9 +188,10 @@ std::vector<SensorTable> parseSensorCsv(const CsvFile& f) {
         std::erase_if(groups, [](const Group& g) { return g.col[0] < 0 || g.col[1] < 0 || g.col[2] < 0; });
         if (groups.empty()) return {};
     }
-    const bool decimalComma = sep != ',' && text.substr(eol == std::string_view::npos ? text.size() : eol)
-                                                    .substr(0, 4096)
-                                                    .find(',') != std::string_view::npos;
+    const bool decimalComma =
+        sep != ',' &&
+        text.substr(eol == std::string_view::npos ? text.size() : eol).substr(0, 4096).find(',') !=
+            std::string_view::npos;
     for (const Group& g : groups) {
         SensorTable s;
         s.file = f.name;
@@ -283,7 +284,8 @@ std::vector<CsvFile> gatherFiles(const std::string& path, const ReadOptions& opt
         std::vector<fs::path> entries;
         for (const auto& e : fs::directory_iterator(path, ec)) {
             if (entries.size() > kMaxEntries) throw ReadError(path, "", "more than 4096 files in the folder");
-            if (e.is_regular_file(ec) && text::lower(e.path().extension().string()) == ".csv") entries.push_back(e.path());
+            if (e.is_regular_file(ec) && text::lower(e.path().extension().string()) == ".csv")
+                entries.push_back(e.path());
         }
         if (ec) throw ReadError(path, "", "cannot list the folder (" + ec.message() + ")");
         std::sort(entries.begin(), entries.end());
@@ -326,15 +328,16 @@ std::vector<CsvFile> gatherFiles(const std::string& path, const ReadOptions& opt
             continue;
         const std::string name = st.name;
         const std::string lname = text::lower(name);
-        if (!lname.ends_with(".csv") || lname.starts_with("meta/") || name.find("__MACOSX") == 0)
-            continue;
+        if (!lname.ends_with(".csv") || lname.starts_with("meta/") || name.find("__MACOSX") == 0) continue;
         const std::string shown = path + ":" + name;
         if ((st.valid & ZIP_STAT_SIZE) && st.size > budget)
-            throw ReadError(shown, "", "declares " + std::to_string(st.size) + " bytes, more than the " +
-                                           std::to_string(budget) + " left to read");
-        std::unique_ptr<zip_file_t, decltype(&zip_fclose)> zf(zip_fopen_index(z.get(), static_cast<zip_uint64_t>(i), 0),
-                                                             zip_fclose);
-        if (!zf) throw ReadError(shown, "", std::string("cannot open the entry (") + zip_strerror(z.get()) + ")");
+            throw ReadError(shown, "",
+                            "declares " + std::to_string(st.size) + " bytes, more than the " +
+                                std::to_string(budget) + " left to read");
+        std::unique_ptr<zip_file_t, decltype(&zip_fclose)> zf(
+            zip_fopen_index(z.get(), static_cast<zip_uint64_t>(i), 0), zip_fclose);
+        if (!zf)
+            throw ReadError(shown, "", std::string("cannot open the entry (") + zip_strerror(z.get()) + ")");
         std::string text;
         char buf[65536];
         for (;;) {
@@ -344,7 +347,8 @@ std::vector<CsvFile> gatherFiles(const std::string& path, const ReadOptions& opt
                                 std::string("damaged entry (") + zip_file_strerror(zf.get()) + ")");
             if (got == 0) break;
             if (text.size() + static_cast<std::size_t>(got) > budget)
-                throw ReadError(shown, "", "inflates past the " + std::to_string(budget) + " bytes left to read");
+                throw ReadError(shown, "",
+                                "inflates past the " + std::to_string(budget) + " bytes left to read");
             text.append(buf, static_cast<std::size_t>(got));
         }
         budget -= text.size();
@@ -359,7 +363,8 @@ double median(std::vector<double> d) {
 }
 
 // Linear interpolation of a table's axis `a` at uniform times t0 + i/fs.
-void resampleInto(const SensorTable& s, double t0, double fs, std::size_t n, std::vector<std::array<double, 3>>& out) {
+void resampleInto(const SensorTable& s, double t0, double fs, std::size_t n,
+                  std::vector<std::array<double, 3>>& out) {
     out.assign(n, {});
     std::size_t j = 0;
     for (std::size_t i = 0; i < n; ++i) {
@@ -410,11 +415,12 @@ Recording readPhoneExport(const std::string& path, const ReadOptions& opt) {
         for (SensorTable& s : parseSensorCsv(f)) tables.push_back(std::move(s));
     std::error_code ec;
     if (tables.empty())
-        throw ReadError(path, "",
-                        std::string(std::filesystem::is_directory(path, ec) ? "is a folder with no phone sensor table: "
-                                                                            : "no phone sensor table found: ") +
-                            "expected phyphox CSV files (a time column in s, then x, "
-                        "y, z in m/s^2 or rad/s) or a Sensor Logger export (time, seconds_elapsed, z, y, x)");
+        throw ReadError(
+            path, "",
+            std::string(std::filesystem::is_directory(path, ec) ? "is a folder with no phone sensor table: "
+                                                                : "no phone sensor table found: ") +
+                "expected phyphox CSV files (a time column in s, then x, "
+                "y, z in m/s^2 or rad/s) or a Sensor Logger export (time, seconds_elapsed, z, y, x)");
     // Sensor Logger's files each start at their own first stamp: put them on the shared epoch clock.
     std::optional<std::int64_t> epoch0;
     for (const SensorTable& s : tables)
@@ -446,11 +452,13 @@ Recording readPhoneExport(const std::string& path, const ReadOptions& opt) {
     if (!acc && !(free && grav)) {
         if (free)
             throw ReadError(free->file, "",
-                            "acceleration without gravity (mean " + std::to_string(meanMagnitude(*free)).substr(0, 5) +
+                            "acceleration without gravity (mean " +
+                                std::to_string(meanMagnitude(*free)).substr(0, 5) +
                                 " m/s^2): the trunk's tilt and sway angle need gravity; export "
                                 "TotalAcceleration.csv or Gravity.csv with it (Sensor Logger), or phyphox's "
                                 "\"Acceleration with g\"");
-        throw ReadError(path, "", "no accelerometer table: expected the phone's acceleration (x, y, z in m/s^2)");
+        throw ReadError(path, "",
+                        "no accelerometer table: expected the phone's acceleration (x, y, z in m/s^2)");
     }
     // The grid: uniform at the accelerometer's median rate (whole hertz above 20 Hz), over the
     // stretch every sensor used covers.
@@ -467,8 +475,8 @@ Recording readPhoneExport(const std::string& path, const ReadOptions& opt) {
     const double span = (t1 - t0) * fs;
     if (!(span < 4.0 * static_cast<double>(base.v.size()) + 16))
         throw ReadError(base.file, "",
-                        "time stamps span " + std::to_string(t1 - t0) + " s for " + std::to_string(base.v.size()) +
-                            " samples: a stamp is wrong");
+                        "time stamps span " + std::to_string(t1 - t0) + " s for " +
+                            std::to_string(base.v.size()) + " samples: a stamp is wrong");
     const std::size_t n = static_cast<std::size_t>(std::floor(span + 1e-9)) + 1;
     std::vector<std::array<double, 3>> a, g, w;
     resampleInto(base, t0, fs, n, a);
@@ -510,13 +518,16 @@ Recording readPhoneExport(const std::string& path, const ReadOptions& opt) {
     r.metadata["source.format"] = sensorLogger ? "phone export (Sensor Logger)" : "phone export (phyphox)";
     r.metadata["source.file"] = path;
     r.metadata["imu.axes"] = spec;
-    r.metadata["imu.placement"] = opt.imu_axes.empty() ? (opt.imu_placement.empty() ? "lower-back" : opt.imu_placement)
-                                                       : "custom (--imu-axes)";
+    r.metadata["imu.placement"] = opt.imu_axes.empty()
+                                      ? (opt.imu_placement.empty() ? "lower-back" : opt.imu_placement)
+                                      : "custom (--imu-axes)";
     std::string timing;
     for (const SensorTable* s : used) timing += (timing.empty() ? "" : "; ") + describe(*s);
     char buf[200];
-    std::snprintf(buf, sizeof buf, "; resampled to %.6g Hz by linear interpolation on each sensor's stamps, from %.4f s to %.4f s",
-                  fs, t0, t1);
+    std::snprintf(
+        buf, sizeof buf,
+        "; resampled to %.6g Hz by linear interpolation on each sensor's stamps, from %.4f s to %.4f s", fs,
+        t0, t1);
     r.metadata["imu.timing"] = timing + buf;
     r.metadata["imu.gravity"] = gravityNote + signNote;
     return r;

@@ -41,8 +41,8 @@ bool looksC3d(const std::string& path, const std::string& head) {
 std::vector<ReaderEntry>& registry() {
     static std::vector<ReaderEntry> r = {
         {"c3d", "C3D (c3d.org) with force platforms of types 1–4", looksC3d, readC3d},
-        {"phone", "smartphone IMU export (phyphox, Sensor Logger): a folder, a zip or one CSV", looksPhoneExport,
-         readPhoneExport},
+        {"phone", "smartphone IMU export (phyphox, Sensor Logger): a folder, a zip or one CSV",
+         looksPhoneExport, readPhoneExport},
         {"text", "delimited text with a header row (CSV, TSV, BDS/PDS/AMTI layouts, IMU CSV)", looksText,
          readDelimitedText},
     };

@@ -1,8 +1,8 @@
 #include "text_layouts.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <numbers>
 
@@ -112,7 +112,8 @@ std::optional<double> unitFactor(char kind, std::string u) {
             if (u == "mm") return 1e-3;
             return std::nullopt;
         case 'A':
-            if (u.empty() || u == "m/s^2" || u == "m/s2" || u == "m/s²" || u == "ms-2" || u == "ms^-2") return 1.0;
+            if (u.empty() || u == "m/s^2" || u == "m/s2" || u == "m/s²" || u == "ms-2" || u == "ms^-2")
+                return 1.0;
             if (u == "g") return 9.80665;
             if (u == "mg") return 9.80665e-3;
             return std::nullopt;

@@ -119,7 +119,8 @@ class Parser {
         for (const auto& [role, header] : opt_.columns) {
             const auto& aliases = text::roleAliases();
             const std::string& wanted = role;  // clang 14 cannot capture a structured binding
-            if (std::none_of(aliases.begin(), aliases.end(), [&](const auto& a) { return a.first == wanted; }))
+            if (std::none_of(aliases.begin(), aliases.end(),
+                             [&](const auto& a) { return a.first == wanted; }))
                 throw ReadError(name_, "",
                                 "--column " + role + "=...: unknown role '" + role +
                                     "' (expected time, fx..mz, cop_ap, cop_ml, acc_*, gyro_*)");

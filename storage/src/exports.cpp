@@ -56,12 +56,15 @@ std::string imuCsv(const ImuData& imu, const TrialResult& r) {
         time.resize(n);
         for (std::size_t i = 0; i < n; ++i) time[i] = static_cast<double>(i) / imu.fs;
     }
-    std::vector<std::pair<std::string, const Series*>> cols = {
-        {"time[s]", &time}, {"acc_ap[m/s^2]", &imu.acc_ap}, {"acc_ml[m/s^2]", &imu.acc_ml},
-        {"acc_v[m/s^2]", &imu.acc_v}};
+    std::vector<std::pair<std::string, const Series*>> cols = {{"time[s]", &time},
+                                                               {"acc_ap[m/s^2]", &imu.acc_ap},
+                                                               {"acc_ml[m/s^2]", &imu.acc_ml},
+                                                               {"acc_v[m/s^2]", &imu.acc_v}};
     if (imu.hasGyro())
-        for (const auto& c : std::vector<std::pair<std::string, const Series*>>{
-                 {"gyro_ap[rad/s]", &imu.gyro_ap}, {"gyro_ml[rad/s]", &imu.gyro_ml}, {"gyro_v[rad/s]", &imu.gyro_v}})
+        for (const auto& c :
+             std::vector<std::pair<std::string, const Series*>>{{"gyro_ap[rad/s]", &imu.gyro_ap},
+                                                                {"gyro_ml[rad/s]", &imu.gyro_ml},
+                                                                {"gyro_v[rad/s]", &imu.gyro_v}})
             cols.push_back(c);
     if (r.imu) {
         cols.push_back({"imu_angle_ap[rad]", &r.imu->theta_ap});

@@ -12,7 +12,6 @@
 
 namespace swaylab {
 
-
 namespace {
 Recording readImu(hid_t file, const std::string& path, const std::string& axesSpec,
                   const std::string& sensorWanted) {
@@ -73,7 +72,8 @@ Recording readImu(hid_t file, const std::string& path, const std::string& axesSp
         throw ReadError(path, g + "/Time",
                         "missing or wrong-length Time dataset (µs), needed for the sample rate");
     }
-    for (std::size_t i = 0; i < n; ++i) appendMapped(m, axes, &acc[i * 3], gyr.empty() ? nullptr : &gyr[i * 3]);
+    for (std::size_t i = 0; i < n; ++i)
+        appendMapped(m, axes, &acc[i * 3], gyr.empty() ? nullptr : &gyr[i * 3]);
     Recording r;
     r.imu = std::move(m);
     r.metadata["source.format"] = "imu-hdf5 (APDM layout)";
@@ -108,7 +108,8 @@ void registerStorageReaders() {
                  const h5::SafeFile f(path, kMaxTrialFileBytes, [&](hid_t id) { (void)isApdm(id); });
                  apdm = isApdm(f.id());
              }
-             return apdm ? readImuHdf5(path, opt.imu_axes.empty() ? "+x,+y,-z" : opt.imu_axes, opt.imu_sensor) : readTrialFile(path).recording;
+             return apdm ? readImuHdf5(path, opt.imu_axes.empty() ? "+x,+y,-z" : opt.imu_axes, opt.imu_sensor)
+                         : readTrialFile(path).recording;
          }});
 }
 

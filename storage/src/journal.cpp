@@ -257,15 +257,16 @@ std::string RecoveredJournal::lossText() const {
     std::string t;
     char buf[200];
     for (const JournalGap& g : gaps) {
-        std::snprintf(buf, sizeof buf, "%s%zu damaged byte(s) at %.2f s: %llu block(s), about %zu samples (%.2f s) lost",
+        std::snprintf(buf, sizeof buf,
+                      "%s%zu damaged byte(s) at %.2f s: %llu block(s), about %zu samples (%.2f s) lost",
                       t.empty() ? "" : "; ", g.bytes, static_cast<double>(g.at_sample) / fs,
                       static_cast<unsigned long long>(g.blocks), g.samples_estimate,
                       static_cast<double>(g.samples_estimate) / fs);
         t += buf;
     }
     if (truncated) {
-        std::snprintf(buf, sizeof buf, "%sthe last block was incomplete (%zu byte(s) left out)", t.empty() ? "" : "; ",
-                      trailing_bytes);
+        std::snprintf(buf, sizeof buf, "%sthe last block was incomplete (%zu byte(s) left out)",
+                      t.empty() ? "" : "; ", trailing_bytes);
         t += buf;
     }
     std::snprintf(buf, sizeof buf, "; %zu samples kept", recording.samples());
@@ -371,7 +372,8 @@ RecoveredJournal readJournal(const std::string& path) {
                     rec.imu->fs = h["imu_fs"].toDouble();
                 }
                 auto& m = *rec.imu;
-                for (Series* x : {&m.acc_ap, &m.acc_ml, &m.acc_v, &m.gyro_ap, &m.gyro_ml, &m.gyro_v}) next(*x);
+                for (Series* x : {&m.acc_ap, &m.acc_ml, &m.acc_v, &m.gyro_ap, &m.gyro_ml, &m.gyro_v})
+                    next(*x);
             }
         }
     };
@@ -406,7 +408,8 @@ RecoveredJournal readJournal(const std::string& path) {
         append();
         lastSamples = rec.samples() - before;
         for (JournalGap& gap : r.gaps)  // blocks lost × the samples of the first whole block after
-            if (gap.samples_estimate == 0) gap.samples_estimate = static_cast<std::size_t>(gap.blocks) * lastSamples;
+            if (gap.samples_estimate == 0)
+                gap.samples_estimate = static_cast<std::size_t>(gap.blocks) * lastSamples;
         lastSeq = seq;
         any = true;
         ++r.blocks;

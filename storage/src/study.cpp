@@ -480,9 +480,9 @@ void Study::resyncPendingResults() {
     for (const QString& uuid : uuids) {
         try {
             const bool file = isTrialUuid(uuid) && QFile::exists(trialPath(uuid));
-            const QString summary =
-                file ? summaryOfFile(readTrialFile(trialPath(uuid).toStdString(), false, TrialSource::OwnStudy))
-                     : QString();
+            const QString summary = file ? summaryOfFile(readTrialFile(trialPath(uuid).toStdString(), false,
+                                                                       TrialSource::OwnStudy))
+                                         : QString();
             Transaction tx(connection_, dir_);
             if (file)
                 exec(connection_, QStringLiteral("UPDATE trials SET summary_json = ? WHERE uuid = ?"),
@@ -490,8 +490,9 @@ void Study::resyncPendingResults() {
             exec(connection_, QStringLiteral("DELETE FROM pending_results WHERE uuid = ?"), {uuid});
             tx.commit();
         } catch (const std::exception& e) {  // damaged: said, and tried again at the next opening
-            journalProblems_ << QStringLiteral("trial %1: its results could not be brought in step with "
-                                               "the registry after an interrupted batch (%2)")
+            journalProblems_ << QStringLiteral(
+                                    "trial %1: its results could not be brought in step with "
+                                    "the registry after an interrupted batch (%2)")
                                     .arg(uuid, QString::fromStdString(e.what()));
         }
     }

@@ -245,7 +245,8 @@ class TestCli : public QObject {
         QCOMPARE(u.code, 2);
         QVERIFY2(u.err.contains("'bo?gus'"), u.err.constData());
         for (const QByteArray& text : {r.out, r.err, u.out, u.err})
-            for (char c : text) QVERIFY2(static_cast<unsigned char>(c) >= 0x20 || c == '\n', text.constData());
+            for (char c : text)
+                QVERIFY2(static_cast<unsigned char>(c) >= 0x20 || c == '\n', text.constData());
     }
     void demoStoresAnAnalysedStudy() {
         QTemporaryDir dir;

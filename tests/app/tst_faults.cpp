@@ -295,14 +295,18 @@ class TestFaults : public QObject {
         QStringList more;
         for (int i = 1; i < 24; ++i) {
             more << dir.filePath(QString("t%1.h5").arg(i));
-            QCOMPARE(cli({"simulate", "--out", more.last(), "--duration", "30", "--seed", QString::number(i)}).code, 0);
+            QCOMPARE(cli({"simulate", "--out", more.last(), "--duration", "30", "--seed", QString::number(i)})
+                         .code,
+                     0);
         }
         QCOMPARE(cli(QStringList{"import", "--study", study, "--patient", "K-1"} + more).code, 0);
-        const QStringList presets[] = {{"--preset", "prieto1996"}, {"--preset", "bds"},
+        const QStringList presets[] = {{"--preset", "prieto1996"},
+                                       {"--preset", "bds"},
                                        {"--preset", "prieto1996", "--detrend", "linear"}};
         // The registry's summary (Study::listTrials().summary_json): these measures, when they have a value.
-        const QSet<std::string> kSummary = {"cop.ellipse_area_95", "cop.mean_velocity", "cop.mean_power_frequency",
-                                            "cop.path_length", "com.equilibrium_score"};
+        const QSet<std::string> kSummary = {"cop.ellipse_area_95", "cop.mean_velocity",
+                                            "cop.mean_power_frequency", "cop.path_length",
+                                            "com.equilibrium_score"};
         // Kills spread over the length of a whole re-analysis, measured first (it varies by machine
         // and build).
         QElapsedTimer whole;

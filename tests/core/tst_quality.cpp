@@ -272,13 +272,15 @@ class TestQuality : public QObject {
         const TrialResult got = analyze(events, AnalysisOptions{});
         QVERIFY(got.quality.has("time_nonuniform"));
         QVERIFY(got.quality.has("time_resampled"));
-        QVERIFY2(got.quality.find("time_resampled")->message().find("resampled to 80 Hz") != std::string::npos,
-                 got.quality.find("time_resampled")->message().c_str());
+        QVERIFY2(
+            got.quality.find("time_resampled")->message().find("resampled to 80 Hz") != std::string::npos,
+            got.quality.find("time_resampled")->message().c_str());
         const auto u = uniformOnStamps(sampled(pausedT, 100));
         QVERIFY(u);
         std::size_t missing = 0;
         for (double v : u->plates[0].fz) missing += std::isnan(v);
-        QVERIFY2(missing >= 22 && missing <= 26, qPrintable(QString::number(missing)));  // the 0.3-s pause at 80 Hz
+        QVERIFY2(missing >= 22 && missing <= 26,
+                 qPrintable(QString::number(missing)));  // the 0.3-s pause at 80 Hz
         for (const char* id : {"cop.mean_velocity", "cop.ellipse_area_95", "cop.rms"}) {
             const double a = *ref.measures.value(id), b = *got.measures.value(id);
             qInfo("%s: uniform %.6g, resampled events %.6g (%+.2f %%)", id, a, b, 100 * (b - a) / a);

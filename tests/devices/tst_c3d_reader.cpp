@@ -182,7 +182,8 @@ class TestC3dReader : public QObject {
         w.analog.assign(6, Series(2 * 1500));
         for (std::size_t i = 0; i < w.analog[0].size(); ++i) {
             w.analog[0][i] = std::sin(0.01 * i), w.analog[1][i] = std::cos(0.013 * i), w.analog[2][i] = 700;
-            for (int k = 3; k < 6; ++k) w.analog[static_cast<std::size_t>(k)][i] = 1e3 * std::sin(0.002 * k * i);
+            for (int k = 3; k < 6; ++k)
+                w.analog[static_cast<std::size_t>(k)][i] = 1e3 * std::sin(0.002 * k * i);
         }
         w.plates = {C3dWriteSpec::Plate{
             {1, 2, 3, 4, 5, 6}, {{250, -250, 0}, {-250, -250, 0}, {-250, 250, 0}, {250, 250, 0}}, {0, 0, 0}}};
@@ -203,7 +204,8 @@ class TestC3dReader : public QObject {
         for (const auto& f : a.quality.flags)
             if (f.id == "truncated") flag = &f;
         QVERIFY(flag);
-        QVERIFY2(flag->message().find("1100 of the 1500 frames") != std::string::npos, flag->message().c_str());
+        QVERIFY2(flag->message().find("1100 of the 1500 frames") != std::string::npos,
+                 flag->message().c_str());
         {
             std::ofstream o(cut, std::ios::binary | std::ios::trunc);
             o << bytes.substr(0, dataStart + perFrame / 2);

@@ -76,17 +76,26 @@ class TestPhoneReader : public QObject {
         QTest::addColumn<bool>("deg");
         QTest::addColumn<QString>("placement");
         QTest::addColumn<QString>("form");  // folder, zip
-        QTest::newRow("comma, point, English") << ',' << false << "Time (s)" << "Acceleration %1 (m/s^2)"
-                                               << "Gyroscope %1 (rad/s)" << false << "lower-back" << "folder";
-        QTest::newRow("tab, point") << '\t' << false << "Time (s)" << "Acceleration %1 (m/s^2)"
-                                    << "Gyroscope %1 (rad/s)" << false << "lower-back" << "zip";
-        QTest::newRow("semicolon, point, deg/s") << ';' << false << "Time (s)" << "Accel_%1 (m/s^2)"
-                                                 << "Gyro %1 (deg/s)" << true << "lower-back" << "folder";
-        QTest::newRow("tab, comma, German") << '\t' << true << "Zeit (s)" << "Beschleunigung %1 (m/s^2)"
-                                            << "Gyroskop %1 (rad/s)" << false << "lower-back" << "zip";
+        QTest::newRow("comma, point, English") << ',' << false << "Time (s)"
+                                               << "Acceleration %1 (m/s^2)"
+                                               << "Gyroscope %1 (rad/s)" << false << "lower-back"
+                                               << "folder";
+        QTest::newRow("tab, point") << '\t' << false << "Time (s)"
+                                    << "Acceleration %1 (m/s^2)"
+                                    << "Gyroscope %1 (rad/s)" << false << "lower-back"
+                                    << "zip";
+        QTest::newRow("semicolon, point, deg/s") << ';' << false << "Time (s)"
+                                                 << "Accel_%1 (m/s^2)"
+                                                 << "Gyro %1 (deg/s)" << true << "lower-back"
+                                                 << "folder";
+        QTest::newRow("tab, comma, German") << '\t' << true << "Zeit (s)"
+                                            << "Beschleunigung %1 (m/s^2)"
+                                            << "Gyroskop %1 (rad/s)" << false << "lower-back"
+                                            << "zip";
         QTest::newRow("semicolon, comma, French, °/s, sternum")
             << ';' << true << "Temps (s)" << QString::fromUtf8("Accélération %1 (m/s²)")
-            << QString::fromUtf8("Gyroscope %1 (°/s)") << true << "sternum" << "folder";
+            << QString::fromUtf8("Gyroscope %1 (°/s)") << true << "sternum"
+            << "folder";
     }
     void phyphoxVariantsGiveTheTrueAngle() {
         QFETCH(char, sep);
@@ -158,15 +167,15 @@ class TestPhoneReader : public QObject {
             {"Gravity.csv", sensorLoggerCsv(gv, epoch, nullptr, false, -1)},
             {"Gyroscope.csv", sensorLoggerCsv(g, epoch, nullptr, true, 1)},
             {"Metadata.csv", "version,device name,recording time,platform\n1.40,iPhone,2025-10-15,ios\n"}};
-        for (const QString form : {QStringLiteral("folder"), QStringLiteral("zip")}) {
-            const QString path = writeExport(dir.filePath("sl-" + form), entries, form);
+        for (const char* form : {"folder", "zip"}) {
+            const QString path = writeExport(dir.filePath(QString("sl-") + form), entries, form);
             QVERIFY(!path.isEmpty());
             const Recording r = readRecording(path.toStdString(), {});
             QCOMPARE(r.metadata.at("source.format"), std::string("phone export (Sensor Logger)"));
             QVERIFY2(r.metadata.at("imu.gravity").find("negated") != std::string::npos,
                      r.metadata.at("imu.gravity").c_str());
             const auto [ap, ml] = angleErrorDeg(sim_, r, gridStart(r));
-            qInfo("%s: sway angle RMS error vs truth: ap %.4f°, ml %.4f°", qPrintable(form), ap, ml);
+            qInfo("%s: sway angle RMS error vs truth: ap %.4f°, ml %.4f°", form, ap, ml);
             QVERIFY2(ap <= 0.05 && ml <= 0.05, qPrintable(QString("ap %1°, ml %2°").arg(ap).arg(ml)));
         }
         // Without Gravity.csv: a one-line refusal naming the missing gravity.
@@ -188,7 +197,8 @@ class TestPhoneReader : public QObject {
             (void)readRecording(dir.toStdString(), {});
             QFAIL("read without gravity");
         } catch (const ReadError& e) {
-            QVERIFY2(QString(e.what()).contains("without gravity") && QString(e.what()).contains("TotalAcceleration"),
+            QVERIFY2(QString(e.what()).contains("without gravity") &&
+                         QString(e.what()).contains("TotalAcceleration"),
                      e.what());
         }
         QProcess p;
@@ -208,8 +218,10 @@ class TestPhoneReader : public QObject {
         Style st;
         QTemporaryDir dir;
         const QString path = dir.filePath("phone");
-        QVERIFY(writeFile(path + "/Accelerometer.csv", phyphoxCsv(phoneSamples(sim_, spec, 100, 0.002, 0, 5), st, false)));
-        QVERIFY(writeFile(path + "/Gyroscope.csv", phyphoxCsv(phoneSamples(sim_, spec, 100, 0.002, 0, 6), st, true)));
+        QVERIFY(writeFile(path + "/Accelerometer.csv",
+                          phyphoxCsv(phoneSamples(sim_, spec, 100, 0.002, 0, 5), st, false)));
+        QVERIFY(writeFile(path + "/Gyroscope.csv",
+                          phyphoxCsv(phoneSamples(sim_, spec, 100, 0.002, 0, 6), st, true)));
         const std::size_t n = readRecording(path.toStdString(), {}).imu->size();
         QProcess a;  // a folder is an input of analyze as of every command
         a.start(SWAYLAB_CLI, {"analyze", path, "--json"});
@@ -225,7 +237,8 @@ class TestPhoneReader : public QObject {
         const QList<QByteArray> lines = f.readAll().trimmed().split('\n');
         QCOMPARE(static_cast<std::size_t>(lines.size()), n + 1);
         const QList<QByteArray> head = lines[0].split(',');
-        for (const char* c : {"time[s]", "acc_ap[m/s^2]", "gyro_ml[rad/s]", "imu_angle_ap[rad]", "imu_com_ml[m]"})
+        for (const char* c :
+             {"time[s]", "acc_ap[m/s^2]", "gyro_ml[rad/s]", "imu_angle_ap[rad]", "imu_com_ml[m]"})
             QVERIFY2(head.contains(c), lines[0].constData());
         const qsizetype angle = head.indexOf("imu_angle_ap[rad]");
         for (qsizetype i = 1; i < lines.size(); i += 97) {
@@ -256,7 +269,8 @@ class TestPhoneReader : public QObject {
         const std::pair<const char*, const char*> cases[] = {
             {"cut.zip", "cut.zip: not a readable zip archive"},
             {"back", "Accelerometer.csv:line 12: time stamps go back"},
-            {"text", "Accelerometer.csv:line 21, column 'Acceleration x (m/s^2)': expected a number, found 'abc'"},
+            {"text",
+             "Accelerometer.csv:line 21, column 'Acceleration x (m/s^2)': expected a number, found 'abc'"},
             {"empty", "empty: is a folder with no phone sensor table"}};
         for (const auto& [name, expected] : cases) {
             try {

@@ -128,7 +128,8 @@ class TestStudy : public QObject {
         const auto& fx = j.recording.plates[0].fx;
         const std::uint64_t kept[] = {0, 1, 2, 3, 5, 8, 9};
         for (std::size_t b = 0; b < 7; ++b)
-            for (std::size_t i : {std::size_t{0}, n / 2, n - 1}) QCOMPARE(fx[b * n + i], 1000.0 * kept[b] + i);
+            for (std::size_t i : {std::size_t{0}, n / 2, n - 1})
+                QCOMPARE(fx[b * n + i], 1000.0 * kept[b] + i);
         QCOMPARE(j.recording.time[4 * n], 5.0 * n / rec.fs);  // the gap stays in the time axis
         QCOMPARE(j.recording.time[5 * n], 8.0 * n / rec.fs);
         QVERIFY(QString::fromStdString(j.lossText()).contains("1 block(s), about 100 samples (1.00 s) lost"));

@@ -130,7 +130,8 @@ inline bool writeZip(const QString& path, const std::vector<std::pair<std::strin
 
 // The export as the user has it: `form` "zip" writes base.zip, else the folder base; returns the
 // path written, or an empty string on failure.
-inline QString writeExport(const QString& base, const std::vector<std::pair<std::string, QByteArray>>& entries,
+inline QString writeExport(const QString& base,
+                           const std::vector<std::pair<std::string, QByteArray>>& entries,
                            const QString& form) {
     if (form == "zip") return writeZip(base + ".zip", entries) ? base + ".zip" : QString();
     for (const auto& [name, bytes] : entries)

@@ -399,7 +399,8 @@ class TestReview : public QObject {
         QVERIFY(table->rowCount() >= 4);
         QCOMPARE(table->item(0, 0)->data(Qt::UserRole).toString(), QString("imu.sway_angle_rms.ap"));
         const QString shown = QLocale().toString(rmsAp * 180 / 3.14159265358979323846, 'f', 3);
-        QVERIFY2(table->item(0, 1)->text().startsWith(shown.left(4)), qPrintable(table->item(0, 1)->text() + " vs " + shown));
+        QVERIFY2(table->item(0, 1)->text().startsWith(shown.left(4)),
+                 qPrintable(table->item(0, 1)->text() + " vs " + shown));
     }
     void settingsRoundTrip() {
         AppSettings s;

@@ -467,8 +467,8 @@ void GuidedSession::onAnalysed() {
     st.duration_s = p->rec.duration();
     try {
         if (!p->writeError.isEmpty()) throw StorageError(p->writeError.toStdString());
-        st.uuid = study_->registerTrial(p->info, p->rec.duration(), static_cast<qint64>(p->rec.recordedSamples()),
-                                        &p->result);
+        st.uuid = study_->registerTrial(p->info, p->rec.duration(),
+                                        static_cast<qint64>(p->rec.recordedSamples()), &p->result);
     } catch (const std::exception& e) {
         // Nothing is lost: the trial's journal is kept and the study recovers it when it is next
         // opened; the examiner is told at once and may retry (the run stays on this trial).

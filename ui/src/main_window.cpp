@@ -269,7 +269,8 @@ void MainWindow::buildMenus() {
             showMessage(tr("Select a patient first."));
             return;
         }
-        const QString d = QFileDialog::getExistingDirectory(this, tr("Phone export folder (phyphox, Sensor Logger)"));
+        const QString d =
+            QFileDialog::getExistingDirectory(this, tr("Phone export folder (phyphox, Sensor Logger)"));
         if (!d.isEmpty()) askImport(id, {d});
     });
     QAction* reanalyse = file->addAction(tr("&Re-analyse study…"), this, [this] { reanalyzeStudy(); });

@@ -214,10 +214,11 @@ ReportData buildReport(const Study& study, qint64 patientId, const QString& dayI
         for (const auto& sm : c.measures)
             if (sm.value) values[index[t.condition]][sm.id].push_back(*sm.value);
         // The measures present in the condition's trials, in report order.
-        const bool plate = std::any_of(kReportMeasures.begin(), kReportMeasures.end(), [&](const std::string& id) {
-            return std::any_of(c.measures.begin(), c.measures.end(),
-                               [&](const StoredMeasure& m) { return m.id == id && m.value; });
-        });
+        const bool plate =
+            std::any_of(kReportMeasures.begin(), kReportMeasures.end(), [&](const std::string& id) {
+                return std::any_of(c.measures.begin(), c.measures.end(),
+                                   [&](const StoredMeasure& m) { return m.id == id && m.value; });
+            });
         for (const auto& id : plate || c.recording.samples() > 0 ? kReportMeasures : trunkMeasureIds()) {
             auto it = std::find_if(rc.measures.begin(), rc.measures.end(),
                                    [&](const ReportMeasure& m) { return m.id == id; });

@@ -376,8 +376,10 @@ bool ReviewView::showTrial(Study* study, const QString& uuid) {
     flags_->setStyleSheet(flags.isEmpty() ? QString() : QStringLiteral("color:#a05000;"));
     redraw();
     // A trunk IMU recorded alone (a phone export) opens on its sway; a plate trial on its stabilogram.
-    if (result_.cop.ap.empty() && result_.imu) plots_->setCurrentWidget(imu_);
-    else if (plots_->currentWidget() == imu_ && !result_.imu) plots_->setCurrentIndex(0);
+    if (result_.cop.ap.empty() && result_.imu)
+        plots_->setCurrentWidget(imu_);
+    else if (plots_->currentWidget() == imu_ && !result_.imu)
+        plots_->setCurrentIndex(0);
     fillTable();
     return true;
 }

@@ -52,9 +52,10 @@ TrialResult analyze(const Recording& rec, const AnalysisOptions& opt);
 /// A recording whose plate samples carry increasing but irregular time stamps (the Wii Balance
 /// Board's event times, a jittered export), resampled by linear interpolation on the stamps onto a
 /// uniform grid from its first stamp, at `rec.fs` or, when the stamps' median rate is more than
-/// 10 % off it, at that rate in whole hertz; grid points inside a gap of more than 5 intervals are NaN (found and handled as missing by the analysis, never made up). Nullopt when
-/// the stamps are uniform within 10 % of 1/fs, missing, or not increasing. analyze() applies it
-/// first and says so (quality flag time_resampled); convert writes the resampled rows.
+/// 10 % off it, at that rate in whole hertz; grid points inside a gap of more than 5 intervals are NaN (found
+/// and handled as missing by the analysis, never made up). Nullopt when the stamps are uniform within 10 % of
+/// 1/fs, missing, or not increasing. analyze() applies it first and says so (quality flag time_resampled);
+/// convert writes the resampled rows.
 std::optional<Recording> uniformOnStamps(const Recording& rec);
 
 /// The ISway measures (Mancini et al. 2012, J NeuroEng Rehabil 9:59) from tilt-corrected trunk

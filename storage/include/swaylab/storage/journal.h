@@ -76,10 +76,10 @@ struct JournalGap {
 struct RecoveredJournal {
     Recording recording;
     TrialInfo info;
-    std::size_t blocks = 0;            // whole blocks read
-    std::vector<JournalGap> gaps;      // damage in the middle, skipped
-    bool truncated = false;            // ended in an incomplete or corrupt block
-    std::size_t trailing_bytes = 0;    // the bytes of that last block
+    std::size_t blocks = 0;          // whole blocks read
+    std::vector<JournalGap> gaps;    // damage in the middle, skipped
+    bool truncated = false;          // ended in an incomplete or corrupt block
+    std::size_t trailing_bytes = 0;  // the bytes of that last block
     /// One line for the user: what was recovered and what was lost (empty when nothing was).
     std::string lossText() const;
 };
