@@ -399,6 +399,15 @@ class TestReview : public QObject {
         QVERIFY(table->rowCount() >= 4);
         QCOMPARE(table->item(0, 0)->data(Qt::UserRole).toString(), QString("imu.sway_angle_rms.ap"));
         const QString shown = QLocale().toString(rmsAp * 180 / 3.14159265358979323846, 'f', 3);
+        // A plate trial next opens on its stabilogram again.
+        QString plate;
+        {
+            Study s(dir.path());
+            plate = store(s, s.listPatients().front().id, "2026-03-02", 1, 4, Conventions{});
+        }
+        QVERIFY(rv->showTrial(w.study(), plate));
+        QCOMPARE(tabs->currentIndex(), 0);
+        QVERIFY(rv->showTrial(w.study(), uuid));
         QVERIFY2(table->item(0, 1)->text().startsWith(shown.left(4)),
                  qPrintable(table->item(0, 1)->text() + " vs " + shown));
     }

@@ -375,11 +375,15 @@ bool ReviewView::showTrial(Study* study, const QString& uuid) {
     flags_->setText(flags.isEmpty() ? tr("No quality flags.") : flags.join("\n"));
     flags_->setStyleSheet(flags.isEmpty() ? QString() : QStringLiteral("color:#a05000;"));
     redraw();
-    // A trunk IMU recorded alone (a phone export) opens on its sway; a plate trial on its stabilogram.
-    if (result_.cop.ap.empty() && result_.imu)
+    // A trunk IMU recorded alone (a phone export) opens on its sway; the next plate trial on its
+    // stabilogram again, unless the user chose the trunk tab.
+    if (result_.cop.ap.empty() && result_.imu) {
         plots_->setCurrentWidget(imu_);
-    else if (plots_->currentWidget() == imu_ && !result_.imu)
+        trunkShownForImuAlone_ = true;
+    } else if (plots_->currentWidget() == imu_ && (trunkShownForImuAlone_ || !result_.imu)) {
         plots_->setCurrentIndex(0);
+        trunkShownForImuAlone_ = false;
+    }
     fillTable();
     return true;
 }

@@ -88,6 +88,7 @@ class ReviewView : public QWidget {
     QStackedWidget* measureStack_;
     QLabel *session_, *losPlot_;
     QTabWidget* plots_;
+    bool trunkShownForImuAlone_ = false;  // the trunk tab was chosen for an IMU recorded alone
     QPlainTextEdit* notes_;
     QLineEdit* reason_;
 };
