@@ -21,16 +21,21 @@ int cmdAnalyze(const std::vector<std::string>& args) {
         std::printf(
             "Usage: swaylab-cli analyze IN... [--height-cm H] [--mass-kg M] [--imu-height-cm H] [--json]\n"
             "                           [--com-estimators all|default] [input options] [conventions]\n"
+            "       swaylab-cli analyze IN --imu IMU_IN [--imu-offset S] [the same options]\n"
             "Prints the measures of each recording (--json: the documented JSON document).\n"
             "--com-estimators all (default): the measures of every COM estimator (com_<method>.*) besides\n"
-            "                 com.* (the --com-method one); default: com.* only\n\n%s\n%s",
-            kReaderHelp, kConventionHelp);
+            "                 com.* (the --com-method one); default: com.* only\n\n%s\n%s\n%s",
+            kReaderHelp, kImuFileHelp, kConventionHelp);
         return 0;
     }
     const auto p = parse("analyze", args,
                          join(readerOptions(), subjectOptions(), scopeOptions(), conventionOptions(),
-                              std::vector<OptionSpec>{{"json", false}}));
+                              imuFileOptions(), std::vector<OptionSpec>{{"json", false}}));
     if (p.positional.empty()) throw UsageError("analyze: give at least one input file");
+    if (p.has("imu-offset") && !p.has("imu"))
+        throw UsageError("--imu-offset: give the IMU recording with --imu");
+    if (p.has("imu") && p.positional.size() != 1)
+        throw UsageError("analyze: --imu goes with one input, the plate recording it was worn during");
     const ReadOptions ro = readOptionsFrom(p);
     const AnalysisOptions ao = analysisOptionsFrom(p);
     const bool json = p.has("json");
@@ -54,7 +59,8 @@ int cmdAnalyze(const std::vector<std::string>& args) {
         } catch (const ReadError&) {  // a folder (a phone export), a missing file: read below
         }
         try {
-            if (hdf5) it.read = readRecording(it.input, ro);
+            if (hdf5 || p.has("imu")) it.read = readRecording(it.input, ro);
+            if (p.has("imu")) attachImuFrom(p, *it.read, it.input, ro);  // an HDF5 IMU file: this thread too
         } catch (...) {
             it.error = std::current_exception();
         }

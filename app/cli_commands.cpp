@@ -142,32 +142,22 @@ int cmdSimulate(const std::vector<std::string>& args) {
 int cmdConvert(const std::vector<std::string>& args) {
     if (wantsHelp(args)) {
         std::printf(
-            "Usage: swaylab-cli convert IN OUT [--imu IMU_IN] [--height-cm H] [--mass-kg M] [--imu-height-cm "
-            "H]\n"
-            "                           [input options] [conventions]\n"
+            "Usage: swaylab-cli convert IN OUT [--imu IMU_IN [--imu-offset S]] [--height-cm H] [--mass-kg "
+            "M]\n"
+            "                           [--imu-height-cm H] [input options] [conventions]\n"
             "OUT ending in .h5: a trial file with results; .csv: raw channels, COP, each COM estimate and "
             "the\n"
-            "IMU angle and COM, one header row of name[unit] in SI. Written atomically.\n\n%s\n%s",
-            kReaderHelp, kConventionHelp);
+            "IMU angle and COM, one header row of name[unit] in SI. Written atomically.\n\n%s\n%s\n%s",
+            kReaderHelp, kImuFileHelp, kConventionHelp);
         return 0;
     }
-    const auto p = parse(
-        "convert", args,
-        join(readerOptions(), subjectOptions(), conventionOptions(), std::vector<OptionSpec>{{"imu", true}}));
+    const auto p = parse("convert", args,
+                         join(readerOptions(), subjectOptions(), conventionOptions(), imuFileOptions()));
     if (p.positional.size() != 2) throw UsageError("convert: expected IN OUT");
     const std::string in = p.positional[0], out = p.positional[1];
     const ReadOptions ro = readOptionsFrom(p);
     Recording rec = readRecording(in, ro);
-    if (auto imuPath = p.get("imu")) {
-        ReadOptions io;  // the IMU options apply to the IMU recording, the others to IN
-        io.imu_axes = ro.imu_axes;
-        io.imu_placement = ro.imu_placement;
-        io.imu_sensor = ro.imu_sensor;
-        Recording imu = readRecording(*imuPath, io);
-        if (!imu.imu)
-            throw std::runtime_error(*imuPath + ": no IMU channels (expected acc_ap, acc_ml, acc_v)");
-        rec.imu = imu.imu;
-    }
+    attachImuFrom(p, rec, in, ro);
     const TrialResult r = analyze(rec, analysisOptionsFrom(p));
     const QString suffix = QFileInfo(QString::fromStdString(out)).suffix().toLower();
     if (suffix == "h5" || suffix == "hdf5") {
@@ -294,17 +284,23 @@ int cmdImport(const std::vector<std::string>& args) {
     if (wantsHelp(args)) {
         std::printf(
             "Usage: swaylab-cli import --study DIR --patient ID [--condition C] FILE... [input options]\n"
-            "Each file becomes an analysed trial of the patient (height and mass from the registry).\n\n%s",
-            kReaderHelp);
+            "       swaylab-cli import --study DIR --patient ID [--condition C] FILE --imu IMU_IN "
+            "[--imu-offset S]\n"
+            "Each file becomes an analysed trial of the patient (height and mass from the "
+            "registry).\n\n%s\n%s",
+            kReaderHelp, kImuFileHelp);
         return 0;
     }
-    const auto p = parse("import", args,
-                         join(readerOptions(), std::vector<OptionSpec>{
-                                                   {"study", true}, {"patient", true}, {"condition", true}}));
+    const auto p =
+        parse("import", args,
+              join(readerOptions(), imuFileOptions(),
+                   std::vector<OptionSpec>{{"study", true}, {"patient", true}, {"condition", true}}));
     const auto dir = p.get("study");
     const auto pid = p.get("patient");
     if (!dir || !pid) throw UsageError("import: --study DIR and --patient MRN|ID are required");
     if (p.positional.empty()) throw UsageError("import: give at least one file");
+    if (p.has("imu") && p.positional.size() != 1)
+        throw UsageError("import: --imu goes with one file, the plate recording it was worn during");
     const auto opened = openStudy(QString::fromStdString(*dir));
     Study& study = *opened;
     const std::optional<Patient> pt = findPatient(study, "import", *pid);
@@ -313,6 +309,7 @@ int cmdImport(const std::vector<std::string>& args) {
     std::vector<std::pair<Recording, TrialResult>> done;
     for (const auto& f : p.positional) {
         Recording rec = readRecording(f, ro);
+        attachImuFrom(p, rec, f, ro);
         rec.subject.height_m = pt->height_cm / 100.0;
         rec.subject.mass_kg = pt->mass_kg;
         if (auto c = p.get("condition")) rec.condition = *c;

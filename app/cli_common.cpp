@@ -14,6 +14,7 @@
 #include "swaylab/core/dsp.h"
 #include "swaylab/core/errors.h"
 #include "swaylab/core/version.h"
+#include "swaylab/devices/clock.h"
 
 namespace swaylab::cli {
 
@@ -65,6 +66,35 @@ const char* const kReaderHelp =
     "CSV):\n"
     "                                    where the phone is worn, top edge up (default lower-back; "
     "docs/phone-placement.md)\n";
+
+const char* const kImuFileHelp =
+    "IMU recorded apart from the plate:\n"
+    "  --imu IMU_IN                      a trunk IMU file or phone export to analyse with IN's plate\n"
+    "                                    (the --imu-* input options apply to it). Placed on the plate by\n"
+    "                                    both clocks' Unix times where both files carry them (a Balance\n"
+    "                                    Board, a phone, APDM, a Unix-time column), else by first samples;\n"
+    "                                    recorded as imu.alignment and imu.offset_s\n"
+    "  --imu-offset S                    the IMU's first sample S seconds after the plate's (negative:\n"
+    "                                    before), overriding the clocks\n";
+
+std::vector<OptionSpec> imuFileOptions() {
+    return {{"imu", true}, {"imu-offset", true}};
+}
+
+void attachImuFrom(const Parsed& p, Recording& rec, const std::string& in, const ReadOptions& ro) {
+    const auto imuPath = p.get("imu");
+    const auto offset = p.number("imu-offset");
+    if (!imuPath) {
+        if (offset) throw UsageError("--imu-offset: give the IMU recording with --imu");
+        return;
+    }
+    ReadOptions io;  // the IMU options apply to the IMU recording, the others to IN
+    io.imu_axes = ro.imu_axes;
+    io.imu_placement = ro.imu_placement;
+    io.imu_sensor = ro.imu_sensor;
+    io.max_bytes = ro.max_bytes;
+    attachImu(rec, readRecording(*imuPath, io), in, *imuPath, offset);
+}
 
 ReadOptions readOptionsFrom(const Parsed& p) {
     ReadOptions o;

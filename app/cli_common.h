@@ -36,8 +36,14 @@ int helpOrVersion(const std::vector<std::string>& args);
 int runReportingErrors(const std::function<int()>& command);
 extern const char* const kConventionHelp;
 extern const char* const kReaderHelp;
+extern const char* const kImuFileHelp;
 
 ReadOptions readOptionsFrom(const Parsed& p);
+/// --imu FILE and --imu-offset S: a trunk IMU recorded apart from the plate.
+std::vector<OptionSpec> imuFileOptions();
+/// With --imu, reads that IMU recording (the IMU input options apply to it, the others to `in`) and
+/// attaches it to `rec` (devices/clock.h: by the two clocks, --imu-offset, or the first samples).
+void attachImuFrom(const Parsed& p, Recording& rec, const std::string& in, const ReadOptions& ro);
 AnalysisOptions analysisOptionsFrom(const Parsed& p);
 std::string fmtValue(const Measure& m);
 /// The plain-text table of `analyze` without --json.

@@ -6,6 +6,7 @@ add_library(swaylab_devices STATIC
   src/text_reader.cpp
   src/c3d_reader.cpp
   src/c3d_writer.cpp
+  src/clock.cpp
   src/imu_axes.cpp
   src/phone_reader.cpp
   src/ring_buffer.cpp

@@ -77,12 +77,30 @@ Series slice(const Series& s, std::size_t b, std::size_t e) {
     return Series(s.begin() + static_cast<std::ptrdiff_t>(b), s.begin() + static_cast<std::ptrdiff_t>(e));
 }
 
-// The IMU samples recorded from `from` to `to` [s] (sample j at j/fs, as the plate's samples).
-// Each channel is cut within its own length: channels of unequal length stay unequal (or empty) for
-// computeImuSway to refuse, and none is read beyond its end.
-ImuData sliceImu(const ImuData& imu, double from, double to) {
+// The IMU on the plate's time axis (seconds from the plate's first sample). Where the plate and the
+// IMU both carry stamps (one clock within a recording, types.h), IMU sample j lies at
+// imu.time[j] - rec.time[0]; without stamps, at j/fs, as the plate's samples.
+double imuStartOnPlate(const Recording& rec) {
+    const ImuData& imu = *rec.imu;
+    if (rec.time.empty() || imu.time.empty() || imu.time.size() != imu.size()) return 0.0;
+    const double o = imu.time.front() - rec.time.front();
+    return std::isfinite(o) ? o : 0.0;
+}
+
+// The IMU samples recorded from `from` to `to` [s] on the plate's axis, and where the first of them
+// lies after `from` [s] (> 0: the IMU started later). Each channel is cut within its own length:
+// channels of unequal length stay unequal (or empty) for computeImuSway to refuse, and none is read
+// beyond its end.
+struct ImuWindow {
+    ImuData imu;
+    double lead_s = 0;
+};
+ImuWindow sliceImu(const Recording& rec, double from, double to) {
+    const ImuData& imu = *rec.imu;
+    const double offset = imuStartOnPlate(rec);
+    // Sample j (at offset + j/fs) is in the window when it rounds into [from, to), as the plate's do.
     const auto at = [&](double t) {
-        const double j = std::round(t * imu.fs);
+        const double j = std::round((t - offset) * imu.fs);
         return j > 0 && std::isfinite(j) ? static_cast<std::size_t>(std::min(j, 1e18)) : std::size_t{0};
     };
     const std::size_t b = at(from), e = std::max(b, at(to));
@@ -92,7 +110,7 @@ ImuData sliceImu(const ImuData& imu, double from, double to) {
     out.time = cut(imu.time);
     out.acc_ap = cut(imu.acc_ap), out.acc_ml = cut(imu.acc_ml), out.acc_v = cut(imu.acc_v);
     out.gyro_ap = cut(imu.gyro_ap), out.gyro_ml = cut(imu.gyro_ml), out.gyro_v = cut(imu.gyro_v);
-    return out;
+    return {std::move(out), offset + static_cast<double>(b) / imu.fs - from};
 }
 
 template <class V>
@@ -273,6 +291,14 @@ std::optional<StampGrid> gridOnStamps(const Recording& rec) {
     onGrid(u.cop_ml);
     for (ExtraChannel& e : u.extra) onGrid(e.values);
     for (Series* s : {&u.truth_com_ap, &u.truth_com_ml, &u.truth_cop_ap, &u.truth_cop_ml}) onGrid(*s);
+    if (u.imu && u.imu->time == t) {  // an IMU on the plate's own stamps (one text file): the same grid
+        ImuData& m = *u.imu;
+        for (Series* s : {&m.acc_ap, &m.acc_ml, &m.acc_v, &m.gyro_ap, &m.gyro_ml, &m.gyro_v,
+                          &u.truth_theta_ap, &u.truth_theta_ml})
+            onGrid(*s);
+        m.time = u.time;
+        m.fs = fs;
+    }
     return StampGrid{std::move(u), medianRate, gaps};
 }
 }  // namespace
@@ -542,14 +568,38 @@ TrialResult analyze(const Recording& asGiven, const AnalysisOptions& opt) {
     }
     // IMU sway
     ImuSwayOptions imuOpt;
+    double imuLead = 0;  // [s] where the analysed IMU starts after the analysed plate samples
     if (rec.imu && rec.imu->size() > 0) {
         imuOpt.sensor_height_m = opt.imu_height_m.value_or(height ? 0.53 * *height : 0.9);
         try {
             // The part of the trial the plate's analysis kept (longest valid stretch, trim): the
             // IMU's sway measures and the IMU COM from the same seconds, so that the COM lines up
             // with the COP and the trunk's stepping off is not in the ISway measures.
-            r.imu = wholeRecording ? computeImuSway(*rec.imu, imuOpt)
-                                   : computeImuSway(sliceImu(*rec.imu, r.start_time, analysedEnd), imuOpt);
+            // Placed by the time stamps where both streams carry them: an IMU started at another
+            // moment than the plate is cut to the same seconds, and said.
+            const double offset = imuStartOnPlate(rec);
+            const bool shifted = std::abs(offset) >= 0.5 / rec.imu->fs;
+            if (wholeRecording && !shifted) {
+                r.imu = computeImuSway(*rec.imu, imuOpt);
+            } else {
+                ImuWindow w = sliceImu(rec, r.start_time, analysedEnd);
+                imuLead = w.lead_s;
+                r.imu = computeImuSway(w.imu, imuOpt);
+            }
+            r.imu->start_s = r.start_time + imuLead;
+            if (shifted)
+                r.quality.add({"imu_offset", Severity::Info, 0, std::max(0.0, offset),
+                               coded(quality_text::kImuOffset, {fmt(offset, 4)})});
+            const double analysed = analysedEnd - r.start_time;
+            const double covered = static_cast<double>(r.imu->theta_ap.size()) / r.imu->fs;
+            if (covered < analysed - 1.5 / rec.imu->fs) {
+                auto& f =
+                    r.quality.add({"imu_partial", Severity::Warning, 0, r.start_time + std::max(0.0, imuLead),
+                                   coded(quality_text::kImuPartial, {fmt(covered, 3), fmt(analysed, 3)})});
+                const double from = r.start_time + std::max(0.0, imuLead), to = from + covered;
+                if (from > r.start_time) f.spans.push_back({r.start_time, from});
+                if (to < analysedEnd) f.spans.push_back({to, analysedEnd});
+            }
             r.quality.add({"imu_tilt", Severity::Info, 0, 0,
                            coded(quality_text::kImuTilt, {fmt(r.imu->tilt_ap * 180 / std::numbers::pi, 3),
                                                           fmt(r.imu->tilt_ml * 180 / std::numbers::pi, 3)})});
@@ -587,7 +637,7 @@ TrialResult analyze(const Recording& asGiven, const AnalysisOptions& opt) {
         if (needed("lowpass")) all.push_back(comLowpass(r.cop.ap, r.cop.ml, fs, std::min(corner, 0.4 * fs)));
         if (r.imu && needed("imu"))
             all.push_back(comFromImu(r.imu->theta_ap, r.imu->theta_ml, r.imu->fs, pp.d_m, fs, m,
-                                     dsp::mean(r.cop.ap), dsp::mean(r.cop.ml)));
+                                     dsp::mean(r.cop.ap), dsp::mean(r.cop.ml), imuLead));
         // Default method first.
         auto it =
             std::find_if(all.begin(), all.end(), [&](const ComEstimate& c) { return c.method == want; });

@@ -140,13 +140,26 @@ ComEstimate comLowpass(const Series& ap, const Series& ml, double fs, double fc)
 }
 
 ComEstimate comFromImu(const Series& thetaAp, const Series& thetaMl, double imuFs, double d, double fs,
-                       std::size_t n, double copMeanAp, double copMeanMl) {
+                       std::size_t n, double copMeanAp, double copMeanMl, double lead_s) {
     ComEstimate c;
     c.method = "imu";
     Series a = dsp::resample(thetaAp, imuFs, fs);
     Series m = dsp::resample(thetaMl, imuFs, fs);
-    a.resize(n, a.empty() ? 0.0 : a.back());
-    m.resize(n, m.empty() ? 0.0 : m.back());
+    // Onto the n samples: from `lead` on (a negative lead drops the IMU's first samples).
+    const double leadSamples = std::isfinite(lead_s) ? std::round(lead_s * fs) : 0.0;
+    const auto k0 = static_cast<std::ptrdiff_t>(std::clamp(leadSamples, -1e15, 1e15));
+    const auto place = [&](Series& s) {
+        Series o(n, 0.0);
+        if (s.empty()) return o;
+        for (std::size_t i = 0; i < n; ++i) {
+            const std::ptrdiff_t j = static_cast<std::ptrdiff_t>(i) - k0;
+            o[i] = s[static_cast<std::size_t>(std::clamp<std::ptrdiff_t>(j, 0, std::ssize(s) - 1))];
+        }
+        return o;
+    };
+    const std::size_t covered = a.size();
+    a = place(a);
+    m = place(m);
     c.ap.resize(n);
     c.ml.resize(n);
     // The IMU gives sway about the mean posture: place it on the mean COP (the COM's mean position
@@ -156,6 +169,11 @@ ComEstimate comFromImu(const Series& thetaAp, const Series& thetaMl, double imuF
         c.ml[i] = copMeanMl + d * m[i];
     }
     c.edge = edgeMask(n, fs, 1.0);
+    // Held samples, where the IMU recorded nothing, are no estimate: marked.
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::ptrdiff_t j = static_cast<std::ptrdiff_t>(i) - k0;
+        if (j < 0 || j >= static_cast<std::ptrdiff_t>(covered)) c.edge[i] = 1;
+    }
     return c;
 }
 

@@ -55,6 +55,12 @@ const std::vector<TextTemplate>& textTemplates() {
          SWAYLAB_TR_NOOP("Quality",
                          "%1 samples on irregular time stamps (median rate %2 Hz) resampled to %3 Hz by "
                          "linear interpolation on the stamps; %4 grid point(s) in gaps left missing")},
+        {"imu_offset", SWAYLAB_TR_NOOP("Quality",
+                                       "IMU placed on the plate's time by the time stamps: it starts %1 s "
+                                       "after the plate (negative: before)")},
+        {"imu_partial", SWAYLAB_TR_NOOP("Quality",
+                                        "the IMU covers %1 s of the %2 s analysed: its measures are from "
+                                        "those seconds, and the IMU COM is held outside them")},
         {"no_plate_data", SWAYLAB_TR_NOOP("Quality", "no force-plate or COP data in this recording")},
         {"no_valid_sample_long",
          SWAYLAB_TR_NOOP("Quality", "no valid sample (no load on the plate, or all values invalid)")},

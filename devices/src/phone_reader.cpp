@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "swaylab/devices/clock.h"
 #include "swaylab/devices/imu_axes.h"
 #include "swaylab/devices/reader.h"
 #include "text_layouts.h"
@@ -267,8 +268,10 @@ std::vector<SensorTable> parseSensorCsv(const CsvFile& f) {
     return out;
 }
 
-// The CSV files of a folder, a zip archive or a single file.
-std::vector<CsvFile> gatherFiles(const std::string& path, const ReadOptions& opt) {
+// The CSV files of a folder, a zip archive or a single file, and phyphox's meta/time.csv (in the
+// folder, the archive, or beside a single file) into `timeMeta`.
+std::vector<CsvFile> gatherFiles(const std::string& path, const ReadOptions& opt,
+                                 std::optional<CsvFile>& timeMeta) {
     namespace fs = std::filesystem;
     std::vector<CsvFile> files;
     std::size_t budget = opt.max_bytes;
@@ -280,7 +283,13 @@ std::vector<CsvFile> gatherFiles(const std::string& path, const ReadOptions& opt
         return name;
     };
     std::error_code ec;
+    const auto metaBeside = [&](const fs::path& dir) {
+        const fs::path p = dir / "meta" / "time.csv";
+        if (fs::is_regular_file(p, ec))
+            timeMeta = CsvFile{p.string(), "time", readFileBytes(p.string(), 1 << 16)};
+    };
     if (fs::is_directory(path, ec)) {
+        metaBeside(path);
         std::vector<fs::path> entries;
         for (const auto& e : fs::directory_iterator(path, ec)) {
             if (entries.size() > kMaxEntries) throw ReadError(path, "", "more than 4096 files in the folder");
@@ -301,6 +310,7 @@ std::vector<CsvFile> gatherFiles(const std::string& path, const ReadOptions& opt
     }
     std::string bytes = readFileBytes(path, opt.max_bytes);
     if (!bytes.starts_with("PK\x03\x04")) {
+        metaBeside(fs::path(path).parent_path());
         files.push_back({path, baseOf(path), std::move(bytes)});
         return files;
     }
@@ -328,7 +338,12 @@ std::vector<CsvFile> gatherFiles(const std::string& path, const ReadOptions& opt
             continue;
         const std::string name = st.name;
         const std::string lname = text::lower(name);
-        if (!lname.ends_with(".csv") || lname.starts_with("meta/") || name.find("__MACOSX") == 0) continue;
+        const bool isTimeMeta = lname == "meta/time.csv" || lname.ends_with("/meta/time.csv");
+        if (!lname.ends_with(".csv") || (lname.find("meta/") != std::string::npos && !isTimeMeta) ||
+            name.find("__MACOSX") == 0)
+            continue;
+        if (isTimeMeta && (st.valid & ZIP_STAT_SIZE) && st.size > (1 << 16))
+            continue;  // no phyphox time file
         const std::string shown = path + ":" + name;
         if ((st.valid & ZIP_STAT_SIZE) && st.size > budget)
             throw ReadError(shown, "",
@@ -352,7 +367,10 @@ std::vector<CsvFile> gatherFiles(const std::string& path, const ReadOptions& opt
             text.append(buf, static_cast<std::size_t>(got));
         }
         budget -= text.size();
-        files.push_back({shown, baseOf(name), std::move(text)});
+        if (isTimeMeta)
+            timeMeta = CsvFile{shown, "time", std::move(text)};
+        else
+            files.push_back({shown, baseOf(name), std::move(text)});
     }
     return files;
 }
@@ -408,8 +426,58 @@ bool looksPhoneExport(const std::string& path, const std::string& head) {
     }
 }
 
+// phyphox's meta/time.csv: "event","experiment time","system time"[,"system time text"], one row
+// per START and PAUSE (real exports of phyphox 1.1.x: comma or tab separated, the system time in
+// Unix seconds). The Unix time of experiment time 0, from the one START; none when the
+// measurement was paused and restarted (experiment time then stops during pauses: no one offset)
+// or the file is not that table.
+std::optional<double> phyphoxClockZero(const CsvFile& f) {
+    std::string_view all = f.text;
+    std::vector<std::string_view> lines;
+    for (std::size_t s = 0; s < all.size();) {
+        std::size_t e = all.find('\n', s);
+        if (e == std::string_view::npos) e = all.size();
+        std::string_view l = all.substr(s, e - s);
+        if (!l.empty() && l.back() == '\r') l.remove_suffix(1);
+        if (!l.empty()) lines.push_back(l);
+        s = e + 1;
+    }
+    if (lines.size() < 2) return std::nullopt;
+    const char sep = separatorOf(lines[0]);
+    if (!sep) return std::nullopt;
+    auto unquote = [](std::string_view c) {
+        std::string s = text::lower(text::trim(c));
+        if (s.size() >= 2 && s.front() == '"' && s.back() == '"') s = s.substr(1, s.size() - 2);
+        return s;
+    };
+    const auto head = splitCells(lines[0], sep);
+    int ev = -1, exp = -1, sys = -1;
+    for (std::size_t c = 0; c < head.size(); ++c) {
+        const std::string h = unquote(head[c]);
+        if (h == "event") ev = static_cast<int>(c);
+        if (h == "experiment time") exp = static_cast<int>(c);
+        if (h == "system time") sys = static_cast<int>(c);
+    }
+    if (ev < 0 || exp < 0 || sys < 0) return std::nullopt;
+    std::optional<double> zero;
+    int starts = 0;
+    std::string scratch;
+    for (std::size_t i = 1; i < lines.size(); ++i) {
+        const auto cells = splitCells(lines[i], sep);
+        if (cells.size() < head.size() || unquote(cells[static_cast<std::size_t>(ev)]) != "start") continue;
+        ++starts;
+        // A decimal comma only with a separator that is not one ("Semicolon, decimal comma").
+        const bool comma = sep != ',';
+        const auto e = number(cells[static_cast<std::size_t>(exp)], comma, scratch);
+        const auto s = number(cells[static_cast<std::size_t>(sys)], comma, scratch);
+        if (e && s && std::isfinite(*e) && *s > 1e8 && *s < 1e10) zero = *s - *e;
+    }
+    return starts == 1 ? zero : std::nullopt;
+}
+
 Recording readPhoneExport(const std::string& path, const ReadOptions& opt) {
-    const std::vector<CsvFile> files = gatherFiles(path, opt);
+    std::optional<CsvFile> timeMeta;
+    const std::vector<CsvFile> files = gatherFiles(path, opt, timeMeta);
     std::vector<SensorTable> tables;
     for (const CsvFile& f : files)
         for (SensorTable& s : parseSensorCsv(f)) tables.push_back(std::move(s));
@@ -530,6 +598,12 @@ Recording readPhoneExport(const std::string& path, const ReadOptions& opt) {
         t0, t1);
     r.metadata["imu.timing"] = timing + buf;
     r.metadata["imu.gravity"] = gravityNote + signNote;
+    // The grid's zero in Unix time, for aligning with a plate recorded apart (clock.h): Sensor
+    // Logger's stamps are ns since the epoch; phyphox's experiment time is placed by meta/time.csv.
+    if (epoch0)
+        setClockEpoch(r, static_cast<double>(*epoch0 / 1000) * 1e-6 + t0);
+    else if (const auto z = timeMeta ? phyphoxClockZero(*timeMeta) : std::nullopt)
+        setClockEpoch(r, *z + t0);
     return r;
 }
 

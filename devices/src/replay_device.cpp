@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "swaylab/devices/clock.h"
+
 namespace swaylab {
 
 namespace {
@@ -77,6 +79,7 @@ void shiftTime(Recording& r, double t0) {
     for (double& t : r.time) t -= t0;
     if (r.imu)
         for (double& t : r.imu->time) t -= t0;
+    if (const auto e = clockEpoch(r)) setClockEpoch(r, *e + t0);  // the same instants in Unix time
 }
 
 ReplayDevice::ReplayDevice(Recording rec, Pacing pacing, double speed, std::string id)

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string_view>
 
+#include "swaylab/devices/clock.h"
 #include "swaylab/devices/reader.h"
 #include "text_layouts.h"
 
@@ -245,6 +246,13 @@ class Parser {
         r.metadata["source.format"] = "text";
         r.metadata["source.file"] = name_;
         const double fs = sampleRate(n, r);
+        // A time column in Unix time (a logger's wall-clock stamps): kept relative to the first
+        // stamp, and that stamp kept as the clock's zero for an IMU recorded apart (clock.h).
+        if (!r.time.empty() && r.time.front() > 1e8 && r.time.front() < 1e10) {
+            const double t0 = r.time.front();
+            for (double& t : r.time) t -= t0;
+            setClockEpoch(r, t0);
+        }
         if (pds_.present) text::applyPds(headers_, cols_, r);
         const bool hasForces = col("fz") != nullptr;
         if (hasForces) {

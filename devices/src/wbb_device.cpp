@@ -1,5 +1,7 @@
 #include "swaylab/devices/wbb_device.h"
 
+#include "swaylab/devices/clock.h"
+
 #include <fcntl.h>
 #include <linux/input.h>
 #include <unistd.h>
@@ -150,6 +152,9 @@ void WbbDevice::onReadable() {
                 block_.load_cells = LoadCells{};  // WBB geometry by default (433 × 238 mm)
                 block_.fs = 100;
                 block_.metadata["source"] = "wbb:" + path_.toStdString();
+                // The kernel stamps input events on CLOCK_REALTIME (none other is asked for): the
+                // recording's clock zero in Unix time, for an IMU recorded apart (clock.h).
+                setClockEpoch(block_, t0_);
             }
             block_.time.push_back(t - t0_);
             block_.load_cells->tl.push_back(c[0]);

@@ -443,4 +443,6 @@ IT.update({
     'Rejected: %1': 'Rifiutata: %1',
     'trunk [°]': 'tronco [°]',
     'day %1 since the first visit': 'giorno %1 dalla prima visita',
+    "IMU placed on the plate's time by the time stamps: it starts %1 s after the plate (negative: before)": "IMU collocata sul tempo della pedana dagli istanti di campionamento: inizia %1 s dopo la pedana (negativo: prima)",
+    'the IMU covers %1 s of the %2 s analysed: its measures are from those seconds, and the IMU COM is held outside them': "l'IMU copre %1 s dei %2 s analizzati: le sue misure vengono da quei secondi, e il COM dall'IMU è mantenuto costante fuori da essi",
 })

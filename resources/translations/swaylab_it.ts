@@ -874,6 +874,14 @@
         <source>%1 samples on irregular time stamps (median rate %2 Hz) resampled to %3 Hz by linear interpolation on the stamps; %4 grid point(s) in gaps left missing</source>
         <translation>%1 campioni su istanti irregolari (frequenza mediana %2 Hz) ricampionati a %3 Hz per interpolazione lineare sugli istanti; %4 punto/i della griglia nelle lacune lasciati mancanti</translation>
     </message>
+    <message>
+        <source>IMU placed on the plate's time by the time stamps: it starts %1 s after the plate (negative: before)</source>
+        <translation>IMU collocata sul tempo della pedana dagli istanti di campionamento: inizia %1 s dopo la pedana (negativo: prima)</translation>
+    </message>
+    <message>
+        <source>the IMU covers %1 s of the %2 s analysed: its measures are from those seconds, and the IMU COM is held outside them</source>
+        <translation>l'IMU copre %1 s dei %2 s analizzati: le sue misure vengono da quei secondi, e il COM dall'IMU è mantenuto costante fuori da essi</translation>
+    </message>
 </context>
 <context>
     <name>Report</name>

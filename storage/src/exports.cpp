@@ -110,13 +110,16 @@ std::string trialCsv(const Recording& rec, const TrialResult& r) {
             cols.push_back({e.name + (e.unit.empty() ? "" : "[" + e.unit + "]"), &e.values});
     // Derived series on the raw time base (empty cells outside the analysed stretch).
     const auto offset = static_cast<std::size_t>(std::llround(r.start_time * rec.fs));
-    auto place = [&](const Series& s) -> const Series* {
+    // `s` from plate sample `at` on; `keep` (optional) says which of its samples are shown.
+    auto placeFrom = [&](const Series& s, std::size_t at, const std::function<bool(std::size_t)>& keep) {
         Series full(n, std::nan(""));
         if (std::abs(r.fs - rec.fs) < 1e-9)
-            for (std::size_t i = 0; i < s.size() && offset + i < n; ++i) full[offset + i] = s[i];
+            for (std::size_t i = 0; i < s.size() && at + i < n; ++i)
+                if (!keep || keep(i)) full[at + i] = s[i];
         owned.push_back(std::move(full));
         return &owned.back();
     };
+    auto place = [&](const Series& s) -> const Series* { return placeFrom(s, offset, nullptr); };
     if (!r.cop.ap.empty()) {
         // COP cells are empty where the load was too low.
         Series ap = r.cop.ap, ml = r.cop.ml;
@@ -130,11 +133,20 @@ std::string trialCsv(const Recording& rec, const TrialResult& r) {
         cols.push_back({"com_ml_" + c.method + "[m]", place(c.ml)});
     }
     if (r.imu && !r.cop.ap.empty()) {
-        cols.push_back({"imu_angle_ap[rad]", place(dsp::resample(r.imu->theta_ap, r.imu->fs, r.fs))});
-        cols.push_back({"imu_angle_ml[rad]", place(dsp::resample(r.imu->theta_ml, r.imu->fs, r.fs))});
+        // The IMU where it recorded (placed by its stamps, analysis.cpp): empty cells elsewhere.
+        const auto imuAt =
+            static_cast<std::size_t>(std::max<long long>(0, std::llround(r.imu->start_s * rec.fs)));
+        const std::size_t imuEnd =
+            imuAt + static_cast<std::size_t>(
+                        std::llround(static_cast<double>(r.imu->theta_ap.size()) / r.imu->fs * rec.fs));
+        cols.push_back({"imu_angle_ap[rad]",
+                        placeFrom(dsp::resample(r.imu->theta_ap, r.imu->fs, r.fs), imuAt, nullptr)});
+        cols.push_back({"imu_angle_ml[rad]",
+                        placeFrom(dsp::resample(r.imu->theta_ml, r.imu->fs, r.fs), imuAt, nullptr)});
         if (const ComEstimate* ic = r.comMethod("imu")) {
-            cols.push_back({"imu_com_ap[m]", place(ic->ap)});
-            cols.push_back({"imu_com_ml[m]", place(ic->ml)});
+            const auto covered = [&](std::size_t i) { return offset + i >= imuAt && offset + i < imuEnd; };
+            cols.push_back({"imu_com_ap[m]", placeFrom(ic->ap, offset, covered)});
+            cols.push_back({"imu_com_ml[m]", placeFrom(ic->ml, offset, covered)});
         }
     }
     return csvTable(cols, n);

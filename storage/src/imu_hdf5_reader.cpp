@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "hdf5_common.h"
+#include "swaylab/devices/clock.h"
 #include "swaylab/devices/imu_axes.h"
 #include "swaylab/devices/reader.h"
 
@@ -80,6 +81,8 @@ Recording readImu(hid_t file, const std::string& path, const std::string& axesSp
     r.metadata["source.file"] = path;
     r.metadata["imu.sensor"] = id;
     r.metadata["imu.axes"] = axesSpec;
+    // APDM's Time is µs since the Unix epoch (UTC): the clock for aligning with a plate (clock.h).
+    if (time.front() * 1e-6 > 1e8 && time.front() * 1e-6 < 1e10) setClockEpoch(r, time.front() * 1e-6);
     return r;
 }
 }  // namespace

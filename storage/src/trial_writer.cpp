@@ -347,6 +347,9 @@ void writeResults(Writer& w, const TrialResult& res) {
     if (result->imu) {
         w.series("/derived/imu_angle_ap", atResolution(result->imu->theta_ap), "rad", 1);
         w.series("/derived/imu_angle_ml", atResolution(result->imu->theta_ml), "rad", 1);
+        // Where the angle's first sample lies from the plate's first: an IMU placed by its stamps.
+        for (const char* d : {"/derived/imu_angle_ap", "/derived/imu_angle_ml"})
+            w.attr(d, "start_s", result->imu->start_s);
     }
 }
 

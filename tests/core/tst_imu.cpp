@@ -2,11 +2,27 @@
 #include <cmath>
 #include <numbers>
 
+#include "com_truth.h"
 #include "swaylab/core/analysis.h"
 #include "swaylab/core/simulation.h"
 
 using namespace swaylab;
+using com_truth::imuComRms;
 using std::numbers::pi;
+
+namespace {
+// The recording with its IMU's first `k` samples gone (the IMU switched on later), the stamps of the
+// rest kept.
+Recording imuStartedLater(Recording rec, std::size_t k) {
+    ImuData& m = *rec.imu;
+    if (m.time.empty())
+        for (std::size_t j = 0; j < m.size(); ++j) m.time.push_back(static_cast<double>(j) / m.fs);
+    for (Series* s : {&m.time, &m.acc_ap, &m.acc_ml, &m.acc_v, &m.gyro_ap, &m.gyro_ml, &m.gyro_v,
+                      &rec.truth_theta_ap, &rec.truth_theta_ml})
+        s->erase(s->begin(), s->begin() + static_cast<std::ptrdiff_t>(k));
+    return rec;
+}
+}  // namespace
 
 class TestImu : public QObject {
     Q_OBJECT
@@ -56,6 +72,40 @@ class TestImu : public QObject {
         double e = 0;
         for (int i = 300; i < 5700; ++i) e = std::max(e, std::abs(s.theta_ap[i] - A * std::sin(w * i / fs)));
         QVERIFY2(e < 2e-5, qPrintable(QString::number(e)));
+    }
+    // An IMU switched on 3 s after the plate, both stamped on one clock: placed by the stamps, the
+    // IMU COM follows the true COM where the IMU recorded; by sample index (the old placement) it
+    // lags 3 s behind. The offset and the partial cover are said.
+    void imuStartedLaterIsPlacedByItsStamps() {
+        SimulationParams p;
+        p.duration_s = 40;
+        p.seed = 11;
+        const Recording full = simulate(p);
+        const Recording later = imuStartedLater(full, 300);  // 3 s at 100 Hz
+        const TrialResult r = analyze(later, AnalysisOptions{});
+        const QualityFlag* off = r.quality.find("imu_offset");
+        QVERIFY(off);
+        QVERIFY2(off->message().find("starts 3 s after") != std::string::npos, off->message().c_str());
+        QCOMPARE(off->first_time, 3.0);
+        const QualityFlag* part = r.quality.find("imu_partial");
+        QVERIFY(part);
+        QVERIFY2(part->message().find("covers 37 s of the 40 s") != std::string::npos,
+                 part->message().c_str());
+        const ComEstimate* c = r.comMethod("imu");
+        QVERIFY(c);
+        std::size_t held = 0;
+        for (std::size_t i = 0; i < 300; ++i) held += c->edge[i];
+        QCOMPARE(held, std::size_t{300});  // the first 3 s carry no IMU estimate
+        const double byStamps = imuComRms(r, full);
+        Recording byIndex = later;
+        byIndex.imu->time.clear();
+        const double old = imuComRms(analyze(byIndex, AnalysisOptions{}), full);
+        // The IMU recorded alone from the start, as the reference for the same seconds.
+        const double whole = imuComRms(analyze(full, AnalysisOptions{}), full);
+        qInfo("IMU COM RMS error: by stamps %.3f mm, by index %.3f mm, IMU from the start %.3f mm",
+              byStamps * 1e3, old * 1e3, whole * 1e3);
+        QVERIFY(byStamps < 1e-3);
+        QVERIFY(old > 5 * byStamps);
     }
     void iswayMeasuresPresentPerAxis() {
         SimulationParams p;

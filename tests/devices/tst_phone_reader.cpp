@@ -7,10 +7,12 @@
 #include <cmath>
 #include <numbers>
 
+#include "com_truth.h"
 #include "phone_fixtures.h"
 #include "swaylab/core/analysis.h"
 #include "swaylab/core/dsp.h"
 #include "swaylab/core/simulation.h"
+#include "swaylab/devices/clock.h"
 #include "swaylab/devices/reader.h"
 
 using namespace swaylab;
@@ -176,6 +178,12 @@ class TestPhoneReader : public QObject {
                      r.metadata.at("imu.gravity").c_str());
             const auto [ap, ml] = angleErrorDeg(sim_, r, gridStart(r));
             qInfo("%s: sway angle RMS error vs truth: ap %.4f°, ml %.4f°", form, ap, ml);
+            // The grid's zero in Unix time, from the ns stamps: for a plate recorded apart. Its
+            // start is printed from the earliest stamp, with 4 decimals.
+            QVERIFY(clockEpoch(r));
+            const double first = std::min({a.front().t, g.front().t, gv.front().t});
+            QVERIFY2(std::abs(*clockEpoch(r) - (1760565906.248623 + first + gridStart(r))) < 1e-4,
+                     r.metadata.at(kClockEpochKey).c_str());
             QVERIFY2(ap <= 0.05 && ml <= 0.05, qPrintable(QString("ap %1°, ml %2°").arg(ap).arg(ml)));
         }
         // Without Gravity.csv: a one-line refusal naming the missing gravity.
@@ -246,6 +254,116 @@ class TestPhoneReader : public QObject {
             lines[i].split(',')[angle].toDouble(&ok);
             QVERIFY2(ok, lines[i].constData());
         }
+    }
+
+    // A phone started 2.5 s after a plate whose logger writes Unix time: the phyphox export's
+    // meta/time.csv (as real phyphox exports write it) puts both on one clock, the IMU is placed by
+    // it and the offset recorded; the IMU COM then follows the true COM. Taken to start together
+    // (a plate without a clock), the IMU COM is 2.5 s off; --imu-offset gives the same as the clocks.
+    void phoneBesideAPlateIsAlignedByTheClocks() {
+        const double plateEpoch = 1767437012.314, late = 2.5;
+        QTemporaryDir dir;
+        // The plate: the simulator's forces with Unix-time stamps, as a text export.
+        QByteArray plate = "time[s],fx[N],fy[N],fz[N],mx[N.m],my[N.m],mz[N.m]\n";
+        const SixAxis& s = sim_.plates[0];
+        for (std::size_t i = 0; i < sim_.samples(); ++i) {
+            plate += QByteArray::number(plateEpoch + static_cast<double>(i) / sim_.fs, 'f', 6);
+            for (const Series* c : {&s.fx, &s.fy, &s.fz, &s.mx, &s.my, &s.mz})
+                plate += "," + QByteArray::number((*c)[i], 'g', 17);
+            plate += "\n";
+        }
+        QVERIFY(writeFile(dir.filePath("plate.csv"), plate));
+        // The phone: experiment time 0 at plate time 2.5 s.
+        const std::string spec = phoneAxesFor("", "lower-back");
+        auto a = phoneSamples(sim_, spec, 100, 0.002, late + 0.004, 7);
+        auto g = phoneSamples(sim_, spec, 100, 0.002, late + 0.009, 8);
+        for (auto* v : {&a, &g})
+            for (Sample& x : *v) x.t -= late;
+        Style st;
+        st.sep = '\t';
+        const QByteArray timeCsv =
+            "\"event\"\t\"experiment time\"\t\"system time\"\t\"system time text\"\n"
+            "\"START\"\t0.000000000000000E0\t" +
+            QByteArray::number(plateEpoch + late, 'E', 15) + "\t\"2026-01-03 12:43:34.814 UTC+02:00\"\n";
+        const QString phone = writeExport(dir.filePath("phone"),
+                                          {{"Accelerometer.csv", phyphoxCsv(a, st, false)},
+                                           {"Gyroscope.csv", phyphoxCsv(g, st, true)},
+                                           {"meta/time.csv", timeCsv}},
+                                          "zip");
+        QVERIFY(!phone.isEmpty());
+        const Recording plateRec = readRecording(dir.filePath("plate.csv").toStdString(), {});
+        QCOMPARE(plateRec.time.front(), 0.0);
+        QVERIFY(clockEpoch(plateRec) && std::abs(*clockEpoch(plateRec) - plateEpoch) < 1e-6);
+        const Recording phoneRec = readRecording(phone.toStdString(), {});
+        const double t0 = gridStart(phoneRec);  // printed with 4 decimals
+        QVERIFY(clockEpoch(phoneRec) && std::abs(*clockEpoch(phoneRec) - (plateEpoch + late + t0)) < 1e-4);
+
+        Recording both = plateRec;
+        const ImuPlacement pl = attachImu(both, phoneRec, "plate.csv", "phone.zip");
+        QVERIFY2(std::abs(pl.offset_s - (late + t0)) < 1e-4, qPrintable(QString::number(pl.offset_s)));
+        QVERIFY2(both.metadata.at("imu.alignment").find("one clock") != std::string::npos,
+                 both.metadata.at("imu.alignment").c_str());
+        QVERIFY(std::abs(std::stod(both.metadata.at("imu.offset_s")) - pl.offset_s) < 1e-6);
+        AnalysisOptions o;
+        o.height_m = sim_.subject.height_m;
+        o.mass_kg = sim_.subject.mass_kg;
+        const TrialResult r = analyze(both, o);
+        QVERIFY(r.quality.has("imu_offset") && r.quality.has("imu_partial"));
+        const double byClock = com_truth::imuComRms(r, sim_);
+        Recording together = plateRec;
+        together.metadata.erase(kClockEpochKey);  // a plate without a clock
+        const ImuPlacement first = attachImu(together, phoneRec, "plate.csv", "phone.zip");
+        QCOMPARE(first.offset_s, 0.0);
+        QVERIFY2(together.metadata.at("imu.alignment").find("the plate gives no absolute clock") !=
+                     std::string::npos,
+                 together.metadata.at("imu.alignment").c_str());
+        const double byStart = com_truth::imuComRms(analyze(together, o), sim_);
+        qInfo("IMU COM RMS error vs truth: aligned by the clocks %.3f mm, by the first samples %.3f mm",
+              byClock * 1e3, byStart * 1e3);
+        QVERIFY(byClock < 1e-3);
+        QVERIFY(byStart > 5 * byClock);
+        // The CLI: analyze IN --imu gives the same IMU measures by the clocks and by --imu-offset.
+        auto cli = [&](QStringList extra) {
+            QProcess p;
+            p.start(SWAYLAB_CLI, QStringList{"analyze", dir.filePath("plate.csv"), "--imu", phone, "--json",
+                                             "--height-cm", "170", "--mass-kg", "70"} +
+                                     extra);
+            p.waitForFinished(60000);
+            return std::make_pair(p.exitCode(), p.readAllStandardOutput() + p.readAllStandardError());
+        };
+        const auto [c1, byClocks] = cli({});
+        QVERIFY2(c1 == 0 && byClocks.contains("imu_offset"), byClocks.left(400).constData());
+        const auto [c2, byOffset] =
+            cli({"--imu-offset", QString::fromStdString(both.metadata.at("imu.offset_s"))});
+        QVERIFY2(c2 == 0, byOffset.constData());
+        auto rms = [](const QByteArray& json) {
+            const qsizetype at = json.indexOf("\"imu.sway_angle_rms.ap\"");
+            return json.mid(at, 120);
+        };
+        QCOMPARE(rms(byOffset), rms(byClocks));
+        // convert: the IMU's columns where it recorded, empty cells before.
+        QProcess cv;
+        cv.start(SWAYLAB_CLI, {"convert", dir.filePath("plate.csv"), dir.filePath("both.csv"), "--imu", phone,
+                               "--height-cm", "170", "--mass-kg", "70"});
+        QVERIFY(cv.waitForFinished(60000));
+        QVERIFY2(cv.exitCode() == 0, cv.readAllStandardError().constData());
+        QFile out(dir.filePath("both.csv"));
+        QVERIFY(out.open(QIODevice::ReadOnly));
+        const QList<QByteArray> rows = out.readAll().trimmed().split('\n');
+        const qsizetype com = rows[0].split(',').indexOf("imu_com_ap[m]");
+        const qsizetype angle = rows[0].split(',').indexOf("imu_angle_ap[rad]");
+        QVERIFY2(com > 0 && angle > 0, rows[0].constData());
+        for (int i : {100, 240, 260, 2000}) {  // plate rows at 1.0, 2.4, 2.6 and 20 s
+            const QList<QByteArray> cells = rows[i + 1].split(',');
+            const bool recorded = i >= 252;  // the IMU's first grid sample at 2.507 s
+            QVERIFY2(cells[com].isEmpty() != recorded && cells[angle].isEmpty() != recorded,
+                     rows[i + 1].constData());
+        }
+        const auto [c3, apart] = cli({"--imu-offset", "100"});  // after the plate's 40 s
+        QCOMPARE(c3, 1);
+        QVERIFY2(
+            apart.contains("phone.zip: its samples") && apart.contains("do not overlap the plate recording"),
+            apart.constData());
     }
 
     // Damage: a zip whose entry is cut short, time stamps that go back, cells that are not numbers.

@@ -7,6 +7,7 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "swaylab/devices/clock.h"
 #include "swaylab/devices/wbb_device.h"
 
 using namespace swaylab;
@@ -44,7 +45,7 @@ class TestWbbDevice : public QObject {
         QVERIFY(w >= 0);
         // 200 samples at 100 Hz: 20 kg on each cell, plus a forward lean on the front cells.
         for (int i = 0; i < 200; ++i) {
-            const double t = 1000.0 + i * 0.01;
+            const double t = 1767437012.0 + i * 0.01;  // the kernel's CLOCK_REALTIME stamps
             put(w, EV_ABS, ABS_HAT0X, 2000 + 100, t);  // top-right, 10 g units
             put(w, EV_ABS, ABS_HAT0Y, 2000 - 100, t);  // bottom-right
             put(w, EV_ABS, ABS_HAT1X, 2000 + 100, t);  // top-left
@@ -57,8 +58,10 @@ class TestWbbDevice : public QObject {
         QVERIFY2(error.contains("disconnected") && error.contains("200 samples"), qPrintable(error));
         std::size_t n = 0;
         double lastT = -1, tl = 0, bl = 0;
+        std::optional<double> epoch;
         for (auto& b : runner.buffer()->pullAll()) {
             QVERIFY(b.data.load_cells);
+            if (!epoch) epoch = clockEpoch(b.data);
             n += b.data.load_cells->size();
             lastT = b.data.time.back();
             tl = b.data.load_cells->tl.back();
@@ -66,6 +69,8 @@ class TestWbbDevice : public QObject {
         }
         QCOMPARE(n, std::size_t{200});
         QVERIFY(std::abs(lastT - 1.99) < 1e-5);  // device time from the event time stamps
+        // The clock's zero in Unix time, for aligning a phone or IMU recorded apart (clock.h).
+        QVERIFY(epoch && std::abs(*epoch - 1767437012.0) < 1e-6);
         QVERIFY(std::abs(tl - 21.0 * 9.80665) < 1e-9);
         QVERIFY(std::abs(bl - 19.0 * 9.80665) < 1e-9);
     }

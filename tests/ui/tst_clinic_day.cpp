@@ -31,6 +31,7 @@
 #include "swaylab/ui/review_view.h"
 #include "swaylab/ui/trends_view.h"
 
+#include "com_truth.h"
 #include "gui_fixtures.h"
 
 using namespace swaylab;
@@ -64,23 +65,9 @@ QString pdfText(const QString& pdf) {
     p.waitForFinished(30000);
     return QString::fromUtf8(p.readAllStandardOutput());
 }
-// RMS difference [m] of the analysed IMU COM and the simulator's true COM on the trial's time axis,
-// both about their means, edges left out.
+// The analysed IMU COM against the simulator's true COM [m] (com_truth.h).
 double imuComError(const Recording& rec) {
-    AnalysisOptions o;
-    const TrialResult r = analyze(rec, o);
-    const ComEstimate* c = r.comMethod("imu");
-    if (!c) return INFINITY;
-    const auto b = static_cast<std::size_t>(std::llround(r.start_time * rec.fs));
-    if (b + c->ap.size() > rec.truth_com_ap.size()) return INFINITY;
-    Series a = c->ap, t(rec.truth_com_ap.begin() + static_cast<std::ptrdiff_t>(b),
-                        rec.truth_com_ap.begin() + static_cast<std::ptrdiff_t>(b + c->ap.size()));
-    const double ma = dsp::mean(a), mt = dsp::mean(t);
-    double s = 0;
-    std::size_t n = 0;
-    for (std::size_t i = 0; i < a.size(); ++i)
-        if (!c->edge[i]) s += (a[i] - ma - (t[i] - mt)) * (a[i] - ma - (t[i] - mt)), ++n;
-    return n ? std::sqrt(s / static_cast<double>(n)) : INFINITY;
+    return com_truth::imuComRms(analyze(rec, AnalysisOptions{}), rec);
 }
 }  // namespace
 

@@ -564,7 +564,7 @@ void ReviewView::redraw() {
 
 void ReviewView::drawImu() {
     // IMU sway angle, on the recording's time axis (the IMU is analysed over the same seconds as
-    // the plate: from start_time).
+    // the plate, placed by its stamps: from imu->start_s).
     imu_->xAxis->setLabel(tr("time [s]"));
     imu_->yAxis->setLabel(tr("trunk sway angle [°]"));
     if (result_.imu && !result_.imu->theta_ap.empty()) {
@@ -572,7 +572,7 @@ void ReviewView::drawImu() {
             const Series& th = a == 0 ? result_.imu->theta_ap : result_.imu->theta_ml;
             QVector<double> t, v;
             for (std::size_t i = 0; i < th.size(); ++i)
-                t << result_.start_time + static_cast<double>(i) / result_.imu->fs,
+                t << result_.imu->start_s + static_cast<double>(i) / result_.imu->fs,
                     v << th[i] * 180 / 3.14159265358979323846;
             auto* g = imu_->addGraph();
             g->setData(t, v, true);

@@ -36,8 +36,10 @@ ComEstimate comInstantaneous(const Series& copAp, const Series& copMl, const Ser
 /// Zero-phase Butterworth low-pass of COP (Caron et al. 1997), effective cut-off fc [Hz].
 ComEstimate comLowpass(const Series& copAp, const Series& copMl, double fs, double fc);
 
-/// From the trunk-IMU sway angle: x_COM = d·θ [m], θ [rad], resampled to n samples at fs.
+/// From the trunk-IMU sway angle: x_COM = d·θ [m], θ [rad], resampled to n samples at fs. The IMU's
+/// first sample lies `lead_s` [s] after the first of the n (an IMU started later than the plate);
+/// samples the IMU does not cover hold its nearest value and are marked as edges.
 ComEstimate comFromImu(const Series& thetaAp, const Series& thetaMl, double imuFs, double d, double fs,
-                       std::size_t n, double copMeanAp, double copMeanMl);
+                       std::size_t n, double copMeanAp, double copMeanMl, double lead_s = 0.0);
 
 }  // namespace swaylab

@@ -12,6 +12,7 @@ struct ImuSwayOptions {
 
 struct ImuSway {
     double fs = 0.0;                      // [Hz]
+    double start_s = 0.0;                 // [s] where theta[0] lies from the plate's first sample
     double tilt_ap = 0.0;                 // estimated mounting tilt, forward + [rad]
     double tilt_ml = 0.0;                 // estimated mounting tilt, right + [rad]
     Series acc_ap, acc_ml, acc_v;         // tilt-corrected specific force [m/s²]

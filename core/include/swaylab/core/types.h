@@ -48,7 +48,10 @@ struct LoadCells {
 /// gyro_ap / gyro_ml are the rates of the ap / ml sway angles [rad/s], gyro_v is yaw rate.
 struct ImuData {
     double fs = 0.0;  // [Hz]
-    Series time;      // [s], may be empty: then uniform from 0 at fs
+    /// [s] on the recording's one clock, the plate's `time`'s: where both carry stamps, the analysis
+    /// places the IMU on the plate by them (an IMU started later starts later). May be empty: then
+    /// sample j is at j/fs from the plate's first sample.
+    Series time;
     Series acc_ap, acc_ml, acc_v;
     Series gyro_ap, gyro_ml, gyro_v;
     std::size_t size() const { return acc_ap.size(); }
@@ -72,7 +75,7 @@ struct Subject {
 /// One trial as acquired or imported. Force-plate quantities share `fs` and `time`.
 struct Recording {
     double fs = 0.0;  // force-plate sample rate [Hz]
-    Series time;      // [s] plate sample times (device time)
+    Series time;      // [s] plate sample times (device time; the IMU's `time` is on the same clock)
     std::vector<SixAxis> plates;
     std::vector<PlateGeometry> geometry;  // one per plate (defaults if missing)
     std::optional<LoadCells> load_cells;
