@@ -261,7 +261,7 @@ class TestPhoneReader : public QObject {
     // it and the offset recorded; the IMU COM then follows the true COM. Taken to start together
     // (a plate without a clock), the IMU COM is 2.5 s off; --imu-offset gives the same as the clocks.
     void phoneBesideAPlateIsAlignedByTheClocks() {
-        const double plateEpoch = 1767437012.314, late = 2.5;
+        const double plateEpoch = 1767600000.125, late = 2.5;
         QTemporaryDir dir;
         // The plate: the simulator's forces with Unix-time stamps, as a text export.
         QByteArray plate = "time[s],fx[N],fy[N],fz[N],mx[N.m],my[N.m],mz[N.m]\n";
@@ -284,7 +284,7 @@ class TestPhoneReader : public QObject {
         const QByteArray timeCsv =
             "\"event\"\t\"experiment time\"\t\"system time\"\t\"system time text\"\n"
             "\"START\"\t0.000000000000000E0\t" +
-            QByteArray::number(plateEpoch + late, 'E', 15) + "\t\"2026-01-03 12:43:34.814 UTC+02:00\"\n";
+            QByteArray::number(plateEpoch + late, 'E', 15) + "\t\"2026-01-05 09:00:02.625 UTC+01:00\"\n";
         const QString phone = writeExport(dir.filePath("phone"),
                                           {{"Accelerometer.csv", phyphoxCsv(a, st, false)},
                                            {"Gyroscope.csv", phyphoxCsv(g, st, true)},
@@ -364,6 +364,44 @@ class TestPhoneReader : public QObject {
         QVERIFY2(
             apart.contains("phone.zip: its samples") && apart.contains("do not overlap the plate recording"),
             apart.constData());
+    }
+
+    // phyphox's meta/time.csv in its separators and decimal marks gives the clock's zero; one paused
+    // and restarted (two STARTs: the experiment time stops during the pause) gives none.
+    void phyphoxTimeFileVariants() {
+        const std::string spec = phoneAxesFor("", "lower-back");
+        const auto a = phoneSamples(sim_, spec, 100, 0.0, 0.0, 9);
+        struct Case {
+            const char* sep;
+            const char* system;  // the START row's system time as written
+        };
+        const Case cases[] = {
+            {",", "1.767600000125000E9"}, {"\t", "1767600000.125"}, {";", "1,767600000125000E9"}};
+        QTemporaryDir dir;
+        int k = 0;
+        for (const Case& c : cases) {
+            const QByteArray s = c.sep;
+            const QByteArray time = "\"event\"" + s + "\"experiment time\"" + s +
+                                    "\"system time\"\n\"START\"" + s + (s == ";" ? "0,0E0" : "0.0E0") + s +
+                                    c.system + "\n";
+            Style st;
+            st.sep = c.sep[0];
+            st.decimalComma = s == ";";
+            const QString path = writeExport(
+                dir.filePath(QString("e%1").arg(k++)),
+                {{"Accelerometer.csv", phyphoxCsv(a, st, false)}, {"meta/time.csv", time}}, "folder");
+            const Recording r = readRecording(path.toStdString(), {});
+            QVERIFY2(clockEpoch(r), c.system);
+            QVERIFY2(std::abs(*clockEpoch(r) - (1767600000.125 + gridStart(r))) < 1e-4, c.system);
+        }
+        const QByteArray paused =
+            "\"event\",\"experiment time\",\"system time\"\n"
+            "\"START\",0.0E0,1.767600000125E9\n\"PAUSE\",1.0E1,1.767600010125E9\n"
+            "\"START\",1.0E1,1.767600020125E9\n";
+        const QString path = writeExport(
+            dir.filePath("paused"),
+            {{"Accelerometer.csv", phyphoxCsv(a, Style{}, false)}, {"meta/time.csv", paused}}, "folder");
+        QVERIFY(!clockEpoch(readRecording(path.toStdString(), {})));
     }
 
     // Damage: a zip whose entry is cut short, time stamps that go back, cells that are not numbers.

@@ -45,7 +45,7 @@ class TestWbbDevice : public QObject {
         QVERIFY(w >= 0);
         // 200 samples at 100 Hz: 20 kg on each cell, plus a forward lean on the front cells.
         for (int i = 0; i < 200; ++i) {
-            const double t = 1767437012.0 + i * 0.01;  // the kernel's CLOCK_REALTIME stamps
+            const double t = 1767600000.0 + i * 0.01;  // the kernel's CLOCK_REALTIME stamps
             put(w, EV_ABS, ABS_HAT0X, 2000 + 100, t);  // top-right, 10 g units
             put(w, EV_ABS, ABS_HAT0Y, 2000 - 100, t);  // bottom-right
             put(w, EV_ABS, ABS_HAT1X, 2000 + 100, t);  // top-left
@@ -70,7 +70,7 @@ class TestWbbDevice : public QObject {
         QCOMPARE(n, std::size_t{200});
         QVERIFY(std::abs(lastT - 1.99) < 1e-5);  // device time from the event time stamps
         // The clock's zero in Unix time, for aligning a phone or IMU recorded apart (clock.h).
-        QVERIFY(epoch && std::abs(*epoch - 1767437012.0) < 1e-6);
+        QVERIFY(epoch && std::abs(*epoch - 1767600000.0) < 1e-6);
         QVERIFY(std::abs(tl - 21.0 * 9.80665) < 1e-9);
         QVERIFY(std::abs(bl - 19.0 * 9.80665) < 1e-9);
     }

@@ -1,7 +1,8 @@
 // The phone-export reader (phyphox, Sensor Logger) on arbitrary bytes: as a zip archive when they
 // start like one, else as one sensor CSV; also as a folder holding them beside a valid gyroscope
-// file. Any bytes give a Recording or a ReadError, nothing else: no crash, no hang, no allocation
-// beyond what the input justifies (a zip that inflates past the limit is refused).
+// file, and as phyphox's meta/time.csv beside a valid export. Any bytes give a Recording or a ReadError,
+// nothing else: no crash, no hang, no allocation beyond what the input justifies (a zip that inflates past
+// the limit is refused).
 #include <unistd.h>
 
 #include <cstdint>
@@ -39,12 +40,24 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             "0.0E0,1.0E-3,2.0E-3,3.0E-3\n1.0E-2,1.0E-3,2.0E-3,3.0E-3\n2.0E-2,1.0E-3,2.0E-3,3.0E-3\n";
         return write(dir + "/Gyroscope.csv", reinterpret_cast<const std::uint8_t*>(gyro.data()), gyro.size());
     }();
-    if (!made) return 0;
+    // A valid phyphox export (worn at the lower back: gravity on +y) whose meta/time.csv is the input.
+    static const std::string withMeta = dir + "-meta";
+    static const bool madeMeta = [] {
+        std::filesystem::create_directories(withMeta + "/meta");
+        std::string acc =
+            "\"Time (s)\",\"Acceleration x (m/s^2)\",\"Acceleration y (m/s^2)\",\"Acceleration z (m/s^2)\"\n";
+        for (int i = 0; i < 50; ++i) acc += std::to_string(i * 0.01) + ",0.01,9.81,0.02\n";
+        return write(withMeta + "/Accelerometer.csv", reinterpret_cast<const std::uint8_t*>(acc.data()),
+                     acc.size());
+    }();
+    if (!made || !madeMeta) return 0;
     const bool zip = size >= 4 && data[0] == 'P' && data[1] == 'K';
     const std::string one = dir + (zip ? "/export.zip" : "/Accelerometer.csv");
     if (!write(one, data, size)) return 0;
     readOne(one, 1 << 22);
     if (!zip) readOne(dir, 1 << 22);
+    if (!zip && size <= (1 << 16) && write(withMeta + "/meta/time.csv", data, size))
+        readOne(withMeta, 1 << 22);
     std::filesystem::remove(one);
     return 0;
 }

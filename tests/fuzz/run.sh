@@ -58,6 +58,10 @@ with zipfile.ZipFile(b, "w", zipfile.ZIP_DEFLATED) as z:
     z.writestr("Accelerometer.csv", en)
     z.writestr("meta/time.csv", '"event","experiment time"\n')
 open(out + "/export.zip", "wb").write(b.getvalue())
+# phyphox's meta/time.csv as real exports write it (fed as the time file of a valid export)
+open(out + "/time.csv", "w").write('"event"\t"experiment time"\t"system time"\t"system time text"\n'
+    '"START"\t0.000000000000000E0\t1.760000000125000E9\t"2025-10-09 10:53:20.125 UTC+02:00"\n'
+    '"PAUSE"\t3.050000000000000E1\t1.760000030625000E9\t"2025-10-09 10:53:50.625 UTC+02:00"\n')
 PY
 printf '#SWAYLAB,1,RATE=80,CHANNELS=tl[N];tr[N];bl[N];br[N]\n' > "$corpus/serial_line/h"
 printf '0,171.2,168.9,175.0,169.3*5A\n' > "$corpus/serial_line/d"
