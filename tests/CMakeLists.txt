@@ -15,6 +15,25 @@ function(swaylab_test name source)
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 600)
 endfunction()
 
+# Functions of test `name` that may skip each get their own entry, `name:function`, where CTest
+# reports a QSKIP as skipped (not passed): DATA ones need ../shared/data (labelled shared-data;
+# scripts/run-tests fails when the data is there and one skipped anyway), MACHINE ones a facility
+# the machine may lack. The main entry leaves them to it (SWAYLAB_SEPARATE_ENTRY, separate_entry.h).
+function(swaylab_separate_tests name)
+  cmake_parse_arguments(S "" "" "DATA;MACHINE" ${ARGN})
+  foreach(f IN LISTS S_DATA S_MACHINE)
+    add_test(NAME ${name}:${f} COMMAND ${name} ${f})
+    set_tests_properties(${name}:${f} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 600
+      SKIP_REGULAR_EXPRESSION "SKIP   : ")
+  endforeach()
+  foreach(f IN LISTS S_DATA)
+    set_tests_properties(${name}:${f} PROPERTIES LABELS shared-data)
+  endforeach()
+  set(all ${S_DATA} ${S_MACHINE})
+  list(JOIN all "," joined)
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;SWAYLAB_SEPARATE_TESTS=${joined}")
+endfunction()
+
 add_subdirectory(core)
 add_subdirectory(devices)
 add_subdirectory(storage)

@@ -10,6 +10,8 @@
 #include <QtTest>
 #include <tuple>
 
+#include "separate_entry.h"
+
 namespace {
 struct Run {
     int code;
@@ -261,6 +263,7 @@ class TestCli : public QObject {
         QCOMPARE(QJsonDocument::fromJson(t.out).array().size(), 2);
     }
     void bdsImportAndAnalyze() {
+        SWAYLAB_SEPARATE_ENTRY();
         const QString f = QString(SWAYLAB_SHARED_DATA) + "/bds/BDS00001.txt";
         if (!QFile::exists(f)) QSKIP("../shared/data/bds is absent");
         const auto r = cli({"analyze", f, "--json", "--height-cm", "157.5", "--mass-kg", "54.2"});

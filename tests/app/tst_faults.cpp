@@ -12,6 +12,7 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "separate_entry.h"
 #include "swaylab/core/simulation.h"
 #include "swaylab/devices/replay_device.h"
 #include "swaylab/storage/journal.h"
@@ -145,6 +146,7 @@ class TestFaults : public QObject {
     // line naming the path, prints no id, leaves no temporary, and what it said was not stored is
     // not there once space is back; what was stored before is intact.
     void realFullDiskNeverReportsWhatWasNotStored() {
+        SWAYLAB_SEPARATE_ENTRY();
         QTemporaryDir dir;
         const QString image = dir.filePath("disk.ext4"), mnt = dir.filePath("mnt");
         QDir().mkpath(mnt);

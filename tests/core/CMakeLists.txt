@@ -2,3 +2,5 @@ foreach(t dsp measures com cop imu simulation conventions quality los stance_che
   swaylab_test(tst_core_${t} tst_${t}.cpp swaylab_core)
 endforeach()
 swaylab_test(tst_core_bds tst_bds.cpp swaylab_core swaylab_devices)
+swaylab_separate_tests(tst_core_bds DATA reproducesPublishedValues reproducesPdsPublishedValues
+  zeroPointComAgreesWithPendulumFilter)

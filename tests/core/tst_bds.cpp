@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "separate_entry.h"
 #include "swaylab/core/analysis.h"
 #include "swaylab/devices/reader.h"
 
@@ -15,6 +16,7 @@ class TestBds : public QObject {
     Q_OBJECT
   private slots:
     void reproducesPublishedValues() {
+        SWAYLAB_SEPARATE_ENTRY();
         const std::string dir = std::string(SWAYLAB_SHARED_DATA) + "/bds";
         std::ifstream ref(dir + "/reference_values.csv");
         if (!ref) QSKIP("../shared/data/bds is absent: the BDS reference check needs the public BDS files");
@@ -56,6 +58,7 @@ class TestBds : public QObject {
     // The PDS files as published (two plates, the net COP, Y-up lab frame): with no option but height
     // and mass, the authors' values (dos Santos et al. 2017) to 1e-9.
     void reproducesPdsPublishedValues() {
+        SWAYLAB_SEPARATE_ENTRY();
         const std::string dir = std::string(SWAYLAB_SHARED_DATA) + "/pds";
         std::ifstream ref(dir + "/reference_values.csv");
         if (!ref) QSKIP("../shared/data/pds is absent: the PDS reference check needs its files");
@@ -94,6 +97,7 @@ class TestBds : public QObject {
     // offset (0.1-8.6 N in these files) is removed: integrated twice, it made the zero-point COM
     // wander by tens of metres. Without the removal the estimate is refused (null, with the reason).
     void zeroPointComAgreesWithPendulumFilter() {
+        SWAYLAB_SEPARATE_ENTRY();
         const std::string dir = std::string(SWAYLAB_SHARED_DATA) + "/bds";
         std::ifstream probe(dir + "/BDS00001.txt");
         if (!probe) QSKIP("../shared/data/bds is absent: this check needs the public BDS files");

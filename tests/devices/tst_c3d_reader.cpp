@@ -8,6 +8,7 @@
 #include <random>
 #include <sstream>
 
+#include "separate_entry.h"
 #include "swaylab/core/analysis.h"
 #include "swaylab/core/simulation.h"
 #include "swaylab/devices/c3d_reader.h"
@@ -30,6 +31,7 @@ class TestC3dReader : public QObject {
     Q_OBJECT
   private slots:
     void firstSampleMatchesTheEzc3dOracle() {
+        SWAYLAB_SEPARATE_ENTRY();
         if (!haveData())
             QSKIP("../shared/data/c3d is absent: the C3D oracle check needs the public test files");
         std::ifstream in(kDir + "/oracle_first_sample_ezc3d.csv");
@@ -68,6 +70,7 @@ class TestC3dReader : public QObject {
         QCOMPARE(rows, 2);
     }
     void type2AndType4DescribeTheSameForces() {
+        SWAYLAB_SEPARATE_ENTRY();
         if (!haveData()) QSKIP("../shared/data/c3d is absent");
         const C3dFile t2 = parseC3d(slurp(kDir + "/c3d.org/TYPE-2.C3D"), "TYPE-2.C3D");
         const C3dFile t4 = parseC3d(slurp(kDir + "/c3d.org/TYPE-4.C3D"), "TYPE-4.C3D");
@@ -89,6 +92,7 @@ class TestC3dReader : public QObject {
         }
     }
     void type4ReproducesTheC3dOrgSpreadsheet() {
+        SWAYLAB_SEPARATE_ENTRY();
         if (!haveData()) QSKIP("../shared/data/c3d is absent");
         // TYPE-4_xls_reference.csv: 22 raw ADC vectors (offset 2047) with the type-4 outputs of the
         // c3d.org spreadsheet. The volts-per-count of each channel is the spreadsheet's own; we take it
@@ -151,6 +155,7 @@ class TestC3dReader : public QObject {
         qInfo("type-4 spreadsheet: 22 rows × 6 outputs, worst error %.2e of the row's largest output", worst);
     }
     void everySampleFileReads() {
+        SWAYLAB_SEPARATE_ENTRY();
         if (!haveData()) QSKIP("../shared/data/c3d is absent");
         for (const char* f :
              {"ezc3d/FP_Type1.c3d", "ezc3d/FP_Type3.c3d", "ezc3d/Kistler.c3d", "c3d.org/TYPE-2.C3D",

@@ -9,6 +9,7 @@
 
 #include "com_truth.h"
 #include "phone_fixtures.h"
+#include "separate_entry.h"
 #include "swaylab/core/analysis.h"
 #include "swaylab/core/dsp.h"
 #include "swaylab/core/simulation.h"
@@ -199,6 +200,7 @@ class TestPhoneReader : public QObject {
     // The real iPhone 12 export (Accelerometer.csv without gravity, Gyroscope.csv): a one-line refusal
     // that names the missing gravity, from the library and from the CLI; never a crash.
     void realSensorLoggerExportWithoutGravity() {
+        SWAYLAB_SEPARATE_ENTRY();
         const QString dir = QStringLiteral(SWAYLAB_SHARED_DATA) + "/phone/sensor-logger-iphone12";
         if (!QFileInfo::exists(dir + "/Accelerometer.csv")) QSKIP("../shared/data/phone is not there");
         try {

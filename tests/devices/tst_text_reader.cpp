@@ -11,6 +11,7 @@
 #include <thread>
 #include <utility>
 
+#include "separate_entry.h"
 #include "swaylab/core/analysis.h"
 #include "swaylab/core/cop.h"
 #include "swaylab/core/simulation.h"
@@ -100,6 +101,7 @@ class TestTextReader : public QObject {
     // The real BDS trials: every value as strtod reads its text, in the published TSV and as CSV
     // with CRLF line ends.
     void realBdsTrialsReadAsStrtod() {
+        SWAYLAB_SEPARATE_ENTRY();
         const std::string dir = std::string(SWAYLAB_SHARED_DATA) + "/bds";
         if (!QFileInfo::exists(QString::fromStdString(dir + "/BDS00001.txt")))
             QSKIP("../shared/data/bds is absent: the real-trial check needs the BDS files");
@@ -166,6 +168,7 @@ class TestTextReader : public QObject {
     // the force or moment conversion moves it), and the load-weighted mean of the two plates' COPs
     // must be the file's net COP.
     void realPdsTrialsTwoPlatesAndNetCop() {
+        SWAYLAB_SEPARATE_ENTRY();
         const std::string dir = std::string(SWAYLAB_SHARED_DATA) + "/pds";
         for (const char* name : {"/PDS13OR2grf.txt", "/PDS13CR2grf.txt"}) {
             const QString path = QString::fromStdString(dir + name);

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "separate_entry.h"
 #include "swaylab/storage/exports.h"
 #include "swaylab/storage/study.h"
 #include "swaylab/ui/norms.h"
@@ -158,6 +159,7 @@ class TestReport : public QObject {
         QVERIFY(moved > 0);  // some of them needed the block moved to a page of its own
     }
     void cliReportOnRealBdsTrials() {
+        SWAYLAB_SEPARATE_ENTRY();
         if (!QFileInfo::exists(kData + "/BDS00001.txt"))
             QSKIP("../shared/data/bds is absent: no real trials to report on");
         if (QStandardPaths::findExecutable("pdftotext").isEmpty())
