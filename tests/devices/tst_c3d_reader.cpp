@@ -339,7 +339,11 @@ class TestC3dReader : public QObject {
         bad[0] = 100;  // parameter pointer beyond the end
         QVERIFY_THROWS_EXCEPTION(ReadError, parseC3d(bad, "p.c3d"));
         QVERIFY_THROWS_EXCEPTION(ReadError, parseC3d(std::string(100, 'x'), "short.c3d"));
-        if (!haveData()) return;
+    }
+    // A real file cut short and one declaring an absurd frame count.
+    void cutAndInflatedRealFileGiveErrorsOrShorterReads() {
+        SWAYLAB_SEPARATE_ENTRY();
+        if (!haveData()) QSKIP("../shared/data/c3d is absent");
         const std::string good = slurp(kDir + "/c3d.org/Eb015pi.c3d");
         // Truncated in the parameter section, and in the data section: errors or a shorter read, never a
         // crash.

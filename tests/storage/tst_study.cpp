@@ -490,13 +490,53 @@ class TestStudy : public QObject {
         // Rewriting again does not grow the file.
         QCOMPARE(s.reanalyze(o), std::size_t{2});
         QVERIFY(std::abs(QFileInfo(QString::fromStdString(file)).size() - sizeBefore) < sizeBefore / 10);
-        // Cancelling after the first progress report stops early and keeps every file readable.
+    }
+
+    // Cancelled at its first progress report, a re-analysis of 12 trials stops with the trials in
+    // hand: fewer than 12 rewritten, exactly those have the new conventions, and every registry
+    // summary is its file's.
+    void cancelledReanalysisStopsEarlyAndStaysInStep() {
+        QTemporaryDir dir;
+        Study s(dir.filePath("s"));
+        Patient p;
+        p.name = "Cancel Test";
+        p.height_cm = 170;
+        p.mass_kg = 70;
+        const qint64 id = s.addPatient(p);
+        const std::size_t total = 12;
+        for (std::size_t k = 0; k < total; ++k) {
+            SimulationParams sp;
+            sp.duration_s = 20;
+            sp.seed = static_cast<unsigned>(k + 1);
+            const Recording rec = simulate(sp);
+            const TrialResult r = analyze(rec, AnalysisOptions{});
+            TrialInfo info;
+            info.patient_id = std::to_string(id);
+            info.condition = "eo-firm";
+            s.storeTrial(rec, info, &r);
+        }
+        AnalysisOptions o;
+        o.conventions = Conventions::fromPreset("prieto1996");
         std::size_t calls = 0;
-        const std::size_t n =
-            s.reanalyze(AnalysisOptions{}, [&](std::size_t, std::size_t) { return ++calls < 2; });
-        QVERIFY(n <= 2);
-        for (const auto& t : s.listTrials())
-            QVERIFY(!readTrialFile(s.trialPath(t.uuid).toStdString()).measures.empty());
+        const std::size_t n = s.reanalyze(o, [&](std::size_t done, std::size_t all) {
+            ++calls;
+            return done == all;  // cancel at the first report of work still to do
+        });
+        QVERIFY(calls >= 1);
+        QVERIFY2(n >= 1 && n < total, qPrintable(QString::number(n)));
+        std::size_t rewritten = 0;
+        for (const auto& t : s.listTrials()) {
+            const auto c = readTrialFile(s.trialPath(t.uuid).toStdString());
+            bool confidence = false;
+            for (const auto& [k, v] : c.conventions) confidence |= k == "ellipse" && v == "confidence";
+            rewritten += confidence;
+            double area = -1;
+            for (const auto& m : c.measures)
+                if (m.id == "cop.ellipse_area_95") area = m.value.value_or(-1);
+            QVERIFY2(area > 0 && t.summary_json.contains(QString::number(area, 'g', 6).left(6)),
+                     qPrintable(t.summary_json));
+        }
+        QCOMPARE(rewritten, n);
     }
 };
 

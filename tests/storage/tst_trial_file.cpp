@@ -185,12 +185,31 @@ class TestTrialFile : public QObject {
         } catch (const ReadError& e) {
             QVERIFY2(QString(e.what()).contains("bad.h5"), e.what());
         }
-        // A file that is valid HDF5 but not ours.
+        // A file that is valid HDF5 but not ours (written here with HDF5 itself: one dataset /x).
+        const std::string foreign = dir.filePath("foreign.h5").toStdString();
+        {
+            const hid_t f = H5Fcreate(foreign.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+            QVERIFY(f >= 0);
+            const hsize_t n = 4;
+            const double v[4] = {1, 2, 3, 4};
+            const hid_t sp = H5Screate_simple(1, &n, nullptr);
+            const hid_t ds =
+                H5Dcreate2(f, "/x", H5T_NATIVE_DOUBLE, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+            QVERIFY(H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v) >= 0);
+            H5Dclose(ds), H5Sclose(sp), H5Fclose(f);
+        }
+        try {
+            (void)readTrialFile(foreign);
+            QFAIL("an HDF5 file that is no trial file was read as one");
+        } catch (const ReadError& e) {
+            QVERIFY2(QString(e.what()).contains("foreign.h5"), e.what());
+        }
+        // And our own file beside it reads.
         SimulationParams p;
         p.duration_s = 1;
         const std::string good = dir.filePath("g.h5").toStdString();
         writeTrialFile(good, simulate(p), TrialInfo{}, nullptr);
-        QVERIFY(readTrialFile(good).recording.samples() == 100);
+        QCOMPARE(readTrialFile(good).recording.samples(), std::size_t{100});
     }
     // Trial files store every string fixed-length under the second seal (nothing from HDF5's global
     // heap, whose damage crashes HDF5 under a valid seal). A file of the first format (variable-

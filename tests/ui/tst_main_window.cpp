@@ -130,7 +130,10 @@ class TestMainWindow : public QObject {
             return QString();
         };
         for (const auto& u : uuids) QCOMPARE(ellipseOf(u), QString("confidence"));
-        QVERIFY(w.statusBar()->currentMessage().contains("3"));
+        QVERIFY2(QRegularExpression(R"(^Re-analysed 3 trial\(s\) in \d+\.\d s \(preset \w+\)\.$)")
+                     .match(w.statusBar()->currentMessage())
+                     .hasMatch(),
+                 qPrintable(w.statusBar()->currentMessage()));
         if (const QString shots = qEnvironmentVariable("SWAYLAB_SCREENSHOT_DIR"); !shots.isEmpty()) {
             // For the documentation: the File menu with the action, and the window after the run.
             QMenu* file = w.menuBar()->findChildren<QMenu*>().value(0);

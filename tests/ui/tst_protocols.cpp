@@ -141,7 +141,11 @@ class TestProtocols : public QObject {
         GuidedSession* g = w.startProtocol(
             "quiet-stance", fastOptions(), [&calls](const ProtocolStep& s, const Protocol& p) {
                 SimulationParams sp = simFor(s, p);
-                if (calls++ == 0) sp.step_off_at_s = 12.0;  // first trial only
+                if (calls == 0) sp.step_off_at_s = 12.0;  // first trial only
+                // The third (the next repetition) in real time, 4× faster: aborted while it records.
+                if (calls++ == 2)
+                    return std::make_unique<SimulatorDevice>(sp, SimulatorDevice::Pacing::RealTime, 0.02,
+                                                             4.0);
                 return std::make_unique<SimulatorDevice>(sp, SimulatorDevice::Pacing::Fast);
             });
         QVERIFY(g);
@@ -163,10 +167,25 @@ class TestProtocols : public QObject {
         int complete = 0;
         for (const auto& t : trials) complete += t.status == "complete" && t.repetition == 1;
         QCOMPARE(complete, 1);
-        // Abort: the run ends, nothing recorded is lost.
+        // Abort during the next repetition's recording: the run ends, and what was recorded is a
+        // third trial, stored as aborted, with its samples.
+        double elapsed = 0;  // [s] of the trial being recorded, as the session reports it
+        connect(g, &GuidedSession::recordingProgress, g, [&elapsed](double e, double) { elapsed = e; });
+        QTRY_VERIFY_WITH_TIMEOUT(g->phase() == GuidedSession::Phase::Recording && elapsed >= 2.0, 30000);
+        const double atAbort = elapsed;
         g->abort();
-        QTRY_COMPARE(g->phase(), GuidedSession::Phase::Aborted);
-        QVERIFY(w.study()->listTrials(pid).size() >= 2);
+        QTRY_COMPARE_WITH_TIMEOUT(g->phase(), GuidedSession::Phase::Aborted, 30000);
+        trials = w.study()->listTrials(pid);
+        QCOMPARE(trials.size(), std::size_t{3});
+        const auto aborted = std::find_if(trials.begin(), trials.end(),
+                                          [](const TrialRow& t) { return t.status == "aborted"; });
+        QVERIFY(aborted != trials.end());
+        // What was recorded up to the abort (a block of 20 ms either way, at 4x real time).
+        QVERIFY2(std::abs(aborted->duration_s - atAbort) < 0.5,
+                 qPrintable(QString("%1 s stored, %2 s recorded").arg(aborted->duration_s).arg(atAbort)));
+        QCOMPARE(static_cast<qint64>(
+                     readTrialFile(w.study()->trialPath(aborted->uuid).toStdString()).recording.samples()),
+                 aborted->samples);
     }
     void serialDisconnectKeepsTheRecordedPart() {
         int master = -1, slave = -1;

@@ -7,11 +7,14 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QLabel>
+#include <QProcess>
+#include <QRegularExpression>
 #include <QTabWidget>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTreeWidget>
 #include <QtTest>
+#include <numbers>
 
 #include <QPrinter>
 #include "swaylab/core/analysis.h"
@@ -141,13 +144,26 @@ class TestReview : public QObject {
         }
         rv->ellipseChooser()->setCurrentIndex(rv->ellipseChooser()->findData("confidence"));
         {
-            // The same COP, the confidence ellipse of Prieto et al. 1996 computed here directly.
+            // The same COP, the confidence ellipse of Prieto et al. 1996 computed here directly:
+            // 2π·F(0.95; 2, n−2)·√(s_ap²·s_ml² − s_apml²), F(0.95; 2, m) = (m/2)·(0.05^(−2/m) − 1).
             AnalysisOptions o;
             o.all_com_methods = false;
             const TrialResult r = analyze(file.recording, o);
-            Conventions conf = Conventions::preset_bds();
-            conf.set("ellipse", "confidence");
-            const double expected = ellipseArea95(r.cop.ap, r.cop.ml, conf);
+            const Series& ap = r.cop.ap;
+            const Series& ml = r.cop.ml;
+            const double n = static_cast<double>(ap.size());
+            double ma = 0, mm = 0;
+            for (std::size_t i = 0; i < ap.size(); ++i) ma += ap[i] / n, mm += ml[i] / n;
+            double saa = 0, smm = 0, sam = 0;
+            for (std::size_t i = 0; i < ap.size(); ++i) {
+                saa += (ap[i] - ma) * (ap[i] - ma);
+                smm += (ml[i] - mm) * (ml[i] - mm);
+                sam += (ap[i] - ma) * (ml[i] - mm);
+            }
+            const double d = n - Conventions::preset_bds().moments_ddof;  // the preset's divisor
+            const double f95 = (n - 2) / 2 * (std::pow(0.05, -2 / (n - 2)) - 1);
+            const double expected =
+                2 * std::numbers::pi * f95 * std::sqrt((saa / d) * (smm / d) - (sam / d) * (sam / d));
             QVERIFY(std::abs(rv->shownEllipseArea() - expected) < 1e-9 * expected);
             QVERIFY(std::abs(expected - stored) > 1e-7 * stored);  // close for long trials, not equal
         }
@@ -247,7 +263,18 @@ class TestReview : public QObject {
         }
         QVERIFY(std::abs(*tv->trend().mdc - 1.96 * std::sqrt(2.0) * std::sqrt(ss / dof)) < 1e-12);
         // 8. The report from the GUI, as PDF.
-        QVERIFY(w.exportReport(dir.filePath("gui-report.pdf"), false) >= 1);
+        const int exported = w.exportReport(dir.filePath("gui-report.pdf"), false);
+        // The count the GUI reports is the PDF's own (pdfinfo, poppler-utils).
+        const auto pdfPages = [](const QString& pdf) {
+            QProcess p;
+            p.start("pdfinfo", {pdf});
+            p.waitForFinished(30000);
+            const auto m =
+                QRegularExpression(R"(Pages:\s+(\d+))").match(QString::fromUtf8(p.readAllStandardOutput()));
+            return m.hasMatch() ? m.captured(1).toInt() : -1;
+        };
+        QCOMPARE(exported, pdfPages(dir.filePath("gui-report.pdf")));
+        QVERIFY(exported >= 2);  // a summary page and the visit's conditions
         QFile pdf(dir.filePath("gui-report.pdf"));
         QVERIFY(pdf.open(QIODevice::ReadOnly) && pdf.read(4) == "%PDF");
         // The session summary on the patient page (latest visit).
@@ -261,9 +288,9 @@ class TestReview : public QObject {
             const ReportOptions o;
             const int pages =
                 renderReport(buildReport(*w.study(), w.patients()->selectedPatientId(), {}, o), o, &printer);
-            QVERIFY(pages >= 1);
+            QCOMPARE(pages, exported);  // the same report on the printer: the same pages
         }
-        QVERIFY(QFileInfo(dir.filePath("printed.pdf")).size() > 1000);
+        QCOMPARE(pdfPages(dir.filePath("printed.pdf")), exported);
     }
     // A measure that could not be computed: its unit in the Unit column, "not computed" as the value
     // and the reason in the last column (and both tooltips). The reason was in the Unit column, sized
