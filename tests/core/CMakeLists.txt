@@ -1,4 +1,4 @@
-foreach(t dsp measures com cop imu simulation conventions quality los stance_checks)
+foreach(t dsp measures com cop imu simulation conventions quality los stance_checks reference_values)
   swaylab_test(tst_core_${t} tst_${t}.cpp swaylab_core)
 endforeach()
 swaylab_test(tst_core_bds tst_bds.cpp swaylab_core swaylab_devices)

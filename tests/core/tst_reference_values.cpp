@@ -1,0 +1,335 @@
+// Every COP time-domain, area, spectral and diffusion measure and every ISway measure checked for its
+// value against an independent source: closed forms of analytic signals (a circle traced at constant
+// speed, white noise, a sinusoidal trunk acceleration) and reference implementations written here
+// with plain loops from the papers' definitions (Prieto et al. 1996, IEEE Trans Biomed Eng 43:956;
+// Collins & De Luca 1993, Exp Brain Res 95:308; Mancini et al. 2012, J NeuroEng Rehabil 9:59;
+// Hufschmidt et al. 1980). Nothing here calls core code but the function under test.
+#include <QtTest>
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <random>
+#include <set>
+
+#include "swaylab/core/analysis.h"
+#include "swaylab/core/diffusion.h"
+#include "swaylab/core/measures.h"
+
+using namespace swaylab;
+using std::numbers::pi;
+
+namespace {
+constexpr double kZ95 = 1.6448536269514722;  // one-sided normal 95 % quantile (Prieto's z.05)
+
+// F(0.95; 2, m) in closed form: the F(2, m) CDF is 1 − (1 + 2x/m)^(−m/2).
+double f95(double m) {
+    return m / 2 * (std::pow(0.05, -2 / m) - 1);
+}
+
+// Compares every value of `got` whose id starts with `prefix` with `want`; each such id must have
+// a reference, and each reference a value.
+void compareAll(const MeasureSet& got, const std::map<std::string, double>& want, const std::string& prefix,
+                double relTol, const std::map<std::string, double>& tolOf = {}) {
+    std::set<std::string> seen;
+    for (const auto& [id, m] : got.items()) {
+        if (id.rfind(prefix, 0) != 0) continue;
+        const auto w = want.find(id);
+        QVERIFY2(w != want.end(), ("no reference value for " + id).c_str());
+        QVERIFY2(m.value, (id + " is null").c_str());
+        const double rel = tolOf.count(id) ? tolOf.at(id) : relTol;
+        const double tol = rel * std::max(std::abs(w->second), 1e-300);
+        QVERIFY2(std::abs(*m.value - w->second) <= tol, qPrintable(QString("%1: %2, reference %3")
+                                                                       .arg(QString::fromStdString(id))
+                                                                       .arg(*m.value, 0, 'g', 12)
+                                                                       .arg(w->second, 0, 'g', 12)));
+        seen.insert(id);
+    }
+    for (const auto& [id, v] : want) QVERIFY2(seen.count(id), ("not computed: " + id).c_str());
+}
+
+// Prieto et al. (1996) time-domain and area measures, and Hufschmidt's sway area, with plain loops;
+// the resultant range and the fractal dimension's diameter by comparing every pair of points.
+std::map<std::string, double> timeAndAreaReference(const Series& apIn, const Series& mlIn, double fs,
+                                                   const Conventions& c) {
+    const std::size_t n = apIn.size();
+    const double N = static_cast<double>(n);
+    double ma = 0, mm = 0;
+    for (std::size_t i = 0; i < n; ++i) ma += apIn[i] / N, mm += mlIn[i] / N;
+    Series ap(n), ml(n);
+    for (std::size_t i = 0; i < n; ++i) ap[i] = apIn[i] - ma, ml[i] = mlIn[i] - mm;
+    double mdA = 0, mdM = 0, mdR = 0, ssA = 0, ssM = 0, ssR = 0, sAM = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const double r = std::hypot(ap[i], ml[i]);
+        mdA += std::abs(ap[i]) / N, mdM += std::abs(ml[i]) / N, mdR += r / N;
+        ssA += ap[i] * ap[i], ssM += ml[i] * ml[i], ssR += r * r, sAM += ap[i] * ml[i];
+    }
+    double pA = 0, pM = 0, pR = 0, sway = 0;
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+        pA += std::abs(ap[i + 1] - ap[i]);
+        pM += std::abs(ml[i + 1] - ml[i]);
+        pR += std::hypot(ap[i + 1] - ap[i], ml[i + 1] - ml[i]);
+        sway += std::abs(ap[i + 1] * ml[i] - ap[i] * ml[i + 1]);
+    }
+    double diam = 0;
+    for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t j = i + 1; j < n; ++j)
+            diam = std::max(diam, std::hypot(ap[i] - ap[j], ml[i] - ml[j]));
+    auto range = [](const Series& x) {
+        double lo = x[0], hi = x[0];
+        for (double v : x) lo = std::min(lo, v), hi = std::max(hi, v);
+        return hi - lo;
+    };
+    const double d = N - c.moments_ddof, T = (N - c.velocity_divisor_ddof) / fs;
+    std::map<std::string, double> w;
+    w["cop.mean_distance.ap"] = mdA, w["cop.mean_distance.ml"] = mdM, w["cop.mean_distance"] = mdR;
+    w["cop.rms.ap"] = std::sqrt(ssA / d), w["cop.rms.ml"] = std::sqrt(ssM / d),
+    w["cop.rms"] = std::sqrt(ssR / d);
+    w["cop.range.ap"] = range(ap), w["cop.range.ml"] = range(ml), w["cop.range"] = diam;
+    w["cop.path_length.ap"] = pA, w["cop.path_length.ml"] = pM, w["cop.path_length"] = pR;
+    w["cop.mean_velocity.ap"] = pA / T, w["cop.mean_velocity.ml"] = pM / T, w["cop.mean_velocity"] = pR / T;
+    // MFREQ = MVELO/(2π·MDIST) resultant, MVELO/(4√2·MDIST) per axis.
+    w["cop.mean_frequency.ap"] = pA / T / (4 * std::sqrt(2.0) * mdA);
+    w["cop.mean_frequency.ml"] = pM / T / (4 * std::sqrt(2.0) * mdM);
+    w["cop.mean_frequency"] = pR / T / (2 * pi * mdR);
+    // The 95 % prediction ellipse (Schubert & Kirchner 2014) of the bds preset.
+    const double det = (ssA / d) * (ssM / d) - (sAM / d) * (sAM / d);
+    w["cop.ellipse_area_95"] = pi * f95(N - 2) * 2 * (N - 1) * (N + 1) / (N * (N - 2)) * std::sqrt(det);
+    // 95 % confidence circle: π·(MDIST + z.05·sRD)², sRD² = RDIST² − MDIST².
+    w["cop.circle_area_95"] = pi * std::pow(mdR + kZ95 * std::sqrt(ssR / d - mdR * mdR), 2);
+    w["cop.sway_area_rate"] = sway / (2 * N / fs);
+    // Fractal dimension by the curve length (Katz 1988; Prieto 1996): log N / log(N·d/path), N steps.
+    w["cop.fractal_dimension"] = std::log(N - 1) / std::log((N - 1) * diam / pR);
+    return w;
+}
+
+// Mean square displacement by its definition, and a least-squares line, in plain loops.
+Series msdByDefinition(const Series& x, std::size_t maxLag) {
+    Series m(maxLag + 1, 0.0);
+    for (std::size_t tau = 1; tau <= maxLag; ++tau) {
+        double s = 0;
+        for (std::size_t i = 0; i + tau < x.size(); ++i) s += (x[i + tau] - x[i]) * (x[i + tau] - x[i]);
+        m[tau] = s / static_cast<double>(x.size() - tau);
+    }
+    return m;
+}
+std::pair<double, double> line(const Series& x, const Series& y) {  // slope, intercept
+    const double n = static_cast<double>(x.size());
+    double sx = 0, sy = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) sx += x[i] / n, sy += y[i] / n;
+    double sxy = 0, sxx = 0;
+    for (std::size_t i = 0; i < x.size(); ++i)
+        sxy += (x[i] - sx) * (y[i] - sy), sxx += (x[i] - sx) * (x[i] - sx);
+    return {sxy / sxx, sy - sxy / sxx * sx};
+}
+}  // namespace
+
+class TestReferenceValues : public QObject {
+    Q_OBJECT
+  private slots:
+    // A COP that traces a circle of radius R at f0: closed forms of the area measures.
+    void circleTracedAtConstantSpeed() {
+        const double fs = 100, f0 = 0.5, R = 0.01, T = 30;
+        const std::size_t n = static_cast<std::size_t>(T * fs);
+        Series ap(n), ml(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            const double ph = 2 * pi * f0 * static_cast<double>(i) / fs;
+            ap[i] = R * std::cos(ph) + 0.003, ml[i] = R * std::sin(ph) - 0.02;  // off centre: demeaned
+        }
+        const Conventions c = Conventions::preset_bds();
+        MeasureSet m;
+        timeDomainMeasures(ap, ml, fs, c, "cop", m);
+        const double N = static_cast<double>(n), step = 2 * pi * f0 / fs;
+        const double chord = 2 * R * std::sin(step / 2);
+        // Every point is R from the centre: MDIST = R; RDIST² = N·R²/(N − ddof).
+        const double srd = R * std::sqrt(N / (N - c.moments_ddof) - 1);
+        // (RDIST² − MDIST² cancels to rounding: 1e-6)
+        QVERIFY(std::abs(*m.value("cop.circle_area_95") / (pi * std::pow(R + kZ95 * srd, 2)) - 1) < 1e-6);
+        QVERIFY(std::abs(*m.value("cop.mean_distance") / R - 1) < 1e-12);
+        QVERIFY(std::abs(*m.value("cop.range") / (2 * R) - 1) < 1e-12);  // antipodal samples exist
+        QVERIFY(std::abs(*m.value("cop.path_length") / ((N - 1) * chord) - 1) < 1e-12);
+        // Each step sweeps a triangle of area R²·sin(step)/2.
+        QVERIFY(std::abs(*m.value("cop.sway_area_rate") / ((N - 1) * R * R * std::sin(step) / (2 * T)) - 1) <
+                1e-12);
+        // log N / log(N·2R/path) with path = N·chord: log N / log(1/sin(step/2)).
+        QVERIFY(std::abs(*m.value("cop.fractal_dimension") /
+                             (std::log(N - 1) / std::log(1 / std::sin(step / 2))) -
+                         1) < 1e-12);
+        // Per axis: a sinusoid of amplitude R; its mean |x| is 2R/π over whole cycles.
+        QVERIFY(std::abs(*m.value("cop.mean_distance.ap") / (2 * R / pi) - 1) < 1e-3);
+    }
+    // A random COP: every time-domain and area measure equals the reference written here.
+    void timeAndAreaMeasuresEqualTheDefinitions() {
+        std::mt19937 g(7);
+        std::normal_distribution<double> e(0, 1e-4);
+        const double fs = 100;
+        Series ap(3000), ml(3000);
+        double a = 0, b = 0;
+        for (std::size_t i = 0; i < ap.size(); ++i) {
+            a = 0.995 * a + e(g), b = 0.99 * b + e(g) + 0.3 * e(g);
+            ap[i] = a + 0.01, ml[i] = b - 0.4 * a;
+        }
+        for (const char* preset : {"bds", "prieto1996"}) {
+            const Conventions c = Conventions::fromPreset(preset);
+            MeasureSet m;
+            timeDomainMeasures(ap, ml, fs, c, "cop", m);
+            auto want = timeAndAreaReference(ap, ml, fs, c);
+            if (c.ellipse == EllipseKind::Confidence) {  // Prieto's confidence ellipse: 2π·F·√det
+                double sA = 0, sM = 0, sX = 0, mA = 0, mM = 0;
+                const double N = static_cast<double>(ap.size()), d = N - c.moments_ddof;
+                for (std::size_t i = 0; i < ap.size(); ++i) mA += ap[i] / N, mM += ml[i] / N;
+                for (std::size_t i = 0; i < ap.size(); ++i)
+                    sA += (ap[i] - mA) * (ap[i] - mA), sM += (ml[i] - mM) * (ml[i] - mM),
+                        sX += (ap[i] - mA) * (ml[i] - mM);
+                want["cop.ellipse_area_95"] =
+                    2 * pi * f95(N - 2) * std::sqrt(sA / d * sM / d - sX / d * sX / d);
+            }
+            compareAll(m, want, "cop.", 1e-9);
+        }
+    }
+    // White noise has a flat spectrum: in the band [lo, hi] the closed forms of F50, F95, the
+    // centroid, the dispersion and the total power (one-sided PSD 2σ²/fs) follow. 20 min at 100 Hz.
+    void whiteNoiseSpectrumHasItsClosedForms() {
+        const double fs = 100, sigma = 1e-3;
+        std::mt19937 g(3);
+        std::normal_distribution<double> e(0, sigma);
+        Series ap(120000), ml(120000);
+        for (std::size_t i = 0; i < ap.size(); ++i) ap[i] = e(g), ml[i] = e(g);
+        const Conventions c = Conventions::preset_bds();
+        MeasureSet m;
+        spectralMeasures(ap, ml, fs, c, "cop", m);
+        const double lo = c.band_min_hz, hi = c.band_max_hz > 0 ? std::min(c.band_max_hz, fs / 2) : fs / 2;
+        const double mu1 = (lo + hi) / 2, mu2 = (hi * hi + hi * lo + lo * lo) / 3;
+        for (const char* ax : {"ap", "ml"}) {
+            const std::string a = std::string(".") + ax;
+            auto near = [&](const char* id, double want, double rel) {
+                const double v = *m.value(std::string("cop.") + id + a);
+                QVERIFY2(std::abs(v - want) <= rel * want, qPrintable(QString("%1%2: %3, closed form %4")
+                                                                          .arg(id)
+                                                                          .arg(QString::fromStdString(a))
+                                                                          .arg(v)
+                                                                          .arg(want)));
+            };
+            near("f50", (lo + hi) / 2, 0.01);
+            near("f95", lo + 0.95 * (hi - lo), 0.01);
+            near("centroid_frequency", std::sqrt(mu2), 0.01);
+            near("mean_power_frequency", mu1, 0.01);
+            near("frequency_dispersion", std::sqrt(1 - mu1 * mu1 / mu2), 0.02);
+            near("total_power", 2 * sigma * sigma / fs * (hi - lo), 0.02);
+        }
+        QVERIFY(std::abs(*m.value("cop.mean_power_frequency") - mu1) < 0.01 * mu1);
+    }
+    // The stabilogram diffusion measures equal the MSD by its definition and least-squares lines in
+    // the short (0, 0.5] s and long [2, 10] s regions, the critical point where the lines cross
+    // (Collins & De Luca 1993), the scaling exponents half the log–log slopes (1994).
+    void diffusionMeasuresEqualTheDefinitions() {
+        std::mt19937 g(5);
+        std::normal_distribution<double> e(0, 1e-4);
+        const double fs = 50;
+        Series ap(3000), ml(3000);  // 60 s: an Ornstein–Uhlenbeck-like sway, persistent then bounded
+        double a = 0, b = 0;
+        for (std::size_t i = 0; i < ap.size(); ++i) {
+            a = 0.99 * a + e(g), b = 0.98 * b + e(g);
+            ap[i] = a, ml[i] = b;
+        }
+        const DiffusionOptions o;
+        MeasureSet m;
+        diffusionMeasures(ap, ml, fs, o, "cop", m);
+        std::map<std::string, double> want;
+        double gain[2];
+        for (int k = 0; k < 2; ++k) {
+            const Series& x = k == 0 ? ap : ml;
+            const std::string ax = k == 0 ? ".ap" : ".ml";
+            const auto maxLag = static_cast<std::size_t>(std::llround(o.long_max_s * fs));
+            const Series msd = msdByDefinition(x, maxLag);
+            Series ts, ys, tl, yl, lts, lys, ltl, lyl;
+            for (std::size_t tau = 1; tau <= maxLag; ++tau) {
+                const double t = static_cast<double>(tau) / fs;
+                if (t <= o.short_max_s + 1e-12)
+                    ts.push_back(t), ys.push_back(msd[tau]), lts.push_back(std::log(t)),
+                        lys.push_back(std::log(msd[tau]));
+                else if (t >= o.long_min_s - 1e-12)
+                    tl.push_back(t), yl.push_back(msd[tau]), ltl.push_back(std::log(t)),
+                        lyl.push_back(std::log(msd[tau]));
+            }
+            const auto [ss, si] = line(ts, ys);
+            const auto [ls, li] = line(tl, yl);
+            want["cop.sda_short_diffusion" + ax] = ss / 2;  // <Δx²> = 2DΔt
+            want["cop.sda_long_diffusion" + ax] = ls / 2;
+            const double tc = (li - si) / (ss - ls);
+            want["cop.sda_critical_time" + ax] = tc;
+            want["cop.sda_critical_msd" + ax] = si + ss * tc;
+            want["cop.sda_short_scaling" + ax] = line(lts, lys).first / 2;  // <Δx²> ∝ Δt^(2H)
+            want["cop.sda_long_scaling" + ax] = line(ltl, lyl).first / 2;
+        }
+        compareAll(m, want, "cop.", 1e-9);
+    }
+    // A trunk IMU swaying sinusoidally (ap: A·sin 2πf0t, ml: B·sin 2πf1t, f1 = 2f0; gravity on v, no
+    // tilt) gives every ISway measure in closed form (Mancini et al. 2012), and the sway angle from
+    // the pendulum model a = h·θ̈ − g·θ: |θ| = A/(g + h·ω²). The 3.5-Hz low-pass passes 0.5 and 1 Hz
+    // with a gain taken into account here. Both axes start and end at a zero crossing: at an extreme, the
+    // edge transient of the angle's filter (odd-reflection padding) doubles the angle in the first and last
+    // second.
+    void iswayMeasuresOfASinusoidalSway() {
+        const double fs = 100, f0 = 0.5, A = 0.05, B = 0.03, T = 60, h = 1.0;
+        const std::size_t n = static_cast<std::size_t>(T * fs);
+        const double fr[2] = {f0, 2 * f0}, amp[2] = {A, B};
+        Recording rec;
+        ImuData d;
+        d.fs = fs;
+        for (std::size_t i = 0; i < n; ++i) {
+            const double t = static_cast<double>(i) / fs;
+            d.acc_ap.push_back(A * std::sin(2 * pi * fr[0] * t));
+            d.acc_ml.push_back(B * std::sin(2 * pi * fr[1] * t));
+            d.acc_v.push_back(kGravity);
+        }
+        rec.imu = d;
+        AnalysisOptions o;
+        o.imu_height_m = h;
+        const TrialResult r = analyze(rec, o);
+        const Conventions c = Conventions::preset_bds();
+        const double N = static_cast<double>(n), dd = N - c.moments_ddof;
+        // Welch (periodic Hann, segments of whole cycles): a line's power in bins k − 1, k, k + 1 as
+        // 1/6, 2/3, 1/6, so the centroid is √(f² + df²/3); F95 interpolated on the cumulative power,
+        // by bin sums (1/6, 5/6, 1) 0.7 of a bin above f, by trapezoids (1/12, 1/2, 11/12, 1) 1.4.
+        const double df = fs / (N / 2), up = c.integration == SpectralIntegration::Sum ? 0.7 : 1.4;
+        std::map<std::string, double> want;
+        double gain[2];
+        for (int k = 0; k < 2; ++k) {
+            const std::string ax = k == 0 ? ".ap" : ".ml";
+            const double f = fr[k], w = 2 * pi * f, step = w / fs, cycles = f * T;
+            // The ISway low-pass: a 2nd-order Butterworth run forward and back, designed at
+            // fc/(√2 − 1)^(1/4) for an effective 3.5 Hz (Winter 2009 §3.4.4.3): gain 1/(1 + (f/fd)⁴).
+            const double fd = 3.5 / std::pow(std::sqrt(2.0) - 1, 0.25);
+            const double a = amp[k] / (1 + std::pow(f / fd, 4));
+            gain[k] = a / amp[k];
+            want["imu.acc_rms" + ax] = a / std::sqrt(2.0) * std::sqrt(N / dd);  // mean 0 over whole cycles
+            // Path Σ|Δa| over N − 1 steps: 4a a cycle (the peaks are samples), less the missing
+            // last step from a·sin(−step) back to 0.
+            const double path = 4 * a * cycles - a * std::sin(step);
+            want["imu.path_length" + ax] = path;
+            want["imu.mean_velocity" + ax] = path / T;
+            // Jerk ½·mean((da/dt)²): Δa_i = 2a·sin(step/2)·cos(step·(i + ½)), whose squares sum to
+            // N·2a²·sin²(step/2) over whole cycles; the missing last step's square taken off.
+            const double s2 = 4 * a * a * std::pow(std::sin(step / 2), 2);
+            const double sum = N * s2 / 2 - s2 * std::pow(std::cos(step * (N - 0.5)), 2);
+            want["imu.jerk" + ax] = 0.5 * sum * fs / T;
+            want["imu.centroid_frequency" + ax] = std::sqrt(f * f + df * df / 3);
+            want["imu.f95" + ax] = f + up * df;
+            const double th = amp[k] / (kGravity + h * w * w);  // from the unfiltered acceleration
+            want["imu.sway_angle_rms" + ax] = th / std::sqrt(2.0) * std::sqrt(N / dd);
+            want["imu.sway_angle_range" + ax] = 2 * th;
+        }
+        // The prediction ellipse of two uncorrelated sinusoids: covariance diag(A²/2, B²/2).
+        const double det =
+            (A * A * gain[0] * gain[0] * N / 2 / dd) * (B * B * gain[1] * gain[1] * N / 2 / dd);
+        want["imu.ellipse_area_95"] =
+            pi * f95(N - 2) * 2 * (N - 1) * (N + 1) / (N * (N - 2)) * std::sqrt(det);
+        // The range is the extremes, which the angle filter's edge transients raise (0.4 % at 0.5 Hz,
+        // 6 % at 1 Hz here): 10 % allowed, which a half or double range still fails.
+        compareAll(r.measures, want, "imu.", 3e-3,
+                   {{"imu.sway_angle_range.ap", 0.1}, {"imu.sway_angle_range.ml", 0.1}});
+    }
+};
+
+QTEST_APPLESS_MAIN(TestReferenceValues)
+#include "tst_reference_values.moc"
