@@ -2,12 +2,14 @@
 // test whose leans (reach, reaction time, minimum-jerk movement) are known.
 #include <QtTest>
 #include <cmath>
+#include <numbers>
 
 #include "swaylab/core/analysis.h"
 #include "swaylab/core/los.h"
 #include "swaylab/core/simulation.h"
 
 using namespace swaylab;
+using std::numbers::pi;
 
 class TestLos : public QObject {
     Q_OBJECT
@@ -59,16 +61,104 @@ class TestLos : public QObject {
                      qPrintable(id + QString(" max %1").arg(*d.maximum_excursion_pct)));
             QVERIFY2(std::abs(*d.endpoint_excursion_pct - 100 * reach) < 12.0,
                      qPrintable(id + QString(" end %1").arg(*d.endpoint_excursion_pct)));
-            QVERIFY2(*d.reaction_time_s > rt - 0.05 && *d.reaction_time_s < rt + 0.45,
+            // Through the body's dynamics and the analysis: onset ~0.07 s after the lean starts (the
+            // 1 °/s threshold; noiseFreeLeansGiveTheirMeasuresExactly has the formulas exactly).
+            QVERIFY2(*d.reaction_time_s > rt + 0.03 && *d.reaction_time_s < rt + 0.15,
                      qPrintable(id + QString(" rt %1").arg(*d.reaction_time_s)));
             // Minimum-jerk over 1 s: 5–95 % of the distance in 0.6 s → 1.5 × amplitude per second.
             const double expected = 1.5 * reach * d.target.limit_deg;
-            QVERIFY2(std::abs(*d.movement_velocity_deg_s - expected) < 0.35 * expected,
+            QVERIFY2(std::abs(*d.movement_velocity_deg_s - expected) < 0.15 * expected,
                      qPrintable(
                          id + QString(" vel %1 expected %2").arg(*d.movement_velocity_deg_s).arg(expected)));
-            QVERIFY2(*d.directional_control_pct > 70.0,
+            QVERIFY2(*d.directional_control_pct > 90.0,
                      qPrintable(id + QString(" dcl %1").arg(*d.directional_control_pct)));
         }
+    }
+    // Noise-free leans whose every measure has a closed form: at rest until the cue + 0.45 s, a
+    // minimum-jerk movement x(s) = 10s³ − 15s⁴ + 6s⁵ (s = t/D, D = 1 s) to 80 % of the limit, held
+    // past the 8-s window, back between cues. One direction leans 10° off its axis. Each measure is
+    // checked within what sampling at 100 Hz allows (NeuroCom definitions: onset at 1 °/s held 0.1 s,
+    // endpoint where the speed falls to 10 % of its peak, velocity between 5 % and 95 % of the way,
+    // directional control (on-axis − off-axis)/on-axis path).
+    void noiseFreeLeansGiveTheirMeasuresExactly() {
+        const double fs = 100, rt = 0.45, D = 1.0, reach = 0.8, offAxis = 10 * pi / 180;
+        const auto targets = losTargets(LosLimits{}, 100.0);
+        const auto x = [](double s) {
+            return s <= 0 ? 0.0 : s >= 1 ? 1.0 : s * s * s * (10 - 15 * s + 6 * s * s);
+        };
+        const auto v = [](double s) {
+            return s <= 0 || s >= 1 ? 0.0 : 30 * s * s * (1 - s) * (1 - s);
+        };  // dx/ds
+        std::vector<double> cues;
+        const std::size_t n = static_cast<std::size_t>((2 + 8 * 10) * fs);
+        Series ap(n, 0.0), ml(n, 0.0);
+        for (int d = 0; d < 8; ++d) {
+            const double cue = 2.0 + 10.0 * d;
+            cues.push_back(cue);
+            const double phi = d == 2 ? offAxis : 0.0;  // "right" leans 10° forward of its axis
+            const double ua = targets[d].dir_ap, um = targets[d].dir_ml;
+            const double dirAp = ua * std::cos(phi) + um * std::sin(phi),
+                         dirMl = -ua * std::sin(phi) + um * std::cos(phi);
+            const double P = reach * targets[d].limit_deg / std::cos(phi);  // its on-axis part is 80 %
+            for (std::size_t i = 0; i < n; ++i) {
+                const double t = static_cast<double>(i) / fs;
+                if (t < cue || t >= cue + 10) continue;
+                const double out = x((t - cue - rt) / D), back = x((t - cue - 8.5) / D);
+                ap[i] += P * dirAp * (out - back), ml[i] += P * dirMl * (out - back);
+            }
+        }
+        LosOptions lo;
+        const auto res = losMeasures(ap, ml, fs, targets, cues, lo);
+        // Closed forms, solved here by bisection on the polynomial.
+        auto solve = [](auto f, double lo, double hi) {
+            for (int k = 0; k < 200; ++k) {
+                const double mid = (lo + hi) / 2;
+                (f(lo) < 0) == (f(mid) < 0) ? lo = mid : hi = mid;
+            }
+            return (lo + hi) / 2;
+        };
+        for (int d = 0; d < 8; ++d) {
+            const auto& r = res[static_cast<std::size_t>(d)];
+            const QString id = QString::fromStdString(r.target.id);
+            const double phi = d == 2 ? offAxis : 0.0,
+                         A = reach * targets[d].limit_deg / std::cos(phi);  // along the path
+            const double sOn = solve([&](double s) { return v(s) * A / D - lo.onset_speed_deg_s; }, 0, 0.5);
+            const double sEnd = solve([&](double s) { return v(s) - 0.1 * v(0.5); }, 0.5, 1);
+            const double x0 = x(sOn), xe = x(sEnd);
+            const double sA = solve([&](double s) { return x(s) - (x0 + 0.05 * (xe - x0)); }, 0, 1);
+            const double sB = solve([&](double s) { return x(s) - (x0 + 0.95 * (xe - x0)); }, 0, 1);
+            const double onAxis = std::cos(phi);
+            QVERIFY2(
+                r.reaction_time_s && std::abs(*r.reaction_time_s - (rt + sOn * D)) <= 2 / fs,
+                qPrintable(
+                    id +
+                    QString(" rt %1, closed form %2").arg(r.reaction_time_s.value_or(-1)).arg(rt + sOn * D)));
+            QVERIFY2(std::abs(*r.maximum_excursion_pct - 100 * reach) < 0.05,
+                     qPrintable(id + QString(" max %1").arg(*r.maximum_excursion_pct)));
+            QVERIFY2(
+                std::abs(*r.endpoint_excursion_pct - 100 * A * onAxis * xe / targets[d].limit_deg) < 0.3,
+                qPrintable(
+                    id +
+                    QString(" end %1, closed form %2").arg(*r.endpoint_excursion_pct).arg(100 * reach * xe)));
+            const double vel = 0.9 * (xe - x0) * A * onAxis / ((sB - sA) * D);
+            QVERIFY2(
+                r.movement_velocity_deg_s && std::abs(*r.movement_velocity_deg_s / vel - 1) < 0.02,
+                qPrintable(
+                    id +
+                    QString(" vel %1, closed form %2").arg(r.movement_velocity_deg_s.value_or(-1)).arg(vel)));
+            const double dcl = 100 * (1 - std::tan(phi));
+            QVERIFY2(
+                r.directional_control_pct && std::abs(*r.directional_control_pct - dcl) < 0.2,
+                qPrintable(
+                    id +
+                    QString(" dcl %1, closed form %2").arg(r.directional_control_pct.value_or(-1)).arg(dcl)));
+        }
+        // The measure set: velocity in rad/s, the rest as computed.
+        MeasureSet m;
+        losMeasureSet(res, m);
+        QVERIFY(std::abs(*m.value("los.forward.movement_velocity") -
+                         *res[0].movement_velocity_deg_s * pi / 180) < 1e-12);
+        QCOMPARE(*m.value("los.right.directional_control"), *res[2].directional_control_pct);
     }
     void quietStanceHasNoMovement() {
         SimulationParams p;
