@@ -106,6 +106,16 @@ class TestImu : public QObject {
               byStamps * 1e3, old * 1e3, whole * 1e3);
         QVERIFY(byStamps < 1e-3);
         QVERIFY(old > 5 * byStamps);
+        // Trimmed (5 s at each end): the IMU is cut to the same seconds by its stamps, from its 200th
+        // sample (3 s + 2 s), and needs no holding.
+        AnalysisOptions trimmed;
+        trimmed.conventions.trim_s = 5;
+        const TrialResult t = analyze(later, trimmed);
+        QVERIFY(!t.quality.has("imu_partial"));
+        QCOMPARE(t.imu->start_s, 5.0);
+        const double byStampsTrimmed = imuComRms(t, full);
+        qInfo("trimmed: IMU COM RMS error %.3f mm", byStampsTrimmed * 1e3);
+        QVERIFY(byStampsTrimmed < 1e-3);
     }
     void iswayMeasuresPresentPerAxis() {
         SimulationParams p;

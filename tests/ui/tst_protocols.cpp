@@ -14,6 +14,8 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "swaylab/core/simulation.h"
+#include "swaylab/devices/replay_device.h"
 #include "swaylab/devices/serial_device.h"
 #include "swaylab/devices/simulator_device.h"
 #include "swaylab/storage/journal.h"
@@ -186,6 +188,65 @@ class TestProtocols : public QObject {
         QCOMPARE(static_cast<qint64>(
                      readTrialFile(w.study()->trialPath(aborted->uuid).toStdString()).recording.samples()),
                  aborted->samples);
+    }
+    // In one window, as an examiner works: the tare by Ctrl+T; a patient much heavier than the
+    // registry says fails the weight check (the run waits, nothing is recorded) until the examiner
+    // skips it with the panel's button, which the trial records; then the left foot lifts (its load
+    // cells unload onto the right ones at 20 s of the board's time) and the trial stops, flagged.
+    void tareKeyWeightCheckFailureAndFootLift() {
+        QTemporaryDir dir;
+        MainWindow w(dir.path());
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        const qint64 pid = addPatient(w);  // 68 kg in the registry
+        const double liftAt = 20.0;
+        GuidedOptions o = fastOptions();
+        o.auto_tare = false;
+        o.fast = false;
+        GuidedSession* g = w.startProtocol("quiet-stance", o, [&](const ProtocolStep& s, const Protocol& p) {
+            SimulationParams sp = simFor(s, p);
+            sp.mass_kg = 95;        // 27 kg more than registered
+            sp.step_on_at_s = 3.0;  // the tare (Ctrl+T at once) well before the patient steps on
+            sp.load_cells = true;
+            Recording rec = simulate(sp);
+            LoadCells& c = *rec.load_cells;
+            for (std::size_t i = static_cast<std::size_t>(liftAt * rec.fs); i < c.size(); ++i) {
+                c.tr[i] += c.tl[i] - 2.0, c.br[i] += c.bl[i] - 2.0;  // the left foot's weight goes right
+                c.tl[i] = 2.0, c.bl[i] = 2.0;
+            }
+            return std::make_unique<ReplayDevice>(rec, ReplayDevice::Pacing::RealTime, 4.0, "replay:lift");
+        });
+        QVERIFY(g);
+        QTRY_COMPARE_WITH_TIMEOUT(g->phase(), GuidedSession::Phase::Tare, 10000);
+        QTest::qWait(100);
+        QTest::keyClick(&w, Qt::Key_T, Qt::ControlModifier);
+        QTRY_COMPARE_WITH_TIMEOUT(g->phase(), GuidedSession::Phase::WeightCheck, 5000);
+        // 4 s of the board's data at 95 kg: the check does not pass, and nothing is stored.
+        const std::size_t at = w.session()->samples();
+        QTRY_VERIFY_WITH_TIMEOUT(w.session()->samples() > at + 400, 10000);
+        QVERIFY2(g->phase() == GuidedSession::Phase::WeightCheck, qPrintable(g->message()));
+        QVERIFY(w.study()->listTrials(pid).empty());
+        QPushButton* skip = w.protocolPanel()->button("skipWeightCheck");
+        QVERIFY(skip && skip->isEnabled());
+        QTest::mouseClick(skip, Qt::LeftButton);
+        QTRY_COMPARE_WITH_TIMEOUT(g->phase(), GuidedSession::Phase::Ready, 5000);
+        QTest::mouseClick(w.protocolPanel()->button("startTrial"), Qt::LeftButton);
+        QTRY_COMPARE_WITH_TIMEOUT(g->phase(), GuidedSession::Phase::Flagged, 20000);
+        QVERIFY2(g->message().contains("left foot lifted"), qPrintable(g->message()));
+        const auto trials = w.study()->listTrials(pid);
+        QCOMPARE(trials.size(), std::size_t{1});
+        QCOMPARE(trials[0].status, QString("flagged"));
+        const auto c = readTrialFile(w.study()->trialPath(trials[0].uuid).toStdString());
+        QCOMPARE(c.recording.metadata.at("trial.weight_check"), std::string("skipped by the examiner"));
+        QVERIFY2(QString::fromStdString(c.recording.metadata.at("trial.flag")).contains("left foot lifted"),
+                 c.recording.metadata.at("trial.flag").c_str());
+        // The trial ends where the lift began: its last samples still carry the left foot.
+        const LoadCells& lc = *c.recording.load_cells;
+        const std::size_t last = lc.size() - 1;
+        QVERIFY2(lc.tl[last] + lc.bl[last] > 0.2 * 95 * kGravity,
+                 qPrintable(QString::number(lc.tl[last] + lc.bl[last])));
+        g->abort();
+        QTRY_COMPARE_WITH_TIMEOUT(g->phase(), GuidedSession::Phase::Aborted, 10000);
     }
     void serialDisconnectKeepsTheRecordedPart() {
         int master = -1, slave = -1;

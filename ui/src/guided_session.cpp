@@ -177,6 +177,7 @@ void GuidedSession::tareNow() {
 void GuidedSession::continueWithoutWeightCheck() {
     if (phase_ != Phase::WeightCheck) return;
     cursor_ = acq_->samples();
+    weightCheckSkipped_ = true;
     setPhase(Phase::Ready,
              tr("Weight check skipped by the examiner. %1").arg(currentStep()->condition.instructions));
 }
@@ -417,6 +418,8 @@ void GuidedSession::finishTrial(const QString& status, const QString& reason, st
             std::string(opt_.flip_ap ? "ap" : "") + (opt_.flip_ml ? " ml" : "");
     }
     if (!reason.isEmpty()) rec.metadata["trial.flag"] = reason.toStdString();
+    rec.metadata["trial.weight_check"] = weightCheckSkipped_ ? "skipped by the examiner" : "passed";
+    weightCheckSkipped_ = false;
     p->info.patient_id = std::to_string(patient_.id);
     p->info.protocol = protocol_.id.toStdString();
     p->info.condition = s.condition.id.toStdString();

@@ -167,6 +167,7 @@ class GuidedSession : public QObject {
     QTimer countdownTimer_;
     int countdownLeft_ = 0;
     bool abortAfterStore_ = false, deviceEnded_ = false;
+    bool weightCheckSkipped_ = false;  // for the trial about to be recorded: said in its metadata
     QString deviceMessage_;
     std::string deviceId_;
     // LOS
