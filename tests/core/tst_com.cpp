@@ -166,9 +166,19 @@ class TestCom : public QObject {
     void anthropometryModels() {
         const auto b = pendulumParams(Anthropometry::Breniere, 1.75, 70);
         QVERIFY(std::abs(b.k_ap() - 8.98) < 0.02);  // science.md §3
+        // Winter (2009) Table 4.1, worked by hand for H = 1.75 m, m = 70 kg (joint heights ankle
+        // 0.039H, knee 0.285H, greater trochanter 0.530H, glenohumeral 0.818H; COM from the proximal
+        // end and radius of gyration as fractions of the segment's length):
+        //   legs  2 × 0.0465 m, COM 0.433, ρ 0.302: z = 0.13948 H above the ankle, J = m(ρ² + z²)
+        //   thighs 2 × 0.100 m, COM 0.433, ρ 0.323: z = 0.384915 H
+        //   HAT    0.678 m,     COM 0.626, ρ 0.496: z = 0.671288 H
+        // d = Σ mᵢzᵢ / Σ mᵢ = 0.545088 H / 0.971 = 0.561368 H = 0.98239 m; J₀ = Σ mᵢ(ρᵢ² + zᵢ²) scaled
+        // to the whole body, 0.352568 m·H² / 0.971 = 77.839 kg·m²; k = m·g·d/J₀ = 8.6638 s⁻².
         const auto w = pendulumParams(Anthropometry::Winter, 1.75, 70);
-        QVERIFY(w.d_m > 0.5 * 1.75 && w.d_m < 0.6 * 1.75);
-        QVERIFY(w.k_ap() > 7 && w.k_ap() < 11);
+        QVERIFY2(std::abs(w.d_m - 0.98239) < 1e-4, qPrintable(QString::number(w.d_m, 'g', 8)));
+        QVERIFY2(std::abs(w.j0_ap - 77.839) < 1e-2, qPrintable(QString::number(w.j0_ap, 'g', 8)));
+        QVERIFY2(std::abs(w.k_ap() - 8.6638) < 1e-3, qPrintable(QString::number(w.k_ap(), 'g', 8)));
+        QCOMPARE(w.j0_ml, w.j0_ap);  // one segment table for both planes
         QVERIFY_THROWS_EXCEPTION(AnalysisError, pendulumParams(Anthropometry::Breniere, 3.0, 70));
     }
 };

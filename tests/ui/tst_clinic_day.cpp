@@ -12,6 +12,8 @@
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <algorithm>
+#include <map>
 
 #include "swaylab/core/analysis.h"
 #include "swaylab/core/dsp.h"
@@ -265,9 +267,40 @@ class TestClinicDay : public QObject {
         if (!shots.isEmpty())  // page 1 as the README shows it (poppler-utils)
             QProcess::execute("pdftoppm", {"-png", "-r", "70", "-f", "1", "-l", "1", "-singlefile", pdf,
                                            QDir(shots).filePath("report-page1")});
-        for (const QString& line : sessionSummary(trials, latestDay(trials)).lines())
+        const SessionSummary summary = sessionSummary(trials, latestDay(trials));
+        for (const QString& line : summary.lines())
             QVERIFY2(w.patientPage()->sessionSummary()->text().contains(line.toHtmlEscaped()),
                      qPrintable(line));
+        // The mCTSIB's sensory ratios (and the Romberg quotient) from the trial files themselves: the
+        // median COP velocity of each condition's complete, kept trials of the day, divided.
+        std::map<QString, std::vector<double>> velocity;
+        for (const auto& t : trials) {
+            if (t.status != "complete" || t.review_status == "rejected" ||
+                t.protocol == "limits-of-stability" || t.recorded_utc.left(10) != latestDay(trials))
+                continue;
+            for (const auto& m : readTrialFile(w.study()->trialPath(t.uuid).toStdString()).measures)
+                if (m.id == "cop.mean_velocity" && m.value) velocity[t.condition].push_back(*m.value);
+        }
+        auto medianOf = [](std::vector<double> v) {
+            std::sort(v.begin(), v.end());
+            const std::size_t k = v.size();
+            return k % 2 ? v[k / 2] : (v[k / 2 - 1] + v[k / 2]) / 2;
+        };
+        const std::map<QString, std::pair<QString, QString>> ratios = {
+            {"Somatosensory ratio", {"ec-firm", "eo-firm"}},
+            {"Visual ratio", {"eo-foam", "eo-firm"}},
+            {"Vestibular ratio", {"ec-foam", "eo-firm"}}};
+        int checked = 0;
+        for (const auto& q : summary.quotients) {
+            const auto r = ratios.find(q.name);
+            if (r == ratios.end()) continue;
+            QCOMPARE(q.measure, std::string("cop.mean_velocity"));
+            const double want = medianOf(velocity[r->second.first]) / medianOf(velocity[r->second.second]);
+            QVERIFY2(std::abs(q.value - want) < 1e-9 * want,
+                     qPrintable(QString("%1: %2, from the files %3").arg(q.name).arg(q.value).arg(want)));
+            ++checked;
+        }
+        QCOMPARE(checked, 3);
 
         // A second patient seen on three visits: the trends with their MDC band, never below zero.
         const qint64 luca = addPatient(w, "Luca Verdi", "LV-2", 178, 81);
