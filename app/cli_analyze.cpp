@@ -13,6 +13,7 @@
 #include "swaylab/core/measure_catalog.h"
 #include "swaylab/storage/results_json.h"
 #include "swaylab/storage/results_text.h"
+#include "swaylab/storage/work_pool.h"
 
 namespace swaylab::cli {
 
@@ -65,7 +66,7 @@ int cmdAnalyze(const std::vector<std::string>& args) {
             it.error = std::current_exception();
         }
     }
-    QtConcurrent::blockingMap(items, [&](Item& it) {
+    QtConcurrent::blockingMap(workPool(), items, [&](Item& it) {
         if (it.error) return;
         try {
             const Recording rec = it.read ? std::move(*it.read) : readRecording(it.input, ro);

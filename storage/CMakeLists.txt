@@ -15,6 +15,7 @@ add_library(swaylab_storage STATIC
   src/results_json.cpp
   src/journal.cpp
   src/exports.cpp
+  src/work_pool.cpp
 )
 target_include_directories(swaylab_storage PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(swaylab_storage PRIVATE ${HDF5_INCLUDE_DIRS})

@@ -3,6 +3,7 @@
 
 #include "registry_sql.h"
 #include "swaylab/storage/journal.h"
+#include "swaylab/storage/work_pool.h"
 
 #include <fcntl.h>
 #include <signal.h>
@@ -541,7 +542,18 @@ std::size_t Study::reanalyze(const AnalysisOptions& opt,
     std::size_t finished = 0;                        // under m
     std::vector<std::size_t> order(rows.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    QFuture<void> work = QtConcurrent::map(order, [&](std::size_t i) {
+    // Cancelling stops every trial not yet begun: QtConcurrent hands each thread a block of the
+    // sequence, so QFuture::cancel alone let a whole block (most of a study) run on.
+    std::atomic<bool> stop{false};
+    QFuture<void> work = QtConcurrent::map(workPool(), order, [&](std::size_t i) {
+        if (stop.load()) {
+            {
+                std::lock_guard g(m);
+                ++finished;
+            }
+            cv.notify_one();
+            return;
+        }
         const QString path = trialPath(rows[i].uuid);
         std::optional<std::pair<QString, QString>> row;
         std::string error;
@@ -575,7 +587,8 @@ std::size_t Study::reanalyze(const AnalysisOptions& opt,
         commit();  // each finished file's summary at once: a kill leaves at most those in flight stale
         if (f == rows.size() || work.isFinished()) break;
         if (progress && !progress(f, rows.size())) {
-            work.cancel();  // the trials in hand are finished, no new one is taken
+            stop = true;  // the trials in hand are finished, no new one is begun
+            work.cancel();
             break;
         }
     }

@@ -1,8 +1,11 @@
 #include <qcustomplot.h>
 
+#include <QElapsedTimer>
+#include <QProgressDialog>
 #include <QTemporaryDir>
 #include <QTextBlock>
 #include <QTextBrowser>
+#include <QTimer>
 #include <QtTest>
 
 #include <QAbstractButton>
@@ -86,6 +89,78 @@ class TestMainWindow : public QObject {
         QCOMPARE(w.patients()->visibleRows(), 1);
         QCOMPARE(w.patients()->table()->model()->index(0, PatientsPanel::Name).data().toString(),
                  QString("Anna Verdi"));
+    }
+    // Re-analysis cancelled from its progress dialog, as a user does: it stops with the trials in
+    // hand, says how many it re-analysed, exactly those have the new conventions, and every
+    // registry summary is still its file's.
+    void reanalysisCancelledFromItsDialog() {
+        QTemporaryDir dir;
+        const int total = 30;
+        {
+            Study s(dir.path());
+            Patient p;
+            p.name = "Cancel Dialog";
+            p.mrn = "CD-1";
+            p.height_cm = 170;
+            p.mass_kg = 70;
+            const qint64 id = s.addPatient(p);
+            for (int i = 0; i < total; ++i) {
+                SimulationParams sp;
+                sp.duration_s = 120;
+                sp.fp_rate_hz = 500;  // long enough to re-analyse that the dialog shows midway
+                sp.imu = false;
+                sp.seed = static_cast<std::uint64_t>(40 + i);
+                const Recording rec = simulate(sp);
+                const TrialResult r = analyze(rec, AnalysisOptions{});
+                TrialInfo info;
+                info.patient_id = std::to_string(id);
+                info.condition = "eo-firm";
+                s.storeTrial(rec, info, &r);
+            }
+        }
+        const AppSettings saved = AppSettings::load();
+        AppSettings st = saved;
+        st.preset = "prieto1996";
+        st.ellipse = "confidence";
+        st.save();
+        MainWindow w(dir.path());
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        // The dialog shows after 300 ms; its Cancel button is clicked as soon as it is visible.
+        bool clicked = false;
+        QTimer poll;
+        connect(&poll, &QTimer::timeout, &w, [&] {
+            auto* dlg = w.findChild<QProgressDialog*>("reanalyzeProgress");
+            if (!dlg || !dlg->isVisible() || clicked) return;
+            if (auto* b = dlg->findChild<QPushButton*>()) {
+                QTest::mouseClick(b, Qt::LeftButton);
+                clicked = true;
+            }
+        });
+        poll.start(20);
+        QStringList problems;
+        QElapsedTimer clock;
+        clock.start();
+        const int n = w.reanalyzeStudy(&problems);
+        qInfo("re-analysis: %d of %d trials in %lld ms, then cancelled", n, total,
+              static_cast<long long>(clock.elapsed()));
+        poll.stop();
+        st = saved;
+        saved.save();
+        QVERIFY(clicked);
+        QVERIFY2(n >= 1 && n < total, qPrintable(QString::number(n)));
+        QCOMPARE(w.statusBar()->currentMessage(),
+                 QString("Re-analysis cancelled: %1 trial(s) re-analysed.").arg(n));
+        int rewritten = 0;
+        for (const auto& t : w.study()->listTrials()) {
+            const auto c = readTrialFile(w.study()->trialPath(t.uuid).toStdString());
+            for (const auto& [k, v] : c.conventions) rewritten += k == "ellipse" && v == "confidence";
+            for (const auto& m : c.measures)
+                if (m.id == "cop.ellipse_area_95")
+                    QVERIFY2(t.summary_json.contains(QString::number(*m.value, 'g', 6).left(6)),
+                             qPrintable(t.summary_json));
+        }
+        QCOMPARE(rewritten, n);
     }
     // File → Re-analyse study: every trial again with the analysis settings, in a worker thread;
     // a damaged trial file is named and the others are still re-analysed.

@@ -10,6 +10,7 @@
 #include "swaylab/core/anthropometry.h"
 #include "swaylab/devices/replay_device.h"
 #include "swaylab/devices/simulator_device.h"
+#include "swaylab/storage/work_pool.h"
 #include "swaylab/ui/acquisition_session.h"
 
 namespace swaylab {
@@ -445,7 +446,7 @@ void GuidedSession::finishTrial(const QString& status, const QString& reason, st
     p->info.uuid = trialUuid_.empty() ? newUuid().toStdString() : trialUuid_;  // the journal's uuid
     p->info.recorded_utc = QDateTime::currentDateTimeUtc().toString(Qt::ISODate).toStdString();
     const std::string filePath = study_->trialPath(QString::fromStdString(p->info.uuid)).toStdString();
-    watcher_.setFuture(QtConcurrent::run([p, conv, filePath]() {
+    watcher_.setFuture(QtConcurrent::run(workPool(), [p, conv, filePath]() {
         AnalysisOptions opt;
         opt.conventions = conv;
         p->result = analyze(p->rec, opt);

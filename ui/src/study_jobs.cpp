@@ -12,6 +12,7 @@
 #include "swaylab/core/analysis.h"
 #include "swaylab/devices/reader.h"
 #include "swaylab/storage/study.h"
+#include "swaylab/storage/work_pool.h"
 
 namespace swaylab {
 
@@ -44,7 +45,7 @@ int importRecordings(Study& study, const ImportRequest& request, QWidget* parent
         QEventLoop loop;
         QObject::connect(&w, &QFutureWatcherBase::finished, &loop, &QEventLoop::quit);
         const bool given = i < request.conditions.size();
-        w.setFuture(QtConcurrent::run([path, h, m, conv, condition, given] {
+        w.setFuture(QtConcurrent::run(workPool(), [path, h, m, conv, condition, given] {
             Recording rec = readRecording(path);
             rec.subject.height_m = h;
             rec.subject.mass_kg = m;
@@ -113,8 +114,11 @@ int reanalyseStudy(const QString& dir, const Conventions& conventions, QWidget* 
             progress.setLabelText(
                 QObject::tr("Re-analysing trial %1 of %2…").arg(done.load()).arg(total.load()));
         }
-        if (progress.wasCanceled()) cancel = true;
     });
+    // The Cancel button (or Esc) emits canceled(): taken at once. Polling wasCanceled() on the tick
+    // missed it: the tick's setValue() on the re-shown dialog cleared the flag first, and the
+    // re-analysis ran to the end.
+    QObject::connect(&progress, &QProgressDialog::canceled, &progress, [&] { cancel = true; });
     tick.start(100);
     worker->start();
     loop.exec();
