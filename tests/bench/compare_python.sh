@@ -13,7 +13,8 @@ files=$(for i in 01 02 03 04 05 06; do printf '%s ' "$data/BDS000$i.txt"; done)
 # padding). The second command is the default output, every COM estimator's measures.
 cli="$root/build/app/swaylab-cli analyze $files --json --height-cm 157.5 --mass-kg 54.2"
 py="/usr/bin/python3 $root/tests/bench/python/sway_measures.py $files"
-# First, that both compute the same thing (same inputs, digests and measure ids; fails otherwise).
+# First, that both compute the same thing (same inputs, digests, measure ids and values within the
+# documented tolerances of same_measures.py; fails otherwise).
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 $cli --com-estimators default > "$tmp/swaylab.json"
