@@ -75,6 +75,37 @@ class TestGuiLaunch : public QObject {
               "Reaction time", "Movement", "Endpoint", "Maximum", "Directional", "Composite"})
             QVERIFY2(s.contains(want), want);
     }
+    // --version prints the version the command line prints; --review opens a stored trial, and for
+    // a trial the study does not have it says so, naming it (the window opens all the same).
+    void versionAndReviewOptions() {
+        const Run gui = run(SWAYLAB_GUI, {"--version"}, 30000), cli = run(SWAYLAB_CLI, {"--version"});
+        QCOMPARE(gui.code, 0);
+        const QString version = cli.out.trimmed().section(' ', -1);
+        QVERIFY2(!version.isEmpty() && gui.out.trimmed().endsWith(" " + version),
+                 qPrintable(gui.out + cli.out));
+        const QJsonArray trials =
+            QJsonDocument::fromJson(run(SWAYLAB_CLI, {"trials", "--study", study_, "--json"}).out.toUtf8())
+                .array();
+        QVERIFY(!trials.isEmpty());
+        auto reviewing = [&](const QString& uuid) {  // the window runs until closed: 4 s, then closed
+            QProcess p;
+            p.start(SWAYLAB_GUI, {"--study", study_, "--review", uuid});
+            p.waitForStarted();
+            QTest::qWait(4000);
+            const bool running = p.state() == QProcess::Running;
+            p.terminate();
+            p.waitForFinished(10000);
+            return std::make_pair(running, QString::fromUtf8(p.readAllStandardError()));
+        };
+        const auto [ranKnown, errKnown] = reviewing(trials[0].toObject()["uuid"].toString());
+        QVERIFY(ranKnown);
+        QVERIFY2(!errKnown.contains("no trial"), qPrintable(errKnown));
+        const QString missing = "00000000-0000-4000-8000-000000000000";
+        const auto [ranMissing, errMissing] = reviewing(missing);
+        QVERIFY(ranMissing);
+        QVERIFY2(errMissing.contains("swaylab: no trial " + missing + " in " + study_),
+                 qPrintable(errMissing));
+    }
     void badLaunchesAreRefusedWithoutADialog() {
         const Run patient = run(
             SWAYLAB_GUI,
