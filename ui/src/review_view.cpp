@@ -580,6 +580,11 @@ void ReviewView::drawImu() {
             g->setName(a == 0 ? tr("AP") : tr("ML"));
         }
         imu_->rescaleAxes();
+        // On the plate's analysed seconds, as the COP series: an IMU started later shows its gap.
+        if (!result_.cop.ap.empty() && result_.fs > 0)
+            imu_->xAxis->setRange(
+                result_.start_time,
+                result_.start_time + static_cast<double>(result_.cop.ap.size()) / result_.fs);
         imu_->legend->setVisible(true);
     } else {
         auto* t = new QCPItemText(imu_);
