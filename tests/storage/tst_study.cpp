@@ -498,23 +498,11 @@ class TestStudy : public QObject {
     void cancelledReanalysisStopsEarlyAndStaysInStep() {
         QTemporaryDir dir;
         Study s(dir.filePath("s"));
-        Patient p;
-        p.name = "Cancel Test";
-        p.height_cm = 170;
-        p.mass_kg = 70;
-        const qint64 id = s.addPatient(p);
+        const qint64 id = s.addPatient(test::patient("Cancel Test"));
         const std::size_t total = 12;
-        for (std::size_t k = 0; k < total; ++k) {
-            SimulationParams sp;
-            sp.duration_s = 20;
-            sp.seed = static_cast<unsigned>(k + 1);
-            const Recording rec = simulate(sp);
-            const TrialResult r = analyze(rec, AnalysisOptions{});
-            TrialInfo info;
-            info.patient_id = std::to_string(id);
-            info.condition = "eo-firm";
-            s.storeTrial(rec, info, &r);
-        }
+        SimulationParams sp;
+        sp.duration_s = 20;
+        test::storeSimulatedTrials(s, id, static_cast<int>(total), sp, 1);
         AnalysisOptions o;
         o.conventions = Conventions::fromPreset("prieto1996");
         std::size_t calls = 0;

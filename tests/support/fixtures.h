@@ -3,7 +3,9 @@
 #pragma once
 
 #include <QString>
+#include <vector>
 
+#include "swaylab/core/analysis.h"
 #include "swaylab/core/simulation.h"
 #include "swaylab/storage/study.h"
 
@@ -28,6 +30,23 @@ inline Recording deviceRecording(const SimulationParams& sp) {
                         &rec.truth_theta_ap, &rec.truth_theta_ml})
         truth->clear();
     return rec;
+}
+
+/// Stores `count` simulated eo-firm trials of `base` (seeds seed0, seed0 + 1, …) for the patient,
+/// analysed with the default conventions; returns their UUIDs.
+inline std::vector<QString> storeSimulatedTrials(Study& s, qint64 patientId, int count, SimulationParams base,
+                                                 std::uint64_t seed0) {
+    std::vector<QString> uuids;
+    for (int i = 0; i < count; ++i) {
+        base.seed = seed0 + static_cast<std::uint64_t>(i);
+        const Recording rec = simulate(base);
+        const TrialResult r = analyze(rec, AnalysisOptions{});
+        TrialInfo info;
+        info.patient_id = std::to_string(patientId);
+        info.condition = "eo-firm";
+        uuids.push_back(s.storeTrial(rec, info, &r));
+    }
+    return uuids;
 }
 
 }  // namespace swaylab::test

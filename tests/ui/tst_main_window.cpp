@@ -19,6 +19,7 @@
 #include <QStatusBar>
 #include <QTableView>
 
+#include "fixtures.h"
 #include "swaylab/core/simulation.h"
 #include "swaylab/storage/study.h"
 #include "swaylab/storage/trial_file.h"
@@ -31,6 +32,17 @@
 #include "swaylab/ui/settings_dialog.h"
 
 using namespace swaylab;
+
+namespace {
+// The analysis settings with Prieto's preset and confidence ellipse, saved (the re-analysis reads
+// them); returned to be changed further.
+AppSettings confidenceSettings(AppSettings st) {
+    st.preset = "prieto1996";
+    st.ellipse = "confidence";
+    st.save();
+    return st;
+}
+}  // namespace
 
 class TestMainWindow : public QObject {
     Q_OBJECT
@@ -98,31 +110,15 @@ class TestMainWindow : public QObject {
         const int total = 30;
         {
             Study s(dir.path());
-            Patient p;
-            p.name = "Cancel Dialog";
-            p.mrn = "CD-1";
-            p.height_cm = 170;
-            p.mass_kg = 70;
-            const qint64 id = s.addPatient(p);
-            for (int i = 0; i < total; ++i) {
-                SimulationParams sp;
-                sp.duration_s = 120;
-                sp.fp_rate_hz = 500;  // long enough to re-analyse that the dialog shows midway
-                sp.imu = false;
-                sp.seed = static_cast<std::uint64_t>(40 + i);
-                const Recording rec = simulate(sp);
-                const TrialResult r = analyze(rec, AnalysisOptions{});
-                TrialInfo info;
-                info.patient_id = std::to_string(id);
-                info.condition = "eo-firm";
-                s.storeTrial(rec, info, &r);
-            }
+            const qint64 id = s.addPatient(test::patient("Cancel Dialog", 170, 70, "CD-1"));
+            SimulationParams sp;
+            sp.duration_s = 120;
+            sp.fp_rate_hz = 500;  // long enough to re-analyse that the dialog shows midway
+            sp.imu = false;
+            test::storeSimulatedTrials(s, id, total, sp, 40);
         }
         const AppSettings saved = AppSettings::load();
-        AppSettings st = saved;
-        st.preset = "prieto1996";
-        st.ellipse = "confidence";
-        st.save();
+        AppSettings st = confidenceSettings(saved);
         MainWindow w(dir.path());
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
@@ -169,29 +165,13 @@ class TestMainWindow : public QObject {
         std::vector<QString> uuids;
         {
             Study s(dir.path());
-            Patient p;
-            p.name = "Re Analysis";
-            p.mrn = "RA-1";
-            p.height_cm = 170;
-            p.mass_kg = 70;
-            const qint64 id = s.addPatient(p);
-            for (int i = 0; i < 3; ++i) {
-                SimulationParams sp;
-                sp.duration_s = 12;
-                sp.seed = static_cast<std::uint64_t>(20 + i);
-                const Recording rec = simulate(sp);
-                const TrialResult r = analyze(rec, AnalysisOptions{});
-                TrialInfo info;
-                info.patient_id = std::to_string(id);
-                info.condition = "eo-firm";
-                uuids.push_back(s.storeTrial(rec, info, &r));
-            }
+            const qint64 id = s.addPatient(test::patient("Re Analysis", 170, 70, "RA-1"));
+            SimulationParams sp;
+            sp.duration_s = 12;
+            uuids = test::storeSimulatedTrials(s, id, 3, sp, 20);
         }
         const AppSettings saved = AppSettings::load();
-        AppSettings st = saved;
-        st.preset = "prieto1996";
-        st.ellipse = "confidence";
-        st.save();
+        AppSettings st = confidenceSettings(saved);
         MainWindow w(dir.path());
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
