@@ -2,6 +2,7 @@
 // `swaylab --study DIR --patient MRN --demo --protocol romberg,limits-of-stability --quit-when-done`
 // runs the listed protocols unattended on the simulator, in order, in one window, and exits 0 once
 // the last trial is stored; an unknown patient or protocol is exit 2 with the reason, no dialog.
+#include <QElapsedTimer>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -83,28 +84,37 @@ class TestGuiLaunch : public QObject {
         const QString version = cli.out.trimmed().section(' ', -1);
         QVERIFY2(!version.isEmpty() && gui.out.trimmed().endsWith(" " + version),
                  qPrintable(gui.out + cli.out));
-        const QJsonArray trials =
-            QJsonDocument::fromJson(run(SWAYLAB_CLI, {"trials", "--study", study_, "--json"}).out.toUtf8())
-                .array();
-        QVERIFY(!trials.isEmpty());
-        auto reviewing = [&](const QString& uuid) {  // the window runs until closed: 4 s, then closed
+        // A trial of its own in the study (this function runs alone as well).
+        const QString file = dir_.filePath("review.h5");
+        QCOMPARE(run(SWAYLAB_CLI, {"simulate", "--out", file, "--duration", "10"}).code, 0);
+        const Run imported = run(SWAYLAB_CLI, {"import", "--study", study_, "--patient", "MR-1", file});
+        QCOMPARE(imported.code, 0);
+        const QString uuid = imported.out.trimmed();
+        // The window runs until closed: closed once it has said what is awaited, or after `wait` ms.
+        auto reviewing = [&](const QString& trial, const QString& awaited, int wait) {
             QProcess p;
-            p.start(SWAYLAB_GUI, {"--study", study_, "--review", uuid});
+            p.start(SWAYLAB_GUI, {"--study", study_, "--review", trial});
             p.waitForStarted();
-            QTest::qWait(4000);
+            QString err;
+            QElapsedTimer clock;
+            clock.start();
+            while (clock.elapsed() < wait && (awaited.isEmpty() || !err.contains(awaited))) {
+                p.waitForReadyRead(200);
+                err += QString::fromUtf8(p.readAllStandardError());
+            }
             const bool running = p.state() == QProcess::Running;
             p.terminate();
             p.waitForFinished(10000);
-            return std::make_pair(running, QString::fromUtf8(p.readAllStandardError()));
+            return std::make_pair(running, err + QString::fromUtf8(p.readAllStandardError()));
         };
-        const auto [ranKnown, errKnown] = reviewing(trials[0].toObject()["uuid"].toString());
+        const auto [ranKnown, errKnown] = reviewing(uuid, {}, 4000);
         QVERIFY(ranKnown);
         QVERIFY2(!errKnown.contains("no trial"), qPrintable(errKnown));
         const QString missing = "00000000-0000-4000-8000-000000000000";
-        const auto [ranMissing, errMissing] = reviewing(missing);
+        const QString said = "swaylab: no trial " + missing + " in " + study_;
+        const auto [ranMissing, errMissing] = reviewing(missing, said, 60000);
         QVERIFY(ranMissing);
-        QVERIFY2(errMissing.contains("swaylab: no trial " + missing + " in " + study_),
-                 qPrintable(errMissing));
+        QVERIFY2(errMissing.contains(said), qPrintable(errMissing));
     }
     void badLaunchesAreRefusedWithoutADialog() {
         const Run patient = run(
