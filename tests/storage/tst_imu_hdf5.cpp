@@ -69,6 +69,68 @@ class TestImuHdf5 : public QObject {
         QVERIFY(res.measures.value("imu.sway_angle_rms.ap"));
         QVERIFY(!res.measures.value("cop.rms"));  // no plate: null with a reason
     }
+    // The fixture in a frame of its own, not the reader's default: a sensor worn with x up, y to the
+    // subject's left and z backwards (a right-handed frame: up × left = back), its axes written here
+    // from the body's by hand. Read with --imu-axes -z,-y,+x it must give the body's channels and the
+    // simulator's true sway angle: an axis or sign error in the reader's mapping shows.
+    void anotherMountingGivesTheTrueAngle() {
+        QTemporaryDir dir;
+        SimulationParams p;
+        p.duration_s = 40;
+        p.imu_rate_hz = 128;
+        p.seed = 3;
+        const Recording sim = simulate(p);
+        const ImuData& m = *sim.imu;
+        const std::string path = dir.filePath("up-left-back.h5").toStdString();
+        {
+            const hid_t f = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+            const hid_t s = H5Gcreate2(f, "/Sensors", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+            const hid_t g = H5Gcreate2(f, "/Sensors/77", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+            std::vector<double> acc, gyr, t;
+            for (std::size_t i = 0; i < m.size(); ++i) {
+                // Specific force: up = acc_v, left = −acc_ml, back = −acc_ap. Angular velocity in
+                // (forward, right, down) is (θ̇_ml, −θ̇_ap, −yaw rate): up = yaw rate, left = θ̇_ap,
+                // back = −θ̇_ml.
+                acc.insert(acc.end(), {m.acc_v[i], -m.acc_ml[i], -m.acc_ap[i]});
+                gyr.insert(gyr.end(), {m.gyro_v[i], m.gyro_ap[i], -m.gyro_ml[i]});
+                t.push_back(1.7e15 + static_cast<double>(i) * 1e6 / m.fs);
+            }
+            writeMatrix(g, "Accelerometer", acc, 3);
+            writeMatrix(g, "Gyroscope", gyr, 3);
+            writeMatrix(g, "Time", t, 1);
+            H5Gclose(g), H5Gclose(s), H5Fclose(f);
+        }
+        const Recording r = readImuHdf5(path, "-z,-y,+x");
+        QVERIFY(r.imu && r.imu->hasGyro());
+        for (std::size_t i = 0; i < m.size(); i += 101) {
+            QCOMPARE(r.imu->acc_ap[i], m.acc_ap[i]);
+            QCOMPARE(r.imu->acc_ml[i], m.acc_ml[i]);
+            QCOMPARE(r.imu->acc_v[i], m.acc_v[i]);
+            QCOMPARE(r.imu->gyro_ap[i], m.gyro_ap[i]);
+            QCOMPARE(r.imu->gyro_ml[i], m.gyro_ml[i]);
+        }
+        AnalysisOptions o;
+        o.height_m = p.height_m;
+        o.imu_height_m = p.imu_height_m > 0 ? p.imu_height_m : 0.53 * p.height_m;
+        const TrialResult res = analyze(r, o);
+        QVERIFY(res.imu);
+        // The fused angle against the truth, both about their means, 2 s edges left out.
+        double ea = 0, em = 0, ma = 0, mm = 0, ta = 0, tm = 0;
+        const std::size_t n = res.imu->theta_ap.size(), edge = 2 * 128;
+        for (std::size_t i = edge; i + edge < n; ++i)
+            ma += res.imu->theta_ap[i], mm += res.imu->theta_ml[i], ta += sim.truth_theta_ap[i],
+                tm += sim.truth_theta_ml[i];
+        const double k = static_cast<double>(n - 2 * edge);
+        ma /= k, mm /= k, ta /= k, tm /= k;
+        for (std::size_t i = edge; i + edge < n; ++i) {
+            ea += std::pow(res.imu->theta_ap[i] - ma - (sim.truth_theta_ap[i] - ta), 2);
+            em += std::pow(res.imu->theta_ml[i] - mm - (sim.truth_theta_ml[i] - tm), 2);
+        }
+        const double ap = std::sqrt(ea / k) * 180 / 3.14159265358979323846,
+                     ml = std::sqrt(em / k) * 180 / 3.14159265358979323846;
+        qInfo("sway angle RMS error vs truth, mounted up-left-back: ap %.4f°, ml %.4f°", ap, ml);
+        QVERIFY(ap < 0.05 && ml < 0.05);
+    }
     void errorsNameTheDataset() {
         QTemporaryDir dir;
         SimulationParams p;
