@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds the fuzz targets with clang (-DSWAYLAB_FUZZ=ON, ASan + UBSan) and runs each for SECONDS
-# (default 300), two at a time, with seed corpora made by the project's own writers and simulator.
+# (default 300), two at a time, from the committed corpus (tests/fuzz/corpus) and seeds made by the
+# project's own writers and simulator.
 # `run.sh runs=N` runs each target for N inputs instead (CI's short run); FUZZ_SKIP="t ..." leaves
 # targets out. Exits 1 when a target found a crash, a leak of the limits or a timeout.
 set -euo pipefail
@@ -16,6 +17,12 @@ CC=clang CXX=clang++ cmake -S "$root" -B "$build" -G Ninja -DSWAYLAB_FUZZ=ON -DS
 cmake --build "$build" -j2 --target fuzz_text fuzz_c3d fuzz_serial_line fuzz_trial_h5 fuzz_journal fuzz_analysis fuzz_phone
 corpus="$build/corpus"
 mkdir -p "$corpus"/{text,c3d,serial_line,trial_h5,journal,analysis,phone}
+# The committed corpus (tests/fuzz/corpus): the minimised corpora of long runs, inputs made by the
+# project's own writers and mutated from them. C3D (seeded from ../shared/data, which stays outside)
+# and trial files (70 kB each) have only the seeds made below.
+for t in text serial_line journal analysis phone; do
+  cp -n "$root/tests/fuzz/corpus/$t"/* "$corpus/$t/"
+done
 # Seeds: a simulated trial as CSV and HDF5, a C3D from the project's writer, protocol lines.
 cli="$root/build/app/swaylab-cli"
 if [ -x "$cli" ]; then
