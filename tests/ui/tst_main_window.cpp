@@ -149,7 +149,8 @@ class TestMainWindow : public QObject {
                  QString("Re-analysis cancelled: %1 trial(s) re-analysed.").arg(n));
         int rewritten = 0;
         for (const auto& t : w.study()->listTrials()) {
-            const auto c = readTrialFile(w.study()->trialPath(t.uuid).toStdString());
+            const auto c =
+                readTrialFile(w.study()->trialPath(t.uuid).toStdString(), false, TrialSource::OwnStudy);
             for (const auto& [k, v] : c.conventions) rewritten += k == "ellipse" && v == "confidence";
             for (const auto& m : c.measures)
                 if (m.id == "cop.ellipse_area_95")
@@ -180,7 +181,9 @@ class TestMainWindow : public QObject {
         QCOMPARE(w.reanalyzeStudy(&problems), 3);
         QVERIFY2(problems.isEmpty(), qPrintable(problems.join("; ")));
         auto ellipseOf = [&](const QString& uuid) {
-            for (const auto& [k, v] : readTrialFile(w.study()->trialPath(uuid).toStdString()).conventions)
+            for (const auto& [k, v] :
+                 readTrialFile(w.study()->trialPath(uuid).toStdString(), false, TrialSource::OwnStudy)
+                     .conventions)
                 if (k == "ellipse") return QString::fromStdString(v);
             return QString();
         };
