@@ -33,10 +33,7 @@ int cmdAnalyze(const std::vector<std::string>& args) {
                          join(readerOptions(), subjectOptions(), scopeOptions(), conventionOptions(),
                               imuFileOptions(), std::vector<OptionSpec>{{"json", false}}));
     if (p.positional.empty()) throw UsageError("analyze: give at least one input file");
-    if (p.has("imu-offset") && !p.has("imu"))
-        throw UsageError("--imu-offset: give the IMU recording with --imu");
-    if (p.has("imu") && p.positional.size() != 1)
-        throw UsageError("analyze: --imu goes with one input, the plate recording it was worn during");
+    checkImuFileOptions(p, "analyze", p.positional.size());
     const ReadOptions ro = readOptionsFrom(p);
     const AnalysisOptions ao = analysisOptionsFrom(p);
     const bool json = p.has("json");

@@ -154,6 +154,7 @@ int cmdConvert(const std::vector<std::string>& args) {
     const auto p = parse("convert", args,
                          join(readerOptions(), subjectOptions(), conventionOptions(), imuFileOptions()));
     if (p.positional.size() != 2) throw UsageError("convert: expected IN OUT");
+    checkImuFileOptions(p, "convert", 1);
     const std::string in = p.positional[0], out = p.positional[1];
     const ReadOptions ro = readOptionsFrom(p);
     Recording rec = readRecording(in, ro);
@@ -299,8 +300,7 @@ int cmdImport(const std::vector<std::string>& args) {
     const auto pid = p.get("patient");
     if (!dir || !pid) throw UsageError("import: --study DIR and --patient MRN|ID are required");
     if (p.positional.empty()) throw UsageError("import: give at least one file");
-    if (p.has("imu") && p.positional.size() != 1)
-        throw UsageError("import: --imu goes with one file, the plate recording it was worn during");
+    checkImuFileOptions(p, "import", p.positional.size());
     const auto opened = openStudy(QString::fromStdString(*dir));
     Study& study = *opened;
     const std::optional<Patient> pt = findPatient(study, "import", *pid);

@@ -81,19 +81,22 @@ std::vector<OptionSpec> imuFileOptions() {
     return {{"imu", true}, {"imu-offset", true}};
 }
 
+void checkImuFileOptions(const Parsed& p, const std::string& command, std::size_t inputs) {
+    if (p.has("imu-offset") && !p.has("imu"))
+        throw UsageError("--imu-offset: give the IMU recording with --imu");
+    if (p.has("imu") && inputs != 1)
+        throw UsageError(command + ": --imu goes with one input, the plate recording it was worn during");
+}
+
 void attachImuFrom(const Parsed& p, Recording& rec, const std::string& in, const ReadOptions& ro) {
     const auto imuPath = p.get("imu");
-    const auto offset = p.number("imu-offset");
-    if (!imuPath) {
-        if (offset) throw UsageError("--imu-offset: give the IMU recording with --imu");
-        return;
-    }
+    if (!imuPath) return;
     ReadOptions io;  // the IMU options apply to the IMU recording, the others to IN
     io.imu_axes = ro.imu_axes;
     io.imu_placement = ro.imu_placement;
     io.imu_sensor = ro.imu_sensor;
     io.max_bytes = ro.max_bytes;
-    attachImu(rec, readRecording(*imuPath, io), in, *imuPath, offset);
+    attachImu(rec, readRecording(*imuPath, io), in, *imuPath, p.number("imu-offset"));
 }
 
 ReadOptions readOptionsFrom(const Parsed& p) {

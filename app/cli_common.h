@@ -41,6 +41,8 @@ extern const char* const kImuFileHelp;
 ReadOptions readOptionsFrom(const Parsed& p);
 /// --imu FILE and --imu-offset S: a trunk IMU recorded apart from the plate.
 std::vector<OptionSpec> imuFileOptions();
+/// UsageError for --imu-offset without --imu, or --imu with other than one input.
+void checkImuFileOptions(const Parsed& p, const std::string& command, std::size_t inputs);
 /// With --imu, reads that IMU recording (the IMU input options apply to it, the others to `in`) and
 /// attaches it to `rec` (devices/clock.h: by the two clocks, --imu-offset, or the first samples).
 void attachImuFrom(const Parsed& p, Recording& rec, const std::string& in, const ReadOptions& ro);

@@ -87,7 +87,8 @@ double imuStartOnPlate(const Recording& rec) {
     return std::isfinite(o) ? o : 0.0;
 }
 
-// The IMU samples recorded from `from` to `to` [s] on the plate's axis, and where the first of them
+// The IMU samples recorded from `from` to `to` [s] on the plate's axis (the IMU starting `offset`
+// after the plate, imuStartOnPlate), and where the first of them
 // lies after `from` [s] (> 0: the IMU started later). Each channel is cut within its own length:
 // channels of unequal length stay unequal (or empty) for computeImuSway to refuse, and none is read
 // beyond its end.
@@ -95,9 +96,8 @@ struct ImuWindow {
     ImuData imu;
     double lead_s = 0;
 };
-ImuWindow sliceImu(const Recording& rec, double from, double to) {
+ImuWindow sliceImu(const Recording& rec, double offset, double from, double to) {
     const ImuData& imu = *rec.imu;
-    const double offset = imuStartOnPlate(rec);
     // Sample j (at offset + j/fs) is in the window when it rounds into [from, to), as the plate's do.
     const auto at = [&](double t) {
         const double j = std::round((t - offset) * imu.fs);
@@ -568,7 +568,6 @@ TrialResult analyze(const Recording& asGiven, const AnalysisOptions& opt) {
     }
     // IMU sway
     ImuSwayOptions imuOpt;
-    double imuLead = 0;  // [s] where the analysed IMU starts after the analysed plate samples
     if (rec.imu && rec.imu->size() > 0) {
         imuOpt.sensor_height_m = opt.imu_height_m.value_or(height ? 0.53 * *height : 0.9);
         try {
@@ -581,22 +580,22 @@ TrialResult analyze(const Recording& asGiven, const AnalysisOptions& opt) {
             const bool shifted = std::abs(offset) >= 0.5 / rec.imu->fs;
             if (wholeRecording && !shifted) {
                 r.imu = computeImuSway(*rec.imu, imuOpt);
+                r.imu->start_s = r.start_time;
             } else {
-                ImuWindow w = sliceImu(rec, r.start_time, analysedEnd);
-                imuLead = w.lead_s;
+                ImuWindow w = sliceImu(rec, offset, r.start_time, analysedEnd);
                 r.imu = computeImuSway(w.imu, imuOpt);
+                r.imu->start_s = r.start_time + w.lead_s;
             }
-            r.imu->start_s = r.start_time + imuLead;
             if (shifted)
                 r.quality.add({"imu_offset", Severity::Info, 0, std::max(0.0, offset),
                                coded(quality_text::kImuOffset, {fmt(offset, 4)})});
             const double analysed = analysedEnd - r.start_time;
             const double covered = static_cast<double>(r.imu->theta_ap.size()) / r.imu->fs;
             if (covered < analysed - 1.5 / rec.imu->fs) {
+                const double from = std::max(r.start_time, r.imu->start_s), to = from + covered;
                 auto& f =
-                    r.quality.add({"imu_partial", Severity::Warning, 0, r.start_time + std::max(0.0, imuLead),
+                    r.quality.add({"imu_partial", Severity::Warning, 0, from,
                                    coded(quality_text::kImuPartial, {fmt(covered, 3), fmt(analysed, 3)})});
-                const double from = r.start_time + std::max(0.0, imuLead), to = from + covered;
                 if (from > r.start_time) f.spans.push_back({r.start_time, from});
                 if (to < analysedEnd) f.spans.push_back({to, analysedEnd});
             }
@@ -637,7 +636,8 @@ TrialResult analyze(const Recording& asGiven, const AnalysisOptions& opt) {
         if (needed("lowpass")) all.push_back(comLowpass(r.cop.ap, r.cop.ml, fs, std::min(corner, 0.4 * fs)));
         if (r.imu && needed("imu"))
             all.push_back(comFromImu(r.imu->theta_ap, r.imu->theta_ml, r.imu->fs, pp.d_m, fs, m,
-                                     dsp::mean(r.cop.ap), dsp::mean(r.cop.ml), imuLead));
+                                     dsp::mean(r.cop.ap), dsp::mean(r.cop.ml),
+                                     r.imu->start_s - r.start_time));
         // Default method first.
         auto it =
             std::find_if(all.begin(), all.end(), [&](const ComEstimate& c) { return c.method == want; });

@@ -148,31 +148,20 @@ ComEstimate comFromImu(const Series& thetaAp, const Series& thetaMl, double imuF
     // Onto the n samples: from `lead` on (a negative lead drops the IMU's first samples).
     const double leadSamples = std::isfinite(lead_s) ? std::round(lead_s * fs) : 0.0;
     const auto k0 = static_cast<std::ptrdiff_t>(std::clamp(leadSamples, -1e15, 1e15));
-    const auto place = [&](Series& s) {
-        Series o(n, 0.0);
-        if (s.empty()) return o;
-        for (std::size_t i = 0; i < n; ++i) {
-            const std::ptrdiff_t j = static_cast<std::ptrdiff_t>(i) - k0;
-            o[i] = s[static_cast<std::size_t>(std::clamp<std::ptrdiff_t>(j, 0, std::ssize(s) - 1))];
-        }
-        return o;
-    };
-    const std::size_t covered = a.size();
-    a = place(a);
-    m = place(m);
-    c.ap.resize(n);
-    c.ml.resize(n);
-    // The IMU gives sway about the mean posture: place it on the mean COP (the COM's mean position
-    // equals the COP's mean in quiet stance, since ẍ averages to zero).
-    for (std::size_t i = 0; i < n; ++i) {
-        c.ap[i] = copMeanAp + d * a[i];
-        c.ml[i] = copMeanMl + d * m[i];
-    }
+    const std::ptrdiff_t covered = std::min(std::ssize(a), std::ssize(m));
+    c.ap.assign(n, copMeanAp);
+    c.ml.assign(n, copMeanMl);
     c.edge = edgeMask(n, fs, 1.0);
-    // Held samples, where the IMU recorded nothing, are no estimate: marked.
     for (std::size_t i = 0; i < n; ++i) {
         const std::ptrdiff_t j = static_cast<std::ptrdiff_t>(i) - k0;
-        if (j < 0 || j >= static_cast<std::ptrdiff_t>(covered)) c.edge[i] = 1;
+        // Held samples, where the IMU recorded nothing, are no estimate: marked.
+        if (j < 0 || j >= covered) c.edge[i] = 1;
+        if (covered == 0) continue;
+        const auto k = static_cast<std::size_t>(std::clamp<std::ptrdiff_t>(j, 0, covered - 1));
+        // The IMU gives sway about the mean posture: place it on the mean COP (the COM's mean
+        // position equals the COP's mean in quiet stance, since ẍ averages to zero).
+        c.ap[i] += d * a[k];
+        c.ml[i] += d * m[k];
     }
     return c;
 }

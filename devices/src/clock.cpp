@@ -20,8 +20,7 @@ std::optional<double> clockEpoch(const Recording& r) {
     const auto it = r.metadata.find(kClockEpochKey);
     if (it == r.metadata.end()) return std::nullopt;
     const auto v = text::parseNumber(it->second);
-    // Unix times from 1973 to 2286 (a time stamp in another unit is no clock).
-    if (!v || !(*v > 1e8 && *v < 1e10)) return std::nullopt;
+    if (!v || !looksUnixTime(*v)) return std::nullopt;
     return v;
 }
 
@@ -55,11 +54,9 @@ ImuPlacement attachImu(Recording& plate, Recording imuRec, const std::string& pl
         out.how = "time stamps on one clock (Unix time of both sources)";
     } else {
         shift = p0 - m.time.front();
-        out.how = std::string("by first samples: ") +
-                  (ep   ? "the IMU"
-                   : ei ? "the plate"
-                        : "neither recording") +
-                  (ep || ei ? " gives no absolute clock" : " gives an absolute clock");
+        out.how = std::string("by first samples: ") + (ep   ? "the IMU gives no absolute clock"
+                                                       : ei ? "the plate gives no absolute clock"
+                                                            : "neither recording gives an absolute clock");
     }
     for (double& t : m.time) t += shift;
     out.offset_s = m.time.front() - p0;

@@ -470,7 +470,7 @@ std::optional<double> phyphoxClockZero(const CsvFile& f) {
         const bool comma = sep != ',';
         const auto e = number(cells[static_cast<std::size_t>(exp)], comma, scratch);
         const auto s = number(cells[static_cast<std::size_t>(sys)], comma, scratch);
-        if (e && s && std::isfinite(*e) && *s > 1e8 && *s < 1e10) zero = *s - *e;
+        if (e && s && std::isfinite(*e) && looksUnixTime(*s)) zero = *s - *e;
     }
     return starts == 1 ? zero : std::nullopt;
 }

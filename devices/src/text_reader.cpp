@@ -248,7 +248,7 @@ class Parser {
         const double fs = sampleRate(n, r);
         // A time column in Unix time (a logger's wall-clock stamps): kept relative to the first
         // stamp, and that stamp kept as the clock's zero for an IMU recorded apart (clock.h).
-        if (!r.time.empty() && r.time.front() > 1e8 && r.time.front() < 1e10) {
+        if (!r.time.empty() && looksUnixTime(r.time.front())) {
             const double t0 = r.time.front();
             for (double& t : r.time) t -= t0;
             setClockEpoch(r, t0);

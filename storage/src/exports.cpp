@@ -10,6 +10,7 @@
 #include <QRandomGenerator>
 #include <QRegularExpression>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <set>
 
@@ -110,16 +111,17 @@ std::string trialCsv(const Recording& rec, const TrialResult& r) {
             cols.push_back({e.name + (e.unit.empty() ? "" : "[" + e.unit + "]"), &e.values});
     // Derived series on the raw time base (empty cells outside the analysed stretch).
     const auto offset = static_cast<std::size_t>(std::llround(r.start_time * rec.fs));
-    // `s` from plate sample `at` on; `keep` (optional) says which of its samples are shown.
-    auto placeFrom = [&](const Series& s, std::size_t at, const std::function<bool(std::size_t)>& keep) {
+    // `s` from plate sample `at` on, shown in the plate samples [lo, hi) only.
+    auto placeFrom = [&](const Series& s, std::size_t at, std::size_t lo = 0,
+                         std::size_t hi = std::numeric_limits<std::size_t>::max()) -> const Series* {
         Series full(n, std::nan(""));
         if (std::abs(r.fs - rec.fs) < 1e-9)
             for (std::size_t i = 0; i < s.size() && at + i < n; ++i)
-                if (!keep || keep(i)) full[at + i] = s[i];
+                if (at + i >= lo && at + i < hi) full[at + i] = s[i];
         owned.push_back(std::move(full));
         return &owned.back();
     };
-    auto place = [&](const Series& s) -> const Series* { return placeFrom(s, offset, nullptr); };
+    auto place = [&](const Series& s) { return placeFrom(s, offset); };
     if (!r.cop.ap.empty()) {
         // COP cells are empty where the load was too low.
         Series ap = r.cop.ap, ml = r.cop.ml;
@@ -139,14 +141,13 @@ std::string trialCsv(const Recording& rec, const TrialResult& r) {
         const std::size_t imuEnd =
             imuAt + static_cast<std::size_t>(
                         std::llround(static_cast<double>(r.imu->theta_ap.size()) / r.imu->fs * rec.fs));
-        cols.push_back({"imu_angle_ap[rad]",
-                        placeFrom(dsp::resample(r.imu->theta_ap, r.imu->fs, r.fs), imuAt, nullptr)});
-        cols.push_back({"imu_angle_ml[rad]",
-                        placeFrom(dsp::resample(r.imu->theta_ml, r.imu->fs, r.fs), imuAt, nullptr)});
+        cols.push_back(
+            {"imu_angle_ap[rad]", placeFrom(dsp::resample(r.imu->theta_ap, r.imu->fs, r.fs), imuAt)});
+        cols.push_back(
+            {"imu_angle_ml[rad]", placeFrom(dsp::resample(r.imu->theta_ml, r.imu->fs, r.fs), imuAt)});
         if (const ComEstimate* ic = r.comMethod("imu")) {
-            const auto covered = [&](std::size_t i) { return offset + i >= imuAt && offset + i < imuEnd; };
-            cols.push_back({"imu_com_ap[m]", placeFrom(ic->ap, offset, covered)});
-            cols.push_back({"imu_com_ml[m]", placeFrom(ic->ml, offset, covered)});
+            cols.push_back({"imu_com_ap[m]", placeFrom(ic->ap, offset, imuAt, imuEnd)});
+            cols.push_back({"imu_com_ml[m]", placeFrom(ic->ml, offset, imuAt, imuEnd)});
         }
     }
     return csvTable(cols, n);

@@ -82,7 +82,7 @@ Recording readImu(hid_t file, const std::string& path, const std::string& axesSp
     r.metadata["imu.sensor"] = id;
     r.metadata["imu.axes"] = axesSpec;
     // APDM's Time is µs since the Unix epoch (UTC): the clock for aligning with a plate (clock.h).
-    if (time.front() * 1e-6 > 1e8 && time.front() * 1e-6 < 1e10) setClockEpoch(r, time.front() * 1e-6);
+    if (looksUnixTime(time.front() * 1e-6)) setClockEpoch(r, time.front() * 1e-6);
     return r;
 }
 }  // namespace

@@ -5,18 +5,21 @@
 
 namespace swaylab {
 
-QThreadPool* workPool() {
-    static QThreadPool pool;
-    static const bool configured = [] {
-        pool.setObjectName(QStringLiteral("swaylab-work"));
-        pool.setMaxThreadCount(QThread::idealThreadCount());
+namespace {
+struct WorkPool : QThreadPool {
+    WorkPool() {
+        setObjectName(QStringLiteral("swaylab-work"));
+        setMaxThreadCount(QThread::idealThreadCount());
         // Idle threads stay: one ending (after Qt's default 30 s) while another thread forks to
         // check an HDF5 file in a child (storage/hdf5_common.cpp) could leave the child a lock held
         // by the exiting thread, and the check hung until its 30-s limit (seen under ASan).
-        pool.setExpiryTimeout(-1);
-        return true;
-    }();
-    (void)configured;
+        setExpiryTimeout(-1);
+    }
+};
+}  // namespace
+
+QThreadPool* workPool() {
+    static WorkPool pool;
     return &pool;
 }
 

@@ -7,6 +7,7 @@
 #include <random>
 #include <set>
 
+#include "closed_forms.h"
 #include "swaylab/core/analysis.h"
 #include "swaylab/core/diffusion.h"
 #include "swaylab/core/geometry.h"
@@ -182,8 +183,7 @@ class TestMeasures : public QObject {
         QVERIFY(std::abs(r - 1.0) < 0.003);
         // Prieto's confidence ellipse 2π·F·√det equals the χ² form up to F(2,n−2)·2/5.991.
         const double rc = val(conf, "cop.ellipse_area_95") / val(chi, "cop.ellipse_area_95");
-        // F(0.95; 2, m) in closed form, (m/2)·(0.05^(−2/m) − 1): the F(2, m) CDF is 1 − (1 + 2x/m)^(−m/2).
-        const double m = 2998, f95 = m / 2 * (std::pow(0.05, -2 / m) - 1);
+        const double f95 = closed_form::f95TwoDf(2998);
         QVERIFY(std::abs(rc - 2.0 * f95 / 5.991464547107979) < 1e-9);
         // And the analytic area for the generating covariance: π·5.991·σ_ap·σ_ml.
         QVERIFY(std::abs(val(chi, "cop.ellipse_area_95") / (pi * 5.991464547107979 * 0.004 * 0.0024) - 1) <

@@ -11,6 +11,7 @@
 #include <random>
 #include <set>
 
+#include "closed_forms.h"
 #include "swaylab/core/analysis.h"
 #include "swaylab/core/diffusion.h"
 #include "swaylab/core/measures.h"
@@ -21,9 +22,12 @@ using std::numbers::pi;
 namespace {
 constexpr double kZ95 = 1.6448536269514722;  // one-sided normal 95 % quantile (Prieto's z.05)
 
-// F(0.95; 2, m) in closed form: the F(2, m) CDF is 1 − (1 + 2x/m)^(−m/2).
-double f95(double m) {
-    return m / 2 * (std::pow(0.05, -2 / m) - 1);
+using closed_form::f95TwoDf;
+
+// The 95 % prediction ellipse's area for n samples and covariance determinant det (Schubert &
+// Kirchner 2014): π·F(0.95; 2, n−2)·2(n−1)(n+1)/(n(n−2))·√det.
+double predictionEllipseArea(double n, double det) {
+    return pi * f95TwoDf(n - 2) * 2 * (n - 1) * (n + 1) / (n * (n - 2)) * std::sqrt(det);
 }
 
 // Compares every value of `got` whose id starts with `prefix` with `want`; each such id must have
@@ -93,7 +97,7 @@ std::map<std::string, double> timeAndAreaReference(const Series& apIn, const Ser
     w["cop.mean_frequency"] = pR / T / (2 * pi * mdR);
     // The 95 % prediction ellipse (Schubert & Kirchner 2014) of the bds preset.
     const double det = (ssA / d) * (ssM / d) - (sAM / d) * (sAM / d);
-    w["cop.ellipse_area_95"] = pi * f95(N - 2) * 2 * (N - 1) * (N + 1) / (N * (N - 2)) * std::sqrt(det);
+    w["cop.ellipse_area_95"] = predictionEllipseArea(N, det);
     // 95 % confidence circle: π·(MDIST + z.05·sRD)², sRD² = RDIST² − MDIST².
     w["cop.circle_area_95"] = pi * std::pow(mdR + kZ95 * std::sqrt(ssR / d - mdR * mdR), 2);
     w["cop.sway_area_rate"] = sway / (2 * N / fs);
@@ -181,7 +185,7 @@ class TestReferenceValues : public QObject {
                     sA += (ap[i] - mA) * (ap[i] - mA), sM += (ml[i] - mM) * (ml[i] - mM),
                         sX += (ap[i] - mA) * (ml[i] - mM);
                 want["cop.ellipse_area_95"] =
-                    2 * pi * f95(N - 2) * std::sqrt(sA / d * sM / d - sX / d * sX / d);
+                    2 * pi * f95TwoDf(N - 2) * std::sqrt(sA / d * sM / d - sX / d * sX / d);
             }
             compareAll(m, want, "cop.", 1e-9);
         }
@@ -235,7 +239,6 @@ class TestReferenceValues : public QObject {
         MeasureSet m;
         diffusionMeasures(ap, ml, fs, o, "cop", m);
         std::map<std::string, double> want;
-        double gain[2];
         for (int k = 0; k < 2; ++k) {
             const Series& x = k == 0 ? ap : ml;
             const std::string ax = k == 0 ? ".ap" : ".ml";
@@ -322,8 +325,7 @@ class TestReferenceValues : public QObject {
         // The prediction ellipse of two uncorrelated sinusoids: covariance diag(A²/2, B²/2).
         const double det =
             (A * A * gain[0] * gain[0] * N / 2 / dd) * (B * B * gain[1] * gain[1] * N / 2 / dd);
-        want["imu.ellipse_area_95"] =
-            pi * f95(N - 2) * 2 * (N - 1) * (N + 1) / (N * (N - 2)) * std::sqrt(det);
+        want["imu.ellipse_area_95"] = predictionEllipseArea(N, det);
         // The range is the extremes, which the angle filter's edge transients raise (0.4 % at 0.5 Hz,
         // 6 % at 1 Hz here): 10 % allowed, which a half or double range still fails.
         compareAll(r.measures, want, "imu.", 3e-3,

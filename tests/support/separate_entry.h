@@ -6,10 +6,10 @@
 #include <QStringList>
 #include <QtTest>
 
-#define SWAYLAB_SEPARATE_ENTRY()                                                                       \
-    do {                                                                                               \
-        if (qEnvironmentVariable("SWAYLAB_SEPARATE_TESTS")                                             \
-                .split(',')                                                                            \
-                .contains(QString::fromLatin1(QTest::currentTestFunction())))                          \
+#define SWAYLAB_SEPARATE_ENTRY()                                                                        \
+    do {                                                                                                \
+        if (qEnvironmentVariable("SWAYLAB_SEPARATE_TESTS")                                              \
+                .split(',')                                                                             \
+                .contains(QString::fromLatin1(QTest::currentTestFunction())))                           \
             QSKIP("runs as its own CTest entry (<test>:<function>), where a skip is reported as such"); \
     } while (0)

@@ -17,6 +17,7 @@
 #include <numbers>
 
 #include <QPrinter>
+#include "closed_forms.h"
 #include "swaylab/core/analysis.h"
 #include "swaylab/core/simulation.h"
 #include "swaylab/storage/study.h"
@@ -161,7 +162,7 @@ class TestReview : public QObject {
                 sam += (ap[i] - ma) * (ml[i] - mm);
             }
             const double d = n - Conventions::preset_bds().moments_ddof;  // the preset's divisor
-            const double f95 = (n - 2) / 2 * (std::pow(0.05, -2 / (n - 2)) - 1);
+            const double f95 = closed_form::f95TwoDf(n - 2);
             const double expected =
                 2 * std::numbers::pi * f95 * std::sqrt((saa / d) * (smm / d) - (sam / d) * (sam / d));
             QVERIFY(std::abs(rv->shownEllipseArea() - expected) < 1e-9 * expected);

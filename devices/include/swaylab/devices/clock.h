@@ -17,6 +17,12 @@ namespace swaylab {
 /// `imu->time`), written with microseconds. Absent: the source gives no absolute clock.
 inline constexpr const char* kClockEpochKey = "time.epoch_s";
 
+/// Whether `s` [s] is a plausible Unix time (1973 to 2286): a stamp in another unit or from another
+/// origin is no clock.
+inline bool looksUnixTime(double s) {
+    return s > 1e8 && s < 1e10;
+}
+
 std::optional<double> clockEpoch(const Recording& r);
 void setClockEpoch(Recording& r, double unixSeconds);
 
