@@ -456,9 +456,11 @@ int cmdRecord(const std::vector<std::string>& args) {
             "Usage: swaylab-cli record --study DIR --patient ID --protocol NAME [--condition C]\n"
             "                          [--device sim|serial:PATH|wbb:PATH|replay:FILE] [--duration S] "
             "[--seed N]\n"
-            "Records one trial headless. Samples go to an append-only journal (flushed 4× per second) and,\n"
-            "when the trial ends, into an analysed trial file. SIGINT/SIGTERM stop early and store the\n"
-            "trial as 'aborted'; after a crash the next command on the study recovers the journal.\n"
+            "Records one trial headless: S seconds (--duration, default 30) on the device's clock, whatever\n"
+            "the device. Samples go to an append-only journal (flushed 4× per second) and, when the trial\n"
+            "ends, into an analysed trial file. SIGINT/SIGTERM stop early and store the trial as 'aborted';\n"
+            "a device that fails (silent, disconnected, a changed header) ends it as 'incomplete' with the\n"
+            "reason, exit 1; after a crash the next command on the study recovers the journal.\n"
             "Prints 'recording UUID' when acquisition starts and the trial's UUID when it is stored.");
         return 0;
     }
@@ -553,8 +555,18 @@ int cmdRecord(const std::vector<std::string>& args) {
             journal->append(b);
             appendBlock(rec, b.data);
         }
-        const bool timeUp = clock.isValid() && clock.elapsed() > static_cast<qint64>(duration * 1000) + 2000;
-        if (finished || stopRequested() || timeUp) loop.quit();
+        // The trial's length is the device's: its time stamps, not the wall clock.
+        const auto until = recordedUntil(rec);
+        const double origin = rec.time.empty() ? (rec.imu && !rec.imu->time.empty() ? rec.imu->time.front() : 0.0)
+                                               : rec.time.front();
+        const bool done = until && *until - origin >= duration - 1e-9;
+        // A device that stops delivering without saying so: the wall clock as the last resort.
+        if (!done && !finished && clock.isValid() && clock.elapsed() > static_cast<qint64>(duration * 1000) + 5000)
+            failure = QStringLiteral("the device delivered %1 s of the %2 s in %3 s")
+                          .arg(until ? *until - origin : 0.0, 0, 'f', 2)
+                          .arg(duration)
+                          .arg(static_cast<double>(clock.elapsed()) / 1000.0, 0, 'f', 1);
+        if (done || finished || stopRequested() || !failure.isEmpty()) loop.quit();
     });
     runner.prepare();
     runner.start();
@@ -567,18 +579,26 @@ int cmdRecord(const std::vector<std::string>& args) {
         appendBlock(rec, b.data);
     }
     if (journal) journal->flush();
-    if (rec.samples() == 0) {
+    if (rec.recordedSamples() == 0) {
         if (journal) std::remove(journal->path().c_str());
         throw std::runtime_error("record: no samples received" +
                                  (failure.isEmpty() ? std::string() : ": " + failure.toStdString()));
     }
+    // Exactly --duration of the device's time (a device sends on to the stop command).
+    const double origin =
+        rec.time.empty() ? (rec.imu && !rec.imu->time.empty() ? rec.imu->time.front() : 0.0) : rec.time.front();
+    truncateRecording(rec, origin + duration);
     rec.subject.height_m = pt->height_cm / 100.0;
     rec.subject.mass_kg = pt->mass_kg;
     rec.condition = condition;
     rec.metadata["acquisition.dropped_samples"] = std::to_string(runner.buffer()->droppedSamples());
     rec.metadata["acquisition.dropped_blocks"] = std::to_string(runner.buffer()->droppedBlocks());
-    info.status = stopRequested() ? "aborted" : failure.isEmpty() ? "complete" : "aborted";
-    if (!failure.isEmpty()) info.notes = "stopped early: " + failure.toStdString();
+    rec.metadata["acquisition.requested_s"] = std::to_string(duration);
+    info.status = stopRequested() ? "aborted" : failure.isEmpty() ? "complete" : "incomplete";
+    if (!failure.isEmpty()) {
+        info.notes = "ended early: " + failure.toStdString();
+        rec.metadata[link_key::kEndedEarly] = failure.toStdString();
+    }
     const TrialResult r = analyze(rec, AnalysisOptions{});
     study.storeTrial(rec, info, &r);
     const std::string jp = journal ? journal->path() : std::string();

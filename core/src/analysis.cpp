@@ -303,6 +303,18 @@ std::optional<StampGrid> gridOnStamps(const Recording& rec) {
 }
 }  // namespace
 
+// The IMU's height above the ankle [m]: the option, else what the device declared (its header's
+// IMU_HEIGHT, metadata imu.height_m), else 0.53·H (lecture §2), else 0.9 m.
+static double imuHeight(const AnalysisOptions& opt, const Recording& rec, std::optional<double> height) {
+    if (opt.imu_height_m) return *opt.imu_height_m;
+    if (const auto it = rec.metadata.find("imu.height_m"); it != rec.metadata.end()) {
+        char* end = nullptr;
+        const double h = std::strtod(it->second.c_str(), &end);
+        if (end != it->second.c_str() && std::isfinite(h) && h > 0.1 && h < 3) return h;
+    }
+    return height ? 0.53 * *height : 0.9;
+}
+
 std::optional<Recording> uniformOnStamps(const Recording& rec) {
     std::optional<StampGrid> g = gridOnStamps(rec);
     if (!g) return std::nullopt;
@@ -339,6 +351,8 @@ TrialResult analyze(const Recording& asGiven, const AnalysisOptions& opt) {
                              {it->second, rec.metadata.count("source.frames_declared")
                                               ? rec.metadata.at("source.frames_declared")
                                               : std::string("?")})});
+    // What the device's link lost or mangled (a serial device's counters), and an early end.
+    checkLink(rec.metadata, r.quality);
     double fs = rec.fs;
     const std::size_t n = rec.samples();
     r.fs = fs;
@@ -347,7 +361,7 @@ TrialResult analyze(const Recording& asGiven, const AnalysisOptions& opt) {
         const Text why = coded(quality_text::kNoPlateData);
         nullSignal("cop", 100.0, opt, r.measures, why);
         ImuSwayOptions io;
-        io.sensor_height_m = opt.imu_height_m.value_or(height ? 0.53 * *height : 0.9);
+        io.sensor_height_m = imuHeight(opt, rec, height);
         try {
             r.imu = computeImuSway(*rec.imu, io);
             r.fs = rec.imu->fs;
@@ -569,7 +583,7 @@ TrialResult analyze(const Recording& asGiven, const AnalysisOptions& opt) {
     // IMU sway
     ImuSwayOptions imuOpt;
     if (rec.imu && rec.imu->size() > 0) {
-        imuOpt.sensor_height_m = opt.imu_height_m.value_or(height ? 0.53 * *height : 0.9);
+        imuOpt.sensor_height_m = imuHeight(opt, rec, height);
         try {
             // The part of the trial the plate's analysis kept (longest valid stretch, trim): the
             // IMU's sway measures and the IMU COM from the same seconds, so that the COM lines up

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <stdexcept>
 #include <utility>
 
 namespace swaylab {
@@ -94,6 +95,23 @@ std::size_t countSaturated(const Series& x, std::size_t minRun, std::vector<std:
     if (!(hi > lo)) return 0;  // a constant channel is not saturation
     const auto atLo = static_cast<std::size_t>(std::count(x.begin(), x.end(), lo));
     const auto atHi = static_cast<std::size_t>(std::count(x.begin(), x.end(), hi));
+    if (atLo < minRun && atHi < minRun) return 0;
+    // The channel's quantum: its smallest step between neighbours. A run whose neighbours are one
+    // quantum from it is the flat top of a smooth peak seen through a coarse resolution (a sinusoid
+    // printed with two decimals), not a clipped amplifier: a clipped signal reaches its rail in steps
+    // larger than its resolution.
+    double quantum = INFINITY;
+    for (std::size_t i = 1; i < x.size(); ++i)
+        if (const double d = std::abs(x[i] - x[i - 1]); d > 0 && d < quantum) quantum = d;
+    auto smoothTop = [&](std::size_t b, std::size_t e, double extreme) {
+        bool any = false;
+        for (const std::size_t j : {b > 0 ? b - 1 : x.size(), e})
+            if (j < x.size() && std::isfinite(x[j])) {
+                if (std::abs(x[j] - extreme) > 1.5 * quantum) return false;
+                any = true;
+            }
+        return any;
+    };
     std::size_t total = 0;
     for (auto [extreme, count] : {std::pair{lo, atLo}, std::pair{hi, atHi}}) {
         if (count < minRun) continue;
@@ -102,7 +120,7 @@ std::size_t countSaturated(const Series& x, std::size_t minRun, std::vector<std:
             if (i < x.size() && x[i] == extreme) {
                 ++run;
             } else {
-                if (run >= minRun) {
+                if (run >= minRun && !smoothTop(i - run, i, extreme)) {
                     total += run;
                     if (mask)
                         std::fill(mask->begin() + static_cast<std::ptrdiff_t>(i - run),
@@ -113,6 +131,51 @@ std::size_t countSaturated(const Series& x, std::size_t minRun, std::vector<std:
         }
     }
     return total;
+}
+
+void checkLink(const std::map<std::string, std::string>& md, QualityReport& q) {
+    auto count = [&](const char* key) -> std::size_t {
+        const auto it = md.find(key);
+        if (it == md.end()) return 0;
+        try {
+            return static_cast<std::size_t>(std::stoull(it->second));
+        } catch (const std::exception&) {
+            return 0;  // a value of another program: not ours to flag
+        }
+    };
+    if (const std::size_t lost = count(link_key::kLost)) {
+        // "P:0.125-0.250;I:3.010-3.020": the spans on the recording's clock, both streams, in time order.
+        std::vector<TimeSpan> spans;
+        if (const auto it = md.find(link_key::kGapSpans); it != md.end()) {
+            std::size_t b = 0;
+            const std::string& s = it->second;
+            while (b < s.size() && spans.size() < kMaxFlagSpans) {
+                std::size_t e = s.find(';', b);
+                if (e == std::string::npos) e = s.size();
+                const std::string one = s.substr(b, e - b);
+                const auto colon = one.find(':'), dash = one.find('-', one.find(':') + 1);
+                if (colon != std::string::npos && dash != std::string::npos) {
+                    try {
+                        spans.push_back({std::stod(one.substr(colon + 1, dash - colon - 1)), std::stod(one.substr(dash + 1))});
+                    } catch (const std::exception&) {
+                    }
+                }
+                b = e + 1;
+            }
+            std::sort(spans.begin(), spans.end(), [](const TimeSpan& a, const TimeSpan& c) { return a.start_s < c.start_s; });
+        }
+        q.add({"link_lost", Severity::Warning, lost, spans.empty() ? 0.0 : spans.front().start_s,
+               coded(quality_text::kLinkLost, {std::to_string(lost), std::to_string(count(link_key::kGaps))})})
+            .spans = std::move(spans);
+    }
+    const std::size_t sum = count(link_key::kChecksum), junk = count(link_key::kGarbage);
+    if (sum + junk)
+        q.add({"link_corrupt", Severity::Warning, sum + junk, 0,
+               coded(quality_text::kLinkCorrupt, {std::to_string(sum + junk), std::to_string(sum), std::to_string(junk)})});
+    if (const std::size_t late = count(link_key::kLate) + count(link_key::kDuplicate))
+        q.add({"link_late", Severity::Warning, late, 0, coded(quality_text::kLinkLate, {std::to_string(late)})});
+    if (const auto it = md.find(link_key::kEndedEarly); it != md.end() && !it->second.empty())
+        q.add({"ended_early", Severity::Warning, 0, 0, coded(quality_text::kEndedEarly, {it->second})});
 }
 
 std::vector<TimeSpan> spansOf(const std::vector<std::uint8_t>& mask, double fs) {

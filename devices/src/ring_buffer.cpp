@@ -1,5 +1,7 @@
 #include "swaylab/devices/ring_buffer.h"
 
+#include <algorithm>
+
 namespace swaylab {
 
 BlockRingBuffer::BlockRingBuffer(std::size_t capacityBlocks)
@@ -38,6 +40,51 @@ std::size_t BlockRingBuffer::size() const {
     return blocks_.size();
 }
 
+namespace {
+double stamp(const Series& time, std::size_t i, double fs) {
+    return i < time.size() ? time[i] : fs > 0 ? static_cast<double>(i) / fs : 0.0;
+}
+}  // namespace
+
+std::optional<double> recordedUntil(const Recording& r) {
+    std::optional<double> until;
+    auto stream = [&](const Series& time, std::size_t n, double fs) {
+        if (n == 0 || !(fs > 0)) return;
+        const double next = stamp(time, n - 1, fs) + 1.0 / fs;
+        until = until ? std::min(*until, next) : next;
+    };
+    stream(r.time, r.samples(), r.fs);
+    if (r.imu) stream(r.imu->time, r.imu->size(), r.imu->fs);
+    return until;
+}
+
+void truncateRecording(Recording& r, double end_s) {
+    auto keep = [&](const Series& time, std::size_t n, double fs) {
+        std::size_t k = 0;
+        while (k < n && stamp(time, k, fs) < end_s - 1e-9) ++k;
+        return k;
+    };
+    auto cut = [](Series& s, std::size_t k) {
+        if (s.size() > k) s.resize(k);
+    };
+    const std::size_t k = keep(r.time, r.samples(), r.fs);
+    cut(r.time, k);
+    for (SixAxis& p : r.plates)
+        for (Series* s : {&p.fx, &p.fy, &p.fz, &p.mx, &p.my, &p.mz}) cut(*s, k);
+    if (r.load_cells)
+        for (Series* s : {&r.load_cells->tl, &r.load_cells->tr, &r.load_cells->bl, &r.load_cells->br}) cut(*s, k);
+    for (Series* s : {&r.cop_ap, &r.cop_ml, &r.truth_com_ap, &r.truth_com_ml, &r.truth_cop_ap, &r.truth_cop_ml})
+        cut(*s, k);
+    for (ExtraChannel& e : r.extra) cut(e.values, k);
+    if (r.imu) {
+        ImuData& m = *r.imu;
+        const std::size_t j = keep(m.time, m.size(), m.fs);
+        for (Series* s : {&m.time, &m.acc_ap, &m.acc_ml, &m.acc_v, &m.gyro_ap, &m.gyro_ml, &m.gyro_v,
+                          &r.truth_theta_ap, &r.truth_theta_ml})
+            cut(*s, j);
+    }
+}
+
 void appendBlock(Recording& to, const Recording& d) {
     auto app = [](Series& a, const Series& b) { a.insert(a.end(), b.begin(), b.end()); };
     if (to.fs == 0 && to.samples() == 0 && !(to.imu && to.imu->size() > 0)) {
@@ -57,6 +104,8 @@ void appendBlock(Recording& to, const Recording& d) {
             to.imu->fs = d.imu->fs;
         }
     }
+    // Later blocks bring the link's counters so far (a serial device's link.*): the newest wins.
+    for (const auto& [k, v] : d.metadata) to.metadata[k] = v;
     app(to.time, d.time);
     for (std::size_t p = 0; p < d.plates.size() && p < to.plates.size(); ++p) {
         app(to.plates[p].fx, d.plates[p].fx), app(to.plates[p].fy, d.plates[p].fy),

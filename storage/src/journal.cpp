@@ -143,12 +143,23 @@ void JournalWriter::append(const SampleBlock& b) {
         put<std::uint32_t>(payload, static_cast<std::uint32_t>(c.size()));
         for (const Series* s : {&c.tl, &c.tr, &c.bl, &c.br}) putSeries(payload, *s);
     }
-    if (d.imu && d.imu->size() > 0 && d.imu->hasGyro()) {
+    if (d.imu && d.imu->size() > 0) {
         const auto& m = *d.imu;
-        put<std::uint8_t>(payload, 3);
+        put<std::uint8_t>(payload, m.hasGyro() ? 3 : 6);
         put<std::uint32_t>(payload, static_cast<std::uint32_t>(m.size()));
-        for (const Series* s : {&m.acc_ap, &m.acc_ml, &m.acc_v, &m.gyro_ap, &m.gyro_ml, &m.gyro_v})
-            putSeries(payload, *s);
+        for (const Series* s : {&m.acc_ap, &m.acc_ml, &m.acc_v}) putSeries(payload, *s);
+        if (m.hasGyro())
+            for (const Series* s : {&m.gyro_ap, &m.gyro_ml, &m.gyro_v}) putSeries(payload, *s);
+        if (m.time.size() == m.size()) {  // the IMU's own stamps (another rate, a gap of the link)
+            put<std::uint8_t>(payload, 5);
+            put<std::uint32_t>(payload, static_cast<std::uint32_t>(m.size()));
+            putSeries(payload, m.time);
+        }
+    }
+    if (d.samples() > 0 && d.time.size() == d.samples()) {  // the plate's stamps: a gap stays a gap
+        put<std::uint8_t>(payload, 4);
+        put<std::uint32_t>(payload, static_cast<std::uint32_t>(d.time.size()));
+        putSeries(payload, d.time);
     }
     put<std::uint32_t>(buffer_, 0x314B4C42u);  // "BLK1"
     put<std::uint32_t>(buffer_, static_cast<std::uint32_t>(payload.size()));
@@ -317,6 +328,7 @@ RecoveredJournal readJournal(const std::string& path) {
         return v;
     };
     std::vector<Group> groups;
+    Series stamps;  // the plate's time stamps, where the blocks carry them
     std::uint64_t seq = 0;
     auto parse = [&](std::size_t at) -> std::size_t {  // the block's end, or 0 if it is not whole
         if (b.size() - at < 12 + 8 || u32(at) != 0x314B4C42u) return 0;
@@ -330,7 +342,7 @@ RecoveredJournal readJournal(const std::string& path) {
             if (end - p < 5) return 0;
             const std::uint8_t id = static_cast<std::uint8_t>(b[p]);
             const std::uint32_t n = u32(p + 1);
-            const std::size_t ch = id == 1 ? 6 : id == 2 ? 4 : id == 3 ? 6 : 0;
+            const std::size_t ch = id == 1 ? 6 : id == 2 ? 4 : id == 3 ? 6 : id == 4 || id == 5 ? 1 : id == 6 ? 3 : 0;
             p += 5;
             if (ch == 0 || static_cast<std::size_t>(n) * ch * 8 > end - p) return 0;
             groups.push_back({id, n, p});
@@ -366,14 +378,19 @@ RecoveredJournal readJournal(const std::string& path) {
                 }
                 auto& c = *rec.load_cells;
                 for (Series* x : {&c.tl, &c.tr, &c.bl, &c.br}) next(*x);
+            } else if (gr.id == 4) {
+                next(stamps);
+            } else if (gr.id == 5) {
+                if (rec.imu) next(rec.imu->time);
             } else {
                 if (!rec.imu) {
                     rec.imu = ImuData{};
                     rec.imu->fs = h["imu_fs"].toDouble();
                 }
                 auto& m = *rec.imu;
-                for (Series* x : {&m.acc_ap, &m.acc_ml, &m.acc_v, &m.gyro_ap, &m.gyro_ml, &m.gyro_v})
-                    next(*x);
+                for (Series* x : {&m.acc_ap, &m.acc_ml, &m.acc_v}) next(*x);
+                if (gr.id == 3)
+                    for (Series* x : {&m.gyro_ap, &m.gyro_ml, &m.gyro_v}) next(*x);
             }
         }
     };
@@ -415,7 +432,14 @@ RecoveredJournal readJournal(const std::string& path) {
         ++r.blocks;
         pos = end;
     }
-    // The time axis keeps each gap's estimated length, so that the analysis flags the jump.
+    // The device's own stamps when every block had them; else the time axis keeps each gap's
+    // estimated length, so that the analysis flags the jump.
+    if (stamps.size() == rec.samples()) {
+        rec.time = std::move(stamps);
+        if (rec.imu && rec.imu->time.size() != rec.imu->size()) rec.imu->time.clear();
+        return r;
+    }
+    if (rec.imu && rec.imu->time.size() != rec.imu->size()) rec.imu->time.clear();
     rec.time.resize(rec.samples());
     std::size_t shift = 0, gi = 0;
     for (std::size_t i = 0; i < rec.time.size(); ++i) {

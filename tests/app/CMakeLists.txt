@@ -11,3 +11,6 @@ if(TARGET swaylab)
   target_compile_definitions(tst_app_gui_launch PRIVATE SWAYLAB_GUI="$<TARGET_FILE:swaylab>")
   add_dependencies(tst_app_gui_launch swaylab swaylab-cli)
 endif()
+# Recording from tools/serial-emulator (Python) over a pseudo-terminal.
+swaylab_test(tst_app_serial_record tst_serial_record.cpp swaylab_storage)
+add_dependencies(tst_app_serial_record swaylab-cli)

@@ -6,6 +6,7 @@ swaylab_test(tst_devices_c3d_reader tst_c3d_reader.cpp swaylab_devices)
 swaylab_separate_tests(tst_devices_c3d_reader DATA firstSampleMatchesTheEzc3dOracle
   type2AndType4DescribeTheSameForces type4ReproducesTheC3dOrgSpreadsheet everySampleFileReads
   cutAndInflatedRealFileGiveErrorsOrShorterReads)
+swaylab_test(tst_devices_serial_protocol tst_serial_protocol.cpp swaylab_devices)
 swaylab_test(tst_devices_serial tst_serial_device.cpp swaylab_devices util)
 swaylab_test(tst_devices_wbb tst_wbb_device.cpp swaylab_devices)
 swaylab_test(tst_devices_replay tst_replay_device.cpp swaylab_devices)

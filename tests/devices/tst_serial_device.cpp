@@ -14,7 +14,7 @@ namespace {
 QByteArray dataLine(std::uint64_t seq, const std::vector<double>& v) {
     QByteArray p = QByteArray::number(static_cast<qulonglong>(seq));
     for (double x : v) p += "," + QByteArray::number(x, 'f', 3);
-    return p + "*" + serialChecksum(p) + "\n";
+    return p + "*" + QByteArray::fromStdString(serial::checksum(p.toStdString())) + "\n";
 }
 void writeAll(int fd, const QByteArray& b) {
     const char* d = b.constData();
@@ -31,17 +31,6 @@ void writeAll(int fd, const QByteArray& b) {
 class TestSerialDevice : public QObject {
     Q_OBJECT
   private slots:
-    void lineParser() {
-        QCOMPARE(parseSerialLine("#SWAYLAB,1,RATE=80,CHANNELS=tl[N];tr[N];bl[N];br[N]").kind,
-                 SerialLine::Header);
-        const auto d = parseSerialLine(dataLine(7, {1.5, 2.5}));
-        QCOMPARE(d.kind, SerialLine::Data);
-        QCOMPARE(d.seq, std::uint64_t{7});
-        QCOMPARE(d.values[1], 2.5);
-        QCOMPARE(parseSerialLine("7,1.5,2.5*00").kind, SerialLine::BadChecksum);
-        QCOMPARE(parseSerialLine("hello world").kind, SerialLine::Garbage);
-        QCOMPARE(parseSerialLine("#SWAYLAB,1,RATE=-3,CHANNELS=tl").kind, SerialLine::Garbage);
-    }
     void ptyWithGarbageChecksumGapAndDisconnect() {
         int master = -1, slave = -1;
         char name[256];
@@ -71,27 +60,37 @@ class TestSerialDevice : public QObject {
         out += bad;
         for (std::uint64_t s = 52; s < 100; ++s) out += dataLine(s, {170.0, 171.0, 172.0, 173.0 + s});
         writeAll(master, out);
-        QTRY_VERIFY_WITH_TIMEOUT(dev->stats().samples == 98, 5000);
+        QTRY_VERIFY_WITH_TIMEOUT(dev->counters().plate_samples == 98, 5000);
         ::close(master);  // pull the cable
         QTRY_VERIFY_WITH_TIMEOUT(!errorMessage.isEmpty(), 5000);
         QVERIFY2(errorMessage.contains("disconnected"), qPrintable(errorMessage));
-        const SerialStats st = dev->stats();
+        const serial::LinkCounters st = dev->counters();
         QCOMPARE(st.garbage, std::uint64_t{1});
-        QCOMPARE(st.checksumErrors, std::uint64_t{1});
+        QCOMPARE(st.checksum, std::uint64_t{1});
         QCOMPARE(st.gaps, std::uint64_t{1});
-        QCOMPARE(st.lostSamples, std::uint64_t{2});
-        QVERIFY(problems.join("\n").contains("checksum"));
-        QVERIFY(problems.join("\n").contains("sequence gap, 2 sample(s) lost"));
+        QCOMPARE(st.lost, std::uint64_t{2});
+        QVERIFY(problems.join("\n").contains("wrong checksum"));
+        QVERIFY2(problems.join("\n").contains("1 sequence gap(s), 2 sample(s) lost"), qPrintable(problems.join("\n")));
         // Nothing received before the problems is lost.
         std::size_t n = 0;
-        std::vector<double> tl, br;
+        std::vector<double> tl, br, time;
+        Recording all;
         for (auto& b : runner.buffer()->pullAll()) {
             QVERIFY(b.data.load_cells);
             n += b.data.load_cells->size();
             tl.insert(tl.end(), b.data.load_cells->tl.begin(), b.data.load_cells->tl.end());
             br.insert(br.end(), b.data.load_cells->br.begin(), b.data.load_cells->br.end());
+            time.insert(time.end(), b.data.time.begin(), b.data.time.end());
+            appendBlock(all, b.data);
         }
         QCOMPARE(n, std::size_t{98});
+        // The time stamps follow the sequence numbers: #52 at 0.52 s, the gap kept.
+        QCOMPARE(time[49], 0.49);
+        QCOMPARE(time[50], 0.52);
+        // The counters travel with the samples.
+        QCOMPARE(all.metadata.at("link.lost_samples"), std::string("2"));
+        QCOMPARE(all.metadata.at("link.checksum_errors"), std::string("1"));
+        QCOMPARE(all.metadata.at("link.garbage_lines"), std::string("1"));
         QCOMPARE(tl.front(), 170.0);
         QCOMPARE(tl[49], 219.0);
         QCOMPARE(br.back(), 272.0);

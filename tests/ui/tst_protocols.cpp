@@ -52,7 +52,7 @@ SimulationParams simFor(const ProtocolStep& s, const Protocol& p) {
 QByteArray dataLine(std::uint64_t seq, const std::vector<double>& v) {
     QByteArray p = QByteArray::number(static_cast<qulonglong>(seq));
     for (double x : v) p += "," + QByteArray::number(x, 'f', 3);
-    return p + "*" + serialChecksum(p) + "\n";
+    return p + "*" + QByteArray::fromStdString(serial::checksum(p.toStdString())) + "\n";
 }
 }  // namespace
 
@@ -264,7 +264,8 @@ class TestProtocols : public QObject {
         const QString port = QString::fromLatin1(name);
         GuidedSession* g = w.startProtocol(
             "quiet-stance", fastOptions(),
-            [port](const ProtocolStep&, const Protocol&) { return std::make_unique<SerialDevice>(port); });
+            // This test pulls the cable after a burst: the 1-s silence rule would end the trial first.
+            [port](const ProtocolStep&, const Protocol&) { return std::make_unique<SerialDevice>(port, 115200, 30.0); });
         QVERIFY(g);
         QTRY_VERIFY(w.session()->device() && w.session()->device()->state() == DeviceState::Running);
         ::close(slave);

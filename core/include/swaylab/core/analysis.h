@@ -19,7 +19,8 @@ struct AnalysisOptions {
     Conventions conventions;
     std::optional<double> height_m;      // overrides the recording's subject [m]
     std::optional<double> mass_kg;       // [kg]
-    std::optional<double> imu_height_m;  // sensor height above the ankle; default 0.53·H [m]
+    std::optional<double> imu_height_m;  // sensor height above the ankle [m]; default: the
+                                         // device's (metadata imu.height_m), else 0.53·H
     DiffusionOptions diffusion;
     double max_interpolated_gap_s = 0.1;  // gaps of invalid samples up to this are interpolated
     bool all_com_methods = true;          // every available COM estimator and its measures (com_<method>.*),

@@ -2,6 +2,7 @@
 // Data-quality checks. A flag never silently changes a number: it says what was found and what the
 // analysis did about it (mask, interpolate, shorten), and is stored with the result.
 #include <cstdint>
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -56,9 +57,28 @@ void checkTimestamps(const Series& time, double fs, QualityReport& q);
 std::vector<std::uint8_t> findDropouts(const std::vector<const Series*>& channels);
 /// Non-finite samples in any channel.
 std::vector<std::uint8_t> findNonFinite(const std::vector<const Series*>& channels);
-/// Saturation: runs of >= minRun samples pinned at a channel's extreme value. With `mask` (x.size()
+/// Saturation: runs of >= minRun samples pinned at a channel's extreme value, reached in a step
+/// larger than the channel's resolution (its smallest step between neighbours): the flat top of a
+/// smooth peak one resolution step above its neighbours is not saturation. With `mask` (x.size()
 /// long), sets mask[i] = 1 for the samples of those runs.
 std::size_t countSaturated(const Series& x, std::size_t minRun = 5,
                            std::vector<std::uint8_t>* mask = nullptr);
+
+/// What a device's link recorded in a recording's metadata (devices/serial_protocol.h writes it):
+/// counts as decimal integers, the gaps' spans as "P:0.125-0.250;I:3.010-3.020" [s].
+namespace link_key {
+inline constexpr const char* kLost = "link.lost_samples";
+inline constexpr const char* kGaps = "link.gaps";
+inline constexpr const char* kGapSpans = "link.gap_spans";
+inline constexpr const char* kChecksum = "link.checksum_errors";
+inline constexpr const char* kGarbage = "link.garbage_lines";
+inline constexpr const char* kLate = "link.late_samples";
+inline constexpr const char* kDuplicate = "link.duplicate_samples";
+/// Why a recording ended before its time (a silent device, a changed header, a pulled cable).
+inline constexpr const char* kEndedEarly = "acquisition.ended_early";
+}  // namespace link_key
+/// The link's faults as quality flags: link_lost (with the gaps' spans), link_corrupt, link_late,
+/// ended_early. Nothing when the metadata has none.
+void checkLink(const std::map<std::string, std::string>& metadata, QualityReport& q);
 
 }  // namespace swaylab

@@ -105,6 +105,10 @@ inline constexpr const char* kImuNotGravity = "imu_not_gravity";
 inline constexpr const char* kHeightOutOfRange = "height_out_of_range";
 inline constexpr const char* kMassOutOfRange = "mass_out_of_range";
 inline constexpr const char* kNoCrossing = "no_crossing";
+inline constexpr const char* kLinkLost = "link_lost";
+inline constexpr const char* kLinkCorrupt = "link_corrupt";
+inline constexpr const char* kLinkLate = "link_late";
+inline constexpr const char* kEndedEarly = "ended_early";
 }  // namespace text_code
 
 }  // namespace swaylab

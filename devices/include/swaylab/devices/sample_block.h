@@ -16,7 +16,14 @@ struct SampleBlock {
 };
 
 /// Appends a block's samples to a recording being accumulated; the first block also gives the
-/// recording its rates, geometry, subject and metadata.
+/// recording its rates, geometry and subject. Every block's metadata is merged in (a later value of a
+/// key replaces the earlier one: a device's running counters).
 void appendBlock(Recording& into, const Recording& block);
+/// The time [s] up to which every stream of a recording being accumulated has samples: the smaller
+/// of the plate's and the IMU's next sample time (stamps, else i/fs); nullopt before any sample.
+std::optional<double> recordedUntil(const Recording& r);
+/// Keeps the samples stamped before `end_s` (plate and IMU each by its own stamps, else i/fs); what
+/// `record --duration` keeps.
+void truncateRecording(Recording& r, double end_s);
 
 }  // namespace swaylab

@@ -1,41 +1,30 @@
 #pragma once
-// A serial-port device speaking the SwayLab line protocol (docs/serial-protocol.md) through
-// QSerialPort, in the device's worker thread. Garbage lines, checksum errors, sequence gaps and a
-// disconnect are each reported (problem() / Error state); samples received before them are kept.
-#include <QByteArray>
+// A serial-port device speaking the SwayLab line protocol (docs/serial-protocol.md, versions 1 and
+// 2) through QSerialPort, in the device's worker thread. The protocol itself is serial::Decoder; this
+// class does the handshake (?, S, X), the timeouts (no header within 3 s, no sample for 1 s), the
+// messages (at most one a second per kind of fault) and hands samples over in blocks, each with the
+// link's counters so far. A fault never loses what was received before it.
 #include <QElapsedTimer>
 #include <QSerialPort>
 #include <QTimer>
-#include <atomic>
+#include <mutex>
 
 #include "swaylab/devices/device.h"
+#include "swaylab/devices/serial_protocol.h"
 
 namespace swaylab {
-
-/// Parses one line of the protocol. Public for tests and fuzzing.
-struct SerialLine {
-    enum Kind { Header, Data, Garbage, BadChecksum } kind = Garbage;
-    double rate = 0;
-    std::vector<std::string> channels;  // header
-    std::uint64_t seq = 0;              // data
-    std::vector<double> values;
-    std::string error;  // why it is garbage
-};
-SerialLine parseSerialLine(const QByteArray& line);
-/// The protocol checksum (XOR of the bytes) as two upper-case hex digits.
-QByteArray serialChecksum(const QByteArray& payload);
-
-struct SerialStats {
-    std::uint64_t lines = 0, samples = 0, garbage = 0, checksumErrors = 0, gaps = 0, lostSamples = 0;
-};
 
 class SerialDevice : public Device {
     Q_OBJECT
   public:
-    explicit SerialDevice(const QString& portPath, qint32 baud = 115200);
+    static constexpr double kHeaderTimeoutS = 3.0;  // no valid header this long after opening: stop
+    static constexpr double kSilenceS = 1.0;        // no sample this long while streaming: stop
+
+    /// `silenceS`: how long without a sample while streaming ends the recording.
+    explicit SerialDevice(const QString& portPath, qint32 baud = 115200, double silenceS = kSilenceS);
     DeviceDescriptor descriptor() const override;
-    /// Counters (updated in the device thread; read after stop or through the signal).
-    SerialStats stats() const;
+    /// The link's counters so far (any thread).
+    serial::LinkCounters counters() const;
 
   public slots:
     void prepare() override;
@@ -45,24 +34,36 @@ class SerialDevice : public Device {
     void tare() override;
 
   private:
+    enum Kind { Garbage, Checksum, Gap, Late, Duplicate, Kinds };
     void onReadyRead();
     void onError(QSerialPort::SerialPortError e);
-    void flushBlock();
+    void onTick();
     void handleLine(const QByteArray& line);
+    void flushBlock(bool evenIfEmpty = false);
+    void report(Kind k, bool now);
+    void end(const QString& why);
+    void send(const char* command);
     QString path_;
     qint32 baud_;
+    double silenceS_;
     QSerialPort* port_ = nullptr;
-    QTimer* flushTimer_ = nullptr;
+    QTimer* tick_ = nullptr;
     QByteArray pending_;
-    double rate_ = 0;
-    std::vector<std::string> channels_;
-    Recording block_;
-    bool haveSeq_ = false;
-    std::uint64_t lastSeq_ = 0, samplesOut_ = 0;
-    std::vector<double> tare_;
-    int tareCount_ = 0;
-    std::vector<double> tareAcc_;
-    std::atomic<std::uint64_t> lines_{0}, samples_{0}, garbage_{0}, checksum_{0}, gaps_{0}, lost_{0};
+    bool discarding_ = false;  // inside a line longer than the protocol allows
+    bool startWanted_ = false, started_ = false, ended_ = false;
+    QElapsedTimer opened_, lastSample_, lastQuery_;
+    serial::Decoder decoder_;
+    std::uint64_t reportedFaults_ = 0;
+    // Throttled messages: what is not yet reported, per kind, and when the last message went out.
+    std::uint64_t unreported_[Kinds] = {};
+    QElapsedTimer lastReport_[Kinds];
+    // Software tare of the plate channels (the protocol's T is reserved: the host tares).
+    int tareLeft_ = 0;
+    std::vector<double> tareSum_, tare_;
+    std::size_t tareN_ = 0;
+    mutable std::mutex m_;  // guards what other threads read: the descriptor and the counters
+    DeviceDescriptor descriptor_;
+    serial::LinkCounters counters_;
 };
 
 }  // namespace swaylab

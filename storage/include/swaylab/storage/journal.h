@@ -4,7 +4,9 @@
 // Layout: "SWJOURN1" (8 bytes), u32 header length, header JSON (trial info, rates, geometry,
 // subject), then blocks: u32 magic "BLK1", u32 payload length, u32 CRC-32 of the payload, payload.
 // Payload: u64 sequence, then groups {u8 id, u32 count, count × channels × f64}: 1 = plate 0
-// (fx fy fz mx my mz), 2 = load cells (tl tr bl br), 3 = IMU (acc ap ml v, gyro ap ml v).
+// (fx fy fz mx my mz), 2 = load cells (tl tr bl br), 3 = IMU (acc ap ml v, gyro ap ml v), 6 = IMU
+// without a gyroscope (acc ap ml v), 4 = the plate's time stamps [s], 5 = the IMU's time stamps [s]
+// (the device's own clock: another rate, a gap of the link stays a gap after recovery).
 // Recovery keeps every whole block: a kill loses only the block being written (the writer flushes
 // and fdatasyncs at least every `flushSeconds`), damage in the middle only the blocks it touches.
 #include <cstdint>
