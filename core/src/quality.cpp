@@ -96,20 +96,26 @@ std::size_t countSaturated(const Series& x, std::size_t minRun, std::vector<std:
     const auto atLo = static_cast<std::size_t>(std::count(x.begin(), x.end(), lo));
     const auto atHi = static_cast<std::size_t>(std::count(x.begin(), x.end(), hi));
     if (atLo < minRun && atHi < minRun) return 0;
-    // The channel's quantum: its smallest step between neighbours. A run whose neighbours are one
-    // quantum from it is the flat top of a smooth peak seen through a coarse resolution (a sinusoid
-    // printed with two decimals), not a clipped amplifier: a clipped signal reaches its rail in steps
-    // larger than its resolution.
+    // The channel's quantum: its smallest step between neighbours. The flat top of a smooth peak
+    // seen through a coarse resolution (a sinusoid printed with two decimals) is flanked by runs one
+    // quantum lower that are a fair part of its length (about 0.2 of it for a parabola: the time
+    // within 2q of a peak is √2 × the time within q); a clipped signal reaches its rail in a step
+    // larger than its resolution, or crosses the level below in a moment.
     double quantum = INFINITY;
     for (std::size_t i = 1; i < x.size(); ++i)
         if (const double d = std::abs(x[i] - x[i - 1]); d > 0 && d < quantum) quantum = d;
     auto smoothTop = [&](std::size_t b, std::size_t e, double extreme) {
         bool any = false;
-        for (const std::size_t j : {b > 0 ? b - 1 : x.size(), e})
-            if (j < x.size() && std::isfinite(x[j])) {
-                if (std::abs(x[j] - extreme) > 1.5 * quantum) return false;
-                any = true;
-            }
+        const double need = std::max(1.0, 0.1 * static_cast<double>(e - b));
+        for (const int dir : {-1, 1}) {
+            const std::size_t j = dir < 0 ? (b > 0 ? b - 1 : x.size()) : e;
+            if (j >= x.size() || !std::isfinite(x[j])) continue;
+            if (std::abs(x[j] - extreme) > 1.5 * quantum) return false;
+            std::size_t run = 0;
+            for (std::size_t k = j; k < x.size() && x[k] == x[j]; k += static_cast<std::size_t>(dir)) ++run;
+            if (static_cast<double>(run) < need) return false;
+            any = true;
+        }
         return any;
     };
     std::size_t total = 0;

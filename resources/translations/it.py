@@ -445,4 +445,8 @@ IT.update({
     'day %1 since the first visit': 'giorno %1 dalla prima visita',
     "IMU placed on the plate's time by the time stamps: it starts %1 s after the plate (negative: before)": "IMU collocata sul tempo della pedana dagli istanti di campionamento: inizia %1 s dopo la pedana (negativo: prima)",
     'the IMU covers %1 s of the %2 s analysed: its measures are from those seconds, and the IMU COM is held outside them': "l'IMU copre %1 s dei %2 s analizzati: le sue misure vengono da quei secondi, e il COM dall'IMU è mantenuto costante fuori da essi",
+    "%1 sample(s) lost on the device's link in %2 gap(s); the time axis keeps the gaps": "%1 campione/i persi sul collegamento del dispositivo in %2 interruzione/i; l'asse dei tempi conserva le interruzioni",
+    '%1 line(s) from the device dropped: %2 with a wrong checksum, %3 not protocol lines': '%1 riga/e del dispositivo scartate: %2 con checksum errato, %3 non righe del protocollo',
+    '%1 sample(s) from the device came late or twice (dropped)': '%1 campione/i del dispositivo arrivati in ritardo o due volte (scartati)',
+    'the recording ended early: %1': 'la registrazione è terminata in anticipo: %1',
 })

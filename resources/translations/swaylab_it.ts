@@ -882,6 +882,22 @@
         <source>the IMU covers %1 s of the %2 s analysed: its measures are from those seconds, and the IMU COM is held outside them</source>
         <translation>l'IMU copre %1 s dei %2 s analizzati: le sue misure vengono da quei secondi, e il COM dall'IMU è mantenuto costante fuori da essi</translation>
     </message>
+    <message>
+        <source>%1 sample(s) lost on the device's link in %2 gap(s); the time axis keeps the gaps</source>
+        <translation>%1 campione/i persi sul collegamento del dispositivo in %2 interruzione/i; l'asse dei tempi conserva le interruzioni</translation>
+    </message>
+    <message>
+        <source>%1 line(s) from the device dropped: %2 with a wrong checksum, %3 not protocol lines</source>
+        <translation>%1 riga/e del dispositivo scartate: %2 con checksum errato, %3 non righe del protocollo</translation>
+    </message>
+    <message>
+        <source>%1 sample(s) from the device came late or twice (dropped)</source>
+        <translation>%1 campione/i del dispositivo arrivati in ritardo o due volte (scartati)</translation>
+    </message>
+    <message>
+        <source>the recording ended early: %1</source>
+        <translation>la registrazione è terminata in anticipo: %1</translation>
+    </message>
 </context>
 <context>
     <name>Report</name>

@@ -4,6 +4,7 @@
 // models (COP sinusoids, the trunk's angles); each fault of the link has its test: the stored trial's
 // status, flags and time axis say what happened, and every sample received is there.
 #include <QDir>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QProcess>
 #include <QTemporaryDir>
@@ -191,6 +192,156 @@ class TestSerialRecord : public QObject {
             qInfo("IMU angle gain %s %.4f", ap ? "ap" : "ml", gain);
             QVERIFY2(std::abs(gain - 1.0) < 0.05, qPrintable(QString("%1 gain %2").arg(ap ? "ap" : "ml").arg(gain)));
         }
+    }
+    void checksumGarbageAndAGapAreFlaggedAndNothingReceivedIsLost() {
+        const auto r = record({"--fault", "checksum@1", "--fault", "garbage@1.2", "--fault", "gap@1.5:20"}, 4);
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QVERIFY(r.trial);
+        const Recording& rec = r.trial->recording;
+        QCOMPARE(QString::fromStdString(r.trial->info.status), QString("complete"));
+        // Sent before 4 s: every one stored but the corrupted line, each at its own sequence's time.
+        const auto sent = stream(r.sent, 'P', 4.0);
+        QCOMPARE(rec.samples(), sent.size() - 1);
+        std::map<std::uint64_t, const Sent*> bySeq;
+        for (const Sent* x : sent) bySeq[x->seq] = x;
+        std::size_t corruptedSeq = 0;
+        for (std::size_t i = 0; i < rec.samples(); ++i) {
+            const auto seq = static_cast<std::uint64_t>(std::llround(rec.time[i] * 100));
+            QCOMPARE(rec.time[i], static_cast<double>(seq) / 100.0);
+            QVERIFY(bySeq.count(seq));
+            QCOMPARE(rec.load_cells->tl[i], bySeq[seq]->values[0]);
+            if (i > 0 && seq - std::llround(rec.time[i - 1] * 100) == 2) corruptedSeq = seq - 1;
+        }
+        QCOMPARE(corruptedSeq, std::size_t{100});  // the line sent at 1 s
+        // The 20 samples never sent: from 1.50 s, the time axis jumps over them.
+        QVERIFY(std::find(rec.time.begin(), rec.time.end(), 1.49) != rec.time.end());
+        QVERIFY(std::find(rec.time.begin(), rec.time.end(), 1.70) != rec.time.end());
+        QVERIFY(std::find(rec.time.begin(), rec.time.end(), 1.50) == rec.time.end());
+        QCOMPARE(metaCount(rec, "link.lost_samples"), std::size_t{21});
+        QCOMPARE(metaCount(rec, "link.gaps"), std::size_t{2});
+        QCOMPARE(metaCount(rec, "link.checksum_errors"), std::size_t{1});
+        QCOMPARE(metaCount(rec, "link.garbage_lines"), std::size_t{1});
+        const QualityFlag* lost = flag(*r.trial, "link_lost");
+        QVERIFY(lost);
+        QCOMPARE(lost->count, std::size_t{21});
+        QCOMPARE(lost->spans.size(), std::size_t{2});
+        QCOMPARE(lost->spans[0].start_s, 1.0);
+        QCOMPARE(lost->spans[1].start_s, 1.5);
+        QCOMPARE(lost->spans[1].end_s, 1.7);
+        const QualityFlag* corrupt = flag(*r.trial, "link_corrupt");
+        QVERIFY(corrupt);
+        QCOMPARE(corrupt->count, std::size_t{2});
+        QVERIFY(flag(*r.trial, "time_nonuniform"));  // the analysis saw the gaps in the stamps
+        // One message per kind of fault, not one per line.
+        QVERIFY2(r.err.count('\n') <= 4, qPrintable(r.err));
+    }
+    void aPauseOrAHangEndsTheTrialAsIncomplete() {
+        for (const char* fault : {"pause@1:2", "hang@1.5"}) {
+            QElapsedTimer clock;
+            clock.start();
+            const auto r = record({"--fault", fault}, 10);
+            QVERIFY2(r.code == 1, qPrintable(r.err));
+            QVERIFY2(clock.elapsed() < 8000, "stopped ~1 s after the last sample, not at 10 s");
+            QVERIFY(r.trial);
+            QCOMPARE(QString::fromStdString(r.trial->info.status), QString("incomplete"));
+            QVERIFY2(QString::fromStdString(r.trial->info.notes).contains("silent"), r.trial->info.notes.c_str());
+            const QualityFlag* f = flag(*r.trial, "ended_early");
+            QVERIFY(f);
+            QVERIFY(f->message().find("no sample for 1 s") != std::string::npos);
+            // What came before it: all of it, as sent.
+            const Recording& rec = r.trial->recording;
+            const double at = fault[0] == 'p' ? 1.0 : 1.5;
+            QVERIFY2(std::abs(static_cast<double>(rec.samples()) - at * 100) <= 3, qPrintable(QString::number(rec.samples())));
+            const auto sent = stream(r.sent, 'P');
+            for (std::size_t i = 0; i < rec.samples(); ++i) QCOMPARE(rec.load_cells->br[i], sent[i]->values[3]);
+            QCOMPARE(r.trial->recording.metadata.at("acquisition.requested_s").substr(0, 2), std::string("10"));
+        }
+    }
+    void noHeaderGivesOneMessageAndAClearStop() {
+        QElapsedTimer clock;
+        clock.start();
+        const auto r = record({"--fault", "noheader"}, 5);
+        QCOMPARE(r.code, 1);
+        QVERIFY(clock.elapsed() < 10000);
+        QVERIFY(!r.trial);  // nothing recorded: nothing stored
+        QVERIFY2(r.err.contains("no SwayLab header within 3 s"), qPrintable(r.err));
+        QVERIFY2(r.err.count('\n') <= 2, qPrintable(r.err));
+    }
+    void aChangedHeaderEndsTheTrial() {
+        const auto r = record({"--fault", "header@1.5"}, 5);
+        QCOMPARE(r.code, 1);
+        QVERIFY(r.trial);
+        QCOMPARE(QString::fromStdString(r.trial->info.status), QString("incomplete"));
+        QVERIFY2(r.err.contains("changed its header"), qPrintable(r.err));
+        QVERIFY2(r.err.count('\n') <= 3, qPrintable(r.err));
+        QVERIFY(std::abs(static_cast<double>(r.trial->recording.samples()) - 150) <= 2);
+        QCOMPARE(r.trial->recording.fs, 100.0);  // the rate of the samples stored, not the new one
+    }
+    void theWrapIsContinuous() {
+        // A version-1 device whose counter passes 2³² − 1 during the trial.
+        const auto r = record({"--version", "1", "--first-seq", "4294967200"}, 3);
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const Recording& rec = r.trial->recording;
+        QCOMPARE(rec.samples(), std::size_t{300});
+        for (std::size_t i = 0; i < rec.samples(); ++i) QCOMPARE(rec.time[i], static_cast<double>(i) / 100.0);
+        QVERIFY(!flag(*r.trial, "link_lost"));
+        QVERIFY(!flag(*r.trial, "time_nonuniform"));
+        QCOMPARE(metaCount(rec, "link.lost_samples"), std::size_t{0});
+        bool wrapped = false;
+        for (const Sent& s : r.sent) wrapped = wrapped || s.seq == 0;
+        QVERIFY(wrapped);
+        // Version 1 declares no geometry: the Balance Board's, and the file says so.
+        QCOMPARE(rec.metadata.at("load_cells.geometry"), std::string("Wii Balance Board (default)"));
+    }
+    void aPulledCableKeepsWhatCame() {
+        const auto r = record({"--fault", "disconnect@1.5"}, 5);
+        QCOMPARE(r.code, 1);
+        QVERIFY(r.trial);
+        QCOMPARE(QString::fromStdString(r.trial->info.status), QString("incomplete"));
+        QVERIFY2(QString::fromStdString(r.trial->info.notes).contains("disconnected"), r.trial->info.notes.c_str());
+        const Recording& rec = r.trial->recording;
+        const auto sent = stream(r.sent, 'P');
+        QVERIFY(std::abs(static_cast<double>(rec.samples()) - 150) <= 3);
+        for (std::size_t i = 0; i < rec.samples(); ++i) QCOMPARE(rec.load_cells->tl[i], sent[i]->values[0]);
+    }
+    void lateAndRepeatedSamplesAreCounted() {
+        const auto r = record({"--fault", "late@1", "--fault", "duplicate@1.5"}, 3);
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const Recording& rec = r.trial->recording;
+        // The late sample arrived after its successor: taken as lost there, then dropped as late.
+        QCOMPARE(metaCount(rec, "link.late_samples"), std::size_t{1});
+        QCOMPARE(metaCount(rec, "link.duplicate_samples"), std::size_t{1});
+        QCOMPARE(metaCount(rec, "link.lost_samples"), std::size_t{1});
+        QCOMPARE(rec.samples(), std::size_t{299});
+        const QualityFlag* f = flag(*r.trial, "link_late");
+        QVERIFY(f);
+        QCOMPARE(f->count, std::size_t{2});
+    }
+    void anImuAloneRecordsAnImuTrial() {
+        const auto r = record({"--plate", "none", "--imu", "--imu-rate", "50"}, 3);
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const Recording& rec = r.trial->recording;
+        QCOMPARE(rec.samples(), std::size_t{0});
+        QVERIFY(rec.imu);
+        QCOMPARE(rec.imu->size(), std::size_t{150});
+        QCOMPARE(rec.imu->fs, 50.0);
+        const auto sent = stream(r.sent, 'I');
+        for (std::size_t i = 0; i < rec.imu->size(); ++i) QCOMPARE(rec.imu->acc_v[i], sent[i]->values[2]);
+    }
+    void aSixAxisPlateAtItsDepth() {
+        const auto r = record({"--plate", "six", "--depth", "0.04", "--plate-rate", "200"}, 2);
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const Recording& rec = r.trial->recording;
+        QCOMPARE(rec.samples(), std::size_t{400});
+        QCOMPARE(rec.geometry.at(0).surface_from_origin_down, -0.04);
+        // No shear: the depth changes nothing, and the COP is -my/fz, mx/fz of the printed values.
+        const CopSeries c = copFromSixAxis(rec.plates[0], rec.geometry[0], 20.0);
+        double worst = 0;
+        for (std::size_t i = 0; i < c.ap.size(); ++i)
+            worst = std::max(worst, std::abs(c.ap[i] - 0.020 * std::sin(2 * M_PI * 0.3 * rec.time[i])));
+        // my printed to 0.001 N·m, fz to 0.01 N: |ΔCOP| ≤ (q_m/2 + |COP|·q_f/2)/fz.
+        const double bound = (0.0005 + 0.020 * 0.005) / (70 * kG);
+        QVERIFY2(worst <= bound, qPrintable(QString("%1 > %2").arg(worst).arg(bound)));
     }
 };
 

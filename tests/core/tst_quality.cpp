@@ -337,16 +337,41 @@ class TestQuality : public QObject {
             for (double a : v)
                 if (std::isfinite(a)) lo = std::min(lo, a), hi = std::max(hi, a);
             if (!(hi > lo)) return std::size_t{0};
+            // The resolution: the smallest step; a run whose finite neighbours are all one step
+            // from it, in runs of at least a tenth of its length, is a smooth top, not saturation.
+            double q = INFINITY;
+            for (std::size_t i = 1; i < v.size(); ++i)
+                if (const double d = std::abs(v[i] - v[i - 1]); d > 0 && d < q) q = d;
             std::size_t total = 0;
             for (double e : {lo, hi})
                 for (std::size_t i = 0; i < v.size();) {
                     std::size_t j = i;
                     while (j < v.size() && v[j] == e) ++j;
-                    if (j - i >= minRun) total += j - i;
+                    int near = 0, far = 0;
+                    auto side = [&](std::size_t at, int dir) {
+                        std::size_t run = 0;
+                        for (std::size_t k = at; k < v.size() && v[k] == v[at]; k += static_cast<std::size_t>(dir)) ++run;
+                        (std::abs(v[at] - e) <= 1.5 * q && static_cast<double>(run) >= std::max(1.0, 0.1 * static_cast<double>(j - i))
+                             ? near
+                             : far)++;
+                    };
+                    if (i > 0 && std::isfinite(v[i - 1])) side(i - 1, -1);
+                    if (j < v.size() && std::isfinite(v[j])) side(j, 1);
+                    if (j - i >= minRun && !(near > 0 && far == 0)) total += j - i;
                     i = j > i ? j : i + 1;
                 }
             return total;
         };
+        // A clean sinusoid printed to 0.01 (a serial device's resolution) has flat tops of many
+        // samples one step above their neighbours: no saturation. The same clipped at 90 % of its
+        // amplitude reaches the clip in steps of many hundredths: saturation.
+        Series s(2000), clipped(2000);
+        for (std::size_t i = 0; i < s.size(); ++i) {
+            s[i] = std::round(100 * 10 * std::sin(2 * M_PI * 0.3 * static_cast<double>(i) / 1000)) / 100;
+            clipped[i] = std::min(s[i], 9.0);
+        }
+        QCOMPARE(countSaturated(s), std::size_t{0});
+        QVERIFY(countSaturated(clipped) > 100);
         std::mt19937 g(7);
         for (std::size_t len = 1; len <= 70; ++len)
             for (int rep = 0; rep < 20; ++rep) {
