@@ -2,6 +2,7 @@
 // each rule of the header, the units, and the sequence numbers' time stamps. The expected values are
 // the document's: its unit factors, its sequence rules, the examples' own numbers.
 #include <QFile>
+#include <QRegularExpression>
 #include <QtTest>
 #include <cmath>
 
@@ -103,6 +104,37 @@ class TestSerialProtocol : public QObject {
         QCOMPARE(r.imu->gyro_ap[1], 0.12 * M_PI / 180);
         QCOMPARE(r.metadata.at("imu.height_m"), std::string("0.550000"));
         QCOMPARE(r.metadata.at("channel.tl.unit_sent"), std::string("kg"));
+    }
+    void theReferenceFirmwaresHeaderIsValid() {
+        // devices/firmware/swaylab-hx711: its header as sendHeader() composes it (its string
+        // literals in order, the measured rate as it prints it, CELLS from kCells), with and
+        // without the IMU, and a data line of each stream as it prints them.
+        QFile f(QStringLiteral(SWAYLAB_SOURCE_DIR "/devices/firmware/swaylab-hx711/swaylab-hx711.ino"));
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QString src = QString::fromUtf8(f.readAll());
+        const auto cells = QRegularExpression(R"re(kCells = "([^"]+)")re").match(src);
+        QVERIFY(cells.hasMatch());
+        const qsizetype b = src.indexOf("void sendHeader() {");
+        const qsizetype e = src.indexOf("\n}\n", b);
+        QVERIFY(b > 0 && e > b);
+        std::string plate, imu;
+        auto it = QRegularExpression(R"re("([^"]*)")re").globalMatch(src.mid(b, e - b));
+        while (it.hasNext()) {
+            const std::string lit = it.next().captured(1).toStdString();
+            std::string& to = lit.rfind(",IMU=", 0) == 0 || !imu.empty() ? imu : plate;
+            to += lit;
+            if (lit.size() >= 6 && lit.substr(lit.size() - 6) == "PLATE=") to += "80.02";
+            if (lit.size() >= 6 && lit.substr(lit.size() - 6) == "CELLS=") to += cells.captured(1).toStdString();
+        }
+        QVERIFY(plate.find("PCH=") != std::string::npos && imu.find("ICH=") != std::string::npos);
+        for (const std::string& h : {plate, plate + imu}) {
+            Decoder d;
+            QVERIFY2(d.feed(withSum(h)) == Decoder::Event::Header, (h + ": " + d.fatal()).c_str());
+            QCOMPARE(d.header()->hasImu(), h.size() > plate.size());
+            QCOMPARE(d.feed(withSum("P0,12.345,-0.001,0.000,71.250")), Decoder::Event::Sample);
+            if (d.header()->hasImu())
+                QCOMPARE(d.feed(withSum("I0,-0.01234,0.00061,0.99994,-0.0076,0.1221,0.0000")), Decoder::Event::Sample);
+        }
     }
     void theWrapIsNoGap() {
         // The document's wrap lines, after a first sample: 4294967295 then 0 are consecutive.
