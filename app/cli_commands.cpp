@@ -584,6 +584,9 @@ int cmdRecord(const std::vector<std::string>& args) {
         throw std::runtime_error("record: no samples received" +
                                  (failure.isEmpty() ? std::string() : ": " + failure.toStdString()));
     }
+    // What the device does not declare itself, from the study's device settings.
+    if (const auto all = study.deviceSettings(); all.count(deviceKindOf(dev)->id))
+        applyDeviceSettings(rec, all.at(deviceKindOf(dev)->id));
     // Exactly --duration of the device's time (a device sends on to the stop command).
     const double origin =
         rec.time.empty() ? (rec.imu && !rec.imu->time.empty() ? rec.imu->time.front() : 0.0) : rec.time.front();
@@ -609,6 +612,71 @@ int cmdRecord(const std::vector<std::string>& args) {
         std::fprintf(stderr, "swaylab-cli: %s (the samples before it were stored)\n",
                      printable(failure).c_str());
     return failure.isEmpty() ? 0 : 1;
+}
+
+int cmdDevices(const std::vector<std::string>& args) {
+    if (wantsHelp(args)) {
+        std::puts(
+            "Usage: swaylab-cli devices --study DIR list [--json]\n"
+            "       swaylab-cli devices --study DIR set KIND [--cells APxML] [--imu-height M]\n"
+            "       swaylab-cli devices --study DIR clear KIND\n"
+            "What a device does not declare itself, per kind of device (sim, serial, wbb, replay), kept in\n"
+            "the study (devices.json) for record and the GUI: the load cells' distances [m] front-back x\n"
+            "left-right, and the IMU's height above the ankle [m]. A version-2 serial device's own header\n"
+            "wins; each trial records where its values came from.");
+        return 0;
+    }
+    const auto p = parse("devices", args, {{"study", true}, {"cells", true}, {"imu-height", true}, {"json", false}});
+    const auto dir = p.get("study");
+    if (!dir) throw UsageError("devices: --study DIR is required");
+    if (p.positional.empty()) throw UsageError("devices: expected list, set KIND or clear KIND");
+    const auto opened = openStudy(QString::fromStdString(*dir));
+    Study& study = *opened;
+    const std::string verb = p.positional[0];
+    if (verb == "list") {
+        const auto all = study.deviceSettings();
+        if (p.has("json")) {
+            QJsonObject o;
+            for (const auto& [k, s] : all) o[QString::fromStdString(k)] = toJson(s);
+            std::fputs(QJsonDocument(o).toJson().constData(), stdout);
+        } else {
+            for (const auto& [k, s] : all)
+                std::printf("%s	cells %s	imu height %s\n", k.c_str(),
+                            s.cells_ap_m ? (std::to_string(*s.cells_ap_m) + " x " + std::to_string(*s.cells_ml_m)).c_str()
+                                         : "-",
+                            s.imu_height_m ? (std::to_string(*s.imu_height_m) + " m").c_str() : "-");
+        }
+        return 0;
+    }
+    if ((verb != "set" && verb != "clear") || p.positional.size() != 2)
+        throw UsageError("devices: expected list, set KIND or clear KIND");
+    const std::string kind = p.positional[1];
+    if (!deviceKindOf(kind) || kind.find(':') != std::string::npos)
+        throw UsageError("devices " + verb + ": '" + kind + "' is no kind of device (" + deviceSpecForms() + ")");
+    DeviceSettings s;
+    if (verb == "set") {
+        auto all = study.deviceSettings();
+        if (all.count(kind)) s = all[kind];
+        if (const auto c = p.get("cells")) {
+            const auto x = c->find('x');
+            char* e1 = nullptr;
+            char* e2 = nullptr;
+            const double ap = x == std::string::npos ? NAN : std::strtod(c->c_str(), &e1);
+            const double ml = x == std::string::npos ? NAN : std::strtod(c->c_str() + x + 1, &e2);
+            if (!(ap > 0 && ap <= 2 && ml > 0 && ml <= 2) || e1 != c->c_str() + x || *e2 != 0)
+                throw UsageError("devices set: --cells expects APxML in metres, e.g. 0.40x0.40");
+            s.cells_ap_m = ap;
+            s.cells_ml_m = ml;
+        }
+        if (const auto h = p.number("imu-height")) {
+            if (!(*h > 0.1 && *h <= 2.5)) throw UsageError("devices set: --imu-height expects metres in (0.1, 2.5]");
+            s.imu_height_m = *h;
+        }
+        if (!p.get("cells") && !p.get("imu-height"))
+            throw UsageError("devices set: give --cells APxML and/or --imu-height M");
+    }
+    study.setDeviceSettings(kind, s);
+    return 0;
 }
 
 int cmdDemo(const std::vector<std::string>& args) {

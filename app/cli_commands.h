@@ -13,6 +13,7 @@ int cmdPatients(const std::vector<std::string>& args);
 int cmdImport(const std::vector<std::string>& args);
 int cmdTrials(const std::vector<std::string>& args);
 int cmdRecord(const std::vector<std::string>& args);
+int cmdDevices(const std::vector<std::string>& args);
 int cmdBatch(const std::vector<std::string>& args);
 /// The patient a --patient value names: an MRN, else a numeric id; a UsageError-free runtime_error
 /// naming `command` and the value when there is none.

@@ -27,7 +27,7 @@ constexpr Entry kCommands[] = {
     {"patients", swaylab::cli::cmdPatients}, {"import", swaylab::cli::cmdImport},
     {"trials", swaylab::cli::cmdTrials},     {"record", swaylab::cli::cmdRecord},
     {"batch", swaylab::cli::cmdBatch},       {"report", swaylab::cli::cmdReport},
-    {"measures", swaylab::cli::cmdMeasures},
+    {"measures", swaylab::cli::cmdMeasures}, {"devices", swaylab::cli::cmdDevices},
 };
 
 }  // namespace

@@ -14,6 +14,7 @@ add_library(swaylab_devices STATIC
   src/device_registry.cpp
   src/simulator_device.cpp
   src/serial_protocol.cpp
+  src/device_settings.cpp
   src/serial_device.cpp
   src/wbb_device.cpp
   src/replay_device.cpp

@@ -2,6 +2,8 @@
 #include <unistd.h>
 
 #include "registry_sql.h"
+#include "swaylab/devices/device_registry.h"
+#include "swaylab/storage/atomic_file.h"
 #include "swaylab/storage/journal.h"
 #include "swaylab/storage/work_pool.h"
 
@@ -12,6 +14,7 @@
 
 #include <QDateTime>
 #include <QDir>
+#include <QFile>
 #include <QFileInfo>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -154,6 +157,45 @@ QString Study::setRegistryAside(const QString& dir) {
 QString Study::journalPath(const QString& uuid) const {
     if (!isTrialUuid(uuid)) throw StorageError("'" + uuid.left(60).toStdString() + "' is not a trial uuid");
     return dir_ + "/journal/" + uuid + ".part";
+}
+
+std::map<std::string, DeviceSettings> Study::deviceSettings() const {
+    std::map<std::string, DeviceSettings> out;
+    const QString path = dir_ + "/devices.json";
+    QFile f(path);
+    if (!f.exists()) return out;
+    if (!f.open(QIODevice::ReadOnly))
+        throw StorageError(path.toStdString() + ": cannot read the device settings: " + f.errorString().toStdString());
+    QJsonParseError err;
+    const QJsonDocument doc = QJsonDocument::fromJson(f.readAll(), &err);
+    if (err.error != QJsonParseError::NoError || !doc.isObject())
+        throw StorageError(path.toStdString() + ": not a JSON object of device settings (at byte " +
+                           std::to_string(err.offset) + ": " + err.errorString().toStdString() + ")");
+    const QJsonObject root = doc.object();
+    for (auto it = root.begin(); it != root.end(); ++it) {
+        if (!deviceKindOf(it.key().toStdString()))
+            throw StorageError(path.toStdString() + ": '" + it.key().toStdString() + "' is no kind of device (" +
+                               deviceSpecForms() + ")");
+        try {
+            out[it.key().toStdString()] = deviceSettingsFromJson(it.value().toObject());
+        } catch (const std::invalid_argument& e) {
+            throw StorageError(path.toStdString() + ": " + it.key().toStdString() + "." + e.what());
+        }
+    }
+    return out;
+}
+
+void Study::setDeviceSettings(const std::string& kind, const DeviceSettings& s) {
+    if (!deviceKindOf(kind)) throw StorageError("'" + kind + "' is no kind of device (" + deviceSpecForms() + ")");
+    auto all = deviceSettings();
+    if (s.empty())
+        all.erase(kind);
+    else
+        all[kind] = s;
+    QJsonObject root;
+    for (const auto& [k, v] : all) root[QString::fromStdString(k)] = toJson(v);
+    writeFileAtomically((dir_ + "/devices.json").toStdString(),
+                        QJsonDocument(root).toJson(QJsonDocument::Indented).toStdString());
 }
 
 BatchLock::BatchLock(const QString& studyDir, const QString& what) {

@@ -73,7 +73,8 @@ class Emulator {
     QString link_, truth_;
 };
 
-Recorded record(const QStringList& emulatorArgs, double seconds, const QStringList& extra = {}) {
+// `before`: CLI commands run on the study first (each given its --study).
+Recorded record(const QStringList& emulatorArgs, double seconds, const std::vector<QStringList>& before = {}) {
     Recorded r;
     QTemporaryDir dir;
     const QString study = dir.path() + "/study";
@@ -81,14 +82,21 @@ Recorded record(const QStringList& emulatorArgs, double seconds, const QStringLi
     add.start(SWAYLAB_CLI, {"patients", "--study", study, "add", "--name", "Serial Patient", "--height-cm", "175",
                             "--mass-kg", "70", "--mrn", "S1"});
     add.waitForFinished(30000);
+    for (QStringList c : before) {
+        c.insert(1, "--study");
+        c.insert(2, study);
+        QProcess cmd;
+        cmd.start(SWAYLAB_CLI, c);
+        cmd.waitForFinished(30000);
+        if (cmd.exitCode() != 0) r.err = QString::fromUtf8(cmd.readAllStandardError());
+    }
     Emulator emu(dir.path(), emulatorArgs);
     QProcess rec;
     rec.start(SWAYLAB_CLI, QStringList{"record", "--study", study, "--patient", "S1", "--protocol", "quiet-stance",
-                                       "--device", "serial:" + emu.link(), "--duration", QString::number(seconds)} +
-                               extra);
+                                       "--device", "serial:" + emu.link(), "--duration", QString::number(seconds)});
     rec.waitForFinished(60000);
     r.code = rec.exitCode();
-    r.err = QString::fromUtf8(rec.readAllStandardError());
+    r.err += QString::fromUtf8(rec.readAllStandardError());
     emu.finish();
     r.sent = emu.sent();
     const QStringList files = QDir(study + "/trials").entryList({"*.h5"}, QDir::Files);
@@ -327,6 +335,36 @@ class TestSerialRecord : public QObject {
         QCOMPARE(rec.imu->fs, 50.0);
         const auto sent = stream(r.sent, 'I');
         for (std::size_t i = 0; i < rec.imu->size(); ++i) QCOMPARE(rec.imu->acc_v[i], sent[i]->values[2]);
+    }
+    void aVersionOneDeviceTakesTheStudysDeviceSettings() {
+        // A version-1 device cannot declare its geometry: a 0.40 × 0.40 m plate read as a Balance
+        // Board gives a COP 0.238/0.40 = 0.595 × the truth (ap); with the study's device settings,
+        // the truth. The IMU's height likewise.
+        const QStringList emu = {"--version", "1", "--imu", "--imu-height", "0.60"};
+        for (const bool set : {false, true}) {
+            const auto r = record(emu, 4,
+                                  set ? std::vector<QStringList>{{"devices", "set", "serial", "--cells", "0.40x0.40",
+                                                                  "--imu-height", "0.60"}}
+                                      : std::vector<QStringList>{});
+            QVERIFY2(r.code == 0, qPrintable(r.err));
+            const Recording& rec = r.trial->recording;
+            QCOMPARE(rec.metadata.at("load_cells.geometry"),
+                     std::string(set ? "from the device settings" : "Wii Balance Board (default)"));
+            // A version-1 device streams from power-up: its phase at the host's first sample is
+            // unknown, so the amplitude of the 0.3-Hz sinusoid (a least-squares sine and cosine).
+            const CopSeries c = copFromLoadCells(*rec.load_cells, 20.0);
+            double ss = 0, cc = 0, sc = 0, sy = 0, cy = 0;
+            for (std::size_t i = 0; i < c.ap.size(); ++i) {
+                const double s = std::sin(2 * M_PI * 0.3 * rec.time[i]), k = std::cos(2 * M_PI * 0.3 * rec.time[i]);
+                ss += s * s, cc += k * k, sc += s * k, sy += s * c.ap[i], cy += k * c.ap[i];
+            }
+            const double det = ss * cc - sc * sc, a = (sy * cc - cy * sc) / det, b = (cy * ss - sy * sc) / det;
+            const double gain = std::hypot(a, b) / 0.020;
+            qInfo("device settings %s: COP ap gain %.4f", set ? "set" : "absent", gain);
+            QVERIFY(std::abs(gain - (set ? 1.0 : 0.238 / 0.40)) < 0.002);
+            QCOMPARE(rec.metadata.count("imu.height_m"), std::size_t{set ? 1u : 0u});
+            if (set) QCOMPARE(rec.metadata.at("imu.height_source"), std::string("the device settings"));
+        }
     }
     void aSixAxisPlateAtItsDepth() {
         const auto r = record({"--plate", "six", "--depth", "0.04", "--plate-rate", "200"}, 2);

@@ -288,15 +288,18 @@ void GuidedSession::onData() {
         return;
     }
     if (phase_ != Phase::Recording) return;
-    const std::size_t need = static_cast<std::size_t>(std::lround(trialSeconds() * fs));
+    // The trial's length is the device's time (its stamps: a gap of the link is no shorter trial).
+    const Series& stamps = acq_->recording().time;
+    auto timeAt = [&](std::size_t i) { return i < stamps.size() ? stamps[i] : static_cast<double>(i) / fs; };
+    const double t0 = timeAt(recordStart_);
     const std::size_t minRun =
         std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(opt_.check_min_s * fs)));
     const auto& L = protocol_.losSettings;
     for (std::size_t i = scanPos_; i < n; ++i) {
-        const double rel = static_cast<double>(i - recordStart_) / fs;
-        if (i - recordStart_ >= need) {
+        const double rel = timeAt(i) - t0;
+        if (rel >= trialSeconds() - 0.25 / fs) {
             scanPos_ = i;
-            finishTrial(QStringLiteral("complete"), {}, recordStart_ + need);
+            finishTrial(QStringLiteral("complete"), {}, i);
             return;
         }
         const double f = acq_->loadAt(i);
@@ -355,7 +358,7 @@ void GuidedSession::onData() {
     }
     scanPos_ = n;
     journalUpTo(n);
-    emit recordingProgress(static_cast<double>(n - recordStart_) / fs, trialSeconds());
+    emit recordingProgress(n > recordStart_ ? timeAt(n - 1) - t0 + 1.0 / fs : 0.0, trialSeconds());
 }
 
 void GuidedSession::onDeviceEnded() {
@@ -400,7 +403,11 @@ void GuidedSession::finishTrial(const QString& status, const QString& reason, st
     rec.metadata["protocol.order_seed"] = std::to_string(seed_);
     rec.metadata["protocol.randomized"] = protocol_.randomize ? "true" : "false";
     rec.metadata["trial.status"] = status.toStdString();
-    const bool ownGeometry = deviceId_.rfind("sim", 0) == 0 || deviceId_.rfind("replay", 0) == 0;
+    // The settings' geometry for a device that does not declare its own (a version-2 serial device
+    // does, in its header).
+    const auto declared = rec.metadata.find("plate.geometry");
+    const bool ownGeometry = deviceId_.rfind("sim", 0) == 0 || deviceId_.rfind("replay", 0) == 0 ||
+                             (declared != rec.metadata.end() && declared->second == "from the device's header");
     if (opt_.plate && !ownGeometry && !rec.plates.empty()) {
         const PlateGeometry keep = rec.geometry.empty() ? PlateGeometry{} : rec.geometry.front();
         PlateGeometry g = *opt_.plate;

@@ -6,9 +6,11 @@
 #include <QString>
 #include <QVariant>
 #include <functional>
+#include <map>
 #include <optional>
 #include <vector>
 
+#include "swaylab/devices/device_settings.h"
 #include "swaylab/storage/trial_file.h"
 
 namespace swaylab {
@@ -59,6 +61,11 @@ class Study {
     static QString setRegistryAside(const QString& dir);
     QString trialPath(const QString& uuid) const;
     QString journalPath(const QString& uuid) const;
+    /// The device settings of the study (<study>/devices.json), by kind of device ("serial", ...);
+    /// empty when there are none. Throws StorageError naming the file and the key for a bad one.
+    std::map<std::string, DeviceSettings> deviceSettings() const;
+    /// Replaces one kind's settings (empty settings remove it); written atomically.
+    void setDeviceSettings(const std::string& kind, const DeviceSettings& s);
     /// Journals found unfinished when the study was opened and turned into `recovered` trials.
     const std::vector<QString>& recovered() const { return recovered_; }
     /// Journals that could not be recovered when the study was opened, one line each with the path
