@@ -6,7 +6,13 @@
 #include <termios.h>
 #include <unistd.h>
 
+#include <QApplication>
+#include <QComboBox>
+#include <QDir>
+#include <QInputDialog>
 #include <QLabel>
+#include <QProcess>
+#include <QSettings>
 #include <QListWidget>
 #include <QMessageBox>
 #include <QPushButton>
@@ -20,6 +26,7 @@
 #include "swaylab/devices/simulator_device.h"
 #include "swaylab/storage/journal.h"
 #include "swaylab/storage/study.h"
+#include "swaylab/storage/trial_file.h"
 #include "swaylab/ui/acquisition_session.h"
 #include "swaylab/ui/guided_session.h"
 #include "swaylab/ui/los_view.h"
@@ -320,6 +327,79 @@ class TestProtocols : public QObject {
         QCOMPARE(c.recording.samples(), std::size_t{500});
         // Stored: the journal is gone.
         QVERIFY(QDir(journalDir).entryList({"*.part", "*.part.new"}, QDir::Files).isEmpty());
+    }
+    void theDeviceChooserRecordsTheEmulatorAtTwoRates() {
+        // tools/serial-emulator (the protocol's second implementation) as an examiner would use it:
+        // Serial device in the toolbar's chooser, its port typed in the dialog, a tandem trial. The
+        // plate (load cells in kg, 80 Hz) reads 0 until the patient steps on at 1.5 s; the IMU runs
+        // at 100 Hz. The stored trial holds exactly what was sent, on the device's time.
+        if (QProcess::execute("python3", {"-c", "import pty"}) != 0) QSKIP("python3 is not installed");
+        QTemporaryDir dir;
+        const QString link = dir.path() + "/plate";
+        QProcess emu;
+        emu.start("python3", {SWAYLAB_SOURCE_DIR "/tools/serial-emulator", "--link", link, "--truth",
+                              dir.path() + "/truth.csv", "--lifetime", "90", "--plate-rate", "80", "--imu",
+                              "--imu-rate", "100", "--force-unit", "kg", "--force-resolution", "0.001",
+                              "--step-on", "1.5"});
+        QVERIFY(emu.waitForReadyRead(10000));
+        MainWindow w(dir.path() + "/study");
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        const qint64 pid = test::addPatient(w, "Serial Patient", "SP-1", 175, 70);
+        auto* chooser = w.findChild<QComboBox*>("deviceChooser");
+        QVERIFY(chooser);
+        chooser->setCurrentIndex(chooser->findData("serial"));
+        QVERIFY(chooser->currentIndex() >= 0);
+        // The port dialog: the examiner types the device's path and presses OK.
+        QTimer typer;
+        connect(&typer, &QTimer::timeout, this, [&] {
+            if (auto* d = qobject_cast<QInputDialog*>(QApplication::activeModalWidget())) {
+                d->setTextValue(link);
+                d->accept();
+            }
+        });
+        typer.start(50);
+        GuidedSession* g = w.startProtocol("tandem", fastOptions());
+        typer.stop();
+        QVERIFY(g);
+        QTRY_COMPARE_WITH_TIMEOUT(g->phase(), GuidedSession::Phase::Finished, 80000);
+        emu.terminate();
+        emu.waitForFinished(5000);
+        const auto trials = w.study()->listTrials(pid);
+        QCOMPARE(trials.size(), std::size_t{1});
+        QCOMPARE(trials[0].status, QString("complete"));
+        const auto c = readTrialFile(w.study()->trialPath(trials[0].uuid).toStdString());
+        const Recording& rec = c.recording;
+        QCOMPARE(rec.fs, 80.0);
+        QVERIFY(rec.imu);
+        QCOMPARE(rec.imu->fs, 100.0);
+        QCOMPARE(rec.samples(), std::size_t{30 * 80});
+        QVERIFY2(std::abs(static_cast<double>(rec.imu->size()) - 30 * 100) <= 1, qPrintable(QString::number(rec.imu->size())));
+        // What was sent, by sequence number: the trial's times are from its start, on the device's
+        // clock (trial.device_time_start_s); the tare of an empty plate reading 0 is 0.
+        std::map<std::pair<char, long long>, std::vector<double>> sent;
+        QFile f(dir.path() + "/truth.csv");
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        for (const QByteArray& line : f.readAll().split('\n')) {
+            const auto parts = line.split(',');
+            if (parts.size() < 4) continue;
+            std::vector<double> v;
+            for (qsizetype i = 3; i < parts.size(); ++i) v.push_back(parts[i].toDouble());
+            sent[{parts[0].at(0), parts[1].toLongLong()}] = v;
+        }
+        const double t0 = std::stod(rec.metadata.at("trial.device_time_start_s"));
+        for (std::size_t i = 0; i < rec.samples(); ++i) {
+            const auto& v = sent.at({'P', std::llround((rec.time[i] + t0) * 80)});
+            QCOMPARE(rec.load_cells->tl[i], v[0] * 9.80665);
+            QCOMPARE(rec.load_cells->br[i], v[3] * 9.80665);
+        }
+        for (std::size_t i = 0; i < rec.imu->size(); ++i) {
+            const auto& v = sent.at({'I', std::llround((rec.imu->time[i] + t0) * 100)});
+            QCOMPARE(rec.imu->acc_ap[i], v[0]);
+            QCOMPARE(rec.imu->gyro_ap[i], v[3]);
+        }
+        QCOMPARE(rec.load_cells->length_ap, 0.4);  // declared in the device's header
+        QCOMPARE(rec.metadata.at("load_cells.geometry"), std::string("from the device's header"));
     }
     void limitsOfStabilityGivesPerDirectionMeasures() {
         QTemporaryDir dir;

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "swaylab/core/anthropometry.h"
+#include "swaylab/devices/device_registry.h"
 #include "swaylab/devices/replay_device.h"
 #include "swaylab/devices/simulator_device.h"
 #include "swaylab/storage/work_pool.h"
@@ -416,6 +417,13 @@ void GuidedSession::finishTrial(const QString& status, const QString& reason, st
         if (rec.geometry.empty()) rec.geometry.resize(1);
         rec.geometry.front() = g;
         rec.metadata["plate.geometry"] = "from the settings";
+    }
+    // What the device does not declare itself, from the study's device settings.
+    try {
+        const auto all = study_->deviceSettings();
+        if (const DeviceKind* k = deviceKindOf(deviceId_); k && all.count(k->id)) applyDeviceSettings(rec, all.at(k->id));
+    } catch (const std::exception& e) {
+        emit problem(tr("Device settings ignored: %1").arg(QString::fromStdString(e.what())));
     }
     if (rec.load_cells && (opt_.flip_ap || opt_.flip_ml)) {
         // A board turned round: swap the cells so that tl is the subject's front-left again.

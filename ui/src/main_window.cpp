@@ -523,10 +523,27 @@ void MainWindow::printPreview() {
 }
 
 void MainWindow::openSettings() {
-    SettingsDialog d(AppSettings::load(), this);
+    AppSettings initial = AppSettings::load();
+    try {
+        if (study_) {
+            const auto all = study_->deviceSettings();
+            if (all.count("serial")) initial.serialDevice = all.at("serial");
+        }
+    } catch (const std::exception& e) {
+        showMessage(QString::fromStdString(e.what()), 15000);
+    }
+    SettingsDialog d(initial, this);
     if (d.exec() != QDialog::Accepted) return;
     const AppSettings s = d.settings();
     s.save();
+    if (study_) {
+        try {
+            study_->setDeviceSettings("serial", s.serialDevice);
+        } catch (const std::exception& e) {
+            QMessageBox::warning(this, tr("Settings"),
+                                 tr("The study's device settings were not saved: %1").arg(QString::fromStdString(e.what())));
+        }
+    }
     review_->setDisplayUnitsCm(s.cm);
     trends_->setDisplayUnitsCm(s.cm);
     live_->setDisplayUnitsCm(s.cm);

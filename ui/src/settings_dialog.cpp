@@ -93,6 +93,11 @@ SettingsDialog::SettingsDialog(const AppSettings& s, QWidget* parent) : QDialog(
     flipAp_->setChecked(s.flip_ap);
     flipMl_ = new QCheckBox(tr("Reverse the ML axis"), this);
     flipMl_->setChecked(s.flip_ml);
+    // 0: not set (the Balance Board's distances; 0.53 × the patient's height).
+    cellsAp_ = mm("cellsAp", s.serialDevice.cells_ap_m.value_or(0), 0, 2000, tr("Load cells front to back"));
+    cellsMl_ = mm("cellsMl", s.serialDevice.cells_ml_m.value_or(0), 0, 2000, tr("Load cells left to right"));
+    imuHeight_ = mm("imuHeight", s.serialDevice.imu_height_m.value_or(0), 0, 2500, tr("IMU height above the ankle"));
+    for (QDoubleSpinBox* b : {cellsAp_, cellsMl_, imuHeight_}) b->setSpecialValueText(tr("not set"));
     port_ = new QLineEdit(s.serialPort, this);
     port_->setObjectName("serialPort");
     port_->setAccessibleName(tr("Serial port"));
@@ -106,6 +111,15 @@ SettingsDialog::SettingsDialog(const AppSettings& s, QWidget* parent) : QDialog(
     df->addRow(flipAp_);
     df->addRow(flipMl_);
     df->addRow(tr("Serial port:"), port_);
+    auto* serialNote = new QLabel(
+        tr("Serial device of this study, where the device does not declare them itself (protocol "
+           "version 1):"),
+        this);
+    serialNote->setWordWrap(true);
+    df->addRow(serialNote);
+    df->addRow(tr("Load cells, front to back:"), cellsAp_);
+    df->addRow(tr("Load cells, left to right:"), cellsMl_);
+    df->addRow(tr("IMU height above the ankle:"), imuHeight_);
 
     // A choice box: (label, value) items, the current one chosen by value (the first if unknown).
     auto choice = [this](const char* name, const QString& accessible,
@@ -199,6 +213,14 @@ AppSettings SettingsDialog::settings() const {
     s.flip_ap = flipAp_->isChecked();
     s.flip_ml = flipMl_->isChecked();
     s.serialPort = port_->text().trimmed();
+    auto metres = [](const QDoubleSpinBox* b, double minMm) -> std::optional<double> {
+        return b->value() >= minMm ? std::optional<double>(b->value() / 1000.0) : std::nullopt;
+    };
+    s.serialDevice.cells_ap_m = metres(cellsAp_, 1);
+    s.serialDevice.cells_ml_m = metres(cellsMl_, 1);
+    if (!s.serialDevice.cells_ap_m || !s.serialDevice.cells_ml_m)  // both, or neither
+        s.serialDevice.cells_ap_m = s.serialDevice.cells_ml_m = std::nullopt;
+    s.serialDevice.imu_height_m = metres(imuHeight_, 101);  // the analysis needs more than 0.1 m
     s.preset = preset_->currentData().toString();
     s.ellipse = ellipse_->currentData().toString();
     s.comMethod = com_->currentData().toString();

@@ -6,6 +6,7 @@
 
 #include "swaylab/core/conventions.h"
 #include "swaylab/core/types.h"
+#include "swaylab/devices/device_settings.h"
 
 class QComboBox;
 class QDoubleSpinBox;
@@ -19,6 +20,9 @@ struct AppSettings {
     PlateGeometry plate;                    // [m]
     bool flip_ap = false, flip_ml = false;  // load-cell boards mounted the other way round
     QString serialPort = QStringLiteral("/dev/ttyUSB0");
+    /// The study's settings of the serial device (Study::deviceSettings("serial")): what a
+    /// version-1 device cannot declare. Not in QSettings: the main window loads and saves them.
+    DeviceSettings serialDevice;
     QString preset = QStringLiteral("bds");
     QString ellipse = QStringLiteral("prediction");
     QString comMethod = QStringLiteral("ip_filter");
@@ -43,7 +47,7 @@ class SettingsDialog : public QDialog {
 
   private:
     AppSettings initial_;
-    QDoubleSpinBox *len_, *wid_, *oap_, *oml_, *odown_;
+    QDoubleSpinBox *len_, *wid_, *oap_, *oml_, *odown_, *cellsAp_, *cellsMl_, *imuHeight_;
     QCheckBox *flipAp_, *flipMl_, *speak_;
     QLineEdit *port_, *examiner_;
     QComboBox *preset_, *ellipse_, *com_, *anthropometry_, *forceOffset_, *units_, *language_;
