@@ -19,14 +19,17 @@
 #include "swaylab/storage/atomic_file.h"
 #include "swaylab/storage/trial_file.h"
 
+#include <charconv>
+
 namespace swaylab {
 
 namespace {
 std::string csvNumber(double v) {
     if (!std::isfinite(v)) return "";
+    // The shortest text that reads back as the same double: a device's samples exactly as stored.
     char buf[32];
-    std::snprintf(buf, sizeof buf, "%.9g", v);
-    return buf;
+    const auto r = std::to_chars(buf, buf + sizeof buf, v);
+    return std::string(buf, r.ptr);
 }
 
 }  // namespace
@@ -106,9 +109,37 @@ std::string trialCsv(const Recording& rec, const TrialResult& r) {
         cols.push_back({pre + "my[N.m]", &s.my});
         cols.push_back({pre + "mz[N.m]", &s.mz});
     }
+    if (rec.load_cells && rec.load_cells->size() == n) {
+        const LoadCells& c = *rec.load_cells;
+        for (const auto& [name, s] : {std::pair{"tl[N]", &c.tl}, {"tr[N]", &c.tr}, {"bl[N]", &c.bl}, {"br[N]", &c.br}})
+            cols.push_back({name, s});
+    }
     for (const auto& e : rec.extra)
         if (e.values.size() == n)
             cols.push_back({e.name + (e.unit.empty() ? "" : "[" + e.unit + "]"), &e.values});
+    // The IMU's raw channels at its own rate, with its own time column (row i: IMU sample i; the
+    // table is as long as the longer of the two).
+    std::size_t rows = n;
+    if (rec.imu && rec.imu->size() > 0) {
+        const ImuData& m = *rec.imu;
+        Series imuTime = m.time;
+        if (imuTime.size() != m.size()) {
+            imuTime.resize(m.size());
+            const double t0 = time.empty() ? 0.0 : time.front();
+            for (std::size_t i = 0; i < m.size(); ++i) imuTime[i] = t0 + static_cast<double>(i) / m.fs;
+        }
+        owned.push_back(std::move(imuTime));
+        cols.push_back({"imu_time[s]", &owned.back()});
+        cols.push_back({"acc_ap[m/s^2]", &m.acc_ap});
+        cols.push_back({"acc_ml[m/s^2]", &m.acc_ml});
+        cols.push_back({"acc_v[m/s^2]", &m.acc_v});
+        if (m.hasGyro()) {
+            cols.push_back({"gyro_ap[rad/s]", &m.gyro_ap});
+            cols.push_back({"gyro_ml[rad/s]", &m.gyro_ml});
+            cols.push_back({"gyro_v[rad/s]", &m.gyro_v});
+        }
+        rows = std::max(rows, m.size());
+    }
     // Derived series on the raw time base (empty cells outside the analysed stretch).
     const auto offset = static_cast<std::size_t>(std::llround(r.start_time * rec.fs));
     // `s` from plate sample `at` on, shown in the plate samples [lo, hi) only.
@@ -150,7 +181,7 @@ std::string trialCsv(const Recording& rec, const TrialResult& r) {
             cols.push_back({"imu_com_ml[m]", placeFrom(ic->ml, offset, imuAt, imuEnd)});
         }
     }
-    return csvTable(cols, n);
+    return csvTable(cols, rows);
 }
 
 namespace {

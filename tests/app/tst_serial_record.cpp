@@ -34,6 +34,7 @@ struct Recorded {
     QString err;
     std::optional<TrialFileContents> trial;
     std::vector<Sent> sent;
+    QByteArray csv;  // the trial converted to CSV (swaylab-cli convert)
 };
 
 class Emulator {
@@ -100,7 +101,14 @@ Recorded record(const QStringList& emulatorArgs, double seconds, const std::vect
     emu.finish();
     r.sent = emu.sent();
     const QStringList files = QDir(study + "/trials").entryList({"*.h5"}, QDir::Files);
-    if (files.size() == 1) r.trial = readTrialFile((study + "/trials/" + files[0]).toStdString());
+    if (files.size() == 1) {
+        r.trial = readTrialFile((study + "/trials/" + files[0]).toStdString());
+        QProcess conv;
+        conv.start(SWAYLAB_CLI, {"convert", study + "/trials/" + files[0], dir.path() + "/trial.csv"});
+        conv.waitForFinished(60000);
+        QFile csv(dir.path() + "/trial.csv");
+        if (csv.open(QIODevice::ReadOnly)) r.csv = csv.readAll();
+    }
     return r;
 }
 
@@ -160,6 +168,20 @@ class TestSerialRecord : public QObject {
             QCOMPARE(rec.imu->acc_ap[i], imu[i]->values[0]);
             QCOMPARE(rec.imu->gyro_ml[i], imu[i]->values[4]);
         }
+        // The export carries every raw channel: the load cells and the IMU at its own rate, with its
+        // own time column, besides the derived series.
+        const auto rows = r.csv.trimmed().split('\n');
+        QCOMPARE(rows.size(), qsizetype{1 + 600});  // the longer stream: the IMU's 600 samples
+        const auto head = rows[0].split(',');
+        for (const char* col : {"time[s]", "tl[N]", "tr[N]", "bl[N]", "br[N]", "imu_time[s]", "acc_ap[m/s^2]",
+                                "acc_ml[m/s^2]", "acc_v[m/s^2]", "gyro_ap[rad/s]", "gyro_ml[rad/s]", "gyro_v[rad/s]",
+                                "cop_ap[m]"})
+            QVERIFY2(head.contains(col), col);
+        const auto row = rows[10].split(',');
+        QCOMPARE(row[head.indexOf("tl[N]")].toDouble(), rec.load_cells->tl[9]);
+        QCOMPARE(row[head.indexOf("imu_time[s]")].toDouble(), 0.09);
+        QCOMPARE(row[head.indexOf("gyro_ml[rad/s]")].toDouble(), rec.imu->gyro_ml[9]);
+        QVERIFY(rows[600].split(',')[head.indexOf("tl[N]")].isEmpty());  // past the plate's 480 rows
         // The COP of the declared 0.40 × 0.40 m plate is the emulator's true COP (ap 20 mm at 0.3 Hz,
         // ml 10 mm at 0.5 Hz) within what the 0.001-kg resolution allows: each cell off by ≤ q/2, so
         // |ΔCOP| ≤ (a/2 + |COP|)·2q/W.
