@@ -1220,6 +1220,10 @@
         <source>The trial to redo could not be marked rejected: %1</source>
         <translation>La prova da ripetere non ha potuto essere segnata come rifiutata: %1</translation>
     </message>
+    <message>
+        <source>Device settings ignored: %1</source>
+        <translation>Impostazioni del dispositivo ignorate: %1</translation>
+    </message>
 </context>
 <context>
     <name>swaylab::ImportDialog</name>
@@ -1891,6 +1895,14 @@
     <message>
         <source>Phone export folder (phyphox, Sensor Logger)</source>
         <translation>Cartella di un export del telefono (phyphox, Sensor Logger)</translation>
+    </message>
+    <message>
+        <source>Settings</source>
+        <translation>Impostazioni</translation>
+    </message>
+    <message>
+        <source>The study's device settings were not saved: %1</source>
+        <translation>Le impostazioni dei dispositivi dello studio non sono state salvate: %1</translation>
     </message>
 </context>
 <context>
@@ -2942,6 +2954,38 @@ In questo ordine: %2.</translation>
     <message>
         <source>Horizontal force offset:</source>
         <translation>Offset della forza orizzontale:</translation>
+    </message>
+    <message>
+        <source>Load cells front to back</source>
+        <translation>Celle di carico, da davanti a dietro</translation>
+    </message>
+    <message>
+        <source>Load cells left to right</source>
+        <translation>Celle di carico, da sinistra a destra</translation>
+    </message>
+    <message>
+        <source>IMU height above the ankle</source>
+        <translation>Altezza dell'IMU sopra la caviglia</translation>
+    </message>
+    <message>
+        <source>not set</source>
+        <translation>non impostato</translation>
+    </message>
+    <message>
+        <source>Serial device of this study, where the device does not declare them itself (protocol version 1):</source>
+        <translation>Dispositivo seriale di questo studio, dove il dispositivo non li dichiara da sé (protocollo versione 1):</translation>
+    </message>
+    <message>
+        <source>Load cells, front to back:</source>
+        <translation>Celle di carico, da davanti a dietro:</translation>
+    </message>
+    <message>
+        <source>Load cells, left to right:</source>
+        <translation>Celle di carico, da sinistra a destra:</translation>
+    </message>
+    <message>
+        <source>IMU height above the ankle:</source>
+        <translation>Altezza dell'IMU sopra la caviglia:</translation>
     </message>
 </context>
 <context>
