@@ -557,11 +557,13 @@ int cmdRecord(const std::vector<std::string>& args) {
         }
         // The trial's length is the device's: its time stamps, not the wall clock.
         const auto until = recordedUntil(rec);
-        const double origin = rec.time.empty() ? (rec.imu && !rec.imu->time.empty() ? rec.imu->time.front() : 0.0)
-                                               : rec.time.front();
+        const double origin = rec.time.empty()
+                                  ? (rec.imu && !rec.imu->time.empty() ? rec.imu->time.front() : 0.0)
+                                  : rec.time.front();
         const bool done = until && *until - origin >= duration - 1e-9;
         // A device that stops delivering without saying so: the wall clock as the last resort.
-        if (!done && !finished && clock.isValid() && clock.elapsed() > static_cast<qint64>(duration * 1000) + 5000)
+        if (!done && !finished && clock.isValid() &&
+            clock.elapsed() > static_cast<qint64>(duration * 1000) + 5000)
             failure = QStringLiteral("the device delivered %1 s of the %2 s in %3 s")
                           .arg(until ? *until - origin : 0.0, 0, 'f', 2)
                           .arg(duration)
@@ -588,8 +590,8 @@ int cmdRecord(const std::vector<std::string>& args) {
     if (const auto all = study.deviceSettings(); all.count(deviceKindOf(dev)->id))
         applyDeviceSettings(rec, all.at(deviceKindOf(dev)->id));
     // Exactly --duration of the device's time (a device sends on to the stop command).
-    const double origin =
-        rec.time.empty() ? (rec.imu && !rec.imu->time.empty() ? rec.imu->time.front() : 0.0) : rec.time.front();
+    const double origin = rec.time.empty() ? (rec.imu && !rec.imu->time.empty() ? rec.imu->time.front() : 0.0)
+                                           : rec.time.front();
     truncateRecording(rec, origin + duration);
     rec.subject.height_m = pt->height_cm / 100.0;
     rec.subject.mass_kg = pt->mass_kg;
@@ -626,7 +628,8 @@ int cmdDevices(const std::vector<std::string>& args) {
             "wins; each trial records where its values came from.");
         return 0;
     }
-    const auto p = parse("devices", args, {{"study", true}, {"cells", true}, {"imu-height", true}, {"json", false}});
+    const auto p =
+        parse("devices", args, {{"study", true}, {"cells", true}, {"imu-height", true}, {"json", false}});
     const auto dir = p.get("study");
     if (!dir) throw UsageError("devices: --study DIR is required");
     if (p.positional.empty()) throw UsageError("devices: expected list, set KIND or clear KIND");
@@ -641,10 +644,12 @@ int cmdDevices(const std::vector<std::string>& args) {
             std::fputs(QJsonDocument(o).toJson().constData(), stdout);
         } else {
             for (const auto& [k, s] : all)
-                std::printf("%s	cells %s	imu height %s\n", k.c_str(),
-                            s.cells_ap_m ? (std::to_string(*s.cells_ap_m) + " x " + std::to_string(*s.cells_ml_m)).c_str()
-                                         : "-",
-                            s.imu_height_m ? (std::to_string(*s.imu_height_m) + " m").c_str() : "-");
+                std::printf(
+                    "%s	cells %s	imu height %s\n", k.c_str(),
+                    s.cells_ap_m
+                        ? (std::to_string(*s.cells_ap_m) + " x " + std::to_string(*s.cells_ml_m)).c_str()
+                        : "-",
+                    s.imu_height_m ? (std::to_string(*s.imu_height_m) + " m").c_str() : "-");
         }
         return 0;
     }
@@ -652,7 +657,8 @@ int cmdDevices(const std::vector<std::string>& args) {
         throw UsageError("devices: expected list, set KIND or clear KIND");
     const std::string kind = p.positional[1];
     if (!deviceKindOf(kind) || kind.find(':') != std::string::npos)
-        throw UsageError("devices " + verb + ": '" + kind + "' is no kind of device (" + deviceSpecForms() + ")");
+        throw UsageError("devices " + verb + ": '" + kind + "' is no kind of device (" + deviceSpecForms() +
+                         ")");
     DeviceSettings s;
     if (verb == "set") {
         auto all = study.deviceSettings();
@@ -669,7 +675,8 @@ int cmdDevices(const std::vector<std::string>& args) {
             s.cells_ml_m = ml;
         }
         if (const auto h = p.number("imu-height")) {
-            if (!(*h > 0.1 && *h <= 2.5)) throw UsageError("devices set: --imu-height expects metres in (0.1, 2.5]");
+            if (!(*h > 0.1 && *h <= 2.5))
+                throw UsageError("devices set: --imu-height expects metres in (0.1, 2.5]");
             s.imu_height_m = *h;
         }
         if (!p.get("cells") && !p.get("imu-height"))

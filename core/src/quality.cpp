@@ -162,24 +162,29 @@ void checkLink(const std::map<std::string, std::string>& md, QualityReport& q) {
                 const auto colon = one.find(':'), dash = one.find('-', one.find(':') + 1);
                 if (colon != std::string::npos && dash != std::string::npos) {
                     try {
-                        spans.push_back({std::stod(one.substr(colon + 1, dash - colon - 1)), std::stod(one.substr(dash + 1))});
+                        spans.push_back({std::stod(one.substr(colon + 1, dash - colon - 1)),
+                                         std::stod(one.substr(dash + 1))});
                     } catch (const std::exception&) {
                     }
                 }
                 b = e + 1;
             }
-            std::sort(spans.begin(), spans.end(), [](const TimeSpan& a, const TimeSpan& c) { return a.start_s < c.start_s; });
+            std::sort(spans.begin(), spans.end(),
+                      [](const TimeSpan& a, const TimeSpan& c) { return a.start_s < c.start_s; });
         }
-        q.add({"link_lost", Severity::Warning, lost, spans.empty() ? 0.0 : spans.front().start_s,
-               coded(quality_text::kLinkLost, {std::to_string(lost), std::to_string(count(link_key::kGaps))})})
+        q.add(
+             {"link_lost", Severity::Warning, lost, spans.empty() ? 0.0 : spans.front().start_s,
+              coded(quality_text::kLinkLost, {std::to_string(lost), std::to_string(count(link_key::kGaps))})})
             .spans = std::move(spans);
     }
     const std::size_t sum = count(link_key::kChecksum), junk = count(link_key::kGarbage);
     if (sum + junk)
         q.add({"link_corrupt", Severity::Warning, sum + junk, 0,
-               coded(quality_text::kLinkCorrupt, {std::to_string(sum + junk), std::to_string(sum), std::to_string(junk)})});
+               coded(quality_text::kLinkCorrupt,
+                     {std::to_string(sum + junk), std::to_string(sum), std::to_string(junk)})});
     if (const std::size_t late = count(link_key::kLate) + count(link_key::kDuplicate))
-        q.add({"link_late", Severity::Warning, late, 0, coded(quality_text::kLinkLate, {std::to_string(late)})});
+        q.add({"link_late", Severity::Warning, late, 0,
+               coded(quality_text::kLinkLate, {std::to_string(late)})});
     if (const auto it = md.find(link_key::kEndedEarly); it != md.end() && !it->second.empty())
         q.add({"ended_early", Severity::Warning, 0, 0, coded(quality_text::kEndedEarly, {it->second})});
 }

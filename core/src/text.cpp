@@ -101,12 +101,14 @@ const std::vector<TextTemplate>& textTemplates() {
         {"mass_out_of_range", SWAYLAB_TR_NOOP("Quality", "mass %1 kg is outside 10–300 kg")},
         {"no_crossing", SWAYLAB_TR_NOOP("Quality", "fits do not intersect within the lag range")},
         {"link_lost",
-         SWAYLAB_TR_NOOP("Quality",
-                         "%1 sample(s) lost on the device's link in %2 gap(s); the time axis keeps the gaps")},
+         SWAYLAB_TR_NOOP(
+             "Quality", "%1 sample(s) lost on the device's link in %2 gap(s); the time axis keeps the gaps")},
         {"link_corrupt",
-         SWAYLAB_TR_NOOP("Quality",
-                         "%1 line(s) from the device dropped: %2 with a wrong checksum, %3 not protocol lines")},
-        {"link_late", SWAYLAB_TR_NOOP("Quality", "%1 sample(s) from the device came late or twice (dropped)")},
+         SWAYLAB_TR_NOOP(
+             "Quality",
+             "%1 line(s) from the device dropped: %2 with a wrong checksum, %3 not protocol lines")},
+        {"link_late",
+         SWAYLAB_TR_NOOP("Quality", "%1 sample(s) from the device came late or twice (dropped)")},
         {"ended_early", SWAYLAB_TR_NOOP("Quality", "the recording ended early: %1")},
     };
     return all;

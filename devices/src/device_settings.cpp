@@ -13,8 +13,8 @@ std::optional<double> metres(const QJsonObject& o, const char* key, double lo, d
     const QJsonValue v = o.value(QLatin1String(key));
     if (v.isUndefined() || v.isNull()) return std::nullopt;
     if (!v.isDouble() || !(v.toDouble() > lo && v.toDouble() <= hi))
-        throw std::invalid_argument(std::string(key) + ": expected a number of metres in (" + std::to_string(lo) +
-                                    ", " + std::to_string(hi) + "]");
+        throw std::invalid_argument(std::string(key) + ": expected a number of metres in (" +
+                                    std::to_string(lo) + ", " + std::to_string(hi) + "]");
     return v.toDouble();
 }
 }  // namespace

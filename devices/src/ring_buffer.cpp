@@ -72,8 +72,10 @@ void truncateRecording(Recording& r, double end_s) {
     for (SixAxis& p : r.plates)
         for (Series* s : {&p.fx, &p.fy, &p.fz, &p.mx, &p.my, &p.mz}) cut(*s, k);
     if (r.load_cells)
-        for (Series* s : {&r.load_cells->tl, &r.load_cells->tr, &r.load_cells->bl, &r.load_cells->br}) cut(*s, k);
-    for (Series* s : {&r.cop_ap, &r.cop_ml, &r.truth_com_ap, &r.truth_com_ml, &r.truth_cop_ap, &r.truth_cop_ml})
+        for (Series* s : {&r.load_cells->tl, &r.load_cells->tr, &r.load_cells->bl, &r.load_cells->br})
+            cut(*s, k);
+    for (Series* s :
+         {&r.cop_ap, &r.cop_ml, &r.truth_com_ap, &r.truth_com_ml, &r.truth_cop_ap, &r.truth_cop_ml})
         cut(*s, k);
     for (ExtraChannel& e : r.extra) cut(e.values, k);
     if (r.imu) {

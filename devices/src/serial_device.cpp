@@ -144,7 +144,8 @@ void SerialDevice::handleLine(const QByteArray& line) {
     const bool running = state() == DeviceState::Running;
     if (!running && !line.startsWith("#SWAYLAB,")) return;
     const bool hadHeader = decoder_.header().has_value();
-    const serial::Decoder::Event ev = decoder_.feed(std::string_view(line.constData(), static_cast<size_t>(line.size())));
+    const serial::Decoder::Event ev =
+        decoder_.feed(std::string_view(line.constData(), static_cast<size_t>(line.size())));
     using E = serial::Decoder::Event;
     switch (ev) {
         case E::Fatal:
@@ -160,7 +161,11 @@ void SerialDevice::handleLine(const QByteArray& line) {
                 descriptor_.imu_rate_hz = h.hasImu() ? (h.one_stream ? h.plate.rate_hz : h.imu.rate_hz) : 0;
                 for (const serial::Stream* s : {&h.plate, &h.imu})
                     for (const serial::Channel& c : s->channels)
-                        descriptor_.channels.push_back({c.name, "", "", c.name.rfind("acc", 0) == 0 || c.name.rfind("gyro", 0) == 0 ? "imu" : h.hasLoadCells() ? "load_cells" : "plate"});
+                        descriptor_.channels.push_back(
+                            {c.name, "", "",
+                             c.name.rfind("acc", 0) == 0 || c.name.rfind("gyro", 0) == 0 ? "imu"
+                             : h.hasLoadCells()                                          ? "load_cells"
+                                                                                         : "plate"});
             }
             if (startWanted_ && !started_) {
                 started_ = true;
@@ -210,7 +215,10 @@ void SerialDevice::report(Kind k, bool now) {
                       .arg(detail);
             break;
         case Checksum:
-            msg = QStringLiteral("%1: %2 line(s) with a wrong checksum dropped (%3 in all)").arg(path_).arg(n).arg(c.checksum);
+            msg = QStringLiteral("%1: %2 line(s) with a wrong checksum dropped (%3 in all)")
+                      .arg(path_)
+                      .arg(n)
+                      .arg(c.checksum);
             break;
         case Gap:
             msg = QStringLiteral("%1: %2 sequence gap(s), %3 sample(s) lost in all (last: %4)")
@@ -223,7 +231,8 @@ void SerialDevice::report(Kind k, bool now) {
             msg = QStringLiteral("%1: %2 late sample(s) dropped (last: %3)").arg(path_).arg(n).arg(detail);
             break;
         case Duplicate:
-            msg = QStringLiteral("%1: %2 repeated sample(s) dropped (last: %3)").arg(path_).arg(n).arg(detail);
+            msg =
+                QStringLiteral("%1: %2 repeated sample(s) dropped (last: %3)").arg(path_).arg(n).arg(detail);
             break;
         case Kinds:
             return;
@@ -241,8 +250,9 @@ void SerialDevice::onTick() {
     if (!decoder_.header()) {
         if (opened_.elapsed() >= static_cast<qint64>(kHeaderTimeoutS * 1000)) {
             const auto before = decoder_.counters().before_header;
-            end(QStringLiteral("%1: no SwayLab header within %2 s of opening (%3 line(s) received, %4 of them "
-                               "data lines; is the baud rate %5 right, and does the device answer '?'?)")
+            end(QStringLiteral(
+                    "%1: no SwayLab header within %2 s of opening (%3 line(s) received, %4 of them "
+                    "data lines; is the baud rate %5 right, and does the device answer '?'?)")
                     .arg(path_)
                     .arg(kHeaderTimeoutS)
                     .arg(decoder_.counters().lines)
@@ -297,7 +307,9 @@ void SerialDevice::flushBlock(bool evenIfEmpty) {
                 for (double& v : *ch[c]) v -= tare_[c];
     }
     SampleBlock sb;
-    sb.device_time = !b.time.empty() ? b.time.front() : b.imu && !b.imu->time.empty() ? b.imu->time.front() : 0.0;
+    sb.device_time = !b.time.empty()                 ? b.time.front()
+                     : b.imu && !b.imu->time.empty() ? b.imu->time.front()
+                                                     : 0.0;
     sb.data = std::move(b);
     deliver(std::move(sb));
 }

@@ -19,10 +19,10 @@ struct Known {
     Role role;
 };
 constexpr Known kChannels[] = {
-    {"tl", Role::LoadCell},   {"tr", Role::LoadCell}, {"bl", Role::LoadCell},   {"br", Role::LoadCell},
-    {"fx", Role::Force},      {"fy", Role::Force},    {"fz", Role::Force},      {"mx", Role::Moment},
-    {"my", Role::Moment},     {"mz", Role::Moment},   {"acc_ap", Role::Acc},    {"acc_ml", Role::Acc},
-    {"acc_v", Role::Acc},     {"gyro_ap", Role::Gyro}, {"gyro_ml", Role::Gyro}, {"gyro_v", Role::Gyro},
+    {"tl", Role::LoadCell}, {"tr", Role::LoadCell},  {"bl", Role::LoadCell},  {"br", Role::LoadCell},
+    {"fx", Role::Force},    {"fy", Role::Force},     {"fz", Role::Force},     {"mx", Role::Moment},
+    {"my", Role::Moment},   {"mz", Role::Moment},    {"acc_ap", Role::Acc},   {"acc_ml", Role::Acc},
+    {"acc_v", Role::Acc},   {"gyro_ap", Role::Gyro}, {"gyro_ml", Role::Gyro}, {"gyro_v", Role::Gyro},
 };
 
 std::optional<Role> roleOf(std::string_view name) {
@@ -37,8 +37,11 @@ struct Unit {
 };
 // docs/serial-protocol.md §3, "Units".
 const std::vector<Unit>& unitsOf(Role r) {
-    static const std::vector<Unit> force = {
-        {"N", 1.0}, {"kN", 1000.0}, {"kg", kStandardGravity}, {"kgf", kStandardGravity}, {"lbf", 4.4482216152605}};
+    static const std::vector<Unit> force = {{"N", 1.0},
+                                            {"kN", 1000.0},
+                                            {"kg", kStandardGravity},
+                                            {"kgf", kStandardGravity},
+                                            {"lbf", 4.4482216152605}};
     static const std::vector<Unit> moment = {
         {"N.m", 1.0}, {"Nm", 1.0}, {"N.mm", 1e-3}, {"Nmm", 1e-3}, {"lbf.in", 0.1129848290276167}};
     static const std::vector<Unit> acc = {
@@ -149,11 +152,11 @@ std::string channel(std::string_view c, int version, Channel& out) {
         out.to_si = 1.0;  // v1: SI when no unit is given
     } else {
         const auto& units = unitsOf(*role);
-        const auto u = std::find_if(units.begin(), units.end(),
-                                    [&](const Unit& x) { return out.unit == x.unit; });
+        const auto u =
+            std::find_if(units.begin(), units.end(), [&](const Unit& x) { return out.unit == x.unit; });
         if (u == units.end())
-            return "channel " + out.name + ": unit '" + out.unit + "' is not known (accepted: " +
-                   unitList(*role) + ")";
+            return "channel " + out.name + ": unit '" + out.unit +
+                   "' is not known (accepted: " + unitList(*role) + ")";
         out.to_si = u->to_si;
     }
     if (version == 2) out.resolution = *number(rest.substr(1)) * out.to_si;
@@ -205,7 +208,8 @@ std::string checkSets(const Header& h) {
             return "load cells incomplete: missing " + m + " (four load cells need tl tr bl br)";
     if (six)
         if (const auto m = missing({"fx", "fy", "fz", "mx", "my"}); !m.empty())
-            return "six-axis plate incomplete: missing " + m + " (a six-axis plate needs fx fy fz mx my, mz optional)";
+            return "six-axis plate incomplete: missing " + m +
+                   " (a six-axis plate needs fx fy fz mx my, mz optional)";
     if (any({"acc_ap", "acc_ml", "acc_v", "gyro_ap", "gyro_ml", "gyro_v"})) {
         if (const auto m = missing({"acc_ap", "acc_ml", "acc_v"}); !m.empty())
             return "IMU incomplete: missing " + m + " (an IMU needs acc_ap acc_ml acc_v)";
@@ -277,12 +281,14 @@ Line headerLine(std::string_view line, bool checked) {
         } else if (key == "PCH" || key == "ICH") {
             e = channels(v, 2, key == "PCH" ? h.plate : h.imu);
         } else if (key == "CELLS") {
-            if (!pair(v, h.cells_ap_m, h.cells_ml_m)) e = "CELLS must be <ap>x<ml> in metres, each in (0, 10)";
+            if (!pair(v, h.cells_ap_m, h.cells_ml_m))
+                e = "CELLS must be <ap>x<ml> in metres, each in (0, 10)";
         } else if (key == "SIZE") {
             if (!pair(v, h.size_ap_m, h.size_ml_m)) e = "SIZE must be <ap>x<ml> in metres, each in (0, 10)";
         } else if (key == "DEPTH") {
             h.depth_m = number(v);
-            if (!h.depth_m || *h.depth_m < 0 || *h.depth_m > 1) e = "DEPTH must be a number of metres in [0, 1]";
+            if (!h.depth_m || *h.depth_m < 0 || *h.depth_m > 1)
+                e = "DEPTH must be a number of metres in [0, 1]";
         } else if (key == "IMU_HEIGHT") {
             h.imu_height_m = number(v);
             if (!h.imu_height_m || *h.imu_height_m <= 0 || *h.imu_height_m > 3)
@@ -407,8 +413,9 @@ Decoder::Event Decoder::feed(std::string_view text) {
     const Line l = parseLine(text);
     switch (l.kind) {
         case Line::BadHeader:
-            fail(counters_.samples() > 0 ? "while recording, the device sent a header the host refuses: " + l.error
-                                         : l.error);
+            fail(counters_.samples() > 0
+                     ? "while recording, the device sent a header the host refuses: " + l.error
+                     : l.error);
             return Event::Fatal;
         case Line::Header:
             if (header_ && header_->text != l.header.text) {
@@ -470,7 +477,8 @@ Decoder::Event Decoder::feed(std::string_view text) {
             counters_.lost += index;
             if (gapSpans_.size() < kMaxFlagSpans)
                 gapSpans_.push_back(letter + ":0-" + std::to_string(static_cast<double>(index) / s.rate_hz));
-            detail_ = std::to_string(index) + " sample(s) lost before " + letter + "#" + std::to_string(l.seq);
+            detail_ =
+                std::to_string(index) + " sample(s) lost before " + letter + "#" + std::to_string(l.seq);
             ev = Event::Gap;
         }
     } else {
@@ -490,9 +498,11 @@ Decoder::Event Decoder::feed(std::string_view text) {
             ++counters_.gaps;
             counters_.lost += delta - 1;
             if (gapSpans_.size() < kMaxFlagSpans)
-                gapSpans_.push_back(letter + ":" + std::to_string(static_cast<double>(st.index + 1) / s.rate_hz) +
-                                    "-" + std::to_string(static_cast<double>(index) / s.rate_hz));
-            detail_ = std::to_string(delta - 1) + " sample(s) lost before " + letter + "#" + std::to_string(l.seq);
+                gapSpans_.push_back(letter + ":" +
+                                    std::to_string(static_cast<double>(st.index + 1) / s.rate_hz) + "-" +
+                                    std::to_string(static_cast<double>(index) / s.rate_hz));
+            detail_ =
+                std::to_string(delta - 1) + " sample(s) lost before " + letter + "#" + std::to_string(l.seq);
             ev = Event::Gap;
         }
     }
@@ -580,9 +590,11 @@ std::map<std::string, std::string> Decoder::metadata() const {
             }
         if (h.imu_height_m) m["imu.height_m"] = std::to_string(*h.imu_height_m);
         if (h.hasLoadCells())
-            m["load_cells.geometry"] = h.cells_ap_m ? "from the device's header" : "Wii Balance Board (default)";
+            m["load_cells.geometry"] =
+                h.cells_ap_m ? "from the device's header" : "Wii Balance Board (default)";
         if (h.hasSixAxis())
-            m["plate.geometry"] = h.depth_m ? "from the device's header" : "transducer at the surface (default)";
+            m["plate.geometry"] =
+                h.depth_m ? "from the device's header" : "transducer at the surface (default)";
     }
     m[link_key::kLost] = std::to_string(counters_.lost);
     m[link_key::kGaps] = std::to_string(counters_.gaps);

@@ -111,7 +111,8 @@ std::string trialCsv(const Recording& rec, const TrialResult& r) {
     }
     if (rec.load_cells && rec.load_cells->size() == n) {
         const LoadCells& c = *rec.load_cells;
-        for (const auto& [name, s] : {std::pair{"tl[N]", &c.tl}, {"tr[N]", &c.tr}, {"bl[N]", &c.bl}, {"br[N]", &c.br}})
+        for (const auto& [name, s] :
+             {std::pair{"tl[N]", &c.tl}, {"tr[N]", &c.tr}, {"bl[N]", &c.bl}, {"br[N]", &c.br}})
             cols.push_back({name, s});
     }
     for (const auto& e : rec.extra)

@@ -342,7 +342,12 @@ RecoveredJournal readJournal(const std::string& path) {
             if (end - p < 5) return 0;
             const std::uint8_t id = static_cast<std::uint8_t>(b[p]);
             const std::uint32_t n = u32(p + 1);
-            const std::size_t ch = id == 1 ? 6 : id == 2 ? 4 : id == 3 ? 6 : id == 4 || id == 5 ? 1 : id == 6 ? 3 : 0;
+            const std::size_t ch = id == 1              ? 6
+                                   : id == 2            ? 4
+                                   : id == 3            ? 6
+                                   : id == 4 || id == 5 ? 1
+                                   : id == 6            ? 3
+                                                        : 0;
             p += 5;
             if (ch == 0 || static_cast<std::size_t>(n) * ch * 8 > end - p) return 0;
             groups.push_back({id, n, p});

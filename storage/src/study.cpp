@@ -165,7 +165,8 @@ std::map<std::string, DeviceSettings> Study::deviceSettings() const {
     QFile f(path);
     if (!f.exists()) return out;
     if (!f.open(QIODevice::ReadOnly))
-        throw StorageError(path.toStdString() + ": cannot read the device settings: " + f.errorString().toStdString());
+        throw StorageError(path.toStdString() +
+                           ": cannot read the device settings: " + f.errorString().toStdString());
     QJsonParseError err;
     const QJsonDocument doc = QJsonDocument::fromJson(f.readAll(), &err);
     if (err.error != QJsonParseError::NoError || !doc.isObject())
@@ -174,8 +175,8 @@ std::map<std::string, DeviceSettings> Study::deviceSettings() const {
     const QJsonObject root = doc.object();
     for (auto it = root.begin(); it != root.end(); ++it) {
         if (!deviceKindOf(it.key().toStdString()))
-            throw StorageError(path.toStdString() + ": '" + it.key().toStdString() + "' is no kind of device (" +
-                               deviceSpecForms() + ")");
+            throw StorageError(path.toStdString() + ": '" + it.key().toStdString() +
+                               "' is no kind of device (" + deviceSpecForms() + ")");
         try {
             out[it.key().toStdString()] = deviceSettingsFromJson(it.value().toObject());
         } catch (const std::invalid_argument& e) {
@@ -186,7 +187,8 @@ std::map<std::string, DeviceSettings> Study::deviceSettings() const {
 }
 
 void Study::setDeviceSettings(const std::string& kind, const DeviceSettings& s) {
-    if (!deviceKindOf(kind)) throw StorageError("'" + kind + "' is no kind of device (" + deviceSpecForms() + ")");
+    if (!deviceKindOf(kind))
+        throw StorageError("'" + kind + "' is no kind of device (" + deviceSpecForms() + ")");
     auto all = deviceSettings();
     if (s.empty())
         all.erase(kind);

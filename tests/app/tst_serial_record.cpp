@@ -39,10 +39,11 @@ struct Recorded {
 
 class Emulator {
   public:
-    Emulator(const QString& dir, const QStringList& args) : link_(dir + "/device"), truth_(dir + "/truth.csv") {
+    Emulator(const QString& dir, const QStringList& args)
+        : link_(dir + "/device"), truth_(dir + "/truth.csv") {
         p_.setProcessChannelMode(QProcess::ForwardedErrorChannel);
-        p_.start("python3", QStringList{SWAYLAB_SOURCE_DIR "/tools/serial-emulator", "--link", link_, "--truth",
-                                        truth_, "--lifetime", "40"} +
+        p_.start("python3", QStringList{SWAYLAB_SOURCE_DIR "/tools/serial-emulator", "--link", link_,
+                                        "--truth", truth_, "--lifetime", "40"} +
                                 args);
         p_.waitForReadyRead(10000);  // the device's path: it is ready
     }
@@ -75,13 +76,14 @@ class Emulator {
 };
 
 // `before`: CLI commands run on the study first (each given its --study).
-Recorded record(const QStringList& emulatorArgs, double seconds, const std::vector<QStringList>& before = {}) {
+Recorded record(const QStringList& emulatorArgs, double seconds,
+                const std::vector<QStringList>& before = {}) {
     Recorded r;
     QTemporaryDir dir;
     const QString study = dir.path() + "/study";
     QProcess add;
-    add.start(SWAYLAB_CLI, {"patients", "--study", study, "add", "--name", "Serial Patient", "--height-cm", "175",
-                            "--mass-kg", "70", "--mrn", "S1"});
+    add.start(SWAYLAB_CLI, {"patients", "--study", study, "add", "--name", "Serial Patient", "--height-cm",
+                            "175", "--mass-kg", "70", "--mrn", "S1"});
     add.waitForFinished(30000);
     for (QStringList c : before) {
         c.insert(1, "--study");
@@ -93,8 +95,9 @@ Recorded record(const QStringList& emulatorArgs, double seconds, const std::vect
     }
     Emulator emu(dir.path(), emulatorArgs);
     QProcess rec;
-    rec.start(SWAYLAB_CLI, QStringList{"record", "--study", study, "--patient", "S1", "--protocol", "quiet-stance",
-                                       "--device", "serial:" + emu.link(), "--duration", QString::number(seconds)});
+    rec.start(SWAYLAB_CLI,
+              QStringList{"record", "--study", study, "--patient", "S1", "--protocol", "quiet-stance",
+                          "--device", "serial:" + emu.link(), "--duration", QString::number(seconds)});
     rec.waitForFinished(60000);
     r.code = rec.exitCode();
     r.err += QString::fromUtf8(rec.readAllStandardError());
@@ -139,9 +142,10 @@ class TestSerialRecord : public QObject {
     }
     void twoRatesRecordBitExactWithTheTrueCop() {
         // Four load cells 0.40 × 0.40 m printed in kilograms (0.001 kg) at 80 Hz, the IMU at 100 Hz.
-        const auto r = record({"--plate", "cells", "--cells", "0.400x0.400", "--force-unit", "kg", "--force-resolution",
-                               "0.001", "--plate-rate", "80", "--imu", "--imu-rate", "100", "--imu-height", "0.55"},
-                              6);
+        const auto r =
+            record({"--plate", "cells", "--cells", "0.400x0.400", "--force-unit", "kg", "--force-resolution",
+                    "0.001", "--plate-rate", "80", "--imu", "--imu-rate", "100", "--imu-height", "0.55"},
+                   6);
         QVERIFY2(r.code == 0, qPrintable(r.err));
         QVERIFY(r.trial);
         const Recording& rec = r.trial->recording;
@@ -173,9 +177,9 @@ class TestSerialRecord : public QObject {
         const auto rows = r.csv.trimmed().split('\n');
         QCOMPARE(rows.size(), qsizetype{1 + 600});  // the longer stream: the IMU's 600 samples
         const auto head = rows[0].split(',');
-        for (const char* col : {"time[s]", "tl[N]", "tr[N]", "bl[N]", "br[N]", "imu_time[s]", "acc_ap[m/s^2]",
-                                "acc_ml[m/s^2]", "acc_v[m/s^2]", "gyro_ap[rad/s]", "gyro_ml[rad/s]", "gyro_v[rad/s]",
-                                "cop_ap[m]"})
+        for (const char* col :
+             {"time[s]", "tl[N]", "tr[N]", "bl[N]", "br[N]", "imu_time[s]", "acc_ap[m/s^2]", "acc_ml[m/s^2]",
+              "acc_v[m/s^2]", "gyro_ap[rad/s]", "gyro_ml[rad/s]", "gyro_v[rad/s]", "cop_ap[m]"})
             QVERIFY2(head.contains(col), col);
         const auto row = rows[10].split(',');
         QCOMPARE(row[head.indexOf("tl[N]")].toDouble(), rec.load_cells->tl[9]);
@@ -217,14 +221,17 @@ class TestSerialRecord : public QObject {
             double mx = 0, my = 0;
             for (std::size_t i = 0; i < x.size(); ++i) mx += x[i] / x.size(), my += y[i] / y.size();
             double sxy = 0, sxx = 0;
-            for (std::size_t i = 0; i < x.size(); ++i) sxy += (x[i] - mx) * (y[i] - my), sxx += (x[i] - mx) * (x[i] - mx);
+            for (std::size_t i = 0; i < x.size(); ++i)
+                sxy += (x[i] - mx) * (y[i] - my), sxx += (x[i] - mx) * (x[i] - mx);
             const double gain = sxy / sxx;
             qInfo("IMU angle gain %s %.4f", ap ? "ap" : "ml", gain);
-            QVERIFY2(std::abs(gain - 1.0) < 0.05, qPrintable(QString("%1 gain %2").arg(ap ? "ap" : "ml").arg(gain)));
+            QVERIFY2(std::abs(gain - 1.0) < 0.05,
+                     qPrintable(QString("%1 gain %2").arg(ap ? "ap" : "ml").arg(gain)));
         }
     }
     void checksumGarbageAndAGapAreFlaggedAndNothingReceivedIsLost() {
-        const auto r = record({"--fault", "checksum@1", "--fault", "garbage@1.2", "--fault", "gap@1.5:20"}, 4);
+        const auto r =
+            record({"--fault", "checksum@1", "--fault", "garbage@1.2", "--fault", "gap@1.5:20"}, 4);
         QVERIFY2(r.code == 0, qPrintable(r.err));
         QVERIFY(r.trial);
         const Recording& rec = r.trial->recording;
@@ -274,17 +281,21 @@ class TestSerialRecord : public QObject {
             QVERIFY2(clock.elapsed() < 8000, "stopped ~1 s after the last sample, not at 10 s");
             QVERIFY(r.trial);
             QCOMPARE(QString::fromStdString(r.trial->info.status), QString("incomplete"));
-            QVERIFY2(QString::fromStdString(r.trial->info.notes).contains("silent"), r.trial->info.notes.c_str());
+            QVERIFY2(QString::fromStdString(r.trial->info.notes).contains("silent"),
+                     r.trial->info.notes.c_str());
             const QualityFlag* f = flag(*r.trial, "ended_early");
             QVERIFY(f);
             QVERIFY(f->message().find("no sample for 1 s") != std::string::npos);
             // What came before it: all of it, as sent.
             const Recording& rec = r.trial->recording;
             const double at = fault[0] == 'p' ? 1.0 : 1.5;
-            QVERIFY2(std::abs(static_cast<double>(rec.samples()) - at * 100) <= 3, qPrintable(QString::number(rec.samples())));
+            QVERIFY2(std::abs(static_cast<double>(rec.samples()) - at * 100) <= 3,
+                     qPrintable(QString::number(rec.samples())));
             const auto sent = stream(r.sent, 'P');
-            for (std::size_t i = 0; i < rec.samples(); ++i) QCOMPARE(rec.load_cells->br[i], sent[i]->values[3]);
-            QCOMPARE(r.trial->recording.metadata.at("acquisition.requested_s").substr(0, 2), std::string("10"));
+            for (std::size_t i = 0; i < rec.samples(); ++i)
+                QCOMPARE(rec.load_cells->br[i], sent[i]->values[3]);
+            QCOMPARE(r.trial->recording.metadata.at("acquisition.requested_s").substr(0, 2),
+                     std::string("10"));
         }
     }
     void noHeaderGivesOneMessageAndAClearStop() {
@@ -328,7 +339,8 @@ class TestSerialRecord : public QObject {
         QCOMPARE(r.code, 1);
         QVERIFY(r.trial);
         QCOMPARE(QString::fromStdString(r.trial->info.status), QString("incomplete"));
-        QVERIFY2(QString::fromStdString(r.trial->info.notes).contains("disconnected"), r.trial->info.notes.c_str());
+        QVERIFY2(QString::fromStdString(r.trial->info.notes).contains("disconnected"),
+                 r.trial->info.notes.c_str());
         const Recording& rec = r.trial->recording;
         const auto sent = stream(r.sent, 'P');
         QVERIFY(std::abs(static_cast<double>(rec.samples()) - 150) <= 3);
@@ -365,8 +377,8 @@ class TestSerialRecord : public QObject {
         const QStringList emu = {"--version", "1", "--imu", "--imu-height", "0.60"};
         for (const bool set : {false, true}) {
             const auto r = record(emu, 4,
-                                  set ? std::vector<QStringList>{{"devices", "set", "serial", "--cells", "0.40x0.40",
-                                                                  "--imu-height", "0.60"}}
+                                  set ? std::vector<QStringList>{{"devices", "set", "serial", "--cells",
+                                                                  "0.40x0.40", "--imu-height", "0.60"}}
                                       : std::vector<QStringList>{});
             QVERIFY2(r.code == 0, qPrintable(r.err));
             const Recording& rec = r.trial->recording;
@@ -377,10 +389,12 @@ class TestSerialRecord : public QObject {
             const CopSeries c = copFromLoadCells(*rec.load_cells, 20.0);
             double ss = 0, cc = 0, sc = 0, sy = 0, cy = 0;
             for (std::size_t i = 0; i < c.ap.size(); ++i) {
-                const double s = std::sin(2 * M_PI * 0.3 * rec.time[i]), k = std::cos(2 * M_PI * 0.3 * rec.time[i]);
+                const double s = std::sin(2 * M_PI * 0.3 * rec.time[i]),
+                             k = std::cos(2 * M_PI * 0.3 * rec.time[i]);
                 ss += s * s, cc += k * k, sc += s * k, sy += s * c.ap[i], cy += k * c.ap[i];
             }
-            const double det = ss * cc - sc * sc, a = (sy * cc - cy * sc) / det, b = (cy * ss - sy * sc) / det;
+            const double det = ss * cc - sc * sc, a = (sy * cc - cy * sc) / det,
+                         b = (cy * ss - sy * sc) / det;
             const double gain = std::hypot(a, b) / 0.020;
             qInfo("device settings %s: COP ap gain %.4f", set ? "set" : "absent", gain);
             QVERIFY(std::abs(gain - (set ? 1.0 : 0.238 / 0.40)) < 0.002);

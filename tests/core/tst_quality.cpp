@@ -350,8 +350,11 @@ class TestQuality : public QObject {
                     int near = 0, far = 0;
                     auto side = [&](std::size_t at, int dir) {
                         std::size_t run = 0;
-                        for (std::size_t k = at; k < v.size() && v[k] == v[at]; k += static_cast<std::size_t>(dir)) ++run;
-                        (std::abs(v[at] - e) <= 1.5 * q && static_cast<double>(run) >= std::max(1.0, 0.1 * static_cast<double>(j - i))
+                        for (std::size_t k = at; k < v.size() && v[k] == v[at];
+                             k += static_cast<std::size_t>(dir))
+                            ++run;
+                        (std::abs(v[at] - e) <= 1.5 * q &&
+                                 static_cast<double>(run) >= std::max(1.0, 0.1 * static_cast<double>(j - i))
                              ? near
                              : far)++;
                     };

@@ -70,7 +70,8 @@ class TestSerialDevice : public QObject {
         QCOMPARE(st.gaps, std::uint64_t{1});
         QCOMPARE(st.lost, std::uint64_t{2});
         QVERIFY(problems.join("\n").contains("wrong checksum"));
-        QVERIFY2(problems.join("\n").contains("1 sequence gap(s), 2 sample(s) lost"), qPrintable(problems.join("\n")));
+        QVERIFY2(problems.join("\n").contains("1 sequence gap(s), 2 sample(s) lost"),
+                 qPrintable(problems.join("\n")));
         // Nothing received before the problems is lost.
         std::size_t n = 0;
         std::vector<double> tl, br, time;

@@ -124,7 +124,8 @@ class TestSerialProtocol : public QObject {
             std::string& to = lit.rfind(",IMU=", 0) == 0 || !imu.empty() ? imu : plate;
             to += lit;
             if (lit.size() >= 6 && lit.substr(lit.size() - 6) == "PLATE=") to += "80.02";
-            if (lit.size() >= 6 && lit.substr(lit.size() - 6) == "CELLS=") to += cells.captured(1).toStdString();
+            if (lit.size() >= 6 && lit.substr(lit.size() - 6) == "CELLS=")
+                to += cells.captured(1).toStdString();
         }
         QVERIFY(plate.find("PCH=") != std::string::npos && imu.find("ICH=") != std::string::npos);
         for (const std::string& h : {plate, plate + imu}) {
@@ -133,14 +134,16 @@ class TestSerialProtocol : public QObject {
             QCOMPARE(d.header()->hasImu(), h.size() > plate.size());
             QCOMPARE(d.feed(withSum("P0,12.345,-0.001,0.000,71.250")), Decoder::Event::Sample);
             if (d.header()->hasImu())
-                QCOMPARE(d.feed(withSum("I0,-0.01234,0.00061,0.99994,-0.0076,0.1221,0.0000")), Decoder::Event::Sample);
+                QCOMPARE(d.feed(withSum("I0,-0.01234,0.00061,0.99994,-0.0076,0.1221,0.0000")),
+                         Decoder::Event::Sample);
         }
     }
     void theWrapIsNoGap() {
         // The document's wrap lines, after a first sample: 4294967295 then 0 are consecutive.
         Decoder d;
-        d.feed(withSum("#SWAYLAB,2,PLATE=1000,PCH=fx[N]:0.01;fy[N]:0.01;fz[N]:0.01;mx[N.m]:0.001;my[N.m]:0.001,"
-                       "DEPTH=0.04"));
+        d.feed(
+            withSum("#SWAYLAB,2,PLATE=1000,PCH=fx[N]:0.01;fy[N]:0.01;fz[N]:0.01;mx[N.m]:0.001;my[N.m]:0.001,"
+                    "DEPTH=0.04"));
         for (std::uint32_t s : {4294967294u, 4294967295u, 0u, 1u})
             d.feed(withSum("P" + std::to_string(s) + ",1,2,700,3,4"));
         QCOMPARE(d.counters().plate_samples, std::uint64_t{4});
@@ -245,13 +248,16 @@ class TestSerialProtocol : public QObject {
             QVERIFY2(d.fatal().find(why) != std::string::npos, (fields + " → " + d.fatal()).c_str());
         }
         // A version-2 header needs its checksum.
-        QCOMPARE(parseLine("#SWAYLAB,2,PLATE=100,PCH=tl[N]:0.01;tr[N]:0.01;bl[N]:0.01;br[N]:0.01,CELLS=0.4x0.4").kind,
-                 Line::BadHeader);
+        QCOMPARE(
+            parseLine("#SWAYLAB,2,PLATE=100,PCH=tl[N]:0.01;tr[N]:0.01;bl[N]:0.01;br[N]:0.01,CELLS=0.4x0.4")
+                .kind,
+            Line::BadHeader);
     }
     void anImuAloneAndTwoRates() {
         Decoder d;
-        QCOMPARE(d.feed(withSum("#SWAYLAB,2,IMU=50,ICH=acc_ap[m/s^2]:0.01;acc_ml[m/s^2]:0.01;acc_v[m/s^2]:0.01")),
-                 Decoder::Event::Header);
+        QCOMPARE(
+            d.feed(withSum("#SWAYLAB,2,IMU=50,ICH=acc_ap[m/s^2]:0.01;acc_ml[m/s^2]:0.01;acc_v[m/s^2]:0.01")),
+            Decoder::Event::Header);
         for (int s = 0; s < 5; ++s) d.feed(withSum("I" + std::to_string(s) + ",0.1,0.2,9.8"));
         QCOMPARE(d.feed(p(0)), Decoder::Event::Garbage);  // no plate stream declared
         const Recording r = d.takeBlock();
@@ -279,9 +285,9 @@ class TestSerialProtocol : public QObject {
         std::string lower = checksum(payload);
         for (char& c : lower) c = static_cast<char>(std::tolower(c));
         QCOMPARE(parseLine(payload + "*" + lower).kind, Line::Data);
-        for (const std::string bad : {"P1,1.5,nan,3,4", "P1,1.5,inf,3,4", "P1,1.5,+2,3,4", "P1,1.5,2.,3,4",
-                                      "P1,1.5,.5,3,4", "P1,1e1234,2,3,4", "P4294967296,1,2,3,4", "P-1,1,2,3,4",
-                                      "P1", "P1,", "X1,1,2,3,4"})
+        for (const std::string bad :
+             {"P1,1.5,nan,3,4", "P1,1.5,inf,3,4", "P1,1.5,+2,3,4", "P1,1.5,2.,3,4", "P1,1.5,.5,3,4",
+              "P1,1e1234,2,3,4", "P4294967296,1,2,3,4", "P-1,1,2,3,4", "P1", "P1,", "X1,1,2,3,4"})
             QVERIFY2(parseLine(withSum(bad)).kind == Line::Garbage, bad.c_str());
         QCOMPARE(parseLine(withSum("P1,1.5e-3,-2E+2,3,4")).values, (std::vector<double>{1.5e-3, -200, 3, 4}));
         QCOMPARE(parseLine(std::string(600, '1')).kind, Line::Garbage);

@@ -11,11 +11,11 @@
 #include <QDir>
 #include <QInputDialog>
 #include <QLabel>
-#include <QProcess>
-#include <QSettings>
 #include <QListWidget>
 #include <QMessageBox>
+#include <QProcess>
 #include <QPushButton>
+#include <QSettings>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -272,7 +272,9 @@ class TestProtocols : public QObject {
         GuidedSession* g = w.startProtocol(
             "quiet-stance", fastOptions(),
             // This test pulls the cable after a burst: the 1-s silence rule would end the trial first.
-            [port](const ProtocolStep&, const Protocol&) { return std::make_unique<SerialDevice>(port, 115200, 30.0); });
+            [port](const ProtocolStep&, const Protocol&) {
+                return std::make_unique<SerialDevice>(port, 115200, 30.0);
+            });
         QVERIFY(g);
         QTRY_VERIFY(w.session()->device() && w.session()->device()->state() == DeviceState::Running);
         ::close(slave);
@@ -337,10 +339,10 @@ class TestProtocols : public QObject {
         QTemporaryDir dir;
         const QString link = dir.path() + "/plate";
         QProcess emu;
-        emu.start("python3", {SWAYLAB_SOURCE_DIR "/tools/serial-emulator", "--link", link, "--truth",
-                              dir.path() + "/truth.csv", "--lifetime", "90", "--plate-rate", "80", "--imu",
-                              "--imu-rate", "100", "--force-unit", "kg", "--force-resolution", "0.001",
-                              "--step-on", "1.5"});
+        emu.start("python3",
+                  {SWAYLAB_SOURCE_DIR "/tools/serial-emulator", "--link", link, "--truth",
+                   dir.path() + "/truth.csv", "--lifetime", "90", "--plate-rate", "80", "--imu", "--imu-rate",
+                   "100", "--force-unit", "kg", "--force-resolution", "0.001", "--step-on", "1.5"});
         QVERIFY(emu.waitForReadyRead(10000));
         MainWindow w(dir.path() + "/study");
         w.show();
@@ -374,7 +376,8 @@ class TestProtocols : public QObject {
         QVERIFY(rec.imu);
         QCOMPARE(rec.imu->fs, 100.0);
         QCOMPARE(rec.samples(), std::size_t{30 * 80});
-        QVERIFY2(std::abs(static_cast<double>(rec.imu->size()) - 30 * 100) <= 1, qPrintable(QString::number(rec.imu->size())));
+        QVERIFY2(std::abs(static_cast<double>(rec.imu->size()) - 30 * 100) <= 1,
+                 qPrintable(QString::number(rec.imu->size())));
         // What was sent, by sequence number: the trial's times are from its start, on the device's
         // clock (trial.device_time_start_s); the tare of an empty plate reading 0 is 0.
         std::map<std::pair<char, long long>, std::vector<double>> sent;

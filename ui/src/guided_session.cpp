@@ -407,8 +407,9 @@ void GuidedSession::finishTrial(const QString& status, const QString& reason, st
     // The settings' geometry for a device that does not declare its own (a version-2 serial device
     // does, in its header).
     const auto declared = rec.metadata.find("plate.geometry");
-    const bool ownGeometry = deviceId_.rfind("sim", 0) == 0 || deviceId_.rfind("replay", 0) == 0 ||
-                             (declared != rec.metadata.end() && declared->second == "from the device's header");
+    const bool ownGeometry =
+        deviceId_.rfind("sim", 0) == 0 || deviceId_.rfind("replay", 0) == 0 ||
+        (declared != rec.metadata.end() && declared->second == "from the device's header");
     if (opt_.plate && !ownGeometry && !rec.plates.empty()) {
         const PlateGeometry keep = rec.geometry.empty() ? PlateGeometry{} : rec.geometry.front();
         PlateGeometry g = *opt_.plate;
@@ -421,7 +422,8 @@ void GuidedSession::finishTrial(const QString& status, const QString& reason, st
     // What the device does not declare itself, from the study's device settings.
     try {
         const auto all = study_->deviceSettings();
-        if (const DeviceKind* k = deviceKindOf(deviceId_); k && all.count(k->id)) applyDeviceSettings(rec, all.at(k->id));
+        if (const DeviceKind* k = deviceKindOf(deviceId_); k && all.count(k->id))
+            applyDeviceSettings(rec, all.at(k->id));
     } catch (const std::exception& e) {
         emit problem(tr("Device settings ignored: %1").arg(QString::fromStdString(e.what())));
     }

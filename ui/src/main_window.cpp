@@ -540,8 +540,9 @@ void MainWindow::openSettings() {
         try {
             study_->setDeviceSettings("serial", s.serialDevice);
         } catch (const std::exception& e) {
-            QMessageBox::warning(this, tr("Settings"),
-                                 tr("The study's device settings were not saved: %1").arg(QString::fromStdString(e.what())));
+            QMessageBox::warning(
+                this, tr("Settings"),
+                tr("The study's device settings were not saved: %1").arg(QString::fromStdString(e.what())));
         }
     }
     review_->setDisplayUnitsCm(s.cm);

@@ -96,7 +96,8 @@ SettingsDialog::SettingsDialog(const AppSettings& s, QWidget* parent) : QDialog(
     // 0: not set (the Balance Board's distances; 0.53 × the patient's height).
     cellsAp_ = mm("cellsAp", s.serialDevice.cells_ap_m.value_or(0), 0, 2000, tr("Load cells front to back"));
     cellsMl_ = mm("cellsMl", s.serialDevice.cells_ml_m.value_or(0), 0, 2000, tr("Load cells left to right"));
-    imuHeight_ = mm("imuHeight", s.serialDevice.imu_height_m.value_or(0), 0, 2500, tr("IMU height above the ankle"));
+    imuHeight_ =
+        mm("imuHeight", s.serialDevice.imu_height_m.value_or(0), 0, 2500, tr("IMU height above the ankle"));
     for (QDoubleSpinBox* b : {cellsAp_, cellsMl_, imuHeight_}) b->setSpecialValueText(tr("not set"));
     port_ = new QLineEdit(s.serialPort, this);
     port_->setObjectName("serialPort");
@@ -111,10 +112,10 @@ SettingsDialog::SettingsDialog(const AppSettings& s, QWidget* parent) : QDialog(
     df->addRow(flipAp_);
     df->addRow(flipMl_);
     df->addRow(tr("Serial port:"), port_);
-    auto* serialNote = new QLabel(
-        tr("Serial device of this study, where the device does not declare them itself (protocol "
-           "version 1):"),
-        this);
+    auto* serialNote =
+        new QLabel(tr("Serial device of this study, where the device does not declare them itself (protocol "
+                      "version 1):"),
+                   this);
     serialNote->setWordWrap(true);
     df->addRow(serialNote);
     df->addRow(tr("Load cells, front to back:"), cellsAp_);

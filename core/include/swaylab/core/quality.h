@@ -59,8 +59,8 @@ std::vector<std::uint8_t> findDropouts(const std::vector<const Series*>& channel
 std::vector<std::uint8_t> findNonFinite(const std::vector<const Series*>& channels);
 /// Saturation: runs of >= minRun samples pinned at a channel's extreme value. The flat top of a
 /// smooth peak seen through a coarse resolution is not: flanked on each side by a run one
-/// resolution step (the channel's smallest step) lower and at least a tenth of its length. With `mask` (x.size()
-/// long), sets mask[i] = 1 for the samples of those runs.
+/// resolution step (the channel's smallest step) lower and at least a tenth of its length. With `mask`
+/// (x.size() long), sets mask[i] = 1 for the samples of those runs.
 std::size_t countSaturated(const Series& x, std::size_t minRun = 5,
                            std::vector<std::uint8_t>* mask = nullptr);
 

@@ -110,7 +110,7 @@ class Decoder {
   private:
     struct StreamState {
         bool started = false;
-        std::uint32_t last = 0;  // raw sequence number of the newest sample
+        std::uint32_t last = 0;   // raw sequence number of the newest sample
         std::uint64_t index = 0;  // unwrapped
     };
     /// Gives a block its layout (rates, channels, geometry) from the header, once.
