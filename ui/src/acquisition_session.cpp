@@ -87,6 +87,23 @@ std::uint64_t AcquisitionSession::droppedSamples() const {
     return runner_ ? runner_->buffer()->droppedSamples() : 0;
 }
 
+namespace {
+std::uint64_t metaCount(const Recording& r, const char* key) {
+    const auto it = r.metadata.find(key);
+    if (it == r.metadata.end()) return 0;
+    char* end = nullptr;
+    return std::strtoull(it->second.c_str(), &end, 10);
+}
+}  // namespace
+
+std::uint64_t AcquisitionSession::linkLostSamples() const {
+    return metaCount(rec_, link_key::kLost);
+}
+
+std::uint64_t AcquisitionSession::linkGaps() const {
+    return metaCount(rec_, link_key::kGaps);
+}
+
 void AcquisitionSession::tareNext(double seconds) {
     tareSeconds_ = seconds;
     tareAcc_ = {};

@@ -270,8 +270,9 @@ void LiveView::refresh() {
     } else {
         setChip(load_, tr("Load %1 N").arg(QLocale().toString(load, 'f', 0)), load > 150 ? 0 : 1);
     }
-    const auto dropped = session_->droppedSamples();
-    const auto gaps = session_->sequenceGaps();
+    // Lost in the GUI's buffer or on the device's link (a serial device's sequence numbers).
+    const auto dropped = session_->droppedSamples() + session_->linkLostSamples();
+    const auto gaps = session_->sequenceGaps() + session_->linkGaps();
     setChip(drops_, tr("Drops %1 · gaps %2").arg(dropped).arg(gaps), dropped + gaps > 0 ? 2 : 0);
     const auto clipped = session_->clippedSamples();
     setChip(clip_, tr("Clipping %1").arg(clipped), clipped > 0 ? 2 : 0);

@@ -49,6 +49,10 @@ class AcquisitionSession : public QObject {
     std::size_t samples() const { return rec_.samples(); }
     std::uint64_t droppedSamples() const;
     std::uint64_t sequenceGaps() const { return seqGaps_; }
+    /// What the device's link reported so far (a serial device's link.* counters): samples lost
+    /// between sequence numbers, and the gaps they were lost in.
+    std::uint64_t linkLostSamples() const;
+    std::uint64_t linkGaps() const;
     /// Samples pinned at a channel's extreme (saturation / clipping) since start.
     std::uint64_t clippedSamples() const { return clipped_; }
     std::uint64_t drains() const { return drains_; }
