@@ -142,6 +142,55 @@ class TestStudy : public QObject {
                  qPrintable(s.journalProblems()[0]));
         QVERIFY(!QFile::exists(jpath));
     }
+    // A serial device's blocks: plate stamps with a gap of the link, an IMU at another rate without a
+    // gyroscope. The journal keeps both stamps and the accelerometer (it kept only IMUs with a
+    // gyroscope, and rebuilt the time axis from the sample count).
+    void journalKeepsTheDevicesStampsAndAnAccelerometerOnlyImu() {
+        QTemporaryDir dir;
+        TrialInfo info;
+        info.uuid = "44444444-4444-4555-8666-777777777777";
+        const std::string jpath = dir.filePath("j.part").toStdString();
+        Recording layout;
+        layout.fs = 80;
+        layout.load_cells = LoadCells{};
+        layout.imu = ImuData{};
+        layout.imu->fs = 50;
+        {
+            JournalWriter w(jpath, layout, info);
+            for (std::uint64_t k = 0; k < 3; ++k) {
+                SampleBlock b;
+                b.sequence = k;
+                b.data = layout;
+                for (int i = 0; i < 8; ++i) {
+                    const int seq =
+                        static_cast<int>(k) * 8 + i + (k == 2 ? 40 : 0);  // 40 lost before block 2
+                    b.data.time.push_back(seq / 80.0);
+                    for (Series* s : {&b.data.load_cells->tl, &b.data.load_cells->tr, &b.data.load_cells->bl,
+                                      &b.data.load_cells->br})
+                        s->push_back(100.0 + seq);
+                }
+                for (int i = 0; i < 5; ++i) {
+                    const int seq = static_cast<int>(k) * 5 + i;
+                    b.data.imu->time.push_back(seq / 50.0);
+                    b.data.imu->acc_ap.push_back(0.01 * seq);
+                    b.data.imu->acc_ml.push_back(0.0);
+                    b.data.imu->acc_v.push_back(9.81);
+                }
+                w.append(b);
+            }
+        }
+        const RecoveredJournal j = readJournal(jpath);
+        const Recording& r = j.recording;
+        QCOMPARE(r.samples(), std::size_t{24});
+        QCOMPARE(r.time[15], 15 / 80.0);
+        QCOMPARE(r.time[16], 56 / 80.0);  // the link's gap, as the device stamped it
+        QCOMPARE(r.load_cells->br[16], 156.0);
+        QVERIFY(r.imu);
+        QCOMPARE(r.imu->size(), std::size_t{15});
+        QVERIFY(!r.imu->hasGyro());
+        QCOMPARE(r.imu->time[14], 14 / 50.0);
+        QCOMPARE(r.imu->acc_ap[14], 0.14);
+    }
     void liveJournalIsLeftAloneAndRecoveredAfterItsWriterDies() {
         QTemporaryDir dir;
         const QString path = dir.filePath("study");
