@@ -164,7 +164,7 @@ int helpOrVersion(const std::vector<std::string>& args) {
         return args.empty() ? 2 : 0;
     }
     if (args[0] == "--version") {
-        std::printf("swaylab-cli %s\n", kVersion);
+        std::printf("swaylab-cli %s\n", softwareVersion());
         return 0;
     }
     return -1;

@@ -21,7 +21,7 @@ int main(int argc, char** argv) {
     QApplication app(argc, argv);
     QApplication::setApplicationName("SwayLab");
     QApplication::setOrganizationName("SwayLab");
-    QApplication::setApplicationVersion(swaylab::kVersion);
+    QApplication::setApplicationVersion(swaylab::softwareVersion());
     QApplication::setWindowIcon(QIcon(QStringLiteral(":/icons/swaylab.svg")));
     QApplication::setDesktopFileName("swaylab");
     QCommandLineParser parser;

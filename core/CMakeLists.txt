@@ -20,7 +20,9 @@ add_library(swaylab_core STATIC
   src/simulation.cpp
   src/los.cpp
   src/stance_checks.cpp
+  ${SWAYLAB_COMMIT_SOURCE}
 )
+add_dependencies(swaylab_core swaylab_commit)
 target_include_directories(swaylab_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(swaylab_core PUBLIC Eigen3::Eigen PRIVATE PkgConfig::FFTW3)

@@ -341,7 +341,7 @@ ExportSummary exportStudy(const Study& study, const QString& out, const ExportOp
     }
     QJsonObject root;
     root["format"] = QStringLiteral("swaylab-export");
-    root["software_version"] = QString::fromLatin1(kVersion);
+    root["software_version"] = QString::fromLatin1(softwareVersion());
     root["anonymised"] = opt.anonymise;
     root["trials"] = results;
     writeFileAtomically((out + QStringLiteral("/results.json")).toStdString(),

@@ -121,7 +121,7 @@ std::string trialResultJsonText(const std::string& input, const std::string& sha
     j.open('{');
     j.member("input", jsonString(input));
     j.member("sha256", jsonString(sha256));
-    j.member("software_version", jsonString(kVersion));
+    j.member("software_version", jsonString(softwareVersion()));
     j.key("conventions");
     j.open('{');
     for (const auto& [k, v] : r.conventions.describe()) j.member(k, jsonString(v));

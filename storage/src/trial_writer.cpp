@@ -186,7 +186,7 @@ void writeHeader(Writer& w, const Recording& rec, const TrialInfo& info) {
     const std::string r = "/";
     w.attr(r, "schema", "swaylab-trial");
     w.attr(r, "schema_version", static_cast<double>(kTrialSchemaVersion));
-    w.attr(r, "software_version", kVersion);
+    w.attr(r, "software_version", softwareVersion());
     w.attr(r, "written_utc", nowUtc());
     w.attr(r, "uuid", info.uuid);
     w.attr(r, "patient_id", info.patient_id);
@@ -302,7 +302,7 @@ Series atResolution(const Series& v) {
 void writeResults(Writer& w, const TrialResult& res) {
     const TrialResult* result = &res;
     w.group("/results");
-    w.attr("/results", "software_version", kVersion);
+    w.attr("/results", "software_version", softwareVersion());
     w.attr("/results", "analysis_rate_hz", result->fs);
     w.group("/results/conventions");
     for (const auto& [k, v] : result->conventions.describe()) w.attr("/results/conventions", k, v);

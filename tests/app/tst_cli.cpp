@@ -2,10 +2,12 @@
 #include <QCryptographicHash>
 #include <QDate>
 #include <QDir>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QtTest>
 #include <tuple>
@@ -70,7 +72,22 @@ class TestCli : public QObject {
     void versionHelpAndUsageErrors() {
         auto r = cli({"--version"});
         QCOMPARE(r.code, 0);
-        QVERIFY(r.out.startsWith("swaylab-cli 0."));
+        // The version and the commit built from: git's own HEAD when the source is a checkout.
+        const auto m =
+            QRegularExpression(R"(^swaylab-cli (\d+\.\d+\.\d+) \(git ([0-9a-f]{7,40}|unknown)(-dirty)?\)\n$)")
+                .match(QString::fromUtf8(r.out));
+        QVERIFY2(m.hasMatch(), r.out.constData());
+        QProcess git;
+        git.start("git", {"-C", SWAYLAB_SOURCE_DIR, "rev-parse", "HEAD"});
+        if (git.waitForFinished(10000) && git.exitCode() == 0)
+            QVERIFY2(git.readAllStandardOutput().startsWith(m.captured(2).toLatin1()),
+                     qPrintable(m.captured(2)));
+        // Every result records the same.
+        QTemporaryDir vdir;
+        QCOMPARE(cli({"simulate", "--out", vdir.filePath("t.h5"), "--duration", "5"}).code, 0);
+        const auto json = QJsonDocument::fromJson(cli({"analyze", vdir.filePath("t.h5"), "--json"}).out);
+        QCOMPARE(json["trials"][0]["software_version"].toString() + "\n",
+                 QString::fromUtf8(r.out).mid(QString("swaylab-cli ").size()));
         r = cli({"--help"});
         QCOMPARE(r.code, 0);
         QVERIFY(r.out.contains("analyze"));
@@ -84,6 +101,21 @@ class TestCli : public QObject {
         QCOMPARE(r.code, 2);
         for (const char* c : {"simulate", "analyze", "convert", "import", "patients", "trials", "demo"})
             QCOMPARE(cli({c, "--help"}).code, 0);
+    }
+    // A visit of imports without a condition has a report: the trials listed, not compared with the
+    // norms (it refused: "no trials of ... on ...").
+    void aVisitWithoutConditionsHasAReport() {
+        QTemporaryDir dir;
+        const QString study = dir.filePath("s");
+        QCOMPARE(cli({"patients", "--study", study, "add", "--name", "No Condition", "--height-cm", "170",
+                      "--mass-kg", "70", "--mrn", "NC-1"})
+                     .code,
+                 0);
+        QCOMPARE(cli({"simulate", "--out", dir.filePath("t.h5"), "--duration", "10"}).code, 0);
+        QCOMPARE(cli({"import", "--study", study, "--patient", "NC-1", dir.filePath("t.h5")}).code, 0);
+        const auto r = cli({"report", "--study", study, "--patient", "NC-1", "--out", dir.filePath("r.pdf")});
+        QVERIFY2(r.code == 0, r.err.constData());
+        QVERIFY(QFileInfo(dir.filePath("r.pdf")).size() > 1000);
     }
     // Several inputs are analysed in parallel: each trial equals its single-input run, in input
     // order, text and HDF5 alike. The recorded SHA-256 is the one coreutils' sha256sum gives.

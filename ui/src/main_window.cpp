@@ -337,7 +337,7 @@ void MainWindow::buildMenus() {
         QMessageBox::about(
             this, tr("About SwayLab"),
             tr("<b>SwayLab %1</b><br>Open-source posturography workstation.<br>GPL-3.0-or-later.")
-                .arg(QString::fromLatin1(kVersion)));
+                .arg(QString::fromLatin1(softwareVersion())));
     });
 }
 
