@@ -112,7 +112,7 @@ ReportData buildReport(const Study& study, qint64 patientId, const QString& dayI
     d.patient = *pt;
     d.visitIso = day;
     d.visitDate = day;
-    d.version = QString::fromLatin1(kVersion);
+    d.version = QString::fromLatin1(softwareVersion());
     d.age = ageYears(pt->birth_date, QDate::fromString(day, Qt::ISODate));
     {
         QString first = day;
@@ -236,7 +236,7 @@ ReportData buildReport(const Study& study, qint64 patientId, const QString& dayI
             if (!sm->value && it->reason.english().empty()) it->reason = sm->reason;  // values: medians below
         }
     }
-    if (d.conditions.empty() && d.quality.isEmpty())
+    if (d.conditions.empty() && d.quality.isEmpty() && d.unconditioned.isEmpty() && d.los.empty())
         throw std::runtime_error("report: no trials of " + pt->name.toStdString() + " on " +
                                  day.toStdString());
     // Medians over the trials of each condition.
