@@ -459,4 +459,5 @@ IT.update({
     'Load cells, front to back:': 'Celle di carico, da davanti a dietro:',
     'Load cells, left to right:': 'Celle di carico, da sinistra a destra:',
     'IMU height above the ankle:': "Altezza dell'IMU sopra la caviglia:",
+    'This device sends no force-plate data (an IMU alone): a guided protocol needs a plate. Record the IMU alone with swaylab-cli record, or import its file.': "Questo dispositivo non invia dati di pedana (solo un'IMU): un protocollo guidato richiede una pedana. Registrare l'IMU da sola con swaylab-cli record, o importarne il file.",
 })

@@ -1224,6 +1224,10 @@
         <source>Device settings ignored: %1</source>
         <translation>Impostazioni del dispositivo ignorate: %1</translation>
     </message>
+    <message>
+        <source>This device sends no force-plate data (an IMU alone): a guided protocol needs a plate. Record the IMU alone with swaylab-cli record, or import its file.</source>
+        <translation>Questo dispositivo non invia dati di pedana (solo un'IMU): un protocollo guidato richiede una pedana. Registrare l'IMU da sola con swaylab-cli record, o importarne il file.</translation>
+    </message>
 </context>
 <context>
     <name>swaylab::ImportDialog</name>

@@ -404,6 +404,30 @@ class TestProtocols : public QObject {
         QCOMPARE(rec.load_cells->length_ap, 0.4);  // declared in the device's header
         QCOMPARE(rec.metadata.at("load_cells.geometry"), std::string("from the device's header"));
     }
+    void anImuAloneIsRefusedWithAReason() {
+        // A serial device with an IMU and no plate: the guided protocol says it needs a plate (it
+        // waited for a load for ever).
+        if (QProcess::execute("python3", {"-c", "import pty"}) != 0) QSKIP("python3 is not installed");
+        QTemporaryDir dir;
+        const QString link = dir.path() + "/imu";
+        QProcess emu;
+        emu.start("python3", {SWAYLAB_SOURCE_DIR "/tools/serial-emulator", "--link", link, "--lifetime", "30",
+                              "--plate", "none", "--imu", "--imu-rate", "50"});
+        QVERIFY(emu.waitForReadyRead(10000));
+        MainWindow w(dir.path() + "/study");
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        test::addPatient(w, "Imu Only", "IO-1", 170, 70);
+        GuidedSession* g = w.startProtocol(
+            "quiet-stance", fastOptions(),
+            [link](const ProtocolStep&, const Protocol&) { return std::make_unique<SerialDevice>(link); });
+        QVERIFY(g);
+        QTRY_COMPARE_WITH_TIMEOUT(g->phase(), GuidedSession::Phase::Flagged, 10000);
+        QVERIFY2(g->message().contains("no force-plate data"), qPrintable(g->message()));
+        g->abort();
+        emu.terminate();
+        emu.waitForFinished(5000);
+    }
     void limitsOfStabilityGivesPerDirectionMeasures() {
         QTemporaryDir dir;
         MainWindow w(dir.path());

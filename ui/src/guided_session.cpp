@@ -266,7 +266,22 @@ void GuidedSession::journalUpTo(std::size_t end) {
 void GuidedSession::onData() {
     const std::size_t n = acq_->samples();
     const double fs = acq_->recording().fs;
-    if (fs <= 0) return;
+    if (fs <= 0) {
+        // A device without a plate (an IMU alone, a serial device declaring only ICH): a guided
+        // protocol needs the plate's load for its tare, weight check and checks. Said once it is
+        // clear (a second of IMU samples), instead of waiting for a load that never comes.
+        const Recording& r = acq_->recording();
+        if (r.imu && r.imu->fs > 0 && static_cast<double>(r.imu->size()) >= r.imu->fs &&
+            (phase_ == Phase::Tare || phase_ == Phase::WeightCheck || phase_ == Phase::Ready)) {
+            const QString why =
+                tr("This device sends no force-plate data (an IMU alone): a guided protocol "
+                   "needs a plate. Record the IMU alone with swaylab-cli record, or import "
+                   "its file.");
+            emit problem(why);
+            setPhase(Phase::Flagged, why);
+        }
+        return;
+    }
     const double bw = bodyWeightN();
     if (phase_ == Phase::WeightCheck) {
         // The first steady window near the body weight (core/stance_checks), fed from the cursor.
