@@ -557,9 +557,7 @@ int cmdRecord(const std::vector<std::string>& args) {
         }
         // The trial's length is the device's: its time stamps, not the wall clock.
         const auto until = recordedUntil(rec);
-        const double origin = rec.time.empty()
-                                  ? (rec.imu && !rec.imu->time.empty() ? rec.imu->time.front() : 0.0)
-                                  : rec.time.front();
+        const double origin = recordedFrom(rec);
         const bool done = until && *until - origin >= duration - 1e-9;
         // A device that stops delivering without saying so: the wall clock as the last resort.
         if (!done && !finished && clock.isValid() &&
@@ -587,12 +585,11 @@ int cmdRecord(const std::vector<std::string>& args) {
                                  (failure.isEmpty() ? std::string() : ": " + failure.toStdString()));
     }
     // What the device does not declare itself, from the study's device settings.
-    if (const auto all = study.deviceSettings(); all.count(deviceKindOf(dev)->id))
-        applyDeviceSettings(rec, all.at(deviceKindOf(dev)->id));
+    const auto settings = study.deviceSettings();
+    if (const auto s = settings.find(deviceKindOf(dev)->id); s != settings.end())
+        applyDeviceSettings(rec, s->second);
     // Exactly --duration of the device's time (a device sends on to the stop command).
-    const double origin = rec.time.empty() ? (rec.imu && !rec.imu->time.empty() ? rec.imu->time.front() : 0.0)
-                                           : rec.time.front();
-    truncateRecording(rec, origin + duration);
+    truncateRecording(rec, recordedFrom(rec) + duration);
     rec.subject.height_m = pt->height_cm / 100.0;
     rec.subject.mass_kg = pt->mass_kg;
     rec.condition = condition;

@@ -58,6 +58,11 @@ std::optional<double> recordedUntil(const Recording& r) {
     return until;
 }
 
+double recordedFrom(const Recording& r) {
+    if (!r.time.empty()) return r.time.front();
+    return r.imu && !r.imu->time.empty() ? r.imu->time.front() : 0.0;
+}
+
 void truncateRecording(Recording& r, double end_s) {
     auto keep = [&](const Series& time, std::size_t n, double fs) {
         std::size_t k = 0;

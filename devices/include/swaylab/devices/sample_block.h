@@ -22,6 +22,8 @@ void appendBlock(Recording& into, const Recording& block);
 /// The time [s] up to which every stream of a recording being accumulated has samples: the smaller
 /// of the plate's and the IMU's next sample time (stamps, else i/fs); nullopt before any sample.
 std::optional<double> recordedUntil(const Recording& r);
+/// The time [s] of a recording's first sample: the plate's first stamp, else the IMU's, else 0.
+double recordedFrom(const Recording& r);
 /// Keeps the samples stamped before `end_s` (plate and IMU each by its own stamps, else i/fs); what
 /// `record --duration` keeps.
 void truncateRecording(Recording& r, double end_s);
