@@ -5,6 +5,7 @@ pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 add_library(swaylab_core STATIC
   src/conventions.cpp
   src/dsp.cpp
+  src/dsp_reference.cpp
   src/fft.cpp
   src/geometry.cpp
   src/cop.cpp
@@ -12,10 +13,12 @@ add_library(swaylab_core STATIC
   src/com.cpp
   src/imu.cpp
   src/measures.cpp
+  src/sway_dynamics.cpp
   src/diffusion.cpp
   src/quality.cpp
   src/text.cpp
   src/measure_catalog.cpp
+  src/feature_names.cpp
   src/analysis.cpp
   src/simulation.cpp
   src/los.cpp

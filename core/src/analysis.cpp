@@ -7,6 +7,7 @@
 
 #include "swaylab/core/dsp.h"
 #include "swaylab/core/errors.h"
+#include "swaylab/core/sway_dynamics.h"
 
 namespace swaylab {
 
@@ -119,11 +120,15 @@ V sliceV(const V& s, std::size_t b, std::size_t e) {
     return V(s.begin() + static_cast<std::ptrdiff_t>(b), s.begin() + static_cast<std::ptrdiff_t>(e));
 }
 
+// Every sway measure of one planar path, its positions taken from `origin` (nullopt: its mean).
 void allMeasures(const Series& ap, const Series& ml, double fs, const AnalysisOptions& opt,
-                 const std::string& signal, MeasureSet& out) {
-    timeDomainMeasures(ap, ml, fs, opt.conventions, signal, out);
-    spectralMeasures(ap, ml, fs, opt.conventions, signal, out);
-    diffusionMeasures(ap, ml, fs, opt.diffusion, signal, out);
+                 const std::string& signal, MeasureSet& out, std::optional<Origin> origin = std::nullopt) {
+    const Conventions& c = opt.conventions;
+    timeDomainMeasures(ap, ml, fs, c, signal, out, origin);
+    velocityMeasures(ap, ml, fs, c, signal, out, origin);
+    swayDensityMeasures(ap, ml, fs, c, signal, out);
+    spectralMeasures(ap, ml, fs, c, signal, out);
+    diffusionMeasures(ap, ml, fs, opt.diffusion, c, signal, out);
 }
 
 void nullSignal(const std::string& signal, double fs, const AnalysisOptions& opt, MeasureSet& out,
@@ -543,8 +548,36 @@ TrialResult analyze(const Recording& asGiven, const AnalysisOptions& opt) {
         cop.fz = slice(cop.fz, b, e);
         cop.valid = sliceV(cop.valid, b, e);
     }
+    // The origin of the position measures under --centre recording: the analysed stretch's mean
+    // as recorded, before resampling and low-pass (the Quijoux et al. 2021 toolbox centres once).
+    std::optional<Origin> origin;
+    if (conv.centre == Centre::Recording) origin = Origin{dsp::mean(cop.ap), dsp::mean(cop.ml)};
     // ---- resample and pre-filter
-    if (conv.resample_hz > 0 && conv.resample_hz != fs) {
+    if (conv.resample_hz > 0 && conv.resample_hz != fs && conv.resample_method == ResampleMethod::Swarii) {
+        // SWARII on the samples' times from the analysed stretch's start (i/fs: the recording is
+        // uniform here, on its own grid if its stamps were not); every channel with the weights of
+        // the COP's windows, and without the samples its purge dropped.
+        Series t(cop.ap.size());
+        for (std::size_t i = 0; i < t.size(); ++i) t[i] = static_cast<double>(i) / fs;
+        std::vector<const Series*> in(chans.begin(), chans.end());
+        if (!cop.fz.empty()) in.push_back(&cop.fz);
+        try {
+            dsp::SwariiResult sw = dsp::swarii(t, in, conv.resample_hz);
+            for (std::size_t k = 0; k < chans.size(); ++k) *chans[k] = std::move(sw.channels[k]);
+            if (!cop.fz.empty()) cop.fz = std::move(sw.channels.back());
+            r.start_time += sw.first_s;
+            r.quality.add(
+                {"resampled_swarii", Severity::Info, sw.artefacts, 0,
+                 coded(quality_text::kSwarii, {fmt(conv.resample_hz), std::to_string(sw.artefacts),
+                                               std::to_string(sw.empty_windows), fmt(sw.first_s, 4)})});
+        } catch (const AnalysisError& ex) {
+            r.quality.add({"too_short", Severity::Error, n, 0, ex.text()});
+            nullSignal("cop", fs, opt, r.measures, ex.text());
+            return r;
+        }
+        cop.valid.assign(cop.ap.size(), 1);
+        fs = conv.resample_hz;
+    } else if (conv.resample_hz > 0 && conv.resample_hz != fs) {
         for (Series* s : chans) *s = dsp::resample(*s, fs, conv.resample_hz);
         if (!cop.fz.empty()) cop.fz = dsp::resample(cop.fz, fs, conv.resample_hz);
         cop.valid.assign(cop.ap.size(), 1);
@@ -557,7 +590,16 @@ TrialResult analyze(const Recording& asGiven, const AnalysisOptions& opt) {
             nullSignal("cop", fs, opt, r.measures, why);
             return r;
         }
-        for (Series* s : chans) *s = dsp::zeroPhaseLowpass(*s, fs, conv.lowpass_hz);
+        try {
+            for (Series* s : chans)
+                *s = conv.lowpass_design == LowpassDesign::Scipy
+                         ? dsp::scipyLowpass(*s, fs, conv.lowpass_hz, 4)
+                         : dsp::zeroPhaseLowpass(*s, fs, conv.lowpass_hz);
+        } catch (const AnalysisError& ex) {  // too few samples for scipy's padding
+            r.quality.add({"too_short", Severity::Error, n, 0, ex.text()});
+            nullSignal("cop", fs, opt, r.measures, ex.text());
+            return r;
+        }
     }
     r.fs = fs;
     r.cop = std::move(cop);  // analysed from here on in the result (no copy)
@@ -567,7 +609,7 @@ TrialResult analyze(const Recording& asGiven, const AnalysisOptions& opt) {
                        coded(quality_text::kShortAnalysed, {fmt(static_cast<double>(m) / fs)})});
 
     // ---- COP measures
-    allMeasures(r.cop.ap, r.cop.ml, fs, opt, "cop", r.measures);
+    allMeasures(r.cop.ap, r.cop.ml, fs, opt, "cop", r.measures, origin);
 
     // ---- COM
     Text noCom;
@@ -697,7 +739,7 @@ TrialResult analyze(const Recording& asGiven, const AnalysisOptions& opt) {
         auto measuresOf = [&](const ComEstimate& c, const std::string& signal) {
             const Text why = implausible(c);
             if (why.empty()) {
-                allMeasures(c.ap, c.ml, fs, opt, signal, r.measures);
+                allMeasures(c.ap, c.ml, fs, opt, signal, r.measures, origin);
             } else {
                 r.quality.add({"com_implausible", Severity::Warning, 0, 0, why});
                 nullSignal(signal, fs, opt, r.measures, why);

@@ -3,6 +3,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <initializer_list>
 #include <sstream>
 
 #include "swaylab/core/errors.h"
@@ -18,6 +19,21 @@ double parseNumber(const std::string& option, const std::string& value) {
     if (ec != std::errc() || ptr != e || !std::isfinite(v))
         throw AnalysisError("--" + option + ": expected a number, got '" + value + "'");
     return v;
+}
+
+// One enum option: its value among (text, enumerator) pairs, or an error listing them.
+template <class E>
+void choose(E& target, const std::string& option, const std::string& value,
+            std::initializer_list<std::pair<const char*, E>> values) {
+    std::string expected;
+    for (const auto& [text, e] : values) {
+        if (value == text) {
+            target = e;
+            return;
+        }
+        expected += (expected.empty() ? "" : "|") + std::string(text);
+    }
+    throw AnalysisError("--" + option + ": expected " + expected + ", got '" + value + "'");
 }
 
 std::string fmt(double v) {
@@ -55,7 +71,31 @@ const char* toString(ForceOffset f) {
     return f == ForceOffset::Mean ? "mean" : "none";
 }
 const char* toString(SpectralIntegration s) {
-    return s == SpectralIntegration::Sum ? "sum" : "trapezoid";
+    return s == SpectralIntegration::Sum ? "sum" : s == SpectralIntegration::Bins ? "bins" : "trapezoid";
+}
+const char* toString(PowerQuantile q) {
+    return q == PowerQuantile::Bin ? "bin" : "interpolated";
+}
+const char* toString(FractalDimension f) {
+    return f == FractalDimension::Ellipse ? "ellipse" : "diameter";
+}
+const char* toString(Centre c) {
+    return c == Centre::Recording ? "recording" : "analysed";
+}
+const char* toString(ResampleMethod m) {
+    return m == ResampleMethod::Swarii ? "swarii" : "linear";
+}
+const char* toString(LowpassDesign d) {
+    return d == LowpassDesign::Scipy ? "scipy" : "effective";
+}
+const char* toString(SdaRegions r) {
+    return r == SdaRegions::LeastRmse ? "least-rmse" : "fixed";
+}
+const char* toString(SdaDiffusion d) {
+    return d == SdaDiffusion::LogIntercept ? "log-intercept" : "slope";
+}
+const char* toString(SdaCritical c) {
+    return c == SdaCritical::LogLog ? "log-log" : "linear";
 }
 const char* toString(ComMethod m) {
     switch (m) {
@@ -107,14 +147,49 @@ Conventions Conventions::preset_prieto1996() {
     return c;
 }
 
+Conventions Conventions::preset_quijoux2021() {
+    // Quijoux F, Nicolaï A, Chairi I, Bargiotas I, Ricard D, Yelnik A, Oudre L, Bertin-Hugault F,
+    // Vidal PP, Vayatis N, Buffat S, Audiffren J (2021) A review of center of pressure (COP)
+    // variables to quantify standing balance in elderly people and algorithms for their calculation
+    // in Python. Physiol Rep 9:e15067; code github.com/Jythen/code_descriptors_postural_control.
+    // Its raw pipeline (the recording's rate, centred once); its paper's pipeline adds --resample 25
+    // --lowpass 10 (SWARII, scipy's Butterworth, both set here). docs/conventions.md, feature by
+    // feature.
+    Conventions c;
+    c.preset = "quijoux2021";
+    c.ellipse = EllipseKind::Prediction;  // its "confidence ellipse": 2π·F·√det·(n+1)(n−1)/(n(n−2))
+    c.velocity_divisor_ddof = 0;
+    c.moments_ddof = 0;
+    c.welch_segment_s = 10.0;
+    c.welch_overlap = 0.5;
+    c.welch_nfft = -1;
+    c.detrend = Detrend::Linear;
+    c.band_min_hz = 0.15;
+    c.band_max_hz = 5.0;
+    c.integration = SpectralIntegration::Bins;
+    c.resample_method = ResampleMethod::Swarii;
+    c.lowpass_design = LowpassDesign::Scipy;
+    c.centre = Centre::Recording;
+    c.power_quantile = PowerQuantile::Bin;
+    c.fractal_dimension = FractalDimension::Ellipse;
+    c.mean_frequency_ddof = 1;
+    c.area_rate_ddof = 1;
+    c.sda_regions = SdaRegions::LeastRmse;
+    c.sda_diffusion = SdaDiffusion::LogIntercept;
+    c.sda_critical = SdaCritical::LogLog;
+    c.sway_density_radius_m = 0.003;
+    return c;
+}
+
 std::vector<std::string> Conventions::presetNames() {
-    return {"bds", "prieto1996"};
+    return {"bds", "prieto1996", "quijoux2021"};
 }
 
 Conventions Conventions::fromPreset(const std::string& name) {
     if (name == "bds") return preset_bds();
     if (name == "prieto1996") return preset_prieto1996();
-    throw AnalysisError("--preset: expected bds|prieto1996, got '" + name + "'");
+    if (name == "quijoux2021") return preset_quijoux2021();
+    throw AnalysisError("--preset: expected bds|prieto1996|quijoux2021, got '" + name + "'");
 }
 
 std::vector<std::string> Conventions::optionNames() {
@@ -131,6 +206,17 @@ std::vector<std::string> Conventions::optionNames() {
             "lowpass",
             "resample",
             "trim",
+            "resample-method",
+            "lowpass-design",
+            "centre",
+            "power-quantile",
+            "fractal-dimension",
+            "mean-frequency-divisor",
+            "area-rate-divisor",
+            "sda-regions",
+            "sda-diffusion",
+            "sda-critical",
+            "sway-density-radius",
             "com-method",
             "anthropometry",
             "force-offset",
@@ -207,12 +293,41 @@ void Conventions::set(const std::string& option, const std::string& value) {
         band_min_hz = lo;
         band_max_hz = hi;
     } else if (option == "spectral-integration") {
-        if (value == "sum")
-            integration = SpectralIntegration::Sum;
-        else if (value == "trapezoid")
-            integration = SpectralIntegration::Trapezoid;
-        else
-            throw bad("sum|trapezoid");
+        choose(integration, option, value,
+               {{"sum", SpectralIntegration::Sum},
+                {"trapezoid", SpectralIntegration::Trapezoid},
+                {"bins", SpectralIntegration::Bins}});
+    } else if (option == "resample-method") {
+        choose(resample_method, option, value,
+               {{"linear", ResampleMethod::Linear}, {"swarii", ResampleMethod::Swarii}});
+    } else if (option == "lowpass-design") {
+        choose(lowpass_design, option, value,
+               {{"effective", LowpassDesign::Effective}, {"scipy", LowpassDesign::Scipy}});
+    } else if (option == "centre") {
+        choose(centre, option, value, {{"analysed", Centre::Analysed}, {"recording", Centre::Recording}});
+    } else if (option == "power-quantile") {
+        choose(power_quantile, option, value,
+               {{"interpolated", PowerQuantile::Interpolated}, {"bin", PowerQuantile::Bin}});
+    } else if (option == "fractal-dimension") {
+        choose(fractal_dimension, option, value,
+               {{"diameter", FractalDimension::Diameter}, {"ellipse", FractalDimension::Ellipse}});
+    } else if (option == "mean-frequency-divisor") {
+        choose(mean_frequency_ddof, option, value, {{"velocity", -1}, {"n", 0}, {"n-1", 1}});
+    } else if (option == "area-rate-divisor") {
+        choose(area_rate_ddof, option, value, {{"n", 0}, {"n-1", 1}});
+    } else if (option == "sda-regions") {
+        choose(sda_regions, option, value,
+               {{"fixed", SdaRegions::Fixed}, {"least-rmse", SdaRegions::LeastRmse}});
+    } else if (option == "sda-diffusion") {
+        choose(sda_diffusion, option, value,
+               {{"slope", SdaDiffusion::Slope}, {"log-intercept", SdaDiffusion::LogIntercept}});
+    } else if (option == "sda-critical") {
+        choose(sda_critical, option, value,
+               {{"linear", SdaCritical::Linear}, {"log-log", SdaCritical::LogLog}});
+    } else if (option == "sway-density-radius") {
+        double r = parseNumber(option, value);
+        if (!(r > 0 && r <= 0.1)) throw bad("a radius in metres in (0, 0.1]");
+        sway_density_radius_m = r;
     } else if (option == "lowpass") {
         double f = parseNumber(option, value);
         if (f < 0) throw bad("a cut-off in Hz (0 = none)");
@@ -274,7 +389,7 @@ Conventions Conventions::fromDescription(const std::vector<std::pair<std::string
             std::string name = k;
             for (char& ch : name)
                 if (ch == '_') ch = '-';
-            std::string val = strip(strip(v, " Hz"), " s");
+            std::string val = strip(strip(strip(v, " Hz"), " s"), " m");
             if (val == "none" && (name == "lowpass" || name == "resample"))
                 val = "0";  // "none" is a value of others
             if (name == "band") {
@@ -308,12 +423,35 @@ std::vector<std::pair<std::string, std::string>> Conventions::describe() const {
         {"lowpass", lowpass_hz > 0 ? fmt(lowpass_hz) + " Hz" : "none"},
         {"resample", resample_hz > 0 ? fmt(resample_hz) + " Hz" : "none"},
         {"trim", fmt(trim_s) + " s"},
+        {"resample_method", toString(resample_method)},
+        {"lowpass_design", toString(lowpass_design)},
+        {"centre", toString(centre)},
+        {"power_quantile", toString(power_quantile)},
+        {"fractal_dimension", toString(fractal_dimension)},
+        {"mean_frequency_divisor", mean_frequency_ddof < 0    ? "velocity"
+                                   : mean_frequency_ddof == 0 ? "n"
+                                                              : "n-1"},
+        {"area_rate_divisor", area_rate_ddof == 0 ? "n" : "n-1"},
+        {"sda_regions", toString(sda_regions)},
+        {"sda_diffusion", toString(sda_diffusion)},
+        {"sda_critical", toString(sda_critical)},
+        {"sway_density_radius", fmt(sway_density_radius_m) + " m"},
         {"com_method", toString(com_method)},
         {"anthropometry", toString(anthropometry)},
         {"force_offset", toString(force_offset)},
         {"fz_threshold",
          fmt(fz_threshold_fraction * 100) + " % body weight, else " + fmt(fz_threshold_n) + " N"},
     };
+}
+
+std::vector<std::string> Conventions::differences(const Conventions& o,
+                                                  const std::vector<std::string>& except) const {
+    const auto a = describe(), b = o.describe();
+    std::vector<std::string> out;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        if (a[i].second != b[i].second && std::find(except.begin(), except.end(), a[i].first) == except.end())
+            out.push_back(a[i].first);
+    return out;
 }
 
 bool Conventions::sameMeasureConventions(const Conventions& o) const {

@@ -66,51 +66,119 @@ LineFit fit(const Series& x, const Series& y) {
 }
 }  // namespace
 
-DiffusionFit diffusionFit(const Series& x, double fs, const DiffusionOptions& opt) {
+namespace {
+// The RMS residual of a line fitted to y[from, to) against x.
+double rmsResidual(const Series& x, const Series& y, const LineFit& l) {
+    double s = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        const double r = y[i] - (l.intercept + l.slope * x[i]);
+        s += r * r;
+    }
+    return std::sqrt(s / static_cast<double>(x.size()));
+}
+
+Series part(const Series& v, std::size_t from, std::size_t to) {
+    return Series(v.begin() + static_cast<std::ptrdiff_t>(from), v.begin() + static_cast<std::ptrdiff_t>(to));
+}
+
+double minimumSeconds(const DiffusionOptions& opt, const Conventions& c) {
+    return c.sda_regions == SdaRegions::Fixed ? std::max(kMinDiffusionSeconds, 2.0 * opt.long_max_s)
+                                              : kMinDiffusionSeconds;
+}
+}  // namespace
+
+DiffusionFit diffusionFit(const Series& x, double fs, const DiffusionOptions& opt, const Conventions& c) {
     DiffusionFit d;
     const double dur = static_cast<double>(x.size()) / fs;
-    if (!(fs > 0) || dur < std::max(kMinDiffusionSeconds, 2.0 * opt.long_max_s)) return d;
-    const auto maxLag = static_cast<std::size_t>(std::llround(opt.long_max_s * fs));
-    d.msd = meanSquareDisplacement(x, maxLag);
-    const Series& msd = d.msd;
-    Series ts, ys, lts, lys, tl, yl, ltl, lyl;
-    for (Series* v : {&ts, &ys, &lts, &lys, &tl, &yl, &ltl, &lyl}) v->reserve(maxLag);
-    for (std::size_t tau = 1; tau <= maxLag; ++tau) {
-        const double t = static_cast<double>(tau) / fs;
-        if (t <= opt.short_max_s + 1e-12) {
-            ts.push_back(t);
-            ys.push_back(msd[tau]);
-            if (msd[tau] > 0) {
-                lts.push_back(std::log(t));
-                lys.push_back(std::log(msd[tau]));
-            }
-        } else if (t >= opt.long_min_s - 1e-12) {
-            tl.push_back(t);
-            yl.push_back(msd[tau]);
-            if (msd[tau] > 0) {
-                ltl.push_back(std::log(t));
-                lyl.push_back(std::log(msd[tau]));
+    if (!(fs > 0) || dur < minimumSeconds(opt, c)) return d;
+    double maxLagS = opt.long_max_s;
+    if (c.sda_regions == SdaRegions::Fixed) {
+        const auto maxLag = static_cast<std::size_t>(std::llround(opt.long_max_s * fs));
+        d.msd = meanSquareDisplacement(x, maxLag);
+        const Series& msd = d.msd;
+        Series ts, ys, lts, lys, tl, yl, ltl, lyl;
+        for (Series* v : {&ts, &ys, &lts, &lys, &tl, &yl, &ltl, &lyl}) v->reserve(maxLag);
+        for (std::size_t tau = 1; tau <= maxLag; ++tau) {
+            const double t = static_cast<double>(tau) / fs;
+            if (t <= opt.short_max_s + 1e-12) {
+                ts.push_back(t);
+                ys.push_back(msd[tau]);
+                if (msd[tau] > 0) {
+                    lts.push_back(std::log(t));
+                    lys.push_back(std::log(msd[tau]));
+                }
+            } else if (t >= opt.long_min_s - 1e-12) {
+                tl.push_back(t);
+                yl.push_back(msd[tau]);
+                if (msd[tau] > 0) {
+                    ltl.push_back(std::log(t));
+                    lyl.push_back(std::log(msd[tau]));
+                }
             }
         }
+        d.short_linear = fit(ts, ys);
+        d.long_linear = fit(tl, yl);
+        d.short_log = fit(lts, lys);
+        d.long_log = fit(ltl, lyl);
+        d.short_from_s = 1.0 / fs, d.short_to_s = opt.short_max_s;
+        d.long_from_s = opt.long_min_s, d.long_to_s = opt.long_max_s;
+    } else {
+        // Quijoux et al. (2021)'s code: lags 1..⌊N/3⌋; the short region lags 1..i, the long one
+        // i..⌊N/3⌋, each i in [⌊0.3·fs⌋ + 1, ⌊2.5·fs⌋] chosen for its own least RMS residual (the
+        // last of equal ones) of the log–log fit.
+        const auto maxLag = static_cast<std::size_t>(static_cast<double>(x.size()) * (1.0 / 3.0));
+        const auto first = static_cast<std::size_t>(0.3 * fs) + 1, last = static_cast<std::size_t>(2.5 * fs);
+        if (first < 2 || last + 1 > maxLag) return d;
+        d.msd = meanSquareDisplacement(x, maxLag);
+        Series lt(maxLag), lm(maxLag), t(maxLag), m(maxLag);  // index k: lag k + 1
+        for (std::size_t k = 0; k < maxLag; ++k) {
+            if (!(d.msd[k + 1] > 0)) return d;
+            t[k] = static_cast<double>(k + 1) / fs;
+            m[k] = d.msd[k + 1];
+            lt[k] = std::log(t[k]);
+            lm[k] = std::log(m[k]);
+        }
+        double bestS = INFINITY, bestL = INFINITY;
+        std::size_t iS = first, iL = first;
+        for (std::size_t i = first; i <= last; ++i) {
+            const Series xs = part(lt, 0, i), ys = part(lm, 0, i);
+            const LineFit s = fit(xs, ys);
+            if (const double e = rmsResidual(xs, ys, s); s.ok && e <= bestS)
+                bestS = e, iS = i, d.short_log = s;
+            const Series xl = part(lt, i - 1, maxLag), yl = part(lm, i - 1, maxLag);
+            const LineFit l = fit(xl, yl);
+            if (const double e = rmsResidual(xl, yl, l); l.ok && e <= bestL)
+                bestL = e, iL = i, d.long_log = l;
+        }
+        d.short_linear = fit(part(t, 0, iS), part(m, 0, iS));
+        d.long_linear = fit(part(t, iL - 1, maxLag), part(m, iL - 1, maxLag));
+        d.short_from_s = t[0], d.short_to_s = t[iS - 1];
+        d.long_from_s = t[iL - 1], d.long_to_s = t[maxLag - 1];
+        maxLagS = t[maxLag - 1];
     }
-    d.short_linear = fit(ts, ys);
-    d.long_linear = fit(tl, yl);
-    d.short_log = fit(lts, lys);
-    d.long_log = fit(ltl, lyl);
     d.ok = d.short_linear.ok && d.long_linear.ok && d.short_log.ok && d.long_log.ok;
-    if (d.ok) {
+    if (!d.ok) return d;
+    if (c.sda_critical == SdaCritical::Linear) {
         const LineFit &s = d.short_linear, &l = d.long_linear;
         const double tc = s.slope != l.slope ? (l.intercept - s.intercept) / (s.slope - l.slope) : -1.0;
-        if (tc > 0 && tc < opt.long_max_s) {
+        if (tc > 0 && tc < maxLagS) {
             d.critical_time_s = tc;
             d.critical_msd = s.intercept + s.slope * tc;
+        }
+    } else {
+        const LineFit &s = d.short_log, &l = d.long_log;
+        if (s.slope != l.slope) {
+            const double logTc =
+                std::min((l.intercept - s.intercept) / (s.slope - l.slope), std::log(maxLagS));
+            d.critical_time_s = std::exp(logTc);
+            d.critical_msd = std::exp(s.intercept + s.slope * logTc);
         }
     }
     return d;
 }
 
 void diffusionMeasures(const Series& ap, const Series& ml, double fs, const DiffusionOptions& opt,
-                       const std::string& signal, MeasureSet& out) {
+                       const Conventions& c, const std::string& signal, MeasureSet& out) {
     const char* names[] = {"sda_short_diffusion", "sda_long_diffusion", "sda_critical_time",
                            "sda_critical_msd",    "sda_short_scaling",  "sda_long_scaling"};
     const char* axes[] = {"ap", "ml"};
@@ -121,18 +189,22 @@ void diffusionMeasures(const Series& ap, const Series& ml, double fs, const Diff
         auto nul = [&](const Text& why) {
             for (const char* nm : names) out.null(signal + "." + nm + "." + axes[a], why);
         };
-        if (dur < std::max(kMinDiffusionSeconds, 2.0 * opt.long_max_s)) {
-            nul(tooShortReason(quality_text::kTooShortDiffusion, dur,
-                               std::max(kMinDiffusionSeconds, 2.0 * opt.long_max_s)));
+        if (dur < minimumSeconds(opt, c)) {
+            nul(tooShortReason(quality_text::kTooShortDiffusion, dur, minimumSeconds(opt, c)));
             continue;
         }
-        const DiffusionFit d = diffusionFit(*xs[a], fs, opt);
+        const DiffusionFit d = diffusionFit(*xs[a], fs, opt, c);
         if (!d.ok) {
             nul(coded(quality_text::kDegenerateDiffusion));
             continue;
         }
-        put(0, d.short_linear.slope / 2.0);
-        put(1, d.long_linear.slope / 2.0);
+        if (c.sda_diffusion == SdaDiffusion::Slope) {
+            put(0, d.short_linear.slope / 2.0);
+            put(1, d.long_linear.slope / 2.0);
+        } else {  // the MSD at Δt = 1 s on each log–log line
+            out.set(signal + "." + names[0] + "." + axes[a], std::exp(d.short_log.intercept), "m^2");
+            out.set(signal + "." + names[1] + "." + axes[a], std::exp(d.long_log.intercept), "m^2");
+        }
         if (d.critical_time_s) {
             put(2, *d.critical_time_s);
             put(3, *d.critical_msd);

@@ -21,6 +21,13 @@ void MeasureSet::set(const std::string& id, double value) {
     }
     items_.emplace_back(id, Measure{value, measureUnit(id), {}});
 }
+void MeasureSet::set(const std::string& id, double value, std::string unit) {
+    if (!std::isfinite(value)) {
+        null(id, coded(quality_text::kNotFinite));
+        return;
+    }
+    items_.emplace_back(id, Measure{value, std::move(unit), {}});
+}
 void MeasureSet::null(const std::string& id, const Text& reason) {
     items_.emplace_back(id, Measure{std::nullopt, measureUnit(id), reason});
 }
@@ -45,8 +52,6 @@ double fQuantile2(double p, double m) {
 namespace {
 
 const char* kAxes[] = {"ap", "ml"};
-// Below 1 nm of excursion a signal is taken as constant (frequencies and shapes are undefined).
-constexpr double kConstantLimit = 1e-9;
 
 std::string id(const std::string& signal, const char* measure, const char* axis = nullptr) {
     std::string s = signal + "." + measure;
@@ -64,6 +69,10 @@ void nullDomain(MeasureSet& out, const std::string& signal, std::string_view dom
 }
 
 }  // namespace
+
+void nullMeasures(MeasureSet& out, const std::string& signal, std::string_view domain, const Text& reason) {
+    nullDomain(out, signal, domain, reason);
+}
 
 double ellipseAreaFromMoments(double sxx, double syy, double sxy, double N, const Conventions& c) {
     const double denom = N - c.moments_ddof;
@@ -123,7 +132,7 @@ Ellipse ellipse95(const Series& ap, const Series& ml, const Conventions& c) {
 }
 
 void timeDomainMeasures(const Series& apIn, const Series& mlIn, double fs, const Conventions& c,
-                        const std::string& signal, MeasureSet& out) {
+                        const std::string& signal, MeasureSet& out, std::optional<Origin> origin) {
     const std::size_t n = apIn.size();
     if (n < 3 || static_cast<double>(n) / fs < kMinTimeDomainSeconds) {
         const Text why = tooShortReason(quality_text::kTooShortTimeDomain, static_cast<double>(n) / fs,
@@ -132,18 +141,26 @@ void timeDomainMeasures(const Series& apIn, const Series& mlIn, double fs, const
         nullDomain(out, signal, "area", why);
         return;
     }
-    const Series ap = dsp::demeaned(apIn), ml = dsp::demeaned(mlIn);
+    const Origin o = origin ? *origin : Origin{dsp::mean(apIn), dsp::mean(mlIn)};
+    Series ap(n), ml(n);
+    for (std::size_t i = 0; i < n; ++i) ap[i] = apIn[i] - o.ap, ml[i] = mlIn[i] - o.ml;
     const double N = static_cast<double>(n);
     const double denom = N - c.moments_ddof;
     const double T = (N - c.velocity_divisor_ddof) / fs;  // duration for velocities [s]
-    const double Tarea = N / fs;
+    const int mfDdof = c.mean_frequency_ddof < 0 ? c.velocity_divisor_ddof : c.mean_frequency_ddof;
+    const double Tfreq = (N - mfDdof) / fs;            // ... for the mean frequency's velocity [s]
+    const double Tarea = (N - c.area_rate_ddof) / fs;  // ... for the sway area per second [s]
 
-    double md[3] = {0, 0, 0}, ss[3] = {0, 0, 0}, path[3] = {0, 0, 0}, sapml = 0.0, swayArea = 0.0;
+    double md[3] = {0, 0, 0}, ss[3] = {0, 0, 0}, path[3] = {0, 0, 0}, far[3] = {0, 0, 0}, sapml = 0.0,
+           swayArea = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
         const double rd = std::sqrt(ap[i] * ap[i] + ml[i] * ml[i]);
         md[0] += std::abs(ap[i]);
         md[1] += std::abs(ml[i]);
         md[2] += rd;
+        far[0] = std::max(far[0], std::abs(ap[i]));
+        far[1] = std::max(far[1], std::abs(ml[i]));
+        far[2] = std::max(far[2], rd);
         ss[0] += ap[i] * ap[i];
         ss[1] += ml[i] * ml[i];
         ss[2] += rd * rd;
@@ -163,34 +180,78 @@ void timeDomainMeasures(const Series& apIn, const Series& mlIn, double fs, const
     const double diam = geometry::diameter(ap, ml);
     const double ranges[3] = {rangeAp, rangeMl, diam};
     const char* axes3[] = {"ap", "ml", nullptr};
+    out.set(id(signal, "mean_position", "ap"), o.ap);
+    out.set(id(signal, "mean_position", "ml"), o.ml);
+    double rms[3];
     for (int k = 0; k < 3; ++k) {
-        const double rms = std::sqrt(ss[k] / denom);
+        rms[k] = std::sqrt(ss[k] / denom);
         const double vel = path[k] / T;
         out.set(id(signal, "mean_distance", axes3[k]), md[k]);
-        out.set(id(signal, "rms", axes3[k]), rms);
+        out.set(id(signal, "max_distance", axes3[k]), far[k]);
+        out.set(id(signal, "rms", axes3[k]), rms[k]);
         out.set(id(signal, "range", axes3[k]), ranges[k]);
         out.set(id(signal, "path_length", axes3[k]), path[k]);
         out.set(id(signal, "mean_velocity", axes3[k]), vel);
         // Prieto 1996: MFREQ = MVELO/(2π·MDIST) resultant, MVELO/(4√2·MDIST) per axis.
-        const double f = k == 2 ? vel / (2.0 * pi * md[k]) : vel / (4.0 * std::sqrt(2.0) * md[k]);
+        const double v = path[k] / Tfreq;
+        const double f = k == 2 ? v / (2.0 * pi * md[k]) : v / (4.0 * std::sqrt(2.0) * md[k]);
         if (ranges[k] > kConstantLimit)
             out.set(id(signal, "mean_frequency", axes3[k]), f);
         else
             out.null(id(signal, "mean_frequency", axes3[k]), coded(quality_text::kZeroMeanDistance));
     }
-    out.set(id(signal, "ellipse_area_95"), ellipseAreaFromMoments(ss[0], ss[1], sapml, N, c));
+    // The shape of the sway (Quijoux et al. 2021): the ratio of the ranges, the planar deviation
+    // √(σ_ap² + σ_ml²), the sway direction coefficient σ_apml/(σ_ap·σ_ml) about the origin, and the
+    // angle between the principal axis (about the path's own mean, as a principal component
+    // analysis takes it) and the ap axis, in [0, π/2].
+    if (rangeAp > kConstantLimit)
+        out.set(id(signal, "range_ratio"), rangeMl / rangeAp);
+    else
+        out.null(id(signal, "range_ratio"), coded(quality_text::kDegeneratePath));
+    out.set(id(signal, "planar_deviation"), std::sqrt(rms[1] * rms[1] + rms[0] * rms[0]));
+    if (rangeAp > kConstantLimit && rangeMl > kConstantLimit) {
+        out.set(id(signal, "sway_direction_coefficient"), (sapml / denom) / (rms[1] * rms[0]));
+        const double ma = dsp::mean(ap), mm = dsp::mean(ml);
+        double caa = 0, cmm = 0, cam = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            caa += (ap[i] - ma) * (ap[i] - ma);
+            cmm += (ml[i] - mm) * (ml[i] - mm);
+            cam += (ap[i] - ma) * (ml[i] - mm);
+        }
+        const double fromMl = 0.5 * std::atan2(2.0 * cam, cmm - caa);  // the major axis, from ml to ap
+        out.set(id(signal, "sway_direction_angle"), 0.5 * pi - std::abs(fromMl));
+    } else {
+        out.null(id(signal, "sway_direction_coefficient"), coded(quality_text::kDegeneratePath));
+        out.null(id(signal, "sway_direction_angle"), coded(quality_text::kDegeneratePath));
+    }
+    const double area = ellipseAreaFromMoments(ss[0], ss[1], sapml, N, c);
+    out.set(id(signal, "ellipse_area_95"), area);
     // 95 % confidence circle (Prieto 1996): π·(MDIST + z.05·sRD)², sRD = √(RDIST² − MDIST²).
     const double rdist2 = ss[2] / denom;
     const double srd = std::sqrt(std::max(0.0, rdist2 - md[2] * md[2]));
     out.set(id(signal, "circle_area_95"), pi * std::pow(md[2] + 1.6448536269514722 * srd, 2));
     // Sway area per second (Hufschmidt et al. 1980): Σ|ap(i+1)·ml(i) − ap(i)·ml(i+1)| / (2T).
     out.set(id(signal, "sway_area_rate"), swayArea / (2.0 * Tarea));
-    // Fractal dimension, curve length method (Prieto 1996): log N / log(N·d/path), N = steps.
-    const double steps = N - 1.0;
-    if (diam > kConstantLimit && path[2] > diam)
-        out.set(id(signal, "fractal_dimension"), std::log(steps) / std::log(steps * diam / path[2]));
+    // Length over area (LFS; Quijoux et al. 2021): the path over the 95 % ellipse's area [1/m].
+    if (area > 0)
+        out.set(id(signal, "length_over_area"), path[2] / area);
     else
-        out.null(id(signal, "fractal_dimension"), coded(quality_text::kDegeneratePath));
+        out.null(id(signal, "length_over_area"), coded(quality_text::kDegeneratePath));
+    // Fractal dimension, curve length method (Prieto 1996 after Katz 1988): log n / log(n·d/path).
+    if (c.fractal_dimension == FractalDimension::Diameter) {  // n = N − 1 steps, d the diameter
+        const double steps = N - 1.0;
+        if (diam > kConstantLimit && path[2] > diam)
+            out.set(id(signal, "fractal_dimension"), std::log(steps) / std::log(steps * diam / path[2]));
+        else
+            out.null(id(signal, "fractal_dimension"), coded(quality_text::kDegeneratePath));
+    } else {  // n = N samples, d = √(4·A95/π) (Quijoux et al. 2021's code)
+        const double d = std::sqrt(area * 4.0 / pi);
+        if (d > kConstantLimit && path[2] > d)
+            out.set(id(signal, "fractal_dimension"),
+                    std::log(N) / (std::log(N) + std::log(d) - std::log(path[2])));
+        else
+            out.null(id(signal, "fractal_dimension"), coded(quality_text::kDegeneratePath));
+    }
 }
 
 dsp::Spectrum swaySpectrum(const Series& x, double fs, const Conventions& c) {
@@ -209,28 +270,40 @@ dsp::Spectrum swaySpectrum(const Series& x, double fs, const Conventions& c) {
 
 namespace {
 struct SpectralSummary {
-    double mu0, mu1, mu2, f50, f95, plainSum;
+    double mu0, mu1, mu2, f50, f95, plainSum, mode;
+    double energy[3];   // in (0, 0.5], (0.5, 2], (2, ∞) Hz, within the band
+    double quotientUp;  // in (2, 5] Hz, within the band
 };
 
-SpectralSummary summarise(const dsp::Spectrum& s, double lo, double hi, SpectralIntegration rule) {
+// The spectrum's bins in [lo, hi] (within 1e-12 Hz) summed by the rule: moments, quantiles, mode and
+// the power in the sub-bands of Quijoux et al. (2021) (edges as theirs: (0, 0.5], (0.5, 2], (2, 5]).
+SpectralSummary summarise(const dsp::Spectrum& s, double lo, double hi, const Conventions& c) {
     std::vector<std::size_t> idx;
     for (std::size_t k = 0; k < s.f.size(); ++k)
         if (s.f[k] >= lo - 1e-12 && s.f[k] <= hi + 1e-12) idx.push_back(k);
-    SpectralSummary r{0, 0, 0, std::nan(""), std::nan(""), 0};
+    const double nan = std::nan("");
+    SpectralSummary r{0, 0, 0, nan, nan, 0, nan, {0, 0, 0}, 0};
     if (idx.size() < 2) return r;
     const double df = s.f[1] - s.f[0];
     Series cum(idx.size(), 0.0);
     // The sums in local variables: as members of `r` they were stored and reloaded every bin (the
     // stores to `cum` might have changed them), which lengthened each sum's chain of additions.
-    double mu0 = 0, mu1 = 0, mu2 = 0, plainSum = 0;
-    if (rule == SpectralIntegration::Sum) {
+    double mu0 = 0, mu1 = 0, mu2 = 0, plainSum = 0, e[4] = {0, 0, 0, 0};
+    // Which sub-band a frequency lies in: 0 (0, 0.5], 1 (0.5, 2], 2 (2, 5], 3 above 5 Hz, −1 at 0.
+    auto band = [](double f) {
+        constexpr double tol = 1e-12;
+        return f <= tol ? -1 : f <= 0.5 + tol ? 0 : f <= 2.0 + tol ? 1 : f <= 5.0 + tol ? 2 : 3;
+    };
+    if (c.integration != SpectralIntegration::Trapezoid) {
+        const double w = c.integration == SpectralIntegration::Sum ? df : 1.0;
         for (std::size_t j = 0; j < idx.size(); ++j) {
             const double f = s.f[idx[j]], p = s.p[idx[j]];
             plainSum += p;
-            mu0 += p * df;
-            mu1 += f * p * df;
-            mu2 += f * f * p * df;
+            mu0 += p * w;
+            mu1 += f * p * w;
+            mu2 += f * f * p * w;
             cum[j] = mu0;
+            if (const int b = band(f); b >= 0) e[b] += p * w;
         }
     } else {
         plainSum += s.p[idx[0]];
@@ -243,14 +316,17 @@ SpectralSummary summarise(const dsp::Spectrum& s, double lo, double hi, Spectral
             mu1 += 0.5 * h * (f * p + f0 * p0);
             mu2 += 0.5 * h * (f * f * p + f0 * f0 * p0);
             cum[j] = mu0;
+            // A trapezoid belongs to a sub-band when both its ends do (its edges are bins).
+            if (const int b = band(f); b >= 0 && b == band(f0)) e[b] += 0.5 * h * (p + p0);
         }
     }
     r.mu0 = mu0, r.mu1 = mu1, r.mu2 = mu2, r.plainSum = plainSum;
+    r.energy[0] = e[0], r.energy[1] = e[1], r.energy[2] = e[2] + e[3], r.quotientUp = e[2];
     auto quantile = [&](double q) {
         const double target = q * r.mu0;
         for (std::size_t j = 0; j < idx.size(); ++j) {
             if (cum[j] >= target) {
-                if (j == 0) return s.f[idx[0]];
+                if (j == 0 || c.power_quantile == PowerQuantile::Bin) return s.f[idx[j]];
                 const double u = (target - cum[j - 1]) / (cum[j] - cum[j - 1]);
                 return s.f[idx[j - 1]] + u * (s.f[idx[j]] - s.f[idx[j - 1]]);
             }
@@ -260,6 +336,10 @@ SpectralSummary summarise(const dsp::Spectrum& s, double lo, double hi, Spectral
     if (r.mu0 > 0) {
         r.f50 = quantile(0.5);
         r.f95 = quantile(0.95);
+        std::size_t best = idx[0];
+        for (std::size_t k : idx)
+            if (s.p[k] > s.p[best]) best = k;
+        r.mode = s.f[best];
     }
     return r;
 }
@@ -274,6 +354,8 @@ void spectralMeasures(const Series& ap, const Series& ml, double fs, const Conve
         return;
     }
     const double hi = c.band_max_hz > 0 ? std::min(c.band_max_hz, 0.5 * fs) : 0.5 * fs;
+    // Powers summed without the bin width are densities' sums: m²/Hz, not m².
+    const std::string powerUnit = c.integration == SpectralIntegration::Bins ? "m^2/Hz" : "m^2";
     SpectralSummary sum[2];
     const Series* xs[2] = {&ap, &ml};
     for (int a = 0; a < 2; ++a) {
@@ -281,11 +363,11 @@ void spectralMeasures(const Series& ap, const Series& ml, double fs, const Conve
         if (!(up - lo > kConstantLimit)) {
             for (const MeasureInfo* m : measuresOf(MeasureFamily::Sway, "frequency"))
                 out.null(id(signal, m->name, kAxes[a]), coded(quality_text::kConstantNoSpectrum));
-            sum[a] = {0, 0, 0, 0, 0, 0};
+            sum[a] = {};
             continue;
         }
         const auto spec = swaySpectrum(*xs[a], fs, c);
-        sum[a] = summarise(spec, c.band_min_hz, hi, c.integration);
+        sum[a] = summarise(spec, c.band_min_hz, hi, c);
         const auto& s = sum[a];
         const std::string ax = kAxes[a];
         if (!(s.mu0 > 0)) {
@@ -293,13 +375,22 @@ void spectralMeasures(const Series& ap, const Series& ml, double fs, const Conve
                 out.null(id(signal, m->name, kAxes[a]), coded(quality_text::kNoPowerInBand));
             continue;
         }
-        out.set(id(signal, "total_power", kAxes[a]), s.mu0);
+        out.set(id(signal, "total_power", kAxes[a]), s.mu0, powerUnit);
         out.set(id(signal, "f50", kAxes[a]), s.f50);
         out.set(id(signal, "f95", kAxes[a]), s.f95);
+        out.set(id(signal, "frequency_mode", kAxes[a]), s.mode);
         out.set(id(signal, "centroid_frequency", kAxes[a]), std::sqrt(s.mu2 / s.mu0));
         out.set(id(signal, "frequency_dispersion", kAxes[a]),
                 std::sqrt(std::max(0.0, 1.0 - s.mu1 * s.mu1 / (s.mu0 * s.mu2))));
         out.set(id(signal, "mean_power_frequency", kAxes[a]), s.mu1 / s.mu0);
+        out.set(id(signal, "energy_below_05", kAxes[a]), s.energy[0], powerUnit);
+        out.set(id(signal, "energy_05_2", kAxes[a]), s.energy[1], powerUnit);
+        out.set(id(signal, "energy_above_2", kAxes[a]), s.energy[2], powerUnit);
+        const double below2 = s.energy[0] + s.energy[1];
+        if (below2 > 0)
+            out.set(id(signal, "frequency_quotient", kAxes[a]), s.quotientUp / below2);
+        else
+            out.null(id(signal, "frequency_quotient", kAxes[a]), coded(quality_text::kNoPowerInBand));
     }
     const double w = sum[0].plainSum + sum[1].plainSum;
     if (sum[0].mu0 > 0 && sum[1].mu0 > 0 && w > 0)

@@ -55,6 +55,11 @@ const std::vector<TextTemplate>& textTemplates() {
          SWAYLAB_TR_NOOP("Quality",
                          "%1 samples on irregular time stamps (median rate %2 Hz) resampled to %3 Hz by "
                          "linear interpolation on the stamps; %4 grid point(s) in gaps left missing")},
+        {"not_computed", SWAYLAB_TR_NOOP("Quality", "not computed for this recording")},
+        {"swarii",
+         SWAYLAB_TR_NOOP("Quality",
+                         "resampled to %1 Hz by SWARII (Audiffren & Contal 2016): %2 sample(s) dropped as "
+                         "artefacts, %3 empty window(s) interpolated, the first sample at %4 s")},
         {"imu_offset", SWAYLAB_TR_NOOP("Quality",
                                        "IMU placed on the plate's time by the time stamps: it starts %1 s "
                                        "after the plate (negative: before)")},

@@ -300,6 +300,82 @@
         <source>Forward left</source>
         <translation>Avanti a sinistra</translation>
     </message>
+    <message>
+        <source>mean position</source>
+        <translation>posizione media</translation>
+    </message>
+    <message>
+        <source>maximal distance</source>
+        <translation>distanza massima</translation>
+    </message>
+    <message>
+        <source>range ratio (ML/AP)</source>
+        <translation>rapporto delle escursioni (ML/AP)</translation>
+    </message>
+    <message>
+        <source>planar deviation</source>
+        <translation>deviazione planare</translation>
+    </message>
+    <message>
+        <source>sway direction coefficient</source>
+        <translation>coefficiente di direzione dell'oscillazione</translation>
+    </message>
+    <message>
+        <source>principal sway direction (from AP)</source>
+        <translation>direzione principale dell'oscillazione (da AP)</translation>
+    </message>
+    <message>
+        <source>phase plane parameter</source>
+        <translation>parametro del piano delle fasi</translation>
+    </message>
+    <message>
+        <source>velocity zero crossings</source>
+        <translation>passaggi per lo zero della velocità</translation>
+    </message>
+    <message>
+        <source>mean positive velocity peak</source>
+        <translation>picco medio di velocità positiva</translation>
+    </message>
+    <message>
+        <source>mean negative velocity peak</source>
+        <translation>picco medio di velocità negativa</translation>
+    </message>
+    <message>
+        <source>mean velocity peak</source>
+        <translation>picco medio di velocità</translation>
+    </message>
+    <message>
+        <source>sway density, mean peak</source>
+        <translation>densità di oscillazione, picco medio</translation>
+    </message>
+    <message>
+        <source>sway density, mean distance between peaks</source>
+        <translation>densità di oscillazione, distanza media tra i picchi</translation>
+    </message>
+    <message>
+        <source>length over area (LFS)</source>
+        <translation>lunghezza su area (LFS)</translation>
+    </message>
+    <message>
+        <source>frequency mode</source>
+        <translation>moda della frequenza</translation>
+    </message>
+    <message>
+        <source>power below 0.5 Hz</source>
+        <translation>potenza sotto 0,5 Hz</translation>
+    </message>
+    <message>
+        <source>power 0.5–2 Hz</source>
+        <translation>potenza 0,5–2 Hz</translation>
+    </message>
+    <message>
+        <source>power above 2 Hz</source>
+        <translation>potenza sopra 2 Hz</translation>
+    </message>
+    <message>
+        <source>frequency quotient (2–5 / 0–2 Hz)</source>
+        <translation>quoziente di frequenza (2–5 / 0–2 Hz)</translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>
@@ -897,6 +973,14 @@
     <message>
         <source>the recording ended early: %1</source>
         <translation>la registrazione è terminata in anticipo: %1</translation>
+    </message>
+    <message>
+        <source>not computed for this recording</source>
+        <translation>non calcolata per questa registrazione</translation>
+    </message>
+    <message>
+        <source>resampled to %1 Hz by SWARII (Audiffren &amp; Contal 2016): %2 sample(s) dropped as artefacts, %3 empty window(s) interpolated, the first sample at %4 s</source>
+        <translation>ricampionato a %1 Hz con SWARII (Audiffren &amp; Contal 2016): %2 campioni scartati come artefatti, %3 finestre vuote interpolate, il primo campione a %4 s</translation>
     </message>
 </context>
 <context>

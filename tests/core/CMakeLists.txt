@@ -4,3 +4,5 @@ endforeach()
 swaylab_test(tst_core_bds tst_bds.cpp swaylab_core swaylab_devices)
 swaylab_separate_tests(tst_core_bds DATA reproducesPublishedValues reproducesPdsPublishedValues
   zeroPointComAgreesWithPendulumFilter)
+swaylab_test(tst_core_quijoux2021 tst_quijoux2021.cpp swaylab_core swaylab_devices)
+swaylab_separate_tests(tst_core_quijoux2021 DATA rawPipelineEqualsTheToolbox paperPipelineEqualsTheToolbox)

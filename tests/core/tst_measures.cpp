@@ -215,7 +215,7 @@ class TestMeasures : public QObject {
         }
         MeasureSet m;
         DiffusionOptions o;
-        diffusionMeasures(x, y, fs, o, "cop", m);
+        diffusionMeasures(x, y, fs, o, Conventions{}, "cop", m);
         const double D = 1e-8 * fs / 2;
         QVERIFY(std::abs(val(m, "cop.sda_short_diffusion.ap") / D - 1) < 0.1);
         QVERIFY(std::abs(val(m, "cop.sda_short_scaling.ap") - 0.5) < 0.05);

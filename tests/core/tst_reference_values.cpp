@@ -4,6 +4,7 @@
 // with plain loops from the papers' definitions (Prieto et al. 1996, IEEE Trans Biomed Eng 43:956;
 // Collins & De Luca 1993, Exp Brain Res 95:308; Mancini et al. 2012, J NeuroEng Rehabil 9:59;
 // Hufschmidt et al. 1980). Nothing here calls core code but the function under test.
+#include <Eigen/Eigenvalues>
 #include <QtTest>
 #include <cmath>
 #include <map>
@@ -84,25 +85,48 @@ std::map<std::string, double> timeAndAreaReference(const Series& apIn, const Ser
         return hi - lo;
     };
     const double d = N - c.moments_ddof, T = (N - c.velocity_divisor_ddof) / fs;
+    const double Tf =
+        (N - (c.mean_frequency_ddof < 0 ? c.velocity_divisor_ddof : c.mean_frequency_ddof)) / fs;
     std::map<std::string, double> w;
+    w["cop.mean_position.ap"] = ma, w["cop.mean_position.ml"] = mm;
     w["cop.mean_distance.ap"] = mdA, w["cop.mean_distance.ml"] = mdM, w["cop.mean_distance"] = mdR;
+    double farA = 0, farM = 0, farR = 0;
+    for (std::size_t i = 0; i < n; ++i)
+        farA = std::max(farA, std::abs(ap[i])), farM = std::max(farM, std::abs(ml[i])),
+        farR = std::max(farR, std::hypot(ap[i], ml[i]));
+    w["cop.max_distance.ap"] = farA, w["cop.max_distance.ml"] = farM, w["cop.max_distance"] = farR;
     w["cop.rms.ap"] = std::sqrt(ssA / d), w["cop.rms.ml"] = std::sqrt(ssM / d),
     w["cop.rms"] = std::sqrt(ssR / d);
     w["cop.range.ap"] = range(ap), w["cop.range.ml"] = range(ml), w["cop.range"] = diam;
     w["cop.path_length.ap"] = pA, w["cop.path_length.ml"] = pM, w["cop.path_length"] = pR;
     w["cop.mean_velocity.ap"] = pA / T, w["cop.mean_velocity.ml"] = pM / T, w["cop.mean_velocity"] = pR / T;
-    // MFREQ = MVELO/(2π·MDIST) resultant, MVELO/(4√2·MDIST) per axis.
-    w["cop.mean_frequency.ap"] = pA / T / (4 * std::sqrt(2.0) * mdA);
-    w["cop.mean_frequency.ml"] = pM / T / (4 * std::sqrt(2.0) * mdM);
-    w["cop.mean_frequency"] = pR / T / (2 * pi * mdR);
+    // MFREQ = MVELO/(2π·MDIST) resultant, MVELO/(4√2·MDIST) per axis (MVELO with its own divisor).
+    w["cop.mean_frequency.ap"] = pA / Tf / (4 * std::sqrt(2.0) * mdA);
+    w["cop.mean_frequency.ml"] = pM / Tf / (4 * std::sqrt(2.0) * mdM);
+    w["cop.mean_frequency"] = pR / Tf / (2 * pi * mdR);
+    // The shape (Quijoux et al. 2021): range ratio, planar deviation, the sway direction
+    // coefficient, and the principal axis' angle from ap by an eigen-decomposition.
+    w["cop.range_ratio"] = range(ml) / range(ap);
+    w["cop.planar_deviation"] = std::sqrt(ssA / d + ssM / d);
+    w["cop.sway_direction_coefficient"] = (sAM / d) / std::sqrt((ssA / d) * (ssM / d));
+    Eigen::Matrix2d cov;
+    cov << ssM, sAM, sAM, ssA;  // (ml, ap)
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(cov);
+    const Eigen::Vector2d major = eig.eigenvectors().col(1);  // the larger eigenvalue's
+    w["cop.sway_direction_angle"] = std::acos(std::abs(major(1)) / major.norm());
     // The 95 % prediction ellipse (Schubert & Kirchner 2014) of the bds preset.
     const double det = (ssA / d) * (ssM / d) - (sAM / d) * (sAM / d);
-    w["cop.ellipse_area_95"] = predictionEllipseArea(N, det);
+    const double area = predictionEllipseArea(N, det);
+    w["cop.ellipse_area_95"] = area;
     // 95 % confidence circle: π·(MDIST + z.05·sRD)², sRD² = RDIST² − MDIST².
     w["cop.circle_area_95"] = pi * std::pow(mdR + kZ95 * std::sqrt(ssR / d - mdR * mdR), 2);
-    w["cop.sway_area_rate"] = sway / (2 * N / fs);
-    // Fractal dimension by the curve length (Katz 1988; Prieto 1996): log N / log(N·d/path), N steps.
-    w["cop.fractal_dimension"] = std::log(N - 1) / std::log((N - 1) * diam / pR);
+    w["cop.sway_area_rate"] = sway / (2 * (N - c.area_rate_ddof) / fs);
+    w["cop.length_over_area"] = pR / area;
+    // Fractal dimension by the curve length (Katz 1988; Prieto 1996): log N / log(N·d/path), N steps
+    // and d the diameter; or N samples and d the diameter of a circle of the ellipse's area.
+    w["cop.fractal_dimension"] = c.fractal_dimension == FractalDimension::Diameter
+                                     ? std::log(N - 1) / std::log((N - 1) * diam / pR)
+                                     : std::log(N) / std::log(N * std::sqrt(4 * area / pi) / pR);
     return w;
 }
 
@@ -172,7 +196,7 @@ class TestReferenceValues : public QObject {
             a = 0.995 * a + e(g), b = 0.99 * b + e(g) + 0.3 * e(g);
             ap[i] = a + 0.01, ml[i] = b - 0.4 * a;
         }
-        for (const char* preset : {"bds", "prieto1996"}) {
+        for (const char* preset : {"bds", "prieto1996", "quijoux2021"}) {
             const Conventions c = Conventions::fromPreset(preset);
             MeasureSet m;
             timeDomainMeasures(ap, ml, fs, c, "cop", m);
@@ -186,6 +210,7 @@ class TestReferenceValues : public QObject {
                         sX += (ap[i] - mA) * (ml[i] - mM);
                 want["cop.ellipse_area_95"] =
                     2 * pi * f95TwoDf(N - 2) * std::sqrt(sA / d * sM / d - sX / d * sX / d);
+                want["cop.length_over_area"] = want["cop.path_length"] / want["cop.ellipse_area_95"];
             }
             compareAll(m, want, "cop.", 1e-9);
         }
@@ -221,6 +246,40 @@ class TestReferenceValues : public QObject {
             near("total_power", 2 * sigma * sigma / fs * (hi - lo), 0.02);
         }
         QVERIFY(std::abs(*m.value("cop.mean_power_frequency") - mu1) < 0.01 * mu1);
+        // The sub-bands of Quijoux et al. (2021): the flat PSD 2σ²/fs over (0, 0.5], (0.5, 2] and
+        // (2, 50] Hz, and the quotient (2, 5] over (0, 2] = 3/2. 10-s Welch segments (0.1 Hz bins,
+        // ~240 segments): about 3.5 % scatter in the 5 bins below 0.5 Hz, 10 % allowed (3σ); 5 %
+        // for the wider bands. The three bands partition the band from 0.05 Hz (all but the DC
+        // bin, which no sub-band holds): their sum is its total.
+        Conventions sub = c;
+        sub.welch_segment_s = 10;
+        sub.band_min_hz = 0.05;
+        sub.integration = SpectralIntegration::Sum;
+        MeasureSet b;
+        spectralMeasures(ap, ml, fs, sub, "cop", b);
+        const double psd = 2 * sigma * sigma / fs;
+        for (const char* ax : {".ap", ".ml"}) {
+            auto rel = [&](const char* id, double want) {
+                return std::abs(*b.value(std::string("cop.") + id + ax) / want - 1);
+            };
+            QVERIFY(rel("energy_below_05", psd * 0.5) < 0.10);
+            QVERIFY(rel("energy_05_2", psd * 1.5) < 0.05);
+            QVERIFY(rel("energy_above_2", psd * 48) < 0.05);
+            QVERIFY(rel("frequency_quotient", 1.5) < 0.05);
+            const double parts = *b.value(std::string("cop.energy_below_05") + ax) +
+                                 *b.value(std::string("cop.energy_05_2") + ax) +
+                                 *b.value(std::string("cop.energy_above_2") + ax);
+            QVERIFY(std::abs(parts / *b.value(std::string("cop.total_power") + ax) - 1) < 1e-12);
+            QCOMPARE(b.find(std::string("cop.energy_05_2") + ax)->unit, std::string("m^2"));
+        }
+        // Summed without the bin width (the toolbox's total power): the same divided by Δf, in m²/Hz.
+        sub.integration = SpectralIntegration::Bins;
+        MeasureSet bins;
+        spectralMeasures(ap, ml, fs, sub, "cop", bins);
+        QVERIFY(std::abs(*bins.value("cop.total_power.ap") * 0.1 / *b.value("cop.total_power.ap") - 1) <
+                1e-12);
+        QCOMPARE(bins.find("cop.total_power.ap")->unit, std::string("m^2/Hz"));
+        QCOMPARE(bins.find("cop.energy_above_2.ml")->unit, std::string("m^2/Hz"));
     }
     // The stabilogram diffusion measures equal the MSD by its definition and least-squares lines in
     // the short (0, 0.5] s and long [2, 10] s regions, the critical point where the lines cross
@@ -237,7 +296,7 @@ class TestReferenceValues : public QObject {
         }
         const DiffusionOptions o;
         MeasureSet m;
-        diffusionMeasures(ap, ml, fs, o, "cop", m);
+        diffusionMeasures(ap, ml, fs, o, Conventions{}, "cop", m);
         std::map<std::string, double> want;
         for (int k = 0; k < 2; ++k) {
             const Series& x = k == 0 ? ap : ml;

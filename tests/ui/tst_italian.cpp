@@ -162,7 +162,7 @@ class TestItalian : public QObject {
     // Every quality message core can make comes out in Italian, its numbers with decimal commas;
     // a message made from no known text (an older file's, a reader's) is shown as it is.
     void qualityMessagesAreTranslated() {
-        QCOMPARE(textTemplates().size(), std::size_t{61});
+        QCOMPARE(textTemplates().size(), std::size_t{63});
         for (const TextTemplate& t : textTemplates()) {
             const Text msg = coded(t.code, {std::string("1234"), std::string("2.5"), std::string("ip_filter"),
                                             std::string("0.125")});

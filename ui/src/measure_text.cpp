@@ -193,6 +193,8 @@ DisplayValue displayValue(double si, const std::string& unit, bool cm) {
     if (unit == "m^2") return {si * L * L, l + QStringLiteral("²")};
     if (unit == "m/s") return {si * L, l + QStringLiteral("/s")};
     if (unit == "m^2/s") return {si * L * L, l + QStringLiteral("²/s")};
+    if (unit == "m^2/Hz") return {si * L * L, l + QStringLiteral("²/Hz")};
+    if (unit == "1/m") return {si / L, QStringLiteral("1/") + l};
     if (unit == "rad") return {si * 180.0 / 3.14159265358979323846, QStringLiteral("°")};
     if (unit == "rad/s") return {si * 180.0 / 3.14159265358979323846, QStringLiteral("°/s")};
     if (unit == "1") return {si, QString()};

@@ -516,7 +516,7 @@ void ReviewView::redraw() {
     for (int a = 0; a < 2; ++a) {
         const Series& x = a == 0 ? ap : ml;
         const QColor colour = a == 0 ? QColor(200, 60, 40) : QColor(40, 140, 60);
-        const DiffusionFit d = diffusionFit(x, fs, dopt);
+        const DiffusionFit d = diffusionFit(x, fs, dopt, result_.conventions);
         // Too short for the fits: the MSD alone, up to half the trial.
         const Series msd =
             !d.msd.empty() ? d.msd
@@ -540,8 +540,8 @@ void ReviewView::redraw() {
             fg->setName(tr("log–log fits (scaling exponents)"));
             if (!inLegend) fg->removeFromLegend();
         };
-        line(d.short_log, 1.0 / fs, dopt.short_max_s, a == 0);
-        line(d.long_log, dopt.long_min_s, dopt.long_max_s, false);
+        line(d.short_log, d.short_from_s, d.short_to_s, a == 0);  // the regions as fitted
+        line(d.long_log, d.long_from_s, d.long_to_s, false);
         if (d.critical_time_s && *d.critical_msd > 0)
             criticalT << *d.critical_time_s, criticalM << *d.critical_msd * k * k;
     }
@@ -551,7 +551,9 @@ void ReviewView::redraw() {
         cp->setLineStyle(QCPGraph::lsNone);
         cp->setScatterStyle(
             QCPScatterStyle(QCPScatterStyle::ssCircle, QPen(Qt::black, 1.5), QBrush(Qt::white), 8));
-        cp->setName(tr("critical point (linear fits)"));
+        cp->setName(result_.conventions.sda_critical == SdaCritical::LogLog
+                        ? tr("critical point (log–log fits)")
+                        : tr("critical point (linear fits)"));
     }
     if (diffusion_->graphCount() > 0) {
         diffusion_->rescaleAxes();

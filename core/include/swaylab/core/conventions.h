@@ -14,7 +14,37 @@ enum class EllipseKind {
     Chi2         // π·5.991·√(λ1λ2)
 };
 enum class Detrend { None, Constant, Linear };
-enum class SpectralIntegration { Sum, Trapezoid };
+/// How the PSD is summed into powers: Σp·Δf (Sum), the trapezoid rule, or Σp without the bin width
+/// (Bins: the Quijoux et al. 2021 toolbox's total power and energy bands, unit m²/Hz).
+enum class SpectralIntegration { Sum, Trapezoid, Bins };
+/// F50/F95: interpolated between the bins where the cumulative power crosses the fraction
+/// (SwayLab), or the first bin whose cumulative power reaches it (Quijoux et al. 2021).
+enum class PowerQuantile { Interpolated, Bin };
+/// Fractal dimension (curve length): Diameter — log n / log(n·d/L) with n = N − 1 steps and d the
+/// largest distance between two points (Prieto 1996); Ellipse — log N / log(N·d/L) with N samples and
+/// d = √(4·A95/π) of the 95 % ellipse (Quijoux et al. 2021's code).
+enum class FractalDimension { Diameter, Ellipse };
+/// Where the position measures take their origin from: the mean of the analysed signal (Analysed),
+/// or the mean of the analysed stretch as recorded, before resampling and low-pass (Recording: the
+/// toolbox of Quijoux et al. 2021 centres its input once and never again).
+enum class Centre { Analysed, Recording };
+/// --resample: linear interpolation after an anti-alias low-pass, or SWARII (Audiffren & Contal
+/// 2016, Sensors 16:1208) as the Quijoux et al. 2021 toolbox applies it (dsp.h: swarii).
+enum class ResampleMethod { Linear, Swarii };
+/// --lowpass: Effective — a 2nd-order Butterworth per pass with the cut-off corrected so that the
+/// forward–backward pair is −3 dB at fc (Winter 2009), long odd padding; Scipy — scipy.signal.butter
+/// (4, fc) run by scipy.signal.filtfilt with its defaults (−6 dB at fc; Quijoux et al. 2021).
+enum class LowpassDesign { Effective, Scipy };
+/// Stabilogram diffusion (diffusion.h). Regions: Fixed — short-term lags up to 0.5 s, long-term
+/// 2–10 s (Collins & De Luca 1993); LeastRmse — lags up to N/3, the boundary between 0.3 s and 2.5 s
+/// where each log–log fit has the least RMS residual (Quijoux et al. 2021's code).
+enum class SdaRegions { Fixed, LeastRmse };
+/// Diffusion coefficients: Slope — half the slope of MSD against Δt [m²/s] (Collins & De Luca
+/// 1993); LogIntercept — the MSD at Δt = 1 s read off each log–log line [m²] (Quijoux et al. 2021).
+enum class SdaDiffusion { Slope, LogIntercept };
+/// The critical point: where the two linear fits cross, or where the two log–log lines cross (its
+/// time capped at the largest lag; Quijoux et al. 2021).
+enum class SdaCritical { Linear, LogLog };
 enum class ComMethod { IpFilter, ZeroPoint, Instantaneous, Lowpass, Imu };
 enum class Anthropometry { Breniere, Winter };
 /// What is done with the horizontal forces' offset before the force-based COM estimates
@@ -40,6 +70,18 @@ struct Conventions {
                                // corrected for the forward–backward pass)
     double resample_hz = 0.0;  // 0 → keep the recorded rate
     double trim_s = 0.0;       // seconds removed at both the start and the end
+    ResampleMethod resample_method = ResampleMethod::Linear;
+    LowpassDesign lowpass_design = LowpassDesign::Effective;
+    Centre centre = Centre::Analysed;
+    PowerQuantile power_quantile = PowerQuantile::Interpolated;
+    FractalDimension fractal_dimension = FractalDimension::Diameter;
+    int mean_frequency_ddof = -1;  // mean frequency's velocity: path / ((N − ddof)/fs); −1 → the
+                                   // mean velocity's (velocity_divisor_ddof)
+    int area_rate_ddof = 0;        // sway area per second: Σ triangles / (2·(N − ddof)/fs)
+    SdaRegions sda_regions = SdaRegions::Fixed;
+    SdaDiffusion sda_diffusion = SdaDiffusion::Slope;
+    SdaCritical sda_critical = SdaCritical::Linear;
+    double sway_density_radius_m = 0.003;  // sway density: the radius of the circle [m]
     ComMethod com_method = ComMethod::IpFilter;
     Anthropometry anthropometry = Anthropometry::Breniere;
     ForceOffset force_offset = ForceOffset::Mean;  // removed from F_ap, F_ml over the analysed part
@@ -48,6 +90,9 @@ struct Conventions {
 
     static Conventions preset_bds();
     static Conventions preset_prieto1996();
+    /// The conventions of the Python toolbox of Quijoux et al. (2021, Physiol Rep 9:e15067), raw
+    /// pipeline; with --resample 25 --lowpass 10 its paper's pipeline (SWARII, scipy's Butterworth).
+    static Conventions preset_quijoux2021();
     /// Throws AnalysisError naming the preset when unknown.
     static Conventions fromPreset(const std::string& name);
     static std::vector<std::string> presetNames();
@@ -64,6 +109,10 @@ struct Conventions {
     std::vector<std::pair<std::string, std::string>> describe() const;
     /// Whether two results are comparable (same options that change the normative measures).
     bool sameMeasureConventions(const Conventions& other) const;
+    /// The options (describe() names) on which this differs from `other`, but for those named in
+    /// `except` (also describe() names).
+    std::vector<std::string> differences(const Conventions& other,
+                                         const std::vector<std::string>& except) const;
 };
 
 const char* toString(EllipseKind);
@@ -72,6 +121,14 @@ const char* toString(SpectralIntegration);
 const char* toString(ComMethod);
 const char* toString(Anthropometry);
 const char* toString(ForceOffset);
+const char* toString(PowerQuantile);
+const char* toString(FractalDimension);
+const char* toString(Centre);
+const char* toString(ResampleMethod);
+const char* toString(LowpassDesign);
+const char* toString(SdaRegions);
+const char* toString(SdaDiffusion);
+const char* toString(SdaCritical);
 ComMethod comMethodFromString(const std::string&);
 
 }  // namespace swaylab

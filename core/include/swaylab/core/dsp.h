@@ -63,6 +63,38 @@ Spectrum welch(const Series& x, double fs, std::size_t nperseg, std::size_t nove
 /// Linear resampling after an anti-alias zero-phase low-pass at 0.45·min(fs, fsOut) when down-sampling.
 Series resample(const Series& x, double fs, double fsOut);
 
+/// SWARII, the sliding windows weighted averaged interpolation (Audiffren J, Contal E 2016, Sensors
+/// 16:1208), as its authors' code applies it (SWARII.resample, in the toolbox of Quijoux et al.
+/// 2021): samples before 0.1 s, the first and the last are dropped, and so are isolated artefacts
+/// (a jump of the planar path ch[0], ch[1] by more than 0.02 m that returns within 0.005 m one or
+/// two samples later; [m], the code's 2 cm and 0.5 cm); then every 1/fsOut s from the first sample
+/// kept, while before the last, the average of the samples within ±0.04 s (less 0.5 µs), each
+/// weighted by the time it stands for (half-way to its neighbours, within the window); windows
+/// without a sample are filled by linear interpolation between their neighbours.
+struct SwariiResult {
+    std::vector<Series> channels;  // one per input channel, at fsOut
+    double first_s = 0;            // time of the first output sample [s] (t's origin)
+    std::size_t artefacts = 0;     // samples dropped as artefacts
+    std::size_t empty_windows = 0;
+};
+/// t: the samples' times [s], increasing; every channel as long as t (and at least 3 samples).
+SwariiResult swarii(const Series& t, const std::vector<const Series*>& channels, double fsOut);
+
+/// scipy.signal.butter(order, fc/(fs/2)) as its transfer function (b, a), a[0] = 1.
+std::pair<std::vector<double>, std::vector<double>> butterworthTransferFunction(int order, double fc,
+                                                                                double fs);
+/// scipy.signal.filtfilt(b, a, x) with its defaults: odd extension by 3·max(len(a), len(b)) samples,
+/// steady-state initial conditions (lfilter_zi) scaled by the first value of each pass, direct
+/// form II transposed. Throws AnalysisError when x is not longer than the extension.
+Series filtfiltTransferFunction(const std::vector<double>& b, const std::vector<double>& a, const Series& x);
+/// The low-pass of Conventions::LowpassDesign::Scipy: butter(order, fc) run by filtfilt as above.
+Series scipyLowpass(const Series& x, double fs, double fc, int order = 4);
+
+/// The first derivative by Savitzky–Golay polynomial least squares [unit/s] (scipy.signal.
+/// savgol_filter(x, window, order, deriv=1, delta=1/fs), mode "interp": the ends from the
+/// polynomial fitted to the first and the last window). window odd, order < window, x.size() >= window.
+Series savgolDerivative(const Series& x, double fs, int window = 5, int order = 3);
+
 /// A real Fourier transform of one length with its own buffers, aligned for FFTW's vector code: fill
 /// real() (n values), forward() gives spectrum() (n/2 + 1 bins, X[k] = Σ x[t]·e^{-2πi kt/n}); or fill
 /// spectrum(), inverse() gives real() with the 1/n (the spectrum is overwritten; the imaginary parts

@@ -3,6 +3,7 @@
 // <signal>.<measure>[.<axis>], axis ap or ml, none = resultant / two-dimensional.
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -19,11 +20,19 @@ struct Measure {
     Text reason;                  // why value is empty
 };
 
+/// The point the position measures are taken from [m] (Conventions::centre).
+struct Origin {
+    double ap = 0, ml = 0;
+};
+
 /// Ordered map of measure id → Measure (insertion order is the display order).
 class MeasureSet {
   public:
     /// The unit of every measure comes from the catalog (measure_catalog.h).
     void set(const std::string& id, double value);
+    /// The same in a unit other than the catalog's, where a convention changes it (a power summed
+    /// without the bin width is in m²/Hz, a diffusion read off the log–log line in m²).
+    void set(const std::string& id, double value, std::string unit);
     void null(const std::string& id, const Text& reason);
     const Measure* find(const std::string& id) const;
     std::optional<double> value(const std::string& id) const;
@@ -49,13 +58,19 @@ inline constexpr double kMinDiffusionSeconds = 20.0;
 /// The reason of a measure null because the trial is too short: `text` (a quality_text with %1 for
 /// the trial's duration and %2 for the minimum, both [s]), e.g. "trial too short: 0.5 s < 2 s".
 Text tooShortReason(const char* code, double seconds, double minimum);
+/// Every measure of `signal` in one family's domain of the catalog null, with the reason.
+void nullMeasures(MeasureSet& out, const std::string& signal, std::string_view domain, const Text& reason);
+/// Below this range [m] a signal is taken as constant (frequencies, directions and shapes undefined).
+inline constexpr double kConstantLimit = 1e-9;
 
-/// Prieto et al. (1996) time-domain measures of a planar sway path ap/ml [m] sampled at fs.
-/// The mean is removed first. Adds `<signal>.mean_distance[.ap|.ml]`, rms, range, path_length,
-/// mean_velocity, mean_frequency, and the 2-D ellipse_area_95, circle_area_95, sway_area_rate,
-/// fractal_dimension.
+/// Prieto et al. (1996) time-domain measures of a planar sway path ap/ml [m] sampled at fs, taken
+/// from `origin` (nullopt: the path's own mean). Adds `<signal>.mean_position.ap|.ml` (the origin),
+/// mean_distance[.ap|.ml], max_distance, rms, range, path_length, mean_velocity, mean_frequency, and
+/// the 2-D range_ratio, planar_deviation, sway_direction_coefficient, sway_direction_angle,
+/// ellipse_area_95, circle_area_95, sway_area_rate, length_over_area, fractal_dimension.
 void timeDomainMeasures(const Series& ap, const Series& ml, double fs, const Conventions& c,
-                        const std::string& signal, MeasureSet& out);
+                        const std::string& signal, MeasureSet& out,
+                        std::optional<Origin> origin = std::nullopt);
 
 /// 95 % ellipse area of a planar path (mean removed) under the convention's ellipse kind [unit²]:
 /// prediction π·k·√(λ1λ2) with k = F.95(2,n−2)·2(n−1)(n+1)/(n(n−2)) (Schubert & Kirchner 2014),
@@ -67,9 +82,11 @@ double ellipseAreaFromMoments(double sxx, double syy, double sxy, double n, cons
 /// The Welch spectrum of one axis under the conventions.
 dsp::Spectrum swaySpectrum(const Series& x, double fs, const Conventions& c);
 
-/// Spectral measures per axis: total_power, f50, f95, centroid_frequency, frequency_dispersion,
-/// mean_power_frequency; and the resultant mean_power_frequency (axes weighted by each axis's
-/// plain sum of PSD bins in the band, as in the BDS code).
+/// Spectral measures per axis: total_power, f50, f95, frequency_mode, centroid_frequency,
+/// frequency_dispersion, mean_power_frequency, the energy in (0, 0.5], (0.5, 2] and (2, ∞) Hz and
+/// the frequency quotient (power in (2, 5] over (0, 2] Hz), all within the band; and the resultant
+/// mean_power_frequency (axes weighted by each axis's plain sum of PSD bins in the band, as in the
+/// BDS code).
 void spectralMeasures(const Series& ap, const Series& ml, double fs, const Conventions& c,
                       const std::string& signal, MeasureSet& out);
 
