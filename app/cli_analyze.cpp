@@ -10,6 +10,7 @@
 
 #include "cli_analyze.h"
 #include "cli_common.h"
+#include "swaylab/core/feature_names.h"
 #include "swaylab/core/measure_catalog.h"
 #include "swaylab/storage/results_json.h"
 #include "swaylab/storage/results_text.h"
@@ -25,18 +26,41 @@ int cmdAnalyze(const std::vector<std::string>& args) {
             "       swaylab-cli analyze IN --imu IMU_IN [--imu-offset S] [the same options]\n"
             "Prints the measures of each recording (--json: the documented JSON document).\n"
             "--com-estimators all (default): the measures of every COM estimator (com_<method>.*) besides\n"
-            "                 com.* (the --com-method one); default: com.* only\n\n%s\n%s\n%s",
+            "                 com.* (the --com-method one); default: com.* only\n"
+            "--feature-names quijoux2021  also each of the 72 features of the Python toolbox of Quijoux et\n"
+            "                 al. (2021) under its own name, in its units (cm, Hz, s, deg): with --preset\n"
+            "                 quijoux2021 (its raw pipeline), or with --resample 25 --resample-method "
+            "swarii\n"
+            "                 --lowpass 10 besides (its paper's pipeline); refused under other "
+            "conventions\n\n"
+            "%s\n%s\n%s",
             kReaderHelp, kImuFileHelp, kConventionHelp);
         return 0;
     }
-    const auto p = parse("analyze", args,
-                         join(readerOptions(), subjectOptions(), scopeOptions(), conventionOptions(),
-                              imuFileOptions(), std::vector<OptionSpec>{{"json", false}}));
+    const auto p =
+        parse("analyze", args,
+              join(readerOptions(), subjectOptions(), scopeOptions(), conventionOptions(), imuFileOptions(),
+                   std::vector<OptionSpec>{{"json", false}, {"feature-names", true}}));
     if (p.positional.empty()) throw UsageError("analyze: give at least one input file");
     checkImuFileOptions(p, "analyze", p.positional.size());
     const ReadOptions ro = readOptionsFrom(p);
     const AnalysisOptions ao = analysisOptionsFrom(p);
     const bool json = p.has("json");
+    const std::string names = p.get("feature-names").value_or("");
+    if (!names.empty()) {
+        try {
+            featureNames(names);
+        } catch (const AnalysisError& e) {
+            throw UsageError(e.what());
+        }
+        // Another tool's names on values of other conventions would mislabel them: refused.
+        if (const auto differ = featureNameConflicts(names, ao.conventions); !differ.empty()) {
+            std::string list;
+            for (const auto& d : differ) list += (list.empty() ? "" : ", ") + d;
+            throw UsageError("--feature-names " + names + ": the tool's values need --preset " + names +
+                             "; these conventions differ from it: " + list);
+        }
+    }
 
     struct Item {
         std::string input;
@@ -70,7 +94,7 @@ int cmdAnalyze(const std::vector<std::string>& args) {
             it.read.reset();
             const TrialResult r = analyze(rec, ao);
             const std::string sha = fileSha256(QString::fromStdString(it.input)).toStdString();
-            it.text = json ? trialResultJsonText(it.input, sha, r, 4) : tableText(it.input, r);
+            it.text = json ? trialResultJsonText(it.input, sha, r, 4, names) : tableText(it.input, r, names);
         } catch (const std::bad_alloc&) {
             it.error = std::make_exception_ptr(
                 std::runtime_error(it.input + ": out of memory reading or analysing it (a recording too "

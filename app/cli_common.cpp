@@ -13,6 +13,7 @@
 
 #include "swaylab/core/dsp.h"
 #include "swaylab/core/errors.h"
+#include "swaylab/core/feature_names.h"
 #include "swaylab/core/version.h"
 #include "swaylab/devices/clock.h"
 
@@ -40,13 +41,23 @@ std::vector<OptionSpec> conventionOptions() {
     return v;
 }
 const char* const kConventionHelp =
-    "Conventions (recorded with every result):\n"
-    "  --preset bds|prieto1996            default bds (the conventions of the BDS/PDS norms)\n"
+    "Conventions (recorded with every result; docs/conventions.md):\n"
+    "  --preset bds|prieto1996|quijoux2021  default bds (the conventions of the BDS/PDS norms);\n"
+    "                                     quijoux2021: the Python toolbox of Quijoux et al. (2021)\n"
     "  --ellipse prediction|confidence|chi2\n"
     "  --velocity-divisor n|n-1          --moments-ddof 0|1\n"
+    "  --mean-frequency-divisor velocity|n|n-1   --area-rate-divisor n|n-1\n"
+    "  --centre analysed|recording       position measures from the analysed signal's mean, or from\n"
+    "                                     the recording's before --resample and --lowpass\n"
+    "  --fractal-dimension diameter|ellipse\n"
     "  --welch-segment S|half            --welch-overlap F   --welch-nfft N|segment|signal\n"
-    "  --detrend none|constant|linear    --band FMIN:FMAX    --spectral-integration sum|trapezoid\n"
-    "  --lowpass HZ   --resample HZ   --trim S   --fz-threshold N\n"
+    "  --detrend none|constant|linear    --band FMIN:FMAX\n"
+    "  --spectral-integration sum|trapezoid|bins   --power-quantile interpolated|bin\n"
+    "  --sda-regions fixed|least-rmse    --sda-diffusion slope|log-intercept   --sda-critical "
+    "linear|log-log\n"
+    "  --sway-density-radius M           default 0.003 (3 mm)\n"
+    "  --lowpass HZ   --lowpass-design effective|scipy   --resample HZ   --resample-method linear|swarii\n"
+    "  --trim S   --fz-threshold N\n"
     "  --com-method ip_filter|zero_point|instantaneous|lowpass|imu   --anthropometry breniere|winter\n"
     "  --force-offset mean|none           default mean: the horizontal forces' mean is removed before\n"
     "                                     the zero_point and instantaneous COM (an offset integrated\n"
@@ -189,7 +200,7 @@ std::string printable(std::string_view text) {
     return out;
 }
 
-std::string tableText(const std::string& input, const TrialResult& r) {
+std::string tableText(const std::string& input, const TrialResult& r, const std::string& featureNames) {
     std::string o = printable(input) + "\n";
     char buf[512];
     for (const auto& f : r.quality.flags) {
@@ -200,6 +211,18 @@ std::string tableText(const std::string& input, const TrialResult& r) {
         if (id.rfind("com_", 0) == 0) continue;  // the other COM methods: see --json
         std::snprintf(buf, sizeof buf, "  %-40s ", id.c_str());
         o += buf + fmtValue(m) + "\n";
+    }
+    if (!featureNames.empty()) {
+        o += "  " + featureNames + " names:\n";
+        for (const NamedFeature& f : namedFeatures(featureNames, r.measures)) {
+            if (f.value)
+                std::snprintf(buf, sizeof buf, "  %-48s %.10g %s\n", f.name.c_str(), *f.value,
+                              f.unit.c_str());
+            else
+                std::snprintf(buf, sizeof buf, "  %-48s null (%s)\n", f.name.c_str(),
+                              f.reason.english().c_str());
+            o += buf;
+        }
     }
     return o;
 }

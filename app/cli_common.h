@@ -49,7 +49,8 @@ void attachImuFrom(const Parsed& p, Recording& rec, const std::string& in, const
 AnalysisOptions analysisOptionsFrom(const Parsed& p);
 std::string fmtValue(const Measure& m);
 /// The plain-text table of `analyze` without --json.
-std::string tableText(const std::string& input, const TrialResult& r);
+/// The measures as a table; with `featureNames` (core/feature_names.h) also under those names.
+std::string tableText(const std::string& input, const TrialResult& r, const std::string& featureNames = {});
 
 /// Text from a file, a file name or a study, made safe for a terminal: every control byte (escape
 /// sequences, tabs, line breaks, bells) becomes '?', so that it can neither drive the terminal nor

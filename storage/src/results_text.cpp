@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 
+#include "swaylab/core/feature_names.h"
 #include "swaylab/core/version.h"
 
 namespace swaylab {
@@ -116,7 +117,7 @@ std::string argsJson(const Text& t) {
 }  // namespace
 
 std::string trialResultJsonText(const std::string& input, const std::string& sha256, const TrialResult& r,
-                                int indent) {
+                                int indent, const std::string& featureNames) {
     Json j(indent, 1);
     j.open('{');
     j.member("input", jsonString(input));
@@ -181,6 +182,22 @@ std::string trialResultJsonText(const std::string& input, const std::string& sha
         j.close('}');
     }
     j.close('}');
+    if (!featureNames.empty()) {
+        // The measures again under another tool's names, in its units (core/feature_names.h).
+        j.member("feature_names", jsonString(featureNames));
+        j.key("features");
+        j.open('{');
+        for (const NamedFeature& f : namedFeatures(featureNames, r.measures)) {
+            j.key(f.name);
+            j.open('{');
+            j.member("value", f.value ? number(*f.value) : "null");
+            j.member("unit", jsonString(f.unit));
+            j.member("measure", jsonString(f.measure));
+            if (!f.value) j.member("reason", jsonString(f.reason.english()));
+            j.close('}');
+        }
+        j.close('}');
+    }
     j.close('}');
     return std::move(j.str());
 }
