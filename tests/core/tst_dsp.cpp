@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "swaylab/core/dsp.h"
+#include "swaylab/core/errors.h"
 
 using namespace swaylab;
 using std::numbers::pi;
@@ -247,6 +248,79 @@ class TestDsp : public QObject {
                     }
                 }
             }
+    }
+    // A cubic's derivative is exact for a cubic Savitzky–Golay fit, at the ends too (mode interp).
+    void savgolDerivativeIsExactForACubic() {
+        const double fs = 50;
+        Series x(200), want(200);
+        for (std::size_t i = 0; i < x.size(); ++i) {
+            const double t = static_cast<double>(i) / fs;
+            x[i] = 0.01 - 0.02 * t + 0.003 * t * t - 0.0004 * t * t * t;
+            want[i] = -0.02 + 0.006 * t - 0.0012 * t * t;
+        }
+        const Series d = dsp::savgolDerivative(x, fs, 5, 3);
+        QCOMPARE(d.size(), x.size());
+        for (std::size_t i = 0; i < d.size(); ++i)
+            QVERIFY2(std::abs(d[i] - want[i]) < 1e-12,
+                     qPrintable(QString("sample %1: %2 vs %3").arg(i).arg(d[i]).arg(want[i])));
+        QVERIFY_THROWS_EXCEPTION(AnalysisError, dsp::savgolDerivative(Series(4, 0.0), fs, 5, 3));
+    }
+    // scipy's butter(4, fc) run forward and back: the gain 1/(1 + (tan(πf/fs)/tan(πfc/fs))^8), 1/2
+    // at fc (−6 dB); unity at DC.
+    void scipyLowpassHasTheSquaredButterworthGain() {
+        const double fs = 100, fc = 5;
+        for (double f : {2.5, 5.0, 10.0}) {
+            Series x(6000);
+            for (std::size_t i = 0; i < x.size(); ++i)
+                x[i] = std::sin(2 * pi * f * static_cast<double>(i) / fs) + 3.0;
+            const Series y = dsp::scipyLowpass(x, fs, fc, 4);
+            double sx = 0, sy = 0;
+            for (std::size_t i = 1000; i < 5000; ++i)
+                sx += (x[i] - 3) * (x[i] - 3), sy += (y[i] - 3) * (y[i] - 3);
+            const double want = 1 / (1 + std::pow(std::tan(pi * f / fs) / std::tan(pi * fc / fs), 8));
+            QVERIFY2(std::abs(std::sqrt(sy / sx) / want - 1) < 1e-6,
+                     qPrintable(
+                         QString("%1 Hz: gain %2, closed form %3").arg(f).arg(std::sqrt(sy / sx)).arg(want)));
+        }
+        const auto [b, a] = dsp::butterworthTransferFunction(4, fc, fs);
+        QCOMPARE(b.size(), std::size_t{5});
+        double sb = 0, sa = 0;
+        for (std::size_t i = 0; i < 5; ++i) sb += b[i], sa += a[i];
+        QVERIFY(std::abs(sb / sa - 1) < 1e-12);
+        QCOMPARE(a[0], 1.0);
+        QVERIFY_THROWS_EXCEPTION(AnalysisError, dsp::scipyLowpass(Series(15, 1.0), fs, fc, 4));  // pad 15
+    }
+    // SWARII (Audiffren & Contal 2016): each window's weighted average of a ramp is the ramp at the
+    // window's centre; windows every 1/25 s from the first sample at or after 0.1 s; an isolated
+    // spike is dropped; windows without a sample are filled in.
+    void swariiAveragesWindowsAndDropsArtefacts() {
+        const double fs = 100;
+        Series t(1000), x(1000), y(1000);
+        for (std::size_t i = 0; i < t.size(); ++i) {
+            t[i] = static_cast<double>(i) / fs;
+            x[i] = 0.01 * t[i];
+            y[i] = -0.002 * t[i] + 0.05;
+        }
+        x[500] += 0.03;  // 3 cm for one sample, back within 0.5 cm after it
+        const dsp::SwariiResult r = dsp::swarii(t, {&x, &y}, 25);
+        QCOMPARE(r.artefacts, std::size_t{1});
+        QCOMPARE(r.empty_windows, std::size_t{0});
+        QCOMPARE(r.first_s, 0.1);
+        QVERIFY(r.channels[0].size() >= 246 && r.channels[0].size() <= 248);
+        // (The first and the last windows are cut by the first and last samples kept: not centred.)
+        double tk = r.first_s + 1.0 / 25;
+        for (std::size_t k = 1; k + 1 < r.channels[0].size(); ++k, tk += 1.0 / 25) {
+            QVERIFY2(std::abs(r.channels[0][k] - 0.01 * tk) < 1e-12, qPrintable(QString("window %1").arg(k)));
+            QVERIFY(std::abs(r.channels[1][k] - (-0.002 * tk + 0.05)) < 1e-12);
+        }
+        // 10 Hz to 25 Hz: windows of ±0.04 s between samples 0.1 s apart hold none, and are filled.
+        Series t10(100), x10(100);
+        for (std::size_t i = 0; i < t10.size(); ++i)
+            t10[i] = static_cast<double>(i) / 10, x10[i] = 0.001 * static_cast<double>(i);
+        const dsp::SwariiResult s = dsp::swarii(t10, {&x10, &x10}, 25);
+        QVERIFY(s.empty_windows > 0);
+        for (std::size_t k = 1; k < s.channels[0].size(); ++k)
+            QVERIFY(s.channels[0][k] >= s.channels[0][k - 1]);
     }
 };
 

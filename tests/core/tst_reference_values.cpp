@@ -16,6 +16,7 @@
 #include "swaylab/core/analysis.h"
 #include "swaylab/core/diffusion.h"
 #include "swaylab/core/measures.h"
+#include "swaylab/core/sway_dynamics.h"
 
 using namespace swaylab;
 using std::numbers::pi;
@@ -214,6 +215,72 @@ class TestReferenceValues : public QObject {
             }
             compareAll(m, want, "cop.", 1e-9);
         }
+    }
+    // Sinusoids (ap 0.5 Hz, ml 0.25 Hz, whole cycles, extremes on samples): the 5-point cubic
+    // Savitzky–Golay velocity is Aω·g cos ωt with g = (8 sin ωΔ − sin 2ωΔ)/(6ωΔ); it changes sign
+    // twice a cycle, at half-samples; its peaks between crossings are Aω·g; the phase plane
+    // parameter √(σx² + σv²) with σx² = A²N/(2(N − ddof)) and σv² the same of Aω·g.
+    void velocityMeasuresOfSinusoids() {
+        const double fs = 100, T = 60, A = 0.01, B = 0.004;
+        const std::size_t n = static_cast<std::size_t>(T * fs);
+        const double f[2] = {0.5, 0.25}, amp[2] = {A, B};
+        Series ap(n), ml(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            const double t = static_cast<double>(i) / fs;
+            ap[i] = A * std::sin(2 * pi * f[0] * t) + 0.02;
+            ml[i] = B * std::sin(2 * pi * f[1] * t) - 0.01;
+        }
+        for (const char* preset : {"bds", "quijoux2021"}) {
+            const Conventions c = Conventions::fromPreset(preset);
+            MeasureSet m;
+            velocityMeasures(ap, ml, fs, c, "cop", m);
+            const double N = static_cast<double>(n);
+            for (int k = 0; k < 2; ++k) {
+                const std::string ax = k == 0 ? ".ap" : ".ml";
+                const double w = 2 * pi * f[k], wd = w / fs;
+                const double g = (8 * std::sin(wd) - std::sin(2 * wd)) / (6 * wd);
+                const double peak = amp[k] * w * g;
+                QCOMPARE(*m.value("cop.velocity_zero_crossings" + ax), 2 * f[k] * T);
+                for (const char* id :
+                     {"cop.peak_velocity_positive", "cop.peak_velocity_negative", "cop.peak_velocity"})
+                    QVERIFY2(std::abs(*m.value(id + ax) / peak - 1) < 1e-9,
+                             qPrintable(QString("%1%2: %3 vs %4")
+                                            .arg(id)
+                                            .arg(QString::fromStdString(ax))
+                                            .arg(*m.value(id + ax))
+                                            .arg(peak)));
+                const double s = N / (2 * (N - c.moments_ddof));
+                const double want = std::sqrt(amp[k] * amp[k] * s + peak * peak * s);
+                QVERIFY2(std::abs(*m.value("cop.phase_plane_parameter" + ax) / want - 1) < 1e-6,
+                         qPrintable(QString("phase plane%1: %2 vs %3")
+                                        .arg(QString::fromStdString(ax))
+                                        .arg(*m.value("cop.phase_plane_parameter" + ax))
+                                        .arg(want)));
+            }
+        }
+    }
+    // A path that dwells 1 s at points 1 cm apart and moves between them at 10 cm/s: within a
+    // radius of 3.5 mm each dwelling sample sees its 100 dwelling samples and 3 moving ones on each
+    // side, 105 intervals: a sway density of 1.05 s on the plateaus, whose low-passed peaks come
+    // within a few per cent of it (the 2.5-Hz filter's ripple); twice the radius sees more.
+    void swayDensityOfADwellingPath() {
+        const double fs = 100;
+        Series ap, ml;
+        for (int stop = 0; stop < 30; ++stop) {
+            for (int i = 0; i < 100; ++i) ap.push_back(0.01 * stop), ml.push_back(0.0);
+            for (int i = 1; i <= 10; ++i) ap.push_back(0.01 * stop + 0.001 * i), ml.push_back(0.0);
+        }
+        Conventions c;
+        c.sway_density_radius_m = 0.0035;
+        MeasureSet m;
+        swayDensityMeasures(ap, ml, fs, c, "cop", m);
+        const double peak = *m.value("cop.sway_density_mean_peak");
+        QVERIFY2(peak > 0.95 && peak < 1.12, qPrintable(QString::number(peak)));
+        c.sway_density_radius_m = 0.0065;  // 6 moving samples a side: 1.11 s
+        MeasureSet wide;
+        swayDensityMeasures(ap, ml, fs, c, "cop", wide);
+        QVERIFY(*wide.value("cop.sway_density_mean_peak") > peak + 0.03);
+        QCOMPARE(m.find("cop.sway_density_mean_peak")->unit, std::string("s"));
     }
     // White noise has a flat spectrum: in the band [lo, hi] the closed forms of F50, F95, the
     // centroid, the dispersion and the total power (one-sided PSD 2σ²/fs) follow. 20 min at 100 Hz.
