@@ -229,6 +229,70 @@ class TestCli : public QObject {
         const QJsonObject t2 = QJsonDocument::fromJson(r.out).object()["trials"].toArray().at(0).toObject();
         QCOMPARE(t2["conventions"].toObject()["ellipse"].toString(), QString("confidence"));
     }
+    // --feature-names quijoux2021: each of the toolbox's 72 features under its name, in its units,
+    // the value the measure's converted (cm, cm², cm²/Hz, 1/cm, deg); refused under other
+    // conventions, naming them, and for an unknown scheme.
+    void featureNamesGiveTheToolboxsNamesAndUnits() {
+        QTemporaryDir dir;
+        const QString t = dir.filePath("t.h5");
+        QCOMPARE(cli({"simulate", "--out", t, "--duration", "30", "--seed", "4", "--no-imu"}).code, 0);
+        auto r = cli({"analyze", t, "--feature-names", "quijoux2021"});
+        QCOMPARE(r.code, 2);
+        QVERIFY2(r.err.contains("--preset quijoux2021") && r.err.contains("moments_ddof"), r.err.constData());
+        r = cli({"analyze", t, "--preset", "quijoux2021", "--feature-names", "toolbox"});
+        QCOMPARE(r.code, 2);
+        QVERIFY2(r.err.contains("expected quijoux2021"), r.err.constData());
+        r = cli(
+            {"analyze", t, "--preset", "quijoux2021", "--ellipse", "chi2", "--feature-names", "quijoux2021"});
+        QCOMPARE(r.code, 2);
+        QVERIFY2(r.err.contains("ellipse"), r.err.constData());
+        for (const bool paper : {false, true}) {
+            QStringList args = {"analyze",    t, "--json", "--preset", "quijoux2021", "--feature-names",
+                                "quijoux2021"};
+            if (paper)
+                args << "--resample"
+                     << "25"
+                     << "--resample-method"
+                     << "swarii"
+                     << "--lowpass"
+                     << "10";
+            r = cli(args);
+            QCOMPARE(r.code, 0);
+            const QJsonObject trial =
+                QJsonDocument::fromJson(r.out).object()["trials"].toArray().at(0).toObject();
+            QCOMPARE(trial["feature_names"].toString(), QString("quijoux2021"));
+            const QJsonObject f = trial["features"].toObject();
+            const QJsonObject m = trial["measures"].toObject();
+            QCOMPARE(f.size(), 72);
+            auto check = [&](const char* name, const char* measure, const char* unit, const char* siUnit,
+                             double k) {
+                const QJsonObject o = f[name].toObject();
+                QCOMPARE(o["measure"].toString(), QString(measure));
+                QCOMPARE(o["unit"].toString(), QString(unit));
+                QCOMPARE(m[measure].toObject()["unit"].toString(), QString(siUnit));
+                const double si = m[measure].toObject()["value"].toDouble();
+                QVERIFY2(std::abs(o["value"].toDouble() - si * k) <= 1e-14 * std::abs(si * k), name);
+            };
+            check("rms_AP", "cop.rms.ap", "cm", "m", 100);
+            check("mean_distance_Radius", "cop.mean_distance", "cm", "m", 100);
+            check("confidence_ellipse_area_ML_AND_AP", "cop.ellipse_area_95", "cm^2", "m^2", 1e4);
+            check("principal_sway_direction_ML_AND_AP", "cop.sway_direction_angle", "deg", "rad", 180 / M_PI);
+            check("LFS_ML_AND_AP", "cop.length_over_area", "1/cm", "1/m", 0.01);
+            check("total_power_Power_Spectrum_Density_ML", "cop.total_power.ml", "cm^2/Hz", "m^2/Hz", 1e4);
+            check("short_time_diffusion_Diffusion_AP", "cop.sda_short_diffusion.ap", "cm^2", "m^2", 1e4);
+            check("critical_time_Diffusion_ML", "cop.sda_critical_time.ml", "s", "s", 1);
+            check("zero_crossing_SPD_AP", "cop.velocity_zero_crossings.ap", "1", "1", 1);
+            check("mean_peak_Sway_Density", "cop.sway_density_mean_peak", "s", "s", 1);
+            bool swarii = false;
+            for (const QJsonValue& q : trial["quality"].toArray())
+                swarii |= q.toObject()["id"] == "resampled_swarii";
+            QCOMPARE(swarii, paper);
+            QCOMPARE(trial["conventions"].toObject()["sda_regions"].toString(), QString("least-rmse"));
+        }
+        r = cli({"analyze", t, "--preset", "quijoux2021", "--feature-names", "quijoux2021"});
+        QCOMPARE(r.code, 0);
+        QVERIFY(r.out.contains("quijoux2021 names:") && r.out.contains("rms_AP"));
+    }
     void convertCsvHasTheContractColumns() {
         QTemporaryDir dir;
         const QString t = dir.filePath("t.h5"), csv = dir.filePath("t.csv");
