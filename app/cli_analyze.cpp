@@ -135,6 +135,7 @@ int cmdMeasures(const std::vector<std::string>& args) {
     for (const MeasureInfo& m : measureCatalog()) {
         const char* signal = m.family == MeasureFamily::Imu   ? "imu"
                              : m.family == MeasureFamily::Los ? "los.<direction>"
+                             : m.cop_only                     ? "cop"
                                                               : "cop|com|com_<method>";
         std::string axes = (m.axes & kPerAxis) ? ".ap|.ml" : "";
         if ((m.axes & kPerAxis) && (m.axes & kNoAxis)) axes = "[.ap|.ml]";

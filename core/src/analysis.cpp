@@ -126,7 +126,7 @@ void allMeasures(const Series& ap, const Series& ml, double fs, const AnalysisOp
     const Conventions& c = opt.conventions;
     timeDomainMeasures(ap, ml, fs, c, signal, out, origin);
     velocityMeasures(ap, ml, fs, c, signal, out, origin);
-    swayDensityMeasures(ap, ml, fs, c, signal, out);
+    if (signal == "cop") swayDensityMeasures(ap, ml, fs, c, signal, out);  // the COP's (catalog)
     spectralMeasures(ap, ml, fs, c, signal, out);
     diffusionMeasures(ap, ml, fs, opt.diffusion, c, signal, out);
 }

@@ -49,10 +49,10 @@ const std::vector<MeasureInfo>& measureCatalog() {
          kQuijoux, kPerAxis},
         // Sway density.
         {F::Sway, "sway_density_mean_peak", "s", SWAYLAB_TR_NOOP("Measures", "sway density, mean peak"),
-         "density", "Baratto L et al. (2002) Motor Control 6:246; Quijoux 2021", kNoAxis},
+         "density", "Baratto L et al. (2002) Motor Control 6:246; Quijoux 2021", kNoAxis, true},
         {F::Sway, "sway_density_peak_distance", "m",
          SWAYLAB_TR_NOOP("Measures", "sway density, mean distance between peaks"), "density",
-         "Baratto L et al. (2002) Motor Control 6:246; Quijoux 2021", kNoAxis},
+         "Baratto L et al. (2002) Motor Control 6:246; Quijoux 2021", kNoAxis, true},
         // Areas.
         {F::Sway, "ellipse_area_95", "m^2", SWAYLAB_TR_NOOP("Measures", "95 % ellipse area"), "area",
          "Schubert P, Kirchner M (2014) Gait Posture 39:518 (prediction); Prieto 1996 (confidence)", kNoAxis},

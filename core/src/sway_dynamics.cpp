@@ -74,6 +74,76 @@ void velocityPeaks(const Series& v, const std::string& signal, const char* axis,
     put("peak_velocity", all);
 }
 
+// The first sample after t (or the last before it) farther than r from sample t, as a plain scan
+// finds it, without testing every sample: the path in blocks of 32 samples, each with its bounding
+// box; a block whose box's farthest corner lies within r of sample t (with a margin of 1e-9 of r²
+// for rounding) holds no such sample and is passed over, the others are scanned sample by sample
+// with the scan's own test. (A sample's distance is never above its box's farthest corner's:
+// rounding is monotone.)
+class PathBlocks {
+  public:
+    static constexpr std::size_t kBlock = 32;
+    PathBlocks(const Series& ap, const Series& ml) : ap_(ap), ml_(ml), n_(ap.size()) {
+        for (std::size_t b = 0; b < n_; b += kBlock) {
+            Box x{ap[b], ap[b], ml[b], ml[b]};
+            for (std::size_t i = b; i < std::min(n_, b + kBlock); ++i) {
+                x.loA = std::min(x.loA, ap[i]), x.hiA = std::max(x.hiA, ap[i]);
+                x.loM = std::min(x.loM, ml[i]), x.hiM = std::max(x.hiM, ml[i]);
+            }
+            box_.push_back(x);
+        }
+    }
+    /// The first i in [from, n) farther than r from sample t; n when none.
+    std::size_t firstFar(std::size_t from, std::size_t t, double r) const {
+        const double r2 = r * r * (1.0 - 1e-9);
+        std::size_t i = from;
+        while (i < n_) {
+            const std::size_t b = i / kBlock, end = std::min(n_, (b + 1) * kBlock);
+            if (i == b * kBlock && within(box_[b], t, r2)) {
+                i = end;
+                continue;
+            }
+            for (; i < end; ++i)
+                if (far(i, t, r, r2)) return i;
+        }
+        return n_;
+    }
+    /// The last i in [0, to) farther than r from sample t; n when none.
+    std::size_t lastFar(std::size_t to, std::size_t t, double r) const {
+        const double r2 = r * r * (1.0 - 1e-9);
+        std::size_t i = to;  // one past the next sample to test
+        while (i > 0) {
+            const std::size_t b = (i - 1) / kBlock, begin = b * kBlock;
+            if (i == std::min(n_, begin + kBlock) && within(box_[b], t, r2)) {
+                i = begin;
+                continue;
+            }
+            for (; i > begin; --i)
+                if (far(i - 1, t, r, r2)) return i - 1;
+        }
+        return n_;
+    }
+
+  private:
+    struct Box {
+        double loA, hiA, loM, hiM;
+    };
+    bool within(const Box& b, std::size_t t, double r2) const {
+        const double da = std::max(std::abs(b.loA - ap_[t]), std::abs(b.hiA - ap_[t]));
+        const double dm = std::max(std::abs(b.loM - ml_[t]), std::abs(b.hiM - ml_[t]));
+        return dm * dm + da * da <= r2;
+    }
+    // The scan's test, √(Δml² + Δap²) > r, after a cheaper one that it implies.
+    bool far(std::size_t i, std::size_t t, double r, double r2) const {
+        const double dm = ml_[i] - ml_[t], da = ap_[i] - ap_[t];
+        const double d2 = dm * dm + da * da;
+        return d2 > r2 && std::sqrt(d2) > r;
+    }
+    const Series &ap_, &ml_;
+    std::size_t n_;
+    std::vector<Box> box_;
+};
+
 }  // namespace
 
 void velocityMeasures(const Series& ap, const Series& ml, double fs, const Conventions& c,
@@ -114,16 +184,14 @@ void swayDensityMeasures(const Series& ap, const Series& ml, double fs, const Co
         return;
     }
     const double r = c.sway_density_radius_m;
-    auto far = [&](std::size_t i, std::size_t j) {
-        const double dm = ml[i] - ml[j], da = ap[i] - ap[j];
-        return std::sqrt(dm * dm + da * da) > r;
-    };
+    const PathBlocks boxes(ap, ml);
     Series density(n - 1);
     for (std::size_t t = 0; t + 1 < n; ++t) {
-        std::size_t stop = t + 1;
-        while (stop < n && !far(stop, t)) ++stop;
-        std::ptrdiff_t start = static_cast<std::ptrdiff_t>(t) - 1;
-        while (start >= 0 && !far(static_cast<std::size_t>(start), t)) --start;
+        // The contiguous samples within r of sample t: up to the first one after it farther away
+        // (stop, n if none) and from the last one before it farther away (start, none: −1).
+        const std::size_t stop = boxes.firstFar(t + 1, t, r);
+        const std::size_t before = boxes.lastFar(t, t, r);
+        const std::ptrdiff_t start = before == n ? -1 : static_cast<std::ptrdiff_t>(before);
         density[t] = static_cast<double>((static_cast<std::ptrdiff_t>(stop) - 1) - (start + 1)) / fs;
     }
     const Series s = dsp::scipyLowpass(density, fs, 2.5, 4);

@@ -22,12 +22,13 @@ enum MeasureAxes : unsigned { kPerAxis = 1, kNoAxis = 2, kBoth = 3 };
 
 struct MeasureInfo {
     MeasureFamily family;
-    const char* name;      // the id's name part, e.g. "mean_velocity"
-    const char* unit;      // SI unit text: "m", "m^2", "m/s", "Hz", "s", "rad", "%", "1"
-    const char* label;     // English label (translated by the GUI, context "Measures")
-    const char* domain;    // "time", "area", "frequency", "diffusion", "clinical", "imu", "los"
-    const char* citation;  // the paper the formula comes from
-    unsigned axes;         // MeasureAxes
+    const char* name;       // the id's name part, e.g. "mean_velocity"
+    const char* unit;       // SI unit text: "m", "m^2", "m/s", "Hz", "s", "rad", "%", "1"
+    const char* label;      // English label (translated by the GUI, context "Measures")
+    const char* domain;     // "time", "area", "frequency", "diffusion", "clinical", "imu", "los"
+    const char* citation;   // the paper the formula comes from
+    unsigned axes;          // MeasureAxes
+    bool cop_only = false;  // a sway measure of the COP alone (not of the COM estimates)
 };
 
 /// The whole catalog, in display order.

@@ -19,11 +19,11 @@ void velocityMeasures(const Series& ap, const Series& ml, double fs, const Conve
                       const std::string& signal, MeasureSet& out,
                       std::optional<Origin> origin = std::nullopt);
 
-/// The sway density curve (Baratto et al. 2002): for every sample but the last, how long the path
-/// stays within the convention's radius of it (contiguous samples before and after) [s], low-passed
-/// at 2.5 Hz (scipy's 4th-order Butterworth, filtfilt); `<signal>.sway_density_mean_peak` the mean of
-/// its local maxima [s], sway_density_peak_distance the mean distance between the positions of
-/// consecutive maxima [m].
+/// The sway density curve (Baratto et al. 2002), of the COP alone (analyze): for every sample but the last,
+/// how long the path stays within the convention's radius of it (contiguous samples before and after) [s],
+/// low-passed at 2.5 Hz (scipy's 4th-order Butterworth, filtfilt); `<signal>.sway_density_mean_peak` the mean
+/// of its local maxima [s], sway_density_peak_distance the mean distance between the positions of consecutive
+/// maxima [m].
 void swayDensityMeasures(const Series& ap, const Series& ml, double fs, const Conventions& c,
                          const std::string& signal, MeasureSet& out);
 
