@@ -56,6 +56,7 @@ const char* const kConventionHelp =
     "  --sda-regions fixed|least-rmse    --sda-diffusion slope|log-intercept   --sda-critical "
     "linear|log-log\n"
     "  --sway-density-radius M           default 0.003 (3 mm)\n"
+    "  --duration-limits swaylab|none    null measures below 2 s, 10 s (spectra), 20 s (diffusion)\n"
     "  --lowpass HZ   --lowpass-design effective|scipy   --resample HZ   --resample-method linear|swarii\n"
     "  --trim S   --fz-threshold N\n"
     "  --com-method ip_filter|zero_point|instantaneous|lowpass|imu   --anthropometry breniere|winter\n"

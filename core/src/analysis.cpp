@@ -553,10 +553,11 @@ TrialResult analyze(const Recording& asGiven, const AnalysisOptions& opt) {
     std::optional<Origin> origin;
     if (conv.centre == Centre::Recording) origin = Origin{dsp::mean(cop.ap), dsp::mean(cop.ml)};
     // ---- resample and pre-filter
-    if (conv.resample_hz > 0 && conv.resample_hz != fs && conv.resample_method == ResampleMethod::Swarii) {
+    if (conv.resample_hz > 0 && conv.resample_method == ResampleMethod::Swarii) {
         // SWARII on the samples' times from the analysed stretch's start (i/fs: the recording is
         // uniform here, on its own grid if its stamps were not); every channel with the weights of
-        // the COP's windows, and without the samples its purge dropped.
+        // the COP's windows, and without the samples its purge dropped. At the recording's own
+        // rate too: the windows and the purge change it (as the toolbox does).
         Series t(cop.ap.size());
         for (std::size_t i = 0; i < t.size(); ++i) t[i] = static_cast<double>(i) / fs;
         std::vector<const Series*> in(chans.begin(), chans.end());

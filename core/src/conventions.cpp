@@ -94,6 +94,9 @@ const char* toString(SdaRegions r) {
 const char* toString(SdaDiffusion d) {
     return d == SdaDiffusion::LogIntercept ? "log-intercept" : "slope";
 }
+const char* toString(DurationLimits d) {
+    return d == DurationLimits::None ? "none" : "swaylab";
+}
 const char* toString(SdaCritical c) {
     return c == SdaCritical::LogLog ? "log-log" : "linear";
 }
@@ -178,6 +181,7 @@ Conventions Conventions::preset_quijoux2021() {
     c.sda_diffusion = SdaDiffusion::LogIntercept;
     c.sda_critical = SdaCritical::LogLog;
     c.sway_density_radius_m = 0.003;
+    c.duration_limits = DurationLimits::None;
     return c;
 }
 
@@ -217,6 +221,7 @@ std::vector<std::string> Conventions::optionNames() {
             "sda-diffusion",
             "sda-critical",
             "sway-density-radius",
+            "duration-limits",
             "com-method",
             "anthropometry",
             "force-offset",
@@ -324,6 +329,9 @@ void Conventions::set(const std::string& option, const std::string& value) {
     } else if (option == "sda-critical") {
         choose(sda_critical, option, value,
                {{"linear", SdaCritical::Linear}, {"log-log", SdaCritical::LogLog}});
+    } else if (option == "duration-limits") {
+        choose(duration_limits, option, value,
+               {{"swaylab", DurationLimits::SwayLab}, {"none", DurationLimits::None}});
     } else if (option == "sway-density-radius") {
         double r = parseNumber(option, value);
         if (!(r > 0 && r <= 0.1)) throw bad("a radius in metres in (0, 0.1]");
@@ -436,6 +444,7 @@ std::vector<std::pair<std::string, std::string>> Conventions::describe() const {
         {"sda_diffusion", toString(sda_diffusion)},
         {"sda_critical", toString(sda_critical)},
         {"sway_density_radius", fmt(sway_density_radius_m) + " m"},
+        {"duration_limits", toString(duration_limits)},
         {"com_method", toString(com_method)},
         {"anthropometry", toString(anthropometry)},
         {"force_offset", toString(force_offset)},

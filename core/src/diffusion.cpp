@@ -81,16 +81,21 @@ Series part(const Series& v, std::size_t from, std::size_t to) {
     return Series(v.begin() + static_cast<std::ptrdiff_t>(from), v.begin() + static_cast<std::ptrdiff_t>(to));
 }
 
-double minimumSeconds(const DiffusionOptions& opt, const Conventions& c) {
-    return c.sda_regions == SdaRegions::Fixed ? std::max(kMinDiffusionSeconds, 2.0 * opt.long_max_s)
-                                              : kMinDiffusionSeconds;
+// SwayLab's minimum; without duration limits, what the regions need: lags to long_max_s (fixed),
+// or a third of the trial beyond the largest boundary, ⌊2.5·fs⌋ + 1 lags (least-rmse).
+double minimumSeconds(const DiffusionOptions& opt, const Conventions& c, double fs) {
+    if (c.sda_regions == SdaRegions::Fixed)
+        return c.minimumSeconds(std::max(kMinDiffusionSeconds, 2.0 * opt.long_max_s)) +
+               (c.duration_limits == DurationLimits::None ? opt.long_max_s + 1.0 / fs : 0.0);
+    return std::max(c.minimumSeconds(kMinDiffusionSeconds),
+                    3.0 * (static_cast<double>(static_cast<std::size_t>(2.5 * fs) + 2) / fs));
 }
 }  // namespace
 
 DiffusionFit diffusionFit(const Series& x, double fs, const DiffusionOptions& opt, const Conventions& c) {
     DiffusionFit d;
     const double dur = static_cast<double>(x.size()) / fs;
-    if (!(fs > 0) || dur < minimumSeconds(opt, c)) return d;
+    if (!(fs > 0) || dur < minimumSeconds(opt, c, fs)) return d;
     double maxLagS = opt.long_max_s;
     if (c.sda_regions == SdaRegions::Fixed) {
         const auto maxLag = static_cast<std::size_t>(std::llround(opt.long_max_s * fs));
@@ -189,8 +194,8 @@ void diffusionMeasures(const Series& ap, const Series& ml, double fs, const Diff
         auto nul = [&](const Text& why) {
             for (const char* nm : names) out.null(signal + "." + nm + "." + axes[a], why);
         };
-        if (dur < minimumSeconds(opt, c)) {
-            nul(tooShortReason(quality_text::kTooShortDiffusion, dur, minimumSeconds(opt, c)));
+        if (dur < minimumSeconds(opt, c, fs)) {
+            nul(tooShortReason(quality_text::kTooShortDiffusion, dur, minimumSeconds(opt, c, fs)));
             continue;
         }
         const DiffusionFit d = diffusionFit(*xs[a], fs, opt, c);

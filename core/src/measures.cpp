@@ -134,9 +134,9 @@ Ellipse ellipse95(const Series& ap, const Series& ml, const Conventions& c) {
 void timeDomainMeasures(const Series& apIn, const Series& mlIn, double fs, const Conventions& c,
                         const std::string& signal, MeasureSet& out, std::optional<Origin> origin) {
     const std::size_t n = apIn.size();
-    if (n < 3 || static_cast<double>(n) / fs < kMinTimeDomainSeconds) {
+    if (n < 3 || static_cast<double>(n) / fs < c.minimumSeconds(kMinTimeDomainSeconds)) {
         const Text why = tooShortReason(quality_text::kTooShortTimeDomain, static_cast<double>(n) / fs,
-                                        kMinTimeDomainSeconds);
+                                        c.minimumSeconds(kMinTimeDomainSeconds));
         nullDomain(out, signal, "time", why);
         nullDomain(out, signal, "area", why);
         return;
@@ -348,9 +348,10 @@ SpectralSummary summarise(const dsp::Spectrum& s, double lo, double hi, const Co
 void spectralMeasures(const Series& ap, const Series& ml, double fs, const Conventions& c,
                       const std::string& signal, MeasureSet& out) {
     const double dur = static_cast<double>(ap.size()) / fs;
-    if (dur < kMinSpectralSeconds) {
-        nullDomain(out, signal, "frequency",
-                   tooShortReason(quality_text::kTooShortSpectrum, dur, kMinSpectralSeconds));
+    if (ap.size() < 4 || dur < c.minimumSeconds(kMinSpectralSeconds)) {
+        nullDomain(
+            out, signal, "frequency",
+            tooShortReason(quality_text::kTooShortSpectrum, dur, c.minimumSeconds(kMinSpectralSeconds)));
         return;
     }
     const double hi = c.band_max_hz > 0 ? std::min(c.band_max_hz, 0.5 * fs) : 0.5 * fs;

@@ -150,9 +150,10 @@ void velocityMeasures(const Series& ap, const Series& ml, double fs, const Conve
                       const std::string& signal, MeasureSet& out, std::optional<Origin> origin) {
     const std::size_t n = ap.size();
     const double dur = static_cast<double>(n) / fs;
-    if (n < 5 || dur < kMinTimeDomainSeconds) {
-        nullMeasures(out, signal, "velocity",
-                     tooShortReason(quality_text::kTooShortTimeDomain, dur, kMinTimeDomainSeconds));
+    if (n < 5 || dur < c.minimumSeconds(kMinTimeDomainSeconds)) {
+        nullMeasures(
+            out, signal, "velocity",
+            tooShortReason(quality_text::kTooShortTimeDomain, dur, c.minimumSeconds(kMinTimeDomainSeconds)));
         return;
     }
     const Series* xs[] = {&ap, &ml};
@@ -178,9 +179,10 @@ void swayDensityMeasures(const Series& ap, const Series& ml, double fs, const Co
                          const std::string& signal, MeasureSet& out) {
     const std::size_t n = ap.size();
     const double dur = static_cast<double>(n) / fs;
-    if (n < 32 || dur < kMinTimeDomainSeconds || !(fs > 5.0)) {
-        nullMeasures(out, signal, "density",
-                     tooShortReason(quality_text::kTooShortTimeDomain, dur, kMinTimeDomainSeconds));
+    if (n < 32 || dur < c.minimumSeconds(kMinTimeDomainSeconds) || !(fs > 5.0)) {
+        nullMeasures(
+            out, signal, "density",
+            tooShortReason(quality_text::kTooShortTimeDomain, dur, c.minimumSeconds(kMinTimeDomainSeconds)));
         return;
     }
     const double r = c.sway_density_radius_m;

@@ -146,6 +146,7 @@ class TestConventions : public QObject {
              {"cop.sway_density_mean_peak", "cop.sway_density_peak_distance"}},
             {{}, {{"resample-method", "swarii"}}, none},  // acts with --resample only
             {{}, {{"lowpass-design", "scipy"}}, none},    // acts with --lowpass only
+            {{}, {{"duration-limits", "none"}}, none},    // a 60-s trial is long enough for all
         };
         for (const Case& k : cases) {
             AnalysisOptions a;
@@ -158,6 +159,24 @@ class TestConventions : public QObject {
                                                        .arg(QString::fromStdString(k.option[0].first),
                                                             QString::fromStdString(k.option[0].second),
                                                             joined(got), joined(k.expected))));
+        }
+        // A 9-s trial: without duration limits its spectra are computed (not the diffusion, whose
+        // long-term region needs 10 s of lags), nothing else changes.
+        {
+            SimulationParams shortTrial = p;
+            shortTrial.duration_s = 9;
+            const Recording r9 = simulate(shortTrial);
+            AnalysisOptions a;
+            a.all_com_methods = false;
+            AnalysisOptions b = a;
+            b.conventions.set("duration-limits", "none");
+            const TrialResult ra = analyze(r9, a);
+            const auto got = changedMeasures(ra, analyze(r9, b));
+            std::set<std::string> spectra;
+            for (const MeasureInfo* m : measuresOf(MeasureFamily::Sway, "frequency"))
+                spectra.insert(std::string("cop.") + m->name);
+            QVERIFY2(got == spectra, qPrintable("changed " + joined(got)));
+            QVERIFY(!ra.measures.value("cop.f50.ap"));
         }
         // With their pipeline step, the two pipeline options change the COP's measures (not the IMU's).
         for (const auto& [step, option] :

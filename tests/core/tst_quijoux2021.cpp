@@ -12,6 +12,7 @@
 #include "separate_entry.h"
 #include "swaylab/core/analysis.h"
 #include "swaylab/core/feature_names.h"
+#include "swaylab/core/simulation.h"
 #include "swaylab/devices/reader.h"
 
 using namespace swaylab;
@@ -23,8 +24,8 @@ struct Row {
     std::map<std::string, double> values;
 };
 
-std::vector<Row> fixture(std::vector<std::string>& names) {
-    std::ifstream in(std::string(SWAYLAB_SOURCE_DIR) + "/tests/core/data/quijoux2021_toolbox.csv");
+std::vector<Row> fixture(std::vector<std::string>& names, const char* file = "quijoux2021_toolbox.csv") {
+    std::ifstream in(std::string(SWAYLAB_SOURCE_DIR) + "/tests/core/data/" + file);
     std::vector<Row> rows;
     std::string line;
     while (std::getline(in, line)) {
@@ -148,11 +149,61 @@ void compare(const std::string& pipeline, const std::vector<std::pair<std::strin
         pipeline.c_str(), illPosed, all, at.c_str());
 }
 
+// The simulator's COP as `convert` writes it (the default analysis' COP), every keep-th sample, as a
+// recording of the COP alone (quijoux2021_toolbox_simulated.py made the fixture from the same).
+Recording simulatedCop(std::uint64_t seed, double rate, double duration, std::size_t keep) {
+    SimulationParams p;
+    p.seed = seed, p.fp_rate_hz = rate, p.duration_s = duration, p.imu = false;
+    const TrialResult r = analyze(simulate(p), AnalysisOptions{});
+    Recording rec;
+    rec.fs = rate / static_cast<double>(keep);
+    for (std::size_t i = 0; i < r.cop.ap.size(); i += keep) {
+        rec.cop_ap.push_back(r.cop.ap[i]);
+        rec.cop_ml.push_back(r.cop.ml[i]);
+    }
+    return rec;
+}
+
 }  // namespace
 
 class TestQuijoux2021 : public QObject {
     Q_OBJECT
   private slots:
+    // Other rates and lengths: the simulator's COP at 1000 Hz (30 s), at 20 Hz (SWARII then fills
+    // empty windows) and a 10-s trial (which SwayLab's own limits would not give spectra after
+    // SWARII: the preset lifts them), both pipelines, every feature to 1e-9.
+    void simulatedRecordingsEqualTheToolbox() {
+        std::vector<std::string> names;
+        const std::vector<Row> rows = fixture(names, "quijoux2021_toolbox_simulated.csv");
+        QCOMPARE(rows.size(), std::size_t{6});
+        const std::map<std::string, Recording> recs = {{"sim1000", simulatedCop(11, 1000, 30, 1)},
+                                                       {"sim20", simulatedCop(12, 100, 60, 5)},
+                                                       {"sim10s", simulatedCop(13, 100, 10, 1)}};
+        double worst = 0;
+        QStringList failures;
+        for (const Row& row : rows) {
+            AnalysisOptions o;
+            o.conventions = Conventions::fromPreset("quijoux2021");
+            if (row.pipeline == "paper")
+                o.conventions.set("resample", "25"), o.conventions.set("lowpass", "10");
+            const TrialResult r = analyze(recs.at(row.trial), o);
+            for (const NamedFeature& f : namedFeatures("quijoux2021", r.measures)) {
+                const double want = row.values.at(f.name);
+                const double rel =
+                    f.value ? std::abs(*f.value - want) / std::max(std::abs(want), 1e-300) : INFINITY;
+                worst = std::max(worst, rel);
+                if (!(rel < 1e-9))
+                    failures << QString("%1 %2 %3: %4, the toolbox %5")
+                                    .arg(QString::fromStdString(row.trial),
+                                         QString::fromStdString(row.pipeline), QString::fromStdString(f.name))
+                                    .arg(f.value ? *f.value : NAN, 0, 'g', 17)
+                                    .arg(want, 0, 'g', 17);
+            }
+        }
+        QVERIFY2(failures.isEmpty(), qPrintable(failures.join("\n")));
+        qInfo("simulated 1000 Hz, 20 Hz and 10 s, both pipelines: 6 x 72 features, worst relative error %.3g",
+              worst);
+    }
     void rawPipelineEqualsTheToolbox() {
         SWAYLAB_SEPARATE_ENTRY();
         compare("raw", {});

@@ -45,6 +45,10 @@ enum class SdaDiffusion { Slope, LogIntercept };
 /// The critical point: where the two linear fits cross, or where the two log–log lines cross (its
 /// time capped at the largest lag; Quijoux et al. 2021).
 enum class SdaCritical { Linear, LogLog };
+/// Measures of too short a trial: null below SwayLab's minimum durations (SwayLab: 2 s for the
+/// time domain, 10 s for spectra, 20 s for the diffusion), or computed whenever the computation can
+/// be made (None, as the Quijoux et al. 2021 toolbox does: a 10-s trial after SWARII lasts 9.92 s).
+enum class DurationLimits { SwayLab, None };
 enum class ComMethod { IpFilter, ZeroPoint, Instantaneous, Lowpass, Imu };
 enum class Anthropometry { Breniere, Winter };
 /// What is done with the horizontal forces' offset before the force-based COM estimates
@@ -82,6 +86,11 @@ struct Conventions {
     SdaDiffusion sda_diffusion = SdaDiffusion::Slope;
     SdaCritical sda_critical = SdaCritical::Linear;
     double sway_density_radius_m = 0.003;  // sway density: the radius of the circle [m]
+    DurationLimits duration_limits = DurationLimits::SwayLab;
+    /// A family's minimum duration [s] under duration_limits: `swaylab` itself, or 0.
+    double minimumSeconds(double swaylab) const {
+        return duration_limits == DurationLimits::None ? 0.0 : swaylab;
+    }
     ComMethod com_method = ComMethod::IpFilter;
     Anthropometry anthropometry = Anthropometry::Breniere;
     ForceOffset force_offset = ForceOffset::Mean;  // removed from F_ap, F_ml over the analysed part
@@ -129,6 +138,7 @@ const char* toString(LowpassDesign);
 const char* toString(SdaRegions);
 const char* toString(SdaDiffusion);
 const char* toString(SdaCritical);
+const char* toString(DurationLimits);
 ComMethod comMethodFromString(const std::string&);
 
 }  // namespace swaylab

@@ -37,7 +37,8 @@ struct DiffusionFit {
 /// The MSD and fits of one axis under the conventions' regions (Conventions::sda_regions: fixed
 /// by `opt`, or chosen by the least RMS residual of the log–log fits among lags up to N/3); empty
 /// (ok false, no msd) when x lasts less than max(kMinDiffusionSeconds, 2·long_max_s) (fixed) or
-/// kMinDiffusionSeconds (least-rmse).
+/// kMinDiffusionSeconds (least-rmse); without duration limits (Conventions::duration_limits) when
+/// it lasts less than the regions need (lags to long_max_s; a third of it beyond 2.5 s).
 DiffusionFit diffusionFit(const Series& x, double fs, const DiffusionOptions& opt, const Conventions& c = {});
 
 /// Per axis: the diffusion coefficients D_s, D_l (Conventions::sda_diffusion: slope/2 of linear fits
