@@ -21,15 +21,22 @@ import warnings
 
 import numpy as np
 
-sys.path.insert(0, sys.argv[1])
-from code_descriptors_postural_control.descriptors import compute_all_features  # noqa: E402
-from code_descriptors_postural_control.stabilogram.stato import Stabilogram  # noqa: E402
-
-data_dir = sys.argv[2]
-files = [f"bds/BDS{i:05d}.txt" for i in range(1, 13)] + ["pds/PDS13OR2grf.txt", "pds/PDS13CR2grf.txt"]
+PIPELINES = (("raw", dict(resample=False, filter_=False)), ("paper", {}))
 
 
-def load(rel):
+def features(toolbox_parent, data, fs, pipeline_options):
+    """The toolbox's compute_all_features of an N x 2 array (ML, AP in cm) at fs [Hz]."""
+    sys.path.insert(0, toolbox_parent)
+    from code_descriptors_postural_control.descriptors import compute_all_features
+    from code_descriptors_postural_control.stabilogram.stato import Stabilogram
+    s = Stabilogram()
+    s.from_array(array=data, original_frequency=fs, **pipeline_options)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        return compute_all_features(s, params_dic={"sway_density_radius": 0.3})
+
+
+def load(data_dir, rel):
     rows = np.loadtxt(f"{data_dir}/{rel}", skiprows=1)
     if rel.startswith("bds/"):
         return rows[:, 8], rows[:, 7]
@@ -40,24 +47,25 @@ def version(mod):
     return __import__(mod).__version__
 
 
-commit = subprocess.run(["git", "-C", f"{sys.argv[1]}/code_descriptors_postural_control", "rev-parse", "HEAD"],
-                        capture_output=True, text=True).stdout.strip() or "unknown"
-print(f"# Quijoux et al. (2021) toolbox, commit {commit}; made by quijoux2021_toolbox.py (see its docstring)")
-print("# numpy " + version("numpy") + ", scipy " + version("scipy") + ", statsmodels " + version("statsmodels")
-      + ", scikit-learn " + version("sklearn") + "; values in the toolbox's own units (cm, s, Hz, deg)")
-names = None
-for rel in files:
-    ml, ap = load(rel)
-    data = np.array([ml, ap]).T
-    for pipeline, kw in (("raw", dict(resample=False, filter_=False)), ("paper", {})):
-        s = Stabilogram()
-        s.from_array(array=data, original_frequency=100, **kw)
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")
-            features = compute_all_features(s, params_dic={"sway_density_radius": 0.3})
-        if names is None:
-            names = list(features)
-            print("trial,pipeline," + ",".join(names))
-        assert list(features) == names
-        print(rel.split("/")[-1].split(".")[0] + "," + pipeline + ","
-              + ",".join(repr(float(features[n])) for n in names))
+def main():
+    toolbox, data_dir = sys.argv[1], sys.argv[2]
+    files = [f"bds/BDS{i:05d}.txt" for i in range(1, 13)] + ["pds/PDS13OR2grf.txt", "pds/PDS13CR2grf.txt"]
+    commit = subprocess.run(["git", "-C", f"{toolbox}/code_descriptors_postural_control", "rev-parse", "HEAD"],
+                            capture_output=True, text=True).stdout.strip() or "unknown"
+    print(f"# Quijoux et al. (2021) toolbox, commit {commit}; made by quijoux2021_toolbox.py (see its docstring)")
+    print("# numpy " + version("numpy") + ", scipy " + version("scipy") + ", statsmodels " + version("statsmodels")
+          + ", scikit-learn " + version("sklearn") + "; values in the toolbox's own units (cm, s, Hz, deg)")
+    names = None
+    for rel in files:
+        ml, ap = load(data_dir, rel)
+        for pipeline, kw in PIPELINES:
+            f = features(toolbox, np.array([ml, ap]).T, 100, kw)
+            if names is None:
+                names = list(f)
+                print("trial,pipeline," + ",".join(names))
+            assert list(f) == names
+            print(rel.split("/")[-1].split(".")[0] + "," + pipeline + "," + ",".join(repr(float(f[n])) for n in names))
+
+
+if __name__ == "__main__":
+    main()

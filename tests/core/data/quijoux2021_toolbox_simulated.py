@@ -15,15 +15,13 @@ import os
 import subprocess
 import sys
 import tempfile
-import warnings
 
 import numpy as np
 
-sys.path.insert(0, sys.argv[1])
-from code_descriptors_postural_control.descriptors import compute_all_features  # noqa: E402
-from code_descriptors_postural_control.stabilogram.stato import Stabilogram  # noqa: E402
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from quijoux2021_toolbox import PIPELINES, features  # noqa: E402
 
-cli = sys.argv[2]
+toolbox, cli = sys.argv[1], sys.argv[2]
 cases = [("sim1000", 11, 1000, 30, 1), ("sim20", 12, 100, 60, 5), ("sim10s", 13, 100, 10, 1)]
 print("# Quijoux et al. (2021) toolbox on SwayLab's simulated COP; made by quijoux2021_toolbox_simulated.py")
 names = None
@@ -35,14 +33,9 @@ with tempfile.TemporaryDirectory() as tmp:
         subprocess.run([cli, "convert", h5, csv], check=True, capture_output=True)
         d = np.genfromtxt(csv, delimiter=",", names=True)
         data = np.array([d["cop_mlm"][::keep] * 100.0, d["cop_apm"][::keep] * 100.0]).T
-        fs = rate / keep
-        for pipeline, kw in (("raw", dict(resample=False, filter_=False)), ("paper", {})):
-            s = Stabilogram()
-            s.from_array(array=data, original_frequency=fs, **kw)
-            with warnings.catch_warnings():
-                warnings.simplefilter("ignore")
-                features = compute_all_features(s, params_dic={"sway_density_radius": 0.3})
+        for pipeline, kw in PIPELINES:
+            f = features(toolbox, data, rate / keep, kw)
             if names is None:
-                names = list(features)
+                names = list(f)
                 print("trial,pipeline," + ",".join(names))
-            print(name + "," + pipeline + "," + ",".join(repr(float(features[n])) for n in names))
+            print(name + "," + pipeline + "," + ",".join(repr(float(f[n])) for n in names))
