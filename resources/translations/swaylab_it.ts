@@ -2848,6 +2848,10 @@ In questo ordine: %2.</translation>
         <source>This visit</source>
         <translation>Questa visita</translation>
     </message>
+    <message>
+        <source>critical point (log–log fits)</source>
+        <translation>punto critico (rette log–log)</translation>
+    </message>
 </context>
 <context>
     <name>swaylab::SettingsDialog</name>
