@@ -552,7 +552,11 @@ TrialResult analyze(const Recording& asGiven, const AnalysisOptions& opt) {
     // as recorded, before resampling and low-pass (the Quijoux et al. 2021 toolbox centres once).
     std::optional<Origin> origin;
     if (conv.centre == Centre::Recording) origin = Origin{dsp::mean(cop.ap), dsp::mean(cop.ml)};
-    // ---- resample and pre-filter
+    // ---- resample and pre-filter (a step the analysed stretch is too short for: every measure null)
+    auto tooShortFor = [&](const Text& why) {
+        r.quality.add({"too_short", Severity::Error, n, 0, why});
+        nullSignal("cop", fs, opt, r.measures, why);
+    };
     if (conv.resample_hz > 0 && conv.resample_method == ResampleMethod::Swarii) {
         // SWARII on the samples' times from the analysed stretch's start (i/fs: the recording is
         // uniform here, on its own grid if its stamps were not); every channel with the weights of
@@ -572,8 +576,7 @@ TrialResult analyze(const Recording& asGiven, const AnalysisOptions& opt) {
                  coded(quality_text::kSwarii, {fmt(conv.resample_hz), std::to_string(sw.artefacts),
                                                std::to_string(sw.empty_windows), fmt(sw.first_s, 4)})});
         } catch (const AnalysisError& ex) {
-            r.quality.add({"too_short", Severity::Error, n, 0, ex.text()});
-            nullSignal("cop", fs, opt, r.measures, ex.text());
+            tooShortFor(ex.text());
             return r;
         }
         cop.valid.assign(cop.ap.size(), 1);
@@ -597,8 +600,7 @@ TrialResult analyze(const Recording& asGiven, const AnalysisOptions& opt) {
                          ? dsp::scipyLowpass(*s, fs, conv.lowpass_hz, 4)
                          : dsp::zeroPhaseLowpass(*s, fs, conv.lowpass_hz);
         } catch (const AnalysisError& ex) {  // too few samples for scipy's padding
-            r.quality.add({"too_short", Severity::Error, n, 0, ex.text()});
-            nullSignal("cop", fs, opt, r.measures, ex.text());
+            tooShortFor(ex.text());
             return r;
         }
     }

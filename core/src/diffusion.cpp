@@ -85,8 +85,9 @@ Series part(const Series& v, std::size_t from, std::size_t to) {
 // or a third of the trial beyond the largest boundary, ⌊2.5·fs⌋ + 1 lags (least-rmse).
 double minimumSeconds(const DiffusionOptions& opt, const Conventions& c, double fs) {
     if (c.sda_regions == SdaRegions::Fixed)
-        return c.minimumSeconds(std::max(kMinDiffusionSeconds, 2.0 * opt.long_max_s)) +
-               (c.duration_limits == DurationLimits::None ? opt.long_max_s + 1.0 / fs : 0.0);
+        return c.duration_limits == DurationLimits::None
+                   ? opt.long_max_s + 1.0 / fs
+                   : std::max(kMinDiffusionSeconds, 2.0 * opt.long_max_s);
     return std::max(c.minimumSeconds(kMinDiffusionSeconds),
                     3.0 * (static_cast<double>(static_cast<std::size_t>(2.5 * fs) + 2) / fs));
 }

@@ -53,25 +53,20 @@ namespace {
 
 const char* kAxes[] = {"ap", "ml"};
 
-std::string id(const std::string& signal, const char* measure, const char* axis = nullptr) {
-    std::string s = signal + "." + measure;
+}  // namespace
+
+std::string measureId(const std::string& signal, const char* name, const char* axis) {
+    std::string s = signal + "." + name;
     if (axis) s += std::string(".") + axis;
     return s;
 }
 
-// Every measure of a domain of the catalog null, with the reason.
-void nullDomain(MeasureSet& out, const std::string& signal, std::string_view domain, const Text& reason) {
+void nullMeasures(MeasureSet& out, const std::string& signal, std::string_view domain, const Text& reason) {
     for (const MeasureInfo* m : measuresOf(MeasureFamily::Sway, domain)) {
         if (m->axes & kPerAxis)
-            for (const char* ax : kAxes) out.null(id(signal, m->name, ax), reason);
-        if (m->axes & kNoAxis) out.null(id(signal, m->name), reason);
+            for (const char* ax : kAxes) out.null(measureId(signal, m->name, ax), reason);
+        if (m->axes & kNoAxis) out.null(measureId(signal, m->name), reason);
     }
-}
-
-}  // namespace
-
-void nullMeasures(MeasureSet& out, const std::string& signal, std::string_view domain, const Text& reason) {
-    nullDomain(out, signal, domain, reason);
 }
 
 double ellipseAreaFromMoments(double sxx, double syy, double sxy, double N, const Conventions& c) {
@@ -137,8 +132,8 @@ void timeDomainMeasures(const Series& apIn, const Series& mlIn, double fs, const
     if (n < 3 || static_cast<double>(n) / fs < c.minimumSeconds(kMinTimeDomainSeconds)) {
         const Text why = tooShortReason(quality_text::kTooShortTimeDomain, static_cast<double>(n) / fs,
                                         c.minimumSeconds(kMinTimeDomainSeconds));
-        nullDomain(out, signal, "time", why);
-        nullDomain(out, signal, "area", why);
+        nullMeasures(out, signal, "time", why);
+        nullMeasures(out, signal, "area", why);
         return;
     }
     const Origin o = origin ? *origin : Origin{dsp::mean(apIn), dsp::mean(mlIn)};
@@ -180,37 +175,37 @@ void timeDomainMeasures(const Series& apIn, const Series& mlIn, double fs, const
     const double diam = geometry::diameter(ap, ml);
     const double ranges[3] = {rangeAp, rangeMl, diam};
     const char* axes3[] = {"ap", "ml", nullptr};
-    out.set(id(signal, "mean_position", "ap"), o.ap);
-    out.set(id(signal, "mean_position", "ml"), o.ml);
+    out.set(measureId(signal, "mean_position", "ap"), o.ap);
+    out.set(measureId(signal, "mean_position", "ml"), o.ml);
     double rms[3];
     for (int k = 0; k < 3; ++k) {
         rms[k] = std::sqrt(ss[k] / denom);
         const double vel = path[k] / T;
-        out.set(id(signal, "mean_distance", axes3[k]), md[k]);
-        out.set(id(signal, "max_distance", axes3[k]), far[k]);
-        out.set(id(signal, "rms", axes3[k]), rms[k]);
-        out.set(id(signal, "range", axes3[k]), ranges[k]);
-        out.set(id(signal, "path_length", axes3[k]), path[k]);
-        out.set(id(signal, "mean_velocity", axes3[k]), vel);
+        out.set(measureId(signal, "mean_distance", axes3[k]), md[k]);
+        out.set(measureId(signal, "max_distance", axes3[k]), far[k]);
+        out.set(measureId(signal, "rms", axes3[k]), rms[k]);
+        out.set(measureId(signal, "range", axes3[k]), ranges[k]);
+        out.set(measureId(signal, "path_length", axes3[k]), path[k]);
+        out.set(measureId(signal, "mean_velocity", axes3[k]), vel);
         // Prieto 1996: MFREQ = MVELO/(2π·MDIST) resultant, MVELO/(4√2·MDIST) per axis.
         const double v = path[k] / Tfreq;
         const double f = k == 2 ? v / (2.0 * pi * md[k]) : v / (4.0 * std::sqrt(2.0) * md[k]);
         if (ranges[k] > kConstantLimit)
-            out.set(id(signal, "mean_frequency", axes3[k]), f);
+            out.set(measureId(signal, "mean_frequency", axes3[k]), f);
         else
-            out.null(id(signal, "mean_frequency", axes3[k]), coded(quality_text::kZeroMeanDistance));
+            out.null(measureId(signal, "mean_frequency", axes3[k]), coded(quality_text::kZeroMeanDistance));
     }
     // The shape of the sway (Quijoux et al. 2021): the ratio of the ranges, the planar deviation
     // √(σ_ap² + σ_ml²), the sway direction coefficient σ_apml/(σ_ap·σ_ml) about the origin, and the
     // angle between the principal axis (about the path's own mean, as a principal component
     // analysis takes it) and the ap axis, in [0, π/2].
     if (rangeAp > kConstantLimit)
-        out.set(id(signal, "range_ratio"), rangeMl / rangeAp);
+        out.set(measureId(signal, "range_ratio"), rangeMl / rangeAp);
     else
-        out.null(id(signal, "range_ratio"), coded(quality_text::kDegeneratePath));
-    out.set(id(signal, "planar_deviation"), std::sqrt(rms[1] * rms[1] + rms[0] * rms[0]));
+        out.null(measureId(signal, "range_ratio"), coded(quality_text::kDegeneratePath));
+    out.set(measureId(signal, "planar_deviation"), std::sqrt(rms[1] * rms[1] + rms[0] * rms[0]));
     if (rangeAp > kConstantLimit && rangeMl > kConstantLimit) {
-        out.set(id(signal, "sway_direction_coefficient"), (sapml / denom) / (rms[1] * rms[0]));
+        out.set(measureId(signal, "sway_direction_coefficient"), (sapml / denom) / (rms[1] * rms[0]));
         const double ma = dsp::mean(ap), mm = dsp::mean(ml);
         double caa = 0, cmm = 0, cam = 0;
         for (std::size_t i = 0; i < n; ++i) {
@@ -219,38 +214,39 @@ void timeDomainMeasures(const Series& apIn, const Series& mlIn, double fs, const
             cam += (ap[i] - ma) * (ml[i] - mm);
         }
         const double fromMl = 0.5 * std::atan2(2.0 * cam, cmm - caa);  // the major axis, from ml to ap
-        out.set(id(signal, "sway_direction_angle"), 0.5 * pi - std::abs(fromMl));
+        out.set(measureId(signal, "sway_direction_angle"), 0.5 * pi - std::abs(fromMl));
     } else {
-        out.null(id(signal, "sway_direction_coefficient"), coded(quality_text::kDegeneratePath));
-        out.null(id(signal, "sway_direction_angle"), coded(quality_text::kDegeneratePath));
+        out.null(measureId(signal, "sway_direction_coefficient"), coded(quality_text::kDegeneratePath));
+        out.null(measureId(signal, "sway_direction_angle"), coded(quality_text::kDegeneratePath));
     }
     const double area = ellipseAreaFromMoments(ss[0], ss[1], sapml, N, c);
-    out.set(id(signal, "ellipse_area_95"), area);
+    out.set(measureId(signal, "ellipse_area_95"), area);
     // 95 % confidence circle (Prieto 1996): π·(MDIST + z.05·sRD)², sRD = √(RDIST² − MDIST²).
     const double rdist2 = ss[2] / denom;
     const double srd = std::sqrt(std::max(0.0, rdist2 - md[2] * md[2]));
-    out.set(id(signal, "circle_area_95"), pi * std::pow(md[2] + 1.6448536269514722 * srd, 2));
+    out.set(measureId(signal, "circle_area_95"), pi * std::pow(md[2] + 1.6448536269514722 * srd, 2));
     // Sway area per second (Hufschmidt et al. 1980): Σ|ap(i+1)·ml(i) − ap(i)·ml(i+1)| / (2T).
-    out.set(id(signal, "sway_area_rate"), swayArea / (2.0 * Tarea));
+    out.set(measureId(signal, "sway_area_rate"), swayArea / (2.0 * Tarea));
     // Length over area (LFS; Quijoux et al. 2021): the path over the 95 % ellipse's area [1/m].
     if (area > 0)
-        out.set(id(signal, "length_over_area"), path[2] / area);
+        out.set(measureId(signal, "length_over_area"), path[2] / area);
     else
-        out.null(id(signal, "length_over_area"), coded(quality_text::kDegeneratePath));
+        out.null(measureId(signal, "length_over_area"), coded(quality_text::kDegeneratePath));
     // Fractal dimension, curve length method (Prieto 1996 after Katz 1988): log n / log(n·d/path).
     if (c.fractal_dimension == FractalDimension::Diameter) {  // n = N − 1 steps, d the diameter
         const double steps = N - 1.0;
         if (diam > kConstantLimit && path[2] > diam)
-            out.set(id(signal, "fractal_dimension"), std::log(steps) / std::log(steps * diam / path[2]));
+            out.set(measureId(signal, "fractal_dimension"),
+                    std::log(steps) / std::log(steps * diam / path[2]));
         else
-            out.null(id(signal, "fractal_dimension"), coded(quality_text::kDegeneratePath));
+            out.null(measureId(signal, "fractal_dimension"), coded(quality_text::kDegeneratePath));
     } else {  // n = N samples, d = √(4·A95/π) (Quijoux et al. 2021's code)
         const double d = std::sqrt(area * 4.0 / pi);
         if (d > kConstantLimit && path[2] > d)
-            out.set(id(signal, "fractal_dimension"),
+            out.set(measureId(signal, "fractal_dimension"),
                     std::log(N) / (std::log(N) + std::log(d) - std::log(path[2])));
         else
-            out.null(id(signal, "fractal_dimension"), coded(quality_text::kDegeneratePath));
+            out.null(measureId(signal, "fractal_dimension"), coded(quality_text::kDegeneratePath));
     }
 }
 
@@ -349,7 +345,7 @@ void spectralMeasures(const Series& ap, const Series& ml, double fs, const Conve
                       const std::string& signal, MeasureSet& out) {
     const double dur = static_cast<double>(ap.size()) / fs;
     if (ap.size() < 4 || dur < c.minimumSeconds(kMinSpectralSeconds)) {
-        nullDomain(
+        nullMeasures(
             out, signal, "frequency",
             tooShortReason(quality_text::kTooShortSpectrum, dur, c.minimumSeconds(kMinSpectralSeconds)));
         return;
@@ -363,7 +359,7 @@ void spectralMeasures(const Series& ap, const Series& ml, double fs, const Conve
         const auto [lo, up] = dsp::extremes(*xs[a]);
         if (!(up - lo > kConstantLimit)) {
             for (const MeasureInfo* m : measuresOf(MeasureFamily::Sway, "frequency"))
-                out.null(id(signal, m->name, kAxes[a]), coded(quality_text::kConstantNoSpectrum));
+                out.null(measureId(signal, m->name, kAxes[a]), coded(quality_text::kConstantNoSpectrum));
             sum[a] = {};
             continue;
         }
@@ -373,32 +369,32 @@ void spectralMeasures(const Series& ap, const Series& ml, double fs, const Conve
         const std::string ax = kAxes[a];
         if (!(s.mu0 > 0)) {
             for (const MeasureInfo* m : measuresOf(MeasureFamily::Sway, "frequency"))
-                out.null(id(signal, m->name, kAxes[a]), coded(quality_text::kNoPowerInBand));
+                out.null(measureId(signal, m->name, kAxes[a]), coded(quality_text::kNoPowerInBand));
             continue;
         }
-        out.set(id(signal, "total_power", kAxes[a]), s.mu0, powerUnit);
-        out.set(id(signal, "f50", kAxes[a]), s.f50);
-        out.set(id(signal, "f95", kAxes[a]), s.f95);
-        out.set(id(signal, "frequency_mode", kAxes[a]), s.mode);
-        out.set(id(signal, "centroid_frequency", kAxes[a]), std::sqrt(s.mu2 / s.mu0));
-        out.set(id(signal, "frequency_dispersion", kAxes[a]),
+        out.set(measureId(signal, "total_power", kAxes[a]), s.mu0, powerUnit);
+        out.set(measureId(signal, "f50", kAxes[a]), s.f50);
+        out.set(measureId(signal, "f95", kAxes[a]), s.f95);
+        out.set(measureId(signal, "frequency_mode", kAxes[a]), s.mode);
+        out.set(measureId(signal, "centroid_frequency", kAxes[a]), std::sqrt(s.mu2 / s.mu0));
+        out.set(measureId(signal, "frequency_dispersion", kAxes[a]),
                 std::sqrt(std::max(0.0, 1.0 - s.mu1 * s.mu1 / (s.mu0 * s.mu2))));
-        out.set(id(signal, "mean_power_frequency", kAxes[a]), s.mu1 / s.mu0);
-        out.set(id(signal, "energy_below_05", kAxes[a]), s.energy[0], powerUnit);
-        out.set(id(signal, "energy_05_2", kAxes[a]), s.energy[1], powerUnit);
-        out.set(id(signal, "energy_above_2", kAxes[a]), s.energy[2], powerUnit);
+        out.set(measureId(signal, "mean_power_frequency", kAxes[a]), s.mu1 / s.mu0);
+        out.set(measureId(signal, "energy_below_05", kAxes[a]), s.energy[0], powerUnit);
+        out.set(measureId(signal, "energy_05_2", kAxes[a]), s.energy[1], powerUnit);
+        out.set(measureId(signal, "energy_above_2", kAxes[a]), s.energy[2], powerUnit);
         const double below2 = s.energy[0] + s.energy[1];
         if (below2 > 0)
-            out.set(id(signal, "frequency_quotient", kAxes[a]), s.quotientUp / below2);
+            out.set(measureId(signal, "frequency_quotient", kAxes[a]), s.quotientUp / below2);
         else
-            out.null(id(signal, "frequency_quotient", kAxes[a]), coded(quality_text::kNoPowerInBand));
+            out.null(measureId(signal, "frequency_quotient", kAxes[a]), coded(quality_text::kNoPowerInBand));
     }
     const double w = sum[0].plainSum + sum[1].plainSum;
     if (sum[0].mu0 > 0 && sum[1].mu0 > 0 && w > 0)
-        out.set(id(signal, "mean_power_frequency"),
+        out.set(measureId(signal, "mean_power_frequency"),
                 (sum[0].mu1 / sum[0].mu0 * sum[0].plainSum + sum[1].mu1 / sum[1].mu0 * sum[1].plainSum) / w);
     else
-        out.null(id(signal, "mean_power_frequency"), coded(quality_text::kNoPowerInBand));
+        out.null(measureId(signal, "mean_power_frequency"), coded(quality_text::kNoPowerInBand));
 }
 
 void equilibriumScore(const Series& comAp, double height_m, const std::string& signal, MeasureSet& out) {

@@ -9,12 +9,6 @@ namespace swaylab {
 
 namespace {
 
-std::string id(const std::string& signal, const char* measure, const char* axis = nullptr) {
-    std::string s = signal + "." + measure;
-    if (axis) s += std::string(".") + axis;
-    return s;
-}
-
 double sign(double v) {
     return v > 0 ? 1.0 : v < 0 ? -1.0 : 0.0;
 }
@@ -37,7 +31,7 @@ void velocityPeaks(const Series& v, const std::string& signal, const char* axis,
     if (side == 0) {
         for (const char* m :
              {"velocity_zero_crossings", "peak_velocity_positive", "peak_velocity_negative", "peak_velocity"})
-            out.null(id(signal, m, axis), coded(quality_text::kDegeneratePath));
+            out.null(measureId(signal, m, axis), coded(quality_text::kDegeneratePath));
         return;
     }
     double peak = 0, past = 0;
@@ -62,12 +56,12 @@ void velocityPeaks(const Series& v, const std::string& signal, const char* axis,
     }
     all = positive;
     all.insert(all.end(), negative.begin(), negative.end());
-    out.set(id(signal, "velocity_zero_crossings", axis), static_cast<double>(crossings));
+    out.set(measureId(signal, "velocity_zero_crossings", axis), static_cast<double>(crossings));
     auto put = [&](const char* m, const std::vector<std::size_t>& at) {
         if (at.empty())
-            out.null(id(signal, m, axis), coded(quality_text::kDegeneratePath));
+            out.null(measureId(signal, m, axis), coded(quality_text::kDegeneratePath));
         else
-            out.set(id(signal, m, axis), meanAt(v, at));
+            out.set(measureId(signal, m, axis), meanAt(v, at));
     };
     put("peak_velocity_positive", positive);
     put("peak_velocity_negative", negative);
@@ -170,7 +164,7 @@ void velocityMeasures(const Series& ap, const Series& ml, double fs, const Conve
             sv += (v[i] - mv) * (v[i] - mv);
         }
         const double rms = std::sqrt(sx / denom);
-        out.set(id(signal, "phase_plane_parameter", axes[a]), std::sqrt(rms * rms + sv / denom));
+        out.set(measureId(signal, "phase_plane_parameter", axes[a]), std::sqrt(rms * rms + sv / denom));
         velocityPeaks(v, signal, axes[a], out);
     }
 }
@@ -212,8 +206,8 @@ void swayDensityMeasures(const Series& ap, const Series& ml, double fs, const Co
             dist += std::sqrt(dm * dm + da * da);
         }
     }
-    out.set(id(signal, "sway_density_mean_peak"), sum / static_cast<double>(peaks.size()));
-    out.set(id(signal, "sway_density_peak_distance"), dist / static_cast<double>(peaks.size() - 1));
+    out.set(measureId(signal, "sway_density_mean_peak"), sum / static_cast<double>(peaks.size()));
+    out.set(measureId(signal, "sway_density_peak_distance"), dist / static_cast<double>(peaks.size() - 1));
 }
 
 }  // namespace swaylab

@@ -58,6 +58,8 @@ inline constexpr double kMinDiffusionSeconds = 20.0;
 /// The reason of a measure null because the trial is too short: `text` (a quality_text with %1 for
 /// the trial's duration and %2 for the minimum, both [s]), e.g. "trial too short: 0.5 s < 2 s".
 Text tooShortReason(const char* code, double seconds, double minimum);
+/// A measure id of the contract: "<signal>.<name>[.<axis>]".
+std::string measureId(const std::string& signal, const char* name, const char* axis = nullptr);
 /// Every measure of `signal` in one family's domain of the catalog null, with the reason.
 void nullMeasures(MeasureSet& out, const std::string& signal, std::string_view domain, const Text& reason);
 /// Below this range [m] a signal is taken as constant (frequencies, directions and shapes undefined).
