@@ -132,7 +132,10 @@ PatientDialog::PatientDialog(const Patient& initial, QWidget* parent) : QDialog(
     auto* form = new QFormLayout;
     form->addRow(tr("&Name:"), name_);
     form->addRow(tr("&MRN:"), mrn_);
-    form->addRow(tr("&Birth date:"), birthRow);
+    // A row of a layout gets a label without a buddy, which shows its '&': the label is the field's.
+    auto* birthLabel = new QLabel(tr("&Birth date:"), this);
+    birthLabel->setBuddy(birth_);
+    form->addRow(birthLabel, birthRow);
     form->addRow(QString(), birthWords_);
     form->addRow(tr("&Sex:"), sex_);
     form->addRow(tr("&Height [cm]:"), height_);

@@ -317,12 +317,15 @@ int renderReport(const ReportData& d, const ReportOptions& opt, QPagedPaintDevic
         p.drawLine(QPointF(0, foot.top()), QPointF(page.width(), foot.top()));
         const Conventions first =
             d.conditions.empty() ? Conventions{} : recordedConventions(d.conditions.front().conventions);
-        p.drawText(foot.adjusted(0, 1 * mm, 0, 0), Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap,
+        // The page number on the right, the rest wrapped to its left (a long preset's name ran
+        // into it).
+        const QString pageText = QObject::tr("Page %1 of %2").arg(i + 1).arg(pages);
+        const double pageW = QFontMetricsF(ff, dev).horizontalAdvance(pageText) + 4 * mm;
+        p.drawText(foot.adjusted(0, 1 * mm, -pageW, 0), Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap,
                    QObject::tr("SwayLab %1 · %2 · %3 · preset %4 · COM %5 · %6")
                        .arg(d.version, d.displayName, d.visitDate, QString::fromStdString(first.preset),
                             comMethodLabel(toString(first.com_method)), d.normsName));
-        p.drawText(foot.adjusted(0, 1 * mm, 0, 0), Qt::AlignRight | Qt::AlignTop,
-                   QObject::tr("Page %1 of %2").arg(i + 1).arg(pages));
+        p.drawText(foot.adjusted(0, 1 * mm, 0, 0), Qt::AlignRight | Qt::AlignTop, pageText);
     }
     return pages;
 }
