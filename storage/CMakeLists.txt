@@ -1,4 +1,4 @@
-# swaylab_storage: the study (SQLite registry through Qt Sql), one HDF5 file per trial, the
+# swaylab_storage: the study (registry through Qt Sql: SQLite, or PostgreSQL on a server), one HDF5 file per trial, the
 # acquisition journal, the JSON form of results and the exports.
 find_package(ZLIB REQUIRED)  # the journal's CRC-32
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)  # SHA-256 of inputs and the trial files' seal
@@ -11,6 +11,7 @@ add_library(swaylab_storage STATIC
   src/study.cpp
   src/study_patients.cpp
   src/registry_sql.cpp
+  src/study_server.cpp
   src/results_text.cpp
   src/results_json.cpp
   src/journal.cpp

@@ -5,6 +5,7 @@
 #include "swaylab/devices/device_registry.h"
 #include "swaylab/storage/atomic_file.h"
 #include "swaylab/storage/journal.h"
+#include "swaylab/storage/registry.h"
 #include "swaylab/storage/work_pool.h"
 
 #include <fcntl.h>
@@ -33,7 +34,7 @@
 namespace swaylab {
 
 using registry::exec;
-using registry::Transaction;
+using registry::isServer;
 
 namespace {
 
@@ -50,10 +51,12 @@ QString newUuid() {
     return QUuid::createUuid().toString(QUuid::WithoutBraces);
 }
 
-Study::Study(const QString& dir, const QString& user)
-    : dir_(QDir(dir).absolutePath()), user_(user.isEmpty() ? osUser() : user) {
+Study::Study(const QString& dir, const QString& user, const SignIn& signIn)
+    : dir_(QDir(dir).absolutePath()), user_(user.isEmpty() ? osUser() : user), workstation_(workstationId()) {
+    server_ = readRegistryConf(dir_);
     QDir d;
-    for (const QString& sub : {QString(), QStringLiteral("trials"), QStringLiteral("journal")}) {
+    for (const QString& sub : {QString(), QStringLiteral("trials"), QStringLiteral("journal"),
+                               QStringLiteral("journal/") + workstation_}) {
         const QString p = sub.isEmpty() ? dir_ : dir_ + "/" + sub;
         if (!d.exists(p)) {
             if (!d.mkpath(p))
@@ -74,6 +77,56 @@ Study::Study(const QString& dir, const QString& user)
                     .toStdString());
     removeStaleTemporaries();
     connection_ = QStringLiteral("swaylab-study-%1").arg(connectionCounter.fetch_add(1));
+    if (server_) {
+        openServer(signIn);
+    } else {
+        openSqlite();
+    }
+    recoverJournals();
+    resyncPendingResults();
+}
+
+void Study::openServer(const SignIn& signIn) {
+    const QString where = server_->describe();
+    registry::setDescription(connection_, where);
+    {
+        QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QPSQL"), connection_);
+        if (!db.isValid())
+            throw StorageError(
+                (where + ": Qt's PostgreSQL driver (QPSQL, Debian package libqt6sql6-psql) is not available")
+                    .toStdString());
+        db.setHostName(server_->host);
+        db.setPort(server_->port);
+        db.setDatabaseName(server_->database);
+        // The role: the sign-in's, else PGUSER, else registry.conf's default; the password from
+        // the sign-in, else libpq's own means (~/.pgpass, PGPASSFILE, a service file).
+        const QString role = !signIn.role.isEmpty()                ? signIn.role
+                             : qEnvironmentVariableIsSet("PGUSER") ? qEnvironmentVariable("PGUSER")
+                                                                   : server_->user;
+        if (!role.isEmpty()) db.setUserName(role);
+        if (!signIn.password.isEmpty()) db.setPassword(signIn.password);
+        db.setConnectOptions(QStringLiteral("sslmode=%1;connect_timeout=10;application_name=swaylab %2 %3")
+                                 .arg(server_->sslmode, workstation_)
+                                 .arg(::getpid()));
+        if (!db.open()) {
+            const QString why = db.lastError().text().simplified();
+            QSqlDatabase::removeDatabase(connection_);
+            registry::setDescription(connection_, {});
+            throw ServerUnreachableError(
+                (where + ": cannot connect as " + (role.isEmpty() ? osUser() : role) + " (" + why + ")")
+                    .toStdString());
+        }
+    }
+    try {
+        migrate();
+    } catch (...) {
+        QSqlDatabase::removeDatabase(connection_);
+        registry::setDescription(connection_, {});
+        throw;
+    }
+}
+
+void Study::openSqlite() {
     const QString dbPath = dir_ + "/study.sqlite";
     // A registry that is empty beside trial files, or not a database at all, is never taken for a
     // new study (every patient would silently disappear): refused, naming it and the way out.
@@ -84,6 +137,7 @@ Study::Study(const QString& dir, const QString& user)
             .arg(dir_);
     if (const QString problem = registryProblem(dir_); !problem.isEmpty())
         throw DamagedRegistryError((dbPath + ": " + problem + advice).toStdString());
+    registry::setDescription(connection_, dbPath);
     const bool fresh = !QFile::exists(dbPath);
     {
         QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), connection_);
@@ -100,12 +154,11 @@ Study::Study(const QString& dir, const QString& user)
         migrate();
     } catch (const StorageError& e) {  // damaged past its header: said with its path
         QSqlDatabase::removeDatabase(connection_);
+        registry::setDescription(connection_, {});
         throw DamagedRegistryError(
             (dbPath + ": the registry cannot be read (" + QString::fromStdString(e.what()) + ")" + advice)
                 .toStdString());
     }
-    recoverJournals();
-    resyncPendingResults();
 }
 
 void Study::removeStaleTemporaries() {
@@ -156,7 +209,7 @@ QString Study::setRegistryAside(const QString& dir) {
 
 QString Study::journalPath(const QString& uuid) const {
     if (!isTrialUuid(uuid)) throw StorageError("'" + uuid.left(60).toStdString() + "' is not a trial uuid");
-    return dir_ + "/journal/" + uuid + ".part";
+    return dir_ + "/journal/" + workstation_ + "/" + uuid + ".part";
 }
 
 std::map<std::string, DeviceSettings> Study::deviceSettings() const {
@@ -225,98 +278,200 @@ BatchLock::BatchLock(const QString& studyDir, const QString& what) {
     }
 }
 
-BatchLock::~BatchLock() {
+namespace {
+// The batch lock's key on a server (one database per study): "SWLB".
+constexpr qint64 kBatchLockKey = 0x53574C42;
+}  // namespace
+
+BatchLock::BatchLock(const Study& study, const QString& what) {
+    if (!isServer(study.connection_)) {
+        *this = BatchLock(study.dir(), what);
+        return;
+    }
+    // A session-level advisory lock on a connection of its own: held while this lives, released by
+    // the server when the process dies (its connection drops). flock is unreliable on NFS/SMB.
+    connection_ = study.connection_ + QStringLiteral("-batch-lock");
+    const QString where = study.registryDescription();
+    {
+        QSqlDatabase db = QSqlDatabase::cloneDatabase(study.connection_, connection_);
+        if (!db.open()) {
+            const QString why = db.lastError().text().simplified();
+            QSqlDatabase::removeDatabase(connection_);
+            connection_.clear();
+            throw StorageError((where + ": cannot connect for the batch lock (" + why + ")").toStdString());
+        }
+    }
+    registry::setDescription(connection_, where);
+    try {
+        auto q = exec(connection_, QStringLiteral("SELECT pg_try_advisory_lock(?)"), {kBatchLockKey});
+        if (q.next() && q.value(0).toBool()) return;
+        QString who = QStringLiteral("unknown");
+        auto h = exec(connection_,
+                      QStringLiteral("SELECT a.application_name, a.backend_start FROM pg_locks l JOIN "
+                                     "pg_stat_activity a ON a.pid = l.pid WHERE l.locktype = 'advisory' AND "
+                                     "l.granted AND l.objid = ?"),
+                      {kBatchLockKey});
+        if (h.next())
+            who = h.value(0).toString() + QStringLiteral(" (process and workstation) since ") +
+                  h.value(1).toDateTime().toUTC().toString(Qt::ISODate);
+        throw StorageError((study.dir() + ": another batch operation is running on this study (" + who +
+                            ", lock held in " + where + "); wait for it to finish, then try again")
+                               .toStdString());
+    } catch (...) {
+        release();
+        throw;
+    }
+}
+
+BatchLock::BatchLock(BatchLock&& o) noexcept : fd_(o.fd_), connection_(std::move(o.connection_)) {
+    o.fd_ = -1;
+    o.connection_.clear();
+}
+
+BatchLock& BatchLock::operator=(BatchLock&& o) noexcept {
+    if (this != &o) {
+        release();
+        fd_ = o.fd_;
+        connection_ = std::move(o.connection_);
+        o.fd_ = -1;
+        o.connection_.clear();
+    }
+    return *this;
+}
+
+void BatchLock::release() {
     if (fd_ >= 0) ::close(fd_);  // releases the flock
+    fd_ = -1;
+    if (!connection_.isEmpty()) {
+        {
+            QSqlDatabase db = QSqlDatabase::database(connection_, false);
+            db.close();  // ends the session: the server releases its advisory lock
+        }
+        QSqlDatabase::removeDatabase(connection_);
+        registry::setDescription(connection_, {});
+        connection_.clear();
+    }
+}
+
+BatchLock::~BatchLock() {
+    release();
 }
 
 qint64 Study::dataVersion() const {
-    auto q = exec(connection_, QStringLiteral("PRAGMA data_version"));
+    // On a server, the change counter is the audit log's newest entry: every change writes one.
+    auto q =
+        exec(connection_, isServer(connection_) ? QStringLiteral("SELECT COALESCE(MAX(id), 0) FROM audit_log")
+                                                : QStringLiteral("PRAGMA data_version"));
     return q.next() ? q.value(0).toLongLong() : -1;
 }
 
 QString Study::integrityCheck() const {
+    if (isServer(connection_)) {  // the server keeps its own files sound; every table must answer
+        for (const char* t : {"patients", "sessions", "trials", "audit_log", "pending_results"})
+            exec(connection_, QStringLiteral("SELECT 1 FROM %1 LIMIT 1").arg(QLatin1String(t)));
+        return QStringLiteral("ok");
+    }
     auto q = exec(connection_, QStringLiteral("PRAGMA integrity_check"));
     return q.next() ? q.value(0).toString() : QStringLiteral("no answer");
 }
 
+QString Study::registryDescription() const {
+    return registry::description(connection_);
+}
+
 void Study::recoverJournals() {
-    QDir jd(dir_ + "/journal");
-    // A journal whose lock is held is being recorded right now (record in another process, or in
-    // this one): it is left alone. Our lock, held while recovering, keeps two processes opening the
-    // study at once from recovering the same journal twice.
-    auto lockFree = [](const QString& path) -> int {
-        const int fd = ::open(QFile::encodeName(path).constData(), O_RDONLY | O_CLOEXEC);
-        if (fd < 0) return -1;
-        if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    // This workstation's journals (journal/<workstation>/), and those of a study written before
+    // journals had a folder per workstation (journal/ itself): never another workstation's, which
+    // may be recording now on a file system where flock does not reach across machines.
+    for (const QString& folder : {dir_ + "/journal/" + workstation_, dir_ + "/journal"}) {
+        QDir jd(folder);
+        // A journal whose lock is held is being recorded right now (record in another process, or in
+        // this one): it is left alone. Our lock, held while recovering, keeps two processes opening the
+        // study at once from recovering the same journal twice.
+        auto lockFree = [](const QString& path) -> int {
+            const int fd = ::open(QFile::encodeName(path).constData(), O_RDONLY | O_CLOEXEC);
+            if (fd < 0) return -1;
+            if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+                ::close(fd);
+                return -1;
+            }
+            return fd;
+        };
+        // Left by a kill between creating a journal and its first block (header only): nothing to keep.
+        for (const QString& f : jd.entryList({QStringLiteral("*.part.new")}, QDir::Files)) {
+            const int fd = lockFree(jd.filePath(f));
+            if (fd < 0) continue;
+            QFile::remove(jd.filePath(f));
             ::close(fd);
-            return -1;
         }
-        return fd;
-    };
-    // Left by a kill between creating a journal and its first block (header only): nothing to keep.
-    for (const QString& f : jd.entryList({QStringLiteral("*.part.new")}, QDir::Files)) {
-        const int fd = lockFree(jd.filePath(f));
-        if (fd < 0) continue;
-        QFile::remove(jd.filePath(f));
-        ::close(fd);
-    }
-    for (const QString& f : jd.entryList({QStringLiteral("*.part")}, QDir::Files)) {
-        const QString path = jd.filePath(f);
-        const int lockFd = lockFree(path);
-        if (lockFd < 0) continue;
-        struct Unlock {
-            int fd;
-            ~Unlock() { ::close(fd); }
-        } unlock{lockFd};
-        // Only a journal that cannot be read is set aside (and said); one that cannot be *stored*
-        // now (a full disk, trials/ not a folder) is kept for the next opening, and said too.
-        RecoveredJournal j;
-        try {
-            j = readJournal(path.toStdString());
-        } catch (const std::exception& e) {
-            const QString aside = path + ".unreadable";
-            QFile::rename(path, aside);
-            journalProblems_ << QStringLiteral("%1: unreadable (%2); set aside as %3, nothing recovered")
-                                    .arg(path, QString::fromStdString(e.what()), aside);
-            audit(QStringLiteral("recover-failed"), QStringLiteral("trials"), f,
-                  QString::fromStdString(e.what()));
-            continue;
-        }
-        try {
-            if (j.recording.samples() == 0) {
-                QFile::remove(path);  // nothing was recorded before the stop
+        for (const QString& f : jd.entryList({QStringLiteral("*.part")}, QDir::Files)) {
+            const QString path = jd.filePath(f);
+            const int lockFd = lockFree(path);
+            if (lockFd < 0) continue;
+            struct Unlock {
+                int fd;
+                ~Unlock() { ::close(fd); }
+            } unlock{lockFd};
+            // Only a journal that cannot be read is set aside (and said); one that cannot be *stored*
+            // now (a full disk, trials/ not a folder) is kept for the next opening, and said too.
+            RecoveredJournal j;
+            try {
+                j = readJournal(path.toStdString());
+            } catch (const std::exception& e) {
+                const QString aside = path + ".unreadable";
+                QFile::rename(path, aside);
+                journalProblems_ << QStringLiteral("%1: unreadable (%2); set aside as %3, nothing recovered")
+                                        .arg(path, QString::fromStdString(e.what()), aside);
+                try {
+                    audit(QStringLiteral("recover-failed"), QStringLiteral("trials"), f,
+                          QString::fromStdString(e.what()));
+                } catch (const StorageError&) {  // the registry cannot be written now: said above
+                }
                 continue;
             }
-            // Already stored (the process died between storing and removing the journal)? The trial
-            // file is complete (written atomically); if its registry row was not written yet (the
-            // GUI writes the file in a worker, the row afterwards), the row is made from the file.
-            const QString uuid = QString::fromStdString(j.info.uuid);
-            if (!uuid.isEmpty() && QFile::exists(trialPath(uuid))) {
-                auto q =
-                    exec(connection_, QStringLiteral("SELECT COUNT(*) FROM trials WHERE uuid = ?"), {uuid});
-                if (q.next() && q.value(0).toInt() == 0 && indexTrialFile(trialPath(uuid), nullptr))
-                    recovered_.push_back(uuid);
+            try {
+                if (j.recording.samples() == 0) {
+                    QFile::remove(path);  // nothing was recorded before the stop
+                    continue;
+                }
+                // Already stored (the process died between storing and removing the journal)? The trial
+                // file is complete (written atomically); if its registry row was not written yet (the
+                // GUI writes the file in a worker, the row afterwards), the row is made from the file.
+                const QString uuid = QString::fromStdString(j.info.uuid);
+                if (!uuid.isEmpty() && QFile::exists(trialPath(uuid))) {
+                    auto q = exec(connection_, QStringLiteral("SELECT COUNT(*) FROM trials WHERE uuid = ?"),
+                                  {uuid});
+                    if (q.next() && q.value(0).toInt() == 0) {
+                        std::vector<std::string> why;
+                        if (!indexTrialFile(trialPath(uuid), &why))
+                            throw StorageError(why.empty() ? std::string("not registered") : why.front());
+                        recovered_.push_back(uuid);
+                    }
+                    QFile::remove(path);
+                    continue;
+                }
+                const TrialResult r = analyze(j.recording, AnalysisOptions{});
+                const std::string loss = j.lossText();
+                j.info.notes = "recovered from the acquisition journal: " + std::to_string(j.blocks) +
+                               " block(s), " + std::to_string(j.recording.samples()) + " samples" +
+                               (loss.empty() ? "" : " (" + loss + ")");
+                storeTrial(j.recording, j.info, &r);
                 QFile::remove(path);
-                continue;
+                recovered_.push_back(uuid);
+                if (!j.gaps.empty())  // damage in the middle: the user is told what was lost
+                    journalProblems_ << QStringLiteral("%1: damaged; recovered as trial %2 with losses: %3")
+                                            .arg(path, uuid, QString::fromStdString(loss));
+            } catch (const std::exception& e) {
+                journalProblems_ << QStringLiteral(
+                                        "%1: a recording interrupted last time could not be stored (%2); "
+                                        "the journal is kept and recovered at the next opening")
+                                        .arg(path, QString::fromStdString(e.what()));
+                try {
+                    audit(QStringLiteral("recover-failed"), QStringLiteral("trials"), f,
+                          QString::fromStdString(e.what()));
+                } catch (const StorageError&) {  // the registry cannot be written now: said above
+                }
             }
-            const TrialResult r = analyze(j.recording, AnalysisOptions{});
-            const std::string loss = j.lossText();
-            j.info.notes = "recovered from the acquisition journal: " + std::to_string(j.blocks) +
-                           " block(s), " + std::to_string(j.recording.samples()) + " samples" +
-                           (loss.empty() ? "" : " (" + loss + ")");
-            storeTrial(j.recording, j.info, &r);
-            QFile::remove(path);
-            recovered_.push_back(uuid);
-            if (!j.gaps.empty())  // damage in the middle: the user is told what was lost
-                journalProblems_ << QStringLiteral("%1: damaged; recovered as trial %2 with losses: %3")
-                                        .arg(path, uuid, QString::fromStdString(loss));
-        } catch (const std::exception& e) {
-            journalProblems_ << QStringLiteral(
-                                    "%1: a recording interrupted last time could not be stored (%2); "
-                                    "the journal is kept and recovered at the next opening")
-                                    .arg(path, QString::fromStdString(e.what()));
-            audit(QStringLiteral("recover-failed"), QStringLiteral("trials"), f,
-                  QString::fromStdString(e.what()));
         }
     }
 }
@@ -327,74 +482,99 @@ Study::~Study() {
         if (db.isValid()) db.close();
     }
     QSqlDatabase::removeDatabase(connection_);
+    registry::setDescription(connection_, {});
 }
 
 int Study::schemaVersion() const {
+    if (isServer(connection_)) {
+        auto has = exec(connection_, QStringLiteral("SELECT to_regclass('registry_meta') IS NOT NULL"));
+        if (!has.next() || !has.value(0).toBool()) return 0;
+        auto q =
+            exec(connection_, QStringLiteral("SELECT value FROM registry_meta WHERE key = 'schema_version'"));
+        return q.next() ? q.value(0).toInt() : 0;
+    }
     auto q = exec(connection_, QStringLiteral("PRAGMA user_version"));
     return q.next() ? q.value(0).toInt() : 0;
 }
 
 void Study::migrate() {
-    const int v = schemaVersion();
-    if (v > kRegistrySchemaVersion)
-        throw StorageError((dir_ + "/study.sqlite: schema version " + QString::number(v) +
-                            " is newer than this software supports (" +
-                            QString::number(kRegistrySchemaVersion) + ")")
-                               .toStdString());
-    if (v == kRegistrySchemaVersion) return;
-    // One transaction for all steps: a failed migration leaves the old schema untouched.
-    Transaction tx(connection_, dir_);
-    if (v < 1) {
-        exec(connection_,
-             QStringLiteral(
-                 "CREATE TABLE patients (id INTEGER PRIMARY KEY AUTOINCREMENT, mrn TEXT, name TEXT NOT "
-                 "NULL,"
-                 " birth_date TEXT, sex TEXT, height_cm REAL NOT NULL, mass_kg REAL NOT NULL, notes TEXT,"
-                 " dominant_side TEXT, deleted INTEGER NOT NULL DEFAULT 0, created_utc TEXT NOT NULL)"));
-        exec(connection_, QStringLiteral("CREATE INDEX patients_name ON patients(name COLLATE NOCASE)"));
-        exec(connection_, QStringLiteral("CREATE INDEX patients_mrn ON patients(mrn)"));
-        exec(connection_,
-             QStringLiteral(
-                 "CREATE TABLE sessions (id INTEGER PRIMARY KEY AUTOINCREMENT, patient_id INTEGER NOT NULL"
-                 " REFERENCES patients(id), started_utc TEXT NOT NULL, examiner TEXT, notes TEXT,"
-                 " deleted INTEGER NOT NULL DEFAULT 0)"));
-        exec(connection_,
-             QStringLiteral(
-                 "CREATE TABLE trials (uuid TEXT PRIMARY KEY, patient_id INTEGER NOT NULL REFERENCES "
-                 "patients(id),"
-                 " session_id INTEGER REFERENCES sessions(id), protocol TEXT, condition TEXT, repetition "
-                 "INTEGER,"
-                 " status TEXT NOT NULL, device TEXT, recorded_utc TEXT, duration_s REAL, samples INTEGER,"
-                 " summary_json TEXT, deleted INTEGER NOT NULL DEFAULT 0)"));
-        exec(connection_, QStringLiteral("CREATE INDEX trials_patient ON trials(patient_id)"));
-        exec(connection_,
-             QStringLiteral("CREATE TABLE audit_log (id INTEGER PRIMARY KEY AUTOINCREMENT, at_utc TEXT NOT "
-                            "NULL, who TEXT NOT NULL,"
-                            " action TEXT NOT NULL, tbl TEXT NOT NULL, row_key TEXT, detail TEXT)"));
-    }
-    if (v < 2) {
-        // v2: review of trials (accept / reject with a reason, notes) and the time of a soft delete.
-        exec(connection_,
-             QStringLiteral("ALTER TABLE trials ADD COLUMN review_status TEXT NOT NULL DEFAULT 'pending'"));
-        exec(connection_, QStringLiteral("ALTER TABLE trials ADD COLUMN review_reason TEXT"));
-        exec(connection_, QStringLiteral("ALTER TABLE trials ADD COLUMN notes TEXT"));
-        exec(connection_, QStringLiteral("ALTER TABLE patients ADD COLUMN deleted_utc TEXT"));
-        exec(connection_, QStringLiteral("ALTER TABLE trials ADD COLUMN deleted_utc TEXT"));
-    }
-    if (v < 4)  // v4: the trials whose files a batch is rewriting (resynchronised after a kill)
-        exec(connection_, QStringLiteral("CREATE TABLE pending_results (uuid TEXT PRIMARY KEY)"));
-    exec(connection_, QStringLiteral("PRAGMA user_version = %1").arg(kRegistrySchemaVersion));
-    if (v > 0)
-        audit(QStringLiteral("migrate"), QStringLiteral("schema"), QString::number(v),
-              QStringLiteral("schema %1 → %2").arg(v).arg(kRegistrySchemaVersion));
-    tx.commit();
+    const bool pg = isServer(connection_);
+    const QString where = registryDescription();
+    // One transaction for all steps: a failed migration leaves the old schema untouched. On a server
+    // the steps are serialised between workstations by a transaction-level advisory lock.
+    registry::write(connection_, [&] {
+        if (pg) exec(connection_, QStringLiteral("SELECT pg_advisory_xact_lock(1398230083)"));
+        const int v = schemaVersion();
+        if (v > kRegistrySchemaVersion)
+            throw StorageError((where + ": schema version " + QString::number(v) +
+                                " is newer than this software supports (" +
+                                QString::number(kRegistrySchemaVersion) + ")")
+                                   .toStdString());
+        if (v == kRegistrySchemaVersion) return;
+        auto run = [&](const char* sql) {
+            exec(connection_, registry::ddl(connection_, QString::fromLatin1(sql)));
+        };
+        if (v < 1) {
+            run("CREATE TABLE patients (id {pk}, mrn TEXT, name TEXT NOT NULL, birth_date TEXT, sex TEXT,"
+                " height_cm {real} NOT NULL, mass_kg {real} NOT NULL, notes TEXT, dominant_side TEXT,"
+                " deleted INTEGER NOT NULL DEFAULT 0, created_utc TEXT NOT NULL)");
+            // Listing and searching by name regardless of case (SQLite's NOCASE; lower() on a server,
+            // whose text_pattern_ops serve a prefix search).
+            run(pg ? "CREATE INDEX patients_name ON patients (lower(name) text_pattern_ops)"
+                   : "CREATE INDEX patients_name ON patients(name COLLATE NOCASE)");
+            run(pg ? "CREATE INDEX patients_mrn ON patients (mrn text_pattern_ops)"
+                   : "CREATE INDEX patients_mrn ON patients(mrn)");
+            run("CREATE TABLE sessions (id {pk}, patient_id {bigint} NOT NULL REFERENCES patients(id),"
+                " started_utc TEXT NOT NULL, examiner TEXT, notes TEXT, deleted INTEGER NOT NULL DEFAULT 0)");
+            run("CREATE TABLE trials (uuid TEXT PRIMARY KEY, patient_id {bigint} NOT NULL REFERENCES "
+                "patients(id), session_id {bigint} REFERENCES sessions(id), protocol TEXT, condition TEXT,"
+                " repetition INTEGER, status TEXT NOT NULL, device TEXT, recorded_utc TEXT, duration_s "
+                "{real},"
+                " samples {bigint}, summary_json TEXT, deleted INTEGER NOT NULL DEFAULT 0)");
+            run("CREATE INDEX trials_patient ON trials(patient_id)");
+            run("CREATE TABLE audit_log (id {pk}, at_utc TEXT NOT NULL, who TEXT NOT NULL,"
+                " action TEXT NOT NULL, tbl TEXT NOT NULL, row_key TEXT, detail TEXT)");
+        }
+        if (v < 2) {
+            // v2: review of trials (accept / reject with a reason, notes) and the time of a soft delete.
+            run("ALTER TABLE trials ADD COLUMN review_status TEXT NOT NULL DEFAULT 'pending'");
+            run("ALTER TABLE trials ADD COLUMN review_reason TEXT");
+            run("ALTER TABLE trials ADD COLUMN notes TEXT");
+            run("ALTER TABLE patients ADD COLUMN deleted_utc TEXT");
+            run("ALTER TABLE trials ADD COLUMN deleted_utc TEXT");
+        }
+        if (v < 4)  // v4: the trials whose files a batch is rewriting (resynchronised after a kill)
+            run("CREATE TABLE pending_results (uuid TEXT PRIMARY KEY)");
+        if (v < 5) {
+            // v5: the workstation of each audit entry; a live MRN unique in the database itself (two
+            // workstations adding the same MRN at once); a patient's last visit from an index.
+            run("ALTER TABLE audit_log ADD COLUMN workstation TEXT");
+            run("CREATE UNIQUE INDEX patients_mrn_live ON patients(mrn) WHERE deleted = 0 AND mrn IS NOT NULL"
+                " AND mrn <> ''");
+            run("CREATE INDEX trials_patient_time ON trials(patient_id, recorded_utc)");
+        }
+        if (pg) {
+            run("CREATE TABLE IF NOT EXISTS registry_meta (key TEXT PRIMARY KEY, value TEXT NOT NULL)");
+            if (v == 0) setUpServerRoles();
+            exec(connection_,
+                 QStringLiteral("INSERT INTO registry_meta (key, value) VALUES ('schema_version', ?) ON "
+                                "CONFLICT (key) DO UPDATE SET value = excluded.value"),
+                 {QString::number(kRegistrySchemaVersion)});
+        } else {
+            exec(connection_, QStringLiteral("PRAGMA user_version = %1").arg(kRegistrySchemaVersion));
+        }
+        if (v > 0)
+            audit(QStringLiteral("migrate"), QStringLiteral("schema"), QString::number(v),
+                  QStringLiteral("schema %1 → %2").arg(v).arg(kRegistrySchemaVersion));
+    });
 }
 
 void Study::audit(const QString& action, const QString& table, const QString& key, const QString& detail) {
     exec(connection_,
-         QStringLiteral(
-             "INSERT INTO audit_log (at_utc, who, action, tbl, row_key, detail) VALUES (?, ?, ?, ?, ?, ?)"),
-         {QDateTime::currentDateTimeUtc().toString(Qt::ISODate), user_, action, table, key, detail});
+         QStringLiteral("INSERT INTO audit_log (at_utc, who, workstation, action, tbl, row_key, detail)"
+                        " VALUES (?, ?, ?, ?, ?, ?, ?)"),
+         {QDateTime::currentDateTimeUtc().toString(Qt::ISODate), user_, workstation_, action, table, key,
+          detail});
 }
 
 QString Study::trialPath(const QString& uuid) const {
@@ -418,17 +598,20 @@ QString Study::registerTrial(const TrialInfo& info, double duration_s, qint64 sa
         for (const char* id : {"cop.ellipse_area_95", "cop.mean_velocity", "cop.mean_power_frequency",
                                "cop.path_length", "com.equilibrium_score"})
             if (auto v = result->measures.value(id)) summary[id] = *v;
-    Transaction tx(connection_, dir_);
-    exec(connection_,
-         QStringLiteral(
-             "INSERT INTO trials (uuid, patient_id, protocol, condition, repetition, status, device,"
-             " recorded_utc, duration_s, samples, summary_json) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"),
-         {uuid, QString::fromStdString(info.patient_id).toLongLong(), QString::fromStdString(info.protocol),
-          QString::fromStdString(info.condition), info.repetition, QString::fromStdString(info.status),
-          QString::fromStdString(info.device), QString::fromStdString(info.recorded_utc), duration_s, samples,
-          QString::fromUtf8(QJsonDocument(summary).toJson(QJsonDocument::Compact))});
-    audit(QStringLiteral("create"), QStringLiteral("trials"), uuid, QString::fromStdString(info.condition));
-    tx.commit();
+    registry::write(connection_, [&] {
+        exec(
+            connection_,
+            QStringLiteral(
+                "INSERT INTO trials (uuid, patient_id, protocol, condition, repetition, status, device,"
+                " recorded_utc, duration_s, samples, summary_json) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"),
+            {uuid, QString::fromStdString(info.patient_id).toLongLong(),
+             QString::fromStdString(info.protocol), QString::fromStdString(info.condition), info.repetition,
+             QString::fromStdString(info.status), QString::fromStdString(info.device),
+             QString::fromStdString(info.recorded_utc), duration_s, samples,
+             QString::fromUtf8(QJsonDocument(summary).toJson(QJsonDocument::Compact))});
+        audit(QStringLiteral("create"), QStringLiteral("trials"), uuid,
+              QString::fromStdString(info.condition));
+    });
     return uuid;
 }
 
@@ -470,29 +653,39 @@ bool Study::indexTrialFile(const QString& path, std::vector<std::string>* errors
             throw StorageError(path.toStdString() + ": its uuid attribute '" + c.info.uuid.substr(0, 60) +
                                "' is not its file name's; not indexed");
         const qint64 pid = QString::fromStdString(c.info.patient_id).toLongLong();
-        Transaction tx(connection_, dir_);
-        auto has = exec(connection_, QStringLiteral("SELECT COUNT(*) FROM patients WHERE id = ?"), {pid});
-        if (has.next() && has.value(0).toInt() == 0)
+        registry::write(connection_, [&] {
+            auto has = exec(connection_, QStringLiteral("SELECT COUNT(*) FROM patients WHERE id = ?"), {pid});
+            if (has.next() && has.value(0).toInt() == 0)
+                exec(connection_,
+                     QStringLiteral("INSERT INTO patients (id, name, height_cm, mass_kg, created_utc, notes) "
+                                    "VALUES (?, ?, ?, ?, ?, ?)"),
+                     {pid, QStringLiteral("(patient %1, rebuilt from trial files)").arg(pid),
+                      c.recording.subject.height_m.value_or(1.70) * 100.0,
+                      c.recording.subject.mass_kg.value_or(70.0),
+                      QDateTime::currentDateTimeUtc().toString(Qt::ISODate),
+                      QStringLiteral("re-created by rebuild-index from the subject snapshot of trial %1")
+                          .arg(uuid)});
+            // A patient re-created with the file's id: a server's identity then continues above it.
+            if (isServer(connection_))
+                exec(connection_, QStringLiteral("SELECT setval(pg_get_serial_sequence('patients', 'id'),"
+                                                 " GREATEST((SELECT MAX(id) FROM patients), 1))"));
             exec(connection_,
-                 QStringLiteral("INSERT INTO patients (id, name, height_cm, mass_kg, created_utc, notes) "
-                                "VALUES (?, ?, ?, ?, ?, ?)"),
-                 {pid, QStringLiteral("(patient %1, rebuilt from trial files)").arg(pid),
-                  c.recording.subject.height_m.value_or(1.70) * 100.0,
-                  c.recording.subject.mass_kg.value_or(70.0),
-                  QDateTime::currentDateTimeUtc().toString(Qt::ISODate),
-                  QStringLiteral("re-created by rebuild-index from the subject snapshot of trial %1")
-                      .arg(uuid)});
-        exec(connection_,
-             QStringLiteral("INSERT OR REPLACE INTO trials (uuid, patient_id, protocol, condition, "
-                            "repetition, status, device,"
-                            " recorded_utc, duration_s, samples, summary_json) VALUES (?, ?, ?, ?, ?, ?, "
-                            "?, ?, ?, ?, ?)"),
-             {uuid, pid, QString::fromStdString(c.info.protocol), QString::fromStdString(c.info.condition),
-              c.info.repetition, QString::fromStdString(c.info.status), QString::fromStdString(c.info.device),
-              QString::fromStdString(c.info.recorded_utc), c.recording.duration(),
-              static_cast<qint64>(c.recording.recordedSamples()), summaryOfFile(c)});
-        audit(QStringLiteral("rebuild"), QStringLiteral("trials"), uuid, QFileInfo(path).fileName());
-        tx.commit();
+                 QStringLiteral(
+                     "INSERT INTO trials (uuid, patient_id, protocol, condition, repetition, status,"
+                     " device, recorded_utc, duration_s, samples, summary_json) VALUES (?, ?, ?, ?, ?,"
+                     " ?, ?, ?, ?, ?, ?) ON CONFLICT (uuid) DO UPDATE SET patient_id ="
+                     " excluded.patient_id, protocol = excluded.protocol, condition = excluded.condition,"
+                     " repetition = excluded.repetition, status = excluded.status, device ="
+                     " excluded.device, recorded_utc = excluded.recorded_utc, duration_s ="
+                     " excluded.duration_s, samples = excluded.samples, summary_json ="
+                     " excluded.summary_json"),
+                 {uuid, pid, QString::fromStdString(c.info.protocol),
+                  QString::fromStdString(c.info.condition), c.info.repetition,
+                  QString::fromStdString(c.info.status), QString::fromStdString(c.info.device),
+                  QString::fromStdString(c.info.recorded_utc), c.recording.duration(),
+                  static_cast<qint64>(c.recording.recordedSamples()), summaryOfFile(c)});
+            audit(QStringLiteral("rebuild"), QStringLiteral("trials"), uuid, QFileInfo(path).fileName());
+        });
         return true;
     } catch (const std::exception& e) {
         if (errors) errors->push_back(e.what());
@@ -501,7 +694,7 @@ bool Study::indexTrialFile(const QString& path, std::vector<std::string>* errors
 }
 
 std::size_t Study::rebuildIndex(std::vector<std::string>* errors) {
-    const BatchLock lock(dir_, QStringLiteral("an index rebuild"));
+    const BatchLock lock(*this, QStringLiteral("an index rebuild"));
     QDir td(dir_ + "/trials");
     std::size_t written = 0;
     for (const QString& f : td.entryList({QStringLiteral("*.h5")}, QDir::Files))
@@ -516,7 +709,7 @@ void Study::resyncPendingResults() {
     if (uuids.isEmpty()) return;
     std::optional<BatchLock> lock;
     try {
-        lock.emplace(dir_, QStringLiteral("resynchronising results"));
+        lock.emplace(*this, QStringLiteral("resynchronising results"));
     } catch (const StorageError&) {
         return;  // the batch that wrote them is still running
     }
@@ -528,12 +721,12 @@ void Study::resyncPendingResults() {
             const QString summary = file ? summaryOfFile(readTrialFile(trialPath(uuid).toStdString(), false,
                                                                        TrialSource::OwnStudy))
                                          : QString();
-            Transaction tx(connection_, dir_);
-            if (file)
-                exec(connection_, QStringLiteral("UPDATE trials SET summary_json = ? WHERE uuid = ?"),
-                     {summary, uuid});
-            exec(connection_, QStringLiteral("DELETE FROM pending_results WHERE uuid = ?"), {uuid});
-            tx.commit();
+            registry::write(connection_, [&] {
+                if (file)
+                    exec(connection_, QStringLiteral("UPDATE trials SET summary_json = ? WHERE uuid = ?"),
+                         {summary, uuid});
+                exec(connection_, QStringLiteral("DELETE FROM pending_results WHERE uuid = ?"), {uuid});
+            });
         } catch (const std::exception& e) {  // damaged: said, and tried again at the next opening
             journalProblems_ << QStringLiteral(
                                     "trial %1: its results could not be brought in step with "
@@ -549,7 +742,7 @@ void Study::resyncPendingResults() {
 std::size_t Study::reanalyze(const AnalysisOptions& opt,
                              const std::function<bool(std::size_t, std::size_t)>& progress,
                              std::vector<std::string>* errors) {
-    const BatchLock lock(dir_, QStringLiteral("a re-analysis"));
+    const BatchLock lock(*this, QStringLiteral("a re-analysis"));
     const auto rows = listTrials();
     std::size_t done = 0;
     // Each trial file is replaced atomically on its own and its summary committed as soon as it is
@@ -557,23 +750,22 @@ std::size_t Study::reanalyze(const AnalysisOptions& opt,
     // marked pending in the registry; the mark goes in the transaction of its summary. A kill
     // leaves the marks of the files in flight, and the next opening takes their summaries from the
     // files (resyncPendingResults): the registry never keeps disagreeing with a file.
-    {
-        Transaction tx(connection_, dir_);
+    registry::write(connection_, [&] {
         for (const auto& row : rows)
-            exec(connection_, QStringLiteral("INSERT OR IGNORE INTO pending_results (uuid) VALUES (?)"),
+            exec(connection_,
+                 QStringLiteral("INSERT INTO pending_results (uuid) VALUES (?) ON CONFLICT DO NOTHING"),
                  {row.uuid});
-        tx.commit();
-    }
+    });
     std::vector<std::pair<QString, QString>> pending;
     auto commit = [&] {
         if (pending.empty()) return;
-        Transaction tx(connection_, dir_);
-        for (const auto& [uuid, json] : pending) {
-            exec(connection_, QStringLiteral("UPDATE trials SET summary_json = ? WHERE uuid = ?"),
-                 {json, uuid});
-            exec(connection_, QStringLiteral("DELETE FROM pending_results WHERE uuid = ?"), {uuid});
-        }
-        tx.commit();
+        registry::write(connection_, [&] {
+            for (const auto& [uuid, json] : pending) {
+                exec(connection_, QStringLiteral("UPDATE trials SET summary_json = ? WHERE uuid = ?"),
+                     {json, uuid});
+                exec(connection_, QStringLiteral("DELETE FROM pending_results WHERE uuid = ?"), {uuid});
+            }
+        });
         pending.clear();
     };
     // Trials are re-analysed on the process' thread pool (QThreadPool::globalInstance()): reading
@@ -725,15 +917,16 @@ void Study::setReview(const QString& uuid, const QString& status, const QString&
         throw StorageError("trial " + uuid.toStdString() + ": a reason is required to reject a trial");
     const auto old = trial(uuid);
     if (!old) throw StorageError("trial " + uuid.toStdString() + ": no such trial");
-    Transaction tx(connection_, dir_);
-    exec(connection_,
-         QStringLiteral("UPDATE trials SET review_status = ?, review_reason = ?, notes = ? WHERE uuid = ?"),
-         {status, reason, notes, uuid});
-    audit(QStringLiteral("review"), QStringLiteral("trials"), uuid,
-          QStringLiteral("review: %1 → %2%3")
-              .arg(old->review_status, status,
-                   reason.isEmpty() ? QString() : QStringLiteral(" (%1)").arg(reason)));
-    tx.commit();
+    registry::write(connection_, [&] {
+        exec(connection_,
+             QStringLiteral(
+                 "UPDATE trials SET review_status = ?, review_reason = ?, notes = ? WHERE uuid = ?"),
+             {status, reason, notes, uuid});
+        audit(QStringLiteral("review"), QStringLiteral("trials"), uuid,
+              QStringLiteral("review: %1 → %2%3")
+                  .arg(old->review_status, status,
+                       reason.isEmpty() ? QString() : QStringLiteral(" (%1)").arg(reason)));
+    });
 }
 
 int ageYears(const QString& birthIso, const QDate& on) {

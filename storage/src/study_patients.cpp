@@ -7,7 +7,7 @@
 namespace swaylab {
 
 using registry::exec;
-using registry::Transaction;
+using registry::isServer;
 
 void Study::checkMrnFree(const QString& mrn, qint64 self) const {
     if (mrn.trimmed().isEmpty()) return;
@@ -21,6 +21,23 @@ void Study::checkMrnFree(const QString& mrn, qint64 self) const {
 }
 
 namespace {
+// The database's own check of unique live MRNs (the index patients_mrn_live), said as the
+// application's check says it: the other workstation's insert won.
+template <class F>
+auto mrnChecked(const QString& mrn, F&& f) -> decltype(f()) {
+    try {
+        return f();
+    } catch (const StorageError& e) {
+        const std::string what = e.what();
+        if (what.find("patients_mrn_live") != std::string::npos ||
+            what.find("UNIQUE constraint failed: patients.mrn") != std::string::npos)
+            throw StorageError("MRN " + mrn.trimmed().toStdString() +
+                               " already belongs to another patient (stored a moment ago, perhaps on "
+                               "another workstation)");
+        throw;
+    }
+}
+
 // Every path that stores a patient (the GUI, every CLI command, a rebuild) checks the same: a name,
 // text fields without control characters (a tab or newline broke `patients list`), a real birth date
 // that is not in the future and gives an age of at most 120, plausible height and mass.
@@ -55,29 +72,43 @@ void validatePatient(const Patient& p) {
 
 qint64 Study::addPatient(const Patient& p) {
     validatePatient(p);
-    checkMrnFree(p.mrn, 0);
-    Transaction tx(connection_, dir_);
-    auto q =
-        exec(connection_,
-             QStringLiteral("INSERT INTO patients (mrn, name, birth_date, sex, height_cm, mass_kg, notes,"
-                            " dominant_side, created_utc) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)"),
-             {p.mrn, p.name.trimmed(), p.birth_date, p.sex, p.height_cm, p.mass_kg, p.notes, p.dominant_side,
-              QDateTime::currentDateTimeUtc().toString(Qt::ISODate)});
-    const qint64 id = q.lastInsertId().toLongLong();
-    audit(QStringLiteral("create"), QStringLiteral("patients"), QString::number(id),
-          QStringLiteral("height_cm=%1 mass_kg=%2").arg(p.height_cm).arg(p.mass_kg));
-    tx.commit();
-    return id;
+    // The check and the insert in one serializable transaction; the database's unique index on live
+    // MRNs stops two workstations that add the same MRN at the same moment.
+    return mrnChecked(p.mrn, [&] {
+        return registry::write(connection_, [&] {
+            checkMrnFree(p.mrn, 0);
+            const bool pg = isServer(connection_);
+            auto q = exec(
+                connection_,
+                QStringLiteral("INSERT INTO patients (mrn, name, birth_date, sex, height_cm, mass_kg,"
+                               " notes, dominant_side, created_utc) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)") +
+                    (pg ? QStringLiteral(" RETURNING id") : QString()),
+                {p.mrn, p.name.trimmed(), p.birth_date, p.sex, p.height_cm, p.mass_kg, p.notes,
+                 p.dominant_side, QDateTime::currentDateTimeUtc().toString(Qt::ISODate)});
+            const qint64 id = pg ? (q.next() ? q.value(0).toLongLong() : 0) : q.lastInsertId().toLongLong();
+            audit(QStringLiteral("create"), QStringLiteral("patients"), QString::number(id),
+                  QStringLiteral("height_cm=%1 mass_kg=%2").arg(p.height_cm).arg(p.mass_kg));
+            return id;
+        });
+    });
 }
 
 std::vector<Patient> Study::listPatients(const QString& search) const {
-    const QString like = search.trimmed() + "%";
+    QString like = search.trimmed();
+    // A prefix of the name (any case) or of the MRN; on a server through lower(name)'s index.
+    const bool pg = isServer(connection_);
+    if (pg)
+        like.replace('\\', QLatin1String("\\\\"))
+            .replace('%', QLatin1String("\\%"))
+            .replace('_', QLatin1String("\\_"));
+    like += '%';
     auto q = exec(
         connection_,
         QStringLiteral("SELECT p.id, p.mrn, p.name, p.birth_date, p.sex, p.height_cm, p.mass_kg, p.notes,"
                        " p.dominant_side, (SELECT MAX(recorded_utc) FROM trials t WHERE t.patient_id = p.id"
-                       " AND t.deleted = 0) FROM patients p WHERE p.deleted = 0 AND (p.name LIKE ? OR"
-                       " p.mrn LIKE ?) ORDER BY p.name COLLATE NOCASE"),
+                       " AND t.deleted = 0) FROM patients p WHERE p.deleted = 0 AND ") +
+            (pg ? QStringLiteral("(lower(p.name) LIKE lower(?) OR p.mrn LIKE ?) ORDER BY lower(p.name), p.id")
+                : QStringLiteral("(p.name LIKE ? OR p.mrn LIKE ?) ORDER BY p.name COLLATE NOCASE")),
         {like, like});
     std::vector<Patient> out;
     while (q.next()) {
@@ -115,28 +146,33 @@ void Study::editPatient(qint64 id, const Patient& p) {
     cmp("notes", old->notes, p.notes);
     cmp("dominant_side", old->dominant_side, p.dominant_side);
     if (changes.isEmpty()) return;
-    checkMrnFree(p.mrn, id);
-    Transaction tx(connection_, dir_);
-    exec(
-        connection_,
-        QStringLiteral(
-            "UPDATE patients SET mrn = ?, name = ?, birth_date = ?, sex = ?, height_cm = ?, mass_kg = ?,"
-            " notes = ?, dominant_side = ? WHERE id = ?"),
-        {p.mrn, p.name.trimmed(), p.birth_date, p.sex, p.height_cm, p.mass_kg, p.notes, p.dominant_side, id});
-    audit(QStringLiteral("edit"), QStringLiteral("patients"), QString::number(id), changes.join("; "));
-    tx.commit();
+    mrnChecked(p.mrn, [&] {
+        registry::write(connection_, [&] {
+            checkMrnFree(p.mrn, id);
+            exec(connection_,
+                 QStringLiteral("UPDATE patients SET mrn = ?, name = ?, birth_date = ?, sex = ?, height_cm = "
+                                "?, mass_kg = ?,"
+                                " notes = ?, dominant_side = ? WHERE id = ?"),
+                 {p.mrn, p.name.trimmed(), p.birth_date, p.sex, p.height_cm, p.mass_kg, p.notes,
+                  p.dominant_side, id});
+            audit(QStringLiteral("edit"), QStringLiteral("patients"), QString::number(id),
+                  changes.join("; "));
+        });
+        return 0;
+    });
 }
 
 void Study::setDeleted(const QString& table, const QString& keyColumn, const QVariant& key, bool deleted) {
-    Transaction tx(connection_, dir_);
-    auto q = exec(
-        connection_,
-        QStringLiteral("UPDATE %1 SET deleted = ?, deleted_utc = ? WHERE %2 = ?").arg(table, keyColumn),
-        {deleted ? 1 : 0, deleted ? QDateTime::currentDateTimeUtc().toString(Qt::ISODate) : QString(), key});
-    if (q.numRowsAffected() != 1)
-        throw StorageError((table + " " + key.toString() + ": no such row").toStdString());
-    audit(deleted ? QStringLiteral("delete") : QStringLiteral("restore"), table, key.toString(), {});
-    tx.commit();
+    registry::write(connection_, [&] {
+        auto q = exec(
+            connection_,
+            QStringLiteral("UPDATE %1 SET deleted = ?, deleted_utc = ? WHERE %2 = ?").arg(table, keyColumn),
+            {deleted ? 1 : 0, deleted ? QDateTime::currentDateTimeUtc().toString(Qt::ISODate) : QString(),
+             key});
+        if (q.numRowsAffected() != 1)
+            throw StorageError((table + " " + key.toString() + ": no such row").toStdString());
+        audit(deleted ? QStringLiteral("delete") : QStringLiteral("restore"), table, key.toString(), {});
+    });
 }
 
 void Study::deletePatient(qint64 id) {
@@ -168,11 +204,12 @@ void Study::setTrialCondition(const QString& uuid, const QString& condition) {
     AnalysisOptions ao;
     ao.conventions = Conventions::fromDescription(c.conventions);
     rewriteTrialResults(path, c.recording, c.info, analyze(c.recording, ao));
-    Transaction tx(connection_, dir_);
-    exec(connection_, QStringLiteral("UPDATE trials SET condition = ? WHERE uuid = ?"), {condition, uuid});
-    audit(QStringLiteral("edit"), QStringLiteral("trials"), uuid,
-          QStringLiteral("condition: %1 → %2").arg(old->condition, condition));
-    tx.commit();
+    registry::write(connection_, [&] {
+        exec(connection_, QStringLiteral("UPDATE trials SET condition = ? WHERE uuid = ?"),
+             {condition, uuid});
+        audit(QStringLiteral("edit"), QStringLiteral("trials"), uuid,
+              QStringLiteral("condition: %1 → %2").arg(old->condition, condition));
+    });
 }
 
 std::vector<Patient> Study::deletedPatients() const {

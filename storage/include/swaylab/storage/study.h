@@ -1,7 +1,9 @@
 #pragma once
-// A study folder: <study>/study.sqlite (registry) + trials/<uuid>.h5 + journal/.
-// Registry access goes through Qt Sql with the SQLite driver: WAL mode, foreign keys, a busy
-// timeout for concurrent GUI and CLI processes, bound parameters only, transactions for changes.
+// A study folder: the registry (<study>/study.sqlite, or a PostgreSQL server named in
+// <study>/registry.conf) + trials/<uuid>.h5 + journal/<workstation>/.
+// Registry access goes through Qt Sql, one code path for both drivers: bound parameters only,
+// transactions for changes (SERIALIZABLE on a server, retried with backoff). SQLite: WAL mode,
+// foreign keys, a busy timeout for concurrent GUI and CLI processes.
 #include <QDate>
 #include <QString>
 #include <QVariant>
@@ -11,18 +13,43 @@
 #include <vector>
 
 #include "swaylab/devices/device_settings.h"
+#include "swaylab/storage/registry.h"
 #include "swaylab/storage/trial_file.h"
 
 namespace swaylab {
 
-inline constexpr int kRegistrySchemaVersion = 4;  // 1: first release; 2: trial review, delete times;
-                                                  // 3: unique MRNs; 4: results being rewritten
+inline constexpr int kRegistrySchemaVersion = 5;  // 1: first release; 2: trial review, delete times;
+                                                  // 3: unique MRNs; 4: results being rewritten;
+                                                  // 5: audit workstation, MRNs unique in the database
 
 /// The registry file is damaged (or empty beside trial files): the message names it and says how to
 /// rebuild it; `batch --rebuild-index` sets it aside.
 class DamagedRegistryError : public StorageError {
   public:
     using StorageError::StorageError;
+};
+/// The study's registry server cannot be reached (or refused the sign-in): the message names it.
+class ServerUnreachableError : public StorageError {
+  public:
+    using StorageError::StorageError;
+};
+
+/// Who signs in to a registry server (the GUI asks; empty: PGUSER or registry.conf's user, and
+/// libpq's own password means).
+struct SignIn {
+    QString role, password;
+};
+
+/// What `study info` says about a study's registry.
+struct RegistryInfo {
+    QString engine;    // sqlite | postgresql
+    QString location;  // the file, or the server's description
+    QString url;       // the server's URL (no password), empty for SQLite
+    int schema_version = 0;
+    qint64 patients = 0, trials = 0, audit_entries = 0;
+    QStringList workstations;  // seen in the audit log and in journal/
+    QString role;              // the server role signed in as, and whether it may delete
+    bool can_delete = true;
 };
 
 struct Patient {
@@ -47,7 +74,29 @@ struct TrialRow {
 class Study {
   public:
     /// Opens or creates the study at `dir`; throws StorageError naming the path and the cause.
-    explicit Study(const QString& dir, const QString& user = {});
+    explicit Study(const QString& dir, const QString& user = {}, const SignIn& signIn = {});
+    /// Creates the registry of a new study at `dir` on `server` (its database must exist and hold no
+    /// SwayLab registry): the schema, the roles swaylab_examiner and swaylab_admin with their
+    /// rights, then <dir>/registry.conf. Throws StorageError naming what is in the way.
+    static void initOnServer(const QString& dir, const RegistryServer& server);
+    /// Copies the SQLite registry of the study at `dir` (patients, sessions, trials, audit, reviews)
+    /// to `server`, checks every table's count, then switches the study over: study.sqlite is kept
+    /// as study.sqlite.migrated-<UTC time> for a rollback. Returns the counts copied, by table.
+    static std::vector<std::pair<QString, qint64>> migrateToServer(const QString& dir,
+                                                                   const RegistryServer& server);
+    /// Where the registry is, its schema version, what it holds and the workstations seen.
+    RegistryInfo info() const;
+    /// The registry's server, or nullopt for study.sqlite.
+    const std::optional<RegistryServer>& server() const { return server_; }
+    /// How messages name the registry: "<dir>/study.sqlite" or "PostgreSQL server H:P, database D".
+    QString registryDescription() const;
+    QString workstation() const { return workstation_; }
+    /// Whether the signed-in role may delete and restore (always with SQLite; on a server, members of
+    /// swaylab_admin and the schema's owner).
+    bool canDelete() const;
+    /// Journals of this workstation still waiting (a trial whose registration failed: the server was
+    /// down); tries to register them now. Returns how many are still waiting.
+    std::size_t registerWaitingTrials();
     ~Study();
     Study(const Study&) = delete;
     Study& operator=(const Study&) = delete;
@@ -132,6 +181,10 @@ class Study {
     /// Writes (or replaces) the registry row of one trial file, and its patient if missing.
     bool indexTrialFile(const QString& path, std::vector<std::string>* errors);
     void migrate();
+    void openServer(const SignIn& signIn);
+    void openSqlite();
+    void setUpServerRoles();
+    friend class BatchLock;
     /// Throws StorageError naming the other patient when a live patient other than `self` has `mrn`.
     void checkMrnFree(const QString& mrn, qint64 self) const;
     void recoverJournals();
@@ -141,21 +194,28 @@ class Study {
     std::vector<QString> recovered_;
     QStringList journalProblems_;
     void audit(const QString& action, const QString& table, const QString& key, const QString& detail);
-    QString dir_, connection_, user_;
+    QString dir_, connection_, user_, workstation_;
+    std::optional<RegistryServer> server_;
 };
 
 /// The study-wide lock of batch operations (re-analysis, index rebuild, export), in every process:
 /// an flock on <study>/.batch.lock, released when this goes. A second batch operation refuses at
 /// once with StorageError naming the one that runs (what, process id, since when).
+/// With the registry on a server, the lock is an advisory lock in its database (BatchLock(study)).
 class BatchLock {
   public:
     BatchLock(const QString& studyDir, const QString& what);
+    BatchLock(const Study& study, const QString& what);
     ~BatchLock();
     BatchLock(const BatchLock&) = delete;
     BatchLock& operator=(const BatchLock&) = delete;
+    BatchLock(BatchLock&& o) noexcept;
+    BatchLock& operator=(BatchLock&& o) noexcept;
 
   private:
+    void release();
     int fd_ = -1;
+    QString connection_;  // the server connection holding the advisory lock
 };
 
 QString newUuid();
