@@ -1,6 +1,6 @@
 # Thin entry points: wiring only. swaylab-cli is one program for every command; swaylab is the GUI.
 add_executable(swaylab-cli cli_main.cpp cli_args.cpp cli_common.cpp cli_analyze.cpp cli_commands.cpp
-  cli_report.cpp)
+  cli_report.cpp cli_study.cpp)
 target_link_libraries(swaylab-cli PRIVATE swaylab_report swaylab_storage swaylab_devices swaylab_core
   Qt6::Core Qt6::Gui Qt6::Concurrent)
 

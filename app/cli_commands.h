@@ -15,6 +15,7 @@ int cmdTrials(const std::vector<std::string>& args);
 int cmdRecord(const std::vector<std::string>& args);
 int cmdDevices(const std::vector<std::string>& args);
 int cmdBatch(const std::vector<std::string>& args);
+int cmdStudy(const std::vector<std::string>& args);
 /// The patient a --patient value names: an MRN, else a numeric id; a UsageError-free runtime_error
 /// naming `command` and the value when there is none.
 Patient findPatient(const Study& study, const std::string& command, const std::string& value);

@@ -241,6 +241,7 @@ Commands:
   trials     list the trials of a study
   record     record one trial headless (simulator, serial device or Wii Balance Board)
   devices    the study's device settings: load cells' distances, IMU height, per kind of device
+  study      where the registry is; a study on a PostgreSQL server (init), or moved there (migrate)
   batch      re-analyse a study, rebuild its registry from the trial files, or export it (CSV, JSON, anonymised)
   demo       headless end-to-end demo: simulated subject, recorded trial, analysis, stored result
   report     the A4 PDF report of a visit (swaylab-cli report --help)

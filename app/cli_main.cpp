@@ -28,6 +28,7 @@ constexpr Entry kCommands[] = {
     {"trials", swaylab::cli::cmdTrials},     {"record", swaylab::cli::cmdRecord},
     {"batch", swaylab::cli::cmdBatch},       {"report", swaylab::cli::cmdReport},
     {"measures", swaylab::cli::cmdMeasures}, {"devices", swaylab::cli::cmdDevices},
+    {"study", swaylab::cli::cmdStudy},
 };
 
 }  // namespace

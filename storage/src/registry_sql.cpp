@@ -197,7 +197,11 @@ QSqlQuery exec(const QString& conn, const QString& sql, const QVariantList& args
     QSqlDatabase db = QSqlDatabase::database(conn, false);
     for (int attempt = 0;; ++attempt) {
         QSqlQuery q(db);
-        if (q.prepare(sql)) {
+        // Without parameters, a plain statement: PostgreSQL prepares only queries and changes of
+        // rows (not SET, GRANT, DO or DDL).
+        if (args.isEmpty()) {
+            if (q.exec(sql)) return q;
+        } else if (q.prepare(sql)) {
             for (const auto& a : args) q.addBindValue(a);
             if (q.exec()) return q;
         }

@@ -89,6 +89,7 @@ Study::Study(const QString& dir, const QString& user, const SignIn& signIn)
 void Study::openServer(const SignIn& signIn) {
     const QString where = server_->describe();
     registry::setDescription(connection_, where);
+    QString failure;
     {
         QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QPSQL"), connection_);
         if (!db.isValid())
@@ -105,17 +106,17 @@ void Study::openServer(const SignIn& signIn) {
                                                                    : server_->user;
         if (!role.isEmpty()) db.setUserName(role);
         if (!signIn.password.isEmpty()) db.setPassword(signIn.password);
-        db.setConnectOptions(QStringLiteral("sslmode=%1;connect_timeout=10;application_name=swaylab %2 %3")
+        db.setConnectOptions(QStringLiteral("sslmode=%1;connect_timeout=10;application_name='swaylab %2 "
+                                            "%3';options='-c client_min_messages=warning'")
                                  .arg(server_->sslmode, workstation_)
                                  .arg(::getpid()));
-        if (!db.open()) {
-            const QString why = db.lastError().text().simplified();
-            QSqlDatabase::removeDatabase(connection_);
-            registry::setDescription(connection_, {});
-            throw ServerUnreachableError(
-                (where + ": cannot connect as " + (role.isEmpty() ? osUser() : role) + " (" + why + ")")
-                    .toStdString());
-        }
+        if (!db.open())
+            failure = "as " + (role.isEmpty() ? osUser() : role) + ": " + db.lastError().text().simplified();
+    }
+    if (!failure.isEmpty()) {
+        QSqlDatabase::removeDatabase(connection_);
+        registry::setDescription(connection_, {});
+        throw ServerUnreachableError((where + ": cannot connect (" + failure + ")").toStdString());
     }
     try {
         migrate();

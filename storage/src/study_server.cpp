@@ -105,11 +105,11 @@ void refuseExistingRegistry(const QString& dir, const char* command) {
 }
 
 // Refuses a server database that already holds a SwayLab registry (or cannot be reached), before
-// anything is written: the connection is made as Study would make it, with a folder of its own.
-void requireEmptyDatabase(const QString& stage, const RegistryServer& server) {
-    QDir().mkpath(stage);
-    writeRegistryConf(stage, server);
+// anything is written.
+void requireEmptyDatabase(const RegistryServer& server) {
     const QString conn = QStringLiteral("swaylab-probe-%1").arg(::getpid());
+    QString why;
+    bool taken = false;
     {
         QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QPSQL"), conn);
         db.setHostName(server.host);
@@ -119,31 +119,23 @@ void requireEmptyDatabase(const QString& stage, const RegistryServer& server) {
             qEnvironmentVariableIsSet("PGUSER") ? qEnvironmentVariable("PGUSER") : server.user;
         if (!role.isEmpty()) db.setUserName(role);
         db.setConnectOptions(QStringLiteral("sslmode=%1;connect_timeout=10").arg(server.sslmode));
-        bool ok = db.open();
-        QString why = ok ? QString() : db.lastError().text().simplified();
-        bool taken = false;
-        if (ok) {
+        if (db.open()) {
             QSqlQuery q(db);
             taken = q.exec(QStringLiteral("SELECT to_regclass('patients') IS NOT NULL")) && q.next() &&
                     q.value(0).toBool();
+        } else {
+            why = db.lastError().text().simplified();
         }
         db.close();
-        if (!ok) {
-            QSqlDatabase::removeDatabase(conn);
-            QDir(stage).removeRecursively();
-            throw ServerUnreachableError(
-                (server.describe() + ": cannot connect (" + why + ")").toStdString());
-        }
-        if (taken) {
-            QSqlDatabase::removeDatabase(conn);
-            QDir(stage).removeRecursively();
-            throw StorageError((server.describe() +
-                                ": the database already holds a SwayLab registry (a table patients); "
-                                "each study needs a database of its own")
-                                   .toStdString());
-        }
     }
     QSqlDatabase::removeDatabase(conn);
+    if (!why.isEmpty())
+        throw ServerUnreachableError((server.describe() + ": cannot connect (" + why + ")").toStdString());
+    if (taken)
+        throw StorageError((server.describe() +
+                            ": the database already holds a SwayLab registry (a table patients); each study "
+                            "needs a database of its own")
+                               .toStdString());
 }
 }  // namespace
 
@@ -151,9 +143,7 @@ void Study::initOnServer(const QString& dirIn, const RegistryServer& server) {
     const QString dir = QDir(dirIn).absolutePath();
     refuseExistingRegistry(dir, "init");
     if (!QDir().mkpath(dir)) throw StorageError((dir + ": cannot create the folder").toStdString());
-    const QString stage = dir + "/.registry-init-" + QString::number(::getpid());
-    requireEmptyDatabase(stage, server);
-    QDir(stage).removeRecursively();
+    requireEmptyDatabase(server);
     // registry.conf first: the Study that opens it creates the schema and the roles in one
     // transaction. When that fails, registry.conf goes again and the folder is as it was.
     writeRegistryConf(dir, server);
@@ -176,7 +166,7 @@ std::vector<std::pair<QString, qint64>> Study::migrateToServer(const QString& di
                                   "study on a server")
                                .toStdString());
     const QString stage = dir + "/.registry-migrate-" + QString::number(::getpid());
-    requireEmptyDatabase(stage, server);
+    requireEmptyDatabase(server);
     std::vector<std::pair<QString, qint64>> counts;
     {
         Study src(dir);  // recovers this workstation's journals first
@@ -189,6 +179,9 @@ std::vector<std::pair<QString, qint64>> Study::migrateToServer(const QString& di
             ~Release() { QSqlQuery(QSqlDatabase::database(conn, false)).exec(QStringLiteral("ROLLBACK")); }
         } release{src.connection_};
         try {
+            if (!QDir().mkpath(stage))
+                throw StorageError((stage + ": cannot create the folder").toStdString());
+            writeRegistryConf(stage, server);
             Study dst(stage);  // creates the schema and the roles on the server
             registry::write(dst.connection_, [&] {
                 counts.clear();

@@ -108,6 +108,7 @@ class PgCluster {
             ready.waitForFinished(5000);
             if (ready.exitCode() == 0) {
                 error_.clear();
+                for (const QString& c : connections_) QSqlDatabase::database(c, false).close();
                 return true;
             }
             if (server_.state() != QProcess::Running) break;
