@@ -602,7 +602,18 @@ int cmdRecord(const std::vector<std::string>& args) {
         rec.metadata[link_key::kEndedEarly] = failure.toStdString();
     }
     const TrialResult r = analyze(rec, AnalysisOptions{});
-    study.storeTrial(rec, info, &r);
+    try {
+        study.storeTrial(rec, info, &r);
+    } catch (const StorageError& e) {
+        // The file is written, the registry (a server that went down) is not: the journal stays,
+        // and this workstation registers the trial when it next opens the study.
+        const QString file = study.trialPath(QString::fromStdString(info.uuid));
+        if (!QFileInfo::exists(file)) throw;
+        journal.reset();
+        throw std::runtime_error("record: trial " + info.uuid + " is kept in " + printable(file) +
+                                 " and its journal, but not registered (" + printable(e.what()) +
+                                 "); it is registered when this workstation next opens the study");
+    }
     const std::string jp = journal ? journal->path() : std::string();
     journal.reset();
     if (!jp.empty()) std::remove(jp.c_str());  // stored: the journal has done its job

@@ -12,6 +12,7 @@
 #include "cli_analyze.h"
 #include "cli_commands.h"
 #include "cli_common.h"
+#include "swaylab/storage/registry.h"
 #include "swaylab/storage/trial_file.h"
 
 namespace {
@@ -50,6 +51,7 @@ int main(int argc, char** argv) {
         app = std::make_unique<QCoreApplication>(argc, argv);
     }
     swaylab::registerStorageReaders();
+    swaylab::quietRegistryDriverWarnings();
     const std::vector<std::string> rest(args.begin() + 1, args.end());
     for (const Entry& e : kCommands)
         if (cmd == e.name) return swaylab::cli::runReportingErrors([&] { return e.run(rest); });

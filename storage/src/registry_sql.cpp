@@ -14,6 +14,7 @@
 #include <QSqlDriver>
 #include <QUrl>
 #include <QUrlQuery>
+#include <cstdio>
 #include <mutex>
 
 namespace swaylab {
@@ -142,6 +143,26 @@ QString workstationId() {
     w = w.left(64);
     if (w.isEmpty() || w.startsWith('.')) w.prepend(QStringLiteral("ws"));
     return w;
+}
+
+namespace {
+QtMessageHandler previousHandler = nullptr;
+void dropDriverNoise(QtMsgType type, const QMessageLogContext& ctx, const QString& text) {
+    if (type == QtWarningMsg && (text.startsWith(QLatin1String("Unable to free statement")) ||
+                                 text.startsWith(QLatin1String("QPSQLDriver::")) ||
+                                 text.startsWith(QLatin1String("QSqlQuery::prepare: database not open")) ||
+                                 text.startsWith(QLatin1String("QSqlQuery::exec: database not open"))))
+        return;
+    if (previousHandler)
+        previousHandler(type, ctx, text);
+    else
+        std::fprintf(stderr, "%s\n", qPrintable(qFormatLogMessage(type, ctx, text)));
+}
+}  // namespace
+
+void quietRegistryDriverWarnings() {
+    static std::once_flag once;
+    std::call_once(once, [] { previousHandler = qInstallMessageHandler(dropDriverNoise); });
 }
 
 namespace registry {

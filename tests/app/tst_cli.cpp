@@ -12,14 +12,41 @@
 #include <QtTest>
 #include <tuple>
 
+#include "pg_cluster.h"
 #include "separate_entry.h"
 
+// The same tests run against both engines: with SWAYLAB_TEST_REGISTRY=postgresql (the CTest entry
+// tst_app_cli_postgresql) every study a command is given is first made with `study init` on a
+// database of its own on a throw-away PostgreSQL server; else it is an SQLite study.
 namespace {
 struct Run {
     int code;
     QByteArray out, err;
 };
+bool onServer() {
+    return qEnvironmentVariable("SWAYLAB_TEST_REGISTRY") == QLatin1String("postgresql");
+}
+std::unique_ptr<swaylab::test::PgCluster> cluster;  // stopped in cleanupTestCase
+swaylab::test::PgCluster* server() {
+    if (!cluster) cluster = std::make_unique<swaylab::test::PgCluster>();
+    return cluster.get();
+}
+Run run(const QStringList& args) {
+    QProcess p;
+    p.start(SWAYLAB_CLI, args);
+    p.waitForFinished(120000);
+    return {p.exitCode(), p.readAllStandardOutput(), p.readAllStandardError()};
+}
 Run cli(const QStringList& args) {
+    if (onServer()) {
+        const qsizetype at = args.indexOf(args.value(0) == "demo" ? "--out" : "--study");
+        const QString study = at >= 0 ? args.value(at + 1) : QString();
+        if (!study.isEmpty() && !QFileInfo::exists(study) && args.value(0) != "study") {
+            const Run init = run(
+                {"study", "init", "--study", study, "--registry", server()->url(server()->createDatabase())});
+            if (init.code != 0) return init;
+        }
+    }
     QProcess p;
     p.start(SWAYLAB_CLI, args);
     p.waitForFinished(120000);
@@ -30,6 +57,13 @@ Run cli(const QStringList& args) {
 class TestCli : public QObject {
     Q_OBJECT
   private slots:
+    void initTestCase() {
+        if (!onServer()) return;
+        if (const QString why = swaylab::test::PgCluster::unavailableReason(); !why.isEmpty())
+            QSKIP(qPrintable(why));
+        QVERIFY2(server()->error().isEmpty(), qPrintable(server()->error()));
+    }
+    void cleanupTestCase() { cluster.reset(); }
     // What a user mistypes is refused with one line saying what is wrong, on every path into the
     // registry: a tab in a name (it broke `patients list`), 30 February, a birth date in the
     // future; `record` with a protocol or a condition that does not exist (both were recorded).
@@ -352,7 +386,8 @@ class TestCli : public QObject {
         const auto r = cli({"demo", "--out", s});
         QCOMPARE(r.code, 0);
         QVERIFY(r.out.contains("Romberg quotient"));
-        QVERIFY(QFile::exists(s + "/study.sqlite"));
+        QVERIFY(QFile::exists(s + (onServer() ? "/registry.conf" : "/study.sqlite")));
+        QCOMPARE(QFile::exists(s + "/study.sqlite"), !onServer());
         QVERIFY(QFile::exists(s + "/exports/demo-results.json"));
         const auto t = cli({"trials", "--study", s, "--json"});
         QCOMPARE(t.code, 0);

@@ -64,6 +64,8 @@ class TestCrashRecovery : public QObject {
                     QString("run %1: killed at %2 s, recovered %3 s").arg(run).arg(killedAt).arg(duration)));
             const TrialFileContents c = readTrialFile(s.trialPath(uuid).toStdString());
             QCOMPARE(c.info.status, std::string("recovered"));
+            QVERIFY(QDir(study + "/journal/" + s.workstation()).exists());
+            QVERIFY(QDir(study + "/journal/" + s.workstation()).entryList({"*.part"}, QDir::Files).isEmpty());
             QVERIFY(QDir(study + "/journal").entryList({"*.part"}, QDir::Files).isEmpty());
         }
         qInfo("20 SIGKILLs: at most %.3f s of samples lost", worst);

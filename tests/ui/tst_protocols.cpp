@@ -295,7 +295,7 @@ class TestProtocols : public QObject {
         QCOMPARE(g->phase(), GuidedSession::Phase::Recording);
         // The acquisition journal holds what was recorded within a flush interval (0.25 s), written
         // by its own thread: a crash now would lose nothing of these 5 s.
-        const QString journalDir = w.study()->dir() + "/journal";
+        const QString journalDir = w.study()->dir() + "/journal/" + w.study()->workstation();
         auto journalSamples = [&]() -> std::size_t {
             const QStringList parts = QDir(journalDir).entryList({"*.part"}, QDir::Files);
             if (parts.size() != 1) return 0;

@@ -35,4 +35,9 @@ void writeRegistryConf(const QString& dir, const RegistryServer& server);
 /// name, reduced to letters, digits, '.', '-' and '_'.
 QString workstationId();
 
+/// Silences the Qt SQL drivers' own warnings on stderr (a statement freed in an aborted
+/// transaction, "database not open" while a server is down): every failure they describe is
+/// already an exception with a one-line message naming the registry. Other messages pass on.
+void quietRegistryDriverWarnings();
+
 }  // namespace swaylab
