@@ -311,9 +311,9 @@ void Transaction::commit() {
     if (state == QLatin1String("40001") || state == QLatin1String("40P01"))
         throw SerializationFailure((where + ": " + why).toStdString());
     if (state.isEmpty() && !answers(db))
-        throw StorageError((where + ": the connection was lost while committing (" + why +
-                            "): whether the change was stored is unknown; look before repeating it")
-                               .toStdString());
+        throw ServerUnreachableError((where + ": the connection was lost while committing (" + why +
+                                      "): whether the change was stored is unknown; look before repeating it")
+                                         .toStdString());
     throw StorageError(
         (where + ": the change could not be committed (" + why + "); nothing was stored").toStdString());
 }

@@ -24,10 +24,14 @@ class SerializationFailure : public StorageError {
 };
 /// The connection to the server was lost before the change was committed: nothing of it was
 /// stored; a new connection may run it again.
-class ConnectionLost : public StorageError {
+class ConnectionLost : public ServerUnreachableError {
   public:
-    using StorageError::StorageError;
+    using ServerUnreachableError::ServerUnreachableError;
 };
+
+/// Opens and locks (flock) a journal that no one is recording into; returns the descriptor (closing
+/// it unlocks), or -1 when it is being recorded (or is gone).
+int lockJournalIfFree(const QString& path);
 
 /// Whether the connection's registry is on a PostgreSQL server (else SQLite).
 bool isServer(const QString& conn);

@@ -380,6 +380,16 @@ QString Study::registryDescription() const {
     return registry::description(connection_);
 }
 
+int registry::lockJournalIfFree(const QString& path) {
+    const int fd = ::open(QFile::encodeName(path).constData(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) return -1;
+    if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+        ::close(fd);
+        return -1;
+    }
+    return fd;
+}
+
 void Study::recoverJournals() {
     // This workstation's journals (journal/<workstation>/), and those of a study written before
     // journals had a folder per workstation (journal/ itself): never another workstation's, which
@@ -389,15 +399,7 @@ void Study::recoverJournals() {
         // A journal whose lock is held is being recorded right now (record in another process, or in
         // this one): it is left alone. Our lock, held while recovering, keeps two processes opening the
         // study at once from recovering the same journal twice.
-        auto lockFree = [](const QString& path) -> int {
-            const int fd = ::open(QFile::encodeName(path).constData(), O_RDONLY | O_CLOEXEC);
-            if (fd < 0) return -1;
-            if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
-                ::close(fd);
-                return -1;
-            }
-            return fd;
-        };
+        const auto lockFree = registry::lockJournalIfFree;
         // Left by a kill between creating a journal and its first block (header only): nothing to keep.
         for (const QString& f : jd.entryList({QStringLiteral("*.part.new")}, QDir::Files)) {
             const int fd = lockFree(jd.filePath(f));

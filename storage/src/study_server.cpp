@@ -253,10 +253,13 @@ std::vector<std::pair<QString, qint64>> Study::migrateToServer(const QString& di
 std::size_t Study::registerWaitingTrials() {
     journalProblems_.clear();
     recoverJournals();
-    std::size_t waiting = 0;
+    std::size_t waiting = 0;  // not counting a journal being recorded now
     for (const QString& folder : {dir_ + "/journal/" + workstation_, dir_ + "/journal"})
-        waiting +=
-            static_cast<std::size_t>(QDir(folder).entryList({QStringLiteral("*.part")}, QDir::Files).size());
+        for (const QString& f : QDir(folder).entryList({QStringLiteral("*.part")}, QDir::Files))
+            if (const int fd = registry::lockJournalIfFree(folder + "/" + f); fd >= 0) {
+                ::close(fd);
+                ++waiting;
+            }
     return waiting;
 }
 

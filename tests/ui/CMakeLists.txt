@@ -6,3 +6,6 @@ swaylab_separate_tests(tst_ui_report DATA cliReportOnRealBdsTrials)
 swaylab_test(tst_ui_review tst_review.cpp swaylab_ui)
 swaylab_test(tst_ui_italian tst_italian.cpp swaylab_ui)
 swaylab_test(tst_ui_clinic_day tst_clinic_day.cpp swaylab_ui)
+# The GUI on a registry on a throw-away PostgreSQL 15 server (labelled postgresql).
+swaylab_test(tst_ui_registry_server tst_registry_gui.cpp swaylab_ui Qt6::Sql)
+set_tests_properties(tst_ui_registry_server PROPERTIES LABELS postgresql SKIP_REGULAR_EXPRESSION "SKIP   : ")

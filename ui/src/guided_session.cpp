@@ -501,10 +501,17 @@ void GuidedSession::onAnalysed() {
     st.reason = p->reason;
     st.repetition = p->info.repetition;
     st.duration_s = p->rec.duration();
+    bool waiting = false;  // kept locally: the registry's server is unreachable
     try {
         if (!p->writeError.isEmpty()) throw StorageError(p->writeError.toStdString());
         st.uuid = study_->registerTrial(p->info, p->rec.duration(),
                                         static_cast<qint64>(p->rec.recordedSamples()), &p->result);
+    } catch (const ServerUnreachableError& e) {
+        // Recording never depends on the server: the file is written and the journal kept; the
+        // trial is registered from them when the server is back (MainWindow retries).
+        st.uuid = QString::fromStdString(p->info.uuid);
+        waiting = true;
+        emit trialWaitingForRegistry(st.uuid, QString::fromStdString(e.what()));
     } catch (const std::exception& e) {
         // Nothing is lost: the trial's journal is kept and the study recovers it when it is next
         // opened; the examiner is told at once and may retry (the run stays on this trial).
@@ -515,8 +522,8 @@ void GuidedSession::onAnalysed() {
                      .arg(QString::fromStdString(e.what())));
         return;
     }
-    if (storingJournal_) storingJournal_->remove();  // stored: the journal has done its job
-    storingJournal_.reset();
+    if (storingJournal_ && !waiting) storingJournal_->remove();  // stored: the journal has done its job
+    storingJournal_.reset();  // closed (and unlocked): kept while the trial waits for the registry
     stored_.push_back(st);
     if (protocol_.los) losResults_ = p->los;
     emit trialStored(st.uuid, st.label, st.status);

@@ -9,10 +9,12 @@
 #include <QElapsedTimer>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QFormLayout>
 #include <QFutureWatcher>
 #include <QInputDialog>
 #include <QLabel>
 #include <QLibraryInfo>
+#include <QLineEdit>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QProgressDialog>
@@ -174,6 +176,13 @@ MainWindow::MainWindow(const QString& studyDir, QWidget* parent) : QMainWindow(p
     deviceStatus_ = new QLabel(tr("Device: none"), this);
     deviceStatus_->setObjectName("deviceStatus");
     statusBar()->addPermanentWidget(deviceStatus_);
+    registryStatus_ = new QLabel(this);
+    registryStatus_->setObjectName("registryStatus");
+    statusBar()->addPermanentWidget(registryStatus_);
+    registryRetry_ = new QTimer(this);
+    registryRetry_->setObjectName("registryRetry");
+    registryRetry_->setInterval(10000);
+    connect(registryRetry_, &QTimer::timeout, this, &MainWindow::retryWaitingTrials);
     connect(session_, &AcquisitionSession::deviceState, this, [this](DeviceState s, const QString& msg) {
         deviceStatus_->setText(tr("Device: %1 %2").arg(stateText(s), msg));
         if (s == DeviceState::Error) showMessage(tr("Device error: %1").arg(msg), 15000);
@@ -204,14 +213,29 @@ void MainWindow::showMessage(const QString& m, int ms) {
 
 bool MainWindow::openStudy(const QString& dir) {
     try {
-        auto s = std::make_unique<Study>(dir);
-        study_ = std::move(s);
+        SignIn signIn;
+        for (int attempt = 0;; ++attempt) {
+            try {
+                auto s = std::make_unique<Study>(dir, QString(), signIn);
+                study_ = std::move(s);
+                break;
+            } catch (const ServerUnreachableError& e) {
+                // A server that wants a password libpq could not find (~/.pgpass, PGPASSFILE):
+                // the examiner signs in with a PostgreSQL role.
+                const QString m = QString::fromStdString(e.what());
+                if (attempt >= 3 || !(m.contains("password") || m.contains("authentication"))) throw;
+                if (!askSignIn(dir, m, signIn)) return false;
+            }
+        }
     } catch (const std::exception& e) {
         QMessageBox::warning(this, tr("Study"),
                              tr("Cannot open the study %1: %2").arg(dir, QString::fromStdString(e.what())));
         return false;
     }
     QSettings().setValue("lastStudy", QFileInfo(dir).absoluteFilePath());
+    waitingTrials_ = 0;
+    registryRetry_->stop();
+    showRegistryStatus();
     patients_->setStudy(study_.get());
     page_->show(study_.get(), 0);
     setWindowTitle(
@@ -227,6 +251,88 @@ bool MainWindow::openStudy(const QString& dir) {
                "stored with the status \"recovered\".",
                nullptr, static_cast<int>(study_->recovered().size())));
     return true;
+}
+
+bool MainWindow::askSignIn(const QString& dir, const QString& why, SignIn& signIn) {
+    QDialog d(this);
+    d.setObjectName("signInDialog");
+    d.setWindowTitle(tr("Sign in to the registry"));
+    auto* form = new QFormLayout(&d);
+    std::optional<RegistryServer> server;
+    try {
+        server = readRegistryConf(dir);
+    } catch (const std::exception&) {
+    }
+    auto* what = new QLabel(tr("The study %1 keeps its registry on %2.\n%3")
+                                .arg(dir, server ? server->describe() : tr("a server"), why),
+                            &d);
+    what->setWordWrap(true);
+    form->addRow(what);
+    auto* role = new QLineEdit(signIn.role.isEmpty() && server ? server->user : signIn.role, &d);
+    role->setObjectName("signInRole");
+    auto* password = new QLineEdit(&d);
+    password->setObjectName("signInPassword");
+    password->setEchoMode(QLineEdit::Password);
+    form->addRow(tr("&Role:"), role);
+    form->addRow(tr("&Password:"), password);
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &d);
+    connect(buttons, &QDialogButtonBox::accepted, &d, &QDialog::accept);
+    connect(buttons, &QDialogButtonBox::rejected, &d, &QDialog::reject);
+    form->addRow(buttons);
+    if (!signIn.role.isEmpty() || !role->text().isEmpty()) password->setFocus();
+    if (d.exec() != QDialog::Accepted) return false;
+    signIn.role = role->text().trimmed();
+    signIn.password = password->text();
+    return true;
+}
+
+void MainWindow::showRegistryStatus(const QString& problem) {
+    if (!study_) {
+        registryStatus_->clear();
+        return;
+    }
+    QString text;
+    if (study_->server()) {
+        QString role;
+        try {
+            role = study_->info().role;
+        } catch (const std::exception&) {
+        }
+        text = tr("Registry: %1:%2/%3")
+                   .arg(study_->server()->host)
+                   .arg(study_->server()->port)
+                   .arg(study_->server()->database);
+        if (!role.isEmpty())
+            text += tr(" · %1 (%2)").arg(role, study_->canDelete() ? tr("admin") : tr("examiner"));
+    }
+    if (waitingTrials_ > 0)
+        text +=
+            tr(" · %n trial(s) kept locally, registered when the server is back", nullptr, waitingTrials_);
+    registryStatus_->setText(text.startsWith(" · ") ? text.mid(3) : text);
+    registryStatus_->setToolTip(problem);
+    if (!problem.isEmpty()) showMessage(tr("The registry server cannot be reached: %1").arg(problem), 20000);
+}
+
+void MainWindow::retryWaitingTrials() {
+    if (!study_ || waitingTrials_ == 0) {
+        registryRetry_->stop();
+        return;
+    }
+    try {
+        const int before = waitingTrials_;
+        waitingTrials_ = static_cast<int>(study_->registerWaitingTrials());
+        if (waitingTrials_ < before) {
+            showMessage(tr("%n trial(s) recorded while the server was down are now registered.", nullptr,
+                           before - waitingTrials_),
+                        15000);
+            page_->refresh();
+            patients_->reload();
+        }
+    } catch (const std::exception& e) {
+        registryStatus_->setToolTip(QString::fromStdString(e.what()));
+    }
+    if (waitingTrials_ == 0) registryRetry_->stop();
+    showRegistryStatus();
 }
 
 bool MainWindow::selectPatient(const QString& mrnOrId) {

@@ -222,6 +222,11 @@ GuidedSession* MainWindow::runNextProtocol() {
         page_->refresh();
         patients_->reload();
     });
+    connect(g, &GuidedSession::trialWaitingForRegistry, this, [this](const QString&, const QString& why) {
+        ++waitingTrials_;
+        showRegistryStatus(why);
+        registryRetry_->start();
+    });
     connect(g, &GuidedSession::phaseChanged, this, &MainWindow::updateStartAction);
     // Acquisition uses the whole width; the patient list comes back when the battery ends.
     auto* dock = findChild<QDockWidget*>("patientsDock");

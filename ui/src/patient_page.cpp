@@ -55,7 +55,7 @@ PatientPage::PatientPage(QWidget* parent) : QWidget(parent) {
     connect(setCond, &QAction::triggered, this, [this] {
         if (const QString u = selectedTrial(); !u.isEmpty()) askCondition(u);
     });
-    auto* del = new QAction(tr("Delete trial…"), this);
+    auto* del = deleteAction_ = new QAction(tr("Delete trial…"), this);
     del->setObjectName("deleteTrialAction");
     del->setShortcut(QKeySequence::Delete);
     del->setShortcutContext(Qt::WidgetWithChildrenShortcut);
@@ -76,6 +76,14 @@ PatientPage::PatientPage(QWidget* parent) : QWidget(parent) {
 }
 
 void PatientPage::show(Study* study, qint64 patientId) {
+    if (study != study_) {
+        try {
+            canDelete_ = !study || study->canDelete();
+        } catch (const std::exception&) {
+            canDelete_ = false;
+        }
+        deleteAction_->setVisible(canDelete_);
+    }
     study_ = study;
     id_ = patientId;
     refresh();
@@ -88,6 +96,17 @@ int PatientPage::trialCount() const {
 }
 
 void PatientPage::refresh() {
+    try {
+        fill();
+    } catch (const std::exception& e) {  // a registry server down: said in place, never a crash
+        history_->clear();
+        summary_->clear();
+        header_->setText(tr("<i>The registry cannot be read now: %1</i>")
+                             .arg(QString::fromStdString(e.what()).toHtmlEscaped()));
+    }
+}
+
+void PatientPage::fill() {
     history_->clear();
     const auto p = study_ && id_ ? study_->patient(id_) : std::nullopt;
     if (!p) {
@@ -213,12 +232,16 @@ void PatientPage::showMenu(const QPoint& globalPos) {
                 QFileDialog::getSaveFileName(this, tr("Export trial"), uuid + ".csv", tr("CSV (*.csv)"));
             if (!path.isEmpty()) exportTrial(uuid, path);
         });
-        menu.addSeparator();
-        menu.addAction(tr("Delete trial…"), this, [this, uuid] { deleteTrial(uuid); })
-            ->setShortcut(QKeySequence::Delete);
+        if (canDelete_) {
+            menu.addSeparator();
+            menu.addAction(tr("Delete trial…"), this, [this, uuid] { deleteTrial(uuid); })
+                ->setShortcut(QKeySequence::Delete);
+        }
     }
-    auto* restore = menu.addAction(tr("Restore a deleted trial…"), this, [this] { askRestore(); });
-    restore->setEnabled(!study_->deletedTrials(id_).empty());
+    if (canDelete_) {
+        auto* restore = menu.addAction(tr("Restore a deleted trial…"), this, [this] { askRestore(); });
+        restore->setEnabled(!study_->deletedTrials(id_).empty());
+    }
     menu.exec(globalPos);
 }
 
@@ -249,6 +272,7 @@ bool PatientPage::setCondition(const QString& uuid, const QString& condition) {
 }
 
 bool PatientPage::deleteTrial(const QString& uuid, bool ask) {
+    if (!canDelete_) return false;
     const auto t = study_ ? study_->trial(uuid) : std::nullopt;
     if (!t) return false;
     if (ask &&

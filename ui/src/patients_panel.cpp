@@ -374,7 +374,7 @@ PatientsPanel::PatientsPanel(QWidget* parent) : QWidget(parent) {
     add->setToolTip(tr("New patient (Ctrl+N)"));
     auto* edit = new QPushButton(tr("&Edit…"), this);
     edit->setObjectName("editPatient");
-    auto* del = new QPushButton(tr("&Delete"), this);
+    auto* del = delete_ = new QPushButton(tr("&Delete"), this);
     del->setObjectName("deletePatient");
     del->setToolTip(tr("Move the patient to the deleted list (Del); undo with Ctrl+Z"));
     connect(add, &QPushButton::clicked, this, &PatientsPanel::newPatientDialog);
@@ -395,19 +395,39 @@ PatientsPanel::PatientsPanel(QWidget* parent) : QWidget(parent) {
 
 void PatientsPanel::setStudy(Study* study) {
     study_ = study;
+    // On a server, only swaylab_admin deletes: the button is not offered to an examiner.
+    try {
+        canDelete_ = !study_ || study_->canDelete();
+    } catch (const std::exception&) {
+        canDelete_ = false;
+    }
+    delete_->setVisible(canDelete_);
     undo_->clear();
     reload();
 }
 
 void PatientsPanel::reload() {
+    try {
+        fill();
+    } catch (const std::exception& e) {  // a registry server down: said in place, never a crash
+        empty_->setText(tr("The registry cannot be read now: %1").arg(QString::fromStdString(e.what())));
+        empty_->show();
+    }
+}
+
+void PatientsPanel::fill() {
     const qint64 keep = selectedPatientId();
-    model_->removeRows(0, model_->rowCount());
     if (!study_) {
+        model_->removeRows(0, model_->rowCount());
         empty_->setText(tr("No study is open. Use File ▸ New study or File ▸ Open study."));
         empty_->show();
         return;
     }
-    seenVersion_ = study_->dataVersion();
+    // Read first: a registry that cannot be read now leaves the list as it was.
+    const qint64 version = study_->dataVersion();
+    const std::vector<Patient> patients = study_->listPatients();
+    seenVersion_ = version;
+    model_->removeRows(0, model_->rowCount());
     auto item = [](const QString& text, const QString& sortKey) {
         auto* it = new QStandardItem(text);
         it->setData(sortKey, kSortRole);
@@ -417,7 +437,7 @@ void PatientsPanel::reload() {
         const QDate d = QDate::fromString(iso.left(10), Qt::ISODate);
         return item(d.isValid() ? QLocale().toString(d, QLocale::ShortFormat) : iso, iso);
     };
-    for (const auto& p : study_->listPatients()) {
+    for (const auto& p : patients) {
         QList<QStandardItem*> row;
         auto* name = item(p.name, p.name);
         name->setData(p.id, Qt::UserRole);
@@ -479,7 +499,7 @@ void PatientsPanel::editPatient(qint64 id, const Patient& p) {
 }
 
 void PatientsPanel::deletePatient(qint64 id) {
-    if (!study_) return;
+    if (!study_ || !canDelete_) return;
     const auto p = study_->patient(id);
     if (!p) return;
     undo_->push(new DeletePatient(this, study_, id, p->name));
@@ -513,7 +533,7 @@ void PatientsPanel::editSelectedDialog() {
 
 bool PatientsPanel::deleteSelectedConfirmed() {
     const qint64 id = selectedPatientId();
-    if (!study_ || !id) return false;
+    if (!study_ || !id || !canDelete_) return false;
     const auto p = study_->patient(id);
     if (!p) return false;
     QMessageBox box(QMessageBox::Warning, tr("Delete patient"),

@@ -95,7 +95,8 @@ class Study {
     /// swaylab_admin and the schema's owner).
     bool canDelete() const;
     /// Journals of this workstation still waiting (a trial whose registration failed: the server was
-    /// down); tries to register them now. Returns how many are still waiting.
+    /// down); tries to register them now. Returns how many are still waiting (not counting one
+    /// being recorded).
     std::size_t registerWaitingTrials();
     ~Study();
     Study(const Study&) = delete;

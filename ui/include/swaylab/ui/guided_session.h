@@ -124,6 +124,9 @@ class GuidedSession : public QObject {
     void trialRedone(QString uuid);  // a stored complete trial marked rejected: recorded again
     void losTargetChanged(int index);
     void problem(QString message);
+    /// A trial stored in its file and journal but not registered: the registry's server could not
+    /// be reached (`why`). It is registered when the server is back.
+    void trialWaitingForRegistry(QString uuid, QString why);
     void runFinished(int trialsStored, bool aborted);
 
   private:

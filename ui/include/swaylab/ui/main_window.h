@@ -13,6 +13,7 @@
 class QTabWidget;
 class QStackedWidget;
 class QLabel;
+class QTimer;
 
 namespace swaylab {
 
@@ -64,6 +65,8 @@ class MainWindow : public QMainWindow {
     GuidedSession* run() const { return run_; }
     DeviceChooser* deviceChooser() const { return deviceChooser_; }
     QLabel* deviceStatus() const { return deviceStatus_; }
+    /// Trials recorded while the registry's server was unreachable and not registered yet.
+    int waitingTrials() const { return waitingTrials_; }
     /// Starts the simulator (real-time pacing) as a free-running live device (no protocol).
     void startSimulator(const SimulationParams& p = {});
     /// Starts the device chosen in the toolbar (asks for the port or file where needed).
@@ -136,6 +139,16 @@ class MainWindow : public QMainWindow {
     DeviceChooser* deviceChooser_;
     QLabel* deviceStatus_;
     std::unique_ptr<Study> study_;
+    /// Where the registry is (a server: which one, and the role signed in as), and the trials kept
+    /// locally while its server is unreachable; retried every 10 s until they are registered.
+    QLabel* registryStatus_;
+    QTimer* registryRetry_;
+    int waitingTrials_ = 0;
+    void showRegistryStatus(const QString& problem = {});
+    /// Asks for the PostgreSQL role and password of the registry of `dir` (`why`: the server's
+    /// refusal); false when cancelled.
+    bool askSignIn(const QString& dir, const QString& why, SignIn& signIn);
+    void retryWaitingTrials();
     QPointer<GuidedSession> run_;
 };
 

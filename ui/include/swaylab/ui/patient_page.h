@@ -3,6 +3,8 @@
 #include <QHash>
 #include <QWidget>
 
+class QAction;
+
 #include "swaylab/storage/study.h"
 
 class QLabel;
@@ -44,11 +46,14 @@ class PatientPage : public QWidget {
     void contextMenuEvent(QContextMenuEvent* e) override;
 
   private:
+    void fill();
     void showMenu(const QPoint& globalPos);
     void askCondition(const QString& uuid);
     void askRestore();
     Study* study_ = nullptr;
     qint64 id_ = 0;
+    bool canDelete_ = true;  // the registry's role may delete and restore (a server's swaylab_admin)
+    QAction* deleteAction_ = nullptr;
     bool cm_ = true;
     QLabel *header_, *summary_;
     QTreeWidget* history_;

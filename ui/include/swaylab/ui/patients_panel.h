@@ -106,6 +106,7 @@ class PatientsPanel : public QWidget {
     bool eventFilter(QObject* o, QEvent* e) override;
 
   private:
+    void fill();
     /// Reloads when another connection (a second workstation, the CLI) has committed.
     void followStudy();
     qint64 seenVersion_ = -1;
@@ -116,6 +117,8 @@ class PatientsPanel : public QWidget {
     QTableView* table_;
     QUndoStack* undo_;
     QLabel* empty_;
+    QPushButton* delete_;
+    bool canDelete_ = true;  // the registry's role may delete (a server's swaylab_admin)
 };
 
 }  // namespace swaylab
