@@ -85,7 +85,7 @@ std::unique_ptr<Study> openStudy(const QString& dir) {
 Patient findPatient(const Study& study, const std::string& command, const std::string& value) {
     const QString v = QString::fromStdString(value);
     std::optional<Patient> found;
-    for (const Patient& pt : study.listPatients())
+    for (const Patient& pt : study.listPatients(v))  // MRN prefix: the MRN itself among them
         if (!pt.mrn.isEmpty() && pt.mrn == v) {
             if (found)
                 throw std::runtime_error(command + ": MRN " + value + " belongs to patients " +

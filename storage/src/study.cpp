@@ -106,10 +106,13 @@ void Study::openServer(const SignIn& signIn) {
                                                                    : server_->user;
         if (!role.isEmpty()) db.setUserName(role);
         if (!signIn.password.isEmpty()) db.setPassword(signIn.password);
-        db.setConnectOptions(QStringLiteral("sslmode=%1;connect_timeout=10;application_name='swaylab %2 "
-                                            "%3';options='-c client_min_messages=warning'")
-                                 .arg(server_->sslmode, workstation_)
-                                 .arg(::getpid()));
+        // The session: no notices on stderr; no JIT (it cost 0.3 s of a 0.6-s patient list, short
+        // queries gain nothing from it); sorts of a clinic's patient list in memory (32 MB).
+        db.setConnectOptions(
+            QStringLiteral("sslmode=%1;connect_timeout=10;application_name='swaylab %2 "
+                           "%3';options='-c client_min_messages=warning -c jit=off -c work_mem=32MB'")
+                .arg(server_->sslmode, workstation_)
+                .arg(::getpid()));
         if (!db.open())
             failure = "as " + (role.isEmpty() ? osUser() : role) + ": " + db.lastError().text().simplified();
     }
@@ -550,11 +553,12 @@ void Study::migrate() {
             run("CREATE TABLE pending_results (uuid TEXT PRIMARY KEY)");
         if (v < 5) {
             // v5: the workstation of each audit entry; a live MRN unique in the database itself (two
-            // workstations adding the same MRN at once); a patient's last visit from an index.
+            // workstations adding the same MRN at once); a patient's last visit from an index of the live
+            // trials (an index-only scan per patient).
             run("ALTER TABLE audit_log ADD COLUMN workstation TEXT");
             run("CREATE UNIQUE INDEX patients_mrn_live ON patients(mrn) WHERE deleted = 0 AND mrn IS NOT NULL"
                 " AND mrn <> ''");
-            run("CREATE INDEX trials_patient_time ON trials(patient_id, recorded_utc)");
+            run("CREATE INDEX trials_patient_time ON trials(patient_id, recorded_utc) WHERE deleted = 0");
         }
         if (pg) {
             run("CREATE TABLE IF NOT EXISTS registry_meta (key TEXT PRIMARY KEY, value TEXT NOT NULL)");

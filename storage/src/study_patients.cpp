@@ -102,14 +102,24 @@ std::vector<Patient> Study::listPatients(const QString& search) const {
             .replace('%', QLatin1String("\\%"))
             .replace('_', QLatin1String("\\_"));
     like += '%';
+    const QString order = pg ? QStringLiteral(" ORDER BY lower(p.name), p.id")
+                             : QStringLiteral(" ORDER BY p.name COLLATE NOCASE");
+    if (search.trimmed().isEmpty()) return selectPatients(QStringLiteral("p.deleted = 0") + order);
+    return selectPatients(
+        (pg ? QStringLiteral("p.deleted = 0 AND (lower(p.name) LIKE lower(?) OR p.mrn LIKE ?)")
+            : QStringLiteral("p.deleted = 0 AND (p.name LIKE ? OR p.mrn LIKE ?)")) +
+            order,
+        {like, like});
+}
+
+std::vector<Patient> Study::selectPatients(const QString& where, const QVariantList& args) const {
     auto q = exec(
         connection_,
         QStringLiteral("SELECT p.id, p.mrn, p.name, p.birth_date, p.sex, p.height_cm, p.mass_kg, p.notes,"
                        " p.dominant_side, (SELECT MAX(recorded_utc) FROM trials t WHERE t.patient_id = p.id"
-                       " AND t.deleted = 0) FROM patients p WHERE p.deleted = 0 AND ") +
-            (pg ? QStringLiteral("(lower(p.name) LIKE lower(?) OR p.mrn LIKE ?) ORDER BY lower(p.name), p.id")
-                : QStringLiteral("(p.name LIKE ? OR p.mrn LIKE ?) ORDER BY p.name COLLATE NOCASE")),
-        {like, like});
+                       " AND t.deleted = 0) FROM patients p WHERE ") +
+            where,
+        args);
     std::vector<Patient> out;
     while (q.next()) {
         Patient p;
@@ -226,9 +236,9 @@ std::vector<Patient> Study::deletedPatients() const {
 }
 
 std::optional<Patient> Study::patient(qint64 id) const {
-    for (const auto& p : listPatients())
-        if (p.id == id) return p;
-    return std::nullopt;
+    auto rows = selectPatients(QStringLiteral("p.deleted = 0 AND p.id = ?"), {id});
+    if (rows.empty()) return std::nullopt;
+    return rows.front();
 }
 
 }  // namespace swaylab

@@ -7,6 +7,10 @@ target_link_libraries(bench_devices PRIVATE swaylab_devices benchmark::benchmark
 if(SWAYLAB_BUILD_GUI)
   add_executable(bench_live bench_live.cpp)
   target_link_libraries(bench_live PRIVATE swaylab_ui)
+  # The registry on a throw-away PostgreSQL server: 100,000 patients, 1,000,000 trials.
+  add_executable(bench_registry_server bench_registry_server.cpp)
+  target_link_libraries(bench_registry_server PRIVATE swaylab_ui benchmark::benchmark Qt6::Sql)
+  target_include_directories(bench_registry_server PRIVATE ${CMAKE_SOURCE_DIR}/tests/support)
 endif()
 add_executable(bench_storage bench_storage.cpp)
 target_link_libraries(bench_storage PRIVATE swaylab_storage benchmark::benchmark Qt6::Sql)

@@ -246,14 +246,95 @@ void PatientDialog::reject() {
 
 // ---------------------------------------------------------------- filter
 
+bool PatientFilter::keysValid() const {
+    return sourceModel() && search_.size() == static_cast<std::size_t>(sourceModel()->rowCount()) &&
+           sortKeys_.size() == static_cast<std::size_t>(sourceModel()->columnCount());
+}
+
+bool PatientFilter::lessThan(const QModelIndex& left, const QModelIndex& right) const {
+    if (!keysValid() || left.column() != right.column()) return QSortFilterProxyModel::lessThan(left, right);
+    const auto& keys = sortKeys_[static_cast<std::size_t>(left.column())];
+    return keys[static_cast<std::size_t>(left.row())] < keys[static_cast<std::size_t>(right.row())];
+}
+
 bool PatientFilter::filterAcceptsRow(int row, const QModelIndex& parent) const {
     const QString& q = query_;
     if (q.isEmpty()) return true;
+    if (keysValid()) return search_[static_cast<std::size_t>(row)].contains(q);
     for (int c : {PatientsPanel::Name, PatientsPanel::Mrn})
         if (sourceModel()->index(row, c, parent).data().toString().contains(q, Qt::CaseInsensitive))
             return true;
     return false;
 }
+
+// ---------------------------------------------------------------- the list's model
+
+// The live patients as table rows (name, MRN, born, sex, last visit); dates shown in the locale's
+// short form, sorted by their ISO text (kSortRole); the id under Qt::UserRole of the name. A plain
+// table model over the registry's rows: a clinic's 100,000 patients cost no item objects.
+class PatientTableModel : public QAbstractTableModel {
+  public:
+    using QAbstractTableModel::QAbstractTableModel;
+    void setPatients(std::vector<Patient> rows) {
+        beginResetModel();
+        rows_ = std::move(rows);
+        endResetModel();
+    }
+    const std::vector<Patient>& patients() const { return rows_; }
+    int rowCount(const QModelIndex& parent = {}) const override {
+        return parent.isValid() ? 0 : static_cast<int>(rows_.size());
+    }
+    int columnCount(const QModelIndex& parent = {}) const override {
+        return parent.isValid() ? 0 : PatientsPanel::ColumnCount;
+    }
+    static QString sortText(const Patient& p, int column) {
+        switch (column) {
+            case PatientsPanel::Name:
+                return p.name;
+            case PatientsPanel::Mrn:
+                return p.mrn;
+            case PatientsPanel::BirthDate:
+                return p.birth_date;
+            case PatientsPanel::Sex:
+                return p.sex;
+            default:
+                return p.last_visit;
+        }
+    }
+    QVariant data(const QModelIndex& index, int role) const override {
+        if (!index.isValid() || index.row() >= rowCount()) return {};
+        const Patient& p = rows_[static_cast<std::size_t>(index.row())];
+        const int c = index.column();
+        if (role == Qt::UserRole && c == PatientsPanel::Name) return p.id;
+        if (role == kSortRole) return sortText(p, c);
+        if (role != Qt::DisplayRole && role != Qt::ToolTipRole) return {};
+        if (c == PatientsPanel::BirthDate || c == PatientsPanel::LastVisit) {
+            const QString iso = sortText(p, c);
+            const QDate d = QDate::fromString(iso.left(10), Qt::ISODate);
+            return d.isValid() ? QLocale().toString(d, QLocale::ShortFormat) : iso;
+        }
+        return sortText(p, c);
+    }
+    QVariant headerData(int section, Qt::Orientation o, int role) const override {
+        if (o != Qt::Horizontal || role != Qt::DisplayRole)
+            return QAbstractTableModel::headerData(section, o, role);
+        switch (section) {
+            case PatientsPanel::Name:
+                return PatientsPanel::tr("Name");
+            case PatientsPanel::Mrn:
+                return PatientsPanel::tr("MRN");
+            case PatientsPanel::BirthDate:
+                return PatientsPanel::tr("Born");
+            case PatientsPanel::Sex:
+                return PatientsPanel::tr("Sex");
+            default:
+                return PatientsPanel::tr("Last visit");
+        }
+    }
+
+  private:
+    std::vector<Patient> rows_;
+};
 
 // ---------------------------------------------------------------- undo commands
 
@@ -326,8 +407,7 @@ class DeletePatient : public QUndoCommand {
 
 PatientsPanel::PatientsPanel(QWidget* parent) : QWidget(parent) {
     setObjectName("patientsPanel");
-    model_ = new QStandardItemModel(0, ColumnCount, this);
-    model_->setHorizontalHeaderLabels({tr("Name"), tr("MRN"), tr("Born"), tr("Sex"), tr("Last visit")});
+    model_ = new PatientTableModel(this);
     proxy_ = new PatientFilter(this);
     proxy_->setSourceModel(model_);
     proxy_->setSortCaseSensitivity(Qt::CaseInsensitive);
@@ -418,32 +498,29 @@ void PatientsPanel::reload() {
 void PatientsPanel::fill() {
     const qint64 keep = selectedPatientId();
     if (!study_) {
-        model_->removeRows(0, model_->rowCount());
+        model_->setPatients({});
         empty_->setText(tr("No study is open. Use File ▸ New study or File ▸ Open study."));
         empty_->show();
         return;
     }
     // Read first: a registry that cannot be read now leaves the list as it was.
     const qint64 version = study_->dataVersion();
-    const std::vector<Patient> patients = study_->listPatients();
+    std::vector<Patient> patients = study_->listPatients();
     seenVersion_ = version;
-    model_->removeRows(0, model_->rowCount());
-    auto item = [](const QString& text, const QString& sortKey) {
-        auto* it = new QStandardItem(text);
-        it->setData(sortKey, kSortRole);
-        return it;
-    };
-    auto date = [&](const QString& iso) {
-        const QDate d = QDate::fromString(iso.left(10), Qt::ISODate);
-        return item(d.isValid() ? QLocale().toString(d, QLocale::ShortFormat) : iso, iso);
-    };
+    // The rows' search and sort keys first, then the rows: the filter compares the keys.
+    std::vector<QString> searchText;
+    std::vector<std::vector<QString>> sortKeys(ColumnCount);
+    searchText.reserve(patients.size());
+    for (auto& k : sortKeys) k.reserve(patients.size());
     for (const auto& p : patients) {
-        QList<QStandardItem*> row;
-        auto* name = item(p.name, p.name);
-        name->setData(p.id, Qt::UserRole);
-        row << name << item(p.mrn, p.mrn) << date(p.birth_date) << item(p.sex, p.sex) << date(p.last_visit);
-        model_->appendRow(row);
+        for (int c = 0; c < ColumnCount; ++c)
+            sortKeys[static_cast<std::size_t>(c)].push_back(PatientTableModel::sortText(p, c).toCaseFolded());
+        searchText.push_back((p.name + QLatin1Char('\n') + p.mrn).toCaseFolded());
     }
+    proxy_->setSourceModel(nullptr);
+    proxy_->setKeys(std::move(searchText), std::move(sortKeys));
+    model_->setPatients(std::move(patients));
+    proxy_->setSourceModel(model_);
     empty_->setText(model_->rowCount() == 0 ? tr("No patients yet: press New… to add the first.")
                                             : QString());
     empty_->setVisible(model_->rowCount() == 0);

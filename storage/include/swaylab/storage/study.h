@@ -177,6 +177,8 @@ class Study {
                           std::vector<std::string>* errors = nullptr);
 
   private:
+    // The patients matching an SQL condition (and ORDER BY) on patients p, with their last visit.
+    std::vector<Patient> selectPatients(const QString& where, const QVariantList& args = {}) const;
     // The trial rows matching an SQL condition (and ORDER BY) on the trials table.
     std::vector<TrialRow> selectTrials(const QString& where, const QVariantList& args = {}) const;
     /// Writes (or replaces) the registry row of one trial file, and its patient if missing.

@@ -60,15 +60,26 @@ class PatientFilter : public QSortFilterProxyModel {
   public:
     using QSortFilterProxyModel::QSortFilterProxyModel;
     void setQuery(const QString& q) {
-        query_ = q.trimmed();
+        query_ = q.trimmed().toCaseFolded();
         invalidateFilter();
+    }
+    /// For each source row, its search text (name and MRN) and its sort key per column, case-folded,
+    /// given with the rows: searching and sorting a clinic's 100,000 patients compare these instead
+    /// of asking the model (used while their count is the model's).
+    void setKeys(std::vector<QString> searchText, std::vector<std::vector<QString>> sortKeys) {
+        search_ = std::move(searchText);
+        sortKeys_ = std::move(sortKeys);
     }
 
   protected:
     bool filterAcceptsRow(int row, const QModelIndex& parent) const override;
+    bool lessThan(const QModelIndex& left, const QModelIndex& right) const override;
 
   private:
-    QString query_;
+    bool keysValid() const;
+    QString query_;  // case-folded
+    std::vector<QString> search_;
+    std::vector<std::vector<QString>> sortKeys_;  // [column][row]
 };
 
 class PatientsPanel : public QWidget {
@@ -111,7 +122,7 @@ class PatientsPanel : public QWidget {
     void followStudy();
     qint64 seenVersion_ = -1;
     Study* study_ = nullptr;
-    QStandardItemModel* model_;
+    class PatientTableModel* model_;
     PatientFilter* proxy_;
     QLineEdit* search_;
     QTableView* table_;
