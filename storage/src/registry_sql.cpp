@@ -261,7 +261,7 @@ QString ddl(const QString& conn, QString sql) {
     return sql;
 }
 
-Transaction::Transaction(const QString& conn) : conn_(conn) {
+Transaction::Transaction(const QString& conn, Isolation isolation) : conn_(conn) {
     QSqlDatabase db = QSqlDatabase::database(conn_, false);
     if (!db.transaction()) {
         const QString why = oneLine(db.lastError());
@@ -276,7 +276,9 @@ Transaction::Transaction(const QString& conn) : conn_(conn) {
     }
     if (isServer(conn_)) {
         try {
-            exec(conn_, QStringLiteral("SET TRANSACTION ISOLATION LEVEL SERIALIZABLE"));
+            exec(conn_, isolation == Isolation::Serializable
+                            ? QStringLiteral("SET TRANSACTION ISOLATION LEVEL SERIALIZABLE")
+                            : QStringLiteral("SET TRANSACTION ISOLATION LEVEL READ COMMITTED"));
         } catch (...) {
             db.rollback();
             std::lock_guard g(mapMutex);

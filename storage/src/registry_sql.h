@@ -54,9 +54,11 @@ QString ddl(const QString& conn, QString sql);
 /// A registry transaction, SERIALIZABLE on a server: committed by commit(), which throws when it
 /// could not be written (a full disk, a read-only or damaged file, a lost server), so that nothing
 /// is reported done that is not stored; rolled back when it goes out of scope uncommitted.
+enum class Isolation { Serializable, ReadCommitted };
+
 class Transaction {
   public:
-    explicit Transaction(const QString& conn);
+    explicit Transaction(const QString& conn, Isolation isolation = Isolation::Serializable);
     ~Transaction();
     Transaction(const Transaction&) = delete;
     Transaction& operator=(const Transaction&) = delete;
@@ -71,11 +73,11 @@ class Transaction {
 /// before the commit, waits (50 ms, doubling) and runs it again, up to 7 times. `body` must touch
 /// nothing but the registry (it may run more than once). Returns what `body` returns.
 template <class F>
-auto write(const QString& conn, F&& body) -> decltype(body()) {
+auto write(const QString& conn, F&& body, Isolation isolation = Isolation::Serializable) -> decltype(body()) {
     constexpr int kTries = 7;
     for (int attempt = 1;; ++attempt) {
         try {
-            Transaction tx(conn);
+            Transaction tx(conn, isolation);
             if constexpr (std::is_void_v<decltype(body())>) {
                 body();
                 tx.commit();

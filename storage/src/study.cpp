@@ -287,7 +287,7 @@ namespace {
 constexpr qint64 kBatchLockKey = 0x53574C42;
 }  // namespace
 
-BatchLock::BatchLock(const Study& study, const QString& what) {
+BatchLock::BatchLock(const Study& study, const QString& what, bool shared) {
     if (!isServer(study.connection_)) {
         *this = BatchLock(study.dir(), what);
         return;
@@ -307,7 +307,10 @@ BatchLock::BatchLock(const Study& study, const QString& what) {
     }
     registry::setDescription(connection_, where);
     try {
-        auto q = exec(connection_, QStringLiteral("SELECT pg_try_advisory_lock(?)"), {kBatchLockKey});
+        auto q = exec(connection_,
+                      shared ? QStringLiteral("SELECT pg_try_advisory_lock_shared(?)")
+                             : QStringLiteral("SELECT pg_try_advisory_lock(?)"),
+                      {kBatchLockKey});
         if (q.next() && q.value(0).toBool()) return;
         QString who = QStringLiteral("unknown");
         auto h = exec(connection_,
@@ -559,6 +562,11 @@ void Study::migrate() {
             run("CREATE UNIQUE INDEX patients_mrn_live ON patients(mrn) WHERE deleted = 0 AND mrn IS NOT NULL"
                 " AND mrn <> ''");
             run("CREATE INDEX trials_patient_time ON trials(patient_id, recorded_utc) WHERE deleted = 0");
+            // The trials a re-analysis spread over workstations has still to do (a server's registry;
+            // taken_by and taken_utc: the workstation working on it, since when).
+            run("CREATE TABLE work_queue (uuid TEXT PRIMARY KEY, taken_by TEXT, taken_utc TEXT)");
+            run("CREATE TABLE work_job (id INTEGER PRIMARY KEY CHECK (id = 1), conventions TEXT NOT NULL,"
+                " started_by TEXT, started_utc TEXT)");
         }
         if (pg) {
             run("CREATE TABLE IF NOT EXISTS registry_meta (key TEXT PRIMARY KEY, value TEXT NOT NULL)");
@@ -631,6 +639,16 @@ QString summaryJson(const std::vector<std::pair<std::string, std::optional<doubl
 }
 const char* kSummaryIds[] = {"cop.ellipse_area_95", "cop.mean_velocity", "cop.mean_power_frequency",
                              "cop.path_length", "com.equilibrium_score"};
+// Re-analyses one trial file with `opt` and rewrites its results atomically; its new registry
+// summary (JSON).
+QString reanalyzeFile(const QString& path, const AnalysisOptions& opt) {
+    TrialFileContents c = readTrialFile(path.toStdString(), false, TrialSource::OwnStudy);
+    const TrialResult r = analyze(c.recording, opt);
+    rewriteTrialResults(path.toStdString(), c.recording, c.info, r);
+    std::vector<std::pair<std::string, std::optional<double>>> sum;
+    for (const char* id : kSummaryIds) sum.emplace_back(id, r.measures.value(id));
+    return summaryJson(sum);
+}
 // The registry's summary of a trial, from the results stored in its file.
 QString summaryOfFile(const TrialFileContents& c) {
     std::vector<std::pair<std::string, std::optional<double>>> sum;
@@ -749,6 +767,7 @@ void Study::resyncPendingResults() {
 std::size_t Study::reanalyze(const AnalysisOptions& opt,
                              const std::function<bool(std::size_t, std::size_t)>& progress,
                              std::vector<std::string>* errors) {
+    if (isServer(connection_)) return reanalyzeFromQueue(opt, progress, errors);
     const BatchLock lock(*this, QStringLiteral("a re-analysis"));
     const auto rows = listTrials();
     std::size_t done = 0;
@@ -801,12 +820,7 @@ std::size_t Study::reanalyze(const AnalysisOptions& opt,
         std::optional<std::pair<QString, QString>> row;
         std::string error;
         try {
-            TrialFileContents c = readTrialFile(path.toStdString(), false, TrialSource::OwnStudy);
-            const TrialResult r = analyze(c.recording, opt);
-            rewriteTrialResults(path.toStdString(), c.recording, c.info, r);
-            std::vector<std::pair<std::string, std::optional<double>>> sum;
-            for (const char* id : kSummaryIds) sum.emplace_back(id, r.measures.value(id));
-            row.emplace(rows[i].uuid, summaryJson(sum));
+            row.emplace(rows[i].uuid, reanalyzeFile(path, opt));
         } catch (const std::exception& e) {
             error = e.what();
         }
@@ -848,6 +862,111 @@ std::size_t Study::reanalyze(const AnalysisOptions& opt,
     if (progress) progress(rows.size(), rows.size());
     audit(QStringLiteral("reanalyze"), QStringLiteral("trials"), QString::number(done),
           QStringLiteral("%1 trial(s)").arg(done));
+    return done;
+}
+
+std::size_t Study::reanalyzeFromQueue(const AnalysisOptions& opt,
+                                      const std::function<bool(std::size_t, std::size_t)>& progress,
+                                      std::vector<std::string>* errors) {
+    // Shared: every workstation of this re-analysis at once; an export or a rebuild excluded.
+    const BatchLock lock(*this, QStringLiteral("a re-analysis"), true);
+    QStringList described;
+    for (const auto& [k, v] : opt.conventions.describe())
+        described << QString::fromStdString(k) + "=" + QString::fromStdString(v);
+    const QString job = described.join(QLatin1Char(';'));
+    // Join the re-analysis under way, or start one: every live trial queued.
+    const qint64 total = registry::write(connection_, [&] {
+        auto q = exec(connection_, QStringLiteral("SELECT conventions FROM work_job"));
+        if (q.next()) {
+            if (q.value(0).toString() != job)
+                throw StorageError((dir_ +
+                                    ": another workstation's re-analysis with other conventions is under "
+                                    "way; join it with the same options, or wait for it to finish")
+                                       .toStdString());
+        } else {
+            exec(connection_,
+                 QStringLiteral(
+                     "INSERT INTO work_job (id, conventions, started_by, started_utc) VALUES (1, ?, ?, ?)"),
+                 {job, workstation_, QDateTime::currentDateTimeUtc().toString(Qt::ISODate)});
+            exec(connection_, QStringLiteral("DELETE FROM work_queue"));
+            exec(connection_,
+                 QStringLiteral("INSERT INTO work_queue (uuid) SELECT uuid FROM trials WHERE deleted = 0"));
+            audit(QStringLiteral("reanalyze-start"), QStringLiteral("trials"), {}, job);
+        }
+        auto n = exec(connection_, QStringLiteral("SELECT COUNT(*) FROM work_queue"));
+        return n.next() ? n.value(0).toLongLong() : 0;
+    });
+    constexpr int kTake = 8;  // trials taken at a time: a few seconds of work, then committed
+    const auto stale = [] {   // a claim older than this is a dead workstation's: taken again
+        return QDateTime::currentDateTimeUtc().addSecs(-600).toString(Qt::ISODate);
+    };
+    std::size_t done = 0;
+    bool cancelled = false;
+    for (;;) {
+        QStringList taken;
+        registry::write(
+            connection_,
+            [&] {
+                taken.clear();
+                auto q =
+                    exec(connection_,
+                         QStringLiteral(
+                             "UPDATE work_queue SET taken_by = ?, taken_utc = ? WHERE uuid IN (SELECT "
+                             "uuid FROM work_queue WHERE taken_by IS NULL OR taken_utc < ? ORDER BY uuid "
+                             "LIMIT %1 FOR UPDATE SKIP LOCKED) RETURNING uuid")
+                             .arg(kTake),
+                         {workstation_, QDateTime::currentDateTimeUtc().toString(Qt::ISODate), stale()});
+                while (q.next()) taken << q.value(0).toString();
+            },
+            registry::Isolation::ReadCommitted);
+        if (taken.isEmpty()) break;
+        // The files on the thread pool (reading and rewriting take the HDF5 lock, the analyses run
+        // in parallel); the summaries and the queue in one transaction on this thread.
+        struct Outcome {
+            QString uuid, summary, error;
+        };
+        const QList<Outcome> outcomes =
+            QtConcurrent::blockingMapped(workPool(), taken, [&](const QString& uuid) -> Outcome {
+                try {
+                    return {uuid, reanalyzeFile(trialPath(uuid), opt), {}};
+                } catch (const std::exception& e) {
+                    return {uuid, {}, QString::fromStdString(e.what())};
+                }
+            });
+        registry::write(connection_, [&] {
+            for (const Outcome& o : outcomes) {
+                if (o.error.isEmpty())
+                    exec(connection_, QStringLiteral("UPDATE trials SET summary_json = ? WHERE uuid = ?"),
+                         {o.summary, o.uuid});
+                exec(connection_, QStringLiteral("DELETE FROM work_queue WHERE uuid = ?"), {o.uuid});
+            }
+        });
+        for (const Outcome& o : outcomes) {
+            if (o.error.isEmpty())
+                ++done;
+            else if (errors)
+                errors->push_back(o.error.toStdString());
+        }
+        auto left = exec(connection_, QStringLiteral("SELECT COUNT(*) FROM work_queue"));
+        const qint64 remaining = left.next() ? left.value(0).toLongLong() : 0;
+        if (progress &&
+            !progress(static_cast<std::size_t>(total - remaining), static_cast<std::size_t>(total))) {
+            cancelled = true;
+            break;
+        }
+    }
+    // The last workstation out closes the job; a cancelled one leaves the rest to the others (or
+    // to the next `batch --reanalyze` with the same options).
+    registry::write(connection_, [&] {
+        if (!cancelled)
+            exec(connection_,
+                 QStringLiteral("DELETE FROM work_job WHERE NOT EXISTS (SELECT 1 FROM work_queue)"));
+        audit(QStringLiteral("reanalyze"), QStringLiteral("trials"), QString::number(done),
+              QStringLiteral("%1 trial(s) on %2%3")
+                  .arg(done)
+                  .arg(workstation_, cancelled ? " (cancelled)" : ""));
+    });
+    if (progress && !cancelled) progress(static_cast<std::size_t>(total), static_cast<std::size_t>(total));
     return done;
 }
 

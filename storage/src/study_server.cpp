@@ -35,7 +35,11 @@ void Study::setUpServerRoles() {
     exec(connection_, QStringLiteral("GRANT swaylab_admin TO CURRENT_USER"));
     for (const char* t : kTables)
         exec(connection_, QStringLiteral("ALTER TABLE %1 OWNER TO swaylab_admin").arg(QLatin1String(t)));
-    exec(connection_, QStringLiteral("ALTER TABLE registry_meta OWNER TO swaylab_admin"));
+    for (const char* t : {"registry_meta", "work_queue", "work_job"})
+        exec(connection_, QStringLiteral("ALTER TABLE %1 OWNER TO swaylab_admin").arg(QLatin1String(t)));
+    // A re-analysis spread over workstations: its queue and its conventions.
+    exec(connection_,
+         QStringLiteral("GRANT SELECT, INSERT, UPDATE, DELETE ON work_queue, work_job TO swaylab_examiner"));
     exec(connection_, QStringLiteral("GRANT USAGE ON SCHEMA public TO swaylab_examiner"));
     exec(connection_, QStringLiteral("GRANT SELECT ON ALL TABLES IN SCHEMA public TO swaylab_examiner"));
     exec(connection_, QStringLiteral("GRANT USAGE ON ALL SEQUENCES IN SCHEMA public TO swaylab_examiner"));

@@ -20,6 +20,6 @@ set_tests_properties(tst_app_cli_postgresql PROPERTIES LABELS postgresql TIMEOUT
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;SWAYLAB_TEST_REGISTRY=postgresql;SWAYLAB_SEPARATE_TESTS=bdsImportAndAnalyze"
   SKIP_REGULAR_EXPRESSION "SKIP   : TestCli::initTestCase")
 # Several workstations on one study with its registry on a throw-away PostgreSQL 15 server.
-swaylab_test(tst_app_clinic_network tst_clinic_network.cpp Qt6::Core Qt6::Sql)
+swaylab_test(tst_app_clinic_network tst_clinic_network.cpp swaylab_storage Qt6::Sql)
 add_dependencies(tst_app_clinic_network swaylab-cli)
 set_tests_properties(tst_app_clinic_network PROPERTIES LABELS postgresql SKIP_REGULAR_EXPRESSION "SKIP   : ")

@@ -9,12 +9,15 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QSet>
+#include <QSqlQuery>
 #include <QTemporaryDir>
 #include <QtTest>
 #include <memory>
 
 #include "pg_cluster.h"
+#include "swaylab/storage/trial_file.h"
 
 namespace {
 struct Run {
@@ -63,10 +66,11 @@ class TestClinicNetwork : public QObject {
     QTemporaryDir files_;
     QString trialFile_;
 
-    QString newStudy(const QString& name) {
+    QString newStudy(const QString& name, QString* database = nullptr) {
         const QString s = files_.filePath(name);
-        const Run r =
-            cli("admin", {"study", "init", "--study", s, "--registry", pg_->url(pg_->createDatabase())});
+        const QString db = pg_->createDatabase();
+        if (database) *database = db;
+        const Run r = cli("admin", {"study", "init", "--study", s, "--registry", pg_->url(db)});
         if (r.code != 0) qWarning("%s", r.err.constData());
         return r.code == 0 ? s : QString();
     }
@@ -260,6 +264,60 @@ class TestClinicNetwork : public QObject {
                  info.out.constData());
         QCOMPARE(cli("room-a", {"patients", "--study", s, "delete", add.out.trimmed()}).code,
                  0);  // the owner
+    }
+
+    // batch --reanalyze on two workstations at once: they share the study's trials through the
+    // queue in the database (each trial once), and every trial file ends with the new conventions.
+    void aReanalysisIsSharedByTwoWorkstations() {
+        QString db;
+        const QString s = newStudy("shared-batch", &db);
+        QVERIFY(!s.isEmpty());
+        QCOMPARE(cli("room-a", {"patients", "--study", s, "add", "--name", "B", "--mrn", "B-1", "--height-cm",
+                                "170", "--mass-kg", "70"})
+                     .code,
+                 0);
+        QStringList args{"import", "--study", s, "--patient", "B-1", "--condition", "eo-firm"};
+        const int n = 80;
+        for (int i = 0; i < n; ++i) args << trialFile_;
+        QCOMPARE(cli("room-a", args).code, 0);
+        QList<QProcess*> procs;
+        for (const QString ws : {"room-a", "room-b"}) {
+            auto* p = new QProcess(this);
+            p->setProcessEnvironment(envFor(ws));
+            p->start(SWAYLAB_CLI, {"batch", "--study", s, "--reanalyze", "--preset", "prieto1996"});
+            procs << p;
+        }
+        int sum = 0;
+        QList<int> each;
+        for (QProcess* p : procs) {
+            QVERIFY(p->waitForFinished(300000));
+            const QByteArray out = p->readAllStandardOutput();
+            QVERIFY2(p->exitCode() == 0, p->readAllStandardError().constData());
+            const QRegularExpressionMatch m =
+                QRegularExpression("re-analysed (\\d+) trial").match(QString::fromUtf8(out));
+            QVERIFY2(m.hasMatch(), out.constData());
+            each << m.captured(1).toInt();
+            sum += each.back();
+        }
+        qInfo("re-analysis of %d trials: room-a %d, room-b %d", n, each[0], each[1]);
+        QCOMPARE(sum, n);  // each trial once
+        QVERIFY2(each[0] > 0 && each[1] > 0,
+                 qPrintable(QString("room-a %1, room-b %2").arg(each[0]).arg(each[1])));
+        QSqlDatabase c = pg_->connection(db);
+        QSqlQuery q(c);
+        QVERIFY(q.exec("SELECT (SELECT COUNT(*) FROM work_queue), (SELECT COUNT(*) FROM work_job)") &&
+                q.next());
+        QCOMPARE(q.value(0).toInt(), 0);
+        QCOMPARE(q.value(1).toInt(), 0);
+        QVERIFY(q.exec("SELECT COUNT(DISTINCT workstation) FROM audit_log WHERE action = 'reanalyze'") &&
+                q.next());
+        QCOMPARE(q.value(0).toInt(), 2);
+        for (const QString& f : QDir(s + "/trials").entryList({"*.h5"}, QDir::Files)) {
+            const auto tf = swaylab::readTrialFile((s + "/trials/" + f).toStdString());
+            bool prieto = false;
+            for (const auto& [k, v] : tf.conventions) prieto |= (k == "preset" && v == "prieto1996");
+            QVERIFY2(prieto, qPrintable(f));
+        }
     }
 
     // study migrate: an SQLite study moves to the server; the report of a patient is the same

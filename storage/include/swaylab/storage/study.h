@@ -171,7 +171,10 @@ class Study {
     /// cannot be read are listed in `errors` and skipped.
     std::size_t rebuildIndex(std::vector<std::string>* errors = nullptr);
     /// Re-analyses every trial with `opt`, rewriting each file's results atomically and its summary.
-    /// `progress(done, total)` may return false to cancel. Returns the number re-analysed.
+    /// `progress(done, total)` may return false to cancel. Returns the number re-analysed (here).
+    /// With the registry on a server, every workstation running it with the same conventions
+    /// shares the work: the trials are taken from a queue in the database (work_queue), so that a
+    /// million-trial re-analysis scales with the machines.
     std::size_t reanalyze(const AnalysisOptions& opt,
                           const std::function<bool(std::size_t, std::size_t)>& progress = {},
                           std::vector<std::string>* errors = nullptr);
@@ -184,6 +187,11 @@ class Study {
     /// Writes (or replaces) the registry row of one trial file, and its patient if missing.
     bool indexTrialFile(const QString& path, std::vector<std::string>* errors);
     void migrate();
+    /// reanalyze() with the registry on a server: this workstation joins (or starts) the study's
+    /// re-analysis and takes its trials from the queue table, a few at a time, beside the others.
+    std::size_t reanalyzeFromQueue(const AnalysisOptions& opt,
+                                   const std::function<bool(std::size_t, std::size_t)>& progress,
+                                   std::vector<std::string>* errors);
     void openServer(const SignIn& signIn);
     void openSqlite();
     void setUpServerRoles();
@@ -208,7 +216,9 @@ class Study {
 class BatchLock {
   public:
     BatchLock(const QString& studyDir, const QString& what);
-    BatchLock(const Study& study, const QString& what);
+    /// `shared`: several holders at once (the workstations of one re-analysis on a server), none
+    /// beside an exclusive holder.
+    BatchLock(const Study& study, const QString& what, bool shared = false);
     ~BatchLock();
     BatchLock(const BatchLock&) = delete;
     BatchLock& operator=(const BatchLock&) = delete;
