@@ -1992,6 +1992,58 @@
         <source>The study's device settings were not saved: %1</source>
         <translation>Le impostazioni dei dispositivi dello studio non sono state salvate: %1</translation>
     </message>
+    <message>
+        <source>Sign in to the registry</source>
+        <translation>Accesso al registro</translation>
+    </message>
+    <message>
+        <source>The study %1 keeps its registry on %2.
+%3</source>
+        <translation>Lo studio %1 tiene il registro su %2.
+%3</translation>
+    </message>
+    <message>
+        <source>a server</source>
+        <translation>un server</translation>
+    </message>
+    <message>
+        <source>&amp;Role:</source>
+        <translation>&amp;Ruolo:</translation>
+    </message>
+    <message>
+        <source>&amp;Password:</source>
+        <translation>&amp;Password:</translation>
+    </message>
+    <message>
+        <source>Registry: %1:%2/%3</source>
+        <translation>Registro: %1:%2/%3</translation>
+    </message>
+    <message>
+        <source> · %1 (%2)</source>
+        <translation> · %1 (%2)</translation>
+    </message>
+    <message>
+        <source>admin</source>
+        <translation>amministratore</translation>
+    </message>
+    <message>
+        <source>examiner</source>
+        <translation>esaminatore</translation>
+    </message>
+    <message numerus="yes">
+        <source> · %n trial(s) kept locally, registered when the server is back</source>
+        <translation>
+            <numerusform> · %n prova/e conservata/e in locale, registrata/e quando il server torna disponibile</numerusform><numerusform> · %n prova/e conservata/e in locale, registrata/e quando il server torna disponibile</numerusform></translation>
+    </message>
+    <message>
+        <source>The registry server cannot be reached: %1</source>
+        <translation>Il server del registro non è raggiungibile: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n trial(s) recorded while the server was down are now registered.</source>
+        <translation>
+            <numerusform>%n prova/e registrata/e mentre il server era fuori servizio ora è/sono nel registro.</numerusform><numerusform>%n prova/e registrata/e mentre il server era fuori servizio ora è/sono nel registro.</numerusform></translation>
+    </message>
 </context>
 <context>
     <name>swaylab::PatientDialog</name>
@@ -2259,6 +2311,10 @@
         <source>Rejected: %1</source>
         <translation>Rifiutata: %1</translation>
     </message>
+    <message>
+        <source>&lt;i&gt;The registry cannot be read now: %1&lt;/i&gt;</source>
+        <translation>&lt;i&gt;Il registro non può essere letto ora: %1&lt;/i&gt;</translation>
+    </message>
 </context>
 <context>
     <name>swaylab::PatientsPanel</name>
@@ -2353,6 +2409,10 @@
     <message>
         <source>Delete %1 (MRN %2)? The patient and the trials are hidden from the lists; the files stay in the study, and Edit ▸ Undo brings them back.</source>
         <translation>Eliminare %1 (MRN %2)? Il paziente e le prove non compaiono più negli elenchi; i file restano nello studio e Modifica ▸ Annulla li ripristina.</translation>
+    </message>
+    <message>
+        <source>The registry cannot be read now: %1</source>
+        <translation>Il registro non può essere letto ora: %1</translation>
     </message>
 </context>
 <context>
