@@ -263,12 +263,21 @@ bool MainWindow::askSignIn(const QString& dir, const QString& why, SignIn& signI
         server = readRegistryConf(dir);
     } catch (const std::exception&) {
     }
+    // The server's refusal without the server's name (said just before it).
+    QString refusal = why;
+    if (server && refusal.startsWith(server->describe() + ": "))
+        refusal = refusal.mid(server->describe().size() + 2);
     auto* what = new QLabel(tr("The study %1 keeps its registry on %2.\n%3")
-                                .arg(dir, server ? server->describe() : tr("a server"), why),
+                                .arg(dir, server ? server->describe() : tr("a server"), refusal),
                             &d);
     what->setWordWrap(true);
     form->addRow(what);
-    auto* role = new QLineEdit(signIn.role.isEmpty() && server ? server->user : signIn.role, &d);
+    // The role last tried: the sign-in's, else PGUSER's, else registry.conf's.
+    const QString tried = !signIn.role.isEmpty()                ? signIn.role
+                          : qEnvironmentVariableIsSet("PGUSER") ? qEnvironmentVariable("PGUSER")
+                          : server                              ? server->user
+                                                                : QString();
+    auto* role = new QLineEdit(tried, &d);
     role->setObjectName("signInRole");
     auto* password = new QLineEdit(&d);
     password->setObjectName("signInPassword");
