@@ -209,7 +209,7 @@ QString patientPseudonym(const Study& study, qint64 patientId) {
 
 ExportSummary exportStudy(const Study& study, const QString& out, const ExportOptions& opt,
                           const std::function<bool(std::size_t, std::size_t)>& progress) {
-    const BatchLock lock(study.dir(), QStringLiteral("an export"));
+    const BatchLock lock(study, QStringLiteral("an export"));
     ExportSummary sum;
     if (!QDir().mkpath(out + QStringLiteral("/trials")))
         throw StorageError((out + ": cannot create the export folder").toStdString());
