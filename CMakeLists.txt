@@ -94,7 +94,9 @@ data, trends and a PDF report.
 
 swaylab is the workstation; swaylab-cli does everything headless.")
 # Plugins the programs load at run time, which the shared-library scan cannot see: the SQLite
-# driver of the study registry. (The xcb platform and the SVG icon engine come with libqt6gui6
-# and libqt6svg6.)
+# driver of the study registry, and (recommended: a clinic network's registry on a server,
+# docs/clinic-network.md) the PostgreSQL driver. (The xcb platform and the SVG icon engine come
+# with libqt6gui6 and libqt6svg6.)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "libqt6sql6-sqlite")
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libqt6sql6-psql")
 include(CPack)
