@@ -75,6 +75,22 @@ class TestClinicNetwork : public QObject {
         return r.code == 0 ? s : QString();
     }
 
+    // A new study on the server with one patient (name and MRN `mrn`), added by room-a.
+    QString studyWithPatient(const QString& name, const QString& mrn, QString* database = nullptr) {
+        const QString s = newStudy(name, database);
+        if (s.isEmpty()) return s;
+        const Run r = cli("room-a", {"patients", "--study", s, "add", "--name", mrn, "--mrn", mrn,
+                                     "--height-cm", "170", "--mass-kg", "70"});
+        return r.code == 0 ? s : QString();
+    }
+    // `record` of a quiet stance of `seconds` by room-a, started and recording.
+    bool startRecording(QProcess& rec, const QString& s, const QString& mrn, int seconds) {
+        rec.setProcessEnvironment(envFor("room-a"));
+        rec.start(SWAYLAB_CLI, {"record", "--study", s, "--patient", mrn, "--protocol", "quiet-stance",
+                                "--duration", QString::number(seconds)});
+        return rec.waitForReadyRead(20000) && rec.readLine().startsWith("recording ");
+    }
+
   private slots:
     void initTestCase() {
         if (const QString why = swaylab::test::PgCluster::unavailableReason(); !why.isEmpty())
@@ -161,18 +177,10 @@ class TestClinicNetwork : public QObject {
     // its journal alone (it may be recording on an NFS mount where flock means nothing); the killed
     // one, opening the study again, recovers it. A SIGKILL mid-import leaves no row without a file.
     void aKilledWorkstationsJournalIsRecoveredByItAlone() {
-        const QString s = newStudy("killed");
+        const QString s = studyWithPatient("killed", "K-1");
         QVERIFY(!s.isEmpty());
-        QCOMPARE(cli("room-a", {"patients", "--study", s, "add", "--name", "K", "--mrn", "K-1", "--height-cm",
-                                "170", "--mass-kg", "70"})
-                     .code,
-                 0);
         QProcess rec;
-        rec.setProcessEnvironment(envFor("room-a"));
-        rec.start(SWAYLAB_CLI, {"record", "--study", s, "--patient", "K-1", "--protocol", "quiet-stance",
-                                "--duration", "20"});
-        QVERIFY(rec.waitForReadyRead(20000));
-        QVERIFY(rec.readLine().startsWith("recording "));
+        QVERIFY(startRecording(rec, s, "K-1", 20));
         QTest::qSleep(1500);
         ::kill(static_cast<pid_t>(rec.processId()), SIGKILL);
         QVERIFY(rec.waitForFinished(5000));
@@ -211,17 +219,10 @@ class TestClinicNetwork : public QObject {
     // The server stops during a recording: the trial is kept (file and journal), the command says
     // so and fails; after the restart the same workstation registers it.
     void serverStoppedDuringARecording() {
-        const QString s = newStudy("down");
+        const QString s = studyWithPatient("down", "D-1");
         QVERIFY(!s.isEmpty());
-        QCOMPARE(cli("room-a", {"patients", "--study", s, "add", "--name", "D", "--mrn", "D-1", "--height-cm",
-                                "170", "--mass-kg", "70"})
-                     .code,
-                 0);
         QProcess rec;
-        rec.setProcessEnvironment(envFor("room-a"));
-        rec.start(SWAYLAB_CLI, {"record", "--study", s, "--patient", "D-1", "--protocol", "quiet-stance",
-                                "--duration", "3"});
-        QVERIFY(rec.waitForReadyRead(20000));
+        QVERIFY(startRecording(rec, s, "D-1", 3));
         pg_->stop();
         QVERIFY(rec.waitForFinished(60000));
         const QByteArray err = rec.readAllStandardError();
@@ -248,9 +249,7 @@ class TestClinicNetwork : public QObject {
     void anExaminerCannotDeleteFromTheCli() {
         const QString s = newStudy("roles");
         QVERIFY(!s.isEmpty());
-        QVERIFY2(pg_->execute("DO $$ BEGIN IF NOT EXISTS (SELECT FROM pg_roles WHERE rolname = 'exam2') THEN "
-                              "CREATE ROLE exam2 LOGIN IN ROLE swaylab_examiner; END IF; END $$"),
-                 qPrintable(pg_->error()));
+        QVERIFY2(pg_->createRole("exam2", "swaylab_examiner"), qPrintable(pg_->error()));
         const Run add = cli("room-a",
                             {"patients", "--study", s, "add", "--name", "R", "--mrn", "R-1", "--height-cm",
                              "170", "--mass-kg", "70"},
@@ -270,12 +269,8 @@ class TestClinicNetwork : public QObject {
     // queue in the database (each trial once), and every trial file ends with the new conventions.
     void aReanalysisIsSharedByTwoWorkstations() {
         QString db;
-        const QString s = newStudy("shared-batch", &db);
+        const QString s = studyWithPatient("shared-batch", "B-1", &db);
         QVERIFY(!s.isEmpty());
-        QCOMPARE(cli("room-a", {"patients", "--study", s, "add", "--name", "B", "--mrn", "B-1", "--height-cm",
-                                "170", "--mass-kg", "70"})
-                     .code,
-                 0);
         QStringList args{"import", "--study", s, "--patient", "B-1", "--condition", "eo-firm"};
         const int n = 80;
         for (int i = 0; i < n; ++i) args << trialFile_;

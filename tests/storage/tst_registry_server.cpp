@@ -76,6 +76,15 @@ class TestRegistryServer : public QObject {
     Q_OBJECT
     std::unique_ptr<test::PgCluster> pg_;
 
+    // A new study in `dir` whose registry is on a new database of the cluster.
+    QString serverStudy(const QTemporaryDir& dir, QString* database = nullptr) {
+        const QString s = dir.filePath("s");
+        const QString db = pg_->createDatabase();
+        if (database) *database = db;
+        Study::initOnServer(s, RegistryServer::fromUrl(pg_->url(db)));
+        return s;
+    }
+
   private slots:
     void initTestCase() {
         if (const QString why = test::PgCluster::unavailableReason(); !why.isEmpty()) QSKIP(qPrintable(why));
@@ -187,13 +196,8 @@ class TestRegistryServer : public QObject {
     // refuses the examiner's delete (a column privilege), and canDelete() says so for the GUI.
     void anExaminerCannotDeleteAnAdminCan() {
         QTemporaryDir dir;
-        const QString s = dir.filePath("s");
-        const QString db = pg_->createDatabase();
-        Study::initOnServer(s, RegistryServer::fromUrl(pg_->url(db)));
-        QVERIFY2(pg_->execute("DO $$ BEGIN IF NOT EXISTS (SELECT FROM pg_roles WHERE rolname = 'exam1') THEN "
-                              "CREATE ROLE exam1 LOGIN IN ROLE swaylab_examiner; END IF; "
-                              "IF NOT EXISTS (SELECT FROM pg_roles WHERE rolname = 'boss1') THEN "
-                              "CREATE ROLE boss1 LOGIN IN ROLE swaylab_admin; END IF; END $$"),
+        const QString s = serverStudy(dir);
+        QVERIFY2(pg_->createRole("exam1", "swaylab_examiner") && pg_->createRole("boss1", "swaylab_admin"),
                  qPrintable(pg_->error()));
         qint64 pid = 0;
         QString uuid;
@@ -232,9 +236,7 @@ class TestRegistryServer : public QObject {
     // refused, naming the holder; it is free again when the first goes.
     void theBatchLockIsHeldInTheDatabase() {
         QTemporaryDir dir;
-        const QString s = dir.filePath("s");
-        const QString db = pg_->createDatabase();
-        Study::initOnServer(s, RegistryServer::fromUrl(pg_->url(db)));
+        const QString s = serverStudy(dir);
         Study a(s), b(s);
         {
             const BatchLock held(a, "a re-analysis (test)");
@@ -256,9 +258,7 @@ class TestRegistryServer : public QObject {
     // registered from it, by this workstation.
     void aTrialRecordedWhileTheServerIsDownIsRegisteredLater() {
         QTemporaryDir dir;
-        const QString s = dir.filePath("s");
-        const QString db = pg_->createDatabase();
-        Study::initOnServer(s, RegistryServer::fromUrl(pg_->url(db)));
+        const QString s = serverStudy(dir);
         Study st(s);
         const qint64 pid = st.addPatient(person("Offline", "OFF-1"));
         const Recording rec = shortTrial(11);

@@ -143,6 +143,13 @@ class PgCluster {
         error_ = sql + ": " + q.lastError().text();
         return false;
     }
+    /// A login role (no password: trust on 127.0.0.1) member of `group`, made once per cluster.
+    bool createRole(const QString& role, const QString& group) {
+        return execute(
+            QStringLiteral("DO $$ BEGIN IF NOT EXISTS (SELECT FROM pg_roles WHERE rolname = '%1') THEN "
+                           "CREATE ROLE %1 LOGIN IN ROLE %2; END IF; END $$")
+                .arg(role, group));
+    }
     /// The registry URL of database `db` for user `user` (the superuser by default).
     QString url(const QString& db, const QString& user = QStringLiteral("swaylab_test")) const {
         return QStringLiteral("postgresql://%1@127.0.0.1:%2/%3").arg(user).arg(port_).arg(db);

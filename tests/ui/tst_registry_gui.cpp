@@ -53,9 +53,7 @@ class TestRegistryGui : public QObject {
         QTemporaryDir dir;
         const QString s = dir.filePath("s");
         Study::initOnServer(s, RegistryServer::fromUrl(pg_->url(pg_->createDatabase())));
-        QVERIFY2(pg_->execute("DO $$ BEGIN IF NOT EXISTS (SELECT FROM pg_roles WHERE rolname = 'exam4') THEN "
-                              "CREATE ROLE exam4 LOGIN IN ROLE swaylab_examiner; END IF; END $$"),
-                 qPrintable(pg_->error()));
+        QVERIFY2(pg_->createRole("exam4", "swaylab_examiner"), qPrintable(pg_->error()));
         qint64 pid = 0;
         {
             Study admin(s);
