@@ -11,6 +11,7 @@
 
 #include "swaylab/core/version.h"
 #include "swaylab/storage/registry.h"
+#include "swaylab/ui/application.h"
 #include "swaylab/ui/device_chooser.h"
 #include "swaylab/ui/first_run_dialog.h"
 #include "swaylab/ui/main_window.h"
@@ -19,7 +20,7 @@
 
 int main(int argc, char** argv) {
     std::signal(SIGXFSZ, SIG_IGN);  // a file-size limit fails the write (EFBIG), said, nothing lost
-    QApplication app(argc, argv);
+    swaylab::Application app(argc, argv);
     swaylab::quietRegistryDriverWarnings();
     QApplication::setApplicationName("SwayLab");
     QApplication::setOrganizationName("SwayLab");

@@ -31,6 +31,7 @@ endif()
 # swaylab_ui: Qt Widgets + QCustomPlot. Depends on every module above; nothing depends on it.
 add_library(swaylab_ui STATIC
   src/acquisition_session.cpp
+  src/application.cpp
   src/device_chooser.cpp
   src/first_run_dialog.cpp
   src/import_dialog.cpp

@@ -498,4 +498,6 @@ IT.update({
 '%n trial(s) recorded while the server was down are now registered.': '%n prova/e registrata/e mentre il server era fuori servizio ora è/sono nel registro.',
 '<i>The registry cannot be read now: %1</i>': '<i>Il registro non può essere letto ora: %1</i>',
 'The registry cannot be read now: %1': 'Il registro non può essere letto ora: %1',
+'Not done: %1': 'Non eseguito: %1',
+'SwayLab': 'SwayLab',
 })

@@ -2044,6 +2044,18 @@
         <translation>
             <numerusform>%n prova/e registrata/e mentre il server era fuori servizio ora è/sono nel registro.</numerusform><numerusform>%n prova/e registrata/e mentre il server era fuori servizio ora è/sono nel registro.</numerusform></translation>
     </message>
+    <message>
+        <source>The registry cannot be read now: %1</source>
+        <translation>Il registro non può essere letto ora: %1</translation>
+    </message>
+    <message>
+        <source>Not done: %1</source>
+        <translation>Non eseguito: %1</translation>
+    </message>
+    <message>
+        <source>SwayLab</source>
+        <translation>SwayLab</translation>
+    </message>
 </context>
 <context>
     <name>swaylab::PatientDialog</name>

@@ -179,7 +179,7 @@ QSet<QString>& inTransaction() {
 }
 QString oneLine(const QSqlError& e) {
     QString t = e.text().simplified();
-    return t.isEmpty() ? QStringLiteral("no message from the driver") : t;
+    return t.isEmpty() ? QStringLiteral("the connection closed without a reason") : t;
 }
 // Whether the server still answers on this connection (an SQLSTATE is an answer: an aborted
 // transaction refuses the probe, but the connection is there).

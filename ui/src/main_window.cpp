@@ -482,9 +482,13 @@ void MainWindow::showUserGuide() {
 
 void MainWindow::onPatientSelected(qint64 id) {
     page_->show(study_.get(), id);
-    trends_->show(study_.get(), id);
-    if (study_ && id)
-        if (const auto p = study_->patient(id)) live_->setBodyWeight(p->mass_kg * kGravity);
+    try {
+        trends_->show(study_.get(), id);
+        if (study_ && id)
+            if (const auto p = study_->patient(id)) live_->setBodyWeight(p->mass_kg * kGravity);
+    } catch (const std::exception& e) {  // a registry server down: the page says so too
+        showMessage(tr("The registry cannot be read now: %1").arg(QString::fromStdString(e.what())), 20000);
+    }
 }
 
 int MainWindow::reanalyzeStudy(QStringList* problems) {

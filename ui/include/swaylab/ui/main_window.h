@@ -67,6 +67,8 @@ class MainWindow : public QMainWindow {
     QLabel* deviceStatus() const { return deviceStatus_; }
     /// Trials recorded while the registry's server was unreachable and not registered yet.
     int waitingTrials() const { return waitingTrials_; }
+    /// A message in the status bar for `ms` milliseconds.
+    void showMessage(const QString& m, int ms = 8000);
     /// Starts the simulator (real-time pacing) as a free-running live device (no protocol).
     void startSimulator(const SimulationParams& p = {});
     /// Starts the device chosen in the toolbar (asks for the port or file where needed).
@@ -124,7 +126,6 @@ class MainWindow : public QMainWindow {
     quint64 runGeneration_ = 0;
     double demoSpeed_ = 1.0;
     GuidedSession::DeviceFactory deviceFactory(const Patient& p, bool* ok);
-    void showMessage(const QString& m, int ms = 8000);
     AcquisitionSession* session_;
     LiveView* live_;
     LosView* los_;
