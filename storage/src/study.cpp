@@ -15,6 +15,7 @@
 
 #include <QDateTime>
 #include <QDir>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QFileInfo>
 #include <QJsonDocument>
@@ -902,6 +903,8 @@ std::size_t Study::reanalyzeFromQueue(const AnalysisOptions& opt,
     };
     std::size_t done = 0;
     bool cancelled = false;
+    qint64 remaining = total;
+    QElapsedTimer counted;
     for (;;) {
         QStringList taken;
         registry::write(
@@ -947,8 +950,15 @@ std::size_t Study::reanalyzeFromQueue(const AnalysisOptions& opt,
             else if (errors)
                 errors->push_back(o.error.toStdString());
         }
-        auto left = exec(connection_, QStringLiteral("SELECT COUNT(*) FROM work_queue"));
-        const qint64 remaining = left.next() ? left.value(0).toLongLong() : 0;
+        // What is left, counted at most every 2 s (a count of a million-row queue takes ~0.1 s, as
+        // long as a batch's work); in between, the last count less what this workstation did.
+        if (!counted.isValid() || counted.elapsed() > 2000) {
+            auto left = exec(connection_, QStringLiteral("SELECT COUNT(*) FROM work_queue"));
+            remaining = left.next() ? left.value(0).toLongLong() : 0;
+            counted.start();
+        } else {
+            remaining = std::max<qint64>(0, remaining - static_cast<qint64>(outcomes.size()));
+        }
         if (progress &&
             !progress(static_cast<std::size_t>(total - remaining), static_cast<std::size_t>(total))) {
             cancelled = true;
