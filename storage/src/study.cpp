@@ -108,10 +108,15 @@ void Study::openServer(const SignIn& signIn) {
         if (!role.isEmpty()) db.setUserName(role);
         if (!signIn.password.isEmpty()) db.setPassword(signIn.password);
         // The session: no notices on stderr; no JIT (it cost 0.3 s of a 0.6-s patient list, short
-        // queries gain nothing from it); sorts of a clinic's patient list in memory (32 MB).
+        // queries gain nothing from it); sorts of a clinic's patient list in memory (32 MB). A slow
+        // or unreachable server is an error, not a hang: no statement runs over 30 s (the longest,
+        // queuing a million trials for a re-analysis, takes ~2 s), and TCP keepalives find a
+        // server gone from the network within about 25 s.
         db.setConnectOptions(
-            QStringLiteral("sslmode=%1;connect_timeout=10;application_name='swaylab %2 "
-                           "%3';options='-c client_min_messages=warning -c jit=off -c work_mem=32MB'")
+            QStringLiteral(
+                "sslmode=%1;connect_timeout=10;keepalives=1;keepalives_idle=10;keepalives_interval=5;"
+                "keepalives_count=3;application_name='swaylab %2 %3';options='-c "
+                "client_min_messages=warning -c jit=off -c work_mem=32MB -c statement_timeout=30000'")
                 .arg(server_->sslmode, workstation_)
                 .arg(::getpid()));
         if (!db.open())
