@@ -325,6 +325,7 @@ int cmdImport(const std::vector<std::string>& args) {
         study.numberAsNextRepetition(info);
         const QString uuid = study.storeTrial(done[i].first, info, &done[i].second);
         std::printf("%s\n", uuid.toUtf8().constData());
+        std::fflush(stdout);  // each stored trial said as it is committed, also through a pipe
     }
     return 0;
 }

@@ -196,14 +196,15 @@ class TestClinicNetwork : public QObject {
         QCOMPARE(t[0].toObject()["status"].toString(), QString("recovered"));
         QCOMPARE(QDir(s + "/journal/room-a").entryList({"*.part"}, QDir::Files).size(), 0);
 
-        // An import of 300 files killed after its fifth trial.
+        // An import of 60 files killed after its fifth stored trial (it reads and analyses them all
+        // first: minutes in the sanitizer build).
         QStringList args{"import", "--study", s, "--patient", "K-1", "--condition", "eo-firm"};
-        for (int i = 0; i < 300; ++i) args << trialFile_;
+        for (int i = 0; i < 60; ++i) args << trialFile_;
         QProcess imp;
         imp.setProcessEnvironment(envFor("room-b"));
         imp.start(SWAYLAB_CLI, args);
         for (int lines = 0; lines < 5;) {
-            QVERIFY(imp.waitForReadyRead(20000));
+            QVERIFY(imp.waitForReadyRead(300000));
             while (imp.canReadLine()) imp.readLine(), ++lines;
         }
         ::kill(static_cast<pid_t>(imp.processId()), SIGKILL);
@@ -211,7 +212,9 @@ class TestClinicNetwork : public QObject {
         const Run after = cli("room-b", {"trials", "--study", s, "--json"});
         QCOMPARE(after.code, 0);
         const QJsonArray rows = json(after);
-        QVERIFY2(rows.size() >= 6 && rows.size() < 301, qPrintable(QString::number(rows.size())));
+        qInfo("import killed after its 5th trial: %lld rows (the recovered one and the imported)",
+              static_cast<long long>(rows.size()));
+        QVERIFY2(rows.size() >= 6 && rows.size() < 61, qPrintable(QString::number(rows.size())));
         for (const auto& r : rows)
             QVERIFY(QFileInfo::exists(s + "/trials/" + r.toObject()["uuid"].toString() + ".h5"));
     }
