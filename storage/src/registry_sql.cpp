@@ -72,7 +72,6 @@ std::optional<RegistryServer> readRegistryConf(const QString& dir) {
     if (!f.open(QIODevice::ReadOnly))
         throw StorageError((path + ": cannot read the registry settings: " + f.errorString()).toStdString());
     RegistryServer s;
-    bool portSeen = false;
     int lineNo = 0;
     while (!f.atEnd()) {
         ++lineNo;
@@ -95,7 +94,6 @@ std::optional<RegistryServer> readRegistryConf(const QString& dir) {
             bool ok = false;
             s.port = value.toInt(&ok);
             if (!ok || s.port <= 0 || s.port > 65535) throw bad("port '" + value + "' is not 1–65535");
-            portSeen = true;
         } else if (key == QLatin1String("database")) {
             s.database = value;
         } else if (key == QLatin1String("user")) {
@@ -113,7 +111,6 @@ std::optional<RegistryServer> readRegistryConf(const QString& dir) {
     if (s.database.isEmpty())
         throw StorageError(
             (path + ": no database= line (the server's database of this study)").toStdString());
-    (void)portSeen;
     return s;
 }
 

@@ -388,6 +388,10 @@ QString Study::integrityCheck() const {
     return q.next() ? q.value(0).toString() : QStringLiteral("no answer");
 }
 
+QStringList Study::journalFolders() const {
+    return {dir_ + "/journal/" + workstation_, dir_ + "/journal"};
+}
+
 QString Study::registryDescription() const {
     return registry::description(connection_);
 }
@@ -406,7 +410,7 @@ void Study::recoverJournals() {
     // This workstation's journals (journal/<workstation>/), and those of a study written before
     // journals had a folder per workstation (journal/ itself): never another workstation's, which
     // may be recording now on a file system where flock does not reach across machines.
-    for (const QString& folder : {dir_ + "/journal/" + workstation_, dir_ + "/journal"}) {
+    for (const QString& folder : journalFolders()) {
         QDir jd(folder);
         // A journal whose lock is held is being recorded right now (record in another process, or in
         // this one): it is left alone. Our lock, held while recovering, keeps two processes opening the

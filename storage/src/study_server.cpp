@@ -56,6 +56,12 @@ void Study::setUpServerRoles() {
                        " ON trials TO swaylab_examiner"));
 }
 
+QString Study::role() const {
+    if (!server_) return {};
+    auto q = exec(connection_, QStringLiteral("SELECT CURRENT_USER"));
+    return q.next() ? q.value(0).toString() : QString();
+}
+
 bool Study::canDelete() const {
     if (!isServer(connection_)) return true;
     auto q = exec(connection_, QStringLiteral("SELECT has_column_privilege('patients', 'deleted', 'UPDATE')"
@@ -85,10 +91,7 @@ RegistryInfo Study::info() const {
     seen.removeDuplicates();
     seen.sort();
     r.workstations = seen;
-    if (server_) {
-        auto q = exec(connection_, QStringLiteral("SELECT CURRENT_USER"));
-        r.role = q.next() ? q.value(0).toString() : QString();
-    }
+    r.role = role();
     r.can_delete = canDelete();
     return r;
 }
@@ -258,7 +261,7 @@ std::size_t Study::registerWaitingTrials() {
     journalProblems_.clear();
     recoverJournals();
     std::size_t waiting = 0;  // not counting a journal being recorded now
-    for (const QString& folder : {dir_ + "/journal/" + workstation_, dir_ + "/journal"})
+    for (const QString& folder : journalFolders())
         for (const QString& f : QDir(folder).entryList({QStringLiteral("*.part")}, QDir::Files))
             if (const int fd = registry::lockJournalIfFree(folder + "/" + f); fd >= 0) {
                 ::close(fd);

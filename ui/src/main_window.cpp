@@ -302,9 +302,9 @@ void MainWindow::showRegistryStatus(const QString& problem) {
     }
     QString text;
     if (study_->server()) {
-        QString role;
+        QString role;  // not info(): it counts every table (a million trials)
         try {
-            role = study_->info().role;
+            role = study_->role();
         } catch (const std::exception&) {
         }
         text = tr("Registry: %1:%2/%3")

@@ -94,6 +94,8 @@ class Study {
     /// Whether the signed-in role may delete and restore (always with SQLite; on a server, members of
     /// swaylab_admin and the schema's owner).
     bool canDelete() const;
+    /// The server role signed in as (empty for SQLite).
+    QString role() const;
     /// Journals of this workstation still waiting (a trial whose registration failed: the server was
     /// down); tries to register them now. Returns how many are still waiting (not counting one
     /// being recorded).
@@ -195,6 +197,8 @@ class Study {
     void openServer(const SignIn& signIn);
     void openSqlite();
     void setUpServerRoles();
+    /// The journal folders this workstation recovers: its own, then the pre-network layout's.
+    QStringList journalFolders() const;
     friend class BatchLock;
     /// Throws StorageError naming the other patient when a live patient other than `self` has `mrn`.
     void checkMrnFree(const QString& mrn, qint64 self) const;
